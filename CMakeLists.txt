@@ -34,6 +34,7 @@ find_library(MATH_LIBRARY m)
 add_library(shading_core STATIC
   src/vec.c
   src/mesh.c
+  src/mesh_cache.c
   src/scene.c
   src/lab.c
   src/keys.c

@@ -1,0 +1,55 @@
+/*
+ * cli.h - the command line both front ends share.
+ *
+ * shading-render and shading-lab take the same state flags, so a window can
+ * be opened in the state a headless image shows and the other way round.
+ * Parsing never prints or exits: it fills an sl_cli or returns a one-line
+ * reason naming the bad value and what was expected (exit code 2 in main).
+ */
+#ifndef SHADING_CLI_H
+#define SHADING_CLI_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "shading/lab.h"
+#include "shading/scene.h"
+
+typedef enum sl_front {
+    SL_FRONT_RENDER, /* shading-render */
+    SL_FRONT_LAB,    /* shading-lab */
+} sl_front;
+
+/* Most keys --keys takes: far more than any lesson needs, few enough that
+ * a mistyped megabyte argument is refused rather than replayed. */
+#define SL_CLI_MAX_KEYS 4096
+
+typedef struct sl_cli {
+    sl_lab lab;          /* after every flag and then --keys */
+    sl_scene scene;
+    int width, height;
+    const char *output;  /* -o, or NULL */
+    const char *scene_arg;
+    bool stats;
+    bool help;
+    bool version;
+    bool no_hud;
+    int draw;            /* an sl_draw_path, or -1 for the default */
+    int frames;          /* --frames: frames to render, >= 1 */
+} sl_cli;
+
+/* Parses argv.  True on success; false with err set for bad usage. */
+bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err, size_t errlen);
+void sl_cli_usage(FILE *f, sl_front front);
+
+/* Strict number parsers for flags: the whole string must be the number,
+ * finite and within [lo, hi].  The message names the flag and the value. */
+bool sl_parse_int(const char *flag, const char *s, long lo, long hi, long *out, char *err,
+                  size_t errlen);
+bool sl_parse_float(const char *flag, const char *s, double lo, double hi, double *out, char *err,
+                    size_t errlen);
+/* "WxH" within the image limits, checked before anything is allocated. */
+bool sl_parse_size(const char *flag, const char *s, int *w, int *h, char *err, size_t errlen);
+
+#endif

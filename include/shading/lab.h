@@ -1,0 +1,86 @@
+/*
+ * lab.h - the lab's state and its key handler: no GL, no GLUT.
+ *
+ * The key handler is a pure function: state + key -> state, plus what the
+ * front end should do (redraw, save a screenshot, quit).  The GLUT
+ * callbacks only translate GLUT's arguments into an sl_key and carry out
+ * the returned action; shading-render applies the same handler to --keys,
+ * so a window after any key sequence equals the headless image.
+ */
+#ifndef SHADING_LAB_H
+#define SHADING_LAB_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Slide 68's three modes. */
+typedef enum sl_mode {
+    SL_MODE_FLAT = 0,     /* the 20 faces, face normals, GL_FLAT */
+    SL_MODE_INTERPOLATE,  /* the 20 faces, sphere normals, GL_SMOOTH (Gouraud) */
+    SL_MODE_SUBDIVIDE,    /* bisected depth times onto the sphere, GL_SMOOTH */
+    SL_MODE_COUNT
+} sl_mode;
+
+const char *sl_mode_name(sl_mode m);
+/* false for an unknown name. */
+bool sl_mode_parse(const char *name, sl_mode *out);
+/* "flat, interpolate, subdivide", for messages. */
+const char *sl_mode_list(void);
+
+/* Degrees an arrow key turns the model (DESIGN.md). */
+#define SL_LAB_ROTATE_STEP 5.0f
+/* Deepest depth + reaches interactively: depth 8 (1.3 M triangles) still
+ * draws in well under a second with llvmpipe; deeper depths can be asked
+ * for with --depth (up to SL_MESH_MAX_DEPTH). */
+#define SL_LAB_MAX_DEPTH 8
+#define SL_LAB_DEFAULT_DEPTH 2
+
+typedef struct sl_lab {
+    sl_mode mode;
+    int depth;       /* used by subdivide; kept while other modes show */
+    int max_depth;   /* what + may reach */
+    float rot_x;     /* degrees in [0, 360), about x, applied first */
+    float rot_y;     /* degrees in [0, 360), about y */
+    bool line;       /* glPolygonMode GL_LINE instead of GL_FILL */
+    bool hud;        /* the window's overlay: not part of the image */
+    bool help;
+    bool compare;    /* side-by-side viewports of every mode */
+} sl_lab;
+
+/* Keys: printable keys are their ASCII code; GLUT's special keys are
+ * mapped above 255. */
+enum {
+    SL_KEY_ESC = 27,
+    SL_KEY_LEFT = 256,
+    SL_KEY_RIGHT,
+    SL_KEY_UP,
+    SL_KEY_DOWN,
+};
+
+enum sl_action_flags {
+    SL_ACT_NONE = 0,
+    SL_ACT_REDRAW = 1 << 0,
+    SL_ACT_SAVE = 1 << 1,
+    SL_ACT_QUIT = 1 << 2,
+};
+
+typedef struct sl_action {
+    unsigned flags;
+    const char *message; /* for the HUD, or NULL; static storage */
+} sl_action;
+
+/* The state the lab starts in and r returns to. */
+void sl_lab_init(sl_lab *lab);
+/* Applies one key; unknown keys change nothing and return SL_ACT_NONE. */
+sl_action sl_lab_key(sl_lab *lab, int key);
+
+/* Brings an angle into [0, 360). */
+float sl_wrap_degrees(float deg);
+
+/* --keys: parses a key sequence into codes.  Printable characters stand
+ * for themselves; <left> <right> <up> <down> <esc> <space> <lt> (for '<')
+ * name the others.  Returns the count, or -1 with a reason naming the bad
+ * token. */
+int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,70 @@
+/*
+ * render.h - the one function that draws a frame, with legacy GL only.
+ *
+ * Both front ends call it: shading-lab in a freeglut window, shading-render
+ * in a headless context.  It needs a current GL context and knows nothing
+ * of which kind.  Every piece of GL state the frame depends on is set each
+ * frame, so no state leaks from one mode to the next.
+ */
+#ifndef SHADING_RENDER_H
+#define SHADING_RENDER_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "shading/lab.h"
+#include "shading/mesh_cache.h"
+#include "shading/scene.h"
+
+/* How the geometry reaches GL.  All paths send the same vertices in the
+ * same order, so they draw the same image (test_golden checks it). */
+typedef enum sl_draw_path {
+    SL_DRAW_IMMEDIATE = 0, /* slides 62-65: glBegin, recursing every frame */
+    SL_DRAW_DLIST,         /* the cached mesh compiled once into a display list */
+    SL_DRAW_ARRAYS,        /* client vertex arrays, glDrawElements on shared vertices */
+    SL_DRAW_VBO,           /* the same from buffer objects (GL 1.5) */
+    SL_DRAW_COUNT
+} sl_draw_path;
+
+/* The default path.  Chosen by measurement (README, "Draw paths"). */
+#define SL_DRAW_DEFAULT SL_DRAW_DLIST
+
+const char *sl_draw_name(sl_draw_path p);
+bool sl_draw_parse(const char *name, sl_draw_path *out);
+
+/* What one viewport shows: the lab's state reduced to what GL needs. */
+typedef struct sl_frame {
+    const sl_scene *scene;
+    float rot_x, rot_y;  /* degrees */
+    bool line;           /* GL_LINE polygon mode */
+    bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH */
+    int depth;           /* subdivision depth of the geometry */
+    sl_draw_path path;
+} sl_frame;
+
+/* The frame a lab state asks for: flat -> faceted depth 0, interpolate ->
+ * smooth depth 0, subdivide -> smooth at lab->depth. */
+sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, const sl_scene *scene, sl_draw_path path);
+
+typedef struct sl_renderer sl_renderer;
+
+/* Creates a renderer (its mesh cache and GL objects).  Needs no context;
+ * GL objects are made on first use in the current context. */
+sl_renderer *sl_renderer_create(void);
+/* Frees everything; GL objects are deleted, so the context it drew in
+ * must be current (or already gone, with gl_alive false). */
+void sl_renderer_destroy(sl_renderer *r, bool gl_alive);
+sl_mesh_cache *sl_renderer_meshes(sl_renderer *r);
+
+/* Draws one frame into the viewport (x, y, w, h) of the current drawable:
+ * clears it, sets the projection of DESIGN.md's contract for its aspect,
+ * the lights, the material and the geometry.  False with a reason when
+ * the mesh cannot be built. */
+bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
+               size_t errlen);
+
+/* The contract's projection for a w x h viewport, as glOrtho's six
+ * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */
+void sl_view_ortho(int w, int h, double out[6]);
+
+#endif

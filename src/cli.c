@@ -1,0 +1,256 @@
+/* cli.c - the shared command line (see cli.h). */
+#include "shading/cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shading/image.h"
+#include "shading/mesh.h"
+
+#define FAIL(...)                                   \
+    do {                                            \
+        snprintf(err, errlen, __VA_ARGS__);         \
+        return false;                               \
+    } while (0)
+
+bool sl_parse_int(const char *flag, const char *s, long lo, long hi, long *out, char *err,
+                  size_t errlen)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (!*s || *end || errno == ERANGE || v < lo || v > hi)
+        FAIL("%s '%.40s' is not valid: expected an integer from %ld to %ld", flag, s, lo, hi);
+    *out = v;
+    return true;
+}
+
+bool sl_parse_float(const char *flag, const char *s, double lo, double hi, double *out, char *err,
+                    size_t errlen)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (!*s || *end || errno == ERANGE || !isfinite(v) || v < lo || v > hi)
+        FAIL("%s '%.40s' is not valid: expected a number from %g to %g", flag, s, lo, hi);
+    *out = v;
+    return true;
+}
+
+bool sl_parse_size(const char *flag, const char *s, int *w, int *h, char *err, size_t errlen)
+{
+    const char *x = strchr(s, 'x');
+    char wbuf[32];
+    size_t wl = x ? (size_t)(x - s) : 0;
+    long lw, lh;
+    char dummy[256]; /* the caller words its own message */
+    if (!x || wl == 0 || wl >= sizeof wbuf)
+        FAIL("%s '%.40s' is not valid: expected WIDTHxHEIGHT, for example 512x512", flag, s);
+    memcpy(wbuf, s, wl);
+    wbuf[wl] = '\0';
+    if (!sl_parse_int(flag, wbuf, 1, SL_IMAGE_MAX_DIM, &lw, dummy, sizeof dummy) ||
+        !sl_parse_int(flag, x + 1, 1, SL_IMAGE_MAX_DIM, &lh, dummy, sizeof dummy))
+        FAIL("%s '%.40s' is not valid: expected WIDTHxHEIGHT, each from 1 to %d", flag, s,
+             SL_IMAGE_MAX_DIM);
+    if ((unsigned long long)lw * (unsigned long long)lh * 3ull > SL_IMAGE_MAX_BYTES)
+        FAIL("%s '%.40s' is too large: expected at most %u MiB of RGB (for example 8192x8192)",
+             flag, s, SL_IMAGE_MAX_BYTES >> 20);
+    *w = (int)lw;
+    *h = (int)lh;
+    return true;
+}
+
+void sl_cli_usage(FILE *f, sl_front front)
+{
+    const bool lab = front == SL_FRONT_LAB;
+    char names[256];
+    fprintf(f,
+            "usage: %s [options]\n"
+            "%s\n\n"
+            "state (the same in shading-render and shading-lab):\n"
+            "  --mode M            %s (default flat)\n"
+            "  --depth D           subdivision depth 0-%d (default %d; + and - reach %d)\n"
+            "  --rotate X,Y        degrees about x, then about y (default 0,0)\n"
+            "  --polygon P         fill or line (default fill)\n"
+            "  --scene S           a preset (%s) or a scene file\n"
+            "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
+            "                      <left> <right> <up> <down> <esc> <space> <lt> name the others\n"
+            "  --size WxH          %s (default %s)\n"
+            "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n",
+            lab ? "shading-lab" : "shading-render",
+            lab ? "The lighting and shading lab in a window (keys: press h)."
+                : "Renders the lab's state headless (OSMesa) into a PNG.",
+            sl_mode_list(), SL_MESH_MAX_DEPTH, SL_LAB_DEFAULT_DEPTH, SL_LAB_MAX_DEPTH,
+            sl_scene_preset_list(names, sizeof names), lab ? "window size" : "image size", lab ? "600x600" : "512x512");
+    if (lab)
+        fprintf(f, "  --no-hud            start without the overlay (H toggles it)\n");
+    else
+        fprintf(f,
+                "\noutput:\n"
+                "  -o FILE.png         write the image (atomically: a failed run leaves FILE as it was)\n"
+                "  --stats             print key=value lines (mode, depth, triangles, vertices, times)\n"
+                "  --frames N          render N frames; --stats reports their median frame_ms\n");
+    fprintf(f,
+            "  --help              this text\n"
+            "  --version           the version\n\n"
+            "exit status: 0 done, 1 runtime failure, 2 bad usage or bad input\n");
+}
+
+/* Takes the value of a flag given as "--flag value" or "--flag=value". */
+static bool value_of(int argc, char **argv, int *i, const char *name, const char **val, char *err,
+                     size_t errlen)
+{
+    const char *arg = argv[*i];
+    size_t n = strlen(name);
+    if (arg[n] == '=') {
+        *val = arg + n + 1;
+        return true;
+    }
+    if (*i + 1 >= argc)
+        FAIL("%s needs a value: see --help", name);
+    *val = argv[++*i];
+    return true;
+}
+
+static bool is_flag(const char *arg, const char *name)
+{
+    size_t n = strlen(name);
+    return strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
+}
+
+static bool parse_rotate(const char *s, float *rx, float *ry, char *err, size_t errlen)
+{
+    const char *comma = strchr(s, ',');
+    char xb[64];
+    double x, y;
+    char dummy[256]; /* the caller words its own message */
+    size_t xl = comma ? (size_t)(comma - s) : 0;
+    if (!comma || xl == 0 || xl >= sizeof xb)
+        FAIL("--rotate '%.40s' is not valid: expected X,Y in degrees, for example 30,45", s);
+    memcpy(xb, s, xl);
+    xb[xl] = '\0';
+    if (!sl_parse_float("--rotate", xb, -1e6, 1e6, &x, dummy, sizeof dummy) ||
+        !sl_parse_float("--rotate", comma + 1, -1e6, 1e6, &y, dummy, sizeof dummy))
+        FAIL("--rotate '%.40s' is not valid: expected X,Y, two numbers of degrees within +-1e6", s);
+    *rx = sl_wrap_degrees((float)x);
+    *ry = sl_wrap_degrees((float)y);
+    return true;
+}
+
+/* Draw path names live with the renderer; the core only knows their
+ * spelling, so the parser has its own copy of the list. */
+static int parse_draw(const char *s)
+{
+    static const char *const names[] = {"immediate", "dlist", "arrays", "vbo"};
+    for (int i = 0; i < 4; i++)
+        if (strcmp(s, names[i]) == 0)
+            return i;
+    return -1;
+}
+
+bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    sl_lab_init(&out->lab);
+    out->width = out->height = front == SL_FRONT_LAB ? 600 : 512;
+    out->draw = -1;
+    out->frames = 1;
+    out->scene_arg = "lecture";
+    const char *keys = NULL;
+    long v;
+    char names[256];
+
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *val = NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            out->help = true;
+        } else if (strcmp(a, "--version") == 0) {
+            out->version = true;
+        } else if (is_flag(a, "--mode")) {
+            if (!value_of(argc, argv, &i, "--mode", &val, err, errlen))
+                return false;
+            if (!sl_mode_parse(val, &out->lab.mode))
+                FAIL("--mode '%.40s' is unknown: expected one of %s", val, sl_mode_list());
+        } else if (is_flag(a, "--depth")) {
+            if (!value_of(argc, argv, &i, "--depth", &val, err, errlen) ||
+                !sl_parse_int("--depth", val, 0, SL_MESH_MAX_DEPTH, &v, err, errlen))
+                return false;
+            out->lab.depth = (int)v;
+            if (out->lab.depth > out->lab.max_depth)
+                out->lab.max_depth = out->lab.depth;
+        } else if (is_flag(a, "--rotate")) {
+            if (!value_of(argc, argv, &i, "--rotate", &val, err, errlen) ||
+                !parse_rotate(val, &out->lab.rot_x, &out->lab.rot_y, err, errlen))
+                return false;
+        } else if (is_flag(a, "--polygon")) {
+            if (!value_of(argc, argv, &i, "--polygon", &val, err, errlen))
+                return false;
+            if (strcmp(val, "fill") == 0)
+                out->lab.line = false;
+            else if (strcmp(val, "line") == 0)
+                out->lab.line = true;
+            else
+                FAIL("--polygon '%.40s' is unknown: expected fill or line", val);
+        } else if (is_flag(a, "--size")) {
+            if (!value_of(argc, argv, &i, "--size", &val, err, errlen) ||
+                !sl_parse_size("--size", val, &out->width, &out->height, err, errlen))
+                return false;
+        } else if (is_flag(a, "--scene")) {
+            if (!value_of(argc, argv, &i, "--scene", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("--scene '' is empty: expected a preset (%s) or a scene file",
+                     sl_scene_preset_list(names, sizeof names));
+            out->scene_arg = val;
+        } else if (is_flag(a, "--keys")) {
+            if (!value_of(argc, argv, &i, "--keys", &val, err, errlen))
+                return false;
+            keys = val;
+        } else if (is_flag(a, "--draw")) {
+            if (!value_of(argc, argv, &i, "--draw", &val, err, errlen))
+                return false;
+            out->draw = parse_draw(val);
+            if (out->draw < 0)
+                FAIL("--draw '%.40s' is unknown: expected immediate, dlist, arrays or vbo", val);
+        } else if (front == SL_FRONT_RENDER && (strcmp(a, "-o") == 0 || is_flag(a, "--output"))) {
+            if (!value_of(argc, argv, &i, a[1] == 'o' ? "-o" : "--output", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("-o '' is empty: expected a path ending in .png");
+            out->output = val;
+        } else if (front == SL_FRONT_RENDER && strcmp(a, "--stats") == 0) {
+            out->stats = true;
+        } else if (front == SL_FRONT_RENDER && is_flag(a, "--frames")) {
+            if (!value_of(argc, argv, &i, "--frames", &val, err, errlen) ||
+                !sl_parse_int("--frames", val, 1, 100000, &v, err, errlen))
+                return false;
+            out->frames = (int)v;
+        } else if (front == SL_FRONT_LAB && strcmp(a, "--no-hud") == 0) {
+            out->no_hud = true;
+            out->lab.hud = false;
+        } else {
+            FAIL("unknown option '%.60s': expected one of the options in --help", a);
+        }
+    }
+
+    if (!sl_scene_resolve(out->scene_arg, &out->scene, err, errlen))
+        return false;
+    if (!sl_scene_validate(&out->scene, err, errlen))
+        return false;
+
+    if (keys) {
+        int *codes = malloc(SL_CLI_MAX_KEYS * sizeof *codes);
+        if (!codes)
+            FAIL("out of memory parsing --keys");
+        int n = sl_keys_parse(keys, codes, SL_CLI_MAX_KEYS, err, errlen);
+        /* Keys change the picture only; save and quit are the window's. */
+        for (int k = 0; k < n; k++)
+            (void)sl_lab_key(&out->lab, codes[k]);
+        free(codes);
+        if (n < 0)
+            return false;
+    }
+    return true;
+}

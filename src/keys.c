@@ -1,0 +1,56 @@
+/* keys.c - the --keys sequence parser (see lab.h). */
+#include <stdio.h>
+#include <string.h>
+
+#include "shading/lab.h"
+
+static const struct {
+    const char *name;
+    int key;
+} named[] = {
+    {"left", SL_KEY_LEFT}, {"right", SL_KEY_RIGHT}, {"up", SL_KEY_UP},
+    {"down", SL_KEY_DOWN}, {"esc", SL_KEY_ESC},     {"space", ' '},
+    {"lt", '<'},           {"gt", '>'},
+};
+
+int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen)
+{
+    int n = 0;
+    for (const char *p = seq; *p;) {
+        int key;
+        if (*p == '<') {
+            const char *end = strchr(p, '>');
+            size_t len = end ? (size_t)(end - p - 1) : 0;
+            key = -1;
+            for (size_t i = 0; end && i < sizeof named / sizeof named[0]; i++)
+                if (strlen(named[i].name) == len && strncmp(p + 1, named[i].name, len) == 0)
+                    key = named[i].key;
+            if (key < 0) {
+                int shown = end ? (int)(end - p + 1) : (int)strnlen(p, 24);
+                snprintf(err, errlen,
+                         "--keys: unknown key '%.*s': expected a printable character or one of "
+                         "<left> <right> <up> <down> <esc> <space> <lt> <gt>",
+                         shown > 40 ? 40 : shown, p);
+                return -1;
+            }
+            p = end + 1;
+        } else {
+            unsigned char c = (unsigned char)*p;
+            if (c < 0x20 || c > 0x7e) {
+                snprintf(err, errlen,
+                         "--keys: byte 0x%02x at offset %d is not a printable key: expected ASCII "
+                         "32-126 or a <name>",
+                         c, (int)(p - seq));
+                return -1;
+            }
+            key = c;
+            p++;
+        }
+        if (n >= max_keys) {
+            snprintf(err, errlen, "--keys: more than %d keys: expected a shorter sequence", max_keys);
+            return -1;
+        }
+        keys[n++] = key;
+    }
+    return n;
+}

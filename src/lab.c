@@ -1,0 +1,112 @@
+/* lab.c - the lab's state and pure key handler (see lab.h). */
+#include "shading/lab.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const mode_names[SL_MODE_COUNT] = {"flat", "interpolate", "subdivide"};
+
+const char *sl_mode_name(sl_mode m)
+{
+    return m >= 0 && m < SL_MODE_COUNT ? mode_names[m] : "?";
+}
+
+bool sl_mode_parse(const char *name, sl_mode *out)
+{
+    for (int i = 0; i < SL_MODE_COUNT; i++) {
+        if (strcmp(name, mode_names[i]) == 0) {
+            *out = (sl_mode)i;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char *sl_mode_list(void)
+{
+    return "flat, interpolate, subdivide";
+}
+
+void sl_lab_init(sl_lab *lab)
+{
+    memset(lab, 0, sizeof *lab);
+    lab->mode = SL_MODE_FLAT;
+    lab->depth = SL_LAB_DEFAULT_DEPTH;
+    lab->max_depth = SL_LAB_MAX_DEPTH;
+    lab->hud = true;
+}
+
+float sl_wrap_degrees(float deg)
+{
+    if (!isfinite(deg))
+        return 0.0f;
+    float r = fmodf(deg, 360.0f);
+    if (r < 0.0f)
+        r += 360.0f;
+    /* fmodf of a tiny negative number plus 360 rounds to 360 itself. */
+    return r >= 360.0f ? 0.0f : r;
+}
+
+static sl_action act(unsigned flags, const char *message)
+{
+    sl_action a = {flags, message};
+    return a;
+}
+
+sl_action sl_lab_key(sl_lab *lab, int key)
+{
+    switch (key) {
+    case '1': case '2': case '3':
+        lab->mode = (sl_mode)(key - '1');
+        return act(SL_ACT_REDRAW, NULL);
+    case 'm':
+        lab->mode = (sl_mode)((lab->mode + 1) % SL_MODE_COUNT);
+        return act(SL_ACT_REDRAW, NULL);
+    case '+': case '=':
+        if (lab->depth >= lab->max_depth)
+            return act(SL_ACT_REDRAW, "depth is at its cap");
+        lab->depth++;
+        return act(SL_ACT_REDRAW, NULL);
+    case '-':
+        if (lab->depth <= 0)
+            return act(SL_ACT_REDRAW, "depth is already 0");
+        lab->depth--;
+        return act(SL_ACT_REDRAW, NULL);
+    case SL_KEY_RIGHT:
+        lab->rot_y = sl_wrap_degrees(lab->rot_y + SL_LAB_ROTATE_STEP);
+        return act(SL_ACT_REDRAW, NULL);
+    case SL_KEY_LEFT:
+        lab->rot_y = sl_wrap_degrees(lab->rot_y - SL_LAB_ROTATE_STEP);
+        return act(SL_ACT_REDRAW, NULL);
+    case SL_KEY_DOWN:
+        lab->rot_x = sl_wrap_degrees(lab->rot_x + SL_LAB_ROTATE_STEP);
+        return act(SL_ACT_REDRAW, NULL);
+    case SL_KEY_UP:
+        lab->rot_x = sl_wrap_degrees(lab->rot_x - SL_LAB_ROTATE_STEP);
+        return act(SL_ACT_REDRAW, NULL);
+    case 'p':
+        lab->line = !lab->line;
+        return act(SL_ACT_REDRAW, NULL);
+    case 'r': {
+        /* Reset the picture, not the window's choices of overlay or cap. */
+        sl_lab keep = *lab;
+        sl_lab_init(lab);
+        lab->max_depth = keep.max_depth;
+        lab->hud = keep.hud;
+        lab->compare = keep.compare;
+        return act(SL_ACT_REDRAW, NULL);
+    }
+    case 'h':
+        lab->help = !lab->help;
+        return act(SL_ACT_REDRAW, NULL);
+    case 'c':
+        lab->compare = !lab->compare;
+        return act(SL_ACT_REDRAW, NULL);
+    case 's':
+        return act(SL_ACT_SAVE, NULL);
+    case 'q': case SL_KEY_ESC:
+        return act(SL_ACT_QUIT, NULL);
+    default:
+        return act(SL_ACT_NONE, NULL);
+    }
+}

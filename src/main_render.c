@@ -1,0 +1,146 @@
+/*
+ * main_render.c - shading-render: the lab's state, headless, into a PNG.
+ *
+ * Init (flags, context) / Render / Output / De-init.  The GL frame itself
+ * is render.c's; this file only sets up OSMesa, times, reads back and
+ * writes.  Exit: 0 done, 1 runtime failure, 2 bad usage or input.
+ */
+#include <GL/gl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shading/cli.h"
+#include "shading/headless.h"
+#include "shading/image.h"
+#include "shading/mesh.h"
+#include "shading/render.h"
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(int argc, char **argv)
+{
+    char err[512];
+    sl_cli cli;
+
+    /* --- Init --- */
+    if (!sl_cli_parse(argc, argv, SL_FRONT_RENDER, &cli, err, sizeof err)) {
+        fprintf(stderr, "shading-render: %s\n", err);
+        return 2;
+    }
+    if (cli.help) {
+        sl_cli_usage(stdout, SL_FRONT_RENDER);
+        return 0;
+    }
+    if (cli.version) {
+        printf("shading-render %s\n", SHADING_VERSION);
+        return 0;
+    }
+    if (!cli.output && !cli.stats) {
+        fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png or --stats (see --help)\n");
+        return 2;
+    }
+
+    sl_headless *ctx = sl_headless_create(cli.width, cli.height, err, sizeof err);
+    if (!ctx) {
+        fprintf(stderr, "shading-render: %s\n", err);
+        return 1;
+    }
+    sl_renderer *r = sl_renderer_create();
+    if (!r) {
+        fprintf(stderr, "shading-render: out of memory\n");
+        sl_headless_destroy(ctx);
+        return 1;
+    }
+    int status = 0;
+    sl_image img = {0};
+    double *times = NULL;
+    sl_draw_path path = cli.draw >= 0 ? (sl_draw_path)cli.draw : SL_DRAW_DEFAULT;
+    sl_frame frame = sl_frame_for(&cli.lab, cli.lab.mode, &cli.scene, path);
+
+    /* Build the mesh before timing frames, so build_ms and render_ms
+     * measure one thing each (the immediate path recurses instead). */
+    sl_mesh_kind kind = frame.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
+    double build_ms = 0.0;
+    if (path != SL_DRAW_IMMEDIATE) {
+        sl_mesh_cache *mc = sl_renderer_meshes(r);
+        if (!sl_mesh_cache_get(mc, kind, frame.depth, NULL, err, sizeof err)) {
+            fprintf(stderr, "shading-render: %s\n", err);
+            status = 1;
+            goto done;
+        }
+        build_ms = mc->build_ms[kind][frame.depth] +
+                   (kind == SL_MESH_FACETED ? mc->build_ms[SL_MESH_SMOOTH][frame.depth] : 0.0);
+    }
+
+    /* --- Render --- */
+    times = malloc((size_t)cli.frames * sizeof *times);
+    if (!times) {
+        fprintf(stderr, "shading-render: out of memory\n");
+        status = 1;
+        goto done;
+    }
+    double first_ms = 0.0;
+    for (int i = 0; i < cli.frames; i++) {
+        double t0 = sl_now_ms();
+        if (!sl_render(r, &frame, 0, 0, cli.width, cli.height, err, sizeof err)) {
+            fprintf(stderr, "shading-render: %s\n", err);
+            status = 1;
+            goto done;
+        }
+        glFinish();
+        times[i] = sl_now_ms() - t0;
+        if (i == 0)
+            first_ms = times[0];
+    }
+    qsort(times, (size_t)cli.frames, sizeof *times, cmp_double);
+
+    /* --- Output --- */
+    if (!sl_headless_read(ctx, &img, err, sizeof err)) {
+        fprintf(stderr, "shading-render: %s\n", err);
+        status = 1;
+        goto done;
+    }
+    if (cli.output && !sl_png_write(cli.output, &img, err, sizeof err)) {
+        fprintf(stderr, "shading-render: %s\n", err);
+        status = 1;
+        goto done;
+    }
+    if (cli.stats) {
+        uint64_t tris = sl_icosphere_triangles(frame.depth);
+        printf("mode=%s\n", sl_mode_name(cli.lab.mode));
+        printf("depth=%d\n", frame.depth);
+        printf("triangles=%llu\n", (unsigned long long)tris);
+        printf("vertices=%llu\n", (unsigned long long)sl_icosphere_vertices(frame.depth));
+        printf("gl_vertices=%llu\n",
+               (unsigned long long)(frame.faceted || path == SL_DRAW_IMMEDIATE
+                                        ? 3 * tris
+                                        : sl_icosphere_vertices(frame.depth)));
+        printf("polygon=%s\n", cli.lab.line ? "line" : "fill");
+        printf("rotate=%g,%g\n", (double)cli.lab.rot_x, (double)cli.lab.rot_y);
+        printf("scene=%s\n", cli.scene.name);
+        printf("size=%dx%d\n", cli.width, cli.height);
+        printf("draw=%s\n", sl_draw_name(path));
+        printf("frames=%d\n", cli.frames);
+        printf("build_ms=%.3f\n", build_ms);
+        printf("first_frame_ms=%.3f\n", first_ms);
+        printf("render_ms=%.3f\n", times[cli.frames / 2]);
+        printf("frame_ms=%.3f\n", times[cli.frames / 2]);
+        printf("hash=%016llx\n", (unsigned long long)sl_image_hash(&img));
+        printf("backend=%s\n", sl_headless_backend());
+        printf("renderer=%s\n", sl_gl_renderer());
+        printf("gl_version=%s\n", sl_gl_version());
+    }
+
+done:
+    /* --- De-init --- */
+    free(times);
+    sl_image_free(&img);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    return status;
+}

@@ -1,0 +1,363 @@
+/* render.c - the only module that issues GL calls for the scene (see render.h). */
+#define GL_GLEXT_PROTOTYPES 1
+#include "shading/render.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shading/mesh.h"
+
+static const char *const draw_names[SL_DRAW_COUNT] = {"immediate", "dlist", "arrays", "vbo"};
+
+const char *sl_draw_name(sl_draw_path p)
+{
+    return p >= 0 && p < SL_DRAW_COUNT ? draw_names[p] : "?";
+}
+
+bool sl_draw_parse(const char *name, sl_draw_path *out)
+{
+    for (int i = 0; i < SL_DRAW_COUNT; i++) {
+        if (strcmp(name, draw_names[i]) == 0) {
+            *out = (sl_draw_path)i;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* GL objects per cached mesh: they describe geometry that is a pure
+ * function of (kind, depth), so they stay valid when the CPU copy is
+ * evicted from the mesh cache. */
+typedef struct gl_mesh {
+    GLuint list;
+    GLuint vbo[3]; /* positions, normals (0 when shared), indices */
+    GLsizei index_count;
+} gl_mesh;
+
+struct sl_renderer {
+    sl_mesh_cache meshes;
+    gl_mesh gl[SL_MESH_KIND_COUNT][SL_MESH_MAX_DEPTH + 1];
+};
+
+sl_renderer *sl_renderer_create(void)
+{
+    sl_renderer *r = calloc(1, sizeof *r);
+    if (r)
+        sl_mesh_cache_init(&r->meshes);
+    return r;
+}
+
+void sl_renderer_destroy(sl_renderer *r, bool gl_alive)
+{
+    if (!r)
+        return;
+    if (gl_alive) {
+        for (int k = 0; k < SL_MESH_KIND_COUNT; k++) {
+            for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++) {
+                gl_mesh *g = &r->gl[k][d];
+                if (g->list)
+                    glDeleteLists(g->list, 1);
+                for (int i = 0; i < 3; i++)
+                    if (g->vbo[i])
+                        glDeleteBuffers(1, &g->vbo[i]);
+            }
+        }
+    }
+    sl_mesh_cache_free(&r->meshes);
+    free(r);
+}
+
+sl_mesh_cache *sl_renderer_meshes(sl_renderer *r)
+{
+    return &r->meshes;
+}
+
+sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, const sl_scene *scene, sl_draw_path path)
+{
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = scene;
+    f.rot_x = lab->rot_x;
+    f.rot_y = lab->rot_y;
+    f.line = lab->line;
+    f.faceted = mode == SL_MODE_FLAT;
+    f.depth = mode == SL_MODE_SUBDIVIDE ? lab->depth : 0;
+    f.path = path;
+    return f;
+}
+
+void sl_view_ortho(int w, int h, double out[6])
+{
+    if (h < 1)
+        h = 1;
+    if (w < 1)
+        w = 1;
+    double a = (double)w / (double)h;
+    double sx = 1.5, sy = 1.5;
+    if (w >= h)
+        sx = 1.5 * a;
+    else
+        sy = 1.5 / a;
+    out[0] = -sx;
+    out[1] = sx;
+    out[2] = -sy;
+    out[3] = sy;
+    out[4] = -10.0;
+    out[5] = 10.0;
+}
+
+static void apply_light(GLenum id, const sl_light *l)
+{
+    if (!l->enabled) {
+        /* Lights that are off are not enabled: the vertex program Mesa
+         * builds for the state then has no code for them. */
+        glDisable(id);
+        return;
+    }
+    glEnable(id);
+    glLightfv(id, GL_AMBIENT, l->ambient);
+    glLightfv(id, GL_DIFFUSE, l->diffuse);
+    glLightfv(id, GL_SPECULAR, l->specular);
+    /* Transformed by the modelview in force, the identity here: the
+     * lights stay fixed to the viewer while the model turns (slide 4's
+     * warning). */
+    glLightfv(id, GL_POSITION, l->position);
+    glLightfv(id, GL_SPOT_DIRECTION, l->spot_direction);
+    glLightf(id, GL_SPOT_CUTOFF, l->spot_cutoff);
+    glLightf(id, GL_SPOT_EXPONENT, l->spot_exponent);
+    glLightf(id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
+    glLightf(id, GL_LINEAR_ATTENUATION, l->attenuation[1]);
+    glLightf(id, GL_QUADRATIC_ATTENUATION, l->attenuation[2]);
+}
+
+static void apply_scene(const sl_scene *s)
+{
+    if (!s->lighting) {
+        glDisable(GL_LIGHTING);
+        glDisable(GL_COLOR_MATERIAL);
+        glColor4fv(s->color);
+        return;
+    }
+    glEnable(GL_LIGHTING);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, s->model_ambient);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, s->local_viewer ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, s->two_side ? GL_TRUE : GL_FALSE);
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        apply_light(GL_LIGHT0 + (GLenum)i, &s->lights[i]);
+
+    /* Colour material off first: while it is on, glMaterial for the
+     * tracked property is overridden, and after it the material keeps the
+     * last colour, so a scene without it must set every property again. */
+    glDisable(GL_COLOR_MATERIAL);
+    const sl_material *m = &s->material;
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m->ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m->diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, m->specular);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, m->emission);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m->shininess);
+    if (s->color_material != SL_CM_OFF) {
+        static const GLenum cm[] = {0, GL_AMBIENT, GL_DIFFUSE, GL_AMBIENT_AND_DIFFUSE,
+                                    GL_SPECULAR, GL_EMISSION};
+        glColorMaterial(GL_FRONT_AND_BACK, cm[s->color_material]);
+        glEnable(GL_COLOR_MATERIAL);
+    }
+    glColor4fv(s->color);
+}
+
+/* Slides 54 and 58-65, drawn the slides' way: glBegin every frame and the
+ * recursion recomputing each midpoint (the baseline the other paths are
+ * measured against).  Vertex order and arithmetic match the cached mesh
+ * exactly, so the image is the same. */
+static void draw_triangle(const float *a, const float *b, const float *c, bool faceted)
+{
+    if (faceted) {
+        float n[3];
+        sl_triangle_normal(a, b, c, n);
+        glNormal3fv(n);
+        glVertex3fv(a);
+        glVertex3fv(b);
+        glVertex3fv(c);
+    } else {
+        glNormal3fv(a);
+        glVertex3fv(a);
+        glNormal3fv(b);
+        glVertex3fv(b);
+        glNormal3fv(c);
+        glVertex3fv(c);
+    }
+}
+
+static void subdivide(const float *v1, const float *v2, const float *v3, int depth, bool faceted)
+{
+    if (depth == 0) {
+        draw_triangle(v1, v2, v3, faceted);
+        return;
+    }
+    float v12[3], v23[3], v31[3];
+    sl_sphere_midpoint(v1, v2, v12);
+    sl_sphere_midpoint(v2, v3, v23);
+    sl_sphere_midpoint(v3, v1, v31);
+    subdivide(v1, v12, v31, depth - 1, faceted);
+    subdivide(v2, v23, v12, depth - 1, faceted);
+    subdivide(v3, v31, v23, depth - 1, faceted);
+    subdivide(v12, v23, v31, depth - 1, faceted);
+}
+
+static void draw_recursive(int depth, bool faceted)
+{
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 20; i++)
+        subdivide(sl_ico_vertices[sl_ico_faces[i][0]], sl_ico_vertices[sl_ico_faces[i][1]],
+                  sl_ico_vertices[sl_ico_faces[i][2]], depth, faceted);
+    glEnd();
+}
+
+static void emit_mesh(const sl_mesh *m)
+{
+    glBegin(GL_TRIANGLES);
+    for (size_t i = 0; i < (size_t)m->triangle_count * 3; i++) {
+        size_t v = 3 * (size_t)m->indices[i];
+        glNormal3fv(&m->normals[v]);
+        glVertex3fv(&m->positions[v]);
+    }
+    glEnd();
+}
+
+static void draw_arrays(const sl_mesh *m)
+{
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, m->positions);
+    glNormalPointer(GL_FLOAT, 0, m->normals);
+    glDrawElements(GL_TRIANGLES, (GLsizei)(m->triangle_count * 3), GL_UNSIGNED_INT, m->indices);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+static void upload_vbo(gl_mesh *g, const sl_mesh *m)
+{
+    GLsizeiptr vbytes = (GLsizeiptr)m->vertex_count * 3 * (GLsizeiptr)sizeof(float);
+    glGenBuffers(1, &g->vbo[0]);
+    glBindBuffer(GL_ARRAY_BUFFER, g->vbo[0]);
+    glBufferData(GL_ARRAY_BUFFER, vbytes, m->positions, GL_STATIC_DRAW);
+    if (m->normals != m->positions) {
+        glGenBuffers(1, &g->vbo[1]);
+        glBindBuffer(GL_ARRAY_BUFFER, g->vbo[1]);
+        glBufferData(GL_ARRAY_BUFFER, vbytes, m->normals, GL_STATIC_DRAW);
+    }
+    glGenBuffers(1, &g->vbo[2]);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 (GLsizeiptr)m->triangle_count * 3 * (GLsizeiptr)sizeof(uint32_t), m->indices,
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    g->index_count = (GLsizei)(m->triangle_count * 3);
+}
+
+static void draw_vbo(const gl_mesh *g)
+{
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, g->vbo[0]);
+    glVertexPointer(3, GL_FLOAT, 0, NULL);
+    if (g->vbo[1])
+        glBindBuffer(GL_ARRAY_BUFFER, g->vbo[1]);
+    glNormalPointer(GL_FLOAT, 0, NULL);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
+    glDrawElements(GL_TRIANGLES, g->index_count, GL_UNSIGNED_INT, NULL);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t errlen)
+{
+    if (f->depth < 0 || f->depth > SL_MESH_MAX_DEPTH) {
+        snprintf(err, errlen, "depth %d is out of range: expected 0 to %d", f->depth,
+                 SL_MESH_MAX_DEPTH);
+        return false;
+    }
+    if (f->path == SL_DRAW_IMMEDIATE) {
+        draw_recursive(f->depth, f->faceted);
+        return true;
+    }
+    sl_mesh_kind kind = f->faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
+    gl_mesh *g = &r->gl[kind][f->depth];
+    if ((f->path == SL_DRAW_DLIST && g->list) || (f->path == SL_DRAW_VBO && g->vbo[0])) {
+        if (f->path == SL_DRAW_DLIST)
+            glCallList(g->list);
+        else
+            draw_vbo(g);
+        return true;
+    }
+    const sl_mesh *m = sl_mesh_cache_get(&r->meshes, kind, f->depth, NULL, err, errlen);
+    if (!m)
+        return false;
+    switch (f->path) {
+    case SL_DRAW_DLIST:
+        g->list = glGenLists(1);
+        glNewList(g->list, GL_COMPILE);
+        emit_mesh(m);
+        glEndList();
+        glCallList(g->list);
+        break;
+    case SL_DRAW_VBO:
+        upload_vbo(g, m);
+        draw_vbo(g);
+        break;
+    default:
+        draw_arrays(m);
+        break;
+    }
+    return true;
+}
+
+bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
+               size_t errlen)
+{
+    const sl_scene *s = f->scene;
+    glViewport(x, y, w, h);
+    /* The scissor keeps the clear inside this viewport, so the compare
+     * view can draw several frames side by side. */
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+
+    double o[6];
+    sl_view_ortho(w, h, o);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(o[0], o[1], o[2], o[3], o[4], o[5]);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_TEXTURE_2D);
+    apply_scene(s);
+    glShadeModel(f->faceted ? GL_FLAT : GL_SMOOTH);
+    glPolygonMode(GL_FRONT_AND_BACK, f->line ? GL_LINE : GL_FILL);
+    glDisable(GL_NORMALIZE);
+    glDisable(GL_RESCALE_NORMAL);
+    if (s->normalize == SL_NORMALIZE_ON)
+        glEnable(GL_NORMALIZE);
+    else if (s->normalize == SL_NORMALIZE_RESCALE)
+        glEnable(GL_RESCALE_NORMAL);
+
+    glRotatef(f->rot_x, 1.0f, 0.0f, 0.0f);
+    glRotatef(f->rot_y, 0.0f, 1.0f, 0.0f);
+    glScalef(s->scale[0], s->scale[1], s->scale[2]);
+
+    bool ok = draw_sphere(r, f, err, errlen);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    return ok;
+}
