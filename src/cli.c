@@ -235,10 +235,12 @@ bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err,
         }
     }
 
-    if (!sl_scene_resolve(out->scene_arg, &out->scene, err, errlen))
+    sl_scene scene;
+    if (!sl_scene_resolve(out->scene_arg, &scene, err, errlen))
         return false;
-    if (!sl_scene_validate(&out->scene, err, errlen))
+    if (!sl_scene_validate(&scene, err, errlen))
         return false;
+    sl_lab_set_scene(&out->lab, &scene);
 
     if (keys) {
         int *codes = malloc(SL_CLI_MAX_KEYS * sizeof *codes);

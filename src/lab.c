@@ -34,6 +34,14 @@ void sl_lab_init(sl_lab *lab)
     lab->depth = SL_LAB_DEFAULT_DEPTH;
     lab->max_depth = SL_LAB_MAX_DEPTH;
     lab->hud = true;
+    sl_scene_preset("lecture", &lab->scene);
+    lab->start_scene = lab->scene;
+}
+
+void sl_lab_set_scene(sl_lab *lab, const sl_scene *scene)
+{
+    lab->scene = *scene;
+    lab->start_scene = *scene;
 }
 
 float sl_wrap_degrees(float deg)
@@ -94,6 +102,7 @@ sl_action sl_lab_key(sl_lab *lab, int key)
         lab->max_depth = keep.max_depth;
         lab->hud = keep.hud;
         lab->compare = keep.compare;
+        sl_lab_set_scene(lab, &keep.start_scene);
         return act(SL_ACT_REDRAW, NULL);
     }
     case 'h':

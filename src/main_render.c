@@ -60,7 +60,7 @@ int main(int argc, char **argv)
     sl_image img = {0};
     double *times = NULL;
     sl_draw_path path = cli.draw >= 0 ? (sl_draw_path)cli.draw : SL_DRAW_DEFAULT;
-    sl_frame frame = sl_frame_for(&cli.lab, cli.lab.mode, &cli.scene, path);
+    sl_frame frame = sl_frame_for(&cli.lab, cli.lab.mode, path);
 
     /* Build the mesh before timing frames, so build_ms and render_ms
      * measure one thing each (the immediate path recurses instead). */
@@ -122,7 +122,7 @@ int main(int argc, char **argv)
                                         : sl_icosphere_vertices(frame.depth)));
         printf("polygon=%s\n", cli.lab.line ? "line" : "fill");
         printf("rotate=%g,%g\n", (double)cli.lab.rot_x, (double)cli.lab.rot_y);
-        printf("scene=%s\n", cli.scene.name);
+        printf("scene=%s\n", cli.lab.scene.name);
         printf("size=%dx%d\n", cli.width, cli.height);
         printf("draw=%s\n", sl_draw_name(path));
         printf("frames=%d\n", cli.frames);

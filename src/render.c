@@ -75,11 +75,11 @@ sl_mesh_cache *sl_renderer_meshes(sl_renderer *r)
     return &r->meshes;
 }
 
-sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, const sl_scene *scene, sl_draw_path path)
+sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path)
 {
     sl_frame f;
     memset(&f, 0, sizeof f);
-    f.scene = scene;
+    f.scene = &lab->scene;
     f.rot_x = lab->rot_x;
     f.rot_y = lab->rot_y;
     f.line = lab->line;

@@ -26,8 +26,7 @@ typedef enum sl_front {
 #define SL_CLI_MAX_KEYS 4096
 
 typedef struct sl_cli {
-    sl_lab lab;          /* after every flag and then --keys */
-    sl_scene scene;
+    sl_lab lab;          /* after every flag and then --keys; lab.scene is --scene's */
     int width, height;
     const char *output;  /* -o, or NULL */
     const char *scene_arg;

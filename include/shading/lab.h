@@ -13,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/scene.h"
+
 /* Slide 68's three modes. */
 typedef enum sl_mode {
     SL_MODE_FLAT = 0,     /* the 20 faces, face normals, GL_FLAT */
@@ -45,6 +47,8 @@ typedef struct sl_lab {
     bool hud;        /* the window's overlay: not part of the image */
     bool help;
     bool compare;    /* side-by-side viewports of every mode */
+    sl_scene scene;  /* lights and material: keys may change them */
+    sl_scene start_scene; /* what r returns to (the --scene given) */
 } sl_lab;
 
 /* Keys: printable keys are their ASCII code; GLUT's special keys are
@@ -69,8 +73,10 @@ typedef struct sl_action {
     const char *message; /* for the HUD, or NULL; static storage */
 } sl_action;
 
-/* The state the lab starts in and r returns to. */
+/* The state the lab starts in and r returns to, with the lecture scene. */
 void sl_lab_init(sl_lab *lab);
+/* Sets the scene shown and the one r returns to. */
+void sl_lab_set_scene(sl_lab *lab, const sl_scene *scene);
 /* Applies one key; unknown keys change nothing and return SL_ACT_NONE. */
 sl_action sl_lab_key(sl_lab *lab, int key);
 

@@ -42,9 +42,10 @@ typedef struct sl_frame {
     sl_draw_path path;
 } sl_frame;
 
-/* The frame a lab state asks for: flat -> faceted depth 0, interpolate ->
- * smooth depth 0, subdivide -> smooth at lab->depth. */
-sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, const sl_scene *scene, sl_draw_path path);
+/* The frame a lab state asks for in a given mode (the compare view asks
+ * for several): flat -> faceted depth 0, interpolate -> smooth depth 0,
+ * subdivide -> smooth at lab->depth; lab->scene lights it. */
+sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path);
 
 typedef struct sl_renderer sl_renderer;
 
