@@ -33,3 +33,6 @@ sl_add_cmocka_test(mesh test_mesh.c LIBS shading_core)
 sl_add_cmocka_test(lab test_lab.c LIBS shading_core)
 sl_add_cmocka_test(scene test_scene.c LIBS shading_core)
 sl_add_cmocka_test(cli test_cli.c LIBS shading_core)
+# Renders in-process through OSMesa against the lecture's own code.
+sl_add_cmocka_test(render test_render.c LIBS shading_render shading_headless)
+target_sources(test_render PRIVATE lecture_code.c)
