@@ -36,3 +36,7 @@ sl_add_cmocka_test(cli test_cli.c LIBS shading_core)
 # Renders in-process through OSMesa against the lecture's own code.
 sl_add_cmocka_test(render test_render.c LIBS shading_render shading_headless)
 target_sources(test_render PRIVATE lecture_code.c)
+foreach(case counts usage runtime help)
+  add_test(NAME render_cli.${case}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh $<TARGET_FILE:shading-render> ${case})
+endforeach()
