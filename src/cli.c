@@ -150,7 +150,8 @@ static int parse_draw(const char *s)
     return -1;
 }
 
-bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err, size_t errlen)
+static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char *err,
+                       size_t errlen)
 {
     memset(out, 0, sizeof *out);
     sl_lab_init(&out->lab);
@@ -255,4 +256,17 @@ bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err,
             return false;
     }
     return true;
+}
+
+/* Every message quotes what the user typed; a value holding a newline or
+ * another control byte must not break the one-line contract (found by
+ * fuzz/fuzz_cli.c), so they are shown as '?'. */
+bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err, size_t errlen)
+{
+    if (parse_args(argc, argv, front, out, err, errlen))
+        return true;
+    for (char *c = err; errlen && *c; c++)
+        if ((unsigned char)*c < 0x20 || (unsigned char)*c == 0x7f)
+            *c = '?';
+    return false;
 }

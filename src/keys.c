@@ -26,11 +26,20 @@ int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t er
                 if (strlen(named[i].name) == len && strncmp(p + 1, named[i].name, len) == 0)
                     key = named[i].key;
             if (key < 0) {
-                int shown = end ? (int)(end - p + 1) : (int)strnlen(p, 24);
+                /* The token is shown with control bytes as '?': a name
+                 * that spans a newline must not break the one-line
+                 * message (found by fuzz/fuzz_keys.c). */
+                char shown[41];
+                size_t len_shown = end ? (size_t)(end - p + 1) : strnlen(p, 24);
+                if (len_shown > 40)
+                    len_shown = 40;
+                for (size_t i = 0; i < len_shown; i++)
+                    shown[i] = (p[i] >= 0x20 && p[i] <= 0x7e) ? p[i] : '?';
+                shown[len_shown] = '\0';
                 snprintf(err, errlen,
-                         "--keys: unknown key '%.*s': expected a printable character or one of "
+                         "--keys: unknown key '%s': expected a printable character or one of "
                          "<left> <right> <up> <down> <esc> <space> <lt> <gt>",
-                         shown > 40 ? 40 : shown, p);
+                         shown);
                 return -1;
             }
             p = end + 1;
