@@ -99,4 +99,26 @@ bool sl_scene_validate(const sl_scene *s, char *err, size_t errlen);
  * is parsed and validated before anything is drawn. */
 bool sl_scene_resolve(const char *name_or_path, sl_scene *out, char *err, size_t errlen);
 
+/* Scene files (scene_file.c, parsed with libinih): INI with sections
+ * [model], [material] and [light0] .. [light7]; a light section that is
+ * present turns that light on, a key left out keeps GL's default.  Keys:
+ *   [model]     ambient (r g b a), local_viewer, two_side (true/false),
+ *               color_material (off ambient diffuse ambient_and_diffuse
+ *               specular emission), color (r g b a, the glColor),
+ *               lighting (true/false), object (sphere fan),
+ *               scale (x y z), normalize (off normalize rescale)
+ *   [material]  preset (a name of materials.h, first), ambient, diffuse,
+ *               specular, emission (r g b a), shininess (0-128)
+ *   [lightN]    position (x y z w), ambient, diffuse, specular (r g b a),
+ *               spot_direction (x y z), spot_cutoff (0-90 or 180),
+ *               spot_exponent (0-128), attenuation (constant linear
+ *               quadratic)
+ * ';' and '#' start comments.  Every value is checked as it is read; the
+ * one-line message reads "FILE:LINE: [section] key 'k' = v: expected ...".
+ * False (out untouched) on any error. */
+bool sl_scene_load_file(const char *path, sl_scene *out, char *err, size_t errlen);
+/* The same from text in memory; `file` names it in messages. */
+bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene *out, char *err,
+                        size_t errlen);
+
 #endif

@@ -1,0 +1,34 @@
+/*
+ * materials.h - named material presets: the lecture's and the classic
+ * published table (no GL).
+ *
+ * The metals, stones, plastics and rubbers are the well-known table of
+ * McReynolds & Blythe, "Advanced Graphics Programming Using OpenGL"
+ * (2005), the one Nate Robins' lightmaterial tutor and many course pages
+ * reproduce.  The table gives shininess as a fraction of 128; here it is
+ * the GL value (fraction * 128).  Alpha is 1 everywhere: the lab draws
+ * opaque spheres, and a varying alpha would change nothing on screen.
+ */
+#ifndef SHADING_MATERIALS_H
+#define SHADING_MATERIALS_H
+
+#include <stddef.h>
+
+#include "shading/scene.h"
+
+typedef struct sl_material_preset {
+    const char *name;    /* lower case, words joined by '-': "polished-gold" */
+    const char *source;  /* where the numbers come from, for --help and docs */
+    sl_material material;
+} sl_material_preset;
+
+/* The presets in a fixed order: the lecture's first, then the table. */
+int sl_material_count(void);
+/* NULL when i is out of range. */
+const sl_material_preset *sl_material_at(int i);
+/* The index of a preset by name, or -1. */
+int sl_material_find(const char *name);
+/* Writes "name, name, ..." into buf (truncated to size) and returns buf. */
+const char *sl_material_list(char *buf, size_t size);
+
+#endif

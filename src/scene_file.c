@@ -1,0 +1,532 @@
+/* scene_file.c - scene files in INI, parsed with libinih (see scene.h).
+ *
+ * inih does the splitting into sections and key = value pairs; everything
+ * it would accept loosely is checked here first, line by line, in the
+ * reader that feeds it (the reader knows the line number, which Debian's
+ * inih does not pass to the handler): text only, line length, section
+ * headers, "key = value" syntax.  Every value is checked where it is read,
+ * so each message names the file, the line, the key and what is allowed,
+ * before any GL call is made. */
+#include "shading/scene.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shading/materials.h"
+
+/* A scene file is a screenful of text; a megabyte is a mistake. */
+#define SF_MAX_BYTES (1u << 20)
+
+enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_COUNT };
+
+typedef struct sf_parse {
+    const char *file;     /* as named in messages */
+    const char *text;
+    size_t len, pos;
+    int line;
+    int section;          /* SEC_*, or a light index */
+    int section_line[SEC_COUNT];
+    unsigned seen[SEC_COUNT];     /* keys already given, one bit per key */
+    int key_line[SEC_COUNT][16];
+    bool failed;
+    char *err;
+    size_t errlen;
+    sl_scene *s;
+} sf_parse;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void sf_fail(sf_parse *p, const char *fmt, ...)
+{
+    if (p->failed)
+        return;
+    p->failed = true;
+    if (!p->err || !p->errlen)
+        return;
+    int n = snprintf(p->err, p->errlen, "%s:%d: ", p->file, p->line);
+    if (n < 0 || (size_t)n >= p->errlen)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+
+static const char *section_name(int sec, char *buf, size_t size)
+{
+    if (sec == SEC_MODEL)
+        return "[model]";
+    if (sec == SEC_MATERIAL)
+        return "[material]";
+    snprintf(buf, size, "[light%d]", sec);
+    return buf;
+}
+
+/* Section header: "[name]" with nothing after it but a comment.  Works
+ * on a copy: inih still has to read the line. */
+static void sf_header(sf_parse *p, const char *text)
+{
+    char line[256];
+    snprintf(line, sizeof line, "%s", text);
+    char *close = strchr(line, ']');
+    if (!close) {
+        sf_fail(p, "section header '%.40s' is not closed: expected ']'", line);
+        return;
+    }
+    for (const char *t = close + 1; *t; t++) {
+        if (*t != ' ' && *t != '\t') {
+            sf_fail(p, "text '%.30s' after section header: expected nothing or a comment", t);
+            return;
+        }
+    }
+    *close = '\0';
+    char *name = line + 1;
+    while (*name == ' ' || *name == '\t')
+        name++;
+    for (char *e = close; e > name && (e[-1] == ' ' || e[-1] == '\t');)
+        *--e = '\0';
+
+    int sec = SEC_NONE;
+    if (strcmp(name, "model") == 0) {
+        sec = SEC_MODEL;
+    } else if (strcmp(name, "material") == 0) {
+        sec = SEC_MATERIAL;
+    } else if (strncmp(name, "light", 5) == 0 && name[5] >= '0' && name[5] <= '9') {
+        char *end;
+        errno = 0;
+        long i = strtol(name + 5, &end, 10);
+        if (*end) {
+            sf_fail(p, "unknown section '[%.40s]': expected [model], [material] or [light0] to [light%d]",
+                    name, SL_MAX_LIGHTS - 1);
+            return;
+        }
+        if (errno == ERANGE || i >= SL_MAX_LIGHTS) {
+            sf_fail(p, "light index '%.20s' in [%.40s] is past the limit: expected [light0] to [light%d] "
+                    "(GL guarantees %d lights)", name + 5, name, SL_MAX_LIGHTS - 1, SL_MAX_LIGHTS);
+            return;
+        }
+        sec = (int)i;
+    }
+    if (sec == SEC_NONE) {
+        sf_fail(p, "unknown section '[%.40s]': expected [model], [material] or [light0] to [light%d]",
+                name, SL_MAX_LIGHTS - 1);
+        return;
+    }
+    char buf[16];
+    if (p->section_line[sec]) {
+        sf_fail(p, "section %s appears twice (first on line %d): expected each section once",
+                section_name(sec, buf, sizeof buf), p->section_line[sec]);
+        return;
+    }
+    p->section_line[sec] = p->line;
+    p->section = sec;
+    /* A light section that is present turns that light on, even empty. */
+    if (sec < SL_MAX_LIGHTS)
+        p->s->lights[sec].enabled = true;
+}
+
+/* The reader inih calls for each line: counts lines and checks them, then
+ * hands inih a line it cannot misread (no leading blanks, so no
+ * multi-line continuations; comments removed). */
+static char *sf_reader(char *str, int num, void *stream)
+{
+    sf_parse *p = stream;
+    if (p->failed || p->pos >= p->len)
+        return NULL;
+    size_t start = p->pos, end = start;
+    while (end < p->len && p->text[end] != '\n')
+        end++;
+    p->pos = end < p->len ? end + 1 : end;
+    p->line++;
+    size_t n = end - start;
+    if (n && p->text[start + n - 1] == '\r')
+        n--;
+    /* inih needs room for "\r\n\0" in its buffer. */
+    size_t max = num > 3 ? (size_t)num - 3 : 0;
+    if (n > max) {
+        sf_fail(p, "line is %zu characters long: expected at most %zu", n, max);
+        return NULL;
+    }
+    const char *src = p->text + start;
+    /* A UTF-8 byte order mark, as some editors write one. */
+    if (p->line == 1 && n >= 3 && memcmp(src, "\xef\xbb\xbf", 3) == 0) {
+        src += 3;
+        n -= 3;
+    }
+    while (n && (*src == ' ' || *src == '\t')) {
+        src++;
+        n--;
+    }
+    memcpy(str, src, n);
+    str[n] = '\0';
+    /* ';' and '#' start a comment anywhere: no value of the format
+     * contains either. */
+    str[strcspn(str, ";#")] = '\0';
+    for (size_t k = strlen(str); k && (str[k - 1] == ' ' || str[k - 1] == '\t');)
+        str[--k] = '\0';
+    if (str[0] == '[')
+        sf_header(p, str);
+    else if (str[0] && !strchr(str, '='))
+        sf_fail(p, "'%.40s' is not a key = value line: expected key = value, a [section] or a comment",
+                str);
+    else if (str[0] && str[0] == '=')
+        sf_fail(p, "'%.40s' has no key before '=': expected key = value", str);
+    else if (str[0] && p->section == SEC_NONE)
+        sf_fail(p, "'%.40s' comes before any section: expected [model], [material] or [lightN] first",
+                str);
+    if (p->failed)
+        return NULL;
+    /* inih would take ':' as a separator too; '=' is the only one here. */
+    char *eq = strchr(str, '=');
+    if (eq && memchr(str, ':', (size_t)(eq - str))) {
+        sf_fail(p, "key '%.*s' contains ':': expected key = value", (int)(eq - str), str);
+        return NULL;
+    }
+    /* inih must see the newline to end the line. */
+    size_t k = strlen(str);
+    str[k] = '\n';
+    str[k + 1] = '\0';
+    return str;
+}
+
+/* ---- values ---- */
+
+/* Reads exactly n finite numbers separated by blanks or commas. */
+static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *out, int n,
+                       const char *what)
+{
+    char sec[16];
+    const char *sname = section_name(p->section, sec, sizeof sec);
+    int count = 0;
+    const char *s = value;
+    for (;;) {
+        while (*s == ' ' || *s == '\t' || *s == ',')
+            s++;
+        if (!*s)
+            break;
+        char *end;
+        errno = 0;
+        double v = strtod(s, &end);
+        size_t toklen = strcspn(s, " \t,");
+        if (end == s || (size_t)(end - s) != toklen) {
+            sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not a number: expected %d numbers (%s)",
+                    sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n, what);
+            return false;
+        }
+        if (!isfinite(v) || fabs(v) > 3.4e38) {
+            sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not finite (NaN or infinity): expected %d "
+                    "finite numbers (%s)", sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n,
+                    what);
+            return false;
+        }
+        if (count < n)
+            out[count] = (float)v;
+        count++;
+        s = end;
+    }
+    if (count != n) {
+        sf_fail(p, "%s key '%s' = '%.40s': %d number%s: expected %d (%s)", sname, key, value, count,
+                count == 1 ? "" : "s", n, what);
+        return false;
+    }
+    return true;
+}
+
+static bool sf_bool(sf_parse *p, const char *key, const char *value, bool *out)
+{
+    static const char *const yes[] = {"true", "on", "yes", "1"}, *const no[] = {"false", "off", "no", "0"};
+    for (int i = 0; i < 4; i++) {
+        if (strcmp(value, yes[i]) == 0) {
+            *out = true;
+            return true;
+        }
+        if (strcmp(value, no[i]) == 0) {
+            *out = false;
+            return true;
+        }
+    }
+    char sec[16];
+    sf_fail(p, "%s key '%s' = '%.40s': expected true or false", section_name(p->section, sec, sizeof sec),
+            key, value);
+    return false;
+}
+
+static int sf_choice(sf_parse *p, const char *key, const char *value, const char *const *names,
+                     int count)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(value, names[i]) == 0)
+            return i;
+    char list[160];
+    size_t n = 0;
+    list[0] = '\0';
+    for (int i = 0; i < count && n < sizeof list; i++)
+        n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", names[i]);
+    char sec[16];
+    sf_fail(p, "%s key '%s' = '%.40s': expected one of %s", section_name(p->section, sec, sizeof sec),
+            key, value, list);
+    return -1;
+}
+
+static bool sf_range(sf_parse *p, const char *key, const char *value, float *out, float lo, float hi,
+                     const char *what)
+{
+    if (!sf_numbers(p, key, value, out, 1, what))
+        return false;
+    if (*out < lo || *out > hi) {
+        char sec[16];
+        sf_fail(p, "%s key '%s' = %.40s: expected %g to %g", section_name(p->section, sec, sizeof sec),
+                key, value, (double)lo, (double)hi);
+        return false;
+    }
+    return true;
+}
+
+/* ---- sections ---- */
+
+static const char *const model_keys[] = {"ambient", "local_viewer", "two_side", "color_material",
+                                         "color", "lighting", "object", "scale", "normalize"};
+static const char *const material_keys[] = {"preset", "ambient", "diffuse", "specular", "emission",
+                                            "shininess"};
+static const char *const light_keys[] = {"position", "ambient", "diffuse", "specular",
+                                         "spot_direction", "spot_cutoff", "spot_exponent",
+                                         "attenuation"};
+#define NKEYS(a) ((int)(sizeof a / sizeof a[0]))
+
+static void sf_model(sf_parse *p, int k, const char *key, const char *v)
+{
+    sl_scene *s = p->s;
+    static const char *const cm[] = {"off", "ambient", "diffuse", "ambient_and_diffuse", "specular",
+                                     "emission"};
+    static const char *const objects[] = {"sphere", "fan"};
+    static const char *const norm[] = {"off", "normalize", "rescale"};
+    int c;
+    switch (k) {
+    case 0: sf_numbers(p, key, v, s->model_ambient, 4, "r g b a"); break;
+    case 1: sf_bool(p, key, v, &s->local_viewer); break;
+    case 2: sf_bool(p, key, v, &s->two_side); break;
+    case 3:
+        if ((c = sf_choice(p, key, v, cm, 6)) >= 0)
+            s->color_material = (sl_color_material)c;
+        break;
+    case 4: sf_numbers(p, key, v, s->color, 4, "r g b a"); break;
+    case 5: sf_bool(p, key, v, &s->lighting); break;
+    case 6:
+        if ((c = sf_choice(p, key, v, objects, 2)) >= 0)
+            s->object = (sl_object)c;
+        break;
+    case 7:
+        if (sf_numbers(p, key, v, s->scale, 3, "x y z") &&
+            (s->scale[0] == 0.0f || s->scale[1] == 0.0f || s->scale[2] == 0.0f))
+            sf_fail(p, "[model] key 'scale' = '%.40s': a zero factor flattens the model: expected "
+                    "3 non-zero numbers", v);
+        break;
+    default:
+        if ((c = sf_choice(p, key, v, norm, 3)) >= 0)
+            s->normalize = (sl_normalize_mode)c;
+        break;
+    }
+}
+
+static void sf_material(sf_parse *p, int k, const char *key, const char *v)
+{
+    sl_material *m = &p->s->material;
+    switch (k) {
+    case 0: {
+        if (p->seen[SEC_MATERIAL] & ~1u) {
+            sf_fail(p, "[material] key 'preset' comes after other keys: expected it first, so "
+                    "that the keys after it change the preset");
+            return;
+        }
+        int i = sl_material_find(v);
+        if (i < 0) {
+            char names[1024];
+            sf_fail(p, "[material] key 'preset' = '%.40s' is unknown: expected one of %s", v,
+                    sl_material_list(names, sizeof names));
+            return;
+        }
+        *m = sl_material_at(i)->material;
+        break;
+    }
+    case 1: sf_numbers(p, key, v, m->ambient, 4, "r g b a"); break;
+    case 2: sf_numbers(p, key, v, m->diffuse, 4, "r g b a"); break;
+    case 3: sf_numbers(p, key, v, m->specular, 4, "r g b a"); break;
+    case 4: sf_numbers(p, key, v, m->emission, 4, "r g b a"); break;
+    default: sf_range(p, key, v, &m->shininess, 0.0f, 128.0f, "the specular exponent"); break;
+    }
+}
+
+static void sf_light(sf_parse *p, int k, const char *key, const char *v)
+{
+    sl_light *l = &p->s->lights[p->section];
+    char sec[16];
+    const char *sname = section_name(p->section, sec, sizeof sec);
+    switch (k) {
+    case 0: sf_numbers(p, key, v, l->position, 4, "x y z w; w = 0 directional, 1 positional"); break;
+    case 1: sf_numbers(p, key, v, l->ambient, 4, "r g b a"); break;
+    case 2: sf_numbers(p, key, v, l->diffuse, 4, "r g b a"); break;
+    case 3: sf_numbers(p, key, v, l->specular, 4, "r g b a"); break;
+    case 4:
+        if (sf_numbers(p, key, v, l->spot_direction, 3, "x y z") && l->spot_direction[0] == 0.0f &&
+            l->spot_direction[1] == 0.0f && l->spot_direction[2] == 0.0f)
+            sf_fail(p, "%s key 'spot_direction' = '%.40s' is zero: expected a non-zero direction x y z",
+                    sname, v);
+        break;
+    case 5:
+        if (sf_numbers(p, key, v, &l->spot_cutoff, 1, "degrees") &&
+            !((l->spot_cutoff >= 0.0f && l->spot_cutoff <= 90.0f) || l->spot_cutoff == 180.0f))
+            sf_fail(p, "%s key 'spot_cutoff' = %.40s: expected 0 to 90, or 180 (no spotlight)", sname, v);
+        break;
+    case 6: sf_range(p, key, v, &l->spot_exponent, 0.0f, 128.0f, "the spot exponent"); break;
+    default:
+        if (!sf_numbers(p, key, v, l->attenuation, 3, "constant linear quadratic"))
+            break;
+        for (int i = 0; i < 3; i++) {
+            if (l->attenuation[i] < 0.0f) {
+                sf_fail(p, "%s key 'attenuation' = '%.40s': factor %d is negative: expected "
+                        "constant linear quadratic, each >= 0", sname, v, i + 1);
+                return;
+            }
+        }
+        if (l->attenuation[0] == 0.0f && l->attenuation[1] == 0.0f && l->attenuation[2] == 0.0f)
+            sf_fail(p, "%s key 'attenuation' = '%.40s': all three factors are 0 (1/0 is infinite): "
+                    "expected at least one > 0", sname, v);
+        break;
+    }
+}
+
+static int sf_handler(void *user, const char *section, const char *name, const char *value)
+{
+    (void)section; /* the reader tracked it, with its line */
+    sf_parse *p = user;
+    if (p->failed)
+        return 0;
+    const char *const *keys = light_keys;
+    int nkeys = NKEYS(light_keys);
+    if (p->section == SEC_MODEL) {
+        keys = model_keys;
+        nkeys = NKEYS(model_keys);
+    } else if (p->section == SEC_MATERIAL) {
+        keys = material_keys;
+        nkeys = NKEYS(material_keys);
+    }
+    int k = 0;
+    while (k < nkeys && strcmp(name, keys[k]) != 0)
+        k++;
+    char sec[16];
+    const char *sname = section_name(p->section, sec, sizeof sec);
+    if (k == nkeys) {
+        char list[200];
+        size_t n = 0;
+        list[0] = '\0';
+        for (int i = 0; i < nkeys && n < sizeof list; i++)
+            n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", keys[i]);
+        sf_fail(p, "%s has no key '%.40s': expected one of %s", sname, name, list);
+        return 0;
+    }
+    if (p->seen[p->section] & (1u << k)) {
+        sf_fail(p, "%s key '%s' is given twice (first on line %d): expected each key once", sname,
+                name, p->key_line[p->section][k]);
+        return 0;
+    }
+    p->seen[p->section] |= 1u << k;
+    p->key_line[p->section][k] = p->line;
+    if (p->section == SEC_MODEL)
+        sf_model(p, k, name, value);
+    else if (p->section == SEC_MATERIAL)
+        sf_material(p, k, name, value);
+    else
+        sf_light(p, k, name, value);
+    return p->failed ? 0 : 1;
+}
+
+bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene *out, char *err,
+                        size_t errlen)
+{
+    sf_parse p;
+    memset(&p, 0, sizeof p);
+    p.file = file;
+    p.text = text;
+    p.len = len;
+    p.section = SEC_NONE;
+    p.err = err;
+    p.errlen = errlen;
+    sl_scene scene;
+    sl_scene_gl_defaults(&scene);
+    p.s = &scene;
+
+    /* Text only: a NUL or a control byte means a binary file (or the
+     * wrong file), which inih would read as garbage keys. */
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n')
+            p.line++;
+        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+            p.line++;
+            sf_fail(&p, "byte 0x%02x: this is not a text file: expected an INI scene file of "
+                    "[sections] and key = value lines", c);
+            return false;
+        }
+    }
+    p.line = 0;
+    int rc = ini_parse_stream(sf_reader, &p, sf_handler, &p);
+    if (p.failed)
+        return false;
+    if (rc != 0) {
+        /* The reader turns away every line inih would reject, so this is
+         * a line it let through by mistake. */
+        p.line = rc;
+        sf_fail(&p, "inih cannot parse this line: expected key = value, a [section] or a comment");
+        return false;
+    }
+    /* The scene's name: the file's base name without ".ini". */
+    const char *base = strrchr(file, '/');
+    base = base ? base + 1 : file;
+    size_t bl = strlen(base);
+    if (bl > 4 && strcmp(base + bl - 4, ".ini") == 0)
+        bl -= 4;
+    snprintf(scene.name, sizeof scene.name, "%.*s", (int)(bl < SL_SCENE_NAME_MAX - 1 ? bl : SL_SCENE_NAME_MAX - 1), base);
+
+    char why[256];
+    if (!sl_scene_validate(&scene, why, sizeof why)) {
+        if (err && errlen)
+            snprintf(err, errlen, "%s: %s", file, why);
+        return false;
+    }
+    *out = scene;
+    return true;
+}
+
+bool sl_scene_load_file(const char *path, sl_scene *out, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, errlen, "cannot open scene file '%.200s': %s", path, strerror(errno));
+        return false;
+    }
+    char *buf = malloc(SF_MAX_BYTES + 1);
+    if (!buf) {
+        fclose(f);
+        snprintf(err, errlen, "out of memory reading scene file '%.200s'", path);
+        return false;
+    }
+    size_t n = fread(buf, 1, SF_MAX_BYTES + 1, f);
+    int rerr = ferror(f) ? errno : 0;
+    fclose(f);
+    bool ok = false;
+    if (rerr)
+        snprintf(err, errlen, "cannot read scene file '%.200s': %s", path, strerror(rerr));
+    else if (n > SF_MAX_BYTES)
+        snprintf(err, errlen, "scene file '%.200s' is over %u bytes: expected a small text file",
+                 path, SF_MAX_BYTES);
+    else
+        ok = sl_scene_load_text(path, buf, n, out, err, errlen);
+    free(buf);
+    return ok;
+}
