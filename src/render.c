@@ -37,10 +37,31 @@ typedef struct gl_mesh {
     GLsizei index_count;
 } gl_mesh;
 
+/* The GL copy of the last mesh sl_render_mesh compiled, and what it was
+ * made from. */
+typedef struct ext_mesh {
+    gl_mesh gl;
+    const sl_mesh *mesh;
+    const float *positions;
+    const uint32_t *indices;
+    uint32_t vertex_count, triangle_count;
+} ext_mesh;
+
 struct sl_renderer {
     sl_mesh_cache meshes;
     gl_mesh gl[SL_MESH_KIND_COUNT][SL_MESH_MAX_DEPTH + 1];
+    ext_mesh ext;
 };
+
+static void delete_gl_mesh(gl_mesh *g)
+{
+    if (g->list)
+        glDeleteLists(g->list, 1);
+    for (int i = 0; i < 3; i++)
+        if (g->vbo[i])
+            glDeleteBuffers(1, &g->vbo[i]);
+    memset(g, 0, sizeof *g);
+}
 
 sl_renderer *sl_renderer_create(void)
 {
@@ -55,16 +76,10 @@ void sl_renderer_destroy(sl_renderer *r, bool gl_alive)
     if (!r)
         return;
     if (gl_alive) {
-        for (int k = 0; k < SL_MESH_KIND_COUNT; k++) {
-            for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++) {
-                gl_mesh *g = &r->gl[k][d];
-                if (g->list)
-                    glDeleteLists(g->list, 1);
-                for (int i = 0; i < 3; i++)
-                    if (g->vbo[i])
-                        glDeleteBuffers(1, &g->vbo[i]);
-            }
-        }
+        for (int k = 0; k < SL_MESH_KIND_COUNT; k++)
+            for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++)
+                delete_gl_mesh(&r->gl[k][d]);
+        delete_gl_mesh(&r->ext.gl);
     }
     sl_mesh_cache_free(&r->meshes);
     free(r);
@@ -275,6 +290,33 @@ static void draw_vbo(const gl_mesh *g)
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+/* Draws m along a path that keeps GL objects in g (made on first use). */
+static void draw_cached(gl_mesh *g, const sl_mesh *m, sl_draw_path path)
+{
+    switch (path) {
+    case SL_DRAW_DLIST:
+        if (!g->list) {
+            g->list = glGenLists(1);
+            glNewList(g->list, GL_COMPILE);
+            emit_mesh(m);
+            glEndList();
+        }
+        glCallList(g->list);
+        break;
+    case SL_DRAW_VBO:
+        if (!g->vbo[0])
+            upload_vbo(g, m);
+        draw_vbo(g);
+        break;
+    case SL_DRAW_IMMEDIATE:
+        emit_mesh(m);
+        break;
+    default:
+        draw_arrays(m);
+        break;
+    }
+}
+
 static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t errlen)
 {
     if (f->depth < 0 || f->depth > SL_MESH_MAX_DEPTH) {
@@ -298,27 +340,13 @@ static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t err
     const sl_mesh *m = sl_mesh_cache_get(&r->meshes, kind, f->depth, NULL, err, errlen);
     if (!m)
         return false;
-    switch (f->path) {
-    case SL_DRAW_DLIST:
-        g->list = glGenLists(1);
-        glNewList(g->list, GL_COMPILE);
-        emit_mesh(m);
-        glEndList();
-        glCallList(g->list);
-        break;
-    case SL_DRAW_VBO:
-        upload_vbo(g, m);
-        draw_vbo(g);
-        break;
-    default:
-        draw_arrays(m);
-        break;
-    }
+    draw_cached(g, m, f->path);
     return true;
 }
 
-bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
-               size_t errlen)
+/* Every piece of state a frame depends on, up to the model transform:
+ * sl_render and sl_render_mesh share it, so their images agree. */
+static void begin_frame(const sl_frame *f, int x, int y, int w, int h)
 {
     const sl_scene *s = f->scene;
     glViewport(x, y, w, h);
@@ -340,7 +368,12 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
+    if (f->cull_back) {
+        glCullFace(GL_BACK);
+        glEnable(GL_CULL_FACE);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
     glDisable(GL_BLEND);
     glDisable(GL_TEXTURE_2D);
     apply_scene(s);
@@ -356,8 +389,42 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
     glRotatef(f->rot_x, 1.0f, 0.0f, 0.0f);
     glRotatef(f->rot_y, 0.0f, 1.0f, 0.0f);
     glScalef(s->scale[0], s->scale[1], s->scale[2]);
+}
 
+bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
+               size_t errlen)
+{
+    begin_frame(f, x, y, w, h);
     bool ok = draw_sphere(r, f, err, errlen);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     return ok;
+}
+
+void sl_render_forget_mesh(sl_renderer *r)
+{
+    delete_gl_mesh(&r->ext.gl);
+    memset(&r->ext, 0, sizeof r->ext);
+}
+
+bool sl_render_mesh(sl_renderer *r, const sl_frame *f, const sl_mesh *m, int x, int y, int w,
+                    int h, char *err, size_t errlen)
+{
+    if (!m || !m->positions || !m->normals || !m->indices) {
+        snprintf(err, errlen, "sl_render_mesh: the mesh has no arrays");
+        return false;
+    }
+    ext_mesh *e = &r->ext;
+    if (e->mesh != m || e->positions != m->positions || e->indices != m->indices ||
+        e->vertex_count != m->vertex_count || e->triangle_count != m->triangle_count) {
+        sl_render_forget_mesh(r);
+        e->mesh = m;
+        e->positions = m->positions;
+        e->indices = m->indices;
+        e->vertex_count = m->vertex_count;
+        e->triangle_count = m->triangle_count;
+    }
+    begin_frame(f, x, y, w, h);
+    draw_cached(&e->gl, m, f->path);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    return true;
 }

@@ -40,6 +40,9 @@ typedef struct sl_frame {
     bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH */
     int depth;           /* subdivision depth of the geometry */
     sl_draw_path path;
+    bool cull_back;      /* glEnable(GL_CULL_FACE) for back faces: no pixel of the
+                            closed sphere changes in fill mode (shading-bench
+                            measures the saving); off unless asked for */
 } sl_frame;
 
 /* The frame a lab state asks for in a given mode (the compare view asks
@@ -63,6 +66,17 @@ sl_mesh_cache *sl_renderer_meshes(sl_renderer *r);
  * the mesh cannot be built. */
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen);
+
+/* Draws any mesh (a UV sphere, for the benchmark's comparisons) with
+ * exactly sl_render's state; f->depth is ignored and m is drawn as it is
+ * (pass a faceted copy with f->faceted for flat shading).  The immediate
+ * path sends m with glBegin every frame; dlist and vbo compile m on first
+ * use and keep one such GL copy, for the last mesh drawn, recognised by
+ * its address, arrays and counts: after changing or freeing a mesh call
+ * sl_render_forget_mesh, since a new one may reuse the address. */
+bool sl_render_mesh(sl_renderer *r, const sl_frame *f, const sl_mesh *m, int x, int y, int w,
+                    int h, char *err, size_t errlen);
+void sl_render_forget_mesh(sl_renderer *r);
 
 /* The contract's projection for a w x h viewport, as glOrtho's six
  * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */
