@@ -78,14 +78,18 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
             "                      <left> <right> <up> <down> <esc> <space> <lt> name the others\n"
             "  --size WxH          %s (default %s)\n"
-            "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n",
+            "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n"
+            "  --compare           every mode side by side (the c key), for slides\n",
             lab ? "shading-lab" : "shading-render",
             lab ? "The lighting and shading lab in a window (keys: press h)."
                 : "Renders the lab's state headless (OSMesa) into a PNG.",
             sl_mode_list(), SL_MESH_MAX_DEPTH, SL_LAB_DEFAULT_DEPTH, SL_LAB_MAX_DEPTH,
             sl_scene_preset_list(names, sizeof names), lab ? "window size" : "image size", lab ? "600x600" : "512x512");
     if (lab)
-        fprintf(f, "  --no-hud            start without the overlay (H toggles it)\n");
+        fprintf(f,
+                "  --no-hud            start without the overlay (h still shows the keys)\n"
+                "  --bench-frames N    draw N frames as fast as possible, print fps, exit\n"
+                "  --trace             print a line per key and per frame drawn (for tests)\n");
     else
         fprintf(f,
                 "\noutput:\n"
@@ -228,6 +232,15 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 !sl_parse_int("--frames", val, 1, 100000, &v, err, errlen))
                 return false;
             out->frames = (int)v;
+        } else if (strcmp(a, "--compare") == 0) {
+            out->lab.compare = true;
+        } else if (front == SL_FRONT_LAB && is_flag(a, "--bench-frames")) {
+            if (!value_of(argc, argv, &i, "--bench-frames", &val, err, errlen) ||
+                !sl_parse_int("--bench-frames", val, 2, 100000, &v, err, errlen))
+                return false;
+            out->bench_frames = (int)v;
+        } else if (front == SL_FRONT_LAB && strcmp(a, "--trace") == 0) {
+            out->trace = true;
         } else if (front == SL_FRONT_LAB && strcmp(a, "--no-hud") == 0) {
             out->no_hud = true;
             out->lab.hud = false;

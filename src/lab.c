@@ -44,6 +44,34 @@ void sl_lab_set_scene(sl_lab *lab, const sl_scene *scene)
     lab->start_scene = *scene;
 }
 
+/* Keep in step with sl_lab_key's switch below (test_lab_keys checks). */
+static const sl_key_info key_table[] = {
+    {'1', "1", "flat: face normals"},
+    {'2', "2", "interpolate: Gouraud"},
+    {'3', "3", "subdivide: depth d"},
+    {'m', "m", "next mode"},
+    {'+', "+", "deeper subdivision"},
+    {'=', "=", "deeper subdivision"},
+    {'-', "-", "shallower subdivision"},
+    {SL_KEY_LEFT, "Left", "turn about y"},
+    {SL_KEY_RIGHT, "Right", "turn about y"},
+    {SL_KEY_UP, "Up", "turn about x"},
+    {SL_KEY_DOWN, "Down", "turn about x"},
+    {'p', "p", "fill / line polygons"},
+    {'r', "r", "reset the view and scene"},
+    {'c', "c", "compare all modes"},
+    {'h', "h", "this help"},
+    {'s', "s", "save a screenshot"},
+    {'q', "q", "quit"},
+    {SL_KEY_ESC, "Esc", "quit"},
+};
+
+const sl_key_info *sl_lab_keys(size_t *count)
+{
+    *count = sizeof key_table / sizeof key_table[0];
+    return key_table;
+}
+
 float sl_wrap_degrees(float deg)
 {
     if (!isfinite(deg))

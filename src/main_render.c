@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "shading/cli.h"
+#include "shading/compare.h"
 #include "shading/headless.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
@@ -87,7 +88,8 @@ int main(int argc, char **argv)
     double first_ms = 0.0;
     for (int i = 0; i < cli.frames; i++) {
         double t0 = sl_now_ms();
-        if (!sl_render(r, &frame, 0, 0, cli.width, cli.height, err, sizeof err)) {
+        /* The lab's picture: one frame, or the compare view (--compare, c). */
+        if (!sl_render_lab(r, &cli.lab, path, cli.width, cli.height, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;

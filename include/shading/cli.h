@@ -36,6 +36,8 @@ typedef struct sl_cli {
     bool no_hud;
     int draw;            /* an sl_draw_path, or -1 for the default */
     int frames;          /* --frames: frames to render, >= 1 */
+    int bench_frames;    /* shading-lab --bench-frames: draw N frames, print fps, exit; 0 off */
+    bool trace;          /* shading-lab --trace: a stdout line per key and per frame (tests) */
 } sl_cli;
 
 /* Parses argv.  True on success; false with err set for bad usage. */

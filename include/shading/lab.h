@@ -80,6 +80,20 @@ void sl_lab_set_scene(sl_lab *lab, const sl_scene *scene);
 /* Applies one key; unknown keys change nothing and return SL_ACT_NONE. */
 sl_action sl_lab_key(sl_lab *lab, int key);
 
+/* One row of the key table: every key sl_lab_key knows, in the order the
+ * help overlay lists them.  Keys that do the same thing share the text of
+ * `what` (the overlay folds such rows into one line).  This table is the
+ * only list of keys outside the handler's switch: tests/window/
+ * test_lab_keys.c fails when a key is handled but missing here. */
+typedef struct sl_key_info {
+    int key;          /* the code sl_lab_key takes */
+    const char *name; /* as a person types it: "+", "Left", "Esc" */
+    const char *what; /* what it does, a few words */
+} sl_key_info;
+
+/* The key table and its length. */
+const sl_key_info *sl_lab_keys(size_t *count);
+
 /* Brings an angle into [0, 360). */
 float sl_wrap_degrees(float deg);
 

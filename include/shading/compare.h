@@ -1,0 +1,48 @@
+/*
+ * compare.h - the compare view (slide 49 as a live demo) and the frame of
+ * a whole lab state, shared by both front ends.
+ *
+ * The compare view tiles the drawable with one viewport per mode, all at
+ * the lab's rotation, depth and polygon mode, each labelled.  The modes
+ * come from sl_compare_modes, which walks the sl_mode enum, so a mode
+ * added to lab.h appears here without more work.  shading-lab draws it
+ * in the window and shading-render --compare into a PNG through the same
+ * sl_render_lab, so a capture of the window equals the headless sheet.
+ */
+#ifndef SHADING_COMPARE_H
+#define SHADING_COMPARE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "shading/lab.h"
+#include "shading/render.h"
+
+/* A rectangle in window pixels, origin bottom-left as glViewport's. */
+typedef struct sl_rect {
+    int x, y, w, h;
+} sl_rect;
+
+/* The modes the compare view shows, in order; returns how many were
+ * written (at most max). */
+int sl_compare_modes(sl_mode *out, int max);
+
+/* The grid for n cells in a w x h drawable: the column count that makes
+ * the smaller side of a cell largest (ties: fewer rows), rows to fit. */
+void sl_compare_grid(int w, int h, int n, int *cols, int *rows);
+/* Cell i (0-based, left to right, top row first) of n.  The cells tile
+ * the drawable exactly (no gaps, no overlap); a cell may be 0 pixels wide
+ * or high when the drawable is smaller than the grid. */
+sl_rect sl_compare_cell(int w, int h, int n, int i);
+
+/* The label of a mode's cell, e.g. "subdivide d3". */
+void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len);
+
+/* Draws the lab's picture into the whole w x h drawable: the compare view
+ * when lab->compare is set, else the one frame of lab->mode.  No HUD: what
+ * this draws is the image (screenshots, captures, shading-render).  False
+ * with a reason when a mesh cannot be built. */
+bool sl_render_lab(sl_renderer *r, const sl_lab *lab, sl_draw_path path, int w, int h, char *err,
+                   size_t errlen);
+
+#endif

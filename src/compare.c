@@ -1,0 +1,123 @@
+/* compare.c - the compare view and the frame of a lab state (see compare.h). */
+#include "shading/compare.h"
+
+#include <GL/gl.h>
+#include <stdio.h>
+
+#include "shading/text.h"
+
+int sl_compare_modes(sl_mode *out, int max)
+{
+    int n = 0;
+    for (int m = 0; m < SL_MODE_COUNT && n < max; m++)
+        out[n++] = (sl_mode)m;
+    return n;
+}
+
+void sl_compare_grid(int w, int h, int n, int *cols, int *rows)
+{
+    if (n < 1)
+        n = 1;
+    if (w < 1)
+        w = 1;
+    if (h < 1)
+        h = 1;
+    int best_c = 1;
+    long best_side = -1;
+    for (int c = 1; c <= n; c++) {
+        int r = (n + c - 1) / c;
+        /* A grid with an empty row is never better than a narrower one. */
+        if ((long)(c * (r - 1)) >= n)
+            continue;
+        long cw = w / c, ch = h / r;
+        long side = cw < ch ? cw : ch;
+        if (side > best_side) {
+            best_side = side;
+            best_c = c;
+        }
+    }
+    *cols = best_c;
+    *rows = (n + best_c - 1) / best_c;
+}
+
+sl_rect sl_compare_cell(int w, int h, int n, int i)
+{
+    int cols, rows;
+    if (w < 0)
+        w = 0;
+    if (h < 0)
+        h = 0;
+    sl_compare_grid(w, h, n, &cols, &rows);
+    int col = i % cols, row = i / cols;
+    /* Edges at i*w/cols so the cells tile w exactly whatever the rounding;
+     * rows count from the top, GL's y from the bottom. */
+    int x0 = (int)((long)col * w / cols), x1 = (int)((long)(col + 1) * w / cols);
+    int top0 = (int)((long)row * h / rows), top1 = (int)((long)(row + 1) * h / rows);
+    sl_rect r = {x0, h - top1, x1 - x0, top1 - top0};
+    return r;
+}
+
+void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
+{
+    if (mode == SL_MODE_SUBDIVIDE)
+        snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->depth);
+    else
+        snprintf(buf, len, "%s", sl_mode_name(mode));
+}
+
+/* The labels and the lines between cells, after every cell is drawn. */
+static void draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, int h)
+{
+    static const float panel[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    static const float white[3] = {1.0f, 1.0f, 1.0f};
+    static const float line[4] = {0.35f, 0.35f, 0.35f, 1.0f};
+    sl_text_begin(w, h);
+    glEnable(GL_SCISSOR_TEST);
+    for (int i = 0; i < n; i++) {
+        sl_rect c = sl_compare_cell(w, h, n, i);
+        if (c.w < 1 || c.h < 1)
+            continue;
+        char label[64];
+        sl_compare_label(lab, modes[i], label, sizeof label);
+        /* The scissor keeps a label inside its own cell when the cell is
+         * narrower than the text. */
+        glScissor(c.x, c.y, c.w, c.h);
+        int tx = c.x + 6, ty = c.y + c.h - 6 - SL_TEXT_LINE_H + SL_TEXT_DESCENT;
+        sl_text_panel(tx - 3, ty - SL_TEXT_DESCENT - 2, sl_text_width(label) + 6,
+                      SL_TEXT_LINE_H + 4, panel);
+        sl_text_draw(tx, ty, label, white);
+        /* A one-pixel frame on the cell's left and top edges separates it
+         * from its neighbours; the sphere never reaches the edges. */
+        if (c.x > 0)
+            sl_text_panel(c.x, c.y, 1, c.h, line);
+        if (c.y + c.h < h)
+            sl_text_panel(c.x, c.y + c.h - 1, c.w, 1, line);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
+bool sl_render_lab(sl_renderer *r, const sl_lab *lab, sl_draw_path path, int w, int h, char *err,
+                   size_t errlen)
+{
+    if (!lab->compare) {
+        sl_frame f = sl_frame_for(lab, lab->mode, path);
+        return sl_render(r, &f, 0, 0, w, h, err, errlen);
+    }
+    /* A grid may have an empty cell, which no sl_render clears. */
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, w, h);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    sl_mode modes[SL_MODE_COUNT];
+    int n = sl_compare_modes(modes, SL_MODE_COUNT);
+    for (int i = 0; i < n; i++) {
+        sl_rect c = sl_compare_cell(w, h, n, i);
+        if (c.w < 1 || c.h < 1)
+            continue;
+        sl_frame f = sl_frame_for(lab, modes[i], path);
+        if (!sl_render(r, &f, c.x, c.y, c.w, c.h, err, errlen))
+            return false;
+    }
+    draw_labels(lab, modes, n, w, h);
+    return true;
+}

@@ -1,0 +1,186 @@
+/*
+ * test_compare - the compare view's layout and its pixels.
+ *
+ * The layout must tile any drawable, however degenerate (0 high, 1 x 2000),
+ * without gaps, overlap or a division by zero; and each cell of the sheet
+ * must be the picture shading-render draws for that mode at the cell's size.
+ */
+#include <stdlib.h>
+
+#include "shading/compare.h"
+#include "shading/headless.h"
+#include "shading/image.h"
+#include "shading/lab.h"
+#include "shading/render.h"
+#include "shading/text.h"
+#include "sl_test.h"
+
+static void modes_are_every_mode_in_order(void **state)
+{
+    (void)state;
+    sl_mode m[SL_MODE_COUNT + 4];
+    int n = sl_compare_modes(m, SL_MODE_COUNT + 4);
+    assert_int_equal(n, SL_MODE_COUNT);
+    for (int i = 0; i < n; i++)
+        assert_int_equal(m[i], i);
+    assert_int_equal(sl_compare_modes(m, 2), 2);
+}
+
+/* Every pixel of w x h is covered by exactly one cell. */
+static void check_tiling(int w, int h, int n)
+{
+    int total = 0;
+    for (int i = 0; i < n; i++) {
+        sl_rect c = sl_compare_cell(w, h, n, i);
+        assert_true(c.w >= 0 && c.h >= 0);
+        assert_true(c.x >= 0 && c.y >= 0 && c.x + c.w <= w && c.y + c.h <= h);
+        total += c.w * c.h;
+        for (int j = 0; j < i; j++) {
+            sl_rect d = sl_compare_cell(w, h, n, j);
+            bool apart = c.x + c.w <= d.x || d.x + d.w <= c.x || c.y + c.h <= d.y ||
+                         d.y + d.h <= c.y;
+            if (!apart)
+                fail_msg("%dx%d n=%d: cells %d and %d overlap", w, h, n, i, j);
+        }
+    }
+    int cols, rows;
+    sl_compare_grid(w, h, n, &cols, &rows);
+    assert_true(cols * rows >= n);
+    assert_true(cols * (rows - 1) < n);
+    /* A full grid covers everything; a grid with empty cells covers the rest. */
+    if (cols * rows == n)
+        assert_int_equal(total, w * h);
+    else
+        assert_true(total <= w * h);
+}
+
+static void cells_tile_any_size(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = {{600, 600}, {1500, 500}, {500, 1500}, {601, 599}, {1, 2000},
+                                   {2000, 1}, {1, 1},      {7, 0},      {0, 7},     {0, 0}};
+    for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++)
+        for (int n = 1; n <= 6; n++)
+            check_tiling(sizes[s][0], sizes[s][1], n);
+}
+
+static void wide_sheet_is_one_row(void **state)
+{
+    (void)state;
+    int cols, rows;
+    sl_compare_grid(1500, 500, 3, &cols, &rows);
+    assert_int_equal(cols, 3);
+    assert_int_equal(rows, 1);
+    sl_compare_grid(600, 600, 4, &cols, &rows);
+    assert_int_equal(cols, 2);
+    assert_int_equal(rows, 2);
+    sl_rect first = sl_compare_cell(1500, 500, 3, 0);
+    assert_int_equal(first.x, 0);
+    assert_int_equal(first.w, 500);
+    assert_int_equal(first.h, 500);
+}
+
+static void labels_name_mode_and_depth(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    lab.depth = 5;
+    char buf[64];
+    sl_compare_label(&lab, SL_MODE_SUBDIVIDE, buf, sizeof buf);
+    assert_string_equal(buf, "subdivide d5");
+    sl_compare_label(&lab, SL_MODE_FLAT, buf, sizeof buf);
+    assert_string_equal(buf, "flat");
+}
+
+static void render_into(int w, int h, const sl_lab *lab, sl_image *out)
+{
+    char err[512];
+    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
+    if (!ctx)
+        fail_msg("%s", err);
+    sl_renderer *r = sl_renderer_create();
+    assert_non_null(r);
+    if (!sl_render_lab(r, lab, SL_DRAW_DEFAULT, w, h, err, sizeof err))
+        fail_msg("%s", err);
+    if (!sl_headless_read(ctx, out, err, sizeof err))
+        fail_msg("%s", err);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
+/* Each cell equals the single-mode image at the cell's size, except the
+ * label's corner and the one-pixel frame; and the label is really drawn. */
+static void each_cell_is_that_modes_image(void **state)
+{
+    (void)state;
+    const int w = 480, h = 200;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    lab.rot_x = 20.0f;
+    lab.rot_y = 30.0f;
+    lab.depth = 3;
+    lab.compare = true;
+    sl_image sheet = {0};
+    render_into(w, h, &lab, &sheet);
+    sl_mode modes[SL_MODE_COUNT];
+    int n = sl_compare_modes(modes, SL_MODE_COUNT);
+    for (int i = 0; i < n; i++) {
+        sl_rect c = sl_compare_cell(w, h, n, i);
+        sl_lab one = lab;
+        one.compare = false;
+        one.mode = modes[i];
+        sl_image single = {0};
+        render_into(c.w, c.h, &one, &single);
+        char label[64];
+        sl_compare_label(&lab, modes[i], label, sizeof label);
+        const int label_w = sl_text_width(label) + 12, label_h = SL_TEXT_LINE_H + 12;
+        long differ = 0, label_lit = 0;
+        int max_d = 0;
+        for (int y = 0; y < c.h; y++) {
+            for (int x = 0; x < c.w; x++) {
+                /* Image rows are top first; the cell's top row is h - (c.y + c.h). */
+                const uint8_t *a = &sheet.pixels[3 * ((size_t)(h - c.y - c.h + y) * w + c.x + x)];
+                const uint8_t *b = &single.pixels[3 * ((size_t)y * c.w + x)];
+                bool in_label = x < label_w && y < label_h;
+                bool on_frame = (x == 0 && c.x > 0) || (y == 0 && c.y + c.h < h);
+                if (in_label) {
+                    label_lit += a[0] > 200 && a[1] > 200 && a[2] > 200;
+                    continue;
+                }
+                if (on_frame)
+                    continue;
+                int d = 0;
+                for (int k = 0; k < 3; k++) {
+                    int dk = abs((int)a[k] - (int)b[k]);
+                    d = dk > d ? dk : d;
+                }
+                differ += d > SL_CMP_CHANNEL_TOL;
+                max_d = d > max_d ? d : max_d;
+            }
+        }
+        printf("cell %d (%s, %dx%d at %d,%d): %ld pixels beyond %d levels, max %d\n", i,
+               sl_mode_name(modes[i]), c.w, c.h, c.x, c.y, differ, SL_CMP_CHANNEL_TOL, max_d);
+        /* Not bit identity: llvmpipe interpolates colours from positions in
+         * the window, so the same frame at another window offset may differ
+         * by a level (measured: at most 1, in the Gouraud cell).  The
+         * goldens' rule applies instead. */
+        if (differ > SL_CMP_BAD_BUDGET)
+            fail_msg("cell %d (%s): %ld pixels differ from the %dx%d single image", i,
+                     sl_mode_name(modes[i]), differ, c.w, c.h);
+        if (label_lit < 20)
+            fail_msg("cell %d: the label '%s' is not drawn (%ld lit pixels)", i, label, label_lit);
+        sl_image_free(&single);
+    }
+    sl_image_free(&sheet);
+}
+
+static const struct CMUnitTest compare_tests[] = {
+    cmocka_unit_test(modes_are_every_mode_in_order),
+    cmocka_unit_test(cells_tile_any_size),
+    cmocka_unit_test(wide_sheet_is_one_row),
+    cmocka_unit_test(labels_name_mode_and_depth),
+    cmocka_unit_test(each_cell_is_that_modes_image),
+};
+
+SL_TEST_MAIN(compare_tests)

@@ -1,0 +1,122 @@
+/*
+ * test_lab_keys - lab.c's key table, which the help overlay lists, against
+ * the key handler itself: every key the handler answers is in the table,
+ * and every key in the table does something.  A key added to sl_lab_key's
+ * switch without a row in the table fails here, naming the key.
+ */
+#include <stdlib.h>
+
+#include "shading/lab.h"
+#include "sl_test.h"
+
+/* Codes past every printable key and GLUT's special keys (SL_KEY_*). */
+#define KEY_SCAN_END 512
+
+/* Does the key do anything in this state: an action, or a state change?
+ * The lab is compared field by field through its bytes: sl_lab_init
+ * memsets it, and sl_lab_key only assigns fields. */
+static bool key_acts(const sl_lab *start, int key)
+{
+    sl_lab lab = *start;
+    sl_action a = sl_lab_key(&lab, key);
+    return a.flags != SL_ACT_NONE || memcmp(&lab, start, sizeof lab) != 0;
+}
+
+static bool in_table(int key)
+{
+    size_t n;
+    const sl_key_info *t = sl_lab_keys(&n);
+    for (size_t i = 0; i < n; i++)
+        if (t[i].key == key)
+            return true;
+    return false;
+}
+
+/* A few states, so a key that acts only away from the defaults (at depth
+ * 0, in another mode, turned) is seen too. */
+static void states(sl_lab out[4])
+{
+    for (int i = 0; i < 4; i++)
+        sl_lab_init(&out[i]);
+    out[1].depth = 0;
+    out[1].mode = SL_MODE_SUBDIVIDE;
+    out[2].depth = out[2].max_depth;
+    out[2].line = true;
+    out[2].compare = true;
+    out[3].rot_x = 30.0f;
+    out[3].rot_y = 300.0f;
+    out[3].help = true;
+}
+
+static void every_handled_key_is_in_the_table(void **state)
+{
+    (void)state;
+    sl_lab s[4];
+    states(s);
+    for (int key = 0; key < KEY_SCAN_END; key++) {
+        bool acts = false;
+        for (int i = 0; i < 4; i++)
+            acts = acts || key_acts(&s[i], key);
+        if (acts && !in_table(key))
+            fail_msg("key %d ('%c') is handled by sl_lab_key but missing from key_table in "
+                     "src/lab.c, so the help overlay would not list it",
+                     key, key > 32 && key < 127 ? key : '?');
+    }
+}
+
+static void every_table_key_acts(void **state)
+{
+    (void)state;
+    sl_lab s[4];
+    states(s);
+    size_t n;
+    const sl_key_info *t = sl_lab_keys(&n);
+    assert_true(n >= 18); /* DESIGN.md's keys: 1 2 3 m + = - arrows p r h s q Esc, and c */
+    for (size_t i = 0; i < n; i++) {
+        bool acts = false;
+        for (int k = 0; k < 4; k++)
+            acts = acts || key_acts(&s[k], t[i].key);
+        if (!acts)
+            fail_msg("key_table lists '%s' (code %d) but sl_lab_key ignores it", t[i].name,
+                     t[i].key);
+    }
+}
+
+static void table_rows_are_complete_and_unique(void **state)
+{
+    (void)state;
+    size_t n;
+    const sl_key_info *t = sl_lab_keys(&n);
+    for (size_t i = 0; i < n; i++) {
+        assert_non_null(t[i].name);
+        assert_non_null(t[i].what);
+        assert_true(t[i].name[0] != '\0');
+        assert_true(t[i].what[0] != '\0');
+        for (size_t j = i + 1; j < n; j++)
+            if (t[i].key == t[j].key)
+                fail_msg("key code %d is listed twice ('%s' and '%s')", t[i].key, t[i].name,
+                         t[j].name);
+    }
+}
+
+/* The design's keys, spelled out once here as the contract the table must
+ * keep (DESIGN.md, "Keys"). */
+static void design_keys_are_listed(void **state)
+{
+    (void)state;
+    static const int design[] = {'1', '2', '3', 'm', '+', '=', '-', SL_KEY_LEFT, SL_KEY_RIGHT,
+                                 SL_KEY_UP, SL_KEY_DOWN, 'p', 'r', 'h', 's', 'q', SL_KEY_ESC,
+                                 'c'};
+    for (size_t i = 0; i < sizeof design / sizeof design[0]; i++)
+        if (!in_table(design[i]))
+            fail_msg("DESIGN.md's key %d is not in the key table", design[i]);
+}
+
+static const struct CMUnitTest lab_keys_tests[] = {
+    cmocka_unit_test(every_handled_key_is_in_the_table),
+    cmocka_unit_test(every_table_key_acts),
+    cmocka_unit_test(table_rows_are_complete_and_unique),
+    cmocka_unit_test(design_keys_are_listed),
+};
+
+SL_TEST_MAIN(lab_keys_tests)

@@ -1,0 +1,269 @@
+#!/usr/bin/env bash
+# One real-window test of shading-lab (see tests/window/README in docs/window.md).
+#   window_test.sh CASE LAB RENDER WINCMP OUTDIR
+#
+# Each run starts its own Xvfb on a free display, opens shading-lab there
+# with --no-hud --trace at a known size, types keys with xdotool (XTEST, as
+# a person's keyboard), waits until the lab's trace says it drew a frame
+# after the last key, captures the window with xwd and compares it with
+# shading-render's image of the same key sequence (--keys): at most 2
+# levels per channel, no pixel excepted.  Whatever happens, the trap kills
+# the lab and the X server and removes the scratch directory.
+set -u
+case_name=$1 lab=$2 render=$3 wincmp=$4 outdir=$5
+SIZE=${SIZE:-240x200}
+W=${SIZE%x*} H=${SIZE#*x}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/shading-window.XXXXXX")
+xpid="" lpid=""
+
+cleanup() {
+  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
+  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+
+fail() {
+  echo "FAIL window.$case_name: $*"
+  if [ -s "$tmp/lab.out" ]; then echo "--- lab stdout (last lines)"; tail -n 8 "$tmp/lab.out"; fi
+  if [ -s "$tmp/lab.err" ]; then echo "--- lab stderr"; tail -n 8 "$tmp/lab.err"; fi
+  exit 1
+}
+
+for tool in Xvfb xdotool xwd; do
+  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup.sh installs it from scripts/packages.txt)"
+done
+
+# A free display: Xvfb itself refuses a number whose lock file exists, so
+# trying :90 upwards is safe even with other tests starting at once;
+# -displayfd tells when the server is ready to take clients.
+start_x() {
+  local n
+  for n in $(seq 90 160); do
+    [ -e "/tmp/.X$n-lock" ] && continue
+    : >"$tmp/displayfd"
+    Xvfb ":$n" -screen 0 2100x2100x24 -nolisten tcp -noreset -displayfd 3 \
+      3>"$tmp/displayfd" >"$tmp/xvfb.log" 2>&1 &
+    xpid=$!
+    for _ in $(seq 200); do
+      if [ -s "$tmp/displayfd" ]; then export DISPLAY=":$n"; return 0; fi
+      kill -0 "$xpid" 2>/dev/null || break
+      sleep 0.05
+    done
+    kill "$xpid" 2>/dev/null; wait "$xpid" 2>/dev/null; xpid=""
+  done
+  fail "no free X display from :90 to :160 (Xvfb said: $(tail -n 1 "$tmp/xvfb.log"))"
+}
+
+# Frames the lab has drawn so far, and keys it has handled.
+frames() { grep -c '^frame ' "$tmp/lab.out" 2>/dev/null || true; }
+keys_handled() { grep -c '^key ' "$tmp/lab.out" 2>/dev/null || true; }
+
+# Waits until the lab has handled $1 keys in all and drawn a frame after
+# the last of them (the trace line comes after glutSwapBuffers + glFinish).
+wait_drawn() {
+  local want=$1 i
+  for i in $(seq 300); do
+    if [ "$(keys_handled)" -ge "$want" ] &&
+       grep '^frame ' "$tmp/lab.out" | tail -n 1 | grep -q "keys=$want "; then
+      return 0
+    fi
+    kill -0 "$lpid" 2>/dev/null || fail "shading-lab exited while waiting for key $want"
+    sleep 0.05
+  done
+  fail "no frame drawn after $want keys within 15 s"
+}
+
+# Starts the lab with state flags "$@" (kept in LAB_ARGS: shading-render
+# gets the same ones), waits for its first frame and finds its window.
+NOHUD=--no-hud
+start_lab() {
+  LAB_ARGS=("$@")
+  (cd "$tmp/cwd" && exec "$lab" $NOHUD --trace --size "$SIZE" "$@") \
+    >"$tmp/lab.out" 2>"$tmp/lab.err" &
+  lpid=$!
+  local i
+  for i in $(seq 300); do
+    [ "$(frames)" -ge 1 ] && break
+    kill -0 "$lpid" 2>/dev/null || fail "shading-lab exited at start"
+    sleep 0.05
+  done
+  [ "$(frames)" -ge 1 ] || fail "shading-lab drew no frame within 15 s"
+  wid=$(xdotool search --pid "$lpid" --name '^shading-lab' | head -n 1)
+  [ -n "$wid" ] || fail "no shading-lab window found"
+  # freeglut asks for (-1,-1) when no position is given; with no window
+  # manager that is where the window stays, one pixel off screen, so xwd
+  # would clip it.
+  xdotool windowmove --sync "$wid" 0 0 >/dev/null 2>&1 || xdotool windowmove "$wid" 0 0
+  xdotool windowfocus --sync "$wid" 2>/dev/null || xdotool windowfocus "$wid"
+  sent=0
+}
+
+# Types xdotool key names; counts them so wait_drawn knows what to expect.
+type_keys() {
+  [ $# -eq 0 ] && return 0
+  xdotool key --clearmodifiers --delay 20 "$@" || fail "xdotool could not type $*"
+  sent=$((sent + $#))
+  wait_drawn "$sent"
+}
+
+# The --keys spelling of xdotool key names.
+to_seq() {
+  local k s=""
+  for k in "$@"; do
+    case $k in
+      plus) s+="+" ;; minus) s+="-" ;; equal) s+="=" ;;
+      Left) s+="<left>" ;; Right) s+="<right>" ;; Up) s+="<up>" ;; Down) s+="<down>" ;;
+      Escape) s+="<esc>" ;; *) s+=$k ;;
+    esac
+  done
+  printf '%s' "$s"
+}
+
+capture() { # NAME: the window as $tmp/NAME.png
+  xwd -silent -id "$wid" -out "$tmp/$1.xwd" || fail "xwd could not capture the window"
+  "$wincmp" png "$tmp/$1.xwd" "$tmp/$1.png" || fail "could not convert the capture"
+}
+
+# Renders the same state headless (the lab's flags, then the keys) and
+# compares; the capture is retried a few times in case the X server shows
+# the frame a moment after the trace line.
+expect_render() { # NAME KEY-NAMES...
+  local name=$1 i
+  shift
+  "$render" --size "$SIZE" ${LAB_ARGS[@]+"${LAB_ARGS[@]}"} --keys "$(to_seq "$@")" \
+    -o "$tmp/$name.render.png" || fail "shading-render --keys '$(to_seq "$@")' failed"
+  for i in 1 2 3 4 5; do
+    capture "$name"
+    "$wincmp" same "$tmp/$name.png" "$tmp/$name.render.png" "$outdir" "$case_name-$name" \
+      >"$tmp/cmp.txt" && { echo "$name: $(head -n 1 "$tmp/cmp.txt")"; return 0; }
+    sleep 0.2
+  done
+  cat "$tmp/cmp.txt"
+  fail "window after keys '$*' differs from shading-render ${LAB_ARGS[*]:-} --keys '$(to_seq "$@")'"
+}
+
+wait_exit() { # expected status
+  local i st
+  for i in $(seq 200); do
+    kill -0 "$lpid" 2>/dev/null || break
+    sleep 0.05
+  done
+  kill -0 "$lpid" 2>/dev/null && fail "shading-lab still running 10 s after the quit key"
+  wait "$lpid"
+  st=$?
+  lpid=""
+  [ "$st" -eq "$1" ] || fail "shading-lab exited with $st, expected $1"
+}
+
+mkdir -p "$tmp/cwd" "$outdir"
+start_x
+
+# The keys typed so far, for the headless render of the same sequence.
+all=()
+step() { all+=("$@"); type_keys "$@"; expect_render "$1-step${#all[@]}" "${all[@]}"; }
+
+case $case_name in
+  keys-default) start_lab; expect_render start ;;
+  keys-modes) start_lab; step 2; step 3; step m; step 1; step m m ;;
+  keys-depth) start_lab; step 3 plus; step plus plus; step minus; step equal ;;
+  keys-arrows) start_lab; step 3 Right Right; step Down; step Left Up Up; step 1 Right ;;
+  keys-polygon) start_lab; step p; step 3 plus; step p ;;
+  keys-reset) start_lab; step 3 plus Right Down p; step r ;;
+  flat-roundtrip)
+    # flat -> subdivide -> flat: no GL state may leak from one mode to the next.
+    start_lab --rotate 20,30
+    capture first
+    type_keys 3 plus
+    capture middle
+    type_keys 1
+    capture again
+    "$wincmp" differ "$tmp/first.png" "$tmp/middle.png" >/dev/null ||
+      fail "subdivide looks like flat: the round trip would prove nothing"
+    "$wincmp" same "$tmp/again.png" "$tmp/first.png" "$outdir" "$case_name" ||
+      fail "flat after subdivide differs from the first flat image"
+    ;;
+  depth-cap)
+    # Twenty +, typed as fast as xdotool can: the depth stops at the cap,
+    # the handler says so, and the lab still answers (it did not freeze).
+    start_lab --mode subdivide --depth 5
+    for _ in $(seq 20); do all+=(plus); done
+    type_keys "${all[@]}"
+    grep -q 'message=depth is at its cap' "$tmp/lab.out" || fail "no depth-cap message after 20 +"
+    grep '^frame ' "$tmp/lab.out" | tail -n 1 | grep -q 'depth=8 ' ||
+      fail "depth is not at the cap 8: $(grep '^frame ' "$tmp/lab.out" | tail -n 1)"
+    expect_render capped "${all[@]}"
+    xdotool key q
+    wait_exit 0
+    ;;
+  compare)
+    # One key shows every mode; the window equals the headless sheet, made
+    # both by the same keys and by --compare.
+    SIZE=480x200
+    start_lab --rotate 20,30
+    step 3 plus c
+    "$render" --size "$SIZE" --rotate 20,30 --depth 3 --compare -o "$tmp/flag.png" ||
+      fail "shading-render --compare failed"
+    capture sheet
+    "$wincmp" same "$tmp/sheet.png" "$tmp/flag.png" "$outdir" "$case_name-flag" ||
+      fail "the window's compare view differs from shading-render --compare"
+    step c
+    ;;
+  save)
+    start_lab --rotate 20,30
+    # A file of that name already there must be kept, not overwritten.
+    echo keep >"$tmp/cwd/lab-0001.png"
+    type_keys 3 plus p s
+    path=$(sed -n 's/^saved //p' "$tmp/lab.out" | tail -n 1)
+    [ "$path" = "lab-0002.png" ] || fail "expected 'saved lab-0002.png' on stdout, got '$path'"
+    [ "$(cat "$tmp/cwd/lab-0001.png")" = keep ] || fail "lab-0001.png was overwritten"
+    "$render" --size "$SIZE" --rotate 20,30 --keys "3+p" -o "$tmp/expected.png" || fail "shading-render failed"
+    "$wincmp" same "$tmp/cwd/$path" "$tmp/expected.png" "$outdir" "$case_name" ||
+      fail "the screenshot differs from shading-render's image of the same state"
+    type_keys s
+    [ -s "$tmp/cwd/lab-0003.png" ] || fail "a second s did not write lab-0003.png"
+    ls "$tmp/cwd"/.*tmp* >/dev/null 2>&1 && fail "a temporary file was left behind"
+    ;;
+  quit-q) start_lab; type_keys 3; xdotool key q; wait_exit 0 ;;
+  quit-esc) start_lab; type_keys 3; xdotool key Escape; wait_exit 0 ;;
+  resize)
+    # Degenerate sizes: X refuses a 0-pixel window (BadValue), so a 0
+    # height is asked for and whatever X grants is taken; then 1x2000,
+    # 2000x1, 1x1 and back.  At each size the lab draws the single view
+    # and the compare view (c twice), then must still equal the headless image.
+    start_lab --mode subdivide --depth 3 --rotate 20,30
+    for s in "$W 0" "1 2000" "2000 1" "1 1" "$W $H"; do
+      # shellcheck disable=SC2086
+      xdotool windowsize --sync "$wid" $s >/dev/null 2>&1 || xdotool windowsize "$wid" $s >/dev/null 2>&1 || true
+      sleep 0.3
+      kill -0 "$lpid" 2>/dev/null || fail "shading-lab died after a resize to $s"
+      all+=(c c)
+      type_keys c c
+    done
+    grep -q "size=1x2000" "$tmp/lab.out" || fail "the lab never drew at 1x2000"
+    grep -q "size=2000x1" "$tmp/lab.out" || fail "the lab never drew at 2000x1"
+    expect_render back "${all[@]}"
+    ;;
+  hud-help)
+    # With the overlay on: the HUD is drawn over the picture, h swaps it
+    # for the help, and s still saves the picture without either.
+    NOHUD=""
+    start_lab --rotate 20,30
+    "$render" --size "$SIZE" --rotate 20,30 -o "$tmp/plain.png" || fail "shading-render failed"
+    capture hud
+    "$wincmp" differ "$tmp/hud.png" "$tmp/plain.png" >/dev/null || fail "no HUD is drawn"
+    type_keys h
+    capture help
+    "$wincmp" differ "$tmp/help.png" "$tmp/hud.png" >/dev/null || fail "h does not show the help"
+    "$wincmp" differ "$tmp/help.png" "$tmp/plain.png" >/dev/null || fail "the help is not drawn"
+    type_keys s
+    "$wincmp" same "$tmp/cwd/lab-0001.png" "$tmp/plain.png" "$outdir" "$case_name" ||
+      fail "the screenshot holds the overlay"
+    type_keys h
+    capture nohelp
+    "$wincmp" differ "$tmp/nohelp.png" "$tmp/help.png" >/dev/null || fail "a second h leaves the help on"
+    ;;
+  *) fail "unknown case '$case_name'" ;;
+esac
+echo "PASS window.$case_name"
