@@ -1,0 +1,10 @@
+# Area "accuracy" (issue 5): the double-precision lighting reference, the
+# error figures, and the numerical hard cases.
+target_sources(shading_core PRIVATE ${CMAKE_SOURCE_DIR}/src/reference.c)
+
+if(SHADING_BUILD_TESTS)
+  sl_add_cmocka_test(reference ${CMAKE_SOURCE_DIR}/tests/test_reference.c LIBS shading_core)
+  # Mesa's own vertex colours against the reference: needs an OSMesa context.
+  sl_add_cmocka_test(mesa_vertex ${CMAKE_SOURCE_DIR}/tests/test_mesa_vertex.c
+    LIBS shading_render shading_headless)
+endif()

@@ -1,0 +1,476 @@
+/* reference.c - GL's lighting equation in double, the per-pixel reference
+ * image, error figures and the heat map (see reference.h).  Independent of
+ * render.c on purpose: it re-derives everything from the spec and from
+ * what Mesa was measured to do, so the two can check each other. */
+#include "shading/reference.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* Length-1 direction, or false for a zero (or non-finite) vector. */
+static bool unit3(double v[3])
+{
+    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+    if (!(m > 0.0) || !isfinite(m))
+        return false;
+    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
+    double d = sqrt(x * x + y * y + z * z);
+    v[0] = x / d;
+    v[1] = y / d;
+    v[2] = z / d;
+    return true;
+}
+
+/* Column-major 4x4 product r = a * b (r may not alias). */
+static void mul4(const double a[16], const double b[16], double r[16])
+{
+    for (int c = 0; c < 4; c++)
+        for (int row = 0; row < 4; row++) {
+            double s = 0.0;
+            for (int k = 0; k < 4; k++)
+                s += a[k * 4 + row] * b[c * 4 + k];
+            r[c * 4 + row] = s;
+        }
+}
+
+static void identity4(double m[16])
+{
+    memset(m, 0, 16 * sizeof *m);
+    m[0] = m[5] = m[10] = m[15] = 1.0;
+}
+
+/* glRotatef's matrix for a rotation about a coordinate axis. */
+static void rotate_axis(double deg, int axis, double m[16])
+{
+    double a = deg * M_PI / 180.0, c = cos(a), s = sin(a);
+    identity4(m);
+    int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    m[i * 4 + i] = c;
+    m[j * 4 + j] = c;
+    m[i * 4 + j] = s;  /* column i, row j */
+    m[j * 4 + i] = -s; /* column j, row i */
+}
+
+void sl_reference_modelview(double rot_x, double rot_y, const float scale[3], double m[16])
+{
+    double rx[16], ry[16], sc[16], t[16];
+    rotate_axis(rot_x, 0, rx);
+    rotate_axis(rot_y, 1, ry);
+    identity4(sc);
+    sc[0] = scale[0];
+    sc[5] = scale[1];
+    sc[10] = scale[2];
+    mul4(rx, ry, t);
+    mul4(t, sc, m);
+}
+
+/* The inverse of the upper 3x3 of a column-major 4x4, column-major 3x3;
+ * false when it is singular. */
+static bool inverse3(const double m[16], double inv[9], double *det_out)
+{
+    double a = m[0], b = m[4], c = m[8];  /* row 0 */
+    double d = m[1], e = m[5], f = m[9];  /* row 1 */
+    double g = m[2], h = m[6], i = m[10]; /* row 2 */
+    double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+    double det = a * A + b * B + c * C;
+    if (det_out)
+        *det_out = det;
+    if (det == 0.0 || !isfinite(det))
+        return false;
+    /* inv = adj / det; adj[row][col] = cofactor[col][row]. */
+    double r[3][3] = {
+        {A, -(b * i - c * h), b * f - c * e},
+        {B, a * i - c * g, -(a * f - c * d)},
+        {C, -(a * h - b * g), a * e - b * d},
+    };
+    for (int row = 0; row < 3; row++)
+        for (int col = 0; col < 3; col++)
+            inv[col * 3 + row] = r[row][col] / det;
+    return true;
+}
+
+static void eye_normal_d(const sl_scene *s, const double m[16], const double n[3], double out[3])
+{
+    double inv[9];
+    if (!inverse3(m, inv, NULL)) {
+        out[0] = out[1] = out[2] = 0.0;
+        return;
+    }
+    /* Row vector n times inv (spec 2.11.3): out_j = sum_k n_k inv[k][j]. */
+    for (int j = 0; j < 3; j++)
+        out[j] = n[0] * inv[j * 3 + 0] + n[1] * inv[j * 3 + 1] + n[2] * inv[j * 3 + 2];
+    if (s->normalize == SL_NORMALIZE_RESCALE) {
+        /* Spec 2.11.3 and Mesa's _ModelViewInvScale: 1 / |third row of
+         * the inverse|; exact for uniform scale only. */
+        double f2 = inv[2] * inv[2] + inv[5] * inv[5] + inv[8] * inv[8];
+        if (f2 > 0.0) {
+            double f = 1.0 / sqrt(f2);
+            for (int k = 0; k < 3; k++)
+                out[k] *= f;
+        }
+    } else if (s->normalize == SL_NORMALIZE_ON) {
+        /* Mesa normalizes with DP3, RSQ, MUL in float with denormals
+         * flushed: a square below FLT_MIN counts 0 and a sum above FLT_MAX
+         * is infinite.  So a normal shorter than about 1e-19 is scaled by
+         * 1/sqrt(0) = inf (its zero components become 0 * inf = NaN), and
+         * one longer than about 1e19 by 0.  Measured, and followed here:
+         * the lab never hands GL such normals, the hard cases do. */
+        double q = 0.0;
+        for (int k = 0; k < 3; k++) {
+            double sq = out[k] * out[k];
+            if (sq >= FLT_MIN)
+                q += sq;
+        }
+        double f = q > FLT_MAX ? 0.0 : q == 0.0 ? INFINITY : 1.0 / sqrt(q);
+        for (int k = 0; k < 3; k++)
+            out[k] *= f;
+    }
+}
+
+void sl_reference_eye_normal(const sl_scene *s, const double m[16], const float n[3],
+                             double out[3])
+{
+    double nd[3];
+    for (int k = 0; k < 3; k++) {
+        /* llvmpipe runs the vertex shader with denormals flushed to zero. */
+        nd[k] = fabsf(n[k]) < FLT_MIN ? 0.0 : (double)n[k];
+    }
+    eye_normal_d(s, m, nd, out);
+}
+
+static double clamp01(double x)
+{
+    /* A NaN colour comes out of llvmpipe's clamp as 1 (measured: see
+     * test_mesa_vertex.hard_light_at_vertex); the spec leaves it open. */
+    if (isnan(x))
+        return 1.0;
+    if (x < 0.0)
+        return 0.0;
+    return x < 1.0 ? x : 1.0;
+}
+
+uint8_t sl_reference_to_u8(double c)
+{
+    return (uint8_t)floor(clamp01(c) * 255.0 + 0.5);
+}
+
+/* The material with color material's substitution made (spec 2.14.3). */
+typedef struct mat_d {
+    double ambient[4], diffuse[4], specular[4], emission[4], shininess;
+} mat_d;
+
+static void material_of(const sl_scene *s, mat_d *m)
+{
+    for (int k = 0; k < 4; k++) {
+        m->ambient[k] = s->material.ambient[k];
+        m->diffuse[k] = s->material.diffuse[k];
+        m->specular[k] = s->material.specular[k];
+        m->emission[k] = s->material.emission[k];
+    }
+    m->shininess = s->material.shininess;
+    for (int k = 0; k < 4; k++) {
+        double c = s->color[k];
+        switch (s->color_material) {
+        case SL_CM_AMBIENT: m->ambient[k] = c; break;
+        case SL_CM_DIFFUSE: m->diffuse[k] = c; break;
+        case SL_CM_AMBIENT_AND_DIFFUSE: m->ambient[k] = m->diffuse[k] = c; break;
+        case SL_CM_SPECULAR: m->specular[k] = c; break;
+        case SL_CM_EMISSION: m->emission[k] = c; break;
+        default: break;
+        }
+    }
+}
+
+/* One light's contribution (rgb), added into c. */
+static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, const double P[3],
+                      const double n[3], double c[3])
+{
+    double l[3], att = 1.0;
+    bool attenuated = false; /* Mesa's program multiplies by an attenuation */
+    if (L->position[3] != 0.0f) {
+        double w = L->position[3];
+        for (int k = 0; k < 3; k++)
+            l[k] = L->position[k] / w - P[k];
+        double d = sqrt(dot3(l, l));
+        if (d == 0.0) {
+            /* q = 0: Mesa's normalize of the zero vector gives NaN, which
+             * LIT's max and compare turn into no diffuse and no specular,
+             * and an attenuation 1/(k0 + k1 0*inf + ...) of NaN. */
+            l[0] = l[1] = l[2] = NAN;
+        } else {
+            unit3(l);
+        }
+        if (L->attenuation[0] != 1.0f || L->attenuation[1] != 0.0f || L->attenuation[2] != 0.0f) {
+            att = d == 0.0 ? NAN
+                           : 1.0 / (L->attenuation[0] + L->attenuation[1] * d +
+                                    L->attenuation[2] * d * d);
+            attenuated = true;
+        }
+        if (L->spot_cutoff != 180.0f) {
+            double sd[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
+            unit3(sd);
+            double cosine = -dot3(l, sd);
+            /* Mesa keeps cos(cutoff) as a float and compares strictly. */
+            float cut = (float)cos(L->spot_cutoff * M_PI / 180.0);
+            if (cut < 0.0f)
+                cut = 0.0f;
+            /* Mesa: SLT(cos, spot) * POW(spot, e); a NaN spot (q = 0)
+             * stays NaN through the product. */
+            att *= isnan(cosine) ? NAN : cosine > (double)cut ? pow(cosine, L->spot_exponent) : 0.0;
+            attenuated = true;
+        }
+    } else {
+        for (int k = 0; k < 3; k++)
+            l[k] = L->position[k];
+        if (!unit3(l))
+            l[0] = l[1] = l[2] = 0.0;
+    }
+    double ndl = dot3(n, l);
+    double h[3];
+    if (local_viewer) {
+        double e[3] = {P[0], P[1], P[2]};
+        unit3(e);
+        for (int k = 0; k < 3; k++)
+            h[k] = l[k] - e[k];
+    } else {
+        h[0] = l[0];
+        h[1] = l[1];
+        h[2] = l[2] + 1.0;
+    }
+    unit3(h);
+    double ndh = dot3(n, h);
+    double spec = 0.0;
+    if (ndl > 0.0) {
+        if (m->shininess != 0.0)
+            spec = pow(fmax(ndh, 0.0), fmin(m->shininess, 128.0));
+        else if (attenuated)
+            /* Mesa's shininess-0 program leaves n.l in LIT's exponent
+             * slot when it multiplies by an attenuation. */
+            spec = pow(ndl, ndl);
+        else
+            spec = 1.0; /* Mesa's degenerate LIT */
+    }
+    double diff = fmax(ndl, 0.0);
+    for (int k = 0; k < 3; k++)
+        c[k] += att * (L->ambient[k] * m->ambient[k] + diff * L->diffuse[k] * m->diffuse[k] +
+                       spec * L->specular[k] * m->specular[k]);
+}
+
+void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const double n_in[3],
+                               bool back, double out[4])
+{
+    if (!s->lighting) {
+        for (int k = 0; k < 4; k++)
+            out[k] = clamp01(s->color[k]);
+        return;
+    }
+    mat_d m;
+    material_of(s, &m);
+    double n[3] = {n_in[0], n_in[1], n_in[2]};
+    if (back && s->two_side)
+        for (int k = 0; k < 3; k++)
+            n[k] = -n[k];
+    double c[3];
+    for (int k = 0; k < 3; k++)
+        c[k] = m.emission[k] + s->model_ambient[k] * m.ambient[k];
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        if (s->lights[i].enabled)
+            add_light(&s->lights[i], &m, s->local_viewer, pos, n, c);
+    for (int k = 0; k < 3; k++)
+        out[k] = clamp01(c[k]);
+    out[3] = clamp01(m.diffuse[3]);
+}
+
+bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,
+                        sl_image *out, uint8_t *coverage, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (s->object != SL_OBJECT_SPHERE) {
+        snprintf(err, errlen, "scene '%s' shows no sphere: the reference needs the sphere",
+                 s->name);
+        return false;
+    }
+    double m[16], inv[9], det;
+    sl_reference_modelview(rot_x, rot_y, s->scale, m);
+    if (!inverse3(m, inv, &det)) {
+        snprintf(err, errlen, "scale %g,%g,%g is singular: expected no zero component",
+                 (double)s->scale[0], (double)s->scale[1], (double)s->scale[2]);
+        return false;
+    }
+    if (!sl_image_alloc(out, w, h, err, errlen))
+        return false;
+    /* The same arithmetic as sl_view_ortho (render.h), kept here so the
+     * reference does not depend on render.c. */
+    double a = (double)w / (double)h, sx = 1.5, sy = 1.5;
+    if (w >= h)
+        sx = 1.5 * a;
+    else
+        sy = 1.5 / a;
+    /* Ray direction (0,0,-1) in eye space, taken to object space. */
+    double dir[3] = {-inv[6], -inv[7], -inv[8]};
+    /* A mirroring scale makes GL see the outside as back faces. */
+    bool back = det < 0.0;
+    for (int row = 0; row < h; row++) {
+        double y = sy - (row + 0.5) * (2.0 * sy) / h;
+        for (int col = 0; col < w; col++) {
+            double x = -sx + (col + 0.5) * (2.0 * sx) / w;
+            size_t at = (size_t)row * (size_t)w + (size_t)col;
+            double o[3];
+            for (int k = 0; k < 3; k++)
+                o[k] = inv[k] * x + inv[3 + k] * y;
+            double qa = dot3(dir, dir), qb = 2.0 * dot3(o, dir), qc = dot3(o, o) - 1.0;
+            double disc = qb * qb - 4.0 * qa * qc;
+            if (coverage)
+                coverage[at] = disc > 0.0;
+            if (!(disc > 0.0))
+                continue;
+            /* The nearer root: the side facing the viewer. */
+            double t = (-qb - sqrt(disc)) / (2.0 * qa);
+            double u[3], p[3], n[3], c[4];
+            for (int k = 0; k < 3; k++)
+                u[k] = o[k] + t * dir[k];
+            for (int k = 0; k < 3; k++)
+                p[k] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2];
+            /* The sphere's normal is the point itself (mesh.h). */
+            eye_normal_d(s, m, u, n);
+            sl_reference_vertex_color(s, p, n, back, c);
+            uint8_t *px = out->pixels + 3 * at;
+            for (int k = 0; k < 3; k++)
+                px[k] = sl_reference_to_u8(c[k]);
+        }
+    }
+    return true;
+}
+
+/* True when every pixel within the margin of (x, y) is covered in both
+ * masks (outside the image counts as uncovered). */
+static bool interior_at(const uint8_t *ca, const uint8_t *cb, int w, int h, int x, int y)
+{
+    const int r = SL_ERROR_INTERIOR_MARGIN;
+    if (x < r || y < r || x >= w - r || y >= h - r)
+        return false;
+    for (int dy = -r; dy <= r; dy++)
+        for (int dx = -r; dx <= r; dx++) {
+            size_t at = (size_t)(y + dy) * (size_t)w + (size_t)(x + dx);
+            if (!ca[at] || !cb[at])
+                return false;
+        }
+    return true;
+}
+
+bool sl_error_measure(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
+                      const uint8_t *ref_cov, sl_error_figures *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (img->width != ref->width || img->height != ref->height) {
+        snprintf(err, errlen, "image is %dx%d and the reference %dx%d: expected the same size",
+                 img->width, img->height, ref->width, ref->height);
+        return false;
+    }
+    const int w = img->width, h = img->height;
+    double sum = 0.0, isum = 0.0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t at = (size_t)y * (size_t)w + (size_t)x;
+            bool inner = interior_at(img_cov, ref_cov, w, h, x, y);
+            if (!img_cov[at] != !ref_cov[at])
+                out->silhouette_px++;
+            if (ref_cov[at])
+                out->covered_px++;
+            if (inner)
+                out->interior_px++;
+            for (int k = 0; k < 3; k++) {
+                int d = abs((int)img->pixels[3 * at + k] - (int)ref->pixels[3 * at + k]);
+                sum += (double)d * d;
+                if (d > out->max)
+                    out->max = d;
+                if (inner) {
+                    isum += (double)d * d;
+                    if (d > out->interior_max)
+                        out->interior_max = d;
+                }
+            }
+        }
+    double n = 3.0 * (double)w * (double)h;
+    out->rmse = n > 0 ? sqrt(sum / n) : 0.0;
+    out->interior_rmse = out->interior_px ? sqrt(isum / (3.0 * (double)out->interior_px)) : 0.0;
+    out->psnr = out->rmse > 0.0 ? 20.0 * log10(255.0 / out->rmse) : INFINITY;
+    return true;
+}
+
+const uint8_t sl_heat_coverage_rgb[3] = {0, 255, 255};
+
+void sl_heat_color(int levels, uint8_t rgb[3])
+{
+    double t = (double)levels / SL_HEAT_SCALE_LEVELS;
+    if (t > 1.0)
+        t = 1.0;
+    if (t < 0.0)
+        t = 0.0;
+    /* "hot": red rises over the first third, green the second, blue the
+     * last, so brightness grows with the error in print and on screen. */
+    double c[3] = {3.0 * t, 3.0 * t - 1.0, 3.0 * t - 2.0};
+    for (int k = 0; k < 3; k++)
+        rgb[k] = sl_reference_to_u8(c[k]);
+}
+
+bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
+                 const uint8_t *ref_cov, sl_image *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (img->width != ref->width || img->height != ref->height) {
+        snprintf(err, errlen, "image is %dx%d and the reference %dx%d: expected the same size",
+                 img->width, img->height, ref->width, ref->height);
+        return false;
+    }
+    if (!sl_image_alloc(out, img->width, img->height, err, errlen))
+        return false;
+    const int w = img->width, h = img->height;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t at = (size_t)y * (size_t)w + (size_t)x;
+            uint8_t *px = out->pixels + 3 * at;
+            if (!img_cov[at] != !ref_cov[at]) {
+                memcpy(px, sl_heat_coverage_rgb, 3);
+                continue;
+            }
+            if (!ref_cov[at])
+                continue;
+            int d = 0;
+            for (int k = 0; k < 3; k++) {
+                int e = abs((int)img->pixels[3 * at + k] - (int)ref->pixels[3 * at + k]);
+                if (e > d)
+                    d = e;
+            }
+            sl_heat_color(d, px);
+        }
+    /* The scale bar on the right edge, 0 at the bottom. */
+    int bar = w >= 4 * SL_HEAT_BAR_PX ? SL_HEAT_BAR_PX : 0;
+    for (int y = 0; y < h && bar; y++) {
+        double level = (double)(h - 1 - y) / (h > 1 ? h - 1 : 1) * SL_HEAT_SCALE_LEVELS;
+        int li = (int)floor(level + 0.5);
+        int prev = (int)floor((double)(h - y) / (h > 1 ? h - 1 : 1) * SL_HEAT_SCALE_LEVELS + 0.5);
+        bool tick = y > 0 && li / 16 != prev / 16;
+        for (int x = w - bar; x < w; x++) {
+            uint8_t *px = out->pixels + 3 * ((size_t)y * (size_t)w + (size_t)x);
+            if (tick && x < w - bar / 2) {
+                px[0] = px[1] = px[2] = 255;
+                continue;
+            }
+            sl_heat_color(li, px);
+        }
+    }
+    return true;
+}

@@ -1,0 +1,475 @@
+/*
+ * test_reference.c - the reference module against a second, deliberately
+ * plain implementation written here, and its pieces one by one.
+ *
+ * The plain implementation knows only the spec's equation (2.14.1) with
+ * the Blinn half vector and the unit sphere in eye space: rotating a unit
+ * sphere changes none of its visible points or normals, and the normal at
+ * an eye-space point is the point.  It shares no code with reference.c,
+ * so an error in either shows as a difference.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sl_test.h"
+#include "shading/reference.h"
+#include "shading/scene.h"
+
+/* --- the plain implementation --------------------------------------- */
+
+static double plain_dot(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void plain_unit(double v[3])
+{
+    double d = sqrt(plain_dot(v, v));
+    v[0] /= d;
+    v[1] /= d;
+    v[2] /= d;
+}
+
+/* Spec 2.14.1 for one point of the unit sphere, distant viewer, no color
+ * material, front face, shininess > 0 (where Mesa and the spec agree). */
+static void plain_color(const sl_scene *s, const double p[3], double out[3])
+{
+    const sl_material *m = &s->material;
+    for (int k = 0; k < 3; k++)
+        out[k] = m->emission[k] + s->model_ambient[k] * m->ambient[k];
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const sl_light *L = &s->lights[i];
+        if (!L->enabled)
+            continue;
+        double l[3], att = 1.0, spot = 1.0;
+        if (L->position[3] == 0.0f) {
+            for (int k = 0; k < 3; k++)
+                l[k] = L->position[k];
+        } else {
+            for (int k = 0; k < 3; k++)
+                l[k] = L->position[k] / L->position[3] - p[k];
+            double q = sqrt(plain_dot(l, l));
+            att = 1.0 / (L->attenuation[0] + L->attenuation[1] * q + L->attenuation[2] * q * q);
+        }
+        plain_unit(l);
+        if (L->spot_cutoff != 180.0f && L->position[3] != 0.0f) {
+            double d[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
+            plain_unit(d);
+            double c = -plain_dot(l, d);
+            spot = c > cos(L->spot_cutoff * 3.14159265358979323846 / 180.0)
+                       ? pow(c, L->spot_exponent)
+                       : 0.0;
+        }
+        double ndl = plain_dot(p, l);
+        double h[3] = {l[0], l[1], l[2] + 1.0};
+        plain_unit(h);
+        double ndh = plain_dot(p, h);
+        double dif = ndl > 0.0 ? ndl : 0.0;
+        double spe = ndl > 0.0 && ndh > 0.0 ? pow(ndh, m->shininess) : 0.0;
+        for (int k = 0; k < 3; k++)
+            out[k] += att * spot *
+                      (L->ambient[k] * m->ambient[k] + dif * L->diffuse[k] * m->diffuse[k] +
+                       spe * L->specular[k] * m->specular[k]);
+    }
+    for (int k = 0; k < 3; k++)
+        out[k] = out[k] < 0.0 ? 0.0 : out[k] > 1.0 ? 1.0 : out[k];
+}
+
+typedef struct plain_stats {
+    double rmse;     /* over covered pixels, 8-bit levels, reference vs exact */
+    double max;      /* over all covered pixels */
+    long covered;
+    long coverage_mismatch;
+} plain_stats;
+
+/* Compares sl_reference_image with the plain evaluation at every pixel
+ * centre of a w x h image. */
+static plain_stats against_plain(const sl_scene *s, double rx, double ry, int w, int h)
+{
+    sl_image img;
+    char err[256];
+    uint8_t *cov = malloc((size_t)w * (size_t)h);
+    assert_non_null(cov);
+    assert_true(sl_reference_image(s, rx, ry, w, h, &img, cov, err, sizeof err));
+    plain_stats st = {0};
+    double sum = 0.0;
+    /* The contract's glOrtho, written out again. */
+    double half_w = w >= h ? 1.5 * w / h : 1.5, half_h = w >= h ? 1.5 : 1.5 * h / w;
+    for (int row = 0; row < h; row++)
+        for (int col = 0; col < w; col++) {
+            double x = -half_w + 2.0 * half_w * (col + 0.5) / w;
+            double y = half_h - 2.0 * half_h * (row + 0.5) / h;
+            double r2 = x * x + y * y;
+            size_t at = (size_t)row * w + col;
+            bool in = r2 < 1.0;
+            if (in != (cov[at] != 0))
+                st.coverage_mismatch++;
+            if (!in)
+                continue;
+            st.covered++;
+            double p[3] = {x, y, sqrt(1.0 - r2)}, c[3];
+            plain_color(s, p, c);
+            for (int k = 0; k < 3; k++) {
+                double d = fabs(img.pixels[3 * at + k] - 255.0 * c[k]);
+                sum += d * d;
+                if (d > st.max)
+                    st.max = d;
+            }
+        }
+    st.rmse = sqrt(sum / (3.0 * st.covered));
+    sl_image_free(&img);
+    free(cov);
+    return st;
+}
+
+static void check_scene_against_plain(const char *preset, double rx, double ry)
+{
+    sl_scene s;
+    assert_true(sl_scene_preset(preset, &s));
+    /* The plain code covers shininess > 0 only (Mesa's shininess-0
+     * departure is test_mesa_vertex's). */
+    assert_true(s.material.shininess > 0.0f);
+    assert_int_equal(s.color_material, SL_CM_OFF);
+    plain_stats st = against_plain(&s, rx, ry, 256, 256);
+    printf("%-12s rot %g,%g: rmse %.3f max %.3f levels over %ld pixels\n", preset, rx, ry,
+           st.rmse, st.max, st.covered);
+    /* 8-bit rounding of an exact value: RMSE 1/sqrt(12) = 0.289, max 0.5. */
+    assert_true(st.rmse <= 0.35);
+    assert_true(st.max <= 1.0);
+    assert_int_equal(st.coverage_mismatch, 0);
+    assert_true(st.covered > 20000);
+}
+
+static void image_lecture_matches_plain(void **state)
+{
+    (void)state;
+    check_scene_against_plain("lecture", 0, 0);
+    check_scene_against_plain("lecture", 20, 30);
+}
+
+static void image_specular_matches_plain(void **state)
+{
+    (void)state;
+    check_scene_against_plain("highlight", 20, 30);
+}
+
+static void image_point_matches_plain(void **state)
+{
+    (void)state;
+    check_scene_against_plain("point", 0, 0);
+    check_scene_against_plain("attenuation", 10, 250);
+}
+
+static void image_spot_matches_plain(void **state)
+{
+    (void)state;
+    check_scene_against_plain("spot", 0, 0);
+    check_scene_against_plain("spot-edge", 35, 5);
+}
+
+static void image_multi_light_matches_plain(void **state)
+{
+    (void)state;
+    check_scene_against_plain("two-lights", 20, 30);
+}
+
+/* The plain comparison bites: a light term switched off, or a mis-placed
+ * ray, is far outside the bound. */
+static void image_plain_comparison_can_fail(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("highlight", &s));
+    sl_scene broken = s;
+    broken.material.shininess = 41.0f; /* the reference sees 41, the plain 40 */
+    sl_image img;
+    char err[256];
+    assert_true(sl_reference_image(&broken, 0, 0, 128, 128, &img, NULL, err, sizeof err));
+    sl_image good;
+    assert_true(sl_reference_image(&s, 0, 0, 128, 128, &good, NULL, err, sizeof err));
+    int diff = 0;
+    for (size_t i = 0; i < (size_t)128 * 128 * 3; i++)
+        if (abs(img.pixels[i] - good.pixels[i]) > 1)
+            diff++;
+    assert_true(diff > 100);
+    sl_image_free(&img);
+    sl_image_free(&good);
+}
+
+/* Wide and tall images keep the sphere round and centred. */
+static void image_aspect_and_coverage(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    plain_stats wide = against_plain(&s, 0, 0, 300, 120);
+    plain_stats tall = against_plain(&s, 0, 0, 120, 300);
+    assert_int_equal(wide.coverage_mismatch, 0);
+    assert_int_equal(tall.coverage_mismatch, 0);
+    /* Radius h/3 (w >= h): area pi * 40^2 = 5027 pixel centres. */
+    assert_true(labs(wide.covered - 5027) < 60);
+    assert_true(labs(tall.covered - 5027) < 60);
+}
+
+/* --- the pieces ------------------------------------------------------- */
+
+static void to_u8_rounds_to_nearest(void **state)
+{
+    (void)state;
+    assert_int_equal(sl_reference_to_u8(0.0), 0);
+    assert_int_equal(sl_reference_to_u8(1.0), 255);
+    assert_int_equal(sl_reference_to_u8(0.49 / 255.0), 0);
+    assert_int_equal(sl_reference_to_u8(0.51 / 255.0), 1);
+    assert_int_equal(sl_reference_to_u8(-3.0), 0);
+    assert_int_equal(sl_reference_to_u8(7.0), 255);
+    assert_int_equal(sl_reference_to_u8(INFINITY), 255);
+}
+
+/* glRotatef's sense: +90 about x takes y to z; +90 about y takes z to x;
+ * the x rotation is outermost (applied last to the vertex). */
+static void modelview_follows_glrotate(void **state)
+{
+    (void)state;
+    const float one[3] = {1, 1, 1};
+    double m[16];
+    sl_reference_modelview(90, 0, one, m);
+    assert_true(fabs(m[4 + 2] - 1.0) < 1e-15); /* column y, row z */
+    sl_reference_modelview(0, 90, one, m);
+    assert_true(fabs(m[8 + 0] - 1.0) < 1e-15); /* column z, row x */
+    sl_reference_modelview(90, 90, one, m);
+    /* z -> x by Ry, then x stays x under Rx. */
+    assert_true(fabs(m[8 + 0] - 1.0) < 1e-15);
+    /* x -> -z by Ry, then -z -> y under Rx(90). */
+    assert_true(fabs(m[0 + 1] - 1.0) < 1e-15);
+}
+
+/* The normal is transformed by the inverse transpose: it stays
+ * perpendicular to the scaled surface, and RESCALE's factor is exact for
+ * a uniform scale only. */
+static void eye_normal_inverse_transpose(void **state)
+{
+    (void)state;
+    sl_scene s;
+    sl_scene_gl_defaults(&s);
+    const float sc[3] = {1.0f, 2.0f, 3.0f};
+    double m[16], n[3];
+    sl_reference_modelview(0, 0, sc, m);
+    /* Tangent (0.8,-0.6,0) of the unit sphere at (0.6,0.8,0) maps to
+     * (0.8,-1.2,0); the normal must stay perpendicular to it. */
+    sl_reference_eye_normal(&s, m, (const float[3]){0.6f, 0.8f, 0.0f}, n);
+    assert_true(fabs(n[0] * 0.8 + n[1] * -1.2) < 1e-7);
+    assert_true(fabs(n[0] - 0.6) < 1e-7 && fabs(n[1] - 0.4) < 1e-7);
+    s.normalize = SL_NORMALIZE_ON;
+    sl_reference_eye_normal(&s, m, (const float[3]){0.6f, 0.8f, 0.0f}, n);
+    assert_true(fabs(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1.0) < 1e-12);
+    s.normalize = SL_NORMALIZE_RESCALE;
+    const float half[3] = {0.5f, 0.5f, 0.5f};
+    sl_reference_modelview(20, 30, half, m);
+    sl_reference_eye_normal(&s, m, (const float[3]){0.0f, 0.6f, 0.8f}, n);
+    assert_true(fabs(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1.0) < 1e-7);
+    /* Off: the uniform 0.5 scale doubles the normal (slides 43-45). */
+    s.normalize = SL_NORMALIZE_OFF;
+    sl_reference_eye_normal(&s, m, (const float[3]){0.0f, 0.6f, 0.8f}, n);
+    assert_true(fabs(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 2.0) < 1e-6);
+}
+
+static void lighting_off_gives_the_color(void **state)
+{
+    (void)state;
+    sl_scene s;
+    sl_scene_gl_defaults(&s);
+    s.lighting = false;
+    s.color[0] = 0.25f;
+    s.color[1] = 2.0f;
+    s.color[2] = -1.0f;
+    double c[4];
+    sl_reference_vertex_color(&s, (const double[3]){0, 0, 0}, (const double[3]){0, 0, 1}, false,
+                              c);
+    assert_true(fabs(c[0] - 0.25) < 1e-7 && c[1] == 1.0 && c[2] == 0.0);
+}
+
+static void fan_scene_has_no_reference(void **state)
+{
+    (void)state;
+    sl_scene s;
+    sl_scene_gl_defaults(&s);
+    s.object = SL_OBJECT_FAN;
+    sl_image img;
+    char err[256] = "";
+    assert_false(sl_reference_image(&s, 0, 0, 16, 16, &img, NULL, err, sizeof err));
+    assert_non_null(strstr(err, "sphere"));
+    sl_scene_gl_defaults(&s);
+    s.scale[1] = 0.0f;
+    assert_false(sl_reference_image(&s, 0, 0, 16, 16, &img, NULL, err, sizeof err));
+    assert_non_null(strstr(err, "scale"));
+}
+
+/* --- error figures, against a separate simple loop -------------------- */
+
+static void make_pair(sl_image *a, sl_image *b, uint8_t *ca, uint8_t *cb, int w, int h,
+                      unsigned seed)
+{
+    char err[128];
+    assert_true(sl_image_alloc(a, w, h, err, sizeof err));
+    assert_true(sl_image_alloc(b, w, h, err, sizeof err));
+    srand(seed);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t at = (size_t)y * w + x;
+            double dx = x - w / 2.0, dy = y - h / 2.0;
+            ca[at] = dx * dx + dy * dy < 0.16 * w * w;
+            cb[at] = dx * dx + dy * dy < 0.15 * w * w;
+            for (int k = 0; k < 3; k++) {
+                int v = ca[at] ? rand() % 256 : 0;
+                int e = cb[at] ? v + rand() % 7 - 3 : 0;
+                a->pixels[3 * at + k] = (uint8_t)v;
+                b->pixels[3 * at + k] = (uint8_t)(e < 0 ? 0 : e > 255 ? 255 : e);
+            }
+        }
+}
+
+static void error_figures_match_simple_loop(void **state)
+{
+    (void)state;
+    const int w = 64, h = 48;
+    sl_image a, b;
+    uint8_t ca[64 * 48], cb[64 * 48];
+    make_pair(&a, &b, ca, cb, w, h, 7);
+    sl_error_figures f;
+    char err[128];
+    assert_true(sl_error_measure(&a, ca, &b, cb, &f, err, sizeof err));
+    /* The same figures, by the definitions in reference.h, plainly. */
+    double sum = 0, isum = 0;
+    int mx = 0, imx = 0;
+    long sil = 0, inner = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t at = (size_t)y * w + x;
+            sil += ca[at] != cb[at];
+            bool in = true;
+            for (int dy = -2; dy <= 2; dy++)
+                for (int dx = -2; dx <= 2; dx++) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= w || yy >= h ||
+                        !ca[(size_t)yy * w + xx] || !cb[(size_t)yy * w + xx])
+                        in = false;
+                }
+            inner += in;
+            for (int k = 0; k < 3; k++) {
+                int d = abs(a.pixels[3 * at + k] - b.pixels[3 * at + k]);
+                sum += d * d;
+                mx = d > mx ? d : mx;
+                if (in) {
+                    isum += d * d;
+                    imx = d > imx ? d : imx;
+                }
+            }
+        }
+    double rmse = sqrt(sum / (3.0 * w * h));
+    assert_true(fabs(f.rmse - rmse) < 1e-12);
+    assert_int_equal(f.max, mx);
+    assert_true(fabs(f.psnr - 20.0 * log10(255.0 / rmse)) < 1e-9);
+    assert_true(fabs(f.interior_rmse - sqrt(isum / (3.0 * inner))) < 1e-12);
+    assert_int_equal(f.interior_max, imx);
+    assert_int_equal(f.interior_px, inner);
+    assert_int_equal(f.silhouette_px, sil);
+    assert_true(sil > 0 && inner > 0 && imx <= 3 && mx > 3);
+    sl_image_free(&a);
+    sl_image_free(&b);
+}
+
+static void error_identical_and_mismatched(void **state)
+{
+    (void)state;
+    sl_image a, b;
+    uint8_t ca[32 * 32], cb[32 * 32];
+    make_pair(&a, &b, ca, cb, 32, 32, 3);
+    sl_error_figures f;
+    char err[128];
+    assert_true(sl_error_measure(&a, ca, &a, ca, &f, err, sizeof err));
+    assert_true(f.rmse == 0.0 && f.max == 0 && isinf(f.psnr) && f.silhouette_px == 0);
+    sl_image c;
+    assert_true(sl_image_alloc(&c, 31, 32, err, sizeof err));
+    assert_false(sl_error_measure(&a, ca, &c, cb, &f, err, sizeof err));
+    assert_non_null(strstr(err, "31x32"));
+    sl_image_free(&a);
+    sl_image_free(&b);
+    sl_image_free(&c);
+}
+
+/* --- the heat map ----------------------------------------------------- */
+
+static int brightness(const uint8_t c[3])
+{
+    return c[0] + c[1] + c[2];
+}
+
+static void heat_scale_is_monotonic(void **state)
+{
+    (void)state;
+    uint8_t c[3], prev[3] = {0, 0, 0};
+    sl_heat_color(0, c);
+    assert_int_equal(brightness(c), 0);
+    for (int l = 1; l <= SL_HEAT_SCALE_LEVELS; l++) {
+        sl_heat_color(l, c);
+        assert_true(brightness(c) > brightness(prev));
+        memcpy(prev, c, 3);
+    }
+    assert_int_equal(brightness(prev), 3 * 255);
+    sl_heat_color(10 * SL_HEAT_SCALE_LEVELS, c);
+    assert_int_equal(brightness(c), 3 * 255);
+}
+
+static void heat_map_marks_coverage_and_bar(void **state)
+{
+    (void)state;
+    sl_image a, b, out;
+    uint8_t ca[64 * 64], cb[64 * 64];
+    make_pair(&a, &b, ca, cb, 64, 64, 5);
+    char err[128];
+    assert_true(sl_heat_map(&a, ca, &b, cb, &out, err, sizeof err));
+    long cyan = 0;
+    for (size_t at = 0; at < 64 * 64; at++) {
+        int x = (int)(at % 64);
+        if (x >= 64 - SL_HEAT_BAR_PX)
+            continue;
+        bool mismatch = ca[at] != cb[at];
+        bool is_cyan = memcmp(out.pixels + 3 * at, sl_heat_coverage_rgb, 3) == 0;
+        assert_true(mismatch == is_cyan);
+        cyan += is_cyan;
+        if (!ca[at] && !cb[at])
+            assert_int_equal(brightness(out.pixels + 3 * at), 0);
+    }
+    assert_true(cyan > 0);
+    /* The bar: white at the top, black at the bottom. */
+    size_t top = 3 * (size_t)(64 - 1), bottom = 3 * ((size_t)63 * 64 + 63);
+    assert_int_equal(brightness(out.pixels + top), 3 * 255);
+    assert_int_equal(brightness(out.pixels + bottom), 0);
+    sl_image_free(&a);
+    sl_image_free(&b);
+    sl_image_free(&out);
+}
+
+static const struct CMUnitTest reference_tests[] = {
+    cmocka_unit_test(image_lecture_matches_plain),
+    cmocka_unit_test(image_specular_matches_plain),
+    cmocka_unit_test(image_point_matches_plain),
+    cmocka_unit_test(image_spot_matches_plain),
+    cmocka_unit_test(image_multi_light_matches_plain),
+    cmocka_unit_test(image_plain_comparison_can_fail),
+    cmocka_unit_test(image_aspect_and_coverage),
+    cmocka_unit_test(to_u8_rounds_to_nearest),
+    cmocka_unit_test(modelview_follows_glrotate),
+    cmocka_unit_test(eye_normal_inverse_transpose),
+    cmocka_unit_test(lighting_off_gives_the_color),
+    cmocka_unit_test(fan_scene_has_no_reference),
+    cmocka_unit_test(error_figures_match_simple_loop),
+    cmocka_unit_test(error_identical_and_mismatched),
+    cmocka_unit_test(heat_scale_is_monotonic),
+    cmocka_unit_test(heat_map_marks_coverage_and_bar),
+};
+
+SL_TEST_MAIN(reference_tests)
