@@ -24,8 +24,18 @@
  *   - a normal component below FLT_MIN (a denormal) is flushed to 0, as
  *     llvmpipe's vertex shader does;
  *   - a positional light at the vertex itself (q = 0) has no direction:
- *     Mesa computes 0 * inf = NaN there and the colour saturates to 0 in
- *     every channel; the reference returns the same.
+ *     Mesa normalizes the zero vector to NaN, which gives no diffuse and
+ *     no specular (the light's ambient stays), and when the light is
+ *     attenuated or a spot the NaN attenuation makes the colour white
+ *     (llvmpipe's clamp turns NaN into 1); the reference does the same;
+ *   - GL_NORMALIZE as Mesa's float DP3/RSQ/MUL: a normal whose squares
+ *     underflow float (shorter than ~1e-19) is scaled by infinity, one
+ *     whose squares overflow (longer than ~1e19) by 0;
+ *   - a NaN colour channel clamps to 1 (measured on llvmpipe).
+ *
+ * Found while measuring, and not the reference's business: Mesa 22.3
+ * applies GL_COLOR_MATERIAL only to a glColor given between glBegin and
+ * glEnd (test_mesa_vertex.mesa_color_material_needs_color_per_vertex).
  *
  * Colours are RGBA, clamped to [0,1] at the end as GL clamps vertex
  * colours; alpha is the material's diffuse alpha.
