@@ -32,3 +32,31 @@ if(SHADING_BUILD_TESTS)
     set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS "fuzz")
   endforeach()
 endif()
+
+if(SHADING_BUILD_TESTS)
+  # --- Bad input: one ctest test per line of tests/badinput/cases.txt. ---
+  add_executable(badinput_mkpng ${CMAKE_SOURCE_DIR}/tests/badinput/mkpng.c)
+  target_link_libraries(badinput_mkpng PRIVATE PNG::PNG)
+  set(_bi_table ${CMAKE_SOURCE_DIR}/tests/badinput/cases.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_bi_table})
+  file(STRINGS ${_bi_table} _bi_lines)
+  foreach(line ${_bi_lines})
+    if(line MATCHES "^[ \t]*#" OR line MATCHES "^[ \t]*$")
+      continue()
+    endif()
+    if(NOT line MATCHES "^([^|]+)\\|([^|]+)\\|([^|]+)\\|(.+)$")
+      message(FATAL_ERROR "tests/badinput/cases.txt: cannot read line: ${line}")
+    endif()
+    string(STRIP "${CMAKE_MATCH_1}" _bi_name)
+    string(STRIP "${CMAKE_MATCH_2}" _bi_exit)
+    string(STRIP "${CMAKE_MATCH_3}" _bi_needle)
+    string(STRIP "${CMAKE_MATCH_4}" _bi_args)
+    separate_arguments(_bi_args UNIX_COMMAND "${_bi_args}")
+    add_test(NAME badinput.${_bi_name}
+      COMMAND ${CMAKE_SOURCE_DIR}/tests/badinput/run.sh $<TARGET_FILE:shading-render>
+              $<TARGET_FILE:golden_check> $<TARGET_FILE:badinput_mkpng>
+              ${_bi_name} ${_bi_exit} ${_bi_needle} ${_bi_args})
+    set_tests_properties(badinput.${_bi_name} PROPERTIES LABELS "badinput" TIMEOUT 60
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

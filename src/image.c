@@ -480,6 +480,14 @@ bool sl_png_write(const char *path, const sl_image *img, char *err, size_t errle
         set_err(err, errlen, "%s: cannot write (%s)", path, strerror(EISDIR));
         return false;
     }
+    /* The rename would replace a read-only file as if it were writable
+     * (it needs only the directory's permission), and root passes every
+     * access() check: a file nobody may write is refused by its mode. */
+    if (stat(path, &st) == 0 && S_ISREG(st.st_mode) &&
+        ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || access(path, W_OK) != 0)) {
+        set_err(err, errlen, "%s: cannot write (read-only file: %s)", path, strerror(EACCES));
+        return false;
+    }
 
     len = strlen(path);
     tmp = malloc(len + sizeof suffix);

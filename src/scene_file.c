@@ -485,6 +485,19 @@ bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene
         sf_fail(&p, "inih cannot parse this line: expected key = value, a [section] or a comment");
         return false;
     }
+    /* A file with no section at all (empty, or comments only) is a
+     * mistake - a cut-off copy, a wrong redirect - not a request for GL's
+     * defaults, which would draw an unlit-looking sphere without a word
+     * (issue 7: an empty scene file exits 2). */
+    bool any_section = false;
+    for (int i = 0; i < SEC_COUNT; i++)
+        any_section = any_section || p.section_line[i] != 0;
+    if (!any_section) {
+        if (err && errlen)
+            snprintf(err, errlen, "%s: no section: expected [model], [material] or [light0] to "
+                     "[light%d] (the file is empty or holds only comments)", file, SL_MAX_LIGHTS - 1);
+        return false;
+    }
     /* The scene's name: the file's base name without ".ini". */
     const char *base = strrchr(file, '/');
     base = base ? base + 1 : file;
