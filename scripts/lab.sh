@@ -6,15 +6,22 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$here/scripts/setup.sh"
 build=${BUILD_DIR:-$here/build}
-if [ -n "${DISPLAY:-}" ] && [ -x "$build/shading-lab" ]; then
+if [ -z "${DISPLAY:-}" ]; then
+  why="no display (DISPLAY is unset)"
+elif ! xdpyinfo >/dev/null 2>&1; then
+  # Probed first so that a window that fails later is not mistaken for
+  # "no display": the lab's own exit status is passed on as it is.
+  why="the display '$DISPLAY' does not answer"
+else
   exec "$build/shading-lab" "$@"
 fi
 out=${OUT_DIR:-$here/out}
 mkdir -p "$out"
-if [ -z "${DISPLAY:-}" ]; then
-  echo "lab: no display (DISPLAY is unset), so rendering the three modes headless instead"
-fi
+echo "lab: $why, so no window: rendering the modes headless into PNGs instead"
 for mode in flat interpolate subdivide; do
   "$build/shading-render" --mode "$mode" --depth 3 --rotate 20,30 -o "$out/$mode.png" "$@"
   echo "lab: wrote $out/$mode.png"
 done
+"$build/shading-render" --compare --depth 3 --rotate 20,30 --size 1200x400 -o "$out/compare.png" "$@"
+echo "lab: wrote $out/compare.png (every mode side by side; the window's c key)"
+echo "lab: for the window, run this again where an X display is available (DISPLAY set)"
