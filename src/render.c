@@ -4,11 +4,13 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "shading/mesh.h"
+#include "shading/vec.h"
 
 static const char *const draw_names[SL_DRAW_COUNT] = {"immediate", "dlist", "arrays", "vbo"};
 
@@ -150,7 +152,9 @@ static void apply_light(GLenum id, const sl_light *l)
 
 static void apply_scene(const sl_scene *s)
 {
-    if (!s->lighting) {
+    /* The fan (slides 33-38) is drawn with lighting off: it has no
+     * normals, only a glColor per vertex. */
+    if (!s->lighting || s->object == SL_OBJECT_FAN) {
         glDisable(GL_LIGHTING);
         glDisable(GL_COLOR_MATERIAL);
         glColor4fv(s->color);
@@ -391,11 +395,139 @@ static void begin_frame(const sl_frame *f, int x, int y, int w, int h)
     glScalef(s->scale[0], s->scale[1], s->scale[2]);
 }
 
+/* Slides 33-38: the colour-cycled triangle fan, a glColor3f per vertex.
+ * The slide writes glColor3f(i&0x04, i&0x02, i&0x01), values 0 or 4, 0
+ * or 2, 0 or 1; GL clamps vertex colours to [0,1], so this writes what GL
+ * sees.  With GL_FLAT each triangle takes the colour of its last vertex
+ * (vertex i+2 of the fan), with GL_SMOOTH the colours blend.  The
+ * arithmetic is export_c.c's, so the exported program draws the same. */
+static void draw_fan(void)
+{
+    const double pi = 3.14159265358979323846;
+    glBegin(GL_TRIANGLE_FAN);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glVertex2f(0.0f, 0.0f);
+    for (int i = 0; i <= 8; ++i) {
+        glColor3f((i & 0x04) ? 1.0f : 0.0f, (i & 0x02) ? 1.0f : 0.0f, (i & 0x01) ? 1.0f : 0.0f);
+        glVertex2f((float)cos(i * pi / 4), (float)sin(i * pi / 4));
+    }
+    glEnd();
+}
+
+static void cross3(const float a[3], const float b[3], float out[3])
+{
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Two unit vectors perpendicular to the unit vector d and each other. */
+static void gizmo_basis(const float d[3], float u[3], float v[3])
+{
+    float a[3] = {0.0f, 0.0f, 0.0f};
+    a[fabsf(d[0]) < 0.6f ? 0 : 1] = 1.0f;
+    cross3(d, a, u);
+    sl_vec3_normalize(u);
+    cross3(d, u, v);
+}
+
+static void gizmo_cross(const float p[3], float r)
+{
+    glBegin(GL_LINES);
+    for (int k = 0; k < 3; k++) {
+        float a[3] = {p[0], p[1], p[2]}, b[3] = {p[0], p[1], p[2]};
+        a[k] -= r;
+        b[k] += r;
+        glVertex3fv(a);
+        glVertex3fv(b);
+    }
+    glEnd();
+}
+
+/* The light gizmo, drawn in eye coordinates (where the lights are), in
+ * yellow, over the picture: lighting and depth test off so a light
+ * behind the sphere still shows.  A marker at a positional light, an
+ * arrow towards the centre for a directional one, and for a spotlight
+ * its cone (eight edges and the rim, 2 units long). */
+static void draw_gizmo(const sl_scene *s)
+{
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_LIGHTING);
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_DEPTH_TEST);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glColor3f(1.0f, 1.0f, 0.0f);
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const sl_light *l = &s->lights[i];
+        if (!l->enabled)
+            continue;
+        float d[3] = {l->position[0], l->position[1], l->position[2]};
+        if (l->position[3] == 0.0f) {
+            if (!sl_vec3_normalize(d))
+                continue;
+            float a[3], b[3], u[3], v[3];
+            for (int k = 0; k < 3; k++) {
+                a[k] = 1.7f * d[k];
+                b[k] = 1.15f * d[k];
+            }
+            gizmo_basis(d, u, v);
+            glBegin(GL_LINES);
+            glVertex3fv(a);
+            glVertex3fv(b);
+            for (int sgn = -1; sgn <= 1; sgn += 2) {
+                float h[3];
+                for (int k = 0; k < 3; k++)
+                    h[k] = b[k] + 0.12f * d[k] + 0.06f * (float)sgn * (u[k] + v[k]);
+                glVertex3fv(b);
+                glVertex3fv(h);
+            }
+            glEnd();
+            gizmo_cross(a, 0.05f);
+            continue;
+        }
+        float p[3];
+        for (int k = 0; k < 3; k++)
+            p[k] = l->position[k] / l->position[3];
+        gizmo_cross(p, 0.1f);
+        float sd[3] = {l->spot_direction[0], l->spot_direction[1], l->spot_direction[2]};
+        if (l->spot_cutoff == 180.0f || !sl_vec3_normalize(sd))
+            continue;
+        float u[3], v[3];
+        gizmo_basis(sd, u, v);
+        const double pi = 3.14159265358979323846;
+        float t = (float)tan(l->spot_cutoff * pi / 180.0);
+        const float len = 2.0f;
+        float rim[16][3];
+        for (int j = 0; j < 16; j++) {
+            float c = (float)cos(j * pi / 8), sn = (float)sin(j * pi / 8);
+            for (int k = 0; k < 3; k++)
+                rim[j][k] = p[k] + len * (sd[k] + t * (c * u[k] + sn * v[k]));
+        }
+        glBegin(GL_LINES);
+        for (int j = 0; j < 16; j += 2) {
+            glVertex3fv(p);
+            glVertex3fv(rim[j]);
+        }
+        glEnd();
+        glBegin(GL_LINE_LOOP);
+        for (int j = 0; j < 16; j++)
+            glVertex3fv(rim[j]);
+        glEnd();
+    }
+}
+
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen)
 {
     begin_frame(f, x, y, w, h);
-    bool ok = draw_sphere(r, f, err, errlen);
+    bool ok = true;
+    if (f->scene->object == SL_OBJECT_FAN)
+        draw_fan();
+    else
+        ok = draw_sphere(r, f, err, errlen);
+    if (ok && f->gizmo)
+        draw_gizmo(f->scene);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     return ok;
 }

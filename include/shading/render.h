@@ -43,6 +43,9 @@ typedef struct sl_frame {
     bool cull_back;      /* glEnable(GL_CULL_FACE) for back faces: no pixel of the
                             closed sphere changes in fill mode (shading-bench
                             measures the saving); off unless asked for */
+    bool gizmo;          /* the light gizmo (z): a marker at each positional light,
+                            an arrow for a directional one, a spotlight's cone;
+                            off unless asked for, so never in a golden by chance */
 } sl_frame;
 
 /* The frame a lab state asks for in a given mode (the compare view asks

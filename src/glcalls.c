@@ -1,0 +1,267 @@
+/* glcalls.c - the GL calls of a frame as C text (see glcalls.h). */
+#include "shading/glcalls.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shading/mesh.h"
+
+void sl_text_buf_printf(sl_text_buf *b, const char *fmt, ...)
+{
+    if (b->failed)
+        return;
+    for (;;) {
+        size_t room = b->cap - b->len;
+        va_list ap;
+        va_start(ap, fmt);
+        int n = b->s ? vsnprintf(b->s + b->len, room, fmt, ap) : -2;
+        va_end(ap);
+        if (n == -1) {
+            b->failed = true;
+            return;
+        }
+        if (n >= 0 && (size_t)n < room) {
+            b->len += (size_t)n;
+            return;
+        }
+        size_t need = b->len + (n > 0 ? (size_t)n : 0) + 1;
+        size_t cap = b->cap ? b->cap : 1024;
+        while (cap < need)
+            cap *= 2;
+        char *s = realloc(b->s, cap);
+        if (!s) {
+            b->failed = true;
+            return;
+        }
+        if (!b->s)
+            s[0] = '\0';
+        b->s = s;
+        b->cap = cap;
+    }
+}
+
+void sl_text_buf_free(sl_text_buf *b)
+{
+    free(b->s);
+    memset(b, 0, sizeof *b);
+}
+
+/* The shortest decimal for v that `back` accepts: fixed notation with the
+ * fewest decimals for magnitudes a person reads as plain numbers, else
+ * the fewest significant digits in exponent form. */
+static void shortest(double v, char buf[32], int max_digits, bool (*back)(const char *, double))
+{
+    double a = fabs(v);
+    if (a == 0.0 || (a >= 1e-4 && a < 1e9)) {
+        for (int d = 1; d <= max_digits + 4; d++) {
+            snprintf(buf, 32, "%.*f", d, v);
+            if (back(buf, v))
+                return;
+        }
+    }
+    for (int p = 1; p <= max_digits; p++) {
+        snprintf(buf, 32, "%.*g", p, v);
+        if (back(buf, v))
+            break;
+    }
+    if (!strpbrk(buf, ".enai"))
+        strcat(buf, ".0");
+}
+
+/* The compiler reads a literal as a double and converts it to float,
+ * so the check goes the same way. */
+static bool back_float(const char *s, double v)
+{
+    return (float)strtod(s, NULL) == (float)v;
+}
+
+static bool back_double(const char *s, double v)
+{
+    return strtod(s, NULL) == v;
+}
+
+const char *sl_glcalls_float(float v, char buf[32])
+{
+    shortest((double)v, buf, 9, back_float);
+    return buf;
+}
+
+static void vec(sl_text_buf *b, const char *indent, const char *name, const float *v, int n)
+{
+    char f[4][32];
+    sl_text_buf_printf(b, "%sGLfloat %s[] = {", indent, name);
+    for (int i = 0; i < n; i++)
+        sl_text_buf_printf(b, "%s%s", i ? ", " : "", sl_glcalls_float(v[i], f[i]));
+    sl_text_buf_printf(b, "};\n");
+}
+
+static bool same(const float *a, const float *b, int n)
+{
+    return memcmp(a, b, (size_t)n * sizeof *a) == 0;
+}
+
+const char *sl_glcalls_cm_name(int color_material)
+{
+    static const char *const names[] = {"", "GL_AMBIENT", "GL_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE",
+                                        "GL_SPECULAR", "GL_EMISSION"};
+    return color_material >= 0 && color_material < 6 ? names[color_material] : "";
+}
+
+static void light(sl_text_buf *b, const sl_light *l, int i, const char *in)
+{
+    sl_light gl;
+    sl_light_gl_defaults(&gl, i);
+    char name[32], f[32];
+    static const struct {
+        const char *suffix, *param;
+        size_t offset;
+    } colours[] = {
+        {"ambient", "GL_AMBIENT", offsetof(sl_light, ambient)},
+        {"diffuse", "GL_DIFFUSE", offsetof(sl_light, diffuse)},
+        {"specular", "GL_SPECULAR", offsetof(sl_light, specular)},
+        {"position", "GL_POSITION", offsetof(sl_light, position)},
+    };
+    for (int k = 0; k < 4; k++) {
+        snprintf(name, sizeof name, "light%d_%s", i, colours[k].suffix);
+        vec(b, in, name, (const float *)((const char *)l + colours[k].offset), 4);
+    }
+    for (int k = 0; k < 4; k++)
+        sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, %s, light%d_%s);\n", in, i, colours[k].param, i,
+                           colours[k].suffix);
+    if (!same(l->spot_direction, gl.spot_direction, 3)) {
+        snprintf(name, sizeof name, "light%d_spot_direction", i);
+        vec(b, in, name, l->spot_direction, 3);
+        sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, %s);\n", in, i, name);
+    }
+    if (l->spot_cutoff != gl.spot_cutoff)
+        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, %s);\n", in, i,
+                           sl_glcalls_float(l->spot_cutoff, f));
+    if (l->spot_exponent != gl.spot_exponent)
+        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, %s);\n", in, i,
+                           sl_glcalls_float(l->spot_exponent, f));
+    static const char *const att[3] = {"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
+                                       "GL_QUADRATIC_ATTENUATION"};
+    for (int k = 0; k < 3; k++)
+        if (l->attenuation[k] != gl.attenuation[k])
+            sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, %s, %s);\n", in, i, att[k],
+                               sl_glcalls_float(l->attenuation[k], f));
+    sl_text_buf_printf(b, "%sglEnable(GL_LIGHT%d);\n", in, i);
+}
+
+void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
+{
+    const sl_scene *s = f->scene;
+    char c[32];
+    if (!s->lighting || s->object == SL_OBJECT_FAN) {
+        /* Slide 18: no lighting, the colour is glColor's (the fan sets
+         * its own per vertex). */
+        if (s->object != SL_OBJECT_FAN) {
+            vec(b, in, "color", s->color, 4);
+            sl_text_buf_printf(b, "%sglColor4fv(color);\n", in);
+        }
+    } else {
+        sl_scene gl;
+        sl_scene_gl_defaults(&gl);
+        vec(b, in, "model_ambient", s->model_ambient, 4);
+        sl_text_buf_printf(b, "%sglLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);\n", in);
+        if (s->local_viewer)
+            sl_text_buf_printf(b, "%sglLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);\n", in);
+        if (s->two_side)
+            sl_text_buf_printf(b, "%sglLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);\n", in);
+        for (int i = 0; i < SL_MAX_LIGHTS; i++)
+            if (s->lights[i].enabled)
+                light(b, &s->lights[i], i, in);
+        const sl_material *m = &s->material;
+        vec(b, in, "mat_ambient", m->ambient, 4);
+        vec(b, in, "mat_diffuse", m->diffuse, 4);
+        vec(b, in, "mat_specular", m->specular, 4);
+        vec(b, in, "mat_emission", m->emission, 4);
+        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, mat_ambient);\n", in);
+        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, mat_diffuse);\n", in);
+        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mat_specular);\n", in);
+        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, mat_emission);\n", in);
+        sl_text_buf_printf(b, "%sglMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, %s);\n", in,
+                           sl_glcalls_float(m->shininess, c));
+        if (s->color_material != SL_CM_OFF) {
+            /* Slide 28: enabling copies the current colour into the
+             * tracked property at once, so glColor comes after. */
+            sl_text_buf_printf(b, "%sglColorMaterial(GL_FRONT_AND_BACK, %s);\n", in,
+                               sl_glcalls_cm_name(s->color_material));
+            sl_text_buf_printf(b, "%sglEnable(GL_COLOR_MATERIAL);\n", in);
+            vec(b, in, "color", s->color, 4);
+            sl_text_buf_printf(b, "%sglColor4fv(color);\n", in);
+        }
+        sl_text_buf_printf(b, "%sglEnable(GL_LIGHTING);\n", in);
+    }
+    sl_text_buf_printf(b, "%sglShadeModel(%s);\n", in, f->faceted ? "GL_FLAT" : "GL_SMOOTH");
+    if (f->line)
+        sl_text_buf_printf(b, "%sglPolygonMode(GL_FRONT_AND_BACK, GL_LINE);\n", in);
+    if (s->normalize == SL_NORMALIZE_ON)
+        sl_text_buf_printf(b, "%sglEnable(GL_NORMALIZE);\n", in);
+    else if (s->normalize == SL_NORMALIZE_RESCALE)
+        sl_text_buf_printf(b, "%sglEnable(GL_RESCALE_NORMAL);\n", in);
+    sl_text_buf_printf(b, "%sglEnable(GL_DEPTH_TEST);\n", in);
+}
+
+void sl_glcalls_transform(sl_text_buf *b, const sl_frame *f, const char *in)
+{
+    const sl_scene *s = f->scene;
+    char x[32], y[32], z[32];
+    sl_text_buf_printf(b, "%sglRotatef(%s, 1.0, 0.0, 0.0);\n", in, sl_glcalls_float(f->rot_x, x));
+    sl_text_buf_printf(b, "%sglRotatef(%s, 0.0, 1.0, 0.0);\n", in, sl_glcalls_float(f->rot_y, y));
+    if (s->scale[0] != 1.0f || s->scale[1] != 1.0f || s->scale[2] != 1.0f)
+        sl_text_buf_printf(b, "%sglScalef(%s, %s, %s);\n", in, sl_glcalls_float(s->scale[0], x),
+                           sl_glcalls_float(s->scale[1], y), sl_glcalls_float(s->scale[2], z));
+}
+
+void sl_glcalls_projection(sl_text_buf *b, int w, int h, const char *in)
+{
+    /* DESIGN.md's projection, as sl_view_ortho computes it (that one is
+     * in the GL library; this module is pure text). */
+    if (w < 1)
+        w = 1;
+    if (h < 1)
+        h = 1;
+    double a = (double)w / (double)h;
+    double o[6] = {-1.5, 1.5, -1.5, 1.5, -10.0, 10.0};
+    if (w >= h) {
+        o[0] = -1.5 * a;
+        o[1] = 1.5 * a;
+    } else {
+        o[2] = -1.5 / a;
+        o[3] = 1.5 / a;
+    }
+    char t[6][32];
+    for (int i = 0; i < 6; i++)
+        shortest(o[i], t[i], 17, back_double);
+    sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w, h);
+    sl_text_buf_printf(b, "%sglMatrixMode(GL_PROJECTION);\n%sglLoadIdentity();\n", in, in);
+    sl_text_buf_printf(b, "%sglOrtho(%s, %s, %s, %s, %s, %s);\n", in, t[0], t[1], t[2], t[3], t[4],
+                       t[5]);
+    sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n%sglLoadIdentity();\n", in, in);
+}
+
+char *sl_glcalls_panel(const sl_frame *f, int w, int h)
+{
+    sl_text_buf b = {0};
+    sl_text_buf_printf(&b, "/* the GL calls of this frame (g hides) */\n");
+    sl_glcalls_projection(&b, w, h, "");
+    sl_glcalls_state(&b, f, "");
+    sl_text_buf_printf(&b, "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n");
+    sl_glcalls_transform(&b, f, "");
+    if (f->scene->object == SL_OBJECT_FAN)
+        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
+    else
+        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* %llu triangles, %s normals */\n",
+                           (unsigned long long)sl_icosphere_triangles(f->depth),
+                           f->faceted ? "face" : "sphere");
+    sl_text_buf_printf(&b, "glEnd();\n");
+    if (b.failed) {
+        sl_text_buf_free(&b);
+        return NULL;
+    }
+    return b.s;
+}

@@ -1,0 +1,262 @@
+/* test_glcalls.c - the GL-call text of the panel and the export: the
+ * lecture's spelling, the current values, shortest exact numbers, and
+ * calls present exactly when the state needs them. */
+#include "sl_test.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shading/glcalls.h"
+#include "shading/lab.h"
+#include "shading/scene.h"
+
+static char *panel_for(const char *preset, bool faceted, int w, int h)
+{
+    static sl_scene s;
+    assert_true(sl_scene_preset(preset, &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.faceted = faceted;
+    f.rot_x = 20.0f;
+    f.rot_y = 30.0f;
+    char *t = sl_glcalls_panel(&f, w, h);
+    assert_non_null(t);
+    return t;
+}
+
+static void has(const char *text, const char *needle)
+{
+    if (!strstr(text, needle))
+        fail_msg("expected '%s' in:\n%s", needle, text);
+}
+
+static void lacks(const char *text, const char *needle)
+{
+    if (strstr(text, needle))
+        fail_msg("did not expect '%s' in:\n%s", needle, text);
+}
+
+/* a comes before b in the text. */
+static void before(const char *text, const char *a, const char *b)
+{
+    const char *pa = strstr(text, a), *pb = strstr(text, b);
+    assert_non_null(pa);
+    assert_non_null(pb);
+    if (pa > pb)
+        fail_msg("expected '%s' before '%s'", a, b);
+}
+
+static void floats_are_shortest_and_exact(void **state)
+{
+    (void)state;
+    char b[32];
+    assert_string_equal(sl_glcalls_float(0.2f, b), "0.2");
+    assert_string_equal(sl_glcalls_float(1.0f, b), "1.0");
+    assert_string_equal(sl_glcalls_float(-1.5f, b), "-1.5");
+    assert_string_equal(sl_glcalls_float(0.0f, b), "0.0");
+    assert_string_equal(sl_glcalls_float(128.0f, b), "128.0");
+    assert_string_equal(sl_glcalls_float(1e-5f, b), "1e-05");
+    assert_string_equal(sl_glcalls_float(27.897436f, b), "27.897436");
+    /* Every float read back as a C literal (double, then float) is the
+     * same float, over many magnitudes. */
+    unsigned x = 12345u;
+    for (int i = 0; i < 20000; i++) {
+        x = x * 1103515245u + 12345u;
+        float v = (float)((double)(x >> 8) / 16777216.0 * pow(10.0, (double)(i % 13) - 6.0));
+        if (i & 1)
+            v = -v;
+        sl_glcalls_float(v, b);
+        if ((float)strtod(b, NULL) != v)
+            fail_msg("%.9g printed as %s", (double)v, b);
+        assert_non_null(strpbrk(b, ".e"));
+    }
+}
+
+/* Slides 66-67 as the lecture writes them, with the lab's values. */
+static void lecture_panel_reads_like_the_slides(void **state)
+{
+    (void)state;
+    char *t = panel_for("lecture", true, 512, 512);
+    has(t, "GLfloat light0_ambient[] = {0.2, 0.2, 0.2, 1.0};\n");
+    has(t, "GLfloat light0_diffuse[] = {1.0, 1.0, 1.0, 1.0};\n");
+    has(t, "GLfloat light0_specular[] = {0.0, 0.0, 0.0, 1.0};\n");
+    has(t, "GLfloat light0_position[] = {0.0, 0.0, 1.0, 0.0};\n");
+    has(t, "glLightfv(GL_LIGHT0, GL_AMBIENT, light0_ambient);\n");
+    has(t, "glLightfv(GL_LIGHT0, GL_POSITION, light0_position);\n");
+    has(t, "glEnable(GL_LIGHT0);\n");
+    has(t, "GLfloat mat_diffuse[] = {0.8, 0.6, 0.4, 1.0};\n");
+    has(t, "glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, mat_diffuse);\n");
+    has(t, "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);\n");
+    has(t, "glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);\n");
+    has(t, "glEnable(GL_LIGHTING);\n");
+    has(t, "glShadeModel(GL_FLAT);\n");
+    has(t, "glOrtho(-1.5, 1.5, -1.5, 1.5, -10.0, 10.0);\n");
+    has(t, "glRotatef(20.0, 1.0, 0.0, 0.0);\n");
+    has(t, "glRotatef(30.0, 0.0, 1.0, 0.0);\n");
+    has(t, "20 triangles, face normals");
+    /* Defaults a fresh context already has are not set again. */
+    lacks(t, "GL_SPOT_CUTOFF");
+    lacks(t, "ATTENUATION");
+    lacks(t, "LOCAL_VIEWER");
+    lacks(t, "GL_LIGHT1");
+    lacks(t, "glScalef");
+    /* Lights are positioned under the identity, before the rotation. */
+    before(t, "glLightfv(GL_LIGHT0, GL_POSITION", "glRotatef");
+    free(t);
+}
+
+static void smooth_mode_and_wide_projection(void **state)
+{
+    (void)state;
+    char *t = panel_for("lecture", false, 320, 200);
+    has(t, "glShadeModel(GL_SMOOTH);\n");
+    has(t, "glViewport(0, 0, 320, 200);\n");
+    /* 1.5 * (320/200) in double is 2.4000000000000004: the panel shows
+     * the value GL gets. */
+    has(t, "glOrtho(-2.4000000000000004, 2.4000000000000004, -1.5, 1.5, -10.0, 10.0);\n");
+    free(t);
+    t = panel_for("lecture", false, 200, 400);
+    has(t, "glOrtho(-1.5, 1.5, -3.0, 3.0, -10.0, 10.0);\n");
+    free(t);
+}
+
+static void spotlight_calls_carry_its_values(void **state)
+{
+    (void)state;
+    char *t = panel_for("spot", false, 512, 512);
+    has(t, "GLfloat light0_position[] = {1.5, 1.5, 2.0, 1.0};\n");
+    has(t, "GLfloat light0_spot_direction[] = {-1.5, -1.5, -2.0};\n");
+    has(t, "glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, light0_spot_direction);\n");
+    has(t, "glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0);\n");
+    has(t, "glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2.0);\n");
+    free(t);
+}
+
+static void attenuation_calls_carry_its_values(void **state)
+{
+    (void)state;
+    char *t = panel_for("attenuation", false, 512, 512);
+    lacks(t, "GL_CONSTANT_ATTENUATION"); /* 1 is GL's own */
+    has(t, "glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5);\n");
+    has(t, "glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25);\n");
+    free(t);
+}
+
+static void two_lights_both_and_only_them(void **state)
+{
+    (void)state;
+    char *t = panel_for("two-lights", false, 512, 512);
+    has(t, "glEnable(GL_LIGHT0);\n");
+    has(t, "glEnable(GL_LIGHT1);\n");
+    has(t, "GLfloat light1_diffuse[] = {1.0, 0.3, 0.2, 1.0};\n");
+    lacks(t, "GL_LIGHT2");
+    free(t);
+}
+
+/* Slide 28's order: enabling copies the current colour at once. */
+static void color_material_in_slide_28_order(void **state)
+{
+    (void)state;
+    char *t = panel_for("color-material", false, 512, 512);
+    has(t, "glColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE);\n");
+    has(t, "GLfloat color[] = {0.0, 0.0, 0.8, 1.0};\n");
+    before(t, "glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE", "glColorMaterial");
+    before(t, "glColorMaterial", "glEnable(GL_COLOR_MATERIAL)");
+    before(t, "glEnable(GL_COLOR_MATERIAL)", "glColor4fv(color)");
+    free(t);
+}
+
+static void fan_has_no_lighting(void **state)
+{
+    (void)state;
+    char *t = panel_for("fan", true, 512, 512);
+    lacks(t, "glLightfv");
+    lacks(t, "glEnable(GL_LIGHTING)");
+    has(t, "GL_TRIANGLE_FAN");
+    has(t, "glShadeModel(GL_FLAT);\n");
+    free(t);
+}
+
+static void normalization_lesson_calls(void **state)
+{
+    (void)state;
+    char *t = panel_for("norm-uniform-rescale", false, 512, 512);
+    has(t, "glEnable(GL_RESCALE_NORMAL);\n");
+    has(t, "glScalef(0.5, 0.5, 0.5);\n");
+    lacks(t, "GL_NORMALIZE");
+    free(t);
+    t = panel_for("norm-nonuniform-normalize", false, 512, 512);
+    has(t, "glEnable(GL_NORMALIZE);\n");
+    has(t, "glScalef(1.0, 0.5, 1.0);\n");
+    free(t);
+    t = panel_for("norm-uniform-off", false, 512, 512);
+    lacks(t, "GL_NORMALIZE");
+    lacks(t, "GL_RESCALE_NORMAL");
+    free(t);
+}
+
+/* The panel is made from the state each time, so a value changed (as a
+ * key changes it) is the value shown. */
+static void panel_follows_the_state(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    s.lights[0].diffuse[0] = 0.7f;
+    s.material.shininess = 64.0f;
+    s.local_viewer = true;
+    f.line = true;
+    char *t = sl_glcalls_panel(&f, 512, 512);
+    has(t, "GLfloat light0_diffuse[] = {0.7, 1.0, 1.0, 1.0};\n");
+    has(t, "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 64.0);\n");
+    has(t, "glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);\n");
+    has(t, "glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);\n");
+    free(t);
+}
+
+static void export_has_the_lecture_structure(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("spot", &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.depth = 3;
+    char *t = sl_export_c(&f, 256, 128, "shading-render --scene spot");
+    assert_non_null(t);
+    has(t, "#define X .525731112119133606\n");
+    has(t, "{9,4,5}");
+    lacks(t, "{4,9,5},");
+    has(t, "static int depth = 3;");
+    has(t, "#define WIDTH 256\n#define HEIGHT 128\n");
+    has(t, "    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0);\n");
+    has(t, "subdivide(v12, v23, v31, depth - 1);");
+    has(t, "#ifdef SHADING_EXPORT_HEADLESS");
+    has(t, "OSMesaCreateContextExt");
+    has(t, "glutCreateWindow");
+    has(t, "P6");
+    lacks(t, "fan(void)");
+    free(t);
+}
+
+static const struct CMUnitTest glcalls_tests[] = {
+    cmocka_unit_test(floats_are_shortest_and_exact),
+    cmocka_unit_test(lecture_panel_reads_like_the_slides),
+    cmocka_unit_test(smooth_mode_and_wide_projection),
+    cmocka_unit_test(spotlight_calls_carry_its_values),
+    cmocka_unit_test(attenuation_calls_carry_its_values),
+    cmocka_unit_test(two_lights_both_and_only_them),
+    cmocka_unit_test(color_material_in_slide_28_order),
+    cmocka_unit_test(fan_has_no_lighting),
+    cmocka_unit_test(normalization_lesson_calls),
+    cmocka_unit_test(panel_follows_the_state),
+    cmocka_unit_test(export_has_the_lecture_structure),
+};
+
+SL_TEST_MAIN(glcalls_tests)
