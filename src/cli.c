@@ -71,6 +71,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "%s\n\n"
             "state (the same in shading-render and shading-lab):\n"
             "  --mode M            %s (default flat)\n"
+            "  --compared M        the mode error mode measures: flat, interpolate or\n"
+            "                      subdivide (default: the mode left by keys 4/5/m, else subdivide)\n"
             "  --depth D           subdivision depth 0-%d (default %d; + and - reach %d)\n"
             "  --rotate X,Y        degrees about x, then about y (default 0,0)\n"
             "  --polygon P         fill or line (default fill)\n"
@@ -95,7 +97,11 @@ void sl_cli_usage(FILE *f, sl_front front)
                 "\noutput:\n"
                 "  -o FILE.png         write the image (atomically: a failed run leaves FILE as it was)\n"
                 "  --stats             print key=value lines (mode, depth, triangles, vertices, times)\n"
-                "  --frames N          render N frames; --stats reports their median frame_ms\n");
+                "  --error             --stats plus rmse= max= psnr= interior_rmse= interior_max=\n"
+                "                      silhouette_px= of the image against the reference (8-bit levels)\n"
+                "  --frames N          render N frames; --stats reports their median frame_ms\n"
+                "  --export-c FILE.c   write the state as a standalone C program in the lecture's\n"
+                "                      style (GLUT; -DSHADING_EXPORT_HEADLESS -lOSMesa: writes a PPM)\n");
     fprintf(f,
             "  --help              this text\n"
             "  --version           the version\n\n"
@@ -178,6 +184,17 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             if (!sl_mode_parse(val, &out->lab.mode))
                 FAIL("--mode '%.40s' is unknown: expected one of %s", val, sl_mode_list());
+        } else if (is_flag(a, "--compared")) {
+            if (!value_of(argc, argv, &i, "--compared", &val, err, errlen))
+                return false;
+            sl_mode cm;
+            if (!sl_mode_parse(val, &cm) || !sl_mode_is_geometry(cm))
+                FAIL("--compared '%.40s' is not valid: expected flat, interpolate or subdivide",
+                     val);
+            out->lab.compared = cm;
+        } else if (front == SL_FRONT_RENDER && strcmp(a, "--error") == 0) {
+            out->error_stats = true;
+            out->stats = true;
         } else if (is_flag(a, "--depth")) {
             if (!value_of(argc, argv, &i, "--depth", &val, err, errlen) ||
                 !sl_parse_int("--depth", val, 0, SL_MESH_MAX_DEPTH, &v, err, errlen))
@@ -227,6 +244,12 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             out->output = val;
         } else if (front == SL_FRONT_RENDER && strcmp(a, "--stats") == 0) {
             out->stats = true;
+        } else if (front == SL_FRONT_RENDER && is_flag(a, "--export-c")) {
+            if (!value_of(argc, argv, &i, "--export-c", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("--export-c '' is empty: expected a path ending in .c");
+            out->export_c = val;
         } else if (front == SL_FRONT_RENDER && is_flag(a, "--frames")) {
             if (!value_of(argc, argv, &i, "--frames", &val, err, errlen) ||
                 !sl_parse_int("--frames", val, 1, 100000, &v, err, errlen))

@@ -4,7 +4,13 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const mode_names[SL_MODE_COUNT] = {"flat", "interpolate", "subdivide"};
+static const char *const mode_names[SL_MODE_COUNT] = {"flat", "interpolate", "subdivide",
+                                                       "reference", "error"};
+
+bool sl_mode_is_geometry(sl_mode m)
+{
+    return m == SL_MODE_FLAT || m == SL_MODE_INTERPOLATE || m == SL_MODE_SUBDIVIDE;
+}
 
 const char *sl_mode_name(sl_mode m)
 {
@@ -24,13 +30,14 @@ bool sl_mode_parse(const char *name, sl_mode *out)
 
 const char *sl_mode_list(void)
 {
-    return "flat, interpolate, subdivide";
+    return "flat, interpolate, subdivide, reference, error";
 }
 
 void sl_lab_init(sl_lab *lab)
 {
     memset(lab, 0, sizeof *lab);
     lab->mode = SL_MODE_FLAT;
+    lab->compared = SL_MODE_SUBDIVIDE;
     lab->depth = SL_LAB_DEFAULT_DEPTH;
     lab->max_depth = SL_LAB_MAX_DEPTH;
     lab->hud = true;
@@ -49,6 +56,8 @@ static const sl_key_info key_table[] = {
     {'1', "1", "flat: face normals"},
     {'2', "2", "interpolate: Gouraud"},
     {'3', "3", "subdivide: depth d"},
+    {'4', "4", "reference: per-pixel Phong"},
+    {'5', "5", "error: heat map vs reference"},
     {'m', "m", "next mode"},
     {'+', "+", "deeper subdivision"},
     {'=', "=", "deeper subdivision"},
@@ -89,14 +98,23 @@ static sl_action act(unsigned flags, const char *message)
     return a;
 }
 
+/* Leaving a geometry mode for the reference or error view makes it the
+ * one the error view compares: "how far is what I just saw". */
+static void set_mode(sl_lab *lab, sl_mode next)
+{
+    if (sl_mode_is_geometry(lab->mode) && !sl_mode_is_geometry(next))
+        lab->compared = lab->mode;
+    lab->mode = next;
+}
+
 sl_action sl_lab_key(sl_lab *lab, int key)
 {
     switch (key) {
-    case '1': case '2': case '3':
-        lab->mode = (sl_mode)(key - '1');
+    case '1': case '2': case '3': case '4': case '5':
+        set_mode(lab, (sl_mode)(key - '1'));
         return act(SL_ACT_REDRAW, NULL);
     case 'm':
-        lab->mode = (sl_mode)((lab->mode + 1) % SL_MODE_COUNT);
+        set_mode(lab, (sl_mode)((lab->mode + 1) % SL_MODE_COUNT));
         return act(SL_ACT_REDRAW, NULL);
     case '+': case '=':
         if (lab->depth >= lab->max_depth)

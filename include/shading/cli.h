@@ -31,11 +31,13 @@ typedef struct sl_cli {
     const char *output;  /* -o, or NULL */
     const char *scene_arg;
     bool stats;
+    bool error_stats;    /* --error: --stats also prints the error figures (reference.h) */
     bool help;
     bool version;
     bool no_hud;
     int draw;            /* an sl_draw_path, or -1 for the default */
     int frames;          /* --frames: frames to render, >= 1 */
+    const char *export_c; /* shading-render --export-c FILE.c: the state as a C program, or NULL */
     int bench_frames;    /* shading-lab --bench-frames: draw N frames, print fps, exit; 0 off */
     bool trace;          /* shading-lab --trace: a stdout line per key and per frame (tests) */
 } sl_cli;

@@ -15,13 +15,19 @@
 
 #include "shading/scene.h"
 
-/* Slide 68's three modes. */
+/* Slide 68's three modes, then the two views of issue 5 (reference.h). */
 typedef enum sl_mode {
     SL_MODE_FLAT = 0,     /* the 20 faces, face normals, GL_FLAT */
     SL_MODE_INTERPOLATE,  /* the 20 faces, sphere normals, GL_SMOOTH (Gouraud) */
     SL_MODE_SUBDIVIDE,    /* bisected depth times onto the sphere, GL_SMOOTH */
+    SL_MODE_REFERENCE,    /* the exact sphere lit per pixel (Phong, slide 48) */
+    SL_MODE_ERROR,        /* |compared mode - reference| as a heat map */
     SL_MODE_COUNT
 } sl_mode;
+
+/* True for the modes that draw the icosahedron (flat, interpolate,
+ * subdivide): the ones the error view can compare. */
+bool sl_mode_is_geometry(sl_mode m);
 
 const char *sl_mode_name(sl_mode m);
 /* false for an unknown name. */
@@ -47,6 +53,9 @@ typedef struct sl_lab {
     bool hud;        /* the window's overlay: not part of the image */
     bool help;
     bool compare;    /* side-by-side viewports of every mode */
+    sl_mode compared; /* the geometry mode the error view measures: the one
+                         the user left to enter reference or error mode;
+                         subdivide to start with */
     sl_scene scene;  /* lights and material: keys may change them */
     sl_scene start_scene; /* what r returns to (the --scene given) */
 } sl_lab;
