@@ -2,7 +2,7 @@
 # tests, the key flood, valgrind, golden determinism runs and the EGL
 # headless backend.  See docs/reliability.md.
 
-set(SL_FUZZ_TARGETS keys cli png)
+set(SL_FUZZ_TARGETS keys cli png scene)
 
 # --- libFuzzer targets: only in a clang build made by scripts/fuzz.sh,
 # which puts -fsanitize=fuzzer-no-link,address,undefined into CMAKE_C_FLAGS
@@ -59,4 +59,9 @@ if(SHADING_BUILD_TESTS)
     set_tests_properties(badinput.${_bi_name} PROPERTIES LABELS "badinput" TIMEOUT 60
                          SKIP_RETURN_CODE 77)
   endforeach()
+endif()
+
+if(SHADING_BUILD_TESTS)
+  # --- Floods: 10 000 random keys through the handler and a mesh cache. ---
+  sl_add_cmocka_test(flood ${CMAKE_SOURCE_DIR}/tests/test_flood.c LIBS shading_core)
 endif()
