@@ -15,6 +15,7 @@
 #include "shading/headless.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
+#include "shading/reference.h"
 #include "shading/render.h"
 
 static int cmp_double(const void *a, const void *b)
@@ -137,6 +138,27 @@ int main(int argc, char **argv)
         printf("renderer=%s\n", sl_gl_renderer());
         printf("gl_version=%s\n", sl_gl_version());
     }
+    if (cli.error_stats) {
+        /* Issue 5: the image (for error mode, the compared mode's image)
+         * against the per-pixel reference, in 8-bit levels. */
+        sl_error_figures ef;
+        if (!sl_render_error_figures(r, &frame, cli.width, cli.height, &ef, err, sizeof err)) {
+            fprintf(stderr, "shading-render: %s\n", err);
+            status = 1;
+            goto done;
+        }
+        sl_mode of = cli.lab.mode == SL_MODE_ERROR ? cli.lab.compared : cli.lab.mode;
+        printf("error_of=%s\n", sl_mode_name(of));
+        printf("rmse=%.4f\n", ef.rmse);
+        printf("max=%d\n", ef.max);
+        printf("psnr=%.2f\n", ef.psnr);
+        printf("interior_rmse=%.4f\n", ef.interior_rmse);
+        printf("interior_max=%d\n", ef.interior_max);
+        printf("interior_px=%ld\n", ef.interior_px);
+        printf("silhouette_px=%ld\n", ef.silhouette_px);
+        printf("covered_px=%ld\n", ef.covered_px);
+    }
+
 
 done:
     /* --- De-init --- */

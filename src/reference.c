@@ -462,7 +462,7 @@ bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *re
         double level = (double)(h - 1 - y) / (h > 1 ? h - 1 : 1) * SL_HEAT_SCALE_LEVELS;
         int li = (int)floor(level + 0.5);
         int prev = (int)floor((double)(h - y) / (h > 1 ? h - 1 : 1) * SL_HEAT_SCALE_LEVELS + 0.5);
-        bool tick = y > 0 && li / 16 != prev / 16;
+        bool tick = y > 0 && li / 32 != prev / 32;
         for (int x = w - bar; x < w; x++) {
             uint8_t *px = out->pixels + 3 * ((size_t)y * (size_t)w + (size_t)x);
             if (tick && x < w - bar / 2) {

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "shading/mesh.h"
+#include "shading/reference.h"
 #include "shading/vec.h"
 
 static const char *const draw_names[SL_DRAW_COUNT] = {"immediate", "dlist", "arrays", "vbo"};
@@ -100,9 +101,14 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path)
     f.rot_x = lab->rot_x;
     f.rot_y = lab->rot_y;
     f.line = lab->line;
+    f.path = path;
+    if (mode == SL_MODE_REFERENCE || mode == SL_MODE_ERROR) {
+        /* The error view draws the compared mode's geometry first. */
+        f.view = mode == SL_MODE_REFERENCE ? SL_VIEW_REFERENCE : SL_VIEW_ERROR;
+        mode = sl_mode_is_geometry(lab->compared) ? lab->compared : SL_MODE_SUBDIVIDE;
+    }
     f.faceted = mode == SL_MODE_FLAT;
     f.depth = mode == SL_MODE_SUBDIVIDE ? lab->depth : 0;
-    f.path = path;
     return f;
 }
 
@@ -517,9 +523,110 @@ static void draw_gizmo(const sl_scene *s)
     }
 }
 
+/* --- issue 5: the reference and error views ---------------------------
+ * Their pixels come from reference.c (no GL); GL only reads the geometry
+ * back and draws the result with glDrawPixels, so the views stay in the
+ * legacy pipeline.  A teaching view, not a hot path: the reference costs
+ * one lighting evaluation per pixel on the CPU. */
+
+/* Colour and coverage (depth < 1: something was drawn) of a viewport,
+ * top row first as image.h wants. */
+static bool read_viewport(int x, int y, int w, int h, sl_image *img, uint8_t *cov, char *err,
+                          size_t errlen)
+{
+    if (!sl_image_alloc(img, w, h, err, errlen))
+        return false;
+    float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
+    if (!depth) {
+        sl_image_free(img);
+        snprintf(err, errlen, "out of memory reading a %dx%d viewport", w, h);
+        return false;
+    }
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, img->pixels);
+    glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    sl_image_flip_rows(img);
+    for (int row = 0; row < h; row++)
+        for (int col = 0; col < w; col++)
+            cov[(size_t)row * w + col] = depth[(size_t)(h - 1 - row) * w + col] < 1.0f;
+    free(depth);
+    return true;
+}
+
+static void draw_image(sl_image *img, int x, int y)
+{
+    sl_image_flip_rows(img); /* GL's rows run bottom-up */
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelZoom(1.0f, 1.0f);
+    glWindowPos2i(x, y);
+    glDrawPixels(img->width, img->height, GL_RGB, GL_UNSIGNED_BYTE, img->pixels);
+}
+
+/* The reference (and, for the error view, the geometry read back and the
+ * heat map) for a frame in a viewport. */
+static bool render_pixels(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                          char *err, size_t errlen)
+{
+    sl_image ref = {0}, got = {0}, heat = {0};
+    size_t n = (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
+    uint8_t *cov = malloc(2 * n);
+    bool ok = cov != NULL;
+    if (!ok)
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+    if (ok && f->view == SL_VIEW_ERROR) {
+        sl_frame g = *f;
+        g.view = SL_VIEW_GEOMETRY;
+        ok = sl_render(r, &g, x, y, w, h, err, errlen) &&
+             read_viewport(x, y, w, h, &got, cov + n, err, errlen);
+    }
+    ok = ok && sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen);
+    if (ok && f->view == SL_VIEW_ERROR)
+        ok = sl_heat_map(&got, cov + n, &ref, cov, &heat, err, errlen);
+    if (ok) {
+        begin_frame(f, x, y, w, h);
+        draw_image(f->view == SL_VIEW_ERROR ? &heat : &ref, x, y);
+    }
+    sl_image_free(&ref);
+    sl_image_free(&got);
+    sl_image_free(&heat);
+    free(cov);
+    return ok;
+}
+
+bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
+                             sl_error_figures *out, char *err, size_t errlen)
+{
+    sl_image ref = {0}, got = {0};
+    size_t n = (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
+    uint8_t *cov = malloc(2 * n);
+    if (!cov) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        return false;
+    }
+    bool ok = sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen);
+    if (ok && f->view == SL_VIEW_REFERENCE) {
+        ok = sl_error_measure(&ref, cov, &ref, cov, out, err, errlen);
+    } else if (ok) {
+        sl_frame g = *f;
+        g.view = SL_VIEW_GEOMETRY;
+        ok = sl_render(r, &g, 0, 0, w, h, err, errlen) &&
+             read_viewport(0, 0, w, h, &got, cov + n, err, errlen) &&
+             sl_error_measure(&got, cov + n, &ref, cov, out, err, errlen);
+    }
+    sl_image_free(&ref);
+    sl_image_free(&got);
+    free(cov);
+    return ok;
+}
+
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen)
 {
+    if (f->view != SL_VIEW_GEOMETRY)
+        return render_pixels(r, f, x, y, w, h, err, errlen);
     begin_frame(f, x, y, w, h);
     bool ok = true;
     if (f->scene->object == SL_OBJECT_FAN)

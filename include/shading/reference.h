@@ -122,14 +122,14 @@ bool sl_error_measure(const sl_image *img, const uint8_t *img_cov, const sl_imag
  * A fixed scale, so the same colour means the same error in every mode
  * side by side.  Pixels whose coverage differs are drawn in cyan
  * (coverage error, not shading error). */
-#define SL_HEAT_SCALE_LEVELS 64
+#define SL_HEAT_SCALE_LEVELS 128
 void sl_heat_color(int levels, uint8_t rgb[3]);
 extern const uint8_t sl_heat_coverage_rgb[3];
 
 /* Writes the heat map of img against ref into out (allocated here, same
  * size), with the colour-scale bar along the right edge: SL_HEAT_BAR_PX
  * wide, 0 at the bottom to SL_HEAT_SCALE_LEVELS at the top, a white tick
- * every 16 levels.  Masks as for sl_error_measure. */
+ * every 32 levels.  Masks as for sl_error_measure. */
 #define SL_HEAT_BAR_PX 12
 bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
                  const uint8_t *ref_cov, sl_image *out, char *err, size_t errlen);

@@ -32,6 +32,15 @@ typedef enum sl_draw_path {
 const char *sl_draw_name(sl_draw_path p);
 bool sl_draw_parse(const char *name, sl_draw_path *out);
 
+/* What a frame draws: the icosahedron (the three modes of slide 68), or
+ * one of issue 5's views computed per pixel by reference.h and drawn with
+ * glDrawPixels (legacy pipeline throughout). */
+typedef enum sl_frame_view {
+    SL_VIEW_GEOMETRY = 0, /* the mesh: faceted and depth below */
+    SL_VIEW_REFERENCE,    /* the exact sphere lit per pixel (Phong) */
+    SL_VIEW_ERROR,        /* heat map of |geometry (faceted, depth) - reference| */
+} sl_frame_view;
+
 /* What one viewport shows: the lab's state reduced to what GL needs. */
 typedef struct sl_frame {
     const sl_scene *scene;
@@ -40,6 +49,7 @@ typedef struct sl_frame {
     bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH */
     int depth;           /* subdivision depth of the geometry */
     sl_draw_path path;
+    sl_frame_view view;  /* zero (geometry) unless sl_frame_for says otherwise */
     bool cull_back;      /* glEnable(GL_CULL_FACE) for back faces: no pixel of the
                             closed sphere changes in fill mode (shading-bench
                             measures the saving); off unless asked for */
@@ -80,6 +90,16 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
 bool sl_render_mesh(sl_renderer *r, const sl_frame *f, const sl_mesh *m, int x, int y, int w,
                     int h, char *err, size_t errlen);
 void sl_render_forget_mesh(sl_renderer *r);
+
+/* Issue 5's error figures (reference.h) of what the frame shows against
+ * the reference, for a w x h image: the geometry frame is drawn at (0,0)
+ * of the current drawable and read back (colour, and coverage from the
+ * depth buffer); an error frame measures the geometry it compares, a
+ * reference frame measures itself (all zero).  Leaves that image in the
+ * drawable.  False with a reason (no memory, no sphere). */
+struct sl_error_figures;
+bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
+                             struct sl_error_figures *out, char *err, size_t errlen);
 
 /* The contract's projection for a w x h viewport, as glOrtho's six
  * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */
