@@ -3,7 +3,10 @@
 target_sources(shading_core PRIVATE ${CMAKE_SOURCE_DIR}/src/reference.c)
 
 if(SHADING_BUILD_TESTS)
-  sl_add_cmocka_test(reference ${CMAKE_SOURCE_DIR}/tests/test_reference.c LIBS shading_core)
+  # The reference against a plain implementation; shading-render --error
+  # against an independent measurement of the PNG it writes.
+  sl_add_cmocka_test(reference ${CMAKE_SOURCE_DIR}/tests/test_reference.c LIBS shading_core
+    ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
   # Mesa's own vertex colours against the reference: needs an OSMesa context.
   sl_add_cmocka_test(mesa_vertex ${CMAKE_SOURCE_DIR}/tests/test_mesa_vertex.c
     LIBS shading_render shading_headless)

@@ -331,6 +331,48 @@ static void make_pair(sl_image *a, sl_image *b, uint8_t *ca, uint8_t *cb, int w,
         }
 }
 
+/* The figures of reference.h's definitions, computed plainly. */
+typedef struct simple_figures {
+    double rmse, psnr, interior_rmse;
+    int max, interior_max;
+    long interior_px, silhouette_px;
+} simple_figures;
+
+static simple_figures simple_measure(const sl_image *a, const uint8_t *ca, const sl_image *b,
+                                     const uint8_t *cb)
+{
+    const int w = a->width, h = a->height;
+    double sum = 0, isum = 0;
+    simple_figures f = {0};
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t at = (size_t)y * w + x;
+            f.silhouette_px += (ca[at] != 0) != (cb[at] != 0);
+            bool in = true;
+            for (int dy = -2; dy <= 2; dy++)
+                for (int dx = -2; dx <= 2; dx++) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= w || yy >= h ||
+                        !ca[(size_t)yy * w + xx] || !cb[(size_t)yy * w + xx])
+                        in = false;
+                }
+            f.interior_px += in;
+            for (int k = 0; k < 3; k++) {
+                int d = abs(a->pixels[3 * at + k] - b->pixels[3 * at + k]);
+                sum += d * d;
+                f.max = d > f.max ? d : f.max;
+                if (in) {
+                    isum += d * d;
+                    f.interior_max = d > f.interior_max ? d : f.interior_max;
+                }
+            }
+        }
+    f.rmse = sqrt(sum / (3.0 * w * h));
+    f.psnr = 20.0 * log10(255.0 / f.rmse);
+    f.interior_rmse = f.interior_px ? sqrt(isum / (3.0 * f.interior_px)) : 0.0;
+    return f;
+}
+
 static void error_figures_match_simple_loop(void **state)
 {
     (void)state;
@@ -341,44 +383,107 @@ static void error_figures_match_simple_loop(void **state)
     sl_error_figures f;
     char err[128];
     assert_true(sl_error_measure(&a, ca, &b, cb, &f, err, sizeof err));
-    /* The same figures, by the definitions in reference.h, plainly. */
-    double sum = 0, isum = 0;
-    int mx = 0, imx = 0;
-    long sil = 0, inner = 0;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            size_t at = (size_t)y * w + x;
-            sil += ca[at] != cb[at];
-            bool in = true;
-            for (int dy = -2; dy <= 2; dy++)
-                for (int dx = -2; dx <= 2; dx++) {
-                    int xx = x + dx, yy = y + dy;
-                    if (xx < 0 || yy < 0 || xx >= w || yy >= h ||
-                        !ca[(size_t)yy * w + xx] || !cb[(size_t)yy * w + xx])
-                        in = false;
-                }
-            inner += in;
-            for (int k = 0; k < 3; k++) {
-                int d = abs(a.pixels[3 * at + k] - b.pixels[3 * at + k]);
-                sum += d * d;
-                mx = d > mx ? d : mx;
-                if (in) {
-                    isum += d * d;
-                    imx = d > imx ? d : imx;
-                }
-            }
-        }
-    double rmse = sqrt(sum / (3.0 * w * h));
-    assert_true(fabs(f.rmse - rmse) < 1e-12);
-    assert_int_equal(f.max, mx);
-    assert_true(fabs(f.psnr - 20.0 * log10(255.0 / rmse)) < 1e-9);
-    assert_true(fabs(f.interior_rmse - sqrt(isum / (3.0 * inner))) < 1e-12);
-    assert_int_equal(f.interior_max, imx);
-    assert_int_equal(f.interior_px, inner);
-    assert_int_equal(f.silhouette_px, sil);
-    assert_true(sil > 0 && inner > 0 && imx <= 3 && mx > 3);
+    simple_figures g = simple_measure(&a, ca, &b, cb);
+    assert_true(fabs(f.rmse - g.rmse) < 1e-12);
+    assert_int_equal(f.max, g.max);
+    assert_true(fabs(f.psnr - g.psnr) < 1e-9);
+    assert_true(fabs(f.interior_rmse - g.interior_rmse) < 1e-12);
+    assert_int_equal(f.interior_max, g.interior_max);
+    assert_int_equal(f.interior_px, g.interior_px);
+    assert_int_equal(f.silhouette_px, g.silhouette_px);
+    assert_true(g.silhouette_px > 0 && g.interior_px > 0 && g.interior_max <= 3 && g.max > 3);
     sl_image_free(&a);
     sl_image_free(&b);
+}
+
+/* shading-render --stats --error against an independent measurement of
+ * the PNG it wrote: the plain evaluation above as the reference (rounded
+ * to 8 bits), the image's coverage taken from its pixels (the scenes used
+ * light every covered pixel above black through the global ambient), and
+ * the figures by simple_measure. */
+static double stat_value(const char *text, const char *key)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\n%s=", key);
+    const char *p = strstr(text, pat);
+    assert_non_null(p);
+    return strtod(p + strlen(pat), NULL);
+}
+
+static void cli_error_figures_match_independent(const char *scene, const char *mode_args)
+{
+    const char *exe = getenv("SL_RENDER");
+    assert_non_null(exe);
+    char png[256], cmd[1024], text[8192] = "\n";
+    snprintf(png, sizeof png, "%s/reference-cli-%d.png", SL_BINARY_DIR, (int)strlen(mode_args));
+    snprintf(cmd, sizeof cmd, "'%s' --scene %s %s --rotate 20,30 --size 200x160 --stats --error -o '%s'",
+             exe, scene, mode_args, png);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    size_t n = fread(text + 1, 1, sizeof text - 2, p);
+    text[n + 1] = '\0';
+    assert_int_equal(pclose(p), 0);
+
+    sl_image img, ref;
+    char err[256];
+    assert_true(sl_png_read(png, &img, err, sizeof err));
+    const int w = img.width, h = img.height;
+    assert_true(sl_image_alloc(&ref, w, h, err, sizeof err));
+    uint8_t *ci = calloc((size_t)w * h, 1), *cr = calloc((size_t)w * h, 1);
+    assert_true(ci && cr);
+    sl_scene s;
+    assert_true(sl_scene_preset(scene, &s));
+    double half_w = 1.5 * w / h, half_h = 1.5;
+    for (int row = 0; row < h; row++)
+        for (int col = 0; col < w; col++) {
+            size_t at = (size_t)row * w + col;
+            const uint8_t *px = img.pixels + 3 * at;
+            ci[at] = px[0] || px[1] || px[2];
+            double x = -half_w + 2.0 * half_w * (col + 0.5) / w;
+            double y = half_h - 2.0 * half_h * (row + 0.5) / h;
+            if (x * x + y * y >= 1.0)
+                continue;
+            cr[at] = 1;
+            double q[3] = {x, y, sqrt(1.0 - x * x - y * y)}, c[3];
+            plain_color(&s, q, c);
+            for (int k = 0; k < 3; k++)
+                ref.pixels[3 * at + k] = (uint8_t)floor(255.0 * c[k] + 0.5);
+        }
+    simple_figures g = simple_measure(&img, ci, &ref, cr);
+    printf("%s %s: rmse %.4f (printed %.4f) max %d interior %.4f/%d silhouette %ld\n", scene,
+           mode_args, g.rmse, stat_value(text, "rmse"), g.max, g.interior_rmse, g.interior_max,
+           g.silhouette_px);
+    /* Printed with 4 decimals; the plain reference may round a tie the
+     * other way at a pixel or two. */
+    assert_true(fabs(stat_value(text, "rmse") - g.rmse) < 0.01);
+    assert_true(fabs(stat_value(text, "max") - g.max) <= 1);
+    assert_true(fabs(stat_value(text, "psnr") - g.psnr) < 0.01);
+    assert_true(fabs(stat_value(text, "interior_rmse") - g.interior_rmse) < 0.01);
+    assert_true(fabs(stat_value(text, "interior_max") - g.interior_max) <= 1);
+    assert_true(fabs(stat_value(text, "silhouette_px") - g.silhouette_px) <= 2);
+    free(ci);
+    free(cr);
+    sl_image_free(&img);
+    sl_image_free(&ref);
+    remove(png);
+}
+
+static void cli_error_flat(void **state)
+{
+    (void)state;
+    cli_error_figures_match_independent("lecture", "--mode flat");
+}
+
+static void cli_error_interpolate_highlight(void **state)
+{
+    (void)state;
+    cli_error_figures_match_independent("highlight", "--mode interpolate");
+}
+
+static void cli_error_subdivide(void **state)
+{
+    (void)state;
+    cli_error_figures_match_independent("highlight", "--mode subdivide --depth 3");
 }
 
 static void error_identical_and_mismatched(void **state)
@@ -468,6 +573,9 @@ static const struct CMUnitTest reference_tests[] = {
     cmocka_unit_test(fan_scene_has_no_reference),
     cmocka_unit_test(error_figures_match_simple_loop),
     cmocka_unit_test(error_identical_and_mismatched),
+    cmocka_unit_test(cli_error_flat),
+    cmocka_unit_test(cli_error_interpolate_highlight),
+    cmocka_unit_test(cli_error_subdivide),
     cmocka_unit_test(heat_scale_is_monotonic),
     cmocka_unit_test(heat_map_marks_coverage_and_bar),
 };
