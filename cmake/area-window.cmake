@@ -25,7 +25,7 @@ if(SHADING_BUILD_TESTS)
   # shading-render's image of the same key sequence.
   set(SL_WINDOW_CASES
     keys-default keys-modes keys-depth keys-arrows keys-polygon keys-reset
-    flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help)
+    flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help valgrind)
   foreach(case ${SL_WINDOW_CASES})
     add_test(NAME window.${case}
       COMMAND ${CMAKE_SOURCE_DIR}/tests/window/window_test.sh ${case}
@@ -33,4 +33,5 @@ if(SHADING_BUILD_TESTS)
               ${CMAKE_BINARY_DIR}/window-out)
     set_tests_properties(window.${case} PROPERTIES LABELS window TIMEOUT 180)
   endforeach()
+  set_tests_properties(window.valgrind PROPERTIES LABELS "window;valgrind" TIMEOUT 400)
 endif()

@@ -64,7 +64,7 @@ keys_handled() { grep -c '^key ' "$tmp/lab.out" 2>/dev/null || true; }
 # the last of them (the trace line comes after glutSwapBuffers + glFinish).
 wait_drawn() {
   local want=$1 i
-  for i in $(seq 300); do
+  for i in $(seq $((START_WAIT * 20))); do
     if [ "$(keys_handled)" -ge "$want" ] &&
        grep '^frame ' "$tmp/lab.out" | tail -n 1 | grep -q "keys=$want "; then
       return 0
@@ -72,24 +72,26 @@ wait_drawn() {
     kill -0 "$lpid" 2>/dev/null || fail "shading-lab exited while waiting for key $want"
     sleep 0.05
   done
-  fail "no frame drawn after $want keys within 15 s"
+  fail "no frame drawn after $want keys within $START_WAIT s"
 }
 
 # Starts the lab with state flags "$@" (kept in LAB_ARGS: shading-render
 # gets the same ones), waits for its first frame and finds its window.
 NOHUD=--no-hud
+START_WAIT=15 # seconds to the first frame
+WRAP=()       # a command to run the lab under (valgrind)
 start_lab() {
   LAB_ARGS=("$@")
-  (cd "$tmp/cwd" && exec "$lab" $NOHUD --trace --size "$SIZE" "$@") \
+  (cd "$tmp/cwd" && exec ${WRAP[@]+"${WRAP[@]}"} "$lab" $NOHUD --trace --size "$SIZE" "$@") \
     >"$tmp/lab.out" 2>"$tmp/lab.err" &
   lpid=$!
   local i
-  for i in $(seq 300); do
+  for i in $(seq $((START_WAIT * 20))); do
     [ "$(frames)" -ge 1 ] && break
     kill -0 "$lpid" 2>/dev/null || fail "shading-lab exited at start"
     sleep 0.05
   done
-  [ "$(frames)" -ge 1 ] || fail "shading-lab drew no frame within 15 s"
+  [ "$(frames)" -ge 1 ] || fail "shading-lab drew no frame within $START_WAIT s"
   wid=$(xdotool search --pid "$lpid" --name '^shading-lab' | head -n 1)
   [ -n "$wid" ] || fail "no shading-lab window found"
   # freeglut asks for (-1,-1) when no position is given; with no window
@@ -146,11 +148,11 @@ expect_render() { # NAME KEY-NAMES...
 
 wait_exit() { # expected status
   local i st
-  for i in $(seq 200); do
+  for i in $(seq $((START_WAIT * 20))); do
     kill -0 "$lpid" 2>/dev/null || break
     sleep 0.05
   done
-  kill -0 "$lpid" 2>/dev/null && fail "shading-lab still running 10 s after the quit key"
+  kill -0 "$lpid" 2>/dev/null && fail "shading-lab still running $START_WAIT s after the quit key"
   wait "$lpid"
   st=$?
   lpid=""
@@ -263,6 +265,22 @@ case $case_name in
     type_keys h
     capture nohelp
     "$wincmp" differ "$tmp/nohelp.png" "$tmp/help.png" >/dev/null || fail "a second h leaves the help on"
+    ;;
+  valgrind)
+    # Start, draw both views, save, quit: nothing definitely lost and no
+    # memory error in our code (tests/valgrind.supp: the driver's own, each
+    # entry explained).  Slow: llvmpipe runs on valgrind's CPU.
+    command -v valgrind >/dev/null || fail "valgrind is not installed"
+    START_WAIT=150
+    # --keep-debuginfo: the driver is unloaded at exit; without it its frames
+    # have no object name and the suppressions could not name the driver.
+    WRAP=(valgrind --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite --keep-debuginfo=yes
+          --suppressions="$(dirname "$0")/../valgrind.supp" --num-callers=40)
+    SIZE=160x120
+    start_lab --mode subdivide --depth 3
+    type_keys c s
+    xdotool key q
+    wait_exit 0
     ;;
   *) fail "unknown case '$case_name'" ;;
 esac
