@@ -66,7 +66,7 @@ static void set_title(const lab_app *a)
         snprintf(title, sizeof title, "shading-lab: %s, depth %d", sl_mode_name(a->lab.mode),
                  a->lab.depth);
     else
-        snprintf(title, sizeof title, "shading-lab: %s (depth %d for subdivide)",
+        snprintf(title, sizeof title, "shading-lab: %s (subdivide depth %d)",
                  sl_mode_name(a->lab.mode), a->lab.depth);
     glutSetWindowTitle(title);
 }

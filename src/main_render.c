@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "shading/cli.h"
+#include "shading/glcalls.h"
 #include "shading/compare.h"
 #include "shading/headless.h"
 #include "shading/image.h"
@@ -42,9 +43,26 @@ int main(int argc, char **argv)
         printf("shading-render %s\n", SHADING_VERSION);
         return 0;
     }
-    if (!cli.output && !cli.stats) {
-        fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png or --stats (see --help)\n");
+    if (!cli.output && !cli.stats && !cli.export_c) {
+        fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png, --stats or --export-c "
+                        "FILE.c (see --help)\n");
         return 2;
+    }
+    /* --export-c needs no context: the program is text (export_c.c),
+     * drawn the way the immediate path draws. */
+    if (cli.export_c) {
+        char origin[400];
+        size_t n = 0;
+        origin[0] = '\0';
+        for (int i = 0; i < argc && n < sizeof origin; i++)
+            n += (size_t)snprintf(origin + n, sizeof origin - n, "%s%s", i ? " " : "", argv[i]);
+        sl_frame ef = sl_frame_for(&cli.lab, cli.lab.mode, SL_DRAW_IMMEDIATE);
+        if (!sl_export_c_write(cli.export_c, &ef, cli.width, cli.height, origin, err, sizeof err)) {
+            fprintf(stderr, "shading-render: %s\n", err);
+            return 1;
+        }
+        if (!cli.output && !cli.stats)
+            return 0;
     }
 
     sl_headless *ctx = sl_headless_create(cli.width, cli.height, err, sizeof err);
