@@ -249,8 +249,24 @@ static const char *const mains =
     "}\n"
     "#endif\n";
 
-char *sl_export_c(const sl_frame *f, int w, int h, const char *origin)
+/* Text for inside a C comment: no comment end, no control bytes. */
+static void comment_safe(char *dst, size_t size, const char *src)
 {
+    size_t n = 0;
+    for (; src && *src && n + 1 < size; src++) {
+        unsigned char c = (unsigned char)*src;
+        bool bad = c < 0x20 || c == 0x7f || (c == '/' && n && dst[n - 1] == '*');
+        dst[n] = bad ? '?' : (char)c;
+        n++;
+    }
+    dst[n] = '\0';
+}
+
+char *sl_export_c(const sl_frame *f, int w, int h, const char *origin_raw)
+{
+    char origin[400], name[SL_SCENE_NAME_MAX];
+    comment_safe(origin, sizeof origin, origin_raw);
+    comment_safe(name, sizeof name, f->scene->name);
     const sl_scene *s = f->scene;
     const bool fan = s->object == SL_OBJECT_FAN;
     sl_text_buf b = {0};
@@ -264,7 +280,7 @@ char *sl_export_c(const sl_frame *f, int w, int h, const char *origin)
                        " *   headless: cc -Wall -DSHADING_EXPORT_HEADLESS THIS.c -lOSMesa -lm\n"
                        " *             ./a.out out.ppm\n"
                        " */\n",
-                       SHADING_VERSION, origin ? origin : "", s->name,
+                       SHADING_VERSION, origin, name,
                        fan ? "the fan of slides 33-38"
                            : f->faceted ? "flat (face normals)"
                                         : f->depth ? "subdivided, sphere normals"

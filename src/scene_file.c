@@ -215,14 +215,14 @@ static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *o
         double v = strtod(s, &end);
         size_t toklen = strcspn(s, " \t,");
         if (end == s || (size_t)(end - s) != toklen) {
-            sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not a number: expected %d numbers (%s)",
-                    sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n, what);
+            sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not a number: expected %d number%s (%s)",
+                    sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n, n == 1 ? "" : "s", what);
             return false;
         }
         if (!isfinite(v) || fabs(v) > 3.4e38) {
             sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not finite (NaN or infinity): expected %d "
-                    "finite numbers (%s)", sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n,
-                    what);
+                    "finite number%s (%s)", sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n,
+                    n == 1 ? "" : "s", what);
             return false;
         }
         if (count < n)
