@@ -27,7 +27,26 @@ find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED)            # headers (and libGL for the window front end)
 pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Headless backend (include/shading/headless.h): OSMesa, or EGL's
+# surfaceless platform where OSMesa is gone (Mesa >= 25.1).  Empty picks
+# osmesa when it is installed, else egl.  See docs/reliability.md.
+set(SHADING_HEADLESS "" CACHE STRING "Headless GL backend: osmesa or egl (empty: osmesa if found, else egl)")
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL IMPORTED_TARGET egl opengl)
+if(NOT SHADING_HEADLESS)
+  set(SHADING_HEADLESS egl)
+  if(OSMESA_FOUND)
+    set(SHADING_HEADLESS osmesa)
+  endif()
+endif()
+if(NOT SHADING_HEADLESS MATCHES "^(osmesa|egl)$")
+  message(FATAL_ERROR "SHADING_HEADLESS='${SHADING_HEADLESS}': expected osmesa or egl")
+elseif(SHADING_HEADLESS STREQUAL "osmesa" AND NOT OSMESA_FOUND)
+  message(FATAL_ERROR "SHADING_HEADLESS=osmesa but osmesa.pc is missing: install libosmesa6-dev or use -DSHADING_HEADLESS=egl")
+elseif(SHADING_HEADLESS STREQUAL "egl" AND NOT EGL_FOUND)
+  message(FATAL_ERROR "SHADING_HEADLESS=egl but egl.pc/opengl.pc are missing: install libegl-dev and libegl-mesa0")
+endif()
+message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
 find_library(MATH_LIBRARY m)
 
 # --- the core: no window system and no GL calls (mesh, scene, lab, image) ---
@@ -51,10 +70,16 @@ add_library(shading_render STATIC src/render.c)
 target_include_directories(shading_render PUBLIC include ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_render PUBLIC shading_core)
 
-# --- headless context: OSMesa behind one small interface ---
-add_library(shading_headless STATIC src/headless_osmesa.c)
+# --- headless context: OSMesa or EGL behind one small interface ---
+if(SHADING_HEADLESS STREQUAL "osmesa")
+  add_library(shading_headless STATIC src/headless_osmesa.c)
+  target_link_libraries(shading_headless PUBLIC PkgConfig::OSMESA)
+else()
+  add_library(shading_headless STATIC src/headless_egl.c)
+  target_link_libraries(shading_headless PUBLIC PkgConfig::EGL)
+endif()
 target_include_directories(shading_headless PUBLIC include)
-target_link_libraries(shading_headless PUBLIC PkgConfig::OSMESA)
+target_link_libraries(shading_headless PUBLIC shading_core)
 
 add_executable(shading-render src/main_render.c)
 target_link_libraries(shading-render PRIVATE shading_render shading_headless)

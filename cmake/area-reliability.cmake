@@ -65,3 +65,64 @@ if(SHADING_BUILD_TESTS)
   # --- Floods: 10 000 random keys through the handler and a mesh cache. ---
   sl_add_cmocka_test(flood ${CMAKE_SOURCE_DIR}/tests/test_flood.c LIBS shading_core)
 endif()
+
+# --- The EGL backend beside OSMesa: shading-render-egl is the same
+# main_render.c linked with headless_egl.c, libEGL and glvnd's libOpenGL
+# (never with libOSMesa: DESIGN.md), and the golden cases run through it
+# too (label "egl").  When EGL is the primary backend, shading-render is
+# that build already. ---
+if(EGL_FOUND AND NOT SHADING_HEADLESS STREQUAL "egl")
+  add_library(shading_headless_egl STATIC ${CMAKE_SOURCE_DIR}/src/headless_egl.c)
+  target_include_directories(shading_headless_egl PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(shading_headless_egl PUBLIC shading_core PkgConfig::EGL)
+  add_executable(shading-render-egl ${CMAKE_SOURCE_DIR}/src/main_render.c)
+  target_link_libraries(shading-render-egl PRIVATE shading_render shading_headless_egl)
+  set(SL_EGL_RENDER shading-render-egl)
+elseif(SHADING_HEADLESS STREQUAL "egl")
+  set(SL_EGL_RENDER shading-render)
+endif()
+
+if(SHADING_BUILD_TESTS)
+  # --- Golden cases again: through the EGL backend (label "egl") and under
+  # four llvmpipe configurations (label "determinism").  The case table
+  # is read as tests/CMakeLists.txt reads it. ---
+  set(_gc_file ${CMAKE_SOURCE_DIR}/tests/golden_cases.txt)
+  file(STRINGS ${_gc_file} _gc_lines)
+  foreach(line ${_gc_lines})
+    if(line MATCHES "^[ \t]*#" OR line MATCHES "^[ \t]*$")
+      continue()
+    endif()
+    string(REGEX MATCH "^([^|]*)\\|(.*)$" _ "${line}")
+    string(STRIP "${CMAKE_MATCH_1}" _gc_head)
+    string(STRIP "${CMAKE_MATCH_2}" _gc_args)
+    separate_arguments(_gc_args UNIX_COMMAND "${_gc_args}")
+    set(_gc_expect)
+    if(_gc_head MATCHES "^!([^ >]+)[ ]*>[ ]*(.+)$")
+      set(_gc_name ${CMAKE_MATCH_1})
+      set(_gc_expect --expect-fail ${CMAKE_MATCH_2})
+    else()
+      set(_gc_name ${_gc_head})
+    endif()
+    if(SL_EGL_RENDER)
+      add_test(NAME golden-egl.${_gc_name}
+        COMMAND ${CMAKE_SOURCE_DIR}/tests/golden.sh $<TARGET_FILE:${SL_EGL_RENDER}>
+                $<TARGET_FILE:golden_check> ${CMAKE_SOURCE_DIR}/golden_images
+                ${CMAKE_BINARY_DIR}/golden-out-egl ${_gc_name} ${_gc_expect} -- ${_gc_args})
+      set_tests_properties(golden-egl.${_gc_name} PROPERTIES LABELS "egl")
+      # The FBO target (headless_egl.c says why it is not the default):
+      # within the tolerance, not exact.
+      add_test(NAME golden-egl-fbo.${_gc_name}
+        COMMAND ${CMAKE_SOURCE_DIR}/tests/golden.sh $<TARGET_FILE:${SL_EGL_RENDER}>
+                $<TARGET_FILE:golden_check> ${CMAKE_SOURCE_DIR}/golden_images
+                ${CMAKE_BINARY_DIR}/golden-out-egl-fbo ${_gc_name} ${_gc_expect} -- ${_gc_args})
+      set_tests_properties(golden-egl-fbo.${_gc_name} PROPERTIES LABELS "egl"
+                           ENVIRONMENT "SL_EGL_TARGET=fbo")
+    endif()
+    add_test(NAME golden-determinism.${_gc_name}
+      COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_determinism.sh ${CMAKE_SOURCE_DIR}/tests/golden.sh
+              $<TARGET_FILE:shading-render> $<TARGET_FILE:golden_check>
+              ${CMAKE_SOURCE_DIR}/golden_images ${CMAKE_BINARY_DIR}/golden-out-determinism
+              ${_gc_name} ${_gc_expect} -- ${_gc_args})
+    set_tests_properties(golden-determinism.${_gc_name} PROPERTIES LABELS "determinism")
+  endforeach()
+endif()

@@ -13,8 +13,21 @@ fi
 mkdir -p "$out_dir"
 actual="$out_dir/$name.png"
 rm -f "$actual"
-if ! "$render" "$@" -o "$actual"; then
+stats="$out_dir/$name.stats"
+if ! "$render" "$@" -o "$actual" --stats >"$stats"; then
   echo "FAIL $name: shading-render $* exited with $?"
   exit 1
+fi
+# Goldens hold one renderer's rounding: say so when this one is another
+# (golden_images/PROVENANCE.txt is written by scripts/update-goldens.sh).
+prov="$golden_dir/PROVENANCE.txt"
+if [ -f "$prov" ]; then
+  for key in backend renderer gl_version; do
+    want=$(sed -n "s/^$key=//p" "$prov") got=$(sed -n "s/^$key=//p" "$stats")
+    [ "$want" = "$got" ] ||
+      echo "WARNING $name: $key is '$got' here, the goldens were made with '$want' ($prov)"
+  done
+else
+  echo "WARNING $name: no $prov: the renderer the goldens were made with is unknown"
 fi
 exec "$check" "$actual" "$golden_dir/$golden.png" "$out_dir" "${expect[@]}"
