@@ -73,7 +73,9 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --mode M            %s (default flat)\n"
             "  --compared M        the mode error mode measures: flat, interpolate or\n"
             "                      subdivide (default: the mode left by keys 4/5/m, else subdivide)\n"
-            "  --depth D           subdivision depth 0-%d (default %d; + and - reach %d)\n"
+            "  --depth D           subdivision depth 0-%d (default %d; + and - reach %d), or\n"
+            "                      auto: the cheapest depth whose silhouette is within half a\n"
+            "                      pixel and shading within 1 level RMSE of the reference\n"
             "  --rotate X,Y        degrees about x, then about y (default 0,0)\n"
             "  --polygon P         fill or line (default fill)\n"
             "  --scene S           a preset (%s) or a scene file\n"
@@ -170,6 +172,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     out->frames = 1;
     out->scene_arg = "lecture";
     const char *keys = NULL;
+    bool depth_given = false;
     long v;
     char names[256];
 
@@ -196,10 +199,16 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             out->error_stats = true;
             out->stats = true;
         } else if (is_flag(a, "--depth")) {
-            if (!value_of(argc, argv, &i, "--depth", &val, err, errlen) ||
-                !sl_parse_int("--depth", val, 0, SL_MESH_MAX_DEPTH, &v, err, errlen))
+            if (!value_of(argc, argv, &i, "--depth", &val, err, errlen))
                 return false;
+            out->depth_auto = strcmp(val, "auto") == 0;
+            if (out->depth_auto)
+                continue; /* resolved below, once the size and scene are known */
+            if (!sl_parse_int("--depth", val, 0, SL_MESH_MAX_DEPTH, &v, err, errlen))
+                FAIL("--depth '%.40s' is not valid: expected an integer from 0 to %d, or auto", val,
+                     SL_MESH_MAX_DEPTH);
             out->lab.depth = (int)v;
+            depth_given = true;
             if (out->lab.depth > out->lab.max_depth)
                 out->lab.max_depth = out->lab.depth;
         } else if (is_flag(a, "--rotate")) {
@@ -278,6 +287,18 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     if (!sl_scene_validate(&scene, err, errlen))
         return false;
     sl_lab_set_scene(&out->lab, &scene);
+    if (out->depth_auto) {
+        sl_depth_choice dc;
+        sl_depth_auto(out->width, out->height, &scene, SL_MESH_MAX_DEPTH, &dc);
+        out->lab.depth = dc.depth;
+        if (dc.depth > out->lab.max_depth)
+            out->lab.max_depth = dc.depth;
+        snprintf(out->depth_reason, sizeof out->depth_reason, "%s", dc.reason);
+    } else {
+        snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: %s", out->lab.depth,
+                 depth_given ? "--depth" : "the default");
+    }
+    const int depth_before_keys = out->lab.depth;
 
     if (keys) {
         int *codes = malloc(SL_CLI_MAX_KEYS * sizeof *codes);
@@ -290,6 +311,11 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         free(codes);
         if (n < 0)
             return false;
+    }
+    if (out->lab.depth != depth_before_keys) {
+        size_t len = strlen(out->depth_reason);
+        snprintf(out->depth_reason + len, sizeof out->depth_reason - len, "; keys: d%d",
+                 out->lab.depth);
     }
     return true;
 }

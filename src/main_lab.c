@@ -50,6 +50,8 @@ typedef struct lab_app {
     int bench_total;
     double bench_t0;
     int status;            /* the exit status main returns */
+    bool depth_auto;       /* --depth auto: the HUD says which depth and why */
+    char depth_reason[SL_AUTO_REASON_MAX];
 } lab_app;
 
 static lab_app *app_of_window(void)
@@ -114,13 +116,15 @@ static void draw_hud(const lab_app *a)
     static const float grey[3] = {0.7f, 0.7f, 0.7f};
     const sl_lab *l = &a->lab;
     sl_frame f = sl_frame_for(l, l->mode, a->path);
-    char lines[7][160];
+    char lines[8][SL_AUTO_REASON_MAX];
     int n = 0;
     if (l->compare)
         snprintf(lines[n++], sizeof lines[0], "compare view  (c: back to %s)", sl_mode_name(l->mode));
     else
         snprintf(lines[n++], sizeof lines[0], "mode %s  depth %d", sl_mode_name(l->mode),
                  f.depth);
+    if (a->depth_auto) /* chosen for the start size (depth_auto.h) */
+        snprintf(lines[n++], sizeof lines[0], "%s", a->depth_reason);
     snprintf(lines[n++], sizeof lines[0], "%llu triangles  %llu vertices",
              (unsigned long long)sl_icosphere_triangles(f.depth),
              (unsigned long long)sl_icosphere_vertices(f.depth));
@@ -431,6 +435,8 @@ int main(int argc, char **argv)
     app.width = cli.width;
     app.height = cli.height;
     app.trace = cli.trace;
+    app.depth_auto = cli.depth_auto;
+    snprintf(app.depth_reason, sizeof app.depth_reason, "%s", cli.depth_reason);
     app.bench_left = app.bench_total = cli.bench_frames;
     app.renderer = sl_renderer_create();
     if (!app.renderer) {

@@ -135,6 +135,7 @@ int main(int argc, char **argv)
         uint64_t tris = sl_icosphere_triangles(frame.depth);
         printf("mode=%s\n", sl_mode_name(cli.lab.mode));
         printf("depth=%d\n", frame.depth);
+        printf("depth_reason=%s\n", cli.depth_reason);
         printf("triangles=%llu\n", (unsigned long long)tris);
         printf("vertices=%llu\n", (unsigned long long)sl_icosphere_vertices(frame.depth));
         printf("gl_vertices=%llu\n",

@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "shading/depth_auto.h"
 #include "shading/lab.h"
 #include "shading/scene.h"
 
@@ -40,6 +41,9 @@ typedef struct sl_cli {
     const char *export_c; /* shading-render --export-c FILE.c: the state as a C program, or NULL */
     int bench_frames;    /* shading-lab --bench-frames: draw N frames, print fps, exit; 0 off */
     bool trace;          /* shading-lab --trace: a stdout line per key and per frame (tests) */
+    bool depth_auto;     /* --depth auto: lab.depth is depth_auto.h's choice for the
+                            size and scene given, before --keys */
+    char depth_reason[SL_AUTO_REASON_MAX]; /* why lab.depth (--stats depth_reason=, the HUD) */
 } sl_cli;
 
 /* Parses argv.  True on success; false with err set for bad usage. */

@@ -1,0 +1,1201 @@
+/*
+ * shading_bench.c - shading-bench: speed against error (issue 6).
+ *
+ * For the icosphere and a UV sphere of matched triangle count, flat and
+ * Gouraud, depths 0-8, three image sizes and two scenes it measures the
+ * mesh (counts, build time, geometric error), the image against the
+ * per-pixel reference (averaged over SL_BENCH rotations) and the frame
+ * time (median of repeats, glFinish per frame); then the four draw paths
+ * against the slides' immediate-mode recursion, the work the lab leaves
+ * out on purpose, the mesh build against a memset, and --depth auto
+ * against the measured cheapest depth.  Progress goes to stderr, results
+ * to stdout and, with --out DIR, to DIR/speed-vs-error.{csv,md,png}.
+ *
+ * Run it with scripts/bench.sh (a full run takes about 15 minutes on two
+ * cores); --quick is a reduced run for checking, under a minute.
+ * Exit: 0 done, 1 runtime failure, 2 bad usage.
+ */
+#include <GL/gl.h>
+#include <errno.h>
+#include <malloc.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "bench_util.h"
+#include "shading/depth_auto.h"
+#include "shading/headless.h"
+#include "shading/mesh.h"
+#include "shading/mesh_cache.h"
+#include "shading/render.h"
+#include "shading/scene.h"
+#ifdef SL_BENCH_HAVE_REFERENCE
+#include "shading/reference.h"
+#endif
+
+#define MAX_DEPTH 8
+#define MAX_ROT 8
+#define N_SCENES 2
+
+static const char *const scene_names[N_SCENES] = {"lecture", "highlight"};
+
+typedef struct plan {
+    bool quick;
+    int sizes[3];
+    int n_sizes;
+    int max_depth;
+    int rotations;
+    int repeats;
+    double min_ms;    /* each repeat lasts at least this long */
+    int path_size;    /* where draw paths and the left-out work are timed */
+} plan;
+
+typedef struct row {
+    const char *method;   /* icosphere, uvsphere */
+    bool faceted;
+    int depth;            /* the icosphere depth (the UV sphere's matched one) */
+    int size;
+    const char *scene;
+    char path[24];        /* draw path, "+cull" when back faces were culled */
+    uint64_t triangles, vertices;
+    int slices, stacks;   /* UV sphere only */
+    double build_ms, frame_ms, tris_per_s;
+    double radial, normal_deg;
+    double rmse, interior_rmse, interior_max, silhouette_px, silhouette_dist;
+} row;
+
+typedef struct rows {
+    row *v;
+    size_t n, cap;
+} rows;
+
+typedef struct geometry {
+    double build_ms[2];   /* smooth, faceted (including its smooth source) */
+    sl_mesh_error err;
+    uint64_t vertices[2];
+    uint64_t triangles;
+    int slices, stacks;
+} geometry;
+
+/* What one timed or measured frame draws. */
+typedef struct drawable {
+    sl_renderer *r;
+    sl_frame f;
+    const sl_mesh *mesh; /* NULL: the renderer's own icosphere at f.depth */
+    int size;
+    sl_headless *ctx;
+} drawable;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+static void progress(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("bench: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+static bool push(rows *rs, const row *r)
+{
+    if (rs->n == rs->cap) {
+        size_t cap = rs->cap ? 2 * rs->cap : 256;
+        row *v = realloc(rs->v, cap * sizeof *v);
+        if (!v)
+            return false;
+        rs->v = v;
+        rs->cap = cap;
+    }
+    rs->v[rs->n++] = *r;
+    return true;
+}
+
+static bool draw_once(drawable *d, char *err, size_t errlen)
+{
+    bool ok = d->mesh ? sl_render_mesh(d->r, &d->f, d->mesh, 0, 0, d->size, d->size, err, errlen)
+                      : sl_render(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);
+    glFinish();
+    return ok;
+}
+
+/* Median over repeats of the mean frame time of a repeat that lasts at
+ * least min_ms, one warm-up frame first (it compiles lists and buffers). */
+static bool time_frames(drawable *d, const plan *p, double *out_ms, char *err, size_t errlen)
+{
+    double t[16];
+    int reps = p->repeats < 16 ? p->repeats : 16;
+    if (!draw_once(d, err, errlen))
+        return false;
+    for (int k = 0; k < reps; k++) {
+        double t0 = sl_now_ms(), t1;
+        long frames = 0;
+        do {
+            if (!draw_once(d, err, errlen))
+                return false;
+            frames++;
+            t1 = sl_now_ms();
+        } while (t1 - t0 < p->min_ms);
+        t[k] = (t1 - t0) / (double)frames;
+    }
+    *out_ms = sl_bench_median(t, reps);
+    return true;
+}
+
+static void rotation(int k, float *rx, float *ry)
+{
+    /* Irregular steps, so no rotation lines an edge up with the pixel grid
+     * more than another. */
+    *rx = (float)fmod(11.0 + 37.0 * k, 360.0);
+    *ry = (float)fmod(23.0 + 53.0 * k, 360.0);
+}
+
+/* --- references ------------------------------------------------------ */
+
+typedef struct refset {
+    int n;
+    sl_image img[MAX_ROT];
+    uint8_t *cov[MAX_ROT];
+} refset;
+
+static void refset_free(refset *rs)
+{
+    for (int k = 0; k < rs->n; k++) {
+        sl_image_free(&rs->img[k]);
+        free(rs->cov[k]);
+    }
+    memset(rs, 0, sizeof *rs);
+}
+
+static bool refset_make(refset *rs, const sl_scene *s, int size, int n, char *err, size_t errlen)
+{
+    memset(rs, 0, sizeof *rs);
+#ifdef SL_BENCH_HAVE_REFERENCE
+    for (int k = 0; k < n; k++) {
+        float rx, ry;
+        rotation(k, &rx, &ry);
+        rs->cov[k] = malloc((size_t)size * (size_t)size);
+        if (!rs->cov[k]) {
+            snprintf(err, errlen, "out of memory for a %dx%d reference", size, size);
+            return false;
+        }
+        rs->n = k + 1;
+        if (!sl_reference_image(s, rx, ry, size, size, &rs->img[k], rs->cov[k], err, errlen))
+            return false;
+    }
+#else
+    (void)s; (void)size; (void)n; (void)err; (void)errlen;
+#endif
+    return true;
+}
+
+/* Renders d at every rotation and measures it against the references:
+ * the image figures are their means over the rotations, the silhouette
+ * distance their largest (NaN without a reference module, except the
+ * silhouette distance, which needs only the exact outline). */
+static bool measure_images(drawable *d, const refset *refs, int n_rot, row *out, char *err,
+                           size_t errlen)
+{
+    size_t px = (size_t)d->size * (size_t)d->size;
+    uint8_t *cov = malloc(px);
+    if (!cov) {
+        snprintf(err, errlen, "out of memory for a coverage mask");
+        return false;
+    }
+    double sum[4] = {0, 0, 0, 0}, worst = 0.0;
+    const sl_frame keep = d->f;
+    bool ok = true;
+    for (int k = 0; k < n_rot && ok; k++) {
+        rotation(k, &d->f.rot_x, &d->f.rot_y);
+        sl_image img = {0};
+        ok = draw_once(d, err, errlen) &&
+             sl_bench_capture(d->ctx, d->size, d->size, &img, cov, err, errlen);
+        if (!ok)
+            break;
+        double dist = sl_bench_silhouette_dist(cov, d->size, d->size);
+        if (dist > worst)
+            worst = dist;
+#ifdef SL_BENCH_HAVE_REFERENCE
+        sl_error_figures fig;
+        if (k < refs->n) {
+            ok = sl_error_measure(&img, cov, &refs->img[k], refs->cov[k], &fig, err, errlen);
+            sum[0] += fig.rmse;
+            sum[1] += fig.interior_rmse;
+            sum[2] += fig.interior_max;
+            sum[3] += (double)fig.silhouette_px;
+        }
+#endif
+        sl_image_free(&img);
+    }
+    d->f = keep;
+    free(cov);
+    int n = refs->n < n_rot ? refs->n : n_rot;
+    out->rmse = n ? sum[0] / n : NAN;
+    out->interior_rmse = n ? sum[1] / n : NAN;
+    out->interior_max = n ? sum[2] / n : NAN;
+    out->silhouette_px = n ? sum[3] / n : NAN;
+    out->silhouette_dist = worst;
+    return ok;
+}
+
+/* --- geometry: counts, build time, geometric error --------------------- */
+
+static double time_build(const char *method, int depth, int slices, int stacks, bool faceted,
+                         char *err, size_t errlen)
+{
+    double t[3];
+    for (int k = 0; k < 3; k++) {
+        sl_mesh m, f;
+        double t0 = sl_now_ms();
+        bool ok = strcmp(method, "icosphere") == 0 ? sl_mesh_icosphere(depth, &m, err, errlen)
+                                                   : sl_mesh_uv_sphere(slices, stacks, &m, err,
+                                                                       errlen);
+        if (ok && faceted) {
+            ok = sl_mesh_faceted(&m, &f, err, errlen);
+            if (ok)
+                sl_mesh_free(&f);
+        }
+        t[k] = sl_now_ms() - t0;
+        if (!ok)
+            return -1.0;
+        sl_mesh_free(&m);
+    }
+    return sl_bench_median(t, 3);
+}
+
+static bool build_uv(int depth, bool faceted, sl_mesh *smooth, sl_mesh *flat, int *slices,
+                     int *stacks, char *err, size_t errlen)
+{
+    sl_bench_uv_match(sl_icosphere_triangles(depth), slices, stacks);
+    if (!sl_mesh_uv_sphere(*slices, *stacks, smooth, err, errlen))
+        return false;
+    if (faceted && !sl_mesh_faceted(smooth, flat, err, errlen)) {
+        sl_mesh_free(smooth);
+        return false;
+    }
+    return true;
+}
+
+static bool measure_geometry(const plan *p, geometry geo[2][MAX_DEPTH + 1], char *err,
+                             size_t errlen)
+{
+    static const char *const methods[2] = {"icosphere", "uvsphere"};
+    for (int mi = 0; mi < 2; mi++) {
+        for (int d = 0; d <= p->max_depth; d++) {
+            geometry *g = &geo[mi][d];
+            sl_mesh m, f;
+            if (mi == 0) {
+                if (!sl_mesh_icosphere(d, &m, err, errlen))
+                    return false;
+            } else if (!build_uv(d, false, &m, &f, &g->slices, &g->stacks, err, errlen)) {
+                return false;
+            }
+            g->err = sl_mesh_sphere_error(&m);
+            g->triangles = m.triangle_count;
+            g->vertices[0] = m.vertex_count;
+            g->vertices[1] = 3ull * m.triangle_count;
+            sl_mesh_free(&m);
+            for (int k = 0; k < 2; k++) {
+                g->build_ms[k] = time_build(methods[mi], d, g->slices, g->stacks, k == 1, err,
+                                            errlen);
+                if (g->build_ms[k] < 0)
+                    return false;
+            }
+            progress("geometry %s d%d: %llu triangles, build %.2f ms, radial %.3g, normal %.3g deg",
+                     methods[mi], d, (unsigned long long)g->triangles, g->build_ms[0],
+                     g->err.radial, g->err.normal_deg);
+        }
+    }
+    return true;
+}
+
+/* --- the grid ---------------------------------------------------------- */
+
+static bool timed_config(const plan *p, int size, int scene)
+{
+    if (p->quick)
+        return scene == 0;
+    /* Pruned: the specular scene's frame times only at the draw-path size
+     * (lighting cost barely depends on the scene); its errors everywhere. */
+    return scene == 0 || size == p->path_size;
+}
+
+static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
+                     geometry geo[2][MAX_DEPTH + 1], rows *out, char *err, size_t errlen)
+{
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        sl_scene scene;
+        if (!sl_scene_preset(scene_names[sc], &scene)) {
+            snprintf(err, errlen, "preset '%s' is missing", scene_names[sc]);
+            return false;
+        }
+        refset refs;
+        progress("reference images: %s %dx%d, %d rotations", scene_names[sc], size, size,
+                 p->rotations);
+        if (!refset_make(&refs, &scene, size, p->rotations, err, errlen)) {
+            refset_free(&refs);
+            return false;
+        }
+        for (int mi = 0; mi < 2; mi++) {
+            for (int fa = 0; fa < 2; fa++) {
+                for (int d = 0; d <= p->max_depth; d++) {
+                    const geometry *g = &geo[mi][d];
+                    row rw;
+                    memset(&rw, 0, sizeof rw);
+                    rw.method = mi == 0 ? "icosphere" : "uvsphere";
+                    rw.faceted = fa == 1;
+                    rw.depth = d;
+                    rw.size = size;
+                    rw.scene = scene_names[sc];
+                    snprintf(rw.path, sizeof rw.path, "%s", sl_draw_name(SL_DRAW_DEFAULT));
+                    rw.triangles = g->triangles;
+                    rw.vertices = g->vertices[fa];
+                    rw.slices = g->slices;
+                    rw.stacks = g->stacks;
+                    rw.build_ms = g->build_ms[fa];
+                    rw.radial = g->err.radial;
+                    rw.normal_deg = g->err.normal_deg;
+
+                    drawable dr = {r, {0}, NULL, size, ctx};
+                    dr.f.scene = &scene;
+                    dr.f.faceted = rw.faceted;
+                    dr.f.depth = d;
+                    dr.f.path = SL_DRAW_DEFAULT;
+                    sl_mesh smooth = {0}, flat = {0};
+                    if (mi == 1) {
+                        int sl, st;
+                        if (!build_uv(d, rw.faceted, &smooth, &flat, &sl, &st, err, errlen)) {
+                            refset_free(&refs);
+                            return false;
+                        }
+                        dr.mesh = rw.faceted ? &flat : &smooth;
+                    }
+                    bool ok = measure_images(&dr, &refs, p->rotations, &rw, err, errlen);
+                    rw.frame_ms = NAN;
+                    if (ok && timed_config(p, size, sc)) {
+                        rotation(0, &dr.f.rot_x, &dr.f.rot_y);
+                        ok = time_frames(&dr, p, &rw.frame_ms, err, errlen);
+                    }
+                    rw.tris_per_s = (double)rw.triangles / (rw.frame_ms * 1e-3);
+                    if (mi == 1) {
+                        sl_render_forget_mesh(r);
+                        sl_mesh_free(&smooth);
+                        sl_mesh_free(&flat);
+                    }
+                    if (!ok || !push(out, &rw)) {
+                        if (ok)
+                            snprintf(err, errlen, "out of memory for the results");
+                        refset_free(&refs);
+                        return false;
+                    }
+                    progress("%s %s %s d%d %d: %llu tris, frame %.3f ms, rmse %.3f, interior "
+                             "%.3f, silhouette %.2f px",
+                             rw.scene, rw.method, rw.faceted ? "flat" : "gouraud", d, size,
+                             (unsigned long long)rw.triangles, rw.frame_ms, rw.rmse,
+                             rw.interior_rmse, rw.silhouette_dist);
+                }
+            }
+        }
+        refset_free(&refs);
+    }
+    return true;
+}
+
+/* --- draw paths -------------------------------------------------------- */
+
+static const row *find_row(const rows *rs, const char *method, bool faceted, int depth, int size,
+                           const char *scene, const char *path)
+{
+    for (size_t i = 0; i < rs->n; i++) {
+        const row *r = &rs->v[i];
+        if (strcmp(r->method, method) == 0 && r->faceted == faceted && r->depth == depth &&
+            r->size == size && strcmp(r->scene, scene) == 0 && strcmp(r->path, path) == 0)
+            return r;
+    }
+    return NULL;
+}
+
+static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out, char *err,
+                      size_t errlen)
+{
+    sl_scene scene;
+    sl_scene_preset("lecture", &scene);
+    const int size = p->path_size;
+    for (int fa = 0; fa < 2; fa++) {
+        for (int d = 0; d <= p->max_depth; d++) {
+            const row *base = find_row(out, "icosphere", fa == 1, d, size, "lecture",
+                                       sl_draw_name(SL_DRAW_DEFAULT));
+            if (!base) {
+                snprintf(err, errlen, "no grid row for the draw paths at d%d", d);
+                return false;
+            }
+            const row proto = *base;
+            /* Culling is timed where the targets are (d6, d7), for every path. */
+            int culls = (d == 6 || d == 7) ? 2 : 1;
+            for (int cull = 0; cull < culls; cull++) {
+                for (int pa = 0; pa < SL_DRAW_COUNT; pa++) {
+                    row rw = proto;
+                    snprintf(rw.path, sizeof rw.path, "%s%s", sl_draw_name((sl_draw_path)pa),
+                             cull ? "+cull" : "");
+                    rw.vertices = pa == SL_DRAW_IMMEDIATE || fa ? 3 * rw.triangles
+                                                                : sl_icosphere_vertices(d);
+                    if (pa == SL_DRAW_IMMEDIATE)
+                        rw.build_ms = 0.0; /* it recurses inside the frame instead */
+                    drawable dr = {r, {0}, NULL, size, ctx};
+                    dr.f.scene = &scene;
+                    dr.f.faceted = fa == 1;
+                    dr.f.depth = d;
+                    dr.f.path = (sl_draw_path)pa;
+                    dr.f.cull_back = cull == 1;
+                    rotation(0, &dr.f.rot_x, &dr.f.rot_y);
+                    if (!time_frames(&dr, p, &rw.frame_ms, err, errlen))
+                        return false;
+                    rw.tris_per_s = (double)rw.triangles / (rw.frame_ms * 1e-3);
+                    if (!push(out, &rw)) {
+                        snprintf(err, errlen, "out of memory for the results");
+                        return false;
+                    }
+                    progress("paths %s d%d %s: %.3f ms", fa ? "flat" : "gouraud", d, rw.path,
+                             rw.frame_ms);
+                }
+            }
+        }
+    }
+    return true;
+}
+
+/* --- what the lab leaves out on purpose ------------------------------ */
+
+typedef struct saving {
+    char what[64];
+    int depth;
+    double with_ms, without_ms; /* with the work done, and left out */
+    char pixels[64];            /* what leaving it out does to the image */
+} saving;
+
+static bool same_images(drawable *a, drawable *b, int n_rot, int *max_diff, char *err,
+                        size_t errlen)
+{
+    size_t px = (size_t)a->size * (size_t)a->size;
+    uint8_t *cov = malloc(px);
+    if (!cov)
+        return false;
+    bool ok = true;
+    *max_diff = 0;
+    for (int k = 0; k < n_rot && ok; k++) {
+        sl_image ia = {0}, ib = {0};
+        rotation(k, &a->f.rot_x, &a->f.rot_y);
+        rotation(k, &b->f.rot_x, &b->f.rot_y);
+        ok = draw_once(a, err, errlen) && sl_bench_capture(a->ctx, a->size, a->size, &ia, cov, err, errlen) &&
+             draw_once(b, err, errlen) && sl_bench_capture(b->ctx, b->size, b->size, &ib, cov, err, errlen);
+        if (ok) {
+            sl_cmp_result c = sl_image_compare_tol(&ia, &ib, 0, 0);
+            if (c.max_diff > *max_diff)
+                *max_diff = c.max_diff;
+        }
+        sl_image_free(&ia);
+        sl_image_free(&ib);
+    }
+    free(cov);
+    return ok;
+}
+
+static bool time_pair(const plan *p, drawable *with, drawable *without, saving *s, char *err,
+                      size_t errlen)
+{
+    int diff = 0;
+    if (!time_frames(with, p, &s->with_ms, err, errlen) ||
+        !time_frames(without, p, &s->without_ms, err, errlen) ||
+        !same_images(with, without, p->rotations, &diff, err, errlen))
+        return false;
+    if (diff == 0)
+        snprintf(s->pixels, sizeof s->pixels, "identical (%d rotations)", p->rotations);
+    else
+        snprintf(s->pixels, sizeof s->pixels, "differs by up to %d levels", diff);
+    progress("left out: %s d%d: %.3f ms with, %.3f ms without (%s)", s->what, s->depth,
+             s->with_ms, s->without_ms, s->pixels);
+    return true;
+}
+
+/* Times a frame that rebuilds the mesh (and draws it from arrays) against
+ * one that draws the cached mesh from arrays. */
+static bool time_rebuild(const plan *p, drawable *cached, saving *s, char *err, size_t errlen)
+{
+    if (!time_frames(cached, p, &s->without_ms, err, errlen))
+        return false;
+    double t[16];
+    int reps = p->repeats < 16 ? p->repeats : 16;
+    for (int k = 0; k < reps; k++) {
+        double t0 = sl_now_ms(), t1;
+        long frames = 0;
+        do {
+            sl_mesh m;
+            if (!sl_mesh_icosphere(cached->f.depth, &m, err, errlen))
+                return false;
+            drawable fresh = *cached;
+            fresh.mesh = &m;
+            bool ok = draw_once(&fresh, err, errlen);
+            sl_render_forget_mesh(cached->r);
+            sl_mesh_free(&m);
+            if (!ok)
+                return false;
+            frames++;
+            t1 = sl_now_ms();
+        } while (t1 - t0 < p->min_ms);
+        t[k] = (t1 - t0) / (double)frames;
+    }
+    s->with_ms = sl_bench_median(t, reps);
+    snprintf(s->pixels, sizeof s->pixels, "identical (the same mesh)");
+    progress("left out: %s d%d: %.3f ms with, %.3f ms without", s->what, s->depth, s->with_ms,
+             s->without_ms);
+    return true;
+}
+
+static bool run_left_out(const plan *p, sl_headless *ctx, sl_renderer *r, saving *out, int *n,
+                         char *err, size_t errlen)
+{
+    sl_scene plain, black, norm;
+    sl_scene_preset("lecture", &plain);
+    black = plain;
+    /* Seven more lights, enabled but black: what "not enabled" saves. */
+    for (int i = 1; i < SL_MAX_LIGHTS; i++) {
+        sl_light *l = &black.lights[i];
+        l->enabled = true;
+        memset(l->ambient, 0, sizeof l->ambient);
+        memset(l->diffuse, 0, sizeof l->diffuse);
+        memset(l->specular, 0, sizeof l->specular);
+    }
+    norm = plain;
+    norm.normalize = SL_NORMALIZE_ON;
+    int depths[2] = {6, 7};
+    int nd = p->quick ? 1 : 2;
+    if (p->quick)
+        depths[0] = 4;
+    *n = 0;
+    for (int di = 0; di < nd; di++) {
+        int d = depths[di];
+        drawable base = {r, {0}, NULL, p->path_size, ctx};
+        base.f.scene = &plain;
+        base.f.depth = d;
+        base.f.path = SL_DRAW_DEFAULT;
+        rotation(0, &base.f.rot_x, &base.f.rot_y);
+
+        saving *s = &out[(*n)++];
+        snprintf(s->what, sizeof s->what, "7 lights off, not enabled (vs enabled, black)");
+        s->depth = d;
+        drawable with = base;
+        with.f.scene = &black;
+        if (!time_pair(p, &with, &base, s, err, errlen))
+            return false;
+
+        s = &out[(*n)++];
+        snprintf(s->what, sizeof s->what, "no GL_NORMALIZE (normals are unit)");
+        s->depth = d;
+        with = base;
+        with.f.scene = &norm;
+        if (!time_pair(p, &with, &base, s, err, errlen))
+            return false;
+
+        for (int fa = 0; fa < 2; fa++) {
+            s = &out[(*n)++];
+            snprintf(s->what, sizeof s->what, "back faces culled (%s, fill)",
+                     fa ? "flat" : "gouraud");
+            s->depth = d;
+            drawable nocull = base, cull = base;
+            nocull.f.faceted = cull.f.faceted = fa == 1;
+            cull.f.cull_back = true;
+            if (!time_pair(p, &nocull, &cull, s, err, errlen))
+                return false;
+        }
+
+        s = &out[(*n)++];
+        snprintf(s->what, sizeof s->what, "mesh cached (vs rebuilt every frame; arrays)");
+        s->depth = d;
+        drawable cached = base;
+        cached.f.path = SL_DRAW_ARRAYS;
+        if (!time_rebuild(p, &cached, s, err, errlen))
+            return false;
+    }
+    return true;
+}
+
+/* --- the mesh build against a memset of its bytes --------------------- */
+
+typedef struct build_vs_memset {
+    int depth;
+    size_t bytes;
+    double build_ms, memset_ms, memset_warm_ms;
+} build_vs_memset;
+
+static volatile unsigned char sink;
+
+static bool measure_build(int depth, build_vs_memset *out, char *err, size_t errlen)
+{
+    enum { N = 7 };
+    double tb[N], tm[N], tw[N];
+    out->depth = depth;
+    for (int k = 0; k < N; k++) {
+        sl_mesh m;
+        double t0 = sl_now_ms();
+        if (!sl_mesh_icosphere(depth, &m, err, errlen))
+            return false;
+        tb[k] = sl_now_ms() - t0;
+        size_t pos = (size_t)m.vertex_count * 3 * sizeof(float);
+        size_t idx = (size_t)m.triangle_count * 3 * sizeof(uint32_t);
+        out->bytes = pos + idx;
+        sl_mesh_free(&m);
+        /* The same arrays, allocated the same way and written once: the
+         * least any builder must spend (the allocator's state is the one
+         * the build just left). */
+        t0 = sl_now_ms();
+        unsigned char *a = malloc(pos), *b = malloc(idx);
+        if (!a || !b) {
+            free(a);
+            free(b);
+            snprintf(err, errlen, "out of memory for the memset reference");
+            return false;
+        }
+        memset(a, k + 1, pos);
+        memset(b, k + 2, idx);
+        sink = a[pos / 2] ^ b[idx / 2];
+        tm[k] = sl_now_ms() - t0;
+        t0 = sl_now_ms();
+        memset(a, k + 3, pos);
+        memset(b, k + 4, idx);
+        sink = a[pos / 3] ^ b[idx / 3];
+        tw[k] = sl_now_ms() - t0;
+        free(a);
+        free(b);
+    }
+    out->build_ms = sl_bench_median(tb, N);
+    out->memset_ms = sl_bench_median(tm, N);
+    out->memset_warm_ms = sl_bench_median(tw, N);
+    progress("build d%d: %.2f ms, memset of its %zu bytes %.2f ms (%.2f ms into touched memory)",
+             depth, out->build_ms, out->bytes, out->memset_ms, out->memset_warm_ms);
+    return true;
+}
+
+/* --- --depth auto against the measurements ---------------------------- */
+
+typedef struct auto_check {
+    const char *scene;
+    int size;
+    int chosen, cheapest;  /* cheapest: measured, -1 if none meets */
+    double chosen_ms, cheapest_ms;
+    bool chosen_meets;
+    char reason[SL_AUTO_REASON_MAX];
+} auto_check;
+
+static bool meets_bound(const row *r)
+{
+    return r->silhouette_dist < SL_AUTO_SILHOUETTE_PX && r->interior_rmse <= SL_AUTO_RMSE_LEVELS;
+}
+
+static void check_auto(const plan *p, const rows *rs, auto_check *out, int *n)
+{
+    *n = 0;
+    for (int si = 0; si < p->n_sizes; si++) {
+        for (int sc = 0; sc < N_SCENES; sc++) {
+            if (!timed_config(p, p->sizes[si], sc))
+                continue;
+            auto_check *a = &out[(*n)++];
+            sl_scene scene;
+            sl_scene_preset(scene_names[sc], &scene);
+            sl_depth_choice ch;
+            sl_depth_auto(p->sizes[si], p->sizes[si], &scene, p->max_depth, &ch);
+            a->scene = scene_names[sc];
+            a->size = p->sizes[si];
+            a->chosen = ch.depth;
+            snprintf(a->reason, sizeof a->reason, "%s", ch.reason);
+            a->cheapest = -1;
+            a->cheapest_ms = a->chosen_ms = NAN;
+            const char *path = sl_draw_name(SL_DRAW_DEFAULT);
+            for (int d = 0; d <= p->max_depth; d++) {
+                const row *r = find_row(rs, "icosphere", false, d, a->size, a->scene, path);
+                if (!r)
+                    continue;
+                if (d == a->chosen) {
+                    a->chosen_ms = r->frame_ms;
+                    a->chosen_meets = meets_bound(r);
+                }
+                if (meets_bound(r) && (a->cheapest < 0 || r->frame_ms < a->cheapest_ms)) {
+                    a->cheapest = d;
+                    a->cheapest_ms = r->frame_ms;
+                }
+            }
+        }
+    }
+}
+
+/* --- icosphere against UV sphere at every frame-time budget ----------- */
+
+/* The smallest error among rows of one curve whose frame time fits t. */
+static double best_within(const rows *rs, const char *method, int size, const char *scene,
+                          double t)
+{
+    double best = INFINITY;
+    const char *path = sl_draw_name(SL_DRAW_DEFAULT);
+    for (size_t i = 0; i < rs->n; i++) {
+        const row *r = &rs->v[i];
+        if (strcmp(r->method, method) || r->faceted || r->size != size ||
+            strcmp(r->scene, scene) || strcmp(r->path, path) || !(r->frame_ms <= t))
+            continue;
+        if (r->rmse < best)
+            best = r->rmse;
+    }
+    return best;
+}
+
+/* Writes a verdict line for one (size, scene): is the Gouraud icosphere
+ * at least as accurate (RMSE) as the Gouraud UV sphere at every budget
+ * measured?  Budgets are the frame times of both curves. */
+static void budget_verdict(const rows *rs, int size, const char *scene, char *buf, size_t n)
+{
+    const char *path = sl_draw_name(SL_DRAW_DEFAULT);
+    int budgets = 0, losses = 0, no_fit = 0;
+    double worst_t = NAN, worst_ico = NAN, worst_uv = NAN, fit_t = NAN;
+    for (size_t i = 0; i < rs->n; i++) {
+        const row *r = &rs->v[i];
+        if (r->faceted || r->size != size || strcmp(r->scene, scene) || strcmp(r->path, path) ||
+            isnan(r->frame_ms) || isnan(r->rmse))
+            continue;
+        budgets++;
+        double ico = best_within(rs, "icosphere", size, scene, r->frame_ms);
+        double uv = best_within(rs, "uvsphere", size, scene, r->frame_ms);
+        if (isinf(ico) && !isinf(uv)) {
+            /* Faster than the cheapest icosphere: only a UV sphere fits. */
+            no_fit++;
+            fit_t = r->frame_ms;
+        } else if (ico > uv) {
+            if (!losses || ico / uv > worst_ico / worst_uv) {
+                worst_t = r->frame_ms;
+                worst_ico = ico;
+                worst_uv = uv;
+            }
+            losses++;
+        }
+    }
+    char extra[128] = "";
+    if (no_fit)
+        snprintf(extra, sizeof extra, "; under %.3g ms only a UV sphere fits (%d budget%s)",
+                 fit_t, no_fit, no_fit > 1 ? "s" : "");
+    if (!budgets)
+        snprintf(buf, n, "not measured (no image error or frame time)");
+    else if (!losses)
+        snprintf(buf, n, "yes at %d of %d budgets: the icosphere's RMSE is at most the UV "
+                 "sphere's%s", budgets - no_fit, budgets, extra);
+    else
+        snprintf(buf, n,
+                 "no: at %d of %d budgets the UV sphere is more accurate (worst: %.3g ms, "
+                 "icosphere %.3g vs UV %.3g levels)%s",
+                 losses, budgets, worst_t, worst_ico, worst_uv, extra);
+}
+
+/* --- output ------------------------------------------------------------ */
+
+static void csv_num(FILE *f, double v)
+{
+    if (isnan(v))
+        fputs(",nan", f);
+    else
+        fprintf(f, ",%.6g", v);
+}
+
+static bool write_csv(const char *path, const rows *rs)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return false;
+    fputs("method,shading,depth,size,triangles,vertices,build_ms,frame_ms,tris_per_s,radial_err,"
+          "normal_err_deg,rmse,interior_max,silhouette_px,interior_rmse,silhouette_dist_px,scene,"
+          "path,slices,stacks\n",
+          f);
+    for (size_t i = 0; i < rs->n; i++) {
+        const row *r = &rs->v[i];
+        fprintf(f, "%s,%s,%d,%d,%llu,%llu", r->method, r->faceted ? "flat" : "gouraud", r->depth,
+                r->size, (unsigned long long)r->triangles, (unsigned long long)r->vertices);
+        csv_num(f, r->build_ms);
+        csv_num(f, r->frame_ms);
+        csv_num(f, r->tris_per_s);
+        csv_num(f, r->radial);
+        csv_num(f, r->normal_deg);
+        csv_num(f, r->rmse);
+        csv_num(f, r->interior_max);
+        csv_num(f, r->silhouette_px);
+        csv_num(f, r->interior_rmse);
+        csv_num(f, r->silhouette_dist);
+        fprintf(f, ",%s,%s,%d,%d\n", r->scene, r->path, r->slices, r->stacks);
+    }
+    return fclose(f) == 0;
+}
+
+/* Writes the data files and script of the Pareto plot and runs gnuplot. */
+static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err, size_t errlen)
+{
+    char path[4096];
+    const char *path_name = sl_draw_name(SL_DRAW_DEFAULT);
+    snprintf(path, sizeof path, "%s/speed-vs-error.dat", dir);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        snprintf(err, errlen, "cannot write %.300s: %s", path, strerror(errno));
+        return false;
+    }
+    /* One gnuplot index block per (scene, method, shading) at the plot's
+     * size: frame_ms rmse depth. */
+    int block = 0;
+    for (int sc = 0; sc < N_SCENES; sc++)
+        for (int mi = 0; mi < 2; mi++)
+            for (int fa = 0; fa < 2; fa++) {
+                fprintf(f, "# %s %s %s\n", scene_names[sc], mi ? "uvsphere" : "icosphere",
+                        fa ? "flat" : "gouraud");
+                for (int d = 0; d <= p->max_depth; d++) {
+                    const row *r = find_row(rs, mi ? "uvsphere" : "icosphere", fa == 1, d,
+                                            p->path_size, scene_names[sc], path_name);
+                    if (r && !isnan(r->frame_ms))
+                        fprintf(f, "%.6g %.6g %d\n", r->frame_ms,
+                                isnan(r->rmse) ? r->radial : r->rmse, d);
+                }
+                fputs("\n\n", f);
+                block++;
+            }
+    fclose(f);
+    bool have_ref = rs->n && !isnan(rs->v[0].rmse);
+    snprintf(path, sizeof path, "%s/speed-vs-error.gp", dir);
+    f = fopen(path, "w");
+    if (!f) {
+        snprintf(err, errlen, "cannot write %.300s: %s", path, strerror(errno));
+        return false;
+    }
+    fprintf(f,
+            "set terminal pngcairo size 1200,520 font ',10'\n"
+            "set output '%s/speed-vs-error.png'\n"
+            "set datafile missing 'nan'\n"
+            "set logscale xy\n"
+            "set grid\n"
+            "set key top right\n"
+            "set xlabel 'frame time, ms (median, glFinish per frame, %s path)'\n"
+            "set ylabel '%s'\n"
+            "set multiplot layout 1,%d\n",
+            dir, path_name,
+            have_ref ? "RMSE against the per-pixel reference, 8-bit levels"
+                     : "max radial error (no reference module)",
+            timed_config(p, p->path_size, 1) ? 2 : 1);
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        if (!timed_config(p, p->path_size, sc))
+            continue;
+        fprintf(f,
+                "set title '%s scene, %dx%d: error against frame time (labels: depth)'\n"
+                "plot '%s/speed-vs-error.dat' index %d with linespoints lw 2 pt 7 title "
+                "'icosphere Gouraud', \\\n"
+                "  '' index %d with linespoints lw 2 pt 5 title 'icosphere flat', \\\n"
+                "  '' index %d with linespoints lw 2 pt 9 dt 2 title 'UV sphere Gouraud', \\\n"
+                "  '' index %d with linespoints lw 2 pt 11 dt 2 title 'UV sphere flat', \\\n"
+                "  '' index %d using 1:2:3 with labels offset 0,1 notitle\n",
+                scene_names[sc], p->path_size, p->path_size, dir, 4 * sc, 4 * sc + 1,
+                4 * sc + 2, 4 * sc + 3, 4 * sc);
+    }
+    fputs("unset multiplot\n", f);
+    fclose(f);
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>&1", path);
+    int rc = system(cmd);
+    if (rc != 0) {
+        snprintf(err, errlen,
+                 "gnuplot failed on %.300s (exit %d): install gnuplot-nox (scripts/packages.txt)",
+                 path, rc);
+        return false;
+    }
+    return true;
+}
+
+typedef struct results {
+    rows rows;
+    saving left_out[16];
+    int n_left_out;
+    build_vs_memset build;
+    auto_check autos[8];
+    int n_autos;
+    char cpu[128];
+    long cpus;
+    char renderer[128], gl_version[128];
+} results;
+
+static double path_ms(const rows *rs, const plan *p, bool faceted, int d, const char *path)
+{
+    const row *r = find_row(rs, "icosphere", faceted, d, p->path_size, "lecture", path);
+    return r ? r->frame_ms : NAN;
+}
+
+static void write_md(FILE *f, const plan *p, const results *res)
+{
+    const rows *rs = &res->rows;
+    const char *def = sl_draw_name(SL_DRAW_DEFAULT);
+    fprintf(f, "# shading-bench results%s\n\n", p->quick ? " (--quick: a reduced run)" : "");
+    fprintf(f, "Machine: %ld CPUs, %s; renderer %s; GL %s.  ", res->cpus, res->cpu, res->renderer,
+            res->gl_version);
+    fprintf(f, "Frame time: median of %d repeats of at least %.0f ms each, glFinish per frame; "
+               "image error: mean over %d rotations against the per-pixel reference.\n\n",
+            p->repeats, p->min_ms, p->rotations);
+
+    fprintf(f, "## Targets\n\n| target | measured | verdict |\n|---|---|---|\n");
+    int tdepths[2] = {7, 6};
+    double tneed[2] = {1.7, 1.4};
+    for (int i = 0; i < 2; i++) {
+        double imm = path_ms(rs, p, false, tdepths[i], "immediate");
+        double dft = path_ms(rs, p, false, tdepths[i], def);
+        char cullname[32];
+        snprintf(cullname, sizeof cullname, "%s+cull", def);
+        double dcull = path_ms(rs, p, false, tdepths[i], cullname);
+        fprintf(f,
+                "| d%d, %d², default path (%s) >= %.1fx faster than immediate recursion | "
+                "%.2f ms vs %.2f ms: **%.2fx** (with back faces culled: %.2fx) | %s |\n",
+                tdepths[i], p->path_size, def, tneed[i], dft, imm, imm / dft, imm / dcull,
+                isnan(imm / dft) ? "not measured" : imm / dft >= tneed[i] ? "met" : "missed");
+    }
+    const build_vs_memset *b = &res->build;
+    fprintf(f,
+            "| d%d mesh build <= 4x a memset of its %zu bytes | build %.2f ms, memset %.2f ms "
+            "(%.2f ms into touched memory): **%.2fx** (%.2fx) | %s |\n",
+            b->depth, b->bytes, b->build_ms, b->memset_ms, b->memset_warm_ms,
+            b->build_ms / b->memset_ms, b->build_ms / b->memset_warm_ms,
+            b->build_ms <= 4.0 * b->memset_ms ? "met" : "missed");
+    for (int i = 0; i < res->n_autos; i++) {
+        const auto_check *a = &res->autos[i];
+        bool ok = a->chosen_meets && a->chosen_ms <= 1.1 * a->cheapest_ms;
+        fprintf(f,
+                "| --depth auto, %s, %d²: meets the bound, frame time within 10%% of the "
+                "cheapest depth that does | auto d%d (%.3f ms, %s), cheapest measured d%d "
+                "(%.3f ms): **%.2fx** | %s |\n",
+                a->scene, a->size, a->chosen, a->chosen_ms,
+                a->chosen_meets ? "meets" : "MISSES", a->cheapest, a->cheapest_ms,
+                a->chosen_ms / a->cheapest_ms, ok ? "met" : "missed");
+    }
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        if (!timed_config(p, p->path_size, sc))
+            continue;
+        char v[256];
+        budget_verdict(rs, p->path_size, scene_names[sc], v, sizeof v);
+        fprintf(f, "| icosphere Gouraud at least as accurate as UV Gouraud at every budget, %s, "
+                   "%d² | %s | shown |\n",
+                scene_names[sc], p->path_size, v);
+    }
+
+    fprintf(f, "\n## --depth auto\n\n| scene | size | chosen | reason |\n|---|---|---|---|\n");
+    for (int i = 0; i < res->n_autos; i++)
+        fprintf(f, "| %s | %d² | %d | %s |\n", res->autos[i].scene, res->autos[i].size,
+                res->autos[i].chosen, res->autos[i].reason);
+
+    fprintf(f, "\n## Draw paths (lecture scene, %d², Gouraud; ms per frame and speed-up over "
+               "the slides' immediate-mode recursion)\n\n",
+            p->path_size);
+    fprintf(f, "| depth | triangles | immediate | dlist | arrays | vbo |\n|---|---|---|---|---|---|\n");
+    for (int d = 0; d <= p->max_depth; d++) {
+        double imm = path_ms(rs, p, false, d, "immediate");
+        fprintf(f, "| %d | %llu | %.3f", d, (unsigned long long)sl_icosphere_triangles(d), imm);
+        for (int pa = 1; pa < SL_DRAW_COUNT; pa++) {
+            double t = path_ms(rs, p, false, d, sl_draw_name((sl_draw_path)pa));
+            fprintf(f, " | %.3f (%.2fx)", t, imm / t);
+        }
+        fputs(" |\n", f);
+        for (int cull = 0; cull < 1; cull++) {
+            char nm[32];
+            snprintf(nm, sizeof nm, "immediate+cull");
+            double ic = path_ms(rs, p, false, d, nm);
+            if (isnan(ic))
+                continue;
+            fprintf(f, "| %d, culled | | %.3f (%.2fx)", d, ic, imm / ic);
+            for (int pa = 1; pa < SL_DRAW_COUNT; pa++) {
+                snprintf(nm, sizeof nm, "%s+cull", sl_draw_name((sl_draw_path)pa));
+                double t = path_ms(rs, p, false, d, nm);
+                fprintf(f, " | %.3f (%.2fx)", t, imm / t);
+            }
+            fputs(" |\n", f);
+        }
+    }
+
+    fprintf(f, "\n## Left out on purpose (lecture scene, %d², %s path)\n\n"
+               "| what is left out | depth | ms with the work | ms without | saving | image |\n"
+               "|---|---|---|---|---|---|\n",
+            p->path_size, def);
+    for (int i = 0; i < res->n_left_out; i++) {
+        const saving *s = &res->left_out[i];
+        fprintf(f, "| %s | %d | %.3f | %.3f | %.1f%% | %s |\n", s->what, s->depth, s->with_ms,
+                s->without_ms, 100.0 * (1.0 - s->without_ms / s->with_ms), s->pixels);
+    }
+
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        fprintf(f, "\n## Speed against error: %s scene, %d² (%s path)\n\n", scene_names[sc],
+                p->path_size, def);
+        fprintf(f, "| method | shading | depth | triangles | build ms | frame ms | Mtris/s | "
+                   "radial err | normal err deg | RMSE | interior RMSE | interior max | "
+                   "silhouette px | silhouette dist px |\n"
+                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for (size_t i = 0; i < rs->n; i++) {
+            const row *r = &rs->v[i];
+            if (r->size != p->path_size || strcmp(r->scene, scene_names[sc]) ||
+                strcmp(r->path, def))
+                continue;
+            char m[48];
+            if (strcmp(r->method, "uvsphere") == 0)
+                snprintf(m, sizeof m, "UV %dx%d", r->slices, r->stacks);
+            else
+                snprintf(m, sizeof m, "icosphere");
+            fprintf(f,
+                    "| %s | %s | %d | %llu | %.3f | %.3f | %.1f | %.3g | %.3g | %.3f | %.3f | "
+                    "%.2f | %.1f | %.2f |\n",
+                    m, r->faceted ? "flat" : "Gouraud", r->depth,
+                    (unsigned long long)r->triangles, r->build_ms, r->frame_ms,
+                    r->tris_per_s * 1e-6, r->radial, r->normal_deg, r->rmse, r->interior_rmse,
+                    r->interior_max, r->silhouette_px, r->silhouette_dist);
+        }
+    }
+    fprintf(f, "\nEvery row (all sizes, both scenes, every path): speed-vs-error.csv.\n");
+}
+
+/* --- main -------------------------------------------------------------- */
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: shading-bench [--out DIR] [--quick]\n"
+            "Speed against error: icosphere and UV sphere, flat and Gouraud, depths 0-8,\n"
+            "sizes 256, 512 and 1024, the lecture and highlight scenes; draw paths, the\n"
+            "work left out on purpose, mesh build against memset, --depth auto.\n\n"
+            "  --out DIR   write DIR/speed-vs-error.csv, .md and .png (gnuplot)\n"
+            "  --quick     a reduced run (256x256, depths 0-4, short repeats): under a minute\n"
+            "  --help      this text\n\n"
+            "Progress on stderr; the Markdown report on stdout.  A full run takes about\n"
+            "15 minutes: run it on a quiet machine (scripts/bench.sh).\n"
+            "exit status: 0 done, 1 runtime failure, 2 bad usage\n");
+}
+
+static void machine(results *res)
+{
+    res->cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    snprintf(res->cpu, sizeof res->cpu, "unknown CPU");
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    if (f) {
+        char line[512];
+        while (fgets(line, sizeof line, f)) {
+            if (strncmp(line, "model name", 10) == 0) {
+                char *c = strchr(line, ':');
+                if (c) {
+                    c += 1 + (c[1] == ' ');
+                    c[strcspn(c, "\n")] = '\0';
+                    snprintf(res->cpu, sizeof res->cpu, "%s", c);
+                }
+                break;
+            }
+        }
+        fclose(f);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    const char *out_dir = NULL;
+    plan p = {false, {256, 512, 1024}, 3, MAX_DEPTH, MAX_ROT, 5, 500.0, 512};
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            usage(stdout);
+            return 0;
+        } else if (strcmp(argv[i], "--quick") == 0) {
+            p.quick = true;
+        } else if (strcmp(argv[i], "--out") == 0 || strncmp(argv[i], "--out=", 6) == 0) {
+            out_dir = argv[i][5] == '=' ? argv[i] + 6 : (i + 1 < argc ? argv[++i] : NULL);
+            if (!out_dir || !*out_dir) {
+                fprintf(stderr, "shading-bench: --out needs a directory: see --help\n");
+                return 2;
+            }
+        } else {
+            fprintf(stderr, "shading-bench: unknown option '%.60s': expected --out DIR, --quick "
+                            "or --help\n",
+                    argv[i]);
+            return 2;
+        }
+    }
+    if (p.quick) {
+        p.sizes[0] = 256;
+        p.n_sizes = 1;
+        p.max_depth = 4;
+        p.rotations = 2;
+        p.repeats = 3;
+        p.min_ms = 40.0;
+        p.path_size = 256;
+    }
+    if (out_dir && mkdir(out_dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "shading-bench: cannot create %s: %s\n", out_dir, strerror(errno));
+        return 1;
+    }
+
+    char err[512];
+    static results res;
+    machine(&res);
+    geometry geo[2][MAX_DEPTH + 1];
+    memset(geo, 0, sizeof geo);
+    double t_start = sl_now_ms();
+    if (!measure_geometry(&p, geo, err, sizeof err) ||
+        !measure_build(p.max_depth, &res.build, err, sizeof err)) {
+        fprintf(stderr, "shading-bench: %s\n", err);
+        return 1;
+    }
+    for (int si = 0; si < p.n_sizes; si++) {
+        int size = p.sizes[si];
+        sl_headless *ctx = sl_headless_create(size, size, err, sizeof err);
+        sl_renderer *r = ctx ? sl_renderer_create() : NULL;
+        if (!r) {
+            fprintf(stderr, "shading-bench: %s\n", ctx ? "out of memory" : err);
+            sl_headless_destroy(ctx);
+            return 1;
+        }
+        snprintf(res.renderer, sizeof res.renderer, "%s", sl_gl_renderer());
+        snprintf(res.gl_version, sizeof res.gl_version, "%s", sl_gl_version());
+        bool ok = run_grid(&p, ctx, r, size, geo, &res.rows, err, sizeof err);
+        if (ok && size == p.path_size)
+            ok = run_paths(&p, ctx, r, &res.rows, err, sizeof err) &&
+                 run_left_out(&p, ctx, r, res.left_out, &res.n_left_out, err, sizeof err);
+        sl_renderer_destroy(r, true);
+        sl_headless_destroy(ctx);
+        if (!ok) {
+            fprintf(stderr, "shading-bench: %s\n", err);
+            return 1;
+        }
+        progress("size %d done, %.0f s so far", size, (sl_now_ms() - t_start) * 1e-3);
+    }
+    check_auto(&p, &res.rows, res.autos, &res.n_autos);
+
+    write_md(stdout, &p, &res);
+    if (out_dir) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/speed-vs-error.csv", out_dir);
+        if (!write_csv(path, &res.rows)) {
+            fprintf(stderr, "shading-bench: cannot write %s: %s\n", path, strerror(errno));
+            return 1;
+        }
+        snprintf(path, sizeof path, "%s/speed-vs-error.md", out_dir);
+        FILE *f = fopen(path, "w");
+        if (!f) {
+            fprintf(stderr, "shading-bench: cannot write %s: %s\n", path, strerror(errno));
+            return 1;
+        }
+        write_md(f, &p, &res);
+        if (fclose(f) != 0) {
+            fprintf(stderr, "shading-bench: cannot write %s\n", path);
+            return 1;
+        }
+        if (!write_plot(out_dir, &p, &res.rows, err, sizeof err)) {
+            fprintf(stderr, "shading-bench: %s\n", err);
+            return 1;
+        }
+        progress("wrote %s/speed-vs-error.{csv,md,png}", out_dir);
+    }
+    progress("done in %.0f s", (sl_now_ms() - t_start) * 1e-3);
+    free(res.rows.v);
+    return 0;
+}
