@@ -11,6 +11,8 @@ static const struct {
     {"left", SL_KEY_LEFT}, {"right", SL_KEY_RIGHT}, {"up", SL_KEY_UP},
     {"down", SL_KEY_DOWN}, {"esc", SL_KEY_ESC},     {"space", ' '},
     {"lt", '<'},           {"gt", '>'},
+    {"s-left", SL_KEY_SHIFT_LEFT}, {"s-right", SL_KEY_SHIFT_RIGHT},
+    {"s-up", SL_KEY_SHIFT_UP},     {"s-down", SL_KEY_SHIFT_DOWN},
 };
 
 int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen)
@@ -38,7 +40,8 @@ int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t er
                 shown[len_shown] = '\0';
                 snprintf(err, errlen,
                          "--keys: unknown key '%s': expected a printable character or one of "
-                         "<left> <right> <up> <down> <esc> <space> <lt> <gt>",
+                         "<left> <right> <up> <down> <esc> <space> <lt> <gt> <s-left> "
+                         "<s-right> <s-up> <s-down>",
                          shown);
                 return -1;
             }

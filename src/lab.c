@@ -41,6 +41,8 @@ void sl_lab_init(sl_lab *lab)
     lab->depth = SL_LAB_DEFAULT_DEPTH;
     lab->max_depth = SL_LAB_MAX_DEPTH;
     lab->hud = true;
+    lab->light_setup = -1;
+    lab->material = -1;
     sl_scene_preset("lecture", &lab->scene);
     lab->start_scene = lab->scene;
 }
@@ -69,6 +71,25 @@ static const sl_key_info key_table[] = {
     {'p', "p", "fill / line polygons"},
     {'r', "r", "reset the view and scene"},
     {'c', "c", "compare all modes"},
+    {'l', "l", "next light type"},
+    {'L', "L", "previous light type"},
+    {'t', "t", "next material"},
+    {'T', "T", "previous material"},
+    {'a', "a", "light ambient up"},
+    {'A', "A", "light ambient down"},
+    {'d', "d", "light diffuse up"},
+    {'D', "D", "light diffuse down"},
+    {'x', "x", "light specular up"},
+    {'X', "X", "light specular down"},
+    {'n', "n", "shininess up"},
+    {'N', "N", "shininess down"},
+    {SL_KEY_SHIFT_LEFT, "S-Left", "move the light"},
+    {SL_KEY_SHIFT_RIGHT, "S-Right", "move the light"},
+    {SL_KEY_SHIFT_UP, "S-Up", "move the light"},
+    {SL_KEY_SHIFT_DOWN, "S-Down", "move the light"},
+    {'o', "o", "normalization lesson"},
+    {'g', "g", "GL calls of the frame"},
+    {'z', "z", "light gizmo"},
     {'h', "h", "this help"},
     {'s', "s", "save a screenshot"},
     {'q', "q", "quit"},
@@ -148,6 +169,8 @@ sl_action sl_lab_key(sl_lab *lab, int key)
         lab->max_depth = keep.max_depth;
         lab->hud = keep.hud;
         lab->compare = keep.compare;
+        lab->glcalls = keep.glcalls;
+        lab->gizmo = keep.gizmo;
         sl_lab_set_scene(lab, &keep.start_scene);
         return act(SL_ACT_REDRAW, NULL);
     }
@@ -161,7 +184,11 @@ sl_action sl_lab_key(sl_lab *lab, int key)
         return act(SL_ACT_SAVE, NULL);
     case 'q': case SL_KEY_ESC:
         return act(SL_ACT_QUIT, NULL);
-    default:
+    default: {
+        const char *message = NULL;
+        if (sl_lab_lights_key(lab, key, &message))
+            return act(SL_ACT_REDRAW, message);
         return act(SL_ACT_NONE, NULL);
+    }
     }
 }

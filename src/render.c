@@ -102,6 +102,7 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path)
     f.rot_y = lab->rot_y;
     f.line = lab->line;
     f.path = path;
+    f.gizmo = lab->gizmo;
     if (mode == SL_MODE_REFERENCE || mode == SL_MODE_ERROR) {
         /* The error view draws the compared mode's geometry first. */
         f.view = mode == SL_MODE_REFERENCE ? SL_VIEW_REFERENCE : SL_VIEW_ERROR;

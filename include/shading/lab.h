@@ -58,6 +58,12 @@ typedef struct sl_lab {
                          subdivide to start with */
     sl_scene scene;  /* lights and material: keys may change them */
     sl_scene start_scene; /* what r returns to (the --scene given) */
+    /* Issue 4's keys (lab_lights.c). */
+    bool glcalls;    /* g: the window's panel of the frame's GL calls */
+    bool gizmo;      /* z: the light gizmo drawn over the picture */
+    int light_setup; /* l / L: index into lab_lights.c's light set-ups, -1 none yet */
+    int material;    /* t / T: index into materials.h's presets, -1 none yet */
+    int norm_case;   /* o: the normalization lesson's case, 0 = no scaling */
 } sl_lab;
 
 /* Keys: printable keys are their ASCII code; GLUT's special keys are
@@ -68,7 +74,25 @@ enum {
     SL_KEY_RIGHT,
     SL_KEY_UP,
     SL_KEY_DOWN,
+    SL_KEY_SHIFT_LEFT, /* Shift+arrows move light 0 (<s-left> ... in --keys) */
+    SL_KEY_SHIFT_RIGHT,
+    SL_KEY_SHIFT_UP,
+    SL_KEY_SHIFT_DOWN,
 };
+
+/* Issue 4's keys for lights and materials (lab_lights.c): l / L cycle the
+ * light set-ups (one per light type), t / T the material presets, a/A d/D
+ * x/X raise / lower light 0's ambient, diffuse and specular (a/A the
+ * global ambient when light 0 is off), n / N the shininess, Shift+arrows
+ * move light 0, o cycles the normalization lesson, g shows the GL calls,
+ * z the light gizmo.  Every value stays within GL's valid range.  True
+ * when the key is one of these; *message is static text or NULL. */
+bool sl_lab_lights_key(sl_lab *lab, int key, const char **message);
+/* Steps of those keys. */
+#define SL_LAB_INTENSITY_STEP 0.05f
+#define SL_LAB_SHININESS_STEP 4.0f
+#define SL_LAB_LIGHT_MOVE_STEP 0.25f
+#define SL_LAB_LIGHT_MOVE_MAX 10.0f
 
 enum sl_action_flags {
     SL_ACT_NONE = 0,
