@@ -526,24 +526,26 @@ static void hard_spot_cone_edge(void **state)
     (void)state;
     sl_scene s = spot_scene(90.0f, 1.0f);
     set4(s.lights[0].position, 0.0f, 0.0f, 0.0f, 1.0f);
-    /* Exactly on the 90 degree cone: -l.s = 0; Mesa's comparison is
-     * strict (cos(90) as a float is 6.1e-17 > 0), so the point is dark
-     * apart from the global ambient: the spec's >= would light it with
-     * (0)^1 = 0 anyway, but at exponent 0 the two differ. */
+    /* Exactly on the 90 degree cone: -l.s = 0.  Mesa keeps cos(90) as
+     * the float 6.1e-17 and compares strictly, so the point is dark (the
+     * global ambient alone); the spec's exact reading, cos 90 = 0 and
+     * ">=", lights it: (0)^1 = 0 here, but at exponent 0 the full light.
+     * The comparison itself shows at cutoff 0 below, where cos 0 = 1 is
+     * exact and ">=" would light the axis. */
     CHECK(&s, "cutoff 90 on edge", {{1.0, 0.0, 0.0}, {-1.0f, 0.0f, 0.0f}, false});
     CHECK(&s, "cutoff 90 just inside", {{1.0, 0.0, -1e-3}, {-1.0f, 0.0f, 0.0f}, false});
     CHECK(&s, "cutoff 90 just outside", {{1.0, 0.0, 1e-3}, {-1.0f, 0.0f, 0.0f}, false});
     s.lights[0].spot_exponent = 0.0f;
     CHECK(&s, "cutoff 90 exp 0 on edge", {{1.0, 0.0, 0.0}, {-1.0f, 0.0f, 0.0f}, false});
     CHECK(&s, "cutoff 90 exp 0 just inside", {{1.0, 0.0, -1e-3}, {-1.0f, 0.0f, 0.0f}, false});
-    /* The difference that matters: exponent 0 on the edge is 0 in Mesa
-     * (strict) and would be the light's full ambient + diffuse by the
-     * spec's >=. */
+    /* The difference that matters: exponent 0 on the edge is dark in
+     * Mesa (and the reference), fully lit by the spec's exact reading. */
     double n[3] = {-1, 0, 0}, on[4], inside[4];
     sl_reference_vertex_color(&s, (double[3]){1, 0, 0}, n, false, on);
     sl_reference_vertex_color(&s, (double[3]){1, 0, -1e-3}, n, false, inside);
     assert_true(inside[0] - on[0] > 0.3);
-    /* Cutoff 0: a cone of no width, dark even on its axis. */
+    /* Cutoff 0: a cone of no width, dark even on its axis, where
+     * -l.s = 1 = cos 0 exactly: strict ">" (Mesa's SLT), not ">=". */
     sl_scene z = spot_scene(0.0f, 0.0f);
     CHECK(&z, "cutoff 0 on axis", {{0.0, 0.0, 0.0}, {0.0f, 0.0f, 1.0f}, false});
 }
@@ -687,7 +689,68 @@ static void mesa_color_material_needs_color_per_vertex(void **state)
     assert_true(compare_case(&s, identity, &c, "glColor per vertex") <= 1);
 }
 
+/* GL_FLAT's provoking vertex: the slides (slide 32: "color of last
+ * vertex determines interior color") are right for GL_TRIANGLES, and GL
+ * takes the FIRST vertex of a GL_POLYGON (spec 2.14.7, table 2.12). */
+static void flat_color_of(GLenum prim, const float normals[3][3], uint8_t rgba[4])
+{
+    sl_scene s;
+    preset("highlight", &s);
+    glViewport(0, 0, VIEW, VIEW);
+    glDisable(GL_DEPTH_TEST);
+    glClearColor(0.5f, 0.5f, 0.5f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1, 1, -1, 1, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    apply_scene(&s);
+    glDisable(GL_NORMALIZE);
+    glDisable(GL_RESCALE_NORMAL);
+    glShadeModel(GL_FLAT);
+    const float v[3][2] = {{-3, -3}, {3, -3}, {0, 3}};
+    glBegin(prim);
+    for (int i = 0; i < 3; i++) {
+        glNormal3fv(normals[i]);
+        glVertex2fv(v[i]);
+    }
+    glEnd();
+    glFinish();
+    glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+}
+
+static int diff_to(const uint8_t got[4], const float n[3])
+{
+    sl_scene s;
+    preset("highlight", &s);
+    double nd[3] = {n[0], n[1], n[2]}, c[4];
+    sl_reference_vertex_color(&s, (double[3]){0, 0, 0}, nd, false, c);
+    int worst = 0;
+    for (int k = 0; k < 3; k++) {
+        int d = abs((int)got[k] - (int)sl_reference_to_u8(c[k]));
+        worst = d > worst ? d : worst;
+    }
+    return worst;
+}
+
+static void flat_takes_last_vertex_of_triangle_first_of_polygon(void **state)
+{
+    (void)state;
+    const float n[3][3] = {{0.0f, 0.0f, 1.0f}, {0.6f, 0.0f, 0.8f}, {-0.6f, 0.6f, 0.52915f}};
+    uint8_t tri[4], poly[4];
+    flat_color_of(GL_TRIANGLES, n, tri);
+    flat_color_of(GL_POLYGON, n, poly);
+    printf("GL_TRIANGLES %d %d %d  GL_POLYGON %d %d %d\n", tri[0], tri[1], tri[2], poly[0],
+           poly[1], poly[2]);
+    assert_true(diff_to(tri, n[2]) <= 1);
+    assert_true(diff_to(tri, n[0]) > 10);
+    assert_true(diff_to(poly, n[0]) <= 1);
+    assert_true(diff_to(poly, n[2]) > 10);
+}
+
 static const struct CMUnitTest mesa_vertex_tests[] = {
+    cmocka_unit_test(flat_takes_last_vertex_of_triangle_first_of_polygon),
     cmocka_unit_test(directional_lecture),
     cmocka_unit_test(directional_specular),
     cmocka_unit_test(point_light),
