@@ -10,10 +10,14 @@ target_sources(shading_core PRIVATE
   ${CMAKE_SOURCE_DIR}/src/lab_lights.c
 )
 target_link_libraries(shading_core PUBLIC PkgConfig::INIH)
+# The panel drawer issues GL calls: it belongs to the renderer.
+target_sources(shading_render PRIVATE ${CMAKE_SOURCE_DIR}/src/glcalls_draw.c)
 
 if(SHADING_BUILD_TESTS)
   sl_add_cmocka_test(scene_file ${CMAKE_SOURCE_DIR}/tests/test_scene_file.c LIBS shading_core)
   sl_add_cmocka_test(glcalls ${CMAKE_SOURCE_DIR}/tests/test_glcalls.c LIBS shading_core)
+  sl_add_cmocka_test(glcalls_draw ${CMAKE_SOURCE_DIR}/tests/test_glcalls_draw.c
+    LIBS shading_render shading_headless)
   sl_add_cmocka_test(lab_lights ${CMAKE_SOURCE_DIR}/tests/test_lab_lights.c LIBS shading_core)
   # Every preset and scene file against GL's equation at the vertex (0,0,1).
   sl_add_cmocka_test(lights_equation ${CMAKE_SOURCE_DIR}/tests/test_lights_equation.c
