@@ -41,7 +41,7 @@ done
 start_x() {
   local n
   for n in $(seq 90 160); do
-    [ -e "/tmp/.X$n-lock" ] && continue
+    [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
     : >"$tmp/displayfd"
     Xvfb ":$n" -screen 0 2100x2100x24 -nolisten tcp -noreset -displayfd 3 \
       3>"$tmp/displayfd" >"$tmp/xvfb.log" 2>&1 &
@@ -117,7 +117,10 @@ to_seq() {
     case $k in
       plus) s+="+" ;; minus) s+="-" ;; equal) s+="=" ;;
       Left) s+="<left>" ;; Right) s+="<right>" ;; Up) s+="<up>" ;; Down) s+="<down>" ;;
-      Escape) s+="<esc>" ;; *) s+=$k ;;
+      Escape) s+="<esc>" ;;
+      shift+Left) s+="<s-left>" ;; shift+Right) s+="<s-right>" ;;
+      shift+Up) s+="<s-up>" ;; shift+Down) s+="<s-down>" ;;
+      *) s+=$k ;;
     esac
   done
   printf '%s' "$s"
@@ -172,6 +175,9 @@ case $case_name in
   keys-depth) start_lab; step 3 plus; step plus plus; step minus; step equal ;;
   keys-arrows) start_lab; step 3 Right Right; step Down; step Left Up Up; step 1 Right ;;
   keys-polygon) start_lab; step p; step 3 plus; step p ;;
+  keys-lights)
+    # The lights issue's keys, Shift+arrows through glutGetModifiers.
+    start_lab --rotate 20,30; step 3 l; step shift+Right shift+Up; step t a; step L d x n; step shift+Left r ;;
   keys-reset) start_lab; step 3 plus Right Down p; step r ;;
   flat-roundtrip)
     # flat -> subdivide -> flat: no GL state may leak from one mode to the next.

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Makes the README's window screenshots under Xvfb (run on purpose, then
+# look at them before committing):
+#   tests/window/make_screenshots.sh BUILD_DIR OUT_DIR
+# window-hud.png: the window with its HUD; window-help.png: the help
+# overlay (h); window-compare.png: the compare view (c) with its HUD.
+set -euo pipefail
+build=$1 out=$2
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+tmp=$(mktemp -d)
+xpid="" lpid=""
+cleanup() {
+  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
+  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+for n in $(seq 90 160); do
+  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
+  : >"$tmp/fd"
+  Xvfb ":$n" -screen 0 1600x1200x24 -nolisten tcp -displayfd 3 3>"$tmp/fd" >/dev/null 2>&1 &
+  xpid=$!
+  for _ in $(seq 200); do [ -s "$tmp/fd" ] && break; kill -0 "$xpid" 2>/dev/null || break; sleep 0.05; done
+  [ -s "$tmp/fd" ] && { export DISPLAY=":$n"; break; }
+  kill "$xpid" 2>/dev/null || true; wait "$xpid" 2>/dev/null || true; xpid=""
+done
+[ -n "$xpid" ] || { echo "no free X display" >&2; exit 1; }
+mkdir -p "$out"
+
+shot() { # NAME SIZE KEYS... -- ARGS...
+  local name=$1 size=$2 keys=() args=()
+  shift 2
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do keys+=("$1"); shift; done
+  [ "${1:-}" = -- ] && shift
+  args=("$@")
+  "$build/shading-lab" --trace --size "$size" "${args[@]}" >"$tmp/out" 2>&1 &
+  lpid=$!
+  for _ in $(seq 300); do grep -q '^frame' "$tmp/out" && break; sleep 0.05; done
+  local wid
+  wid=$(xdotool search --pid "$lpid" --name '^shading-lab' | head -n 1)
+  xdotool windowmove --sync "$wid" 0 0
+  xdotool windowfocus --sync "$wid"
+  [ ${#keys[@]} -gt 0 ] && xdotool key --delay 50 "${keys[@]}"
+  # The HUD's fps settles after a few frames: redraw with a key that
+  # changes nothing visible twice (p twice).
+  xdotool key --delay 200 p p
+  sleep 1
+  xwd -silent -id "$wid" -out "$tmp/$name.xwd"
+  "$build/wincmp" png "$tmp/$name.xwd" "$out/$name.png"
+  echo "wrote $out/$name.png"
+  xdotool key q
+  wait "$lpid" || true
+  lpid=""
+}
+shot window-hud 600x600 -- --mode subdivide --depth 3 --rotate 20,30
+shot window-help 600x600 h -- --mode interpolate --rotate 20,30
+shot window-compare 1200x420 c -- --depth 3 --rotate 20,30
