@@ -71,6 +71,7 @@ static const sl_key_info key_table[] = {
     {'p', "p", "fill / line polygons"},
     {'r', "r", "reset the view and scene"},
     {'c', "c", "compare all modes"},
+    {'e', "e", "error figures in the HUD"},
     {'l', "l", "next light type"},
     {'L', "L", "previous light type"},
     {'t', "t", "next material"},
@@ -169,6 +170,7 @@ sl_action sl_lab_key(sl_lab *lab, int key)
         lab->max_depth = keep.max_depth;
         lab->hud = keep.hud;
         lab->compare = keep.compare;
+        lab->error_hud = keep.error_hud;
         lab->glcalls = keep.glcalls;
         lab->gizmo = keep.gizmo;
         sl_lab_set_scene(lab, &keep.start_scene);
@@ -176,6 +178,9 @@ sl_action sl_lab_key(sl_lab *lab, int key)
     }
     case 'h':
         lab->help = !lab->help;
+        return act(SL_ACT_REDRAW, NULL);
+    case 'e':
+        lab->error_hud = !lab->error_hud;
         return act(SL_ACT_REDRAW, NULL);
     case 'c':
         lab->compare = !lab->compare;

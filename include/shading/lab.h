@@ -53,6 +53,8 @@ typedef struct sl_lab {
     bool hud;        /* the window's overlay: not part of the image */
     bool help;
     bool compare;    /* side-by-side viewports of every mode */
+    bool error_hud;  /* e: the window's HUD adds the error figures against the
+                        reference (reference.h); not part of the image */
     sl_mode compared; /* the geometry mode the error view measures: the one
                          the user left to enter reference or error mode;
                          subdivide to start with */
