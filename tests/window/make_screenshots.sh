@@ -35,7 +35,8 @@ shot() { # NAME SIZE KEYS... -- ARGS...
   args=("$@")
   "$build/shading-lab" --trace --size "$size" "${args[@]}" >"$tmp/out" 2>&1 &
   lpid=$!
-  for _ in $(seq 300); do grep -q '^frame' "$tmp/out" && break; sleep 0.05; done
+  for _ in $(seq 1200); do grep -q "^frame" "$tmp/out" && break; sleep 0.05; done
+  grep -q "^frame" "$tmp/out" || { echo "$name: no frame within 60 s" >&2; cat "$tmp/out" >&2; exit 1; }
   local wid
   wid=$(xdotool search --pid "$lpid" --name '^shading-lab' | head -n 1)
   xdotool windowmove --sync "$wid" 0 0
