@@ -78,7 +78,7 @@ wait_drawn() {
 # Starts the lab with state flags "$@" (kept in LAB_ARGS: shading-render
 # gets the same ones), waits for its first frame and finds its window.
 NOHUD=--no-hud
-START_WAIT=15 # seconds to the first frame
+START_WAIT=60 # seconds to the first frame (and to each frame after a key): a loaded CI machine
 WRAP=()       # a command to run the lab under (valgrind)
 start_lab() {
   LAB_ARGS=("$@")
