@@ -24,7 +24,7 @@ if(SHADING_BUILD_TESTS)
   # xdotool, captures the window with xwd and compares it with
   # shading-render's image of the same key sequence.
   set(SL_WINDOW_CASES
-    keys-default keys-modes keys-depth keys-arrows keys-polygon keys-reset
+    keys-default keys-modes keys-depth keys-arrows keys-polygon keys-lights keys-reset
     flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help valgrind)
   foreach(case ${SL_WINDOW_CASES})
     add_test(NAME window.${case}

@@ -118,11 +118,14 @@ static void draw_hud(const lab_app *a)
     static const float yellow[3] = {1.0f, 0.85f, 0.2f};
     static const float grey[3] = {0.7f, 0.7f, 0.7f};
     const sl_lab *l = &a->lab;
-    sl_frame f = sl_frame_for(l, l->mode, a->path);
+    /* In the compare view the counts are the subdivided sphere's: the
+     * other cells are the 20-face icosahedron. */
+    sl_frame f = sl_frame_for(l, l->compare ? SL_MODE_SUBDIVIDE : l->mode, a->path);
     char lines[10][SL_AUTO_REASON_MAX];
     int n = 0;
     if (l->compare)
-        snprintf(lines[n++], sizeof lines[0], "compare view  (c: back to %s)", sl_mode_name(l->mode));
+        snprintf(lines[n++], sizeof lines[0], "compare view, depth %d  (c: back to %s)",
+                 l->depth, sl_mode_name(l->mode));
     else
         snprintf(lines[n++], sizeof lines[0], "mode %s  depth %d", sl_mode_name(l->mode),
                  f.depth);
@@ -158,52 +161,87 @@ static void draw_hud(const lab_app *a)
         if (lw > wmax)
             wmax = lw;
     }
-    int top = a->height - 6;
+    /* The compare view labels its cells at their top-left corners, so
+     * there the HUD goes to the bottom-left instead. */
+    int top = l->compare ? n * HUD_LINE + 10 : a->height - 6;
     hud_panel(4, top - n * HUD_LINE - 4, wmax + 12, n * HUD_LINE + 8);
     for (int i = 0; i < n; i++)
         hud_text(10, top - (i + 1) * HUD_LINE + 4, lines[i],
                  i == msg_line ? yellow : (i == n - 1 ? grey : white));
 }
 
-/* Every key of lab.c's table, rows with the same text folded into one. */
+static void help_text(int x, int y, const char *s, const float rgb[3])
+{
+    glColor3fv(rgb);
+    glWindowPos2i(x, y);
+    glutBitmapString(GLUT_BITMAP_8_BY_13, (const unsigned char *)s);
+}
+
+#define HELP_LINE 14 /* GLUT_BITMAP_8_BY_13 plus one pixel */
+#define HELP_MAX_ROWS 96
+
+/* Every key of lab.c's table, rows with the same text folded into one, in
+ * as many columns as the window's height needs (the table grows as
+ * issues add keys). */
 static void draw_help(const lab_app *a)
 {
     static const float white[3] = {1.0f, 1.0f, 1.0f};
     static const float cyan[3] = {0.5f, 0.9f, 1.0f};
     size_t count;
     const sl_key_info *keys = sl_lab_keys(&count);
-    char names[64][40];
-    const char *whats[64];
+    char names[HELP_MAX_ROWS][48];
+    const char *whats[HELP_MAX_ROWS];
     int n = 0;
-    for (size_t i = 0; i < count && n < 64; i++) {
+    for (size_t i = 0; i < count; i++) {
         if (n > 0 && strcmp(whats[n - 1], keys[i].what) == 0) {
             size_t len = strlen(names[n - 1]);
             snprintf(names[n - 1] + len, sizeof names[0] - len, " %s", keys[i].name);
             continue;
         }
+        if (n == HELP_MAX_ROWS)
+            break;
         snprintf(names[n], sizeof names[0], "%s", keys[i].name);
         whats[n++] = keys[i].what;
     }
-    int name_w = 0, what_w = 0;
-    for (int i = 0; i < n; i++) {
-        int nw = glutBitmapLength(GLUT_BITMAP_9_BY_15, (const unsigned char *)names[i]);
-        int ww = glutBitmapLength(GLUT_BITMAP_9_BY_15, (const unsigned char *)whats[i]);
-        name_w = nw > name_w ? nw : name_w;
-        what_w = ww > what_w ? ww : what_w;
+    int fit = (a->height - 2 * 8) / HELP_LINE - 1; /* rows below the title */
+    int per_col = fit < 1 ? 1 : fit;
+    int cols = (n + per_col - 1) / per_col;
+    if (cols < 1)
+        cols = 1;
+    per_col = (n + cols - 1) / cols;
+    int name_w[8] = {0}, col_w[8] = {0}, pw = 0;
+    if (cols > 8)
+        cols = 8;
+    for (int c = 0; c < cols; c++) {
+        int what_w = 0;
+        for (int i = c * per_col; i < n && i < (c + 1) * per_col; i++) {
+            int nw = glutBitmapLength(GLUT_BITMAP_8_BY_13, (const unsigned char *)names[i]);
+            int ww = glutBitmapLength(GLUT_BITMAP_8_BY_13, (const unsigned char *)whats[i]);
+            name_w[c] = nw > name_w[c] ? nw : name_w[c];
+            what_w = ww > what_w ? ww : what_w;
+        }
+        col_w[c] = name_w[c] + 10 + what_w + 20;
+        pw += col_w[c];
     }
-    int pw = name_w + what_w + 36, ph = (n + 1) * HUD_LINE + 12;
+    pw += 4;
+    int ph = (per_col + 1) * HELP_LINE + 12;
     int x = (a->width - pw) / 2, y = (a->height - ph) / 2;
     if (x < 0)
         x = 0;
     if (y < 0)
         y = 0;
     hud_panel(x, y, pw, ph);
-    int row_y = y + ph - HUD_LINE - 2;
-    hud_text(x + 12, row_y, "keys (h closes this)", white);
-    for (int i = 0; i < n; i++) {
-        row_y -= HUD_LINE;
-        hud_text(x + 12, row_y, names[i], cyan);
-        hud_text(x + 24 + name_w, row_y, whats[i], white);
+    int top = y + ph - HELP_LINE - 2;
+    help_text(x + 12, top, "keys (h closes this)", white);
+    int cx = x + 12;
+    for (int c = 0; c < cols; c++) {
+        int row_y = top;
+        for (int i = c * per_col; i < n && i < (c + 1) * per_col; i++) {
+            row_y -= HELP_LINE;
+            help_text(cx, row_y, names[i], cyan);
+            help_text(cx + name_w[c] + 10, row_y, whats[i], white);
+        }
+        cx += col_w[c];
     }
 }
 
@@ -390,11 +428,13 @@ static void on_special(int key, int x, int y)
 {
     (void)x;
     (void)y;
+    /* Shift+arrows move the light (lab.h); plain arrows turn the model. */
+    bool shift = (glutGetModifiers() & GLUT_ACTIVE_SHIFT) != 0;
     switch (key) {
-    case GLUT_KEY_LEFT: handle_key(SL_KEY_LEFT); break;
-    case GLUT_KEY_RIGHT: handle_key(SL_KEY_RIGHT); break;
-    case GLUT_KEY_UP: handle_key(SL_KEY_UP); break;
-    case GLUT_KEY_DOWN: handle_key(SL_KEY_DOWN); break;
+    case GLUT_KEY_LEFT: handle_key(shift ? SL_KEY_SHIFT_LEFT : SL_KEY_LEFT); break;
+    case GLUT_KEY_RIGHT: handle_key(shift ? SL_KEY_SHIFT_RIGHT : SL_KEY_RIGHT); break;
+    case GLUT_KEY_UP: handle_key(shift ? SL_KEY_SHIFT_UP : SL_KEY_UP); break;
+    case GLUT_KEY_DOWN: handle_key(shift ? SL_KEY_SHIFT_DOWN : SL_KEY_DOWN); break;
     default: break; /* the lab has no other special keys */
     }
 }
