@@ -428,13 +428,11 @@ static void on_special(int key, int x, int y)
 {
     (void)x;
     (void)y;
-    /* Shift+arrows move the light (lab.h); plain arrows turn the model. */
-    bool shift = (glutGetModifiers() & GLUT_ACTIVE_SHIFT) != 0;
     switch (key) {
-    case GLUT_KEY_LEFT: handle_key(shift ? SL_KEY_SHIFT_LEFT : SL_KEY_LEFT); break;
-    case GLUT_KEY_RIGHT: handle_key(shift ? SL_KEY_SHIFT_RIGHT : SL_KEY_RIGHT); break;
-    case GLUT_KEY_UP: handle_key(shift ? SL_KEY_SHIFT_UP : SL_KEY_UP); break;
-    case GLUT_KEY_DOWN: handle_key(shift ? SL_KEY_SHIFT_DOWN : SL_KEY_DOWN); break;
+    case GLUT_KEY_LEFT: handle_key(SL_KEY_LEFT); break;
+    case GLUT_KEY_RIGHT: handle_key(SL_KEY_RIGHT); break;
+    case GLUT_KEY_UP: handle_key(SL_KEY_UP); break;
+    case GLUT_KEY_DOWN: handle_key(SL_KEY_DOWN); break;
     default: break; /* the lab has no other special keys */
     }
 }
