@@ -307,11 +307,18 @@ static void on_display(void)
     }
     a->frame_ms = sl_now_ms() - t0;
     if (a->trace) {
+        /* mesh_builds counts every mesh the cache has built, so a test
+         * can see that a depth visited twice was built once. */
+        const sl_mesh_cache *mc = sl_renderer_meshes(a->renderer);
+        unsigned builds = 0;
+        for (int k = 0; k < SL_MESH_KIND_COUNT; k++)
+            for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++)
+                builds += mc->builds[k][d];
         printf("frame %lu keys=%lu mode=%s depth=%d rotate=%g,%g polygon=%s compare=%d "
-               "size=%dx%d\n",
+               "size=%dx%d mesh_builds=%u\n",
                a->frames, a->keys, sl_mode_name(a->lab.mode), a->lab.depth,
                (double)a->lab.rot_x, (double)a->lab.rot_y, a->lab.line ? "line" : "fill",
-               a->lab.compare ? 1 : 0, a->width, a->height);
+               a->lab.compare ? 1 : 0, a->width, a->height, builds);
         fflush(stdout);
     }
     if (a->bench_left > 0) {
@@ -428,11 +435,13 @@ static void on_special(int key, int x, int y)
 {
     (void)x;
     (void)y;
+    /* Shift+arrows move the light (lab.h); plain arrows turn the model. */
+    bool shift = (glutGetModifiers() & GLUT_ACTIVE_SHIFT) != 0;
     switch (key) {
-    case GLUT_KEY_LEFT: handle_key(SL_KEY_LEFT); break;
-    case GLUT_KEY_RIGHT: handle_key(SL_KEY_RIGHT); break;
-    case GLUT_KEY_UP: handle_key(SL_KEY_UP); break;
-    case GLUT_KEY_DOWN: handle_key(SL_KEY_DOWN); break;
+    case GLUT_KEY_LEFT: handle_key(shift ? SL_KEY_SHIFT_LEFT : SL_KEY_LEFT); break;
+    case GLUT_KEY_RIGHT: handle_key(shift ? SL_KEY_SHIFT_RIGHT : SL_KEY_RIGHT); break;
+    case GLUT_KEY_UP: handle_key(shift ? SL_KEY_SHIFT_UP : SL_KEY_UP); break;
+    case GLUT_KEY_DOWN: handle_key(shift ? SL_KEY_SHIFT_DOWN : SL_KEY_DOWN); break;
     default: break; /* the lab has no other special keys */
     }
 }
