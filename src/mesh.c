@@ -2,6 +2,7 @@
  * sphere and geometric error (see mesh.h). */
 #include "shading/mesh.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -84,6 +85,27 @@ void sl_sphere_midpoint(const float a[3], const float b[3], float out[3])
     sl_vec3_normalize(out);
 }
 
+/* sl_sphere_midpoint for the build's hot loop: the same float operations
+ * in the same order, so the same bits, with sl_vec3_normalize_to's fast
+ * path inlined (a call per vertex was a fifth of the depth-8 build).  A
+ * squared length outside [FLT_MIN, FLT_MAX] (never, on the unit sphere)
+ * takes the guarded path. */
+static inline void midpoint_fast(const float a[3], const float b[3], float out[3])
+{
+    float x = (float)((a[0] + b[0]) / 2.0);
+    float y = (float)((a[1] + b[1]) / 2.0);
+    float z = (float)((a[2] + b[2]) / 2.0);
+    float s = x * x + y * y + z * z;
+    if (s >= FLT_MIN && s <= FLT_MAX) {
+        float d = sqrtf(s);
+        out[0] = x / d;
+        out[1] = y / d;
+        out[2] = z / d;
+        return;
+    }
+    sl_sphere_midpoint(a, b, out);
+}
+
 /* An edge of the mesh being subdivided.  Splitting edge e at level k makes
  * vertex (old vertex count + e) and child edges 2e (touching a) and 2e+1
  * (touching b); the interior edges of triangle t are 2E + 3t + {0,1,2}.
@@ -150,7 +172,7 @@ bool sl_mesh_icosphere(int depth, sl_mesh *out, char *err, size_t errlen)
         const bool last = level == depth - 1;
         for (uint32_t e = 0; e < E; e++) {
             uint32_t m = V + e;
-            sl_sphere_midpoint(&pos[3 * edges[e].a], &pos[3 * edges[e].b], &pos[3 * m]);
+            midpoint_fast(&pos[3 * edges[e].a], &pos[3 * edges[e].b], &pos[3 * m]);
             if (last)
                 continue;
             next_edges[2 * e] = (edge){edges[e].a, m};
