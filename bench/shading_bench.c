@@ -914,11 +914,61 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
     return true;
 }
 
+/* glibc hands big blocks back to the kernel when they are freed (mmap
+ * threshold, heap trimming), so a buffer Mesa allocates every frame is
+ * faulted in and zeroed again every frame.  Raising both thresholds keeps
+ * the memory: measured last, since the setting is the process's. */
+typedef struct malloc_probe {
+    int depth;
+    double before[3], after[3]; /* immediate, default, default+cull */
+} malloc_probe;
+
+static bool run_malloc_probe(const plan *p, malloc_probe *mp, build_vs_memset *build, char *err,
+                             size_t errlen)
+{
+    sl_headless *ctx = sl_headless_create(p->path_size, p->path_size, err, errlen);
+    sl_renderer *r = ctx ? sl_renderer_create() : NULL;
+    if (!r) {
+        if (ctx)
+            snprintf(err, errlen, "out of memory");
+        sl_headless_destroy(ctx);
+        return false;
+    }
+    sl_scene scene;
+    sl_scene_preset("lecture", &scene);
+    mp->depth = p->quick ? p->max_depth : 7;
+    bool ok = true;
+    for (int phase = 0; phase < 2 && ok; phase++) {
+        if (phase == 1) {
+            mallopt(M_MMAP_THRESHOLD, 1 << 30);
+            mallopt(M_TRIM_THRESHOLD, 1 << 30);
+            ok = measure_build(p->max_depth, build, err, errlen);
+        }
+        for (int k = 0; k < 3 && ok; k++) {
+            drawable d = {r, {0}, NULL, p->path_size, ctx};
+            d.f.scene = &scene;
+            d.f.depth = mp->depth;
+            d.f.path = k == 0 ? SL_DRAW_IMMEDIATE : SL_DRAW_DEFAULT;
+            d.f.cull_back = k == 2;
+            rotation(0, &d.f.rot_x, &d.f.rot_y);
+            double *t = phase ? &mp->after[k] : &mp->before[k];
+            ok = time_frames(&d, p, t, err, errlen);
+            if (ok)
+                progress("malloc thresholds %s: d%d %s%s %.3f ms", phase ? "raised" : "glibc's",
+                         mp->depth, sl_draw_name(d.f.path), k == 2 ? "+cull" : "", *t);
+        }
+    }
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    return ok;
+}
+
 typedef struct results {
     rows rows;
     saving left_out[16];
     int n_left_out;
-    build_vs_memset build;
+    build_vs_memset build, build_tuned;
+    malloc_probe probe;
     auto_check autos[8];
     int n_autos;
     char cpu[128];
@@ -1019,6 +1069,23 @@ static void write_md(FILE *f, const plan *p, const results *res)
         }
     }
 
+    const int first = p->max_depth >= 5 ? 5 : 0;
+    for (int d = first; d <= p->max_depth; d++) {
+        int best = -1;
+        double best_ms = INFINITY;
+        for (int pa = 0; pa < SL_DRAW_COUNT; pa++) {
+            double t = path_ms(rs, p, false, d, sl_draw_name((sl_draw_path)pa));
+            if (t < best_ms) {
+                best_ms = t;
+                best = pa;
+            }
+        }
+        if (best >= 0)
+            fprintf(f, "%sd%d: %s %.3f ms", d == first ? "\nFastest path without culling: " : "; ",
+                    d, sl_draw_name((sl_draw_path)best), best_ms);
+    }
+    fprintf(f, " (the default is %s).\n", def);
+
     fprintf(f, "\n## Left out on purpose (lecture scene, %d², %s path)\n\n"
                "| what is left out | depth | ms with the work | ms without | saving | image |\n"
                "|---|---|---|---|---|---|\n",
@@ -1028,6 +1095,25 @@ static void write_md(FILE *f, const plan *p, const results *res)
         fprintf(f, "| %s | %d | %.3f | %.3f | %.1f%% | %s |\n", s->what, s->depth, s->with_ms,
                 s->without_ms, 100.0 * (1.0 - s->without_ms / s->with_ms), s->pixels);
     }
+
+    const malloc_probe *mp = &res->probe;
+    const build_vs_memset *bt = &res->build_tuned;
+    fprintf(f,
+            "\n## glibc's malloc thresholds (measured last, in a fresh %d² context)\n\n"
+            "glibc returns large freed blocks to the kernel, so buffers Mesa allocates every "
+            "frame are faulted in and zeroed every frame.  With M_MMAP_THRESHOLD and "
+            "M_TRIM_THRESHOLD raised to 1 GiB (mallopt; not done by the lab's programs):\n\n"
+            "| d%d, lecture | immediate | %s | %s+cull | speed-up of %s over immediate | with cull |\n"
+            "|---|---|---|---|---|---|\n"
+            "| glibc's thresholds | %.3f | %.3f | %.3f | %.2fx | %.2fx |\n"
+            "| raised | %.3f | %.3f | %.3f | %.2fx | %.2fx |\n\n"
+            "The d%d build with the thresholds raised: %.2f ms against a memset of %.2f ms "
+            "(%.2fx; %.2f ms into touched memory, %.2fx).\n",
+            p->path_size, mp->depth, def, def, def, mp->before[0], mp->before[1], mp->before[2],
+            mp->before[0] / mp->before[1], mp->before[0] / mp->before[2], mp->after[0],
+            mp->after[1], mp->after[2], mp->after[0] / mp->after[1], mp->after[0] / mp->after[2],
+            bt->depth, bt->build_ms, bt->memset_ms, bt->build_ms / bt->memset_ms,
+            bt->memset_warm_ms, bt->build_ms / bt->memset_warm_ms);
 
     for (int sc = 0; sc < N_SCENES; sc++) {
         fprintf(f, "\n## Speed against error: %s scene, %d² (%s path)\n\n", scene_names[sc],
@@ -1167,6 +1253,10 @@ int main(int argc, char **argv)
             return 1;
         }
         progress("size %d done, %.0f s so far", size, (sl_now_ms() - t_start) * 1e-3);
+    }
+    if (!run_malloc_probe(&p, &res.probe, &res.build_tuned, err, sizeof err)) {
+        fprintf(stderr, "shading-bench: %s\n", err);
+        return 1;
     }
     check_auto(&p, &res.rows, res.autos, &res.n_autos);
 
