@@ -942,7 +942,7 @@ static bool run_malloc_probe(const plan *p, malloc_probe *mp, build_vs_memset *b
         if (phase == 1) {
             mallopt(M_MMAP_THRESHOLD, 1 << 30);
             mallopt(M_TRIM_THRESHOLD, 1 << 30);
-            ok = measure_build(p->max_depth, build, err, errlen);
+            ok = measure_build(MAX_DEPTH, build, err, errlen);
         }
         for (int k = 0; k < 3 && ok; k++) {
             drawable d = {r, {0}, NULL, p->path_size, ctx};
@@ -1227,7 +1227,7 @@ int main(int argc, char **argv)
     memset(geo, 0, sizeof geo);
     double t_start = sl_now_ms();
     if (!measure_geometry(&p, geo, err, sizeof err) ||
-        !measure_build(p.max_depth, &res.build, err, sizeof err)) {
+        !measure_build(MAX_DEPTH, &res.build, err, sizeof err)) {
         fprintf(stderr, "shading-bench: %s\n", err);
         return 1;
     }
