@@ -7,7 +7,7 @@
 #include "shading/glcalls.h"
 #include "shading/text.h"
 
-void sl_glcalls_draw(const sl_frame *f, int w, int h)
+void sl_glcalls_draw(const sl_frame *f, int w, int h, int top_margin)
 {
     static const float back[4] = {0.0f, 0.0f, 0.0f, 0.75f};
     static const float call[3] = {1.0f, 1.0f, 1.0f};
@@ -24,7 +24,10 @@ void sl_glcalls_draw(const sl_frame *f, int w, int h)
         lines++;
         p = nl ? nl + 1 : p + len;
     }
-    int fit = (h - 8) / SL_TEXT_LINE_H;
+    if (top_margin < 0)
+        top_margin = 0;
+    int top = h - top_margin;
+    int fit = (top - 8) / SL_TEXT_LINE_H;
     if (fit < 1) {
         free(text);
         return;
@@ -33,7 +36,7 @@ void sl_glcalls_draw(const sl_frame *f, int w, int h)
     int pw = widest * SL_TEXT_CHAR_W + 12;
     int x = w - pw > 0 ? w - pw : 0;
     sl_text_begin(w, h);
-    sl_text_panel(x, h - shown * SL_TEXT_LINE_H - 8, pw, shown * SL_TEXT_LINE_H + 8, back);
+    sl_text_panel(x, top - shown * SL_TEXT_LINE_H - 8, pw, shown * SL_TEXT_LINE_H + 8, back);
     int row = 0;
     for (char *p = text; *p && row < shown; row++) {
         char *nl = strchr(p, '\n');
@@ -42,10 +45,10 @@ void sl_glcalls_draw(const sl_frame *f, int w, int h)
         const float *rgb = strncmp(p, "GLfloat", 7) == 0 ? data : p[0] == '/' ? note : call;
         if (row == shown - 1 && shown < lines) {
             static const char more[] = "... (a taller window shows the rest)";
-            sl_text_draw(x + 6, h - (row + 1) * SL_TEXT_LINE_H, more, note);
+            sl_text_draw(x + 6, top - (row + 1) * SL_TEXT_LINE_H, more, note);
             break;
         }
-        sl_text_draw(x + 6, h - (row + 1) * SL_TEXT_LINE_H, p, rgb);
+        sl_text_draw(x + 6, top - (row + 1) * SL_TEXT_LINE_H, p, rgb);
         p = nl ? nl + 1 : p + strlen(p);
     }
     free(text);

@@ -22,6 +22,7 @@
 
 #include "shading/cli.h"
 #include "shading/compare.h"
+#include "shading/glcalls.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
 #include "shading/reference.h"
@@ -290,6 +291,15 @@ static void on_display(void)
     }
     if (!draw_picture(a))
         return;
+    /* g: the frame's GL calls (glcalls.h) over the top-right, under the
+     * HUD and help; like them, never in a screenshot. */
+    if (a->lab.glcalls && !a->lab.compare) {
+        sl_frame gf = sl_frame_for(&a->lab, a->lab.mode, a->path);
+        /* Below the HUD's usual six lines (more only with a message and
+         * figures), which would otherwise hide the panel's top. */
+        int below = a->lab.hud ? 6 * HUD_LINE + 14 : 0;
+        sl_glcalls_draw(&gf, a->width, a->height, below);
+    }
     if (a->lab.hud || a->lab.help)
         overlay_begin(a->width, a->height);
     /* The help replaces the HUD while it shows: both would not fit in

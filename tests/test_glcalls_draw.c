@@ -10,7 +10,7 @@
 #include "shading/image.h"
 #include "shading/render.h"
 
-static void draw(bool panel, int w, int h, sl_image *img)
+static void draw(bool panel, int w, int h, int margin, sl_image *img)
 {
     char err[512];
     sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
@@ -25,7 +25,7 @@ static void draw(bool panel, int w, int h, sl_image *img)
     f.path = SL_DRAW_DLIST;
     assert_true(sl_render(r, &f, 0, 0, w, h, err, sizeof err));
     if (panel)
-        sl_glcalls_draw(&f, w, h);
+        sl_glcalls_draw(&f, w, h, margin);
     assert_true(sl_headless_read(ctx, img, err, sizeof err));
     sl_renderer_destroy(r, true);
     sl_headless_destroy(ctx);
@@ -45,8 +45,8 @@ static void panel_covers_the_top_right_only(void **state)
 {
     (void)state;
     sl_image plain = {0}, with = {0};
-    draw(false, 640, 640, &plain);
-    draw(true, 640, 640, &with);
+    draw(false, 640, 640, 0, &plain);
+    draw(true, 640, 640, 0, &with);
     /* Rows are top first: the first text line is near the top. */
     assert_true(differing(&plain, &with, 320, 0, 640, 40) > 200);
     /* The bottom-left corner is below and left of any panel line. */
@@ -60,14 +60,28 @@ static void panel_in_a_short_window(void **state)
 {
     (void)state;
     sl_image plain = {0}, with = {0};
-    draw(false, 700, 120, &plain);
-    draw(true, 700, 120, &with);
+    draw(false, 700, 120, 0, &plain);
+    draw(true, 700, 120, 0, &with);
     assert_true(differing(&plain, &with, 0, 0, 700, 120) > 200);
     sl_image_free(&plain);
     sl_image_free(&with);
 }
 
+/* A top margin (the window's HUD) leaves the rows above it alone. */
+static void panel_below_a_top_margin(void **state)
+{
+    (void)state;
+    sl_image plain = {0}, with = {0};
+    draw(false, 640, 640, 0, &plain);
+    draw(true, 640, 640, 100, &with);
+    assert_int_equal(differing(&plain, &with, 0, 0, 640, 100), 0);
+    assert_true(differing(&plain, &with, 320, 100, 640, 140) > 200);
+    sl_image_free(&plain);
+    sl_image_free(&with);
+}
+
 static const struct CMUnitTest glcalls_draw_tests[] = {
+    cmocka_unit_test(panel_below_a_top_margin),
     cmocka_unit_test(panel_covers_the_top_right_only),
     cmocka_unit_test(panel_in_a_short_window),
 };

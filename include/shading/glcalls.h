@@ -80,10 +80,11 @@ char *sl_export_c(const sl_frame *f, int w, int h, const char *origin);
 bool sl_export_c_write(const char *path, const sl_frame *f, int w, int h, const char *origin,
                        char *err, size_t errlen);
 
-/* Draws the panel over the top-right of a w x h drawable in text.h's
- * font (glcalls_draw.c, part of the renderer: it needs a GL context).
- * Lines that do not fit end in a note saying so. */
-void sl_glcalls_draw(const sl_frame *f, int w, int h);
+/* Draws the panel for a frame drawn at w x h over the top-right of that
+ * drawable, starting top_margin pixels below its top edge (room for a
+ * HUD), in text.h's font (glcalls_draw.c, part of the renderer: it needs
+ * a GL context).  Lines that do not fit end in a note saying so. */
+void sl_glcalls_draw(const sl_frame *f, int w, int h, int top_margin);
 
 /* GL's name of a colour-material mode: "GL_DIFFUSE", ... ("" for off). */
 const char *sl_glcalls_cm_name(int color_material);
