@@ -172,7 +172,20 @@ step() { all+=("$@"); type_keys "$@"; expect_render "$1-step${#all[@]}" "${all[@
 case $case_name in
   keys-default) start_lab; expect_render start ;;
   keys-modes) start_lab; step 2; step 3; step m; step 1; step m m ;;
-  keys-depth) start_lab; step 3 plus; step plus plus; step minus; step equal ;;
+  keys-depth)
+    start_lab; step 3 plus; step plus plus; step minus; step equal
+    # Depths 3, 4 and 5 were each shown twice or more: the cache built each
+    # mesh once (the smooth mesh at depths 3-5, plus whatever the first
+    # flat frame needed), and going back and forth builds nothing new.
+    b1=$(grep '^frame ' "$tmp/lab.out" | tail -n 1 | sed 's/.*mesh_builds=\([0-9]*\).*/\1/')
+    all+=(minus minus plus plus); type_keys minus minus plus plus
+    b2=$(grep '^frame ' "$tmp/lab.out" | tail -n 1 | sed 's/.*mesh_builds=\([0-9]*\).*/\1/')
+    [ -n "$b1" ] && [ "$b1" = "$b2" ] || fail "revisiting depths 3-5 built meshes again: mesh_builds $b1 -> $b2"
+    all+=(plus); type_keys plus
+    b3=$(grep '^frame ' "$tmp/lab.out" | tail -n 1 | sed 's/.*mesh_builds=\([0-9]*\).*/\1/')
+    [ "$b3" -eq $((b2 + 1)) ] || fail "depth 6 for the first time: expected one new build, mesh_builds $b2 -> $b3"
+    expect_render d6 "${all[@]}"
+    ;;
   keys-arrows) start_lab; step 3 Right Right; step Down; step Left Up Up; step 1 Right ;;
   keys-polygon) start_lab; step p; step 3 plus; step p ;;
   keys-lights)
@@ -193,14 +206,24 @@ case $case_name in
       fail "flat after subdivide differs from the first flat image"
     ;;
   depth-cap)
-    # Twenty +, typed as fast as xdotool can: the depth stops at the cap,
-    # the handler says so, and the lab still answers (it did not freeze).
+    # + held down for 3 s (the X server's autorepeat, as a person holds a
+    # key): the depth stops at the cap, the handler says so, the lab keeps
+    # drawing and answers q at once (it did not freeze building meshes).
     start_lab --mode subdivide --depth 5
-    for _ in $(seq 20); do all+=(plus); done
-    type_keys "${all[@]}"
-    grep -q 'message=depth is at its cap' "$tmp/lab.out" || fail "no depth-cap message after 20 +"
+    xdotool keydown plus || fail "xdotool keydown failed"
+    sleep 3
+    xdotool keyup plus
+    # The last repeats may still be queued: wait until the count stands.
+    n=-1
+    while [ "$(keys_handled)" != "$n" ]; do n=$(keys_handled); sleep 1; done
+    [ "$n" -ge 4 ] || fail "holding + gave only $n key events (no autorepeat?)"
+    sent=$n
+    wait_drawn "$n"
+    grep -q 'message=depth is at its cap' "$tmp/lab.out" || fail "no depth-cap message after holding +"
     grep '^frame ' "$tmp/lab.out" | tail -n 1 | grep -q 'depth=8 ' ||
       fail "depth is not at the cap 8: $(grep '^frame ' "$tmp/lab.out" | tail -n 1)"
+    echo "holding + for 3 s: $n key events, $(frames) frames"
+    for _ in $(seq "$n"); do all+=(plus); done
     expect_render capped "${all[@]}"
     xdotool key q
     wait_exit 0
