@@ -57,6 +57,19 @@ check unclosed-section 1 '[light0\n'
 # A PNG's signature: the first control byte, 0x1a, is on line 2.
 check binary 2 '\x89PNG\r\n\x1a\n\x00\x00'
 check long-line 1 "[light0]$(printf '%*s' 300 '')\n"
+# A scene file that writes out a preset draws the preset's image exactly.
+same() { # file preset args...
+  local file=$1 preset=$2
+  shift 2
+  local a b
+  a=$("$render" --scene "$(dirname "$0")/../scenes/$file" "$@" --stats | grep '^hash=')
+  b=$("$render" --scene "$preset" "$@" --stats | grep '^hash=')
+  if [ "$a" != "$b" ]; then echo "FAIL scenes/$file differs from preset $preset: $a $b"; fails=$((fails + 1));
+  else echo "ok   scenes/$file draws preset $preset ($a)"; fi
+}
+same lecture.ini lecture --mode subdivide --depth 3 --rotate 20,30
+same fan.ini fan --mode flat
+same fan.ini fan --mode interpolate
 # A good file draws, and replaces the output.
 "$render" --scene "$(dirname "$0")/../scenes/spotlight.ini" -o "$out/keep.png"
 if printf 'keep me' | cmp -s - "$out/keep.png"; then echo "FAIL good file: nothing drawn"; fails=$((fails + 1)); fi
