@@ -161,8 +161,8 @@ static void mesa_color(const sl_scene *s, const double mv[16], const vcase *c, u
         for (int k = 0; k < 3; k++)
             o[k] = inv[k] * eye[v][0] + inv[4 + k] * eye[v][1] + inv[8 + k] * eye[v][2];
         /* Only the last vertex's normal matters under GL_FLAT.  The colour
-         * is given per vertex: Mesa 22.3 ignores a glColor made outside
-         * glBegin/glEnd for GL_COLOR_MATERIAL (see
+         * is given per vertex: Mesa 22.3 can miss a glColor made before
+         * glBegin for GL_COLOR_MATERIAL (see
          * mesa_color_material_needs_color_per_vertex). */
         glNormal3fv(c->normal);
         if (!c_outside_begin)
@@ -357,6 +357,31 @@ static void spot_light(void **state)
         CHECK(&s, label, {{r, 0.0, 0.0}, {0.0f, 0.0f, 1.0f}, false});
         CHECK(&s, label, {{0.0, r, 0.5}, {0.3f, -0.2f, 0.9f}, false});
     }
+}
+
+/* A directional light (w = 0) with a cone and attenuation set: GL 2.1's
+ * spot factor would apply to it, Mesa computes neither for directional
+ * lights, and the reference follows Mesa. */
+static void directional_ignores_spot_and_attenuation(void **state)
+{
+    (void)state;
+    sl_scene s;
+    preset("highlight", &s);
+    sl_light *l = &s.lights[0];
+    l->spot_direction[0] = 1.0f;
+    l->spot_direction[1] = -1.0f;
+    l->spot_direction[2] = -1.0f;
+    l->spot_cutoff = 30.0f;
+    l->spot_exponent = 5.0f;
+    l->attenuation[0] = 2.0f;
+    l->attenuation[2] = 1.0f;
+    sweep(&s, identity, (double[3]){0.5, 0.5, 0.5}, "directional with a cone");
+    sl_scene plain;
+    preset("highlight", &plain);
+    double n[3] = {-0.5, 0.5, 0.7}, a[4], b[4];
+    sl_reference_vertex_color(&s, (double[3]){0, 0, 0}, n, false, a);
+    sl_reference_vertex_color(&plain, (double[3]){0, 0, 0}, n, false, b);
+    assert_true(fabs(a[0] - b[0]) < 1e-12 && fabs(a[2] - b[2]) < 1e-12);
 }
 
 static void multi_light(void **state)
@@ -666,10 +691,12 @@ static void hard_denormal_and_tiny_normals(void **state)
     }
 }
 
-/* Mesa 22.3.6 applies GL_COLOR_MATERIAL only to a colour given inside
- * glBegin/glEnd: a glColor made before glBegin (as render.c does) leaves
- * the material as glMaterial set it.  Pinned here so a change in Mesa or
- * in the lab's way of giving the colour is noticed. */
+/* Mesa 22.3.6 and GL_COLOR_MATERIAL: a glColor given before glBegin, after
+ * glMaterial has set the tracked property again (the order render.c uses
+ * every frame), does not reach the material here, while a glColor per
+ * vertex does.  In shading-render the first frame is right and the second
+ * is not (--frames 2 draws the material's colour).  Pinned so a change in
+ * Mesa, or in the lab's way of giving the colour, is noticed. */
 static void mesa_color_material_needs_color_per_vertex(void **state)
 {
     (void)state;
@@ -755,6 +782,7 @@ static const struct CMUnitTest mesa_vertex_tests[] = {
     cmocka_unit_test(directional_specular),
     cmocka_unit_test(point_light),
     cmocka_unit_test(spot_light),
+    cmocka_unit_test(directional_ignores_spot_and_attenuation),
     cmocka_unit_test(multi_light),
     cmocka_unit_test(local_viewer),
     cmocka_unit_test(two_sided_back_faces),

@@ -33,9 +33,10 @@
  *     whose squares overflow (longer than ~1e19) by 0;
  *   - a NaN colour channel clamps to 1 (measured on llvmpipe).
  *
- * Found while measuring, and not the reference's business: Mesa 22.3
- * applies GL_COLOR_MATERIAL only to a glColor given between glBegin and
- * glEnd (test_mesa_vertex.mesa_color_material_needs_color_per_vertex).
+ * Found while measuring, and not the reference's business: Mesa 22.3 can
+ * miss a glColor given before glBegin for GL_COLOR_MATERIAL once glMaterial
+ * has set the tracked property again; a glColor per vertex always works
+ * (test_mesa_vertex.mesa_color_material_needs_color_per_vertex).
  *
  * Colours are RGBA, clamped to [0,1] at the end as GL clamps vertex
  * colours; alpha is the material's diffuse alpha.
