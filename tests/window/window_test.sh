@@ -265,13 +265,16 @@ case $case_name in
     # and the compare view (c twice), then must still equal the headless image.
     start_lab --mode subdivide --depth 3 --rotate 20,30
     for s in "$W 0" "1 2000" "2000 1" "1 1" "$W $H"; do
+      # No --sync: xdotool would wait 15 s for a 0 height that never comes.
+      # The server handles the resize before the keys typed next, so the
+      # frames drawn for them are at the new size.
       # shellcheck disable=SC2086
-      xdotool windowsize --sync "$wid" $s >/dev/null 2>&1 || xdotool windowsize "$wid" $s >/dev/null 2>&1 || true
-      sleep 0.3
+      xdotool windowsize "$wid" $s >/dev/null 2>&1 || true
       kill -0 "$lpid" 2>/dev/null || fail "shading-lab died after a resize to $s"
       all+=(c c)
       type_keys c c
     done
+    echo "sizes drawn: $(grep -o 'size=[0-9]*x[0-9]*' "$tmp/lab.out" | uniq | sed 's/size=//' | tr '\n' ' ')"
     grep -q "size=1x2000" "$tmp/lab.out" || fail "the lab never drew at 1x2000"
     grep -q "size=2000x1" "$tmp/lab.out" || fail "the lab never drew at 2000x1"
     expect_render back "${all[@]}"
