@@ -17,6 +17,18 @@ else
 fi
 out=${OUT_DIR:-$here/out}
 mkdir -p "$out"
+# The window's own flags mean nothing to shading-render: drop them.
+args=()
+while [ $# -gt 0 ]; do
+  case $1 in
+    --no-hud|--trace) ;;
+    --bench-frames) shift ;;
+    --bench-frames=*) ;;
+    *) args+=("$1") ;;
+  esac
+  shift
+done
+set -- ${args[@]+"${args[@]}"}
 echo "lab: $why, so no window: rendering the modes headless into PNGs instead"
 for mode in flat interpolate subdivide; do
   "$build/shading-render" --mode "$mode" --depth 3 --rotate 20,30 -o "$out/$mode.png" "$@"
