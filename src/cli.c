@@ -8,6 +8,7 @@
 
 #include "shading/image.h"
 #include "shading/mesh.h"
+#include "shading/reference.h"
 
 #define FAIL(...)                                   \
     do {                                            \
@@ -286,6 +287,10 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         return false;
     if (!sl_scene_validate(&scene, err, errlen))
         return false;
+    if (out->error_stats && !sl_reference_supports(&scene))
+        FAIL("--error needs the sphere: scene '%.60s' has no reference (expected a scene that "
+             "shows the sphere, every scale factor non-zero)",
+             scene.name);
     sl_lab_set_scene(&out->lab, &scene);
     if (out->depth_auto) {
         sl_depth_choice dc;

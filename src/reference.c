@@ -293,6 +293,12 @@ void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const dou
     out[3] = clamp01(m.diffuse[3]);
 }
 
+bool sl_reference_supports(const sl_scene *s)
+{
+    return s->object == SL_OBJECT_SPHERE && s->scale[0] != 0.0f && s->scale[1] != 0.0f &&
+           s->scale[2] != 0.0f;
+}
+
 bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,
                         sl_image *out, uint8_t *coverage, char *err, size_t errlen)
 {

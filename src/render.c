@@ -571,6 +571,13 @@ static void draw_image(sl_image *img, int x, int y)
 static bool render_pixels(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
                           char *err, size_t errlen)
 {
+    if (!sl_reference_supports(f->scene)) {
+        /* No reference for the fan (or a flattened sphere): the views
+         * show the scene as it is rather than stop the lab. */
+        sl_frame g = *f;
+        g.view = SL_VIEW_GEOMETRY;
+        return sl_render(r, &g, x, y, w, h, err, errlen);
+    }
     sl_image ref = {0}, got = {0}, heat = {0};
     size_t n = (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
     uint8_t *cov = malloc(2 * n);

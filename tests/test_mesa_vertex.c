@@ -25,6 +25,7 @@
 #include "sl_test.h"
 #include "shading/headless.h"
 #include "shading/reference.h"
+#include "shading/render.h"
 #include "shading/scene.h"
 
 #ifndef M_PI
@@ -776,7 +777,36 @@ static void flat_takes_last_vertex_of_triangle_first_of_polygon(void **state)
     assert_true(diff_to(poly, n[2]) > 10);
 }
 
+/* The reference and error views of a scene without a sphere (the fan)
+ * draw the scene as it is: a key in the window must not stop the lab. */
+static void views_without_a_sphere_draw_the_scene(void **state)
+{
+    (void)state;
+    sl_scene s;
+    preset("fan", &s);
+    sl_renderer *r = sl_renderer_create();
+    assert_non_null(r);
+    char err[256];
+    uint8_t geo[4], ref[4], er[4];
+    sl_frame f = {.scene = &s, .path = SL_DRAW_IMMEDIATE};
+    assert_true(sl_render(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
+    glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, geo);
+    f.view = SL_VIEW_REFERENCE;
+    assert_true(sl_render(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
+    glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, ref);
+    f.view = SL_VIEW_ERROR;
+    assert_true(sl_render(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
+    glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, er);
+    assert_memory_equal(geo, ref, 3);
+    assert_memory_equal(geo, er, 3);
+    sl_error_figures fig;
+    assert_false(sl_render_error_figures(r, &f, VIEW, VIEW, &fig, err, sizeof err));
+    assert_non_null(strstr(err, "sphere"));
+    sl_renderer_destroy(r, true);
+}
+
 static const struct CMUnitTest mesa_vertex_tests[] = {
+    cmocka_unit_test(views_without_a_sphere_draw_the_scene),
     cmocka_unit_test(flat_takes_last_vertex_of_triangle_first_of_polygon),
     cmocka_unit_test(directional_lecture),
     cmocka_unit_test(directional_specular),

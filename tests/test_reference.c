@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "sl_test.h"
 #include "shading/reference.h"
@@ -468,6 +469,24 @@ static void cli_error_figures_match_independent(const char *scene, const char *m
     remove(png);
 }
 
+/* --error on a scene with no reference is bad input: exit 2, one line. */
+static void cli_error_refuses_the_fan(void **state)
+{
+    (void)state;
+    const char *exe = getenv("SL_RENDER");
+    assert_non_null(exe);
+    char cmd[512], line[512] = "";
+    snprintf(cmd, sizeof cmd, "'%s' --scene fan --stats --error 2>&1 >/dev/null", exe);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    assert_non_null(fgets(line, sizeof line, p));
+    int status = pclose(p);
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+    assert_non_null(strstr(line, "fan"));
+    assert_true(sl_reference_supports(&(sl_scene){.object = SL_OBJECT_SPHERE, .scale = {1, 2, 3}}));
+    assert_false(sl_reference_supports(&(sl_scene){.object = SL_OBJECT_SPHERE, .scale = {1, 0, 3}}));
+}
+
 static void cli_error_flat(void **state)
 {
     (void)state;
@@ -573,6 +592,7 @@ static const struct CMUnitTest reference_tests[] = {
     cmocka_unit_test(fan_scene_has_no_reference),
     cmocka_unit_test(error_figures_match_simple_loop),
     cmocka_unit_test(error_identical_and_mismatched),
+    cmocka_unit_test(cli_error_refuses_the_fan),
     cmocka_unit_test(cli_error_flat),
     cmocka_unit_test(cli_error_interpolate_highlight),
     cmocka_unit_test(cli_error_subdivide),

@@ -77,6 +77,11 @@ void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const dou
  * floor(c * 255 + 0.5). */
 uint8_t sl_reference_to_u8(double c);
 
+/* True when the scene has a reference: it shows the sphere (not the fan
+ * of slides 33-38) under a scale with no zero component.  The reference
+ * and error views draw other scenes as they are. */
+bool sl_reference_supports(const sl_scene *s);
+
 /* The per-pixel reference image of the scene's sphere (scaled by
  * scene->scale, an ellipsoid when the scale is not uniform) under the
  * contract's view for a w x h image (sl_view_ortho's glOrtho, then the
