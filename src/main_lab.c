@@ -47,6 +47,7 @@ typedef struct lab_app {
     double frame_ms;       /* the last frame, render + HUD + swap */
     double slow_build_ms;  /* the last mesh that took long to build, or 0 */
     int slow_build_depth;
+    bool built_now;        /* this frame built a mesh: its time is not a frame's */
     unsigned long frames, keys;
     int bench_left;        /* --bench-frames still to draw; 0 off */
     int bench_total;
@@ -270,6 +271,7 @@ static bool draw_picture(lab_app *a)
         double ms = sl_now_ms() - t0;
         a->slow_build_ms = ms >= LAB_SLOW_BUILD_MS ? ms : 0.0;
         a->slow_build_depth = f.depth;
+        a->built_now = true;
     }
     return true;
 }
@@ -315,7 +317,15 @@ static void on_display(void)
          * have reached the X server by then. */
         glFinish();
     }
-    a->frame_ms = sl_now_ms() - t0;
+    if (a->built_now && a->bench_left == 0) {
+        /* The HUD would show the build as the frame time: draw once more,
+         * so it shows what a frame at this depth costs. */
+        a->built_now = false;
+        glutPostRedisplay();
+    } else {
+        a->built_now = false;
+        a->frame_ms = sl_now_ms() - t0;
+    }
     if (a->trace) {
         /* mesh_builds counts every mesh the cache has built, so a test
          * can see that a depth visited twice was built once. */
