@@ -57,6 +57,15 @@ int main(int argc, char **argv)
         for (int i = 0; i < argc && n < sizeof origin; i++)
             n += (size_t)snprintf(origin + n, sizeof origin - n, "%s%s", i ? " " : "", argv[i]);
         sl_frame ef = sl_frame_for(&cli.lab, cli.lab.mode, SL_DRAW_IMMEDIATE);
+        if (ef.view != SL_VIEW_GEOMETRY) {
+            /* Those views are computed per pixel (reference.c), not by GL's
+             * lighting: no legacy GL program draws them. */
+            fprintf(stderr, "shading-render: --export-c with --mode %s: expected --mode flat, "
+                            "interpolate or subdivide (the %s view is computed per pixel, not "
+                            "with GL calls)\n",
+                    sl_mode_name(cli.lab.mode), sl_mode_name(cli.lab.mode));
+            return 2;
+        }
         if (!sl_export_c_write(cli.export_c, &ef, cli.width, cli.height, origin, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             return 1;

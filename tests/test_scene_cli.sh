@@ -57,6 +57,16 @@ check unclosed-section 1 '[light0\n'
 # A PNG's signature: the first control byte, 0x1a, is on line 2.
 check binary 2 '\x89PNG\r\n\x1a\n\x00\x00'
 check long-line 1 "[light0]$(printf '%*s' 300 '')\n"
+# The per-pixel views have no GL calls to export: exit 2, keep.c untouched.
+for mode in reference error; do
+  set +e
+  "$render" --mode $mode --export-c "$out/keep.c" 2> "$out/export-$mode.err"
+  rc=$?
+  set -e
+  if [ "$rc" -ne 2 ] || [ "$(cat "$out/keep.c")" != 'keep me too' ]; then
+    echo "FAIL --export-c --mode $mode: exit $rc: $(cat "$out/export-$mode.err")"; fails=$((fails + 1))
+  else echo "ok   --export-c --mode $mode: $(cat "$out/export-$mode.err")"; fi
+done
 # A scene file that writes out a preset draws the preset's image exactly.
 same() { # file preset args...
   local file=$1 preset=$2
