@@ -187,7 +187,20 @@ static void apply_scene(const sl_scene *s)
     if (s->color_material != SL_CM_OFF) {
         static const GLenum cm[] = {0, GL_AMBIENT, GL_DIFFUSE, GL_AMBIENT_AND_DIFFUSE,
                                     GL_SPECULAR, GL_EMISSION};
-        glColorMaterial(GL_FRONT_AND_BACK, cm[s->color_material]);
+        /* Mesa 22.3 does not re-apply the current colour to the material
+         * when colour material is enabled again with a colour equal to the
+         * last one, so from the second frame on the glMaterial above would
+         * win (measured: test_mesa_vertex.mesa_color_material_needs_color_
+         * per_vertex).  Setting the tracked property to the colour first
+         * gives GL's defined result whatever the driver skips. */
+        GLenum prop = cm[s->color_material];
+        if (prop == GL_AMBIENT_AND_DIFFUSE) {
+            glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, s->color);
+            glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, s->color);
+        } else {
+            glMaterialfv(GL_FRONT_AND_BACK, prop, s->color);
+        }
+        glColorMaterial(GL_FRONT_AND_BACK, prop);
         glEnable(GL_COLOR_MATERIAL);
     }
     glColor4fv(s->color);

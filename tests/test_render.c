@@ -194,6 +194,29 @@ static void no_state_leaks_between_modes(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* Colour material must hold on every frame, not just the first (Mesa
+ * skips re-applying an unchanged colour: see apply_scene in render.c). */
+static void color_material_survives_redraw(void **state)
+{
+    (void)state;
+    sl_headless *ctx = context();
+    sl_renderer *r = sl_renderer_create();
+    sl_lab lab = lab_for((view){SL_MODE_SUBDIVIDE, 3, 20, 30, false});
+    lab.scene.color_material = SL_CM_AMBIENT_AND_DIFFUSE;
+    const float blue[4] = {0.1f, 0.2f, 0.9f, 1.0f};
+    memcpy(lab.scene.color, blue, sizeof blue);
+    sl_image first = draw(ctx, r, &lab, SL_DRAW_DEFAULT);
+    sl_image second = draw(ctx, r, &lab, SL_DRAW_DEFAULT);
+    assert_int_equal(sl_image_compare(&second, &first).verdict, SL_CMP_EXACT);
+    /* And it is the colour, not the material: the centre is blue. */
+    const uint8_t *c = &first.pixels[((H / 2) * W + W / 2) * 3];
+    assert_true(c[2] > 2 * c[0]);
+    sl_image_free(&first);
+    sl_image_free(&second);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
 static sl_image golden(const char *name)
 {
     char path[1024], err[512];
@@ -326,6 +349,7 @@ static const struct CMUnitTest render_tests[] = {
     cmocka_unit_test(same_image_as_the_lecture_code),
     cmocka_unit_test(printed_face_table_shows_the_slip),
     cmocka_unit_test(no_state_leaks_between_modes),
+    cmocka_unit_test(color_material_survives_redraw),
     cmocka_unit_test(negative_controls_baseline_passes),
     cmocka_unit_test(negative_control_diffuse_off_fails),
     cmocka_unit_test(negative_control_missing_triangle_fails),
