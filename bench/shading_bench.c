@@ -125,27 +125,44 @@ static bool draw_once(drawable *d, char *err, size_t errlen)
     return ok;
 }
 
-/* Median over repeats of the mean frame time of a repeat that lasts at
- * least min_ms, one warm-up frame first (it compiles lists and buffers). */
+/* Frame times of n drawables compared with each other: for each, the
+ * median over repeats of the mean frame time of a repeat lasting at least
+ * min_ms, after one warm-up frame (it compiles lists and buffers).  The
+ * repeats take turns (a, b, c, a, b, c, ...), so a burst of load from
+ * elsewhere on a shared machine falls on all of them alike instead of on
+ * one, and the ratios between them stay meaningful. */
+static bool time_frames_n(drawable *ds, int n, const plan *p, double *out_ms, char *err,
+                          size_t errlen)
+{
+    enum { MAX_N = 8, MAX_REPS = 16 };
+    double t[MAX_N][MAX_REPS];
+    int reps = p->repeats < MAX_REPS ? p->repeats : MAX_REPS;
+    if (n > MAX_N)
+        n = MAX_N;
+    for (int i = 0; i < n; i++)
+        if (!draw_once(&ds[i], err, errlen))
+            return false;
+    for (int k = 0; k < reps; k++) {
+        for (int i = 0; i < n; i++) {
+            double t0 = sl_now_ms(), t1;
+            long frames = 0;
+            do {
+                if (!draw_once(&ds[i], err, errlen))
+                    return false;
+                frames++;
+                t1 = sl_now_ms();
+            } while (t1 - t0 < p->min_ms);
+            t[i][k] = (t1 - t0) / (double)frames;
+        }
+    }
+    for (int i = 0; i < n; i++)
+        out_ms[i] = sl_bench_median(t[i], reps);
+    return true;
+}
+
 static bool time_frames(drawable *d, const plan *p, double *out_ms, char *err, size_t errlen)
 {
-    double t[16];
-    int reps = p->repeats < 16 ? p->repeats : 16;
-    if (!draw_once(d, err, errlen))
-        return false;
-    for (int k = 0; k < reps; k++) {
-        double t0 = sl_now_ms(), t1;
-        long frames = 0;
-        do {
-            if (!draw_once(d, err, errlen))
-                return false;
-            frames++;
-            t1 = sl_now_ms();
-        } while (t1 - t0 < p->min_ms);
-        t[k] = (t1 - t0) / (double)frames;
-    }
-    *out_ms = sl_bench_median(t, reps);
-    return true;
+    return time_frames_n(d, 1, p, out_ms, err, errlen);
 }
 
 static void rotation(int k, float *rx, float *ry)
@@ -438,15 +455,12 @@ static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out
             const row proto = *base;
             /* Culling is timed where the targets are (d6, d7), for every path. */
             int culls = (d == 6 || d == 7) ? 2 : 1;
+            /* Every path, culled and not, timed in turns (time_frames_n). */
+            drawable drs[2 * SL_DRAW_COUNT];
+            double ms[2 * SL_DRAW_COUNT];
+            int n = 0;
             for (int cull = 0; cull < culls; cull++) {
-                for (int pa = 0; pa < SL_DRAW_COUNT; pa++) {
-                    row rw = proto;
-                    snprintf(rw.path, sizeof rw.path, "%s%s", sl_draw_name((sl_draw_path)pa),
-                             cull ? "+cull" : "");
-                    rw.vertices = pa == SL_DRAW_IMMEDIATE || fa ? 3 * rw.triangles
-                                                                : sl_icosphere_vertices(d);
-                    if (pa == SL_DRAW_IMMEDIATE)
-                        rw.build_ms = 0.0; /* it recurses inside the frame instead */
+                for (int pa = 0; pa < SL_DRAW_COUNT; pa++, n++) {
                     drawable dr = {r, {0}, NULL, size, ctx};
                     dr.f.scene = &scene;
                     dr.f.faceted = fa == 1;
@@ -454,8 +468,22 @@ static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out
                     dr.f.path = (sl_draw_path)pa;
                     dr.f.cull_back = cull == 1;
                     rotation(0, &dr.f.rot_x, &dr.f.rot_y);
-                    if (!time_frames(&dr, p, &rw.frame_ms, err, errlen))
-                        return false;
+                    drs[n] = dr;
+                }
+            }
+            if (!time_frames_n(drs, n, p, ms, err, errlen))
+                return false;
+            n = 0;
+            for (int cull = 0; cull < culls; cull++) {
+                for (int pa = 0; pa < SL_DRAW_COUNT; pa++, n++) {
+                    row rw = proto;
+                    snprintf(rw.path, sizeof rw.path, "%s%s", sl_draw_name((sl_draw_path)pa),
+                             cull ? "+cull" : "");
+                    rw.vertices = pa == SL_DRAW_IMMEDIATE || fa ? 3 * rw.triangles
+                                                                : sl_icosphere_vertices(d);
+                    if (pa == SL_DRAW_IMMEDIATE)
+                        rw.build_ms = 0.0; /* it recurses inside the frame instead */
+                    rw.frame_ms = ms[n];
                     rw.tris_per_s = (double)rw.triangles / (rw.frame_ms * 1e-3);
                     if (!push(out, &rw)) {
                         snprintf(err, errlen, "out of memory for the results");
@@ -510,10 +538,13 @@ static bool time_pair(const plan *p, drawable *with, drawable *without, saving *
                       size_t errlen)
 {
     int diff = 0;
-    if (!time_frames(with, p, &s->with_ms, err, errlen) ||
-        !time_frames(without, p, &s->without_ms, err, errlen) ||
+    drawable pair[2] = {*with, *without};
+    double ms[2];
+    if (!time_frames_n(pair, 2, p, ms, err, errlen) ||
         !same_images(with, without, p->rotations, &diff, err, errlen))
         return false;
+    s->with_ms = ms[0];
+    s->without_ms = ms[1];
     if (diff == 0)
         snprintf(s->pixels, sizeof s->pixels, "identical (%d rotations)", p->rotations);
     else
@@ -944,19 +975,22 @@ static bool run_malloc_probe(const plan *p, malloc_probe *mp, build_vs_memset *b
             mallopt(M_TRIM_THRESHOLD, 1 << 30);
             ok = measure_build(MAX_DEPTH, build, err, errlen);
         }
-        for (int k = 0; k < 3 && ok; k++) {
+        drawable ds[3];
+        for (int k = 0; k < 3; k++) {
             drawable d = {r, {0}, NULL, p->path_size, ctx};
             d.f.scene = &scene;
             d.f.depth = mp->depth;
             d.f.path = k == 0 ? SL_DRAW_IMMEDIATE : SL_DRAW_DEFAULT;
             d.f.cull_back = k == 2;
             rotation(0, &d.f.rot_x, &d.f.rot_y);
-            double *t = phase ? &mp->after[k] : &mp->before[k];
-            ok = time_frames(&d, p, t, err, errlen);
-            if (ok)
-                progress("malloc thresholds %s: d%d %s%s %.3f ms", phase ? "raised" : "glibc's",
-                         mp->depth, sl_draw_name(d.f.path), k == 2 ? "+cull" : "", *t);
+            ds[k] = d;
         }
+        double *t = phase ? mp->after : mp->before;
+        ok = ok && time_frames_n(ds, 3, p, t, err, errlen);
+        if (ok)
+            progress("malloc thresholds %s: d%d immediate %.3f, %s %.3f, +cull %.3f ms",
+                     phase ? "raised" : "glibc's", mp->depth, t[0],
+                     sl_draw_name(SL_DRAW_DEFAULT), t[1], t[2]);
     }
     sl_renderer_destroy(r, true);
     sl_headless_destroy(ctx);
