@@ -61,6 +61,7 @@ typedef struct row {
     int size;
     const char *scene;
     char path[24];        /* draw path, "+cull" when back faces were culled */
+    bool paths;           /* a row of the draw-path comparison, not of the grid */
     uint64_t triangles, vertices;
     int slices, stacks;   /* UV sphere only */
     double build_ms, frame_ms, tris_per_s;
@@ -359,79 +360,110 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
             refset_free(&refs);
             return false;
         }
-        for (int mi = 0; mi < 2; mi++) {
-            for (int fa = 0; fa < 2; fa++) {
-                for (int d = 0; d <= p->max_depth; d++) {
+        bool ok = true;
+        for (int fa = 0; fa < 2 && ok; fa++) {
+            for (int d = 0; d <= p->max_depth && ok; d++) {
+                /* The icosphere and its matched UV sphere side by side:
+                 * images first, then their frames timed in turns. */
+                row rw[2];
+                drawable dr[2];
+                sl_mesh smooth = {0}, flat = {0};
+                for (int mi = 0; mi < 2 && ok; mi++) {
                     const geometry *g = &geo[mi][d];
-                    row rw;
-                    memset(&rw, 0, sizeof rw);
-                    rw.method = mi == 0 ? "icosphere" : "uvsphere";
-                    rw.faceted = fa == 1;
-                    rw.depth = d;
-                    rw.size = size;
-                    rw.scene = scene_names[sc];
-                    snprintf(rw.path, sizeof rw.path, "%s", sl_draw_name(SL_DRAW_DEFAULT));
-                    rw.triangles = g->triangles;
-                    rw.vertices = g->vertices[fa];
-                    rw.slices = g->slices;
-                    rw.stacks = g->stacks;
-                    rw.build_ms = g->build_ms[fa];
-                    rw.radial = g->err.radial;
-                    rw.normal_deg = g->err.normal_deg;
+                    row *w = &rw[mi];
+                    memset(w, 0, sizeof *w);
+                    w->method = mi == 0 ? "icosphere" : "uvsphere";
+                    w->faceted = fa == 1;
+                    w->depth = d;
+                    w->size = size;
+                    w->scene = scene_names[sc];
+                    snprintf(w->path, sizeof w->path, "%s", sl_draw_name(SL_DRAW_DEFAULT));
+                    w->triangles = g->triangles;
+                    w->vertices = g->vertices[fa];
+                    w->slices = g->slices;
+                    w->stacks = g->stacks;
+                    w->build_ms = g->build_ms[fa];
+                    w->radial = g->err.radial;
+                    w->normal_deg = g->err.normal_deg;
+                    w->frame_ms = NAN;
 
-                    drawable dr = {r, {0}, NULL, size, ctx};
-                    dr.f.scene = &scene;
-                    dr.f.faceted = rw.faceted;
-                    dr.f.depth = d;
-                    dr.f.path = SL_DRAW_DEFAULT;
-                    sl_mesh smooth = {0}, flat = {0};
+                    drawable one = {r, {0}, NULL, size, ctx};
+                    one.f.scene = &scene;
+                    one.f.faceted = w->faceted;
+                    one.f.depth = d;
+                    one.f.path = SL_DRAW_DEFAULT;
                     if (mi == 1) {
                         int sl, st;
-                        if (!build_uv(d, rw.faceted, &smooth, &flat, &sl, &st, err, errlen)) {
-                            refset_free(&refs);
-                            return false;
-                        }
-                        dr.mesh = rw.faceted ? &flat : &smooth;
+                        ok = build_uv(d, w->faceted, &smooth, &flat, &sl, &st, err, errlen);
+                        one.mesh = w->faceted ? &flat : &smooth;
                     }
-                    bool ok = measure_images(&dr, &refs, p->rotations, &rw, err, errlen);
-                    rw.frame_ms = NAN;
-                    if (ok && timed_config(p, size, sc)) {
-                        rotation(0, &dr.f.rot_x, &dr.f.rot_y);
-                        ok = time_frames(&dr, p, &rw.frame_ms, err, errlen);
-                    }
-                    rw.tris_per_s = (double)rw.triangles / (rw.frame_ms * 1e-3);
-                    if (mi == 1) {
-                        sl_render_forget_mesh(r);
-                        sl_mesh_free(&smooth);
-                        sl_mesh_free(&flat);
-                    }
-                    if (!ok || !push(out, &rw)) {
-                        if (ok)
-                            snprintf(err, errlen, "out of memory for the results");
-                        refset_free(&refs);
-                        return false;
+                    ok = ok && measure_images(&one, &refs, p->rotations, w, err, errlen);
+                    rotation(0, &one.f.rot_x, &one.f.rot_y);
+                    dr[mi] = one;
+                }
+                if (ok && timed_config(p, size, sc)) {
+                    double ms[2];
+                    ok = time_frames_n(dr, 2, p, ms, err, errlen);
+                    rw[0].frame_ms = ms[0];
+                    rw[1].frame_ms = ms[1];
+                }
+                sl_render_forget_mesh(r);
+                sl_mesh_free(&smooth);
+                sl_mesh_free(&flat);
+                for (int mi = 0; mi < 2 && ok; mi++) {
+                    row *w = &rw[mi];
+                    w->tris_per_s = (double)w->triangles / (w->frame_ms * 1e-3);
+                    if (!push(out, w)) {
+                        snprintf(err, errlen, "out of memory for the results");
+                        ok = false;
+                        break;
                     }
                     progress("%s %s %s d%d %d: %llu tris, frame %.3f ms, rmse %.3f, interior "
                              "%.3f, silhouette %.2f px",
-                             rw.scene, rw.method, rw.faceted ? "flat" : "gouraud", d, size,
-                             (unsigned long long)rw.triangles, rw.frame_ms, rw.rmse,
-                             rw.interior_rmse, rw.silhouette_dist);
+                             w->scene, w->method, w->faceted ? "flat" : "gouraud", d, size,
+                             (unsigned long long)w->triangles, w->frame_ms, w->rmse,
+                             w->interior_rmse, w->silhouette_dist);
                 }
             }
         }
         refset_free(&refs);
+        if (!ok)
+            return false;
     }
     return true;
 }
 
+/* Rows in reading order: size, scene, grid before paths, path, method,
+ * shading, depth. */
+static int row_order(const void *pa, const void *pb)
+{
+    const row *a = pa, *b = pb;
+    int c;
+    if (a->size != b->size)
+        return a->size - b->size;
+    if ((c = strcmp(a->scene, b->scene)) != 0)
+        return c;
+    if (a->paths != b->paths)
+        return a->paths - b->paths;
+    if ((c = strcmp(a->path, b->path)) != 0)
+        return c;
+    if ((c = strcmp(a->method, b->method)) != 0)
+        return c;
+    if (a->faceted != b->faceted)
+        return a->faceted - b->faceted;
+    return a->depth - b->depth;
+}
+
 /* --- draw paths -------------------------------------------------------- */
 
-static const row *find_row(const rows *rs, const char *method, bool faceted, int depth, int size,
-                           const char *scene, const char *path)
+/* A row of the grid (paths false) or of the draw-path comparison. */
+static const row *find_row(const rows *rs, bool paths, const char *method, bool faceted, int depth,
+                           int size, const char *scene, const char *path)
 {
     for (size_t i = 0; i < rs->n; i++) {
         const row *r = &rs->v[i];
-        if (strcmp(r->method, method) == 0 && r->faceted == faceted && r->depth == depth &&
+        if (r->paths == paths && strcmp(r->method, method) == 0 && r->faceted == faceted &&
+            r->depth == depth &&
             r->size == size && strcmp(r->scene, scene) == 0 && strcmp(r->path, path) == 0)
             return r;
     }
@@ -446,7 +478,7 @@ static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out
     const int size = p->path_size;
     for (int fa = 0; fa < 2; fa++) {
         for (int d = 0; d <= p->max_depth; d++) {
-            const row *base = find_row(out, "icosphere", fa == 1, d, size, "lecture",
+            const row *base = find_row(out, false, "icosphere", fa == 1, d, size, "lecture",
                                        sl_draw_name(SL_DRAW_DEFAULT));
             if (!base) {
                 snprintf(err, errlen, "no grid row for the draw paths at d%d", d);
@@ -477,6 +509,7 @@ static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out
             for (int cull = 0; cull < culls; cull++) {
                 for (int pa = 0; pa < SL_DRAW_COUNT; pa++, n++) {
                     row rw = proto;
+                    rw.paths = true;
                     snprintf(rw.path, sizeof rw.path, "%s%s", sl_draw_name((sl_draw_path)pa),
                              cull ? "+cull" : "");
                     rw.vertices = pa == SL_DRAW_IMMEDIATE || fa ? 3 * rw.triangles
@@ -748,7 +781,8 @@ static void check_auto(const plan *p, const rows *rs, auto_check *out, int *n)
             a->cheapest_ms = a->chosen_ms = NAN;
             const char *path = sl_draw_name(SL_DRAW_DEFAULT);
             for (int d = 0; d <= p->max_depth; d++) {
-                const row *r = find_row(rs, "icosphere", false, d, a->size, a->scene, path);
+                const row *r = find_row(rs, false, "icosphere", false, d, a->size, a->scene,
+                                        path);
                 if (!r)
                     continue;
                 if (d == a->chosen) {
@@ -775,7 +809,7 @@ static double best_within(const rows *rs, const char *method, int size, const ch
     for (size_t i = 0; i < rs->n; i++) {
         const row *r = &rs->v[i];
         if (strcmp(r->method, method) || r->faceted || r->size != size ||
-            strcmp(r->scene, scene) || strcmp(r->path, path) || !(r->frame_ms <= t))
+            strcmp(r->scene, scene) || strcmp(r->path, path) || r->paths || !(r->frame_ms <= t))
             continue;
         if (r->rmse < best)
             best = r->rmse;
@@ -793,7 +827,8 @@ static void budget_verdict(const rows *rs, int size, const char *scene, char *bu
     double worst_t = NAN, worst_ico = NAN, worst_uv = NAN, fit_t = NAN;
     for (size_t i = 0; i < rs->n; i++) {
         const row *r = &rs->v[i];
-        if (r->faceted || r->size != size || strcmp(r->scene, scene) || strcmp(r->path, path) ||
+        if (r->faceted || r->paths || r->size != size || strcmp(r->scene, scene) ||
+            strcmp(r->path, path) ||
             isnan(r->frame_ms) || isnan(r->rmse))
             continue;
         budgets++;
@@ -845,7 +880,7 @@ static bool write_csv(const char *path, const rows *rs)
         return false;
     fputs("method,shading,depth,size,triangles,vertices,build_ms,frame_ms,tris_per_s,radial_err,"
           "normal_err_deg,rmse,interior_max,silhouette_px,interior_rmse,silhouette_dist_px,scene,"
-          "path,slices,stacks\n",
+          "path,set,slices,stacks\n",
           f);
     for (size_t i = 0; i < rs->n; i++) {
         const row *r = &rs->v[i];
@@ -861,7 +896,8 @@ static bool write_csv(const char *path, const rows *rs)
         csv_num(f, r->silhouette_px);
         csv_num(f, r->interior_rmse);
         csv_num(f, r->silhouette_dist);
-        fprintf(f, ",%s,%s,%d,%d\n", r->scene, r->path, r->slices, r->stacks);
+        fprintf(f, ",%s,%s,%s,%d,%d\n", r->scene, r->path, r->paths ? "paths" : "grid",
+                r->slices, r->stacks);
     }
     return fclose(f) == 0;
 }
@@ -886,7 +922,7 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
                 fprintf(f, "# %s %s %s\n", scene_names[sc], mi ? "uvsphere" : "icosphere",
                         fa ? "flat" : "gouraud");
                 for (int d = 0; d <= p->max_depth; d++) {
-                    const row *r = find_row(rs, mi ? "uvsphere" : "icosphere", fa == 1, d,
+                    const row *r = find_row(rs, false, mi ? "uvsphere" : "icosphere", fa == 1, d,
                                             p->path_size, scene_names[sc], path_name);
                     if (r && !isnan(r->frame_ms))
                         fprintf(f, "%.6g %.6g %d\n", r->frame_ms,
@@ -1012,7 +1048,7 @@ typedef struct results {
 
 static double path_ms(const rows *rs, const plan *p, bool faceted, int d, const char *path)
 {
-    const row *r = find_row(rs, "icosphere", faceted, d, p->path_size, "lecture", path);
+    const row *r = find_row(rs, true, "icosphere", faceted, d, p->path_size, "lecture", path);
     return r ? r->frame_ms : NAN;
 }
 
@@ -1159,7 +1195,7 @@ static void write_md(FILE *f, const plan *p, const results *res)
         for (size_t i = 0; i < rs->n; i++) {
             const row *r = &rs->v[i];
             if (r->size != p->path_size || strcmp(r->scene, scene_names[sc]) ||
-                strcmp(r->path, def))
+                strcmp(r->path, def) || r->paths)
                 continue;
             char m[48];
             if (strcmp(r->method, "uvsphere") == 0)
@@ -1292,6 +1328,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "shading-bench: %s\n", err);
         return 1;
     }
+    qsort(res.rows.v, res.rows.n, sizeof *res.rows.v, row_order);
     check_auto(&p, &res.rows, res.autos, &res.n_autos);
 
     write_md(stdout, &p, &res);
