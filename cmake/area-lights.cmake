@@ -37,6 +37,7 @@ if(SHADING_BUILD_TESTS)
     "fan-flat|--scene fan --mode flat"
     "fan-smooth|--scene fan --mode interpolate --rotate 30,20"
     "norm-nonuniform-rescale|--scene norm-nonuniform-rescale --mode subdivide --depth 3"
+    "sphere-normals-flat|--scene sphere-normals-flat --mode subdivide --depth 2 --rotate 20,30"
     "file-brass-local-viewer|--scene ${CMAKE_SOURCE_DIR}/scenes/brass-local-viewer.ini --mode subdivide --depth 4"
     "neg-rotate-1deg|--scene spot --mode subdivide --depth 3 --rotate 20,30|--scene spot --mode subdivide --depth 3 --rotate 21,30"
     "neg-light-off|--scene two-lights --mode subdivide --depth 3|--scene directional --mode subdivide --depth 3"

@@ -196,7 +196,8 @@ void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
         }
         sl_text_buf_printf(b, "%sglEnable(GL_LIGHTING);\n", in);
     }
-    sl_text_buf_printf(b, "%sglShadeModel(%s);\n", in, f->faceted ? "GL_FLAT" : "GL_SMOOTH");
+    sl_text_buf_printf(b, "%sglShadeModel(%s);\n", in,
+                       SL_SHADE_IS_FLAT(s, f->faceted) ? "GL_FLAT" : "GL_SMOOTH");
     if (f->line)
         sl_text_buf_printf(b, "%sglPolygonMode(GL_FRONT_AND_BACK, GL_LINE);\n", in);
     if (s->normalize == SL_NORMALIZE_ON)

@@ -401,7 +401,7 @@ static void begin_frame(const sl_frame *f, int x, int y, int w, int h)
     glDisable(GL_BLEND);
     glDisable(GL_TEXTURE_2D);
     apply_scene(s);
-    glShadeModel(f->faceted ? GL_FLAT : GL_SMOOTH);
+    glShadeModel(SL_SHADE_IS_FLAT(s, f->faceted) ? GL_FLAT : GL_SMOOTH);
     glPolygonMode(GL_FRONT_AND_BACK, f->line ? GL_LINE : GL_FILL);
     glDisable(GL_NORMALIZE);
     glDisable(GL_RESCALE_NORMAL);

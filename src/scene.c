@@ -210,6 +210,28 @@ static void preset_fan(sl_scene *s)
     s->object = SL_OBJECT_FAN;
 }
 
+/* The fan with slide 32's glShadeModel(GL_FLAT) or slide 36's GL_SMOOTH
+ * fixed, whatever the mode. */
+static void preset_fan_flat(sl_scene *s)
+{
+    preset_fan(s);
+    s->shade = SL_SHADE_FLAT;
+}
+
+static void preset_fan_smooth(sl_scene *s)
+{
+    preset_fan(s);
+    s->shade = SL_SHADE_SMOOTH;
+}
+
+/* Slide 59: sphere normals at the vertices but GL_FLAT: each triangle
+ * takes the colour lit with its last vertex's normal. */
+static void preset_sphere_normals_flat(sl_scene *s)
+{
+    preset_lecture(s);
+    s->shade = SL_SHADE_FLAT;
+}
+
 /* Slides 43-45: the model scaled by glScalef, its normals left as they
  * are, renormalized, or rescaled.  Uniform 0.5 makes every normal 2 long
  * (the inverse transpose scales by 1/0.5); (1, 0.5, 1) bends them too. */
@@ -250,6 +272,9 @@ static const preset presets[] = {
     {"two-lights", "slide 17: a white distant light and a red point light", preset_two_lights},
     {"color-material", "slide 28: GL_COLOR_MATERIAL on GL_DIFFUSE, glColor3f(0,0,0.8)", preset_color_material},
     {"fan", "slides 33-38: the colour-cycled triangle fan, lighting off (mode flat or smooth)", preset_fan},
+    {"fan-flat", "slides 32-34: the fan with GL_FLAT in every mode: each triangle its last vertex's colour", preset_fan_flat},
+    {"fan-smooth", "slides 36-38: the fan with GL_SMOOTH in every mode: the colours blend", preset_fan_smooth},
+    {"sphere-normals-flat", "slide 59: sphere normals under GL_FLAT (use --mode interpolate or subdivide)", preset_sphere_normals_flat},
     {"norm-uniform-off", "slides 43-45: glScalef(0.5,0.5,0.5), normals not renormalized (wrong)", preset_norm_u_off},
     {"norm-uniform-rescale", "slides 43-45: glScalef(0.5,0.5,0.5) with GL_RESCALE_NORMAL (right)", preset_norm_u_rescale},
     {"norm-uniform-normalize", "slides 43-45: glScalef(0.5,0.5,0.5) with GL_NORMALIZE (right)", preset_norm_u_normalize},

@@ -291,7 +291,8 @@ static bool sf_range(sf_parse *p, const char *key, const char *value, float *out
 /* ---- sections ---- */
 
 static const char *const model_keys[] = {"ambient", "local_viewer", "two_side", "color_material",
-                                         "color", "lighting", "object", "scale", "normalize"};
+                                         "color", "lighting", "object", "scale", "normalize",
+                                         "shade"};
 static const char *const material_keys[] = {"preset", "ambient", "diffuse", "specular", "emission",
                                             "shininess"};
 static const char *const light_keys[] = {"position", "ambient", "diffuse", "specular",
@@ -306,6 +307,7 @@ static void sf_model(sf_parse *p, int k, const char *key, const char *v)
                                      "emission"};
     static const char *const objects[] = {"sphere", "fan"};
     static const char *const norm[] = {"off", "normalize", "rescale"};
+    static const char *const shades[] = {"mode", "flat", "smooth"};
     int c;
     switch (k) {
     case 0: sf_numbers(p, key, v, s->model_ambient, 4, "r g b a"); break;
@@ -327,9 +329,13 @@ static void sf_model(sf_parse *p, int k, const char *key, const char *v)
             sf_fail(p, "[model] key 'scale' = '%.40s': a zero factor flattens the model: expected "
                     "3 non-zero numbers", v);
         break;
-    default:
+    case 8:
         if ((c = sf_choice(p, key, v, norm, 3)) >= 0)
             s->normalize = (sl_normalize_mode)c;
+        break;
+    default:
+        if ((c = sf_choice(p, key, v, shades, 3)) >= 0)
+            s->shade = (sl_shade)c;
         break;
     }
 }

@@ -179,6 +179,19 @@ static void fan_has_no_lighting(void **state)
     free(t);
 }
 
+/* A scene's fixed shade model wins over the mode's. */
+static void scene_shade_overrides_the_mode(void **state)
+{
+    (void)state;
+    char *t = panel_for("fan-smooth", true, 512, 512);
+    has(t, "glShadeModel(GL_SMOOTH);\n");
+    free(t);
+    t = panel_for("sphere-normals-flat", false, 512, 512);
+    has(t, "glShadeModel(GL_FLAT);\n");
+    has(t, "sphere normals");
+    free(t);
+}
+
 static void normalization_lesson_calls(void **state)
 {
     (void)state;
@@ -254,6 +267,7 @@ static const struct CMUnitTest glcalls_tests[] = {
     cmocka_unit_test(two_lights_both_and_only_them),
     cmocka_unit_test(color_material_in_slide_28_order),
     cmocka_unit_test(fan_has_no_lighting),
+    cmocka_unit_test(scene_shade_overrides_the_mode),
     cmocka_unit_test(normalization_lesson_calls),
     cmocka_unit_test(panel_follows_the_state),
     cmocka_unit_test(export_has_the_lecture_structure),

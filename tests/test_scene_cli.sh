@@ -78,6 +78,20 @@ same() { # file preset args...
   else echo "ok   scenes/$file draws preset $preset ($a)"; fi
 }
 same lecture.ini lecture --mode subdivide --depth 3 --rotate 20,30
+# The fan's fixed shade models equal the fan in the mode of that name.
+pair() { # label args-a -- args-b
+  local label=$1 a=() b=()
+  shift
+  while [ "$1" != -- ]; do a+=("$1"); shift; done
+  shift
+  b=("$@")
+  local ha hb
+  ha=$("$render" "${a[@]}" --stats | grep '^hash=')
+  hb=$("$render" "${b[@]}" --stats | grep '^hash=')
+  if [ "$ha" != "$hb" ]; then echo "FAIL $label: $ha $hb"; fails=$((fails + 1)); else echo "ok   $label ($ha)"; fi
+}
+pair "fan-flat in interpolate mode is GL_FLAT" --scene fan-flat --mode interpolate -- --scene fan --mode flat
+pair "fan-smooth in flat mode is GL_SMOOTH" --scene fan-smooth --mode flat -- --scene fan --mode interpolate
 same fan.ini fan --mode flat
 same fan.ini fan --mode interpolate
 # A good file draws, and replaces the output.

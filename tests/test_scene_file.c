@@ -60,6 +60,7 @@ static void every_key_is_read(void **state)
         "object = sphere\n"
         "scale = 1 0.5 2\n"
         "normalize = rescale\n"
+        "shade = smooth\n"
         "[material]\n"
         "ambient = 0.1 0.1 0.1 1\n"
         "diffuse = 0.2 0.3 0.4 1\n"
@@ -86,6 +87,7 @@ static void every_key_is_read(void **state)
     assert_int_equal(s.object, SL_OBJECT_SPHERE);
     assert_true(s.scale[0] == 1.0f && s.scale[1] == 0.5f && s.scale[2] == 2.0f);
     assert_int_equal(s.normalize, SL_NORMALIZE_RESCALE);
+    assert_int_equal(s.shade, SL_SHADE_SMOOTH);
     f4(s.material.diffuse, 0.2f, 0.3f, 0.4f, 1.0f);
     f4(s.material.emission, 0.05f, 0.0f, 0.0f, 1.0f);
     assert_true(s.material.shininess == 64.0f);
@@ -393,6 +395,12 @@ static void bad_color_material_value(void **state)
                  "off, ambient, diffuse, ambient_and_diffuse, specular, emission");
 }
 
+static void bad_shade_value(void **state)
+{
+    (void)state;
+    expect_error("[model]\nshade = gouraud\n", 2, "key 'shade' = 'gouraud'", "mode, flat, smooth");
+}
+
 static void bad_material_preset(void **state)
 {
     (void)state;
@@ -530,6 +538,7 @@ static const struct CMUnitTest scene_file_tests[] = {
     cmocka_unit_test(bad_key_before_section),
     cmocka_unit_test(bad_bool),
     cmocka_unit_test(bad_color_material_value),
+    cmocka_unit_test(bad_shade_value),
     cmocka_unit_test(bad_material_preset),
     cmocka_unit_test(bad_material_preset_not_first),
     cmocka_unit_test(bad_zero_scale),

@@ -37,6 +37,19 @@ typedef enum sl_normalize_mode {
     SL_NORMALIZE_RESCALE, /* glEnable(GL_RESCALE_NORMAL): right for uniform scale only */
 } sl_normalize_mode;
 
+/* glShadeModel: normally the mode's (flat mode GL_FLAT, the others
+ * GL_SMOOTH); a scene may fix it, for the fan of slides 33-38 and for
+ * slide 59's sphere normals under GL_FLAT (the last vertex's normal). */
+typedef enum sl_shade {
+    SL_SHADE_FROM_MODE = 0,
+    SL_SHADE_FLAT,
+    SL_SHADE_SMOOTH,
+} sl_shade;
+
+/* True when a frame of this scene, in flat mode or not, uses GL_FLAT. */
+#define SL_SHADE_IS_FLAT(scene, faceted)                                                 \
+    ((scene)->shade == SL_SHADE_FLAT || ((scene)->shade == SL_SHADE_FROM_MODE && (faceted)))
+
 typedef struct sl_light {
     bool enabled;
     float ambient[4];
@@ -70,6 +83,7 @@ typedef struct sl_scene {
     sl_object object;
     float scale[3];              /* model scale, for the normalization lesson */
     sl_normalize_mode normalize;
+    sl_shade shade;              /* glShadeModel, or the mode's (the default) */
 } sl_scene;
 
 /* GL's initial state (OpenGL 2.1 tables 6.7-6.9), lighting on and every
