@@ -5,6 +5,7 @@
  * shininess in [0,128], positions finite and a direction never zero), so
  * no key sequence can reach a state sl_scene_validate refuses. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "shading/lab.h"
@@ -63,6 +64,19 @@ static int cycle(int i, int count, int dir)
     return ((i + dir) % count + count) % count;
 }
 
+/* The scene's name (HUD, --stats, the export's header) says what the
+ * keys made of it: "point, brass". */
+static void rename_scene(sl_lab *lab)
+{
+    const char *lights =
+        lab->light_setup >= 0 ? light_setups[lab->light_setup].preset : lab->start_scene.name;
+    if (lab->material >= 0)
+        snprintf(lab->scene.name, sizeof lab->scene.name, "%.30s, %.30s", lights,
+                 sl_material_at(lab->material)->name);
+    else
+        snprintf(lab->scene.name, sizeof lab->scene.name, "%s", lights);
+}
+
 static void set_lights(sl_lab *lab, int i)
 {
     sl_scene p;
@@ -75,6 +89,7 @@ static void set_lights(sl_lab *lab, int i)
     s->two_side = p.two_side;
     s->lighting = true;
     lab->light_setup = i;
+    rename_scene(lab);
 }
 
 static const char *move_light(sl_lab *lab, int axis, float step)
@@ -107,6 +122,7 @@ bool sl_lab_lights_key(sl_lab *lab, int key, const char **message)
         lab->material = cycle(lab->material, sl_material_count(), key == 't' ? 1 : -1);
         const sl_material_preset *m = sl_material_at(lab->material);
         s->material = m->material;
+        rename_scene(lab);
         *message = m->name;
         return true;
     }

@@ -38,6 +38,7 @@ static void l_cycles_light_types_and_keeps_material(void **state)
     assert_true(sl_scene_preset("directional", &want));
     assert_memory_equal(lab.scene.lights, want.lights, sizeof want.lights);
     assert_memory_equal(&lab.scene.material, &before, sizeof before);
+    assert_string_equal(lab.scene.name, "directional");
     int seen = 0;
     for (int i = 0; i < 40; i++) {
         (void)sl_lab_key(&lab, 'l');
@@ -65,6 +66,11 @@ static void t_cycles_the_material_table(void **state)
     assert_true(brass > 0);
     press(&lab, 't', brass);
     assert_memory_equal(&lab.scene.material, &sl_material_at(brass)->material, sizeof(sl_material));
+    assert_string_equal(lab.scene.name, "lecture, brass");
+    press(&lab, 'l', 4);
+    assert_string_equal(lab.scene.name, "point, brass");
+    press(&lab, 'r', 1);
+    assert_string_equal(lab.scene.name, "lecture");
     assert_valid(&lab);
 }
 
