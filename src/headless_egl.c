@@ -248,7 +248,11 @@ void sl_headless_destroy(sl_headless *h)
     }
     if (h->pbuffer != EGL_NO_SURFACE)
         eglDestroySurface(h->dpy, h->pbuffer);
-    if (h->dpy != EGL_NO_DISPLAY)
-        eglTerminate(h->dpy);
+    /* The display is left initialized, not eglTerminate'd: EGL hands out
+     * one display per platform and process, so the next create reuses
+     * it, and terminating unloads Mesa's driver, after which the few
+     * blocks the driver itself never frees are reported by LeakSanitizer
+     * from an "unknown module" that no suppression can name. */
+    eglReleaseThread();
     free(h);
 }
