@@ -186,6 +186,60 @@ PRESET_TEST(norm_nonuniform_off, "norm-nonuniform-off")
 PRESET_TEST(norm_nonuniform_rescale, "norm-nonuniform-rescale")
 PRESET_TEST(norm_nonuniform_normalize, "norm-nonuniform-normalize")
 
+/* The fan has no lighting.  With GL_SMOOTH the centre pixel is the
+ * centre vertex's white.  A pixel inside the first triangle (centre,
+ * i = 0 black, i = 1 blue), at radius 0.5 and 22.5 degrees, is pure blue
+ * with GL_FLAT (the last vertex's colour, slide 32) and a blend with
+ * GL_SMOOTH. */
+static void fan_pixel(const char *preset, int row, int col, unsigned char rgb[3])
+{
+    sl_scene s;
+    assert_true(sl_scene_preset(preset, &s));
+    char err[512];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    sl_renderer *r = sl_renderer_create();
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.path = SL_DRAW_DLIST;
+    assert_true(sl_render(r, &f, 0, 0, SIZE, SIZE, err, sizeof err));
+    sl_image img = {0};
+    assert_true(sl_headless_read(ctx, &img, err, sizeof err));
+    memcpy(rgb, img.pixels + 3 * ((size_t)row * SIZE + col), 3);
+    sl_image_free(&img);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
+/* (0.5 cos 22.5, 0.5 sin 22.5) = (0.462, 0.191): column (x + 1.5) / 3 *
+ * 513 = 335, row from the top (1.5 - y) / 3 * 513 = 223. */
+#define FAN_ROW 223
+#define FAN_COL 335
+
+static void fan_smooth_centre_is_white(void **state)
+{
+    (void)state;
+    unsigned char c[3], p[3];
+    fan_pixel("fan-smooth", SIZE / 2, SIZE / 2, c);
+    assert_true(c[0] == 255 && c[1] == 255 && c[2] == 255);
+    fan_pixel("fan-smooth", FAN_ROW, FAN_COL, p);
+    if (p[0] == 0 && p[1] == 0 && p[2] == 255)
+        fail_msg("smooth fan is pure blue inside its first triangle");
+    /* A blend of white, black and blue: red = green, blue above them. */
+    assert_true(p[0] == p[1] && p[2] > p[0] && p[0] > 0);
+}
+
+static void fan_flat_takes_the_last_vertex_colour(void **state)
+{
+    (void)state;
+    unsigned char p[3];
+    fan_pixel("fan-flat", FAN_ROW, FAN_COL, p);
+    if (!(p[0] == 0 && p[1] == 0 && p[2] == 255))
+        fail_msg("flat fan's first triangle is (%d,%d,%d), not its last vertex's blue", p[0], p[1],
+                 p[2]);
+}
+
 /* The numbers the equation gives for two presets, written out, so the
  * evaluator above is itself checked against a hand calculation. */
 static void hand_numbers(void **state)
@@ -278,6 +332,8 @@ static const struct CMUnitTest lights_equation_tests[] = {
     cmocka_unit_test(norm_nonuniform_rescale),
     cmocka_unit_test(norm_nonuniform_normalize),
     cmocka_unit_test(scene_files),
+    cmocka_unit_test(fan_smooth_centre_is_white),
+    cmocka_unit_test(fan_flat_takes_the_last_vertex_colour),
 };
 
 SL_TEST_MAIN(lights_equation_tests)
