@@ -126,3 +126,26 @@ if(SHADING_BUILD_TESTS)
     set_tests_properties(golden-determinism.${_gc_name} PROPERTIES LABELS "determinism")
   endforeach()
 endif()
+
+if(SHADING_BUILD_TESTS AND NOT SHADING_SANITIZE)
+  # --- valgrind memcheck over shading-render: every mode, and depth 6
+  # (81 920 triangles) through the default path and the immediate one.
+  # Not in the sanitizer build: valgrind cannot run ASan binaries. ---
+  set(_vg_cases
+    "flat|--mode flat"
+    "interpolate|--mode interpolate --polygon line"
+    "subdivide-d2|--mode subdivide --depth 2 --rotate 20,30"
+    "subdivide-d6|--mode subdivide --depth 6 --rotate 20,30"
+    "subdivide-d6-immediate|--mode subdivide --depth 6 --draw immediate"
+    "reference|--mode reference --scene highlight"
+    "error|--mode error --scene highlight")
+  foreach(c ${_vg_cases})
+    string(REGEX MATCH "^([^|]*)\\|(.*)$" _ "${c}")
+    set(_vg_name ${CMAKE_MATCH_1})
+    separate_arguments(_vg_args UNIX_COMMAND "${CMAKE_MATCH_2}")
+    add_test(NAME valgrind.render-${_vg_name}
+      COMMAND ${CMAKE_SOURCE_DIR}/tests/valgrind_render.sh $<TARGET_FILE:shading-render>
+              ${CMAKE_SOURCE_DIR}/tests/valgrind.supp --size 96x96 ${_vg_args})
+    set_tests_properties(valgrind.render-${_vg_name} PROPERTIES LABELS "valgrind" TIMEOUT 600)
+  endforeach()
+endif()
