@@ -149,3 +149,12 @@ if(SHADING_BUILD_TESTS AND NOT SHADING_SANITIZE)
     set_tests_properties(valgrind.render-${_vg_name} PROPERTIES LABELS "valgrind" TIMEOUT 600)
   endforeach()
 endif()
+
+if(SHADING_BUILD_TESTS)
+  # --- A shorter burst through the real window under Xvfb (shading-lab
+  # and wincmp are the window area's targets). ---
+  add_test(NAME flood.window
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/flood_window.sh $<TARGET_FILE:shading-lab>
+            $<TARGET_FILE:shading-render> $<TARGET_FILE:wincmp> ${CMAKE_BINARY_DIR}/flood-out 200 7)
+  set_tests_properties(flood.window PROPERTIES LABELS "window;flood" TIMEOUT 300)
+endif()

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# A burst of random keys through the real window (issue 7, floods):
+#   flood_window.sh LAB RENDER WINCMP OUTDIR [COUNT] [SEED]
+# Starts its own Xvfb, opens shading-lab --no-hud --trace, types COUNT
+# (default 200) keys drawn from a fixed seed with xdotool, and checks:
+#   - every traced frame's state is in range (a known mode, depth 0-8,
+#     angles in [0, 360), size as asked) and the lab is still running;
+#   - mesh_builds never grows on a frame whose (mode, depth, compare) was
+#     drawn before: a depth visited twice is built once;
+#   - the last frame equals shading-render --keys of the same keys.
+set -u
+lab=$1 render=$2 wincmp=$3 outdir=$4 count=${5:-200} seed=${6:-7}
+SIZE=160x120
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/shading-flood.XXXXXX")
+xpid="" lpid=""
+cleanup() {
+  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
+  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+fail() {
+  echo "FAIL flood.window: $*"
+  [ -s "$tmp/lab.out" ] && { echo "--- lab stdout (last lines)"; tail -n 5 "$tmp/lab.out"; }
+  [ -s "$tmp/lab.err" ] && { echo "--- lab stderr"; tail -n 5 "$tmp/lab.err"; }
+  exit 1
+}
+for tool in Xvfb xdotool xwd; do
+  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/packages.txt)"
+done
+
+# A free display of our own (Xvfb refuses a number in use).
+for n in $(seq 170 230); do
+  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
+  : >"$tmp/displayfd"
+  Xvfb ":$n" -screen 0 640x480x24 -nolisten tcp -noreset -displayfd 3 3>"$tmp/displayfd" \
+    >"$tmp/xvfb.log" 2>&1 &
+  xpid=$!
+  for _ in $(seq 200); do
+    [ -s "$tmp/displayfd" ] && break
+    kill -0 "$xpid" 2>/dev/null || break
+    sleep 0.05
+  done
+  if [ -s "$tmp/displayfd" ]; then export DISPLAY=":$n"; break; fi
+  kill "$xpid" 2>/dev/null; wait "$xpid" 2>/dev/null; xpid=""
+done
+[ -n "$xpid" ] || fail "no free X display from :170 to :230"
+
+# The keys, from a fixed seed (bash's RANDOM is seeded by assignment): the
+# mode keys, depth, polygon, compare, arrows and reset - not s, h, q, Esc.
+names=(1 2 3 4 5 m plus minus equal p c Left Right Up Down r)
+RANDOM=$seed
+keys=()
+for _ in $(seq "$count"); do keys+=("${names[RANDOM % ${#names[@]}]}"); done
+seq_of() {
+  local k s=""
+  for k in "$@"; do
+    case $k in
+      plus) s+="+" ;; minus) s+="-" ;; equal) s+="=" ;;
+      Left) s+="<left>" ;; Right) s+="<right>" ;; Up) s+="<up>" ;; Down) s+="<down>" ;;
+      *) s+=$k ;;
+    esac
+  done
+  printf '%s' "$s"
+}
+
+(cd "$tmp" && exec "$lab" --no-hud --trace --size "$SIZE") >"$tmp/lab.out" 2>"$tmp/lab.err" &
+lpid=$!
+for _ in $(seq 1200); do
+  grep -q '^frame ' "$tmp/lab.out" 2>/dev/null && break
+  kill -0 "$lpid" 2>/dev/null || fail "shading-lab exited at start"
+  sleep 0.05
+done
+wid=$(xdotool search --pid "$lpid" --name '^shading-lab' | head -n 1)
+[ -n "$wid" ] || fail "no shading-lab window"
+xdotool windowmove --sync "$wid" 0 0 >/dev/null 2>&1 || xdotool windowmove "$wid" 0 0
+xdotool windowfocus --sync "$wid" 2>/dev/null || xdotool windowfocus "$wid"
+
+# In chunks, so that a slow deep frame cannot let X drop typed keys.
+for ((i = 0; i < count; i += 25)); do
+  xdotool key --clearmodifiers --delay 10 "${keys[@]:i:25}" || fail "xdotool could not type"
+done
+for _ in $(seq 2400); do
+  kill -0 "$lpid" 2>/dev/null || fail "shading-lab died during the burst"
+  grep '^frame ' "$tmp/lab.out" | tail -n 1 | grep -q "keys=$count " && break
+  sleep 0.05
+done
+grep '^frame ' "$tmp/lab.out" | tail -n 1 | grep -q "keys=$count " ||
+  fail "no frame after all $count keys within 120 s (last: $(grep '^frame ' "$tmp/lab.out" | tail -n 1))"
+
+# Every frame in range; builds only for states not drawn before.
+awk -v size="$SIZE" '
+  /^frame / {
+    for (i = 2; i <= NF; i++) { split($i, kv, "="); f[kv[1]] = kv[2] }
+    split(f["rotate"], r, ",")
+    if (f["mode"] !~ /^(flat|interpolate|subdivide|reference|error)$/) { print "bad mode: " $0; bad = 1 }
+    if (f["depth"] < 0 || f["depth"] > 8) { print "depth out of range: " $0; bad = 1 }
+    if (r[1] < 0 || r[1] >= 360 || r[2] < 0 || r[2] >= 360) { print "rotation out of range: " $0; bad = 1 }
+    if (f["size"] != size) { print "size changed: " $0; bad = 1 }
+    state = f["mode"] " " f["depth"] " " f["compare"]
+    if ((state in seen) && f["mesh_builds"] > builds) { print "mesh built again for a state drawn before: " $0; bad = 1 }
+    seen[state] = 1; builds = f["mesh_builds"]; frames++
+  }
+  END { printf "frames=%d distinct_states=%d mesh_builds=%d\n", frames, length(seen), builds; exit bad }
+' "$tmp/lab.out" || fail "a traced frame broke an invariant"
+
+"$render" --size "$SIZE" --keys "$(seq_of "${keys[@]}")" -o "$tmp/render.png" ||
+  fail "shading-render --keys failed"
+for _ in 1 2 3 4 5; do
+  xwd -silent -id "$wid" -out "$tmp/win.xwd" && "$wincmp" png "$tmp/win.xwd" "$tmp/win.png" &&
+    "$wincmp" same "$tmp/win.png" "$tmp/render.png" "$outdir" flood >"$tmp/cmp.txt" && {
+      echo "after $count keys: the window equals shading-render --keys ($(head -n 1 "$tmp/cmp.txt"))"
+      exit 0
+    }
+  sleep 0.2
+done
+cat "$tmp/cmp.txt"
+fail "the window after $count keys differs from shading-render --keys '$(seq_of "${keys[@]}")'"
