@@ -81,7 +81,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --polygon P         fill or line (default fill)\n"
             "  --scene S           a preset (%s) or a scene file\n"
             "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
-            "                      <left> <right> <up> <down> <esc> <space> <lt> name the others\n"
+            "                      <left> <right> <up> <down> <esc> <space> <lt> name the others,\n"
+            "                      <s-left> <s-right> <s-up> <s-down> the Shift+arrows\n"
             "  --size WxH          %s (default %s)\n"
             "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n"
             "  --compare           every mode side by side (the c key), for slides\n",
