@@ -39,6 +39,7 @@ if(SHADING_BUILD_TESTS)
     "norm-nonuniform-rescale|--scene norm-nonuniform-rescale --mode subdivide --depth 3"
     "sphere-normals-flat|--scene sphere-normals-flat --mode subdivide --depth 2 --rotate 20,30"
     "file-brass-local-viewer|--scene ${CMAKE_SOURCE_DIR}/scenes/brass-local-viewer.ini --mode subdivide --depth 4"
+    "file-every-key-300x260|--scene ${CMAKE_SOURCE_DIR}/scenes/every-key.ini --mode subdivide --depth 4 --rotate 10,70 --size 300x260"
     "neg-rotate-1deg|--scene spot --mode subdivide --depth 3 --rotate 20,30|--scene spot --mode subdivide --depth 3 --rotate 21,30"
     "neg-light-off|--scene two-lights --mode subdivide --depth 3|--scene directional --mode subdivide --depth 3"
   )
