@@ -66,7 +66,7 @@ bool sl_parse_size(const char *flag, const char *s, int *w, int *h, char *err, s
 void sl_cli_usage(FILE *f, sl_front front)
 {
     const bool lab = front == SL_FRONT_LAB;
-    char names[256];
+    char names[1024]; /* every preset name, comma-separated */
     fprintf(f,
             "usage: %s [options]\n"
             "%s\n\n"
@@ -176,7 +176,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     const char *keys = NULL;
     bool depth_given = false;
     long v;
-    char names[256];
+    char names[1024]; /* every preset name, comma-separated */
 
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
