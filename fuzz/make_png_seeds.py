@@ -81,6 +81,11 @@ good = seeds["rgb8-8x8.png"]
 seeds["damaged-truncated.png"] = good[: len(good) // 2]
 seeds["damaged-bad-crc.png"] = good[:-5] + bytes([good[-5] ^ 0xFF]) + good[-4:]
 seeds["damaged-huge-header.png"] = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 100000, 100000, 8, 2, 0, 0, 0)) + chunk(b"IEND", b"")
+# Past the image limit with an IDAT, so that the limit (not a missing IDAT)
+# is what refuses it: 20000x20000 and 16384x16385.
+for w, h in ((20000, 20000), (16384, 16385)):
+    seeds[f"limit-{w}x{h}.png"] = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+                                   + chunk(b"IDAT", zlib.compress(b"\0" * 64)) + chunk(b"IEND", b""))
 seeds["damaged-signature-only.png"] = b"\x89PNG\r\n\x1a\n"
 for name, data in seeds.items():
     with open(os.path.join(out, name), "wb") as f:

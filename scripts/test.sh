@@ -9,13 +9,20 @@ ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
 # The same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (SHADING_SANITIZE=ON, Debug) in its own directory; SANITIZE=0 skips it.
 # The valgrind tests are left out there: valgrind cannot run ASan binaries.
-# tests/lsan.supp holds the GL driver's own leaks, each explained.
+# tests/lsan.supp holds the GL driver's own leaks, each explained.  The
+# window tests run with leak detection off: when shading-lab closes its X
+# display, libGL unloads Mesa's DRI driver, and the blocks the driver
+# never frees are then reported from an "unknown module" that no
+# suppression can name (window.valgrind checks shading-lab's leaks with
+# whole stacks instead); ASan and UBSan still check every access.
 if [ "${SANITIZE:-1}" != 0 ]; then
   asan=${ASAN_BUILD_DIR:-$here/build-asan}
   cmake -S "$here" -B "$asan" -DCMAKE_BUILD_TYPE=Debug -DSHADING_SANITIZE=ON >/dev/null
   cmake --build "$asan" -j"$(nproc)"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
-  LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -LE valgrind "$@"
+  export LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ASAN_OPTIONS=detect_leaks=1 \
+    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -LE 'valgrind|window' "$@"
+  ASAN_OPTIONS=detect_leaks=0 \
+    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L window -LE valgrind "$@"
 fi
