@@ -148,6 +148,16 @@ if(SHADING_BUILD_TESTS AND NOT SHADING_SANITIZE)
               ${CMAKE_SOURCE_DIR}/tests/valgrind.supp --size 96x96 ${_vg_args})
     set_tests_properties(valgrind.render-${_vg_name} PROPERTIES LABELS "valgrind" TIMEOUT 600)
   endforeach()
+  # The EGL backend too, into its pbuffer and into its FBO.
+  if(SL_EGL_RENDER AND NOT SL_EGL_RENDER STREQUAL "shading-render")
+    foreach(_vg_target pbuffer fbo)
+      add_test(NAME valgrind.render-egl-${_vg_target}
+        COMMAND ${CMAKE_SOURCE_DIR}/tests/valgrind_render.sh $<TARGET_FILE:${SL_EGL_RENDER}>
+                ${CMAKE_SOURCE_DIR}/tests/valgrind.supp --size 96x96 --mode subdivide --depth 4)
+      set_tests_properties(valgrind.render-egl-${_vg_target} PROPERTIES LABELS "valgrind;egl"
+                           TIMEOUT 600 ENVIRONMENT "SL_EGL_TARGET=${_vg_target}")
+    endforeach()
+  endif()
 endif()
 
 if(SHADING_BUILD_TESTS)
