@@ -371,6 +371,17 @@ bool sl_export_c_write(const char *path, const sl_frame *f, int w, int h, const 
     }
     /* The temporary file sits beside the target, so rename is atomic. */
     snprintf(tmp, pl + 16, "%s.XXXXXX", path);
+    /* rename would replace a read-only file (it needs only the directory's
+     * permission, and root passes access()): refuse one by its mode, as
+     * sl_png_write does (found by tests/badinput). */
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISREG(st.st_mode) &&
+        ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || access(path, W_OK) != 0)) {
+        snprintf(err, errlen, "cannot write '%.200s': read-only file (%s)", path, strerror(EACCES));
+        free(tmp);
+        free(text);
+        return false;
+    }
     int fd = mkstemp(tmp);
     bool ok = false;
     if (fd < 0) {
