@@ -39,7 +39,12 @@
  *     rounding of both images leaves, ci and cg the ratios of mean to peak
  *     over a triangle (the gap is 0 at the vertices).  q, ci and cg are
  *     fitted to measurements (SL_AUTO_* below) and checked by
- *     tests/test_depth_auto.c against rendered images.
+ *     tests/test_depth_auto.c against rendered images.  The fit is made
+ *     near the bound (interior RMSE 0.4-1.1 levels, within 15% there);
+ *     deeper, the measured RMSE keeps halving per level (d8: 0.03: once
+ *     the error is under a level, a pixel's rounding differs with a
+ *     probability about the error) while the model stays at q, which
+ *     only makes it conservative where no decision is made.
  * Left out of the model: the diffuse terminator and a spotlight's cone
  * edge, where the lit colour has a kink (first-order error, in a band a
  * triangle wide), and positional lights' varying direction; both make
