@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/vec.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -17,20 +19,6 @@
 static double dot3(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/* Length-1 direction, or false for a zero (or non-finite) vector. */
-static bool unit3(double v[3])
-{
-    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
-    if (!(m > 0.0) || !isfinite(m))
-        return false;
-    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
-    double d = sqrt(x * x + y * y + z * z);
-    v[0] = x / d;
-    v[1] = y / d;
-    v[2] = z / d;
-    return true;
 }
 
 /* Column-major 4x4 product r = a * b (r may not alias). */
@@ -210,7 +198,7 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
              * and an attenuation 1/(k0 + k1 0*inf + ...) of NaN. */
             l[0] = l[1] = l[2] = NAN;
         } else {
-            unit3(l);
+            sl_dvec3_normalize(l);
         }
         if (L->attenuation[0] != 1.0f || L->attenuation[1] != 0.0f || L->attenuation[2] != 0.0f) {
             att = d == 0.0 ? NAN
@@ -220,7 +208,7 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
         }
         if (L->spot_cutoff != 180.0f) {
             double sd[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
-            unit3(sd);
+            sl_dvec3_normalize(sd);
             double cosine = -dot3(l, sd);
             /* Mesa keeps cos(cutoff) as a float and compares strictly. */
             float cut = (float)cos(L->spot_cutoff * M_PI / 180.0);
@@ -234,14 +222,14 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
     } else {
         for (int k = 0; k < 3; k++)
             l[k] = L->position[k];
-        if (!unit3(l))
+        if (!sl_dvec3_normalize(l))
             l[0] = l[1] = l[2] = 0.0;
     }
     double ndl = dot3(n, l);
     double h[3];
     if (local_viewer) {
         double e[3] = {P[0], P[1], P[2]};
-        unit3(e);
+        sl_dvec3_normalize(e);
         for (int k = 0; k < 3; k++)
             h[k] = l[k] - e[k];
     } else {
@@ -249,7 +237,7 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
         h[1] = l[1];
         h[2] = l[2] + 1.0;
     }
-    unit3(h);
+    sl_dvec3_normalize(h);
     double ndh = dot3(n, h);
     double spec = 0.0;
     if (ndl > 0.0) {
