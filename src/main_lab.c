@@ -27,6 +27,7 @@
 #include "shading/mesh.h"
 #include "shading/reference.h"
 #include "shading/render.h"
+#include "shading/text.h"
 
 /* Mesh builds longer than this are shown in the HUD (a person notices a
  * pause of a tenth of a second). */
@@ -96,20 +97,6 @@ static void hud_panel(int x, int y, int w, int h)
     glColor4f(0.0f, 0.0f, 0.0f, 0.7f);
     glRecti(x, y, x + w, y + h);
     glDisable(GL_BLEND);
-}
-
-static void overlay_begin(int w, int h)
-{
-    glViewport(0, 0, w, h);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_SCISSOR_TEST);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
 #define HUD_LINE 17 /* GLUT_BITMAP_9_BY_15 plus two pixels */
@@ -303,7 +290,7 @@ static void on_display(void)
         sl_glcalls_draw(&gf, a->width, a->height, below);
     }
     if (a->lab.hud || a->lab.help)
-        overlay_begin(a->width, a->height);
+        sl_text_begin(a->width, a->height);
     /* The help replaces the HUD while it shows: both would not fit in
      * the default window. */
     if (a->lab.help)

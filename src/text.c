@@ -129,6 +129,7 @@ void sl_text_begin(int w, int h)
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
 }
