@@ -46,7 +46,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     for (int i = 0; i < n; i++)
         require((keys[i] >= 0x20 && keys[i] <= 0x7e) || keys[i] == SL_KEY_ESC ||
-                    (keys[i] >= SL_KEY_LEFT && keys[i] <= SL_KEY_DOWN),
+                    (keys[i] >= SL_KEY_LEFT && keys[i] <= SL_KEY_SHIFT_DOWN),
                 "every key printable or named");
     /* The same keys through the handler: the state must stay in range. */
     sl_lab lab;
@@ -57,6 +57,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     require(lab.depth >= 0 && lab.depth <= lab.max_depth, "depth in [0, max]");
     require(lab.rot_x >= 0.0f && lab.rot_x < 360.0f, "rot_x in [0, 360)");
     require(lab.rot_y >= 0.0f && lab.rot_y < 360.0f, "rot_y in [0, 360)");
+    /* Keys move lights too (Shift+arrows): GL must still accept them. */
+    char verr[256];
+    require(sl_scene_validate(&lab.scene, verr, sizeof verr), "the scene still validates");
     free(seq);
     return 0;
 }

@@ -36,7 +36,8 @@ static int random_key(uint64_t *s)
 {
     static const int known[] = {'1', '2', '3', '4', '5', 'm', '+', '=', '-', 'p', 'r', 'h', 'c',
                                 's', 'q', SL_KEY_ESC, SL_KEY_LEFT, SL_KEY_RIGHT, SL_KEY_UP,
-                                SL_KEY_DOWN, '+', '+', '+'};
+                                SL_KEY_DOWN, SL_KEY_SHIFT_LEFT, SL_KEY_SHIFT_RIGHT,
+                                SL_KEY_SHIFT_UP, SL_KEY_SHIFT_DOWN, '+', '+', '+'};
     uint32_t r = next_rand(s);
     if (r & 1)
         return known[(r >> 1) % (sizeof known / sizeof known[0])];
