@@ -59,6 +59,7 @@ add_library(shading_core STATIC
   src/keys.c
   src/image.c
   src/cli.c
+  src/draw_path.c
 )
 target_include_directories(shading_core PUBLIC include)
 target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PNG::PNG ${MATH_LIBRARY})

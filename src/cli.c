@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/draw_path.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
 #include "shading/reference.h"
@@ -153,17 +154,6 @@ static bool parse_rotate(const char *s, float *rx, float *ry, char *err, size_t 
     return true;
 }
 
-/* Draw path names live with the renderer; the core only knows their
- * spelling, so the parser has its own copy of the list. */
-static int parse_draw(const char *s)
-{
-    static const char *const names[] = {"immediate", "dlist", "arrays", "vbo"};
-    for (int i = 0; i < 4; i++)
-        if (strcmp(s, names[i]) == 0)
-            return i;
-    return -1;
-}
-
 static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char *err,
                        size_t errlen)
 {
@@ -244,7 +234,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         } else if (is_flag(a, "--draw")) {
             if (!value_of(argc, argv, &i, "--draw", &val, err, errlen))
                 return false;
-            out->draw = parse_draw(val);
+            sl_draw_path path;
+            out->draw = sl_draw_parse(val, &path) ? (int)path : -1;
             if (out->draw < 0)
                 FAIL("--draw '%.40s' is unknown: expected immediate, dlist, arrays or vbo", val);
         } else if (front == SL_FRONT_RENDER && (strcmp(a, "-o") == 0 || is_flag(a, "--output"))) {

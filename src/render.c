@@ -13,24 +13,6 @@
 #include "shading/reference.h"
 #include "shading/vec.h"
 
-static const char *const draw_names[SL_DRAW_COUNT] = {"immediate", "dlist", "arrays", "vbo"};
-
-const char *sl_draw_name(sl_draw_path p)
-{
-    return p >= 0 && p < SL_DRAW_COUNT ? draw_names[p] : "?";
-}
-
-bool sl_draw_parse(const char *name, sl_draw_path *out)
-{
-    for (int i = 0; i < SL_DRAW_COUNT; i++) {
-        if (strcmp(name, draw_names[i]) == 0) {
-            *out = (sl_draw_path)i;
-            return true;
-        }
-    }
-    return false;
-}
-
 /* GL objects per cached mesh: they describe geometry that is a pure
  * function of (kind, depth), so they stay valid when the CPU copy is
  * evicted from the mesh cache. */

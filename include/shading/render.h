@@ -12,25 +12,13 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/draw_path.h"
 #include "shading/lab.h"
 #include "shading/mesh_cache.h"
 #include "shading/scene.h"
 
-/* How the geometry reaches GL.  All paths send the same vertices in the
- * same order, so they draw the same image (test_golden checks it). */
-typedef enum sl_draw_path {
-    SL_DRAW_IMMEDIATE = 0, /* slides 62-65: glBegin, recursing every frame */
-    SL_DRAW_DLIST,         /* the cached mesh compiled once into a display list */
-    SL_DRAW_ARRAYS,        /* client vertex arrays, glDrawElements on shared vertices */
-    SL_DRAW_VBO,           /* the same from buffer objects (GL 1.5) */
-    SL_DRAW_COUNT
-} sl_draw_path;
-
-/* The default path.  Chosen by measurement (README, "Draw paths"). */
-#define SL_DRAW_DEFAULT SL_DRAW_DLIST
-
-const char *sl_draw_name(sl_draw_path p);
-bool sl_draw_parse(const char *name, sl_draw_path *out);
+/* sl_draw_path, SL_DRAW_DEFAULT, sl_draw_name and sl_draw_parse live in
+ * draw_path.h: plain names, so the command line can parse them without GL. */
 
 /* What a frame draws: the icosahedron (the three modes of slide 68), or
  * one of issue 5's views computed per pixel by reference.h and drawn with
