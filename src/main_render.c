@@ -187,7 +187,6 @@ int main(int argc, char **argv)
         printf("covered_px=%ld\n", ef.covered_px);
     }
 
-
 done:
     /* --- De-init --- */
     free(times);
