@@ -84,25 +84,9 @@ endif()
 
 if(SHADING_BUILD_TESTS)
   # --- Golden cases again: through the EGL backend (label "egl") and under
-  # four llvmpipe configurations (label "determinism").  The case table
-  # is read as tests/CMakeLists.txt reads it. ---
-  set(_gc_file ${CMAKE_SOURCE_DIR}/tests/golden_cases.txt)
-  file(STRINGS ${_gc_file} _gc_lines)
-  foreach(line ${_gc_lines})
-    if(line MATCHES "^[ \t]*#" OR line MATCHES "^[ \t]*$")
-      continue()
-    endif()
-    string(REGEX MATCH "^([^|]*)\\|(.*)$" _ "${line}")
-    string(STRIP "${CMAKE_MATCH_1}" _gc_head)
-    string(STRIP "${CMAKE_MATCH_2}" _gc_args)
-    separate_arguments(_gc_args UNIX_COMMAND "${_gc_args}")
-    set(_gc_expect)
-    if(_gc_head MATCHES "^!([^ >]+)[ ]*>[ ]*(.+)$")
-      set(_gc_name ${CMAKE_MATCH_1})
-      set(_gc_expect --expect-fail ${CMAKE_MATCH_2})
-    else()
-      set(_gc_name ${_gc_head})
-    endif()
+  # four llvmpipe configurations (label "determinism"), from the case
+  # table through sl_foreach_golden_case (cmake/testing.cmake). ---
+  function(sl_golden_reliability_tests _gc_name _gc_expect _gc_args)
     if(SL_EGL_RENDER)
       add_test(NAME golden-egl.${_gc_name}
         COMMAND ${CMAKE_SOURCE_DIR}/tests/golden.sh $<TARGET_FILE:${SL_EGL_RENDER}>
@@ -124,7 +108,8 @@ if(SHADING_BUILD_TESTS)
               ${CMAKE_SOURCE_DIR}/golden_images ${CMAKE_BINARY_DIR}/golden-out-determinism
               ${_gc_name} ${_gc_expect} -- ${_gc_args})
     set_tests_properties(golden-determinism.${_gc_name} PROPERTIES LABELS "determinism")
-  endforeach()
+  endfunction()
+  sl_foreach_golden_case(sl_golden_reliability_tests)
 endif()
 
 if(SHADING_BUILD_TESTS AND NOT SHADING_SANITIZE)

@@ -34,3 +34,32 @@ function(sl_add_cmocka_test module source)
     message(FATAL_ERROR "${source}: no cmocka_unit_test entries found")
   endif()
 endfunction()
+
+# Calls <callback>(name expect args) for each case of tests/golden_cases.txt
+# (see its header): name is the test's name, expect is empty or
+# "--expect-fail;<golden>" for a negative control, args the shading-render
+# arguments as a list.  Every place that runs the goldens (the OSMesa
+# build, the EGL backend, the llvmpipe determinism runs) reads the table
+# through this one parser.
+function(sl_foreach_golden_case callback)
+  set(file ${CMAKE_SOURCE_DIR}/tests/golden_cases.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} lines)
+  foreach(line ${lines})
+    if(line MATCHES "^[ \t]*#" OR line MATCHES "^[ \t]*$")
+      continue()
+    endif()
+    string(REGEX MATCH "^([^|]*)\\|(.*)$" _ "${line}")
+    string(STRIP "${CMAKE_MATCH_1}" head)
+    string(STRIP "${CMAKE_MATCH_2}" args)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    set(expect)
+    if(head MATCHES "^!([^ >]+)[ ]*>[ ]*(.+)$")
+      set(name ${CMAKE_MATCH_1})
+      set(expect --expect-fail ${CMAKE_MATCH_2})
+    else()
+      set(name ${head})
+    endif()
+    cmake_language(CALL ${callback} "${name}" "${expect}" "${args}")
+  endforeach()
+endfunction()

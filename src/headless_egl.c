@@ -44,18 +44,6 @@ const char *sl_headless_backend(void)
     return "egl";
 }
 
-const char *sl_gl_renderer(void)
-{
-    const GLubyte *s = glGetString(GL_RENDERER);
-    return s ? (const char *)s : "unknown";
-}
-
-const char *sl_gl_version(void)
-{
-    const GLubyte *s = glGetString(GL_VERSION);
-    return s ? (const char *)s : "unknown";
-}
-
 /* EGL errors as names: a person can look those up. */
 static const char *egl_error_name(EGLint e)
 {

@@ -16,18 +16,6 @@ const char *sl_headless_backend(void)
     return "osmesa";
 }
 
-const char *sl_gl_renderer(void)
-{
-    const GLubyte *s = glGetString(GL_RENDERER);
-    return s ? (const char *)s : "unknown";
-}
-
-const char *sl_gl_version(void)
-{
-    const GLubyte *s = glGetString(GL_VERSION);
-    return s ? (const char *)s : "unknown";
-}
-
 sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 {
     /* The image limit is checked first so that an absurd size is refused

@@ -670,3 +670,15 @@ bool sl_render_mesh(sl_renderer *r, const sl_frame *f, const sl_mesh *m, int x, 
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     return true;
 }
+
+const char *sl_gl_renderer(void)
+{
+    const GLubyte *s = glGetString(GL_RENDERER);
+    return s ? (const char *)s : "unknown";
+}
+
+const char *sl_gl_version(void)
+{
+    const GLubyte *s = glGetString(GL_VERSION);
+    return s ? (const char *)s : "unknown";
+}

@@ -51,6 +51,11 @@ typedef struct sl_frame {
  * subdivide -> smooth at lab->depth; lab->scene lights it. */
 sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path);
 
+/* GL's renderer and version strings of the current context, "unknown"
+ * without one: for --stats and the goldens' provenance. */
+const char *sl_gl_renderer(void);
+const char *sl_gl_version(void);
+
 typedef struct sl_renderer sl_renderer;
 
 /* Creates a renderer (its mesh cache and GL objects).  Needs no context;
