@@ -83,10 +83,8 @@ sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 {
     /* The image limit first, so that an absurd size is refused before any
      * buffer is allocated (the same rule as the OSMesa backend). */
-    sl_image probe;
-    if (!sl_image_alloc(&probe, width, height, err, errlen))
+    if (!sl_image_size_ok(width, height, err, errlen))
         return NULL;
-    sl_image_free(&probe);
 
     sl_headless *h = calloc(1, sizeof *h);
     if (!h) {

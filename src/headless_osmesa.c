@@ -20,10 +20,8 @@ sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 {
     /* The image limit is checked first so that an absurd size is refused
      * before any buffer is allocated. */
-    sl_image probe;
-    if (!sl_image_alloc(&probe, width, height, err, errlen))
+    if (!sl_image_size_ok(width, height, err, errlen))
         return NULL;
-    sl_image_free(&probe);
 
     sl_headless *h = calloc(1, sizeof *h);
     if (!h) {

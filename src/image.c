@@ -50,6 +50,11 @@ static bool dims_ok(long width, long height, const char *name, char *err, size_t
     return true;
 }
 
+bool sl_image_size_ok(int width, int height, char *err, size_t errlen)
+{
+    return dims_ok(width, height, NULL, err, errlen);
+}
+
 bool sl_image_alloc(sl_image *img, int width, int height, char *err, size_t errlen)
 {
     if (!img) {

@@ -1155,7 +1155,29 @@ static void diff_size_mismatch_fails(void **state)
     assert_contains(err, "2x2");
 }
 
+/* The size check alone agrees with the allocator, and allocates nothing. */
+static void size_ok_matches_alloc(void **state)
+{
+    (void)state;
+    const int sizes[][2] = {{1, 1}, {16384, 1}, {16385, 1}, {0, 5}, {-1, 5}, {9000, 9000}, {9000, 10000}};
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
+        char e1[256] = "", e2[256] = "";
+        sl_image img;
+        bool ok = sl_image_size_ok(sizes[i][0], sizes[i][1], e1, sizeof e1);
+        bool alloc = sl_image_alloc(&img, sizes[i][0], sizes[i][1], e2, sizeof e2);
+        assert_int_equal(ok, alloc);
+        if (!ok)
+            assert_string_equal(e1, e2);
+        if (alloc)
+            sl_image_free(&img);
+    }
+    char err[256];
+    assert_false(sl_image_size_ok(16384, 16384, err, sizeof err));
+    assert_non_null(strstr(err, "16384x16384"));
+}
+
 static const struct CMUnitTest image_tests[] = {
+    cmocka_unit_test(size_ok_matches_alloc),
     cmocka_unit_test(alloc_zeroed_and_free),
     cmocka_unit_test(alloc_rejects_bad_sizes),
     cmocka_unit_test(flip_rows_reverses_order),

@@ -25,6 +25,10 @@ typedef struct sl_image {
     uint8_t *pixels; /* width * height * 3 bytes, RGB, top row first */
 } sl_image;
 
+/* True when a width x height image is within the limits above; false
+ * with the reason otherwise.  Allocates nothing: contexts check a size
+ * with it before they make buffers of their own. */
+bool sl_image_size_ok(int width, int height, char *err, size_t errlen);
 /* Allocates a zeroed image; false (with a reason) past the limits above. */
 bool sl_image_alloc(sl_image *img, int width, int height, char *err, size_t errlen);
 void sl_image_free(sl_image *img);
