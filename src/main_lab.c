@@ -113,8 +113,8 @@ static void draw_hud(const lab_app *a)
     char lines[10][SL_AUTO_REASON_MAX];
     int n = 0;
     if (l->compare)
-        snprintf(lines[n++], sizeof lines[0], "compare view, depth %d  (c: back to %s)",
-                 l->depth, sl_mode_name(l->mode));
+        /* Short, to fit the grid's empty cell (see below). */
+        snprintf(lines[n++], sizeof lines[0], "compare view, depth %d", l->depth);
     else
         snprintf(lines[n++], sizeof lines[0], "mode %s  depth %d", sl_mode_name(l->mode),
                  f.depth);
@@ -151,11 +151,20 @@ static void draw_hud(const lab_app *a)
             wmax = lw;
     }
     /* The compare view labels its cells at their top-left corners, so
-     * there the HUD goes to the bottom-left instead. */
+     * there the HUD goes to the bottom, into the grid's empty cell when
+     * it has one (five modes in a 3x2 grid), so it hides no mode. */
     int top = l->compare ? n * HUD_LINE + 10 : a->height - 6;
-    hud_panel(4, top - n * HUD_LINE - 4, wmax + 12, n * HUD_LINE + 8);
+    int x0 = 4;
+    if (l->compare) {
+        sl_mode modes[SL_MODE_COUNT];
+        int count = sl_compare_modes(modes, SL_MODE_COUNT);
+        sl_rect last = sl_compare_cell(a->width, a->height, count, count - 1);
+        if (count > 0 && last.y == 0 && last.x + last.w + 4 + wmax + 12 <= a->width)
+            x0 = last.x + last.w + 4;
+    }
+    hud_panel(x0, top - n * HUD_LINE - 4, wmax + 12, n * HUD_LINE + 8);
     for (int i = 0; i < n; i++)
-        hud_text(10, top - (i + 1) * HUD_LINE + 4, lines[i],
+        hud_text(x0 + 6, top - (i + 1) * HUD_LINE + 4, lines[i],
                  i == msg_line ? yellow : (i == n - 1 ? grey : white));
 }
 
