@@ -59,7 +59,13 @@ sl_rect sl_compare_cell(int w, int h, int n, int i)
 
 void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
 {
-    if (mode == SL_MODE_SUBDIVIDE)
+    if (mode == SL_MODE_ERROR) {
+        /* Say which mode the heat map measures (sl_frame_for's choice). */
+        char of[48];
+        sl_mode m = sl_mode_is_geometry(lab->compared) ? lab->compared : SL_MODE_SUBDIVIDE;
+        sl_compare_label(lab, m, of, sizeof of);
+        snprintf(buf, len, "error of %s", of);
+    } else if (mode == SL_MODE_SUBDIVIDE)
         snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->depth);
     else
         snprintf(buf, len, "%s", sl_mode_name(mode));

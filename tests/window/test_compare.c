@@ -91,6 +91,12 @@ static void labels_name_mode_and_depth(void **state)
     assert_string_equal(buf, "subdivide d5");
     sl_compare_label(&lab, SL_MODE_FLAT, buf, sizeof buf);
     assert_string_equal(buf, "flat");
+    lab.compared = SL_MODE_INTERPOLATE;
+    sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
+    assert_string_equal(buf, "error of interpolate");
+    lab.compared = SL_MODE_SUBDIVIDE;
+    sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
+    assert_string_equal(buf, "error of subdivide d5");
 }
 
 static void render_into(int w, int h, const sl_lab *lab, sl_image *out)
