@@ -80,7 +80,8 @@ else()
   target_link_libraries(shading_headless PUBLIC PkgConfig::EGL)
 endif()
 target_include_directories(shading_headless PUBLIC include)
-target_link_libraries(shading_headless PUBLIC shading_core)
+# The backends read back through render.c's sl_read_rgb.
+target_link_libraries(shading_headless PUBLIC shading_render)
 
 add_executable(shading-render src/main_render.c)
 target_link_libraries(shading-render PRIVATE shading_render shading_headless)

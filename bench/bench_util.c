@@ -1,7 +1,8 @@
 /* bench_util.c - read-back, silhouette error, UV matching (see bench_util.h). */
 #include "bench_util.h"
 
-#include <GL/gl.h>
+#include "shading/render.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,25 +13,8 @@ bool sl_bench_capture(sl_headless *ctx, int w, int h, sl_image *img, uint8_t *co
 {
     if (!sl_headless_read(ctx, img, err, errlen))
         return false;
-    float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
-    if (!depth) {
+    if (!sl_read_coverage(0, 0, w, h, cov, err, errlen)) {
         sl_image_free(img);
-        snprintf(err, errlen, "out of memory reading a %dx%d depth buffer", w, h);
-        return false;
-    }
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
-    /* GL's rows are bottom-up; the image and the reference are top-first. */
-    for (int y = 0; y < h; y++) {
-        const float *row = depth + (size_t)(h - 1 - y) * (size_t)w;
-        for (int x = 0; x < w; x++)
-            cov[(size_t)y * (size_t)w + (size_t)x] = row[x] < 1.0f;
-    }
-    free(depth);
-    GLenum e = glGetError();
-    if (e != GL_NO_ERROR) {
-        sl_image_free(img);
-        snprintf(err, errlen, "GL error 0x%04x while reading the depth buffer", (unsigned)e);
         return false;
     }
     return true;

@@ -31,6 +31,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/render.h"
+
 struct sl_headless {
     EGLDisplay dpy;
     EGLContext ctx;
@@ -198,21 +200,9 @@ sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 
 bool sl_headless_read(sl_headless *h, sl_image *out, char *err, size_t errlen)
 {
-    if (!sl_image_alloc(out, h->width, h->height, err, errlen))
-        return false;
-    glFinish();
     if (h->fbo)
         glBindFramebuffer(GL_READ_FRAMEBUFFER, h->fbo);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, h->width, h->height, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
-    sl_image_flip_rows(out);
-    GLenum e = glGetError();
-    if (e != GL_NO_ERROR) {
-        snprintf(err, errlen, "GL error 0x%04x while reading the image", (unsigned)e);
-        sl_image_free(out);
-        return false;
-    }
-    return true;
+    return sl_read_rgb(0, 0, h->width, h->height, out, err, errlen);
 }
 
 void sl_headless_destroy(sl_headless *h)

@@ -365,18 +365,14 @@ static void save_screenshot(lab_app *a)
     sl_image img = {0};
     if (!draw_picture(a))
         return;
-    if (!sl_image_alloc(&img, a->width, a->height, err, sizeof err)) {
+    /* The back buffer holds the picture just drawn; the front one still
+     * shows the previous frame with its HUD until the next swap. */
+    glReadBuffer(GL_BACK);
+    if (!sl_read_rgb(0, 0, a->width, a->height, &img, err, sizeof err)) {
         fprintf(stderr, "shading-lab: cannot save a screenshot: %s\n", err);
         a->message = "screenshot failed: see the terminal";
         return;
     }
-    glFinish();
-    /* The back buffer holds the picture just drawn; the front one still
-     * shows the previous frame with its HUD until the next swap. */
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, a->width, a->height, GL_RGB, GL_UNSIGNED_BYTE, img.pixels);
-    sl_image_flip_rows(&img);
     int fd = -1;
     for (int i = 1; i <= LAB_MAX_SHOTS && fd < 0; i++) {
         snprintf(path, sizeof path, "lab-%04d.png", i);

@@ -527,26 +527,54 @@ static void draw_gizmo(const sl_scene *s)
 
 /* Colour and coverage (depth < 1: something was drawn) of a viewport,
  * top row first as image.h wants. */
-static bool read_viewport(int x, int y, int w, int h, sl_image *img, uint8_t *cov, char *err,
-                          size_t errlen)
+bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
 {
-    if (!sl_image_alloc(img, w, h, err, errlen))
+    if (!sl_image_alloc(out, w, h, err, errlen))
         return false;
-    float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
-    if (!depth) {
-        sl_image_free(img);
-        snprintf(err, errlen, "out of memory reading a %dx%d viewport", w, h);
-        return false;
-    }
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, img->pixels);
+    glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
+    sl_image_flip_rows(out);
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errlen, "GL error 0x%04x while reading the image", (unsigned)e);
+        sl_image_free(out);
+        return false;
+    }
+    return true;
+}
+
+bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen)
+{
+    float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
+    if (!depth) {
+        snprintf(err, errlen, "out of memory reading a %dx%d depth buffer", w, h);
+        return false;
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
-    sl_image_flip_rows(img);
+    /* GL's rows are bottom-up; the image and the reference are top-first. */
     for (int row = 0; row < h; row++)
         for (int col = 0; col < w; col++)
             cov[(size_t)row * w + col] = depth[(size_t)(h - 1 - row) * w + col] < 1.0f;
     free(depth);
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errlen, "GL error 0x%04x while reading the depth buffer", (unsigned)e);
+        return false;
+    }
+    return true;
+}
+
+static bool read_viewport(int x, int y, int w, int h, sl_image *img, uint8_t *cov, char *err,
+                          size_t errlen)
+{
+    if (!sl_read_rgb(x, y, w, h, img, err, errlen))
+        return false;
+    if (!sl_read_coverage(x, y, w, h, cov, err, errlen)) {
+        sl_image_free(img);
+        return false;
+    }
     return true;
 }
 

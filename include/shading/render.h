@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "shading/draw_path.h"
+#include "shading/image.h"
 #include "shading/lab.h"
 #include "shading/mesh_cache.h"
 #include "shading/scene.h"
@@ -50,6 +51,16 @@ typedef struct sl_frame {
  * for several): flat -> faceted depth 0, interpolate -> smooth depth 0,
  * subdivide -> smooth at lab->depth; lab->scene lights it. */
 sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path);
+
+/* Reads the colour of the rectangle (x, y, w, h) of the current read
+ * buffer into out (allocated here) after glFinish, rows flipped top-first
+ * as a PNG wants; false with a reason on a GL error.  Every read-back of
+ * the lab (headless contexts, screenshots, the error view) goes through it. */
+bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen);
+/* Which pixels of (x, y, w, h) a frame covered: cov[i] = 1 where the depth
+ * buffer was written (depth < 1.0, the clear value), top row first like
+ * sl_read_rgb's image; cov holds w * h bytes. */
+bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen);
 
 /* GL's renderer and version strings of the current context, "unknown"
  * without one: for --stats and the goldens' provenance. */
