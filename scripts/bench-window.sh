@@ -18,16 +18,8 @@ xpid=""
 cleanup() { [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT
 
-for n in $(seq 90 160); do
-  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
-  : >"$tmp/fd"
-  Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp -displayfd 3 3>"$tmp/fd" >/dev/null 2>&1 &
-  xpid=$!
-  for _ in $(seq 200); do [ -s "$tmp/fd" ] && break; kill -0 "$xpid" 2>/dev/null || break; sleep 0.05; done
-  [ -s "$tmp/fd" ] && { export DISPLAY=":$n"; break; }
-  kill "$xpid" 2>/dev/null || true; wait "$xpid" 2>/dev/null || true; xpid=""
-done
-[ -n "$xpid" ] || { echo "bench-window: no free X display" >&2; exit 1; }
+. "$here/tests/window/xvfb.sh"
+sl_start_xvfb 90 160 1280x1024x24 "$tmp" || { echo "bench-window: no free X display" >&2; exit 1; }
 
 echo "shading-lab in Xvfb, $size, $(nproc) cores; renderer: $("$lab" --size 64x64 --trace --bench-frames 2 | sed -n 's/^window [^ ]* renderer=\(.*\) depth_bits.*/\1/p')"
 printf '%-34s %8s %10s\n' state fps ms/frame

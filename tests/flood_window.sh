@@ -30,22 +30,9 @@ for tool in Xvfb xdotool xwd; do
   command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/packages.txt)"
 done
 
-# A free display of our own (Xvfb refuses a number in use).
-for n in $(seq 170 230); do
-  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
-  : >"$tmp/displayfd"
-  Xvfb ":$n" -screen 0 640x480x24 -nolisten tcp -noreset -displayfd 3 3>"$tmp/displayfd" \
-    >"$tmp/xvfb.log" 2>&1 &
-  xpid=$!
-  for _ in $(seq 200); do
-    [ -s "$tmp/displayfd" ] && break
-    kill -0 "$xpid" 2>/dev/null || break
-    sleep 0.05
-  done
-  if [ -s "$tmp/displayfd" ]; then export DISPLAY=":$n"; break; fi
-  kill "$xpid" 2>/dev/null; wait "$xpid" 2>/dev/null; xpid=""
-done
-[ -n "$xpid" ] || fail "no free X display from :170 to :230"
+# A free display of our own, apart from the window tests' :90-:160.
+. "$(dirname "${BASH_SOURCE[0]}")/window/xvfb.sh"
+sl_start_xvfb 170 230 640x480x24 "$tmp" || fail "no free X display from :170 to :230"
 
 # The keys, from a fixed seed (bash's RANDOM is seeded by assignment): the
 # mode keys, depth, polygon, compare, arrows and reset - not s, h, q, Esc.

@@ -15,16 +15,8 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-for n in $(seq 90 160); do
-  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
-  : >"$tmp/fd"
-  Xvfb ":$n" -screen 0 1600x1200x24 -nolisten tcp -displayfd 3 3>"$tmp/fd" >/dev/null 2>&1 &
-  xpid=$!
-  for _ in $(seq 200); do [ -s "$tmp/fd" ] && break; kill -0 "$xpid" 2>/dev/null || break; sleep 0.05; done
-  [ -s "$tmp/fd" ] && { export DISPLAY=":$n"; break; }
-  kill "$xpid" 2>/dev/null || true; wait "$xpid" 2>/dev/null || true; xpid=""
-done
-[ -n "$xpid" ] || { echo "no free X display" >&2; exit 1; }
+. "$here/xvfb.sh"
+sl_start_xvfb 90 160 1600x1200x24 "$tmp" || { echo "no free X display" >&2; exit 1; }
 mkdir -p "$out"
 
 shot() { # NAME SIZE KEYS... -- ARGS...

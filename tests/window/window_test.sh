@@ -35,25 +35,12 @@ for tool in Xvfb xdotool xwd; do
   command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup.sh installs it from scripts/packages.txt)"
 done
 
-# A free display: Xvfb itself refuses a number whose lock file exists, so
-# trying :90 upwards is safe even with other tests starting at once;
-# -displayfd tells when the server is ready to take clients.
+# A free display (tests/window/xvfb.sh); the screen is large enough for
+# the resize test's 1x2000 and 2000x1.
+. "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 start_x() {
-  local n
-  for n in $(seq 90 160); do
-    [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
-    : >"$tmp/displayfd"
-    Xvfb ":$n" -screen 0 2100x2100x24 -nolisten tcp -noreset -displayfd 3 \
-      3>"$tmp/displayfd" >"$tmp/xvfb.log" 2>&1 &
-    xpid=$!
-    for _ in $(seq 200); do
-      if [ -s "$tmp/displayfd" ]; then export DISPLAY=":$n"; return 0; fi
-      kill -0 "$xpid" 2>/dev/null || break
-      sleep 0.05
-    done
-    kill "$xpid" 2>/dev/null; wait "$xpid" 2>/dev/null; xpid=""
-  done
-  fail "no free X display from :90 to :160 (Xvfb said: $(tail -n 1 "$tmp/xvfb.log"))"
+  sl_start_xvfb 90 160 2100x2100x24 "$tmp" ||
+    fail "no free X display from :90 to :160 (Xvfb said: $(tail -n 1 "$tmp/xvfb.log"))"
 }
 
 # Frames the lab has drawn so far, and keys it has handled.
