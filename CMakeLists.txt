@@ -11,6 +11,7 @@ endif()
 option(SHADING_WERROR "Treat warnings as errors" ON)
 option(SHADING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADING_BUILD_TESTS "Build the tests" ON)
+option(SHADING_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHADING_WERROR)
@@ -26,7 +27,10 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L SHADING_VERSION="${PROJECT_VERSI
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED)            # headers (and libGL for the window front end)
+find_package(GLUT REQUIRED)
 pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+find_library(MATH_LIBRARY m)
 # Headless backend (include/shading/headless.h): OSMesa, or EGL's
 # surfaceless platform where OSMesa is gone (Mesa >= 25.1).  Empty picks
 # osmesa when it is installed, else egl.  See docs/reliability.md.
@@ -47,56 +51,106 @@ elseif(SHADING_HEADLESS STREQUAL "egl" AND NOT EGL_FOUND)
   message(FATAL_ERROR "SHADING_HEADLESS=egl but egl.pc/opengl.pc are missing: install libegl-dev and libegl-mesa0")
 endif()
 message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
-find_library(MATH_LIBRARY m)
 
-# --- the core: no window system and no GL calls (mesh, scene, lab, image) ---
+# The layers, bottom up (README "Layout"; tests/check_layers.sh enforces
+# that no file includes a header of a layer above its own):
+#   src/core      no GL and no window system
+#   src/gl        GL calls only; linked against no GL library of its own:
+#                 each front end brings its GL (libOSMesa or libGL), see
+#                 DESIGN.md on why the two never meet in one process
+#   src/platform  where a GL context comes from: OSMesa, EGL, freeglut
+#   src/app       the mains
+
+# --- core ---
 add_library(shading_core STATIC
-  src/vec.c
-  src/mesh.c
-  src/mesh_cache.c
-  src/scene.c
-  src/lab.c
-  src/keys.c
-  src/image.c
-  src/cli.c
-  src/draw_path.c
+  src/core/vec.c
+  src/core/mesh.c
+  src/core/mesh_cache.c
+  src/core/scene.c
+  src/core/scene_file.c
+  src/core/materials.c
+  src/core/lab.c
+  src/core/lab_lights.c
+  src/core/keys.c
+  src/core/image.c
+  src/core/cli.c
+  src/core/draw_path.c
+  src/core/frame.c
+  src/core/reference.c
+  src/core/depth_auto.c
+  src/core/glcalls.c
+  src/core/export_c.c
 )
 target_include_directories(shading_core PUBLIC include)
-target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PNG::PNG ${MATH_LIBRARY})
+target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})
 
-# --- the renderer: the only code that issues GL calls for the scene.  It is
-# linked against no GL library of its own: each front end brings its GL
-# (libOSMesa or libGL), see DESIGN.md on why the two never meet. ---
-add_library(shading_render STATIC src/render.c)
-target_include_directories(shading_render PUBLIC include ${OPENGL_INCLUDE_DIR})
-target_link_libraries(shading_render PUBLIC shading_core)
+# --- gl ---
+add_library(shading_gl STATIC
+  src/gl/render.c
+  src/gl/compare.c
+  src/gl/text.c
+  src/gl/glcalls_draw.c
+)
+target_include_directories(shading_gl PUBLIC include ${OPENGL_INCLUDE_DIR})
+target_link_libraries(shading_gl PUBLIC shading_core)
 
-# --- headless context: OSMesa or EGL behind one small interface ---
-if(SHADING_HEADLESS STREQUAL "osmesa")
-  add_library(shading_headless STATIC src/headless_osmesa.c)
-  target_link_libraries(shading_headless PUBLIC PkgConfig::OSMESA)
-else()
-  add_library(shading_headless STATIC src/headless_egl.c)
-  target_link_libraries(shading_headless PUBLIC PkgConfig::EGL)
+# --- platform: the headless context, OSMesa or EGL behind headless.h ---
+function(sl_add_headless target backend)
+  add_library(${target} STATIC src/platform/headless_${backend}.c)
+  target_include_directories(${target} PUBLIC include)
+  if(backend STREQUAL "osmesa")
+    target_link_libraries(${target} PUBLIC shading_gl PkgConfig::OSMESA)
+  else()
+    target_link_libraries(${target} PUBLIC shading_gl PkgConfig::EGL)
+  endif()
+endfunction()
+sl_add_headless(shading_headless ${SHADING_HEADLESS})
+
+# --- app ---
+add_executable(shading-render src/app/main_render.c)
+target_link_libraries(shading-render PRIVATE shading_headless)
+# shading-lab links freeglut and libGL, never OSMesa (DESIGN.md).
+add_executable(shading-lab src/app/main_lab.c)
+target_link_libraries(shading-lab PRIVATE shading_gl GLUT::GLUT OpenGL::GL)
+
+# The EGL backend beside OSMesa: shading-render-egl is the same
+# main_render.c linked with headless_egl.c, libEGL and glvnd's libOpenGL
+# (never with libOSMesa: DESIGN.md); the golden cases run through it too.
+# When EGL is the primary backend, shading-render is that build already.
+set(SL_EGL_RENDER "")
+if(EGL_FOUND AND NOT SHADING_HEADLESS STREQUAL "egl")
+  sl_add_headless(shading_headless_egl egl)
+  add_executable(shading-render-egl src/app/main_render.c)
+  target_link_libraries(shading-render-egl PRIVATE shading_headless_egl)
+  set(SL_EGL_RENDER shading-render-egl)
+elseif(SHADING_HEADLESS STREQUAL "egl")
+  set(SL_EGL_RENDER shading-render)
 endif()
-target_include_directories(shading_headless PUBLIC include)
-# The backends read back through render.c's sl_read_rgb.
-target_link_libraries(shading_headless PUBLIC shading_render)
 
-add_executable(shading-render src/main_render.c)
-target_link_libraries(shading-render PRIVATE shading_render shading_headless)
+# --- bench: speed against error.  Run by scripts/bench.sh, not by ctest
+# (speed is shown by figures, never by timed tests). ---
+add_library(shading_bench_util STATIC bench/bench_util.c)
+target_include_directories(shading_bench_util PUBLIC bench ${OPENGL_INCLUDE_DIR})
+target_link_libraries(shading_bench_util PUBLIC shading_headless)
+add_executable(shading-bench bench/shading_bench.c)
+target_link_libraries(shading-bench PRIVATE shading_bench_util)
 
-# Areas added by later issues keep their build rules in cmake/*.cmake so
-# that each can grow without touching the others.
-file(GLOB SHADING_AREA_FILES ${CMAKE_CURRENT_SOURCE_DIR}/cmake/area-*.cmake)
-list(SORT SHADING_AREA_FILES)
+# --- libFuzzer targets: only in a clang build made by scripts/fuzz.sh,
+# which puts -fsanitize=fuzzer-no-link,address,undefined into CMAKE_C_FLAGS
+# so the core itself carries coverage counters. ---
+set(SL_FUZZ_TARGETS keys cli png scene)
+if(SHADING_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHADING_FUZZ needs clang (libFuzzer): configure with CC=clang")
+  endif()
+  foreach(t ${SL_FUZZ_TARGETS})
+    add_executable(fuzz_${t} fuzz/fuzz_${t}.c)
+    target_link_libraries(fuzz_${t} PRIVATE shading_core)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
 
 if(SHADING_BUILD_TESTS)
   enable_testing()
-  include(cmake/testing.cmake)
   add_subdirectory(tests)
 endif()
-
-foreach(area ${SHADING_AREA_FILES})
-  include(${area})
-endforeach()

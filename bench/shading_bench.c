@@ -33,9 +33,7 @@
 #include "shading/mesh_cache.h"
 #include "shading/render.h"
 #include "shading/scene.h"
-#ifdef SL_BENCH_HAVE_REFERENCE
 #include "shading/reference.h"
-#endif
 
 #define MAX_DEPTH 8
 #define MAX_ROT 8
@@ -194,7 +192,6 @@ static void refset_free(refset *rs)
 static bool refset_make(refset *rs, const sl_scene *s, int size, int n, char *err, size_t errlen)
 {
     memset(rs, 0, sizeof *rs);
-#ifdef SL_BENCH_HAVE_REFERENCE
     for (int k = 0; k < n; k++) {
         float rx, ry;
         rotation(k, &rx, &ry);
@@ -207,9 +204,6 @@ static bool refset_make(refset *rs, const sl_scene *s, int size, int n, char *er
         if (!sl_reference_image(s, rx, ry, size, size, &rs->img[k], rs->cov[k], err, errlen))
             return false;
     }
-#else
-    (void)s; (void)size; (void)n; (void)err; (void)errlen;
-#endif
     return true;
 }
 
@@ -239,7 +233,6 @@ static bool measure_images(drawable *d, const refset *refs, int n_rot, row *out,
         double dist = sl_bench_silhouette_dist(cov, d->size, d->size);
         if (dist > worst)
             worst = dist;
-#ifdef SL_BENCH_HAVE_REFERENCE
         sl_error_figures fig;
         if (k < refs->n) {
             ok = sl_error_measure(&img, cov, &refs->img[k], refs->cov[k], &fig, err, errlen);
@@ -248,7 +241,6 @@ static bool measure_images(drawable *d, const refset *refs, int n_rot, row *out,
             sum[2] += fig.interior_max;
             sum[3] += (double)fig.silhouette_px;
         }
-#endif
         sl_image_free(&img);
     }
     d->f = keep;

@@ -1,30 +1,297 @@
-# One test program per core module; each function is its own ctest test.
+# Every test of the lab is registered here.  Each cmocka test function is
+# its own ctest test "<module>.<function>", so a failure names what broke;
+# table-driven families (goldens, bad input, exports, valgrind) are read
+# through one parser, sl_foreach_case.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+set(SL_SRC ${CMAKE_SOURCE_DIR})
+set(SL_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
+
+# --- helpers -------------------------------------------------------------
+
+# One cmocka program; one ctest test per cmocka_unit_test*(name ...) entry
+# of its source.  The names are read from the source, so the table in the
+# C file is the only list; the runner refuses a name it does not know, so
+# a stale ctest entry fails instead of running nothing.
+function(sl_add_cmocka_test module source)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS;ENV;SOURCES" ${ARGN})
+  set(target test_${module})
+  add_executable(${target} ${source} ${ARG_SOURCES})
+  target_include_directories(${target} PRIVATE ${SL_TESTS})
+  target_link_libraries(${target} PRIVATE PkgConfig::CMOCKA ${ARG_LIBS})
+  target_compile_definitions(${target} PRIVATE
+    SL_SOURCE_DIR="${SL_SRC}" SL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  file(STRINGS ${source} lines REGEX "cmocka_unit_test[a-z_]*\\([A-Za-z0-9_]+")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+  set(count 0)
+  foreach(line ${lines})
+    string(REGEX MATCHALL "cmocka_unit_test[a-z_]*\\([A-Za-z0-9_]+" hits "${line}")
+    foreach(hit ${hits})
+      string(REGEX REPLACE ".*\\(" "" name "${hit}")
+      add_test(NAME ${module}.${name} COMMAND ${target} ${name})
+      if(ARG_LABELS)
+        set_tests_properties(${module}.${name} PROPERTIES LABELS "${ARG_LABELS}")
+      endif()
+      if(ARG_ENV)
+        set_tests_properties(${module}.${name} PROPERTIES ENVIRONMENT "${ARG_ENV}")
+      endif()
+      math(EXPR count "${count}+1")
+    endforeach()
+  endforeach()
+  if(count EQUAL 0)
+    message(FATAL_ERROR "${source}: no cmocka_unit_test entries found")
+  endif()
+endfunction()
+
+# The one parser of the case tables: calls <callback>(field0 field1 ...)
+# for each line of FILE (or each element of LINES) that is not blank or
+# a '#' comment.  A line is fields separated by '|', each stripped; the
+# last field is the rest of the line (it may hold '|' only when the table
+# says so through MAX).  A line with fewer than MIN fields stops the
+# configure step with the file and the line.
+function(sl_foreach_case callback)
+  cmake_parse_arguments(ARG "" "FILE;MIN;MAX" "LINES" ${ARGN})
+  if(ARG_FILE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ARG_FILE})
+    file(STRINGS ${ARG_FILE} lines)
+    set(where ${ARG_FILE})
+  else()
+    set(lines ${ARG_LINES})
+    set(where "a case list in tests/CMakeLists.txt")
+  endif()
+  foreach(line ${lines})
+    if(line MATCHES "^[ \t]*#" OR line MATCHES "^[ \t]*$")
+      continue()
+    endif()
+    set(fields)
+    set(rest "${line}")
+    set(n 1)
+    while(TRUE)
+      if(ARG_MAX AND n EQUAL ARG_MAX)
+        break()
+      endif()
+      string(FIND "${rest}" "|" bar)
+      if(bar LESS 0)
+        break()
+      endif()
+      string(SUBSTRING "${rest}" 0 ${bar} head)
+      math(EXPR after "${bar}+1")
+      string(SUBSTRING "${rest}" ${after} -1 rest)
+      string(STRIP "${head}" head)
+      list(APPEND fields "${head}")
+      math(EXPR n "${n}+1")
+    endwhile()
+    string(STRIP "${rest}" rest)
+    list(APPEND fields "${rest}")
+    list(LENGTH fields got)
+    if(ARG_MIN AND got LESS ARG_MIN)
+      message(FATAL_ERROR "${where}: expected ${ARG_MIN} fields separated by '|': ${line}")
+    endif()
+    cmake_language(CALL ${callback} ${fields})
+  endforeach()
+endfunction()
+
+# --- unit tests: one program per module ----------------------------------
 sl_add_cmocka_test(image test_image.c LIBS shading_core)
 sl_add_cmocka_test(vec test_vec.c LIBS shading_core)
 sl_add_cmocka_test(mesh test_mesh.c LIBS shading_core)
 sl_add_cmocka_test(lab test_lab.c LIBS shading_core)
 sl_add_cmocka_test(scene test_scene.c LIBS shading_core)
 sl_add_cmocka_test(cli test_cli.c LIBS shading_core)
+sl_add_cmocka_test(scene_file test_scene_file.c LIBS shading_core)
+sl_add_cmocka_test(glcalls test_glcalls.c LIBS shading_core)
+sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_core)
+sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
+# Floods: 10 000 random keys through the handler and a mesh cache.
+sl_add_cmocka_test(flood test_flood.c LIBS shading_core)
+# The numerical hard cases of the geometry: every name contains "hard"
+# (and the depth-cap test "stability"); the depth cap builds 20.9 M
+# triangles, a few seconds and about 0.7 GiB.
+sl_add_cmocka_test(hard_mesh test_hard_mesh.c LIBS shading_core)
+# The reference against a plain implementation; shading-render --error
+# against an independent measurement of the PNG it writes.
+sl_add_cmocka_test(reference test_reference.c LIBS shading_core
+  ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
 
-# Renders in-process through OSMesa against the lecture's own code.
-sl_add_cmocka_test(render test_render.c LIBS shading_render shading_headless)
-target_sources(test_render PRIVATE lecture_code.c)
+# In-process renders through the headless context.
+sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_code.c)
+# Mesa's own vertex colours against the reference.
+sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless)
+sl_add_cmocka_test(glcalls_draw test_glcalls_draw.c LIBS shading_headless)
+# Every preset and scene file against GL's equation at the vertex (0,0,1).
+sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)
+sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)
+# --depth auto's model (core code) against measured errors.
+sl_add_cmocka_test(depth_auto test_depth_auto.c LIBS shading_bench_util)
 
-# shading-render's command-line contract.
+# The layers of src/ (README "Layout"): no file includes from a layer above.
+add_test(NAME layers.no_include_from_above
+  COMMAND ${SL_TESTS}/check_layers.sh ${SL_SRC})
+
+# --- shading-render's command-line contract ------------------------------
 foreach(case counts usage runtime help)
   add_test(NAME render_cli.${case}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh $<TARGET_FILE:shading-render> ${case})
+    COMMAND ${SL_TESTS}/render_cli.sh $<TARGET_FILE:shading-render> ${case})
 endforeach()
 
-# One ctest test per line of golden_cases.txt (see its header).
+# --- goldens: one ctest test per line of golden_cases.txt (see its header),
+# in four families: the primary renderer, the EGL backend into its pbuffer
+# (exact) and its FBO (within tolerance: platform/headless_egl.c says why
+# it is not the default), and four llvmpipe configurations (determinism).
 add_executable(golden_check golden_check.c)
 target_link_libraries(golden_check PRIVATE shading_core)
-set(SL_GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-out)
-function(sl_golden_test name expect args)
-  add_test(NAME golden.${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:shading-render>
-            $<TARGET_FILE:golden_check> ${CMAKE_SOURCE_DIR}/golden_images ${SL_GOLDEN_OUT}
-            ${name} ${expect} -- ${args})
-  set_tests_properties(golden.${name} PROPERTIES LABELS golden)
+
+function(sl_golden_family prefix render out labels)
+  cmake_parse_arguments(ARG "" "RUNNER;ENV" "" ${ARGN})
+  set(runner ${SL_TESTS}/golden.sh)
+  if(ARG_RUNNER)
+    set(runner ${ARG_RUNNER} ${SL_TESTS}/golden.sh)
+  endif()
+  function(sl__golden_case head args)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    set(expect)
+    if(head MATCHES "^!([^ >]+)[ ]*>[ ]*(.+)$")
+      set(name ${CMAKE_MATCH_1})
+      set(expect --expect-fail ${CMAKE_MATCH_2})
+    else()
+      set(name ${head})
+    endif()
+    add_test(NAME ${prefix}.${name}
+      COMMAND ${runner} $<TARGET_FILE:${render}> $<TARGET_FILE:golden_check>
+              ${SL_SRC}/golden_images ${out} ${name} ${expect} -- ${args})
+    set_tests_properties(${prefix}.${name} PROPERTIES LABELS "${labels}")
+    if(ARG_ENV)
+      set_tests_properties(${prefix}.${name} PROPERTIES ENVIRONMENT "${ARG_ENV}")
+    endif()
+  endfunction()
+  sl_foreach_case(sl__golden_case FILE ${SL_TESTS}/golden_cases.txt MIN 2 MAX 2)
 endfunction()
-sl_foreach_golden_case(sl_golden_test)
+
+sl_golden_family(golden shading-render ${CMAKE_BINARY_DIR}/golden-out golden)
+if(SL_EGL_RENDER)
+  sl_golden_family(golden-egl ${SL_EGL_RENDER} ${CMAKE_BINARY_DIR}/golden-out-egl egl)
+  sl_golden_family(golden-egl-fbo ${SL_EGL_RENDER} ${CMAKE_BINARY_DIR}/golden-out-egl-fbo egl
+    ENV "SL_EGL_TARGET=fbo")
+endif()
+sl_golden_family(golden-determinism shading-render ${CMAKE_BINARY_DIR}/golden-out-determinism
+  determinism RUNNER ${SL_TESTS}/golden_determinism.sh)
+
+# --- the C export: an exported program builds (headless and GLUT), runs and
+# draws what shading-render draws; one test per state, plus negative
+# controls ("name | args | other args": the two must differ). ---
+add_executable(export_compare export_compare.c)
+target_link_libraries(export_compare PRIVATE shading_core)
+function(sl__export_case name args)
+  separate_arguments(args UNIX_COMMAND "${args}")
+  if(ARGC GREATER 2)
+    separate_arguments(other UNIX_COMMAND "${ARGV2}")
+    set(extra --expect-fail -- ${args} -- ${other})
+  else()
+    set(extra -- ${args})
+  endif()
+  add_test(NAME export.${name}
+    COMMAND ${SL_TESTS}/test_export.sh $<TARGET_FILE:shading-render>
+            $<TARGET_FILE:export_compare> ${CMAKE_BINARY_DIR}/export-out ${name} ${extra})
+endfunction()
+sl_foreach_case(sl__export_case MIN 2 LINES
+  "spot-subdivide-d3|--scene spot --mode subdivide --depth 3 --rotate 20,30"
+  "lecture-flat|--scene lecture --mode flat --rotate 20,30"
+  "lecture-interpolate-320x200|--mode interpolate --size 320x200 --rotate 10,-40"
+  "two-lights-line|--scene two-lights --mode subdivide --depth 2 --polygon line"
+  "attenuation-d4|--scene attenuation --mode subdivide --depth 4"
+  "color-material|--scene color-material --mode subdivide --depth 3"
+  "fan-flat|--scene fan --mode flat"
+  "fan-smooth|--scene fan --mode interpolate --rotate 30,20"
+  "norm-nonuniform-rescale|--scene norm-nonuniform-rescale --mode subdivide --depth 3"
+  "sphere-normals-flat|--scene sphere-normals-flat --mode subdivide --depth 2 --rotate 20,30"
+  "file-brass-local-viewer|--scene ${SL_SRC}/scenes/brass-local-viewer.ini --mode subdivide --depth 4"
+  "file-every-key-300x260|--scene ${SL_SRC}/scenes/every-key.ini --mode subdivide --depth 4 --rotate 10,70 --size 300x260"
+  "neg-rotate-1deg|--scene spot --mode subdivide --depth 3 --rotate 20,30|--scene spot --mode subdivide --depth 3 --rotate 21,30"
+  "neg-light-off|--scene two-lights --mode subdivide --depth 3|--scene directional --mode subdivide --depth 3")
+
+# Bad scene files through shading-render: exit 2, one line naming the
+# file and line, nothing drawn, an existing output file untouched.
+add_test(NAME scene_file.cli_bad_files_exit_2
+  COMMAND ${SL_TESTS}/test_scene_cli.sh $<TARGET_FILE:shading-render>
+          ${CMAKE_BINARY_DIR}/scene-cli-out $<TARGET_FILE:shading-lab>)
+
+# --- bad input: one ctest test per line of badinput/cases.txt,
+# "name | exit | needle | program args". ---
+add_executable(badinput_mkpng badinput/mkpng.c)
+target_link_libraries(badinput_mkpng PRIVATE PNG::PNG)
+function(sl__badinput_case name exit needle args)
+  separate_arguments(args UNIX_COMMAND "${args}")
+  add_test(NAME badinput.${name}
+    COMMAND ${SL_TESTS}/badinput/run.sh $<TARGET_FILE:shading-render>
+            $<TARGET_FILE:golden_check> $<TARGET_FILE:badinput_mkpng>
+            ${name} ${exit} ${needle} ${args})
+  set_tests_properties(badinput.${name} PROPERTIES LABELS "badinput" TIMEOUT 60
+                       SKIP_RETURN_CODE 77)
+endfunction()
+sl_foreach_case(sl__badinput_case FILE ${SL_TESTS}/badinput/cases.txt MIN 4 MAX 4)
+
+# --- fuzz replays: every corpus file (seeds and crash inputs alike)
+# through the same LLVMFuzzerTestOneInput, built with the normal compiler;
+# in the sanitizer build they run under ASan and UBSan too. ---
+foreach(t ${SL_FUZZ_TARGETS})
+  add_executable(fuzz_replay_${t} ${SL_SRC}/fuzz/replay_main.c ${SL_SRC}/fuzz/fuzz_${t}.c)
+  target_link_libraries(fuzz_replay_${t} PRIVATE shading_core)
+  add_test(NAME fuzz.replay.${t} COMMAND fuzz_replay_${t} ${SL_SRC}/fuzz/corpus/${t})
+  set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS "fuzz")
+endforeach()
+
+# --- valgrind memcheck over shading-render: every mode, and depth 6
+# (81 920 triangles) through the default path and the immediate one.
+# Not in the sanitizer build: valgrind cannot run ASan binaries. ---
+if(NOT SHADING_SANITIZE)
+  function(sl__valgrind_case name args)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    add_test(NAME valgrind.render-${name}
+      COMMAND ${SL_TESTS}/valgrind_render.sh $<TARGET_FILE:shading-render>
+              ${SL_TESTS}/valgrind.supp --size 96x96 ${args})
+    set_tests_properties(valgrind.render-${name} PROPERTIES LABELS "valgrind" TIMEOUT 600)
+  endfunction()
+  sl_foreach_case(sl__valgrind_case MIN 2 LINES
+    "flat|--mode flat"
+    "interpolate|--mode interpolate --polygon line"
+    "subdivide-d2|--mode subdivide --depth 2 --rotate 20,30"
+    "subdivide-d6|--mode subdivide --depth 6 --rotate 20,30"
+    "subdivide-d6-immediate|--mode subdivide --depth 6 --draw immediate"
+    "reference|--mode reference --scene highlight"
+    "error|--mode error --scene highlight")
+  # The EGL backend too, into its pbuffer and into its FBO.
+  if(SL_EGL_RENDER AND NOT SL_EGL_RENDER STREQUAL "shading-render")
+    foreach(_vg_target pbuffer fbo)
+      add_test(NAME valgrind.render-egl-${_vg_target}
+        COMMAND ${SL_TESTS}/valgrind_render.sh $<TARGET_FILE:${SL_EGL_RENDER}>
+                ${SL_TESTS}/valgrind.supp --size 96x96 --mode subdivide --depth 4)
+      set_tests_properties(valgrind.render-egl-${_vg_target} PROPERTIES LABELS "valgrind;egl"
+                           TIMEOUT 600 ENVIRONMENT "SL_EGL_TARGET=${_vg_target}")
+    endforeach()
+  endif()
+endif()
+
+# --- the benchmark's reduced run, as a smoke test: it must finish and
+# write the CSV with the documented columns (no figure is judged). ---
+add_test(NAME bench.quick-csv-columns
+  COMMAND ${SL_SRC}/scripts/bench.sh --check $<TARGET_FILE:shading-bench>
+          ${CMAKE_BINARY_DIR}/bench-quick)
+
+# --- real-window tests: each starts its own Xvfb, drives shading-lab with
+# xdotool, captures the window with xwd and compares it with
+# shading-render's image of the same key sequence. ---
+add_executable(wincmp window/wincmp.c)
+target_link_libraries(wincmp PRIVATE shading_core)
+foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-lights keys-reset
+             flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help valgrind)
+  add_test(NAME window.${case}
+    COMMAND ${SL_TESTS}/window/window_test.sh ${case}
+            $<TARGET_FILE:shading-lab> $<TARGET_FILE:shading-render> $<TARGET_FILE:wincmp>
+            ${CMAKE_BINARY_DIR}/window-out)
+  set_tests_properties(window.${case} PROPERTIES LABELS window TIMEOUT 180)
+endforeach()
+set_tests_properties(window.valgrind PROPERTIES LABELS "window;valgrind" TIMEOUT 400)
+# A burst of random keys through the real window under Xvfb.
+add_test(NAME flood.window
+  COMMAND ${SL_TESTS}/flood_window.sh $<TARGET_FILE:shading-lab>
+          $<TARGET_FILE:shading-render> $<TARGET_FILE:wincmp> ${CMAKE_BINARY_DIR}/flood-out 200 7)
+set_tests_properties(flood.window PROPERTIES LABELS "window;flood" TIMEOUT 300)

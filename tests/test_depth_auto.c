@@ -14,9 +14,7 @@
 #include "shading/mesh.h"
 #include "shading/render.h"
 #include "shading/scene.h"
-#ifdef SL_BENCH_HAVE_REFERENCE
 #include "shading/reference.h"
-#endif
 
 static sl_scene preset(const char *name)
 {
@@ -160,11 +158,7 @@ static void cli_depth_auto(void **state)
 static void margin_matches_reference(void **state)
 {
     (void)state;
-#ifdef SL_BENCH_HAVE_REFERENCE
     assert_int_equal(SL_AUTO_INTERIOR_MARGIN, SL_ERROR_INTERIOR_MARGIN);
-#else
-    skip(); /* built without the accuracy area's reference module */
-#endif
 }
 
 /* Measured errors of the icosphere (Gouraud) at depth d: the largest
@@ -196,7 +190,6 @@ static measured measure(sl_headless *ctx, sl_renderer *r, const sl_scene *s, int
         double dist = sl_bench_silhouette_dist(cov, size, size);
         if (dist > m.silhouette)
             m.silhouette = dist;
-#ifdef SL_BENCH_HAVE_REFERENCE
         sl_image ref = {0};
         uint8_t *rcov = malloc((size_t)size * size);
         assert_non_null(rcov);
@@ -207,15 +200,10 @@ static measured measure(sl_headless *ctx, sl_renderer *r, const sl_scene *s, int
         sum += fig.interior_rmse;
         sl_image_free(&ref);
         free(rcov);
-#endif
         sl_image_free(&img);
     }
     free(cov);
-#ifdef SL_BENCH_HAVE_REFERENCE
     m.interior_rmse = sum / ROTATIONS;
-#else
-    (void)sum;
-#endif
     return m;
 }
 
@@ -257,10 +245,8 @@ static void model_matches_measured_images(void **state)
             assert_false(meets(below));
             assert_true(at.silhouette <= c.est.silhouette_px + 1e-3);
             assert_true(below.silhouette <= c.below.silhouette_px + 1e-3);
-#ifdef SL_BENCH_HAVE_REFERENCE
             assert_true(fabs(c.est.shading_rmse / at.interior_rmse - 1.0) < 0.4);
             assert_true(fabs(c.below.shading_rmse / below.interior_rmse - 1.0) < 0.4);
-#endif
         }
         sl_renderer_destroy(r, true);
         sl_headless_destroy(ctx);

@@ -25,7 +25,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "shading/render.h"
+#include "shading/frame.h"
 
 /* A growing string.  After an allocation failure it stops growing and
  * `failed` is set; the text so far stays valid. */

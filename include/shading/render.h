@@ -12,45 +12,11 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "shading/draw_path.h"
+#include "shading/frame.h"
 #include "shading/image.h"
-#include "shading/lab.h"
 #include "shading/mesh_cache.h"
-#include "shading/scene.h"
 
-/* sl_draw_path, SL_DRAW_DEFAULT, sl_draw_name and sl_draw_parse live in
- * draw_path.h: plain names, so the command line can parse them without GL. */
-
-/* What a frame draws: the icosahedron (the three modes of slide 68), or
- * one of issue 5's views computed per pixel by reference.h and drawn with
- * glDrawPixels (legacy pipeline throughout). */
-typedef enum sl_frame_view {
-    SL_VIEW_GEOMETRY = 0, /* the mesh: faceted and depth below */
-    SL_VIEW_REFERENCE,    /* the exact sphere lit per pixel (Phong) */
-    SL_VIEW_ERROR,        /* heat map of |geometry (faceted, depth) - reference| */
-} sl_frame_view;
-
-/* What one viewport shows: the lab's state reduced to what GL needs. */
-typedef struct sl_frame {
-    const sl_scene *scene;
-    float rot_x, rot_y;  /* degrees */
-    bool line;           /* GL_LINE polygon mode */
-    bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH */
-    int depth;           /* subdivision depth of the geometry */
-    sl_draw_path path;
-    sl_frame_view view;  /* zero (geometry) unless sl_frame_for says otherwise */
-    bool cull_back;      /* glEnable(GL_CULL_FACE) for back faces: no pixel of the
-                            closed sphere changes in fill mode (shading-bench
-                            measures the saving); off unless asked for */
-    bool gizmo;          /* the light gizmo (z): a marker at each positional light,
-                            an arrow for a directional one, a spotlight's cone;
-                            off unless asked for, so never in a golden by chance */
-} sl_frame;
-
-/* The frame a lab state asks for in a given mode (the compare view asks
- * for several): flat -> faceted depth 0, interpolate -> smooth depth 0,
- * subdivide -> smooth at lab->depth; lab->scene lights it. */
-sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path);
+/* sl_frame, what one viewport shows, is frame.h's (core: no GL). */
 
 /* Reads the colour of the rectangle (x, y, w, h) of the current read
  * buffer into out (allocated here) after glFinish, rows flipped top-first
@@ -104,9 +70,5 @@ void sl_render_forget_mesh(sl_renderer *r);
 struct sl_error_figures;
 bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
                              struct sl_error_figures *out, char *err, size_t errlen);
-
-/* The contract's projection for a w x h viewport, as glOrtho's six
- * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */
-void sl_view_ortho(int w, int h, double out[6]);
 
 #endif
