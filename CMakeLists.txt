@@ -69,6 +69,7 @@ add_library(shading_core STATIC
   src/core/scene.c
   src/core/scene_file.c
   src/core/materials.c
+  src/core/state.c
   src/core/lab.c
   src/core/lab_lights.c
   src/core/keys.c
@@ -76,6 +77,7 @@ add_library(shading_core STATIC
   src/core/cli.c
   src/core/draw_path.c
   src/core/frame.c
+  src/core/mode.c
   src/core/reference.c
   src/core/depth_auto.c
   src/core/glcalls.c

@@ -52,11 +52,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     err[0] = '\0';
     if (sl_cli_parse(argc, argv, front, &cli, err, sizeof err)) {
         const sl_lab *l = &cli.lab;
-        require(l->mode >= 0 && l->mode < SL_MODE_COUNT, "mode in range");
-        require(l->depth >= 0 && l->depth <= SL_MESH_MAX_DEPTH, "depth in [0, SL_MESH_MAX_DEPTH]");
-        require(l->depth <= l->max_depth, "depth <= max_depth");
-        require(l->rot_x >= 0.0f && l->rot_x < 360.0f, "rot_x in [0, 360)");
-        require(l->rot_y >= 0.0f && l->rot_y < 360.0f, "rot_y in [0, 360)");
+        require(l->s.mode >= 0 && l->s.mode < SL_MODE_COUNT, "mode in range");
+        require(l->s.depth >= 0 && l->s.depth <= SL_MESH_MAX_DEPTH, "depth in [0, SL_MESH_MAX_DEPTH]");
+        require(l->s.depth <= l->max_depth, "depth <= max_depth");
+        require(l->s.rot_x >= 0.0f && l->s.rot_x < 360.0f, "rot_x in [0, 360)");
+        require(l->s.rot_y >= 0.0f && l->s.rot_y < 360.0f, "rot_y in [0, 360)");
         require(cli.width >= 1 && cli.width <= SL_IMAGE_MAX_DIM && cli.height >= 1 &&
                     cli.height <= SL_IMAGE_MAX_DIM,
                 "size within the image limits");
@@ -64,8 +64,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     SL_IMAGE_MAX_BYTES,
                 "size within the byte limit");
         require(cli.frames >= 1, "frames >= 1");
-        require(cli.draw >= -1 && cli.draw < 4, "draw path in range");
-        require(sl_scene_validate(&l->scene, err, sizeof err), "the scene validates");
+        require(l->s.path >= 0 && l->s.path < 4, "draw path in range");
+        require(sl_scene_validate(&l->s.scene, err, sizeof err), "the scene validates");
     } else {
         require(err[0] != '\0', "a refusal has a reason");
         require(strchr(err, '\n') == NULL, "the reason is one line");

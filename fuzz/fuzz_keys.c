@@ -53,13 +53,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sl_lab_init(&lab);
     for (int i = 0; i < n; i++)
         (void)sl_lab_key(&lab, keys[i]);
-    require(lab.mode >= 0 && lab.mode < SL_MODE_COUNT, "mode in range");
-    require(lab.depth >= 0 && lab.depth <= lab.max_depth, "depth in [0, max]");
-    require(lab.rot_x >= 0.0f && lab.rot_x < 360.0f, "rot_x in [0, 360)");
-    require(lab.rot_y >= 0.0f && lab.rot_y < 360.0f, "rot_y in [0, 360)");
+    require(lab.s.mode >= 0 && lab.s.mode < SL_MODE_COUNT, "mode in range");
+    require(lab.s.depth >= 0 && lab.s.depth <= lab.max_depth, "depth in [0, max]");
+    require(lab.s.rot_x >= 0.0f && lab.s.rot_x < 360.0f, "rot_x in [0, 360)");
+    require(lab.s.rot_y >= 0.0f && lab.s.rot_y < 360.0f, "rot_y in [0, 360)");
     /* Keys move lights too (Shift+arrows): GL must still accept them. */
     char verr[256];
-    require(sl_scene_validate(&lab.scene, verr, sizeof verr), "the scene still validates");
+    require(sl_scene_validate(&lab.s.scene, verr, sizeof verr), "the scene still validates");
     free(seq);
     return 0;
 }

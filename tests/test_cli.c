@@ -18,10 +18,11 @@ static void defaults(void **state)
     assert_true(sl_cli_parse(1, argv, SL_FRONT_RENDER, &c, err, sizeof err));
     assert_int_equal(c.width, 512);
     assert_int_equal(c.height, 512);
-    assert_int_equal(c.lab.mode, SL_MODE_FLAT);
-    assert_string_equal(c.lab.scene.name, "lecture");
+    assert_int_equal(c.lab.s.mode, SL_MODE_FLAT);
+    assert_string_equal(c.lab.s.scene.name, "lecture");
     assert_null(c.output);
-    assert_int_equal(c.draw, -1);
+    assert_int_equal(c.lab.s.path, SL_DRAW_DEFAULT);
+    assert_int_equal(c.lab.start.path, SL_DRAW_DEFAULT);
     assert_int_equal(c.frames, 1);
     assert_true(sl_cli_parse(1, argv, SL_FRONT_LAB, &c, err, sizeof err));
     assert_int_equal(c.width, 600);
@@ -35,16 +36,17 @@ static void state_flags(void **state)
     assert_true(PARSE(SL_FRONT_RENDER, &c, err, "--mode", "subdivide", "--depth=4", "--rotate",
                       "-30,400", "--polygon", "line", "--size", "320x200", "--scene", "highlight",
                       "-o", "x.png", "--stats", "--draw", "vbo", "--frames", "7"));
-    assert_int_equal(c.lab.mode, SL_MODE_SUBDIVIDE);
-    assert_int_equal(c.lab.depth, 4);
-    assert_true(c.lab.rot_x == 330.0f && c.lab.rot_y == 40.0f);
-    assert_true(c.lab.line);
+    assert_int_equal(c.lab.s.mode, SL_MODE_SUBDIVIDE);
+    assert_int_equal(c.lab.s.depth, 4);
+    assert_true(c.lab.s.rot_x == 330.0f && c.lab.s.rot_y == 40.0f);
+    assert_true(c.lab.s.line);
     assert_int_equal(c.width, 320);
     assert_int_equal(c.height, 200);
-    assert_string_equal(c.lab.scene.name, "highlight");
+    assert_string_equal(c.lab.s.scene.name, "highlight");
     assert_string_equal(c.output, "x.png");
     assert_true(c.stats);
-    assert_int_equal(c.draw, 3);
+    assert_int_equal(c.lab.s.path, SL_DRAW_VBO);
+    assert_int_equal(c.lab.start.path, SL_DRAW_VBO); /* r keeps --draw's path */
     assert_int_equal(c.frames, 7);
 }
 
@@ -56,14 +58,14 @@ static void keys_apply_after_flags(void **state)
     char err[256];
     assert_true(PARSE(SL_FRONT_RENDER, &c, err, "--keys", "+<right>p", "--mode", "subdivide",
                       "--depth", "3", "--rotate", "0,10"));
-    assert_int_equal(c.lab.depth, 4);
-    assert_true(c.lab.rot_y == 15.0f);
-    assert_true(c.lab.line);
+    assert_int_equal(c.lab.s.depth, 4);
+    assert_true(c.lab.s.rot_y == 15.0f);
+    assert_true(c.lab.s.line);
     /* q and s are the window's business: the picture is unchanged by them. */
     sl_cli d;
     assert_true(PARSE(SL_FRONT_RENDER, &d, err, "--keys", "3sq+"));
-    assert_int_equal(d.lab.mode, SL_MODE_SUBDIVIDE);
-    assert_int_equal(d.lab.depth, SL_LAB_DEFAULT_DEPTH + 1);
+    assert_int_equal(d.lab.s.mode, SL_MODE_SUBDIVIDE);
+    assert_int_equal(d.lab.s.depth, SL_LAB_DEFAULT_DEPTH + 1);
 }
 
 /* A depth past the interactive cap raises the cap, so - and + work from it. */
@@ -73,7 +75,7 @@ static void deep_depth_raises_key_cap(void **state)
     sl_cli c;
     char err[256];
     assert_true(PARSE(SL_FRONT_RENDER, &c, err, "--depth", "10", "--keys", "+"));
-    assert_int_equal(c.lab.depth, 10);
+    assert_int_equal(c.lab.s.depth, 10);
     assert_int_equal(c.lab.max_depth, 10);
 }
 
@@ -144,8 +146,8 @@ static void help_version_and_lab_flags(void **state)
     assert_true(c.version);
     assert_true(PARSE(SL_FRONT_LAB, &c, err, "--no-hud", "--mode", "interpolate"));
     assert_true(c.no_hud);
-    assert_false(c.lab.hud);
-    assert_int_equal(c.lab.mode, SL_MODE_INTERPOLATE);
+    assert_false(c.lab.ov.hud);
+    assert_int_equal(c.lab.s.mode, SL_MODE_INTERPOLATE);
 }
 
 static void strict_number_parsers(void **state)

@@ -47,15 +47,15 @@ static int random_key(uint64_t *s)
 static void check_state(const sl_lab *lab, int i)
 {
     char err[256];
-    if (!(lab->mode >= 0 && lab->mode < SL_MODE_COUNT))
-        fail_msg("key %d: mode %d out of range", i, (int)lab->mode);
-    if (!(lab->depth >= 0 && lab->depth <= lab->max_depth))
-        fail_msg("key %d: depth %d outside [0, %d]", i, lab->depth, lab->max_depth);
+    if (!(lab->s.mode >= 0 && lab->s.mode < SL_MODE_COUNT))
+        fail_msg("key %d: mode %d out of range", i, (int)lab->s.mode);
+    if (!(lab->s.depth >= 0 && lab->s.depth <= lab->max_depth))
+        fail_msg("key %d: depth %d outside [0, %d]", i, lab->s.depth, lab->max_depth);
     if (lab->max_depth != SL_LAB_MAX_DEPTH)
         fail_msg("key %d: max_depth changed to %d", i, lab->max_depth);
-    if (!(lab->rot_x >= 0.0f && lab->rot_x < 360.0f) || !(lab->rot_y >= 0.0f && lab->rot_y < 360.0f))
-        fail_msg("key %d: rotation %g,%g outside [0, 360)", i, (double)lab->rot_x, (double)lab->rot_y);
-    if (!sl_scene_validate(&lab->scene, err, sizeof err))
+    if (!(lab->s.rot_x >= 0.0f && lab->s.rot_x < 360.0f) || !(lab->s.rot_y >= 0.0f && lab->s.rot_y < 360.0f))
+        fail_msg("key %d: rotation %g,%g outside [0, 360)", i, (double)lab->s.rot_x, (double)lab->s.rot_y);
+    if (!sl_scene_validate(&lab->s.scene, err, sizeof err))
         fail_msg("key %d: scene no longer valid: %s", i, err);
 }
 
@@ -63,7 +63,7 @@ static void check_state(const sl_lab *lab, int i)
  * without geometry of their own fetch nothing. */
 static bool mesh_for(const sl_lab *lab, sl_mesh_kind *kind, int *depth)
 {
-    switch (lab->mode) {
+    switch (lab->s.mode) {
     case SL_MODE_FLAT:
         *kind = SL_MESH_FACETED;
         *depth = 0;
@@ -74,7 +74,7 @@ static bool mesh_for(const sl_lab *lab, sl_mesh_kind *kind, int *depth)
         return true;
     case SL_MODE_SUBDIVIDE:
         *kind = SL_MESH_SMOOTH;
-        *depth = lab->depth;
+        *depth = lab->s.depth;
         return true;
     default:
         return false;

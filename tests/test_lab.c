@@ -16,12 +16,12 @@ static void init_state(void **state)
 {
     (void)state;
     sl_lab lab = fresh();
-    assert_int_equal(lab.mode, SL_MODE_FLAT);
-    assert_int_equal(lab.depth, SL_LAB_DEFAULT_DEPTH);
+    assert_int_equal(lab.s.mode, SL_MODE_FLAT);
+    assert_int_equal(lab.s.depth, SL_LAB_DEFAULT_DEPTH);
     assert_int_equal(lab.max_depth, SL_LAB_MAX_DEPTH);
-    assert_true(lab.rot_x == 0.0f && lab.rot_y == 0.0f);
-    assert_false(lab.line);
-    assert_string_equal(lab.scene.name, "lecture");
+    assert_true(lab.s.rot_x == 0.0f && lab.s.rot_y == 0.0f);
+    assert_false(lab.s.line);
+    assert_string_equal(lab.s.scene.name, "lecture");
 }
 
 static void mode_keys(void **state)
@@ -29,12 +29,12 @@ static void mode_keys(void **state)
     (void)state;
     sl_lab lab = fresh();
     sl_action a = sl_lab_key(&lab, '3');
-    assert_int_equal(lab.mode, SL_MODE_SUBDIVIDE);
+    assert_int_equal(lab.s.mode, SL_MODE_SUBDIVIDE);
     assert_true(a.flags & SL_ACT_REDRAW);
     sl_lab_key(&lab, '2');
-    assert_int_equal(lab.mode, SL_MODE_INTERPOLATE);
+    assert_int_equal(lab.s.mode, SL_MODE_INTERPOLATE);
     sl_lab_key(&lab, '1');
-    assert_int_equal(lab.mode, SL_MODE_FLAT);
+    assert_int_equal(lab.s.mode, SL_MODE_FLAT);
 }
 
 static void m_cycles_every_mode(void **state)
@@ -43,10 +43,10 @@ static void m_cycles_every_mode(void **state)
     sl_lab lab = fresh();
     int seen[SL_MODE_COUNT] = {0};
     for (int i = 0; i < SL_MODE_COUNT; i++) {
-        seen[lab.mode]++;
+        seen[lab.s.mode]++;
         sl_lab_key(&lab, 'm');
     }
-    assert_int_equal(lab.mode, SL_MODE_FLAT);
+    assert_int_equal(lab.s.mode, SL_MODE_FLAT);
     for (int i = 0; i < SL_MODE_COUNT; i++)
         assert_int_equal(seen[i], 1);
 }
@@ -57,19 +57,19 @@ static void depth_clamps_at_both_ends(void **state)
     sl_lab lab = fresh();
     for (int i = 0; i < 20; i++)
         sl_lab_key(&lab, '-');
-    assert_int_equal(lab.depth, 0);
+    assert_int_equal(lab.s.depth, 0);
     sl_action a = sl_lab_key(&lab, '-');
-    assert_int_equal(lab.depth, 0);
+    assert_int_equal(lab.s.depth, 0);
     assert_non_null(a.message);
     for (int i = 0; i < 20; i++)
         sl_lab_key(&lab, i % 2 ? '+' : '=');
-    assert_int_equal(lab.depth, SL_LAB_MAX_DEPTH);
+    assert_int_equal(lab.s.depth, SL_LAB_MAX_DEPTH);
     a = sl_lab_key(&lab, '+');
-    assert_int_equal(lab.depth, SL_LAB_MAX_DEPTH);
+    assert_int_equal(lab.s.depth, SL_LAB_MAX_DEPTH);
     assert_non_null(a.message);
     assert_non_null(strstr(a.message, "cap"));
     sl_lab_key(&lab, '-');
-    assert_int_equal(lab.depth, SL_LAB_MAX_DEPTH - 1);
+    assert_int_equal(lab.s.depth, SL_LAB_MAX_DEPTH - 1);
 }
 
 static void arrows_rotate_by_5_degrees(void **state)
@@ -77,14 +77,14 @@ static void arrows_rotate_by_5_degrees(void **state)
     (void)state;
     sl_lab lab = fresh();
     sl_lab_key(&lab, SL_KEY_RIGHT);
-    assert_true(lab.rot_y == 5.0f && lab.rot_x == 0.0f);
+    assert_true(lab.s.rot_y == 5.0f && lab.s.rot_x == 0.0f);
     sl_lab_key(&lab, SL_KEY_DOWN);
     sl_lab_key(&lab, SL_KEY_DOWN);
-    assert_true(lab.rot_x == 10.0f);
+    assert_true(lab.s.rot_x == 10.0f);
     sl_lab_key(&lab, SL_KEY_UP);
-    assert_true(lab.rot_x == 5.0f);
+    assert_true(lab.s.rot_x == 5.0f);
     sl_lab_key(&lab, SL_KEY_LEFT);
-    assert_true(lab.rot_y == 0.0f);
+    assert_true(lab.s.rot_y == 0.0f);
 }
 
 static void angles_wrap_around(void **state)
@@ -92,16 +92,16 @@ static void angles_wrap_around(void **state)
     (void)state;
     sl_lab lab = fresh();
     sl_lab_key(&lab, SL_KEY_LEFT);
-    assert_true(lab.rot_y == 355.0f);
+    assert_true(lab.s.rot_y == 355.0f);
     sl_lab_key(&lab, SL_KEY_UP);
-    assert_true(lab.rot_x == 355.0f);
+    assert_true(lab.s.rot_x == 355.0f);
     for (int i = 0; i < 72; i++)
         sl_lab_key(&lab, SL_KEY_RIGHT);
-    assert_true(lab.rot_y == 355.0f);
+    assert_true(lab.s.rot_y == 355.0f);
     /* A thousand turns stay exact: 5-degree steps are integers in float. */
     for (int i = 0; i < 72000; i++)
         sl_lab_key(&lab, SL_KEY_DOWN);
-    assert_true(lab.rot_x == 355.0f);
+    assert_true(lab.s.rot_x == 355.0f);
     assert_true(sl_wrap_degrees(-0.0f) == 0.0f);
     assert_true(sl_wrap_degrees(360.0f) == 0.0f);
     /* fmodf(-1e-8) + 360 rounds to 360.0f itself, which is out of range. */
@@ -117,9 +117,9 @@ static void p_toggles_polygon_mode(void **state)
     (void)state;
     sl_lab lab = fresh();
     sl_lab_key(&lab, 'p');
-    assert_true(lab.line);
+    assert_true(lab.s.line);
     sl_lab_key(&lab, 'p');
-    assert_false(lab.line);
+    assert_false(lab.s.line);
 }
 
 static void r_resets_picture_keeps_window_choices(void **state)
@@ -129,23 +129,23 @@ static void r_resets_picture_keeps_window_choices(void **state)
     sl_scene s;
     assert_true(sl_scene_preset("highlight", &s));
     sl_lab_set_scene(&lab, &s);
-    lab.hud = false;
+    lab.ov.hud = false;
     lab.max_depth = 9;
     sl_lab_key(&lab, '3');
     sl_lab_key(&lab, '+');
     sl_lab_key(&lab, 'p');
     sl_lab_key(&lab, SL_KEY_RIGHT);
     sl_lab_key(&lab, SL_KEY_UP);
-    lab.scene.material.shininess = 3.0f;
+    lab.s.scene.material.shininess = 3.0f;
     sl_lab_key(&lab, 'r');
-    assert_int_equal(lab.mode, SL_MODE_FLAT);
-    assert_int_equal(lab.depth, SL_LAB_DEFAULT_DEPTH);
-    assert_false(lab.line);
-    assert_true(lab.rot_x == 0.0f && lab.rot_y == 0.0f);
-    assert_false(lab.hud);
+    assert_int_equal(lab.s.mode, SL_MODE_FLAT);
+    assert_int_equal(lab.s.depth, SL_LAB_DEFAULT_DEPTH);
+    assert_false(lab.s.line);
+    assert_true(lab.s.rot_x == 0.0f && lab.s.rot_y == 0.0f);
+    assert_false(lab.ov.hud);
     assert_int_equal(lab.max_depth, 9);
-    assert_string_equal(lab.scene.name, "highlight");
-    assert_true(lab.scene.material.shininess == s.material.shininess);
+    assert_string_equal(lab.s.scene.name, "highlight");
+    assert_true(lab.s.scene.material.shininess == s.material.shininess);
 }
 
 static void h_and_c_toggle_overlays(void **state)
@@ -153,11 +153,11 @@ static void h_and_c_toggle_overlays(void **state)
     (void)state;
     sl_lab lab = fresh();
     sl_lab_key(&lab, 'h');
-    assert_true(lab.help);
+    assert_true(lab.ov.help);
     sl_lab_key(&lab, 'h');
-    assert_false(lab.help);
+    assert_false(lab.ov.help);
     sl_lab_key(&lab, 'c');
-    assert_true(lab.compare);
+    assert_true(lab.ov.compare);
 }
 
 static void s_q_esc_ask_the_front_end(void **state)
@@ -189,7 +189,8 @@ static void mode_names_round_trip(void **state)
         sl_mode m;
         assert_true(sl_mode_parse(sl_mode_name((sl_mode)i), &m));
         assert_int_equal(m, i);
-        assert_non_null(strstr(sl_mode_list(), sl_mode_name((sl_mode)i)));
+        char list[SL_MODE_LIST_MAX];
+        assert_non_null(strstr(sl_mode_list(list, sizeof list), sl_mode_name((sl_mode)i)));
     }
     sl_mode m;
     assert_false(sl_mode_parse("Flat", &m));

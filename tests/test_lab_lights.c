@@ -19,7 +19,7 @@ static void press(sl_lab *lab, int key, int times)
 static void assert_valid(const sl_lab *lab)
 {
     char err[256];
-    if (!sl_scene_validate(&lab->scene, err, sizeof err))
+    if (!sl_scene_validate(&lab->s.scene, err, sizeof err))
         fail_msg("%s", err);
 }
 
@@ -28,28 +28,28 @@ static void l_cycles_light_types_and_keeps_material(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    sl_material before = lab.scene.material;
+    sl_material before = lab.s.scene.material;
     sl_action a = sl_lab_key(&lab, 'l');
     assert_true(a.flags & SL_ACT_REDRAW);
     assert_non_null(a.message);
-    assert_int_equal(lab.light_setup, 0); /* the lecture's */
+    assert_int_equal(lab.s.light_setup, 0); /* the lecture's */
     press(&lab, 'l', 2);                  /* ambient, directional */
     sl_scene want;
     assert_true(sl_scene_preset("directional", &want));
-    assert_memory_equal(lab.scene.lights, want.lights, sizeof want.lights);
-    assert_memory_equal(&lab.scene.material, &before, sizeof before);
-    assert_string_equal(lab.scene.name, "directional");
+    assert_memory_equal(lab.s.scene.lights, want.lights, sizeof want.lights);
+    assert_memory_equal(&lab.s.scene.material, &before, sizeof before);
+    assert_string_equal(lab.s.scene.name, "directional");
     int seen = 0;
     for (int i = 0; i < 40; i++) {
         (void)sl_lab_key(&lab, 'l');
-        seen |= 1 << lab.light_setup;
+        seen |= 1 << lab.s.light_setup;
         assert_valid(&lab);
     }
     assert_true(seen >= 0x1ff); /* nine set-ups, all reached, wrapping */
-    int at = lab.light_setup;
+    int at = lab.s.light_setup;
     (void)sl_lab_key(&lab, 'L');
     (void)sl_lab_key(&lab, 'l');
-    assert_int_equal(lab.light_setup, at);
+    assert_int_equal(lab.s.light_setup, at);
 }
 
 static void t_cycles_the_material_table(void **state)
@@ -58,19 +58,19 @@ static void t_cycles_the_material_table(void **state)
     sl_lab lab;
     sl_lab_init(&lab);
     sl_action a = sl_lab_key(&lab, 'T'); /* backwards from none: the last */
-    assert_int_equal(lab.material, sl_material_count() - 1);
-    assert_string_equal(a.message, sl_material_at(lab.material)->name);
+    assert_int_equal(lab.s.material, sl_material_count() - 1);
+    assert_string_equal(a.message, sl_material_at(lab.s.material)->name);
     press(&lab, 't', 1); /* wraps to the first */
-    assert_int_equal(lab.material, 0);
+    assert_int_equal(lab.s.material, 0);
     int brass = sl_material_find("brass");
     assert_true(brass > 0);
     press(&lab, 't', brass);
-    assert_memory_equal(&lab.scene.material, &sl_material_at(brass)->material, sizeof(sl_material));
-    assert_string_equal(lab.scene.name, "lecture, brass");
+    assert_memory_equal(&lab.s.scene.material, &sl_material_at(brass)->material, sizeof(sl_material));
+    assert_string_equal(lab.s.scene.name, "lecture, brass");
     press(&lab, 'l', 4);
-    assert_string_equal(lab.scene.name, "point, brass");
+    assert_string_equal(lab.s.scene.name, "point, brass");
     press(&lab, 'r', 1);
-    assert_string_equal(lab.scene.name, "lecture");
+    assert_string_equal(lab.s.scene.name, "lecture");
     assert_valid(&lab);
 }
 
@@ -79,7 +79,7 @@ static void intensity_keys_step_and_clamp(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab); /* light 0: ambient 0.2, diffuse 1, specular 0 */
-    const sl_light *l = &lab.scene.lights[0];
+    const sl_light *l = &lab.s.scene.lights[0];
     press(&lab, 'a', 1);
     assert_true(fabsf(l->ambient[0] - 0.25f) < 1e-6f && l->ambient[3] == 1.0f);
     press(&lab, 'a', 100);
@@ -108,15 +108,15 @@ static void ambient_keys_without_a_light(void **state)
     sl_lab lab;
     sl_lab_init(&lab);
     press(&lab, 'l', 2); /* ambient only */
-    assert_false(lab.scene.lights[0].enabled);
-    float g = lab.scene.model_ambient[0];
+    assert_false(lab.s.scene.lights[0].enabled);
+    float g = lab.s.scene.model_ambient[0];
     sl_action a = sl_lab_key(&lab, 'a');
     assert_non_null(a.message);
-    assert_true(fabsf(lab.scene.model_ambient[0] - (g + 0.05f)) < 1e-6f);
+    assert_true(fabsf(lab.s.scene.model_ambient[0] - (g + 0.05f)) < 1e-6f);
     a = sl_lab_key(&lab, 'd');
     assert_non_null(a.message); /* says the light is off */
     press(&lab, 'a', 100);
-    assert_true(lab.scene.model_ambient[1] == 1.0f);
+    assert_true(lab.s.scene.model_ambient[1] == 1.0f);
 }
 
 static void shininess_keys_clamp_to_0_128(void **state)
@@ -125,11 +125,11 @@ static void shininess_keys_clamp_to_0_128(void **state)
     sl_lab lab;
     sl_lab_init(&lab); /* shininess 20 */
     press(&lab, 'n', 1);
-    assert_true(lab.scene.material.shininess == 24.0f);
+    assert_true(lab.s.scene.material.shininess == 24.0f);
     press(&lab, 'n', 100);
-    assert_true(lab.scene.material.shininess == 128.0f);
+    assert_true(lab.s.scene.material.shininess == 128.0f);
     press(&lab, 'N', 100);
-    assert_true(lab.scene.material.shininess == 0.0f);
+    assert_true(lab.s.scene.material.shininess == 0.0f);
     assert_valid(&lab);
 }
 
@@ -139,7 +139,7 @@ static void shift_arrows_move_the_light_within_range(void **state)
     sl_lab lab;
     sl_lab_init(&lab);
     press(&lab, 'l', 4); /* point light at (-1,1,1,1) */
-    const float *p = lab.scene.lights[0].position;
+    const float *p = lab.s.scene.lights[0].position;
     press(&lab, SL_KEY_SHIFT_RIGHT, 2);
     assert_true(p[0] == -0.5f && p[1] == 1.0f && p[3] == 1.0f);
     press(&lab, SL_KEY_SHIFT_DOWN, 1);
@@ -157,7 +157,7 @@ static void directional_light_never_loses_its_direction(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    sl_light *l = &lab.scene.lights[0];
+    sl_light *l = &lab.s.scene.lights[0];
     l->position[0] = 0.25f;
     l->position[1] = 0.0f;
     l->position[2] = 0.0f;
@@ -176,14 +176,14 @@ static void o_cycles_the_normalization_lesson(void **state)
     sl_lab lab;
     sl_lab_init(&lab);
     press(&lab, 'o', 2);
-    assert_true(lab.scene.scale[0] == 0.5f && lab.scene.scale[1] == 0.5f);
-    assert_int_equal(lab.scene.normalize, SL_NORMALIZE_RESCALE);
+    assert_true(lab.s.scene.scale[0] == 0.5f && lab.s.scene.scale[1] == 0.5f);
+    assert_int_equal(lab.s.scene.normalize, SL_NORMALIZE_RESCALE);
     press(&lab, 'o', 4);
-    assert_true(lab.scene.scale[0] == 1.0f && lab.scene.scale[1] == 0.5f);
-    assert_int_equal(lab.scene.normalize, SL_NORMALIZE_ON);
+    assert_true(lab.s.scene.scale[0] == 1.0f && lab.s.scene.scale[1] == 0.5f);
+    assert_int_equal(lab.s.scene.normalize, SL_NORMALIZE_ON);
     press(&lab, 'o', 1); /* wraps to no scaling */
-    assert_true(lab.scene.scale[1] == 1.0f);
-    assert_int_equal(lab.scene.normalize, SL_NORMALIZE_OFF);
+    assert_true(lab.s.scene.scale[1] == 1.0f);
+    assert_int_equal(lab.s.scene.normalize, SL_NORMALIZE_OFF);
 }
 
 static void g_and_z_toggle_and_survive_reset(void **state)
@@ -191,17 +191,17 @@ static void g_and_z_toggle_and_survive_reset(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    assert_false(lab.glcalls || lab.gizmo);
+    assert_false(lab.ov.glcalls || lab.ov.gizmo);
     press(&lab, 'g', 1);
     press(&lab, 'z', 1);
     press(&lab, 'n', 3);
-    assert_true(lab.glcalls && lab.gizmo);
+    assert_true(lab.ov.glcalls && lab.ov.gizmo);
     press(&lab, 'r', 1);
-    assert_true(lab.glcalls && lab.gizmo);
-    assert_true(lab.scene.material.shininess == 20.0f);
+    assert_true(lab.ov.glcalls && lab.ov.gizmo);
+    assert_true(lab.s.scene.material.shininess == 20.0f);
     press(&lab, 'g', 1);
     press(&lab, 'z', 1);
-    assert_false(lab.glcalls || lab.gizmo);
+    assert_false(lab.ov.glcalls || lab.ov.gizmo);
 }
 
 /* 20 000 seeded random presses of every issue-4 key: the scene stays
@@ -221,14 +221,14 @@ static void random_presses_stay_valid(void **state)
         assert_valid(&lab);
         for (int k = 0; k < SL_MAX_LIGHTS; k++)
             for (int c = 0; c < 4; c++) {
-                const sl_light *l = &lab.scene.lights[k];
+                const sl_light *l = &lab.s.scene.lights[k];
                 assert_true(l->ambient[c] >= 0.0f && l->ambient[c] <= 1.0f);
                 assert_true(l->diffuse[c] >= 0.0f && l->diffuse[c] <= 1.0f);
                 assert_true(l->specular[c] >= 0.0f && l->specular[c] <= 1.0f);
                 assert_true(fabsf(l->position[c]) <= SL_LAB_LIGHT_MOVE_MAX);
             }
-        const float *d = lab.scene.lights[0].position;
-        if (lab.scene.lights[0].enabled && d[3] == 0.0f)
+        const float *d = lab.s.scene.lights[0].position;
+        if (lab.s.scene.lights[0].enabled && d[3] == 0.0f)
             assert_true(d[0] != 0.0f || d[1] != 0.0f || d[2] != 0.0f);
     }
 }
@@ -247,10 +247,9 @@ static void every_key_is_in_the_help_table(void **state)
             found = found || table[i].key == keys[k];
         if (!found)
             fail_msg("key %d is handled but not in the help table", keys[k]);
-        const char *msg = NULL;
         sl_lab lab;
         sl_lab_init(&lab);
-        assert_true(sl_lab_lights_key(&lab, keys[k], &msg));
+        assert_true(sl_lab_key(&lab, keys[k]).flags & SL_ACT_REDRAW);
     }
 }
 

@@ -585,37 +585,37 @@ static void lab_compared_mode_follows_the_user(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    assert_int_equal(lab.compared, SL_MODE_SUBDIVIDE); /* before any choice */
+    assert_int_equal(lab.s.compared, SL_MODE_SUBDIVIDE); /* before any choice */
     sl_lab_key(&lab, '1');
     sl_lab_key(&lab, '5');
-    assert_int_equal(lab.mode, SL_MODE_ERROR);
-    assert_int_equal(lab.compared, SL_MODE_FLAT);
+    assert_int_equal(lab.s.mode, SL_MODE_ERROR);
+    assert_int_equal(lab.s.compared, SL_MODE_FLAT);
     sl_lab_key(&lab, '4'); /* error -> reference: still flat */
     sl_lab_key(&lab, '5');
-    assert_int_equal(lab.compared, SL_MODE_FLAT);
+    assert_int_equal(lab.s.compared, SL_MODE_FLAT);
     sl_lab_key(&lab, '2');
     sl_lab_key(&lab, '4'); /* left interpolate for the reference */
-    assert_int_equal(lab.mode, SL_MODE_REFERENCE);
-    assert_int_equal(lab.compared, SL_MODE_INTERPOLATE);
+    assert_int_equal(lab.s.mode, SL_MODE_REFERENCE);
+    assert_int_equal(lab.s.compared, SL_MODE_INTERPOLATE);
     /* m runs through all five and back; subdivide -> reference sets it. */
     sl_lab_key(&lab, '3');
     int seen = 0;
     for (int i = 0; i < SL_MODE_COUNT; i++) {
         sl_lab_key(&lab, 'm');
-        seen |= 1 << lab.mode;
+        seen |= 1 << lab.s.mode;
     }
     assert_int_equal(seen, (1 << SL_MODE_COUNT) - 1);
-    assert_int_equal(lab.mode, SL_MODE_SUBDIVIDE);
-    assert_int_equal(lab.compared, SL_MODE_SUBDIVIDE);
+    assert_int_equal(lab.s.mode, SL_MODE_SUBDIVIDE);
+    assert_int_equal(lab.s.compared, SL_MODE_SUBDIVIDE);
     /* e toggles the HUD figures, which r keeps (a window choice); r puts
      * the compared mode back to subdivide. */
     sl_lab_key(&lab, '1');
     sl_lab_key(&lab, '5');
     sl_lab_key(&lab, 'e');
-    assert_true(lab.error_hud);
+    assert_true(lab.ov.error_hud);
     sl_lab_key(&lab, 'r');
-    assert_true(lab.error_hud);
-    assert_int_equal(lab.compared, SL_MODE_SUBDIVIDE);
+    assert_true(lab.ov.error_hud);
+    assert_int_equal(lab.s.compared, SL_MODE_SUBDIVIDE);
     assert_true(sl_mode_is_geometry(SL_MODE_FLAT) && !sl_mode_is_geometry(SL_MODE_ERROR));
     sl_mode m;
     assert_true(sl_mode_parse("reference", &m) && m == SL_MODE_REFERENCE);

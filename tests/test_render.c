@@ -28,7 +28,9 @@ typedef struct view {
 static sl_image draw(sl_headless *ctx, sl_renderer *r, const sl_lab *lab, sl_draw_path path)
 {
     char err[256];
-    sl_frame f = sl_frame_for(lab, lab->mode, path);
+    sl_lab with_path = *lab;
+    with_path.s.path = path;
+    sl_frame f = sl_frame_for(&with_path, lab->s.mode);
     if (!sl_render(r, &f, 0, 0, W, H, err, sizeof err))
         fail_msg("render: %s", err);
     sl_image img;
@@ -41,11 +43,11 @@ static sl_lab lab_for(view v)
 {
     sl_lab lab;
     sl_lab_init(&lab);
-    lab.mode = v.mode;
-    lab.depth = v.depth;
-    lab.rot_x = v.rx;
-    lab.rot_y = v.ry;
-    lab.line = v.line;
+    lab.s.mode = v.mode;
+    lab.s.depth = v.depth;
+    lab.s.rot_x = v.rx;
+    lab.s.rot_y = v.ry;
+    lab.s.line = v.line;
     return lab;
 }
 
@@ -178,11 +180,11 @@ static void no_state_leaks_between_modes(void **state)
     sl_scene hl;
     assert_true(sl_scene_preset("highlight", &hl));
     sl_lab_set_scene(&other, &hl);
-    other.scene.lights[3] = other.scene.lights[0];
-    other.scene.lights[3].diffuse[1] = 0.0f;
-    other.scene.color_material = SL_CM_DIFFUSE;
-    other.scene.color[0] = 0.0f;
-    other.scene.normalize = SL_NORMALIZE_ON;
+    other.s.scene.lights[3] = other.s.scene.lights[0];
+    other.s.scene.lights[3].diffuse[1] = 0.0f;
+    other.s.scene.color_material = SL_CM_DIFFUSE;
+    other.s.scene.color[0] = 0.0f;
+    other.s.scene.normalize = SL_NORMALIZE_ON;
     sl_image mid = draw(ctx, r, &other, SL_DRAW_VBO);
     assert_int_equal(sl_image_compare(&mid, &first).verdict, SL_CMP_FAIL);
     sl_image again = draw(ctx, r, &lab, SL_DRAW_DEFAULT);
@@ -202,9 +204,9 @@ static void color_material_survives_redraw(void **state)
     sl_headless *ctx = context();
     sl_renderer *r = sl_renderer_create();
     sl_lab lab = lab_for((view){SL_MODE_SUBDIVIDE, 3, 20, 30, false});
-    lab.scene.color_material = SL_CM_AMBIENT_AND_DIFFUSE;
+    lab.s.scene.color_material = SL_CM_AMBIENT_AND_DIFFUSE;
     const float blue[4] = {0.1f, 0.2f, 0.9f, 1.0f};
-    memcpy(lab.scene.color, blue, sizeof blue);
+    memcpy(lab.s.scene.color, blue, sizeof blue);
     sl_image first = draw(ctx, r, &lab, SL_DRAW_DEFAULT);
     sl_image second = draw(ctx, r, &lab, SL_DRAW_DEFAULT);
     assert_int_equal(sl_image_compare(&second, &first).verdict, SL_CMP_EXACT);
@@ -233,7 +235,8 @@ static sl_image draw_512(sl_lab *lab, sl_draw_path path, bool drop_triangle)
     sl_headless *ctx = sl_headless_create(512, 512, err, sizeof err);
     assert_non_null(ctx);
     sl_renderer *r = sl_renderer_create();
-    sl_frame f = sl_frame_for(lab, lab->mode, path);
+    lab->s.path = path;
+    sl_frame f = sl_frame_for(lab, lab->s.mode);
     if (drop_triangle) {
         /* The arrays path draws the cached mesh itself: take one triangle
          * (the one nearest the viewer at this rotation is not needed: any
@@ -283,7 +286,7 @@ static void negative_control_diffuse_off_fails(void **state)
     (void)state;
     sl_lab lab = lab_for((view){SL_MODE_SUBDIVIDE, 2, 0, 0, false});
     for (int i = 0; i < 3; i++)
-        lab.scene.lights[0].diffuse[i] = 0.0f;
+        lab.s.scene.lights[0].diffuse[i] = 0.0f;
     sl_image g = golden("subdivide-d2-fill-r0_0");
     sl_image a = draw_512(&lab, SL_DRAW_ARRAYS, false);
     sl_cmp_result c = sl_image_compare(&a, &g);
@@ -317,7 +320,7 @@ static void viewport_draws_only_inside(void **state)
     sl_lab lab = lab_for((view){SL_MODE_SUBDIVIDE, 3, 0, 0, false});
     glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    sl_frame f = sl_frame_for(&lab, lab.mode, SL_DRAW_DEFAULT);
+    sl_frame f = sl_frame_for(&lab, lab.s.mode);
     assert_true(sl_render(r, &f, 100, 0, 100, 100, err, sizeof err));
     sl_image img;
     assert_true(sl_headless_read(ctx, &img, err, sizeof err));

@@ -36,7 +36,6 @@ typedef struct sl_cli {
     bool help;
     bool version;
     bool no_hud;
-    int draw;            /* an sl_draw_path, or -1 for the default */
     int frames;          /* --frames: frames to render, >= 1 */
     const char *export_c; /* shading-render --export-c FILE.c: the state as a C program, or NULL */
     int bench_frames;    /* shading-lab --bench-frames: draw N frames, print fps, exit; 0 off */

@@ -42,7 +42,7 @@ void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len);
  * when lab->compare is set, else the one frame of lab->mode.  No HUD: what
  * this draws is the image (screenshots, captures, shading-render).  False
  * with a reason when a mesh cannot be built. */
-bool sl_render_lab(sl_renderer *r, const sl_lab *lab, sl_draw_path path, int w, int h, char *err,
+bool sl_render_lab(sl_renderer *r, const sl_lab *lab, int w, int h, char *err,
                    size_t errlen);
 
 #endif

@@ -12,15 +12,6 @@
 #include "shading/lab.h"
 #include "shading/scene.h"
 
-/* What a frame draws: the icosahedron (the three modes of slide 68), or
- * one of issue 5's views computed per pixel by reference.h and drawn with
- * glDrawPixels (legacy pipeline throughout). */
-typedef enum sl_frame_view {
-    SL_VIEW_GEOMETRY = 0, /* the mesh: faceted and depth below */
-    SL_VIEW_REFERENCE,    /* the exact sphere lit per pixel (Phong) */
-    SL_VIEW_ERROR,        /* heat map of |geometry (faceted, depth) - reference| */
-} sl_frame_view;
-
 /* What one viewport shows: the lab's state reduced to what GL needs. */
 typedef struct sl_frame {
     const sl_scene *scene;
@@ -39,9 +30,13 @@ typedef struct sl_frame {
 } sl_frame;
 
 /* The frame a lab state asks for in a given mode (the compare view asks
- * for several): flat -> faceted depth 0, interpolate -> smooth depth 0,
- * subdivide -> smooth at lab->depth; lab->scene lights it. */
-sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path);
+ * for several), from the mode's row (mode.h): flat -> faceted depth 0,
+ * interpolate -> smooth depth 0, subdivide -> smooth at the state's depth;
+ * the state's scene lights it, its path draws it. */
+sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode);
+/* The geometry mode the error view measures: the state's compared mode,
+ * or subdivide when that is not a geometry mode. */
+sl_mode sl_frame_compared(const sl_lab *lab);
 
 /* The contract's projection for a w x h viewport, as glOrtho's six
  * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */

@@ -40,7 +40,6 @@
 typedef struct lab_app {
     sl_lab lab;
     sl_renderer *renderer;
-    sl_draw_path path;
     int width, height;     /* the window's size, from the reshape callback */
     int window;
     bool trace;
@@ -68,14 +67,14 @@ static lab_app *app_of_window(void)
 static void set_title(const lab_app *a)
 {
     char title[128];
-    if (a->lab.compare)
-        snprintf(title, sizeof title, "shading-lab: compare, depth %d", a->lab.depth);
-    else if (a->lab.mode == SL_MODE_SUBDIVIDE)
-        snprintf(title, sizeof title, "shading-lab: %s, depth %d", sl_mode_name(a->lab.mode),
-                 a->lab.depth);
+    if (a->lab.ov.compare)
+        snprintf(title, sizeof title, "shading-lab: compare, depth %d", a->lab.s.depth);
+    else if (a->lab.s.mode == SL_MODE_SUBDIVIDE)
+        snprintf(title, sizeof title, "shading-lab: %s, depth %d", sl_mode_name(a->lab.s.mode),
+                 a->lab.s.depth);
     else
         snprintf(title, sizeof title, "shading-lab: %s (subdivide depth %d)",
-                 sl_mode_name(a->lab.mode), a->lab.depth);
+                 sl_mode_name(a->lab.s.mode), a->lab.s.depth);
     glutSetWindowTitle(title);
 }
 
@@ -109,22 +108,22 @@ static void draw_hud(const lab_app *a)
     const sl_lab *l = &a->lab;
     /* In the compare view the counts are the subdivided sphere's: the
      * other cells are the 20-face icosahedron. */
-    sl_frame f = sl_frame_for(l, l->compare ? SL_MODE_SUBDIVIDE : l->mode, a->path);
+    sl_frame f = sl_frame_for(l, l->ov.compare ? SL_MODE_SUBDIVIDE : l->s.mode);
     char lines[10][SL_AUTO_REASON_MAX];
     int n = 0;
-    if (l->compare)
+    if (l->ov.compare)
         /* Short, to fit the grid's empty cell (see below). */
-        snprintf(lines[n++], sizeof lines[0], "compare view, depth %d", l->depth);
+        snprintf(lines[n++], sizeof lines[0], "compare view, depth %d", l->s.depth);
     else
-        snprintf(lines[n++], sizeof lines[0], "mode %s  depth %d", sl_mode_name(l->mode),
+        snprintf(lines[n++], sizeof lines[0], "mode %s  depth %d", sl_mode_name(l->s.mode),
                  f.depth);
     if (a->depth_auto) /* chosen for the start size (depth_auto.h) */
         snprintf(lines[n++], sizeof lines[0], "%s", a->depth_reason);
     snprintf(lines[n++], sizeof lines[0], "%llu triangles  %llu vertices",
              (unsigned long long)sl_icosphere_triangles(f.depth),
              (unsigned long long)sl_icosphere_vertices(f.depth));
-    snprintf(lines[n++], sizeof lines[0], "polygon %s  scene %s", l->line ? "line" : "fill",
-             l->scene.name);
+    snprintf(lines[n++], sizeof lines[0], "polygon %s  scene %s", l->s.line ? "line" : "fill",
+             l->s.scene.name);
     snprintf(lines[n++], sizeof lines[0], "%.1f ms per frame  %.0f fps", a->frame_ms,
              a->frame_ms > 0.0 ? 1000.0 / a->frame_ms : 0.0);
     if (a->errfig_ok) {
@@ -153,9 +152,9 @@ static void draw_hud(const lab_app *a)
     /* The compare view labels its cells at their top-left corners, so
      * there the HUD goes to the bottom, into the grid's empty cell when
      * it has one (five modes in a 3x2 grid), so it hides no mode. */
-    int top = l->compare ? n * HUD_LINE + 10 : a->height - 6;
+    int top = l->ov.compare ? n * HUD_LINE + 10 : a->height - 6;
     int x0 = 4;
-    if (l->compare) {
+    if (l->ov.compare) {
         sl_mode modes[SL_MODE_COUNT];
         int count = sl_compare_modes(modes, SL_MODE_COUNT);
         sl_rect last = sl_compare_cell(a->width, a->height, count, count - 1);
@@ -250,11 +249,11 @@ static bool draw_picture(lab_app *a)
     if (!a->renderer)
         return false;
     sl_mesh_cache *mc = sl_renderer_meshes(a->renderer);
-    sl_frame f = sl_frame_for(&a->lab, a->lab.mode, a->path);
+    sl_frame f = sl_frame_for(&a->lab, a->lab.s.mode);
     sl_mesh_kind kind = f.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
     bool was_built = mc->built[kind][f.depth];
     double t0 = sl_now_ms();
-    if (!sl_render_lab(a->renderer, &a->lab, a->path, a->width, a->height, err, sizeof err)) {
+    if (!sl_render_lab(a->renderer, &a->lab, a->width, a->height, err, sizeof err)) {
         fprintf(stderr, "shading-lab: %s\n", err);
         a->status = 1;
         glutLeaveMainLoop();
@@ -281,9 +280,9 @@ static void on_display(void)
     /* e: the figures of what the view shows, measured by drawing its
      * geometry once more and reading it back; the picture draws over it. */
     a->errfig_ok = false;
-    if (a->lab.error_hud && a->lab.hud && !a->lab.compare) {
+    if (a->lab.ov.error_hud && a->lab.ov.hud && !a->lab.ov.compare) {
         char err[256];
-        sl_frame ef = sl_frame_for(&a->lab, a->lab.mode, a->path);
+        sl_frame ef = sl_frame_for(&a->lab, a->lab.s.mode);
         a->errfig_ok = sl_render_error_figures(a->renderer, &ef, a->width, a->height,
                                                &a->errfig, err, sizeof err);
     }
@@ -291,20 +290,20 @@ static void on_display(void)
         return;
     /* g: the frame's GL calls (glcalls.h) over the top-right, under the
      * HUD and help; like them, never in a screenshot. */
-    if (a->lab.glcalls && !a->lab.compare) {
-        sl_frame gf = sl_frame_for(&a->lab, a->lab.mode, a->path);
+    if (a->lab.ov.glcalls && !a->lab.ov.compare) {
+        sl_frame gf = sl_frame_for(&a->lab, a->lab.s.mode);
         /* Below the HUD's usual six lines (more only with a message and
          * figures), which would otherwise hide the panel's top. */
-        int below = a->lab.hud ? 6 * HUD_LINE + 14 : 0;
+        int below = a->lab.ov.hud ? 6 * HUD_LINE + 14 : 0;
         sl_glcalls_draw(&gf, a->width, a->height, below);
     }
-    if (a->lab.hud || a->lab.help)
+    if (a->lab.ov.hud || a->lab.ov.help)
         sl_text_begin(a->width, a->height);
     /* The help replaces the HUD while it shows: both would not fit in
      * the default window. */
-    if (a->lab.help)
+    if (a->lab.ov.help)
         draw_help(a);
-    else if (a->lab.hud)
+    else if (a->lab.ov.hud)
         draw_hud(a);
     glutSwapBuffers();
     a->frames++;
@@ -332,9 +331,9 @@ static void on_display(void)
                 builds += mc->builds[k][d];
         printf("frame %lu keys=%lu mode=%s depth=%d rotate=%g,%g polygon=%s compare=%d "
                "size=%dx%d mesh_builds=%u\n",
-               a->frames, a->keys, sl_mode_name(a->lab.mode), a->lab.depth,
-               (double)a->lab.rot_x, (double)a->lab.rot_y, a->lab.line ? "line" : "fill",
-               a->lab.compare ? 1 : 0, a->width, a->height, builds);
+               a->frames, a->keys, sl_mode_name(a->lab.s.mode), a->lab.s.depth,
+               (double)a->lab.s.rot_x, (double)a->lab.s.rot_y, a->lab.s.line ? "line" : "fill",
+               a->lab.ov.compare ? 1 : 0, a->width, a->height, builds);
         fflush(stdout);
     }
     if (a->bench_left > 0) {
@@ -509,7 +508,6 @@ int main(int argc, char **argv)
     static lab_app app; /* static for its size, reached only through window data */
     memset(&app, 0, sizeof app);
     app.lab = cli.lab;
-    app.path = cli.draw >= 0 ? (sl_draw_path)cli.draw : SL_DRAW_DEFAULT;
     app.width = cli.width;
     app.height = cli.height;
     app.trace = cli.trace;

@@ -56,14 +56,15 @@ int main(int argc, char **argv)
         origin[0] = '\0';
         for (int i = 0; i < argc && n < sizeof origin; i++)
             n += (size_t)snprintf(origin + n, sizeof origin - n, "%s%s", i ? " " : "", argv[i]);
-        sl_frame ef = sl_frame_for(&cli.lab, cli.lab.mode, SL_DRAW_IMMEDIATE);
+        sl_frame ef = sl_frame_for(&cli.lab, cli.lab.s.mode);
+        ef.path = SL_DRAW_IMMEDIATE;
         if (ef.view != SL_VIEW_GEOMETRY) {
             /* Those views are computed per pixel (reference.c), not by GL's
              * lighting: no legacy GL program draws them. */
             fprintf(stderr, "shading-render: --export-c with --mode %s: expected --mode flat, "
                             "interpolate or subdivide (the %s view is computed per pixel, not "
                             "with GL calls)\n",
-                    sl_mode_name(cli.lab.mode), sl_mode_name(cli.lab.mode));
+                    sl_mode_name(cli.lab.s.mode), sl_mode_name(cli.lab.s.mode));
             return 2;
         }
         if (!sl_export_c_write(cli.export_c, &ef, cli.width, cli.height, origin, err, sizeof err)) {
@@ -88,14 +89,13 @@ int main(int argc, char **argv)
     int status = 0;
     sl_image img = {0};
     double *times = NULL;
-    sl_draw_path path = cli.draw >= 0 ? (sl_draw_path)cli.draw : SL_DRAW_DEFAULT;
-    sl_frame frame = sl_frame_for(&cli.lab, cli.lab.mode, path);
+    sl_frame frame = sl_frame_for(&cli.lab, cli.lab.s.mode);
 
     /* Build the mesh before timing frames, so build_ms and render_ms
      * measure one thing each (the immediate path recurses instead). */
     sl_mesh_kind kind = frame.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
     double build_ms = 0.0;
-    if (path != SL_DRAW_IMMEDIATE) {
+    if (frame.path != SL_DRAW_IMMEDIATE) {
         sl_mesh_cache *mc = sl_renderer_meshes(r);
         if (!sl_mesh_cache_get(mc, kind, frame.depth, NULL, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
@@ -117,7 +117,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < cli.frames; i++) {
         double t0 = sl_now_ms();
         /* The lab's picture: one frame, or the compare view (--compare, c). */
-        if (!sl_render_lab(r, &cli.lab, path, cli.width, cli.height, err, sizeof err)) {
+        if (!sl_render_lab(r, &cli.lab, cli.width, cli.height, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;
@@ -142,20 +142,20 @@ int main(int argc, char **argv)
     }
     if (cli.stats) {
         uint64_t tris = sl_icosphere_triangles(frame.depth);
-        printf("mode=%s\n", sl_mode_name(cli.lab.mode));
+        printf("mode=%s\n", sl_mode_name(cli.lab.s.mode));
         printf("depth=%d\n", frame.depth);
         printf("depth_reason=%s\n", cli.depth_reason);
         printf("triangles=%llu\n", (unsigned long long)tris);
         printf("vertices=%llu\n", (unsigned long long)sl_icosphere_vertices(frame.depth));
         printf("gl_vertices=%llu\n",
-               (unsigned long long)(frame.faceted || path == SL_DRAW_IMMEDIATE
+               (unsigned long long)(frame.faceted || frame.path == SL_DRAW_IMMEDIATE
                                         ? 3 * tris
                                         : sl_icosphere_vertices(frame.depth)));
-        printf("polygon=%s\n", cli.lab.line ? "line" : "fill");
-        printf("rotate=%g,%g\n", (double)cli.lab.rot_x, (double)cli.lab.rot_y);
-        printf("scene=%s\n", cli.lab.scene.name);
+        printf("polygon=%s\n", cli.lab.s.line ? "line" : "fill");
+        printf("rotate=%g,%g\n", (double)cli.lab.s.rot_x, (double)cli.lab.s.rot_y);
+        printf("scene=%s\n", cli.lab.s.scene.name);
         printf("size=%dx%d\n", cli.width, cli.height);
-        printf("draw=%s\n", sl_draw_name(path));
+        printf("draw=%s\n", sl_draw_name(frame.path));
         printf("frames=%d\n", cli.frames);
         printf("build_ms=%.3f\n", build_ms);
         printf("first_frame_ms=%.3f\n", first_ms);
@@ -175,7 +175,7 @@ int main(int argc, char **argv)
             status = 1;
             goto done;
         }
-        sl_mode of = cli.lab.mode == SL_MODE_ERROR ? cli.lab.compared : cli.lab.mode;
+        sl_mode of = cli.lab.s.mode == SL_MODE_ERROR ? cli.lab.s.compared : cli.lab.s.mode;
         printf("error_of=%s\n", sl_mode_name(of));
         printf("rmse=%.4f\n", ef.rmse);
         printf("max=%d\n", ef.max);

@@ -68,6 +68,7 @@ void sl_cli_usage(FILE *f, sl_front front)
 {
     const bool lab = front == SL_FRONT_LAB;
     char names[1024]; /* every preset name, comma-separated */
+    char modes[SL_MODE_LIST_MAX];
     fprintf(f,
             "usage: %s [options]\n"
             "%s\n\n"
@@ -90,7 +91,7 @@ void sl_cli_usage(FILE *f, sl_front front)
             lab ? "shading-lab" : "shading-render",
             lab ? "The lighting and shading lab in a window (keys: press h)."
                 : "Renders the lab's state headless (OSMesa) into a PNG.",
-            sl_mode_list(), SL_MESH_MAX_DEPTH, SL_LAB_DEFAULT_DEPTH, SL_LAB_MAX_DEPTH,
+            sl_mode_list(modes, sizeof modes), SL_MESH_MAX_DEPTH, SL_LAB_DEFAULT_DEPTH, SL_LAB_MAX_DEPTH,
             sl_scene_preset_list(names, sizeof names), lab ? "window size" : "image size", lab ? "600x600" : "512x512");
     if (lab)
         fprintf(f,
@@ -160,13 +161,13 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     memset(out, 0, sizeof *out);
     sl_lab_init(&out->lab);
     out->width = out->height = front == SL_FRONT_LAB ? 600 : 512;
-    out->draw = -1;
     out->frames = 1;
     out->scene_arg = "lecture";
     const char *keys = NULL;
     bool depth_given = false;
     long v;
     char names[1024]; /* every preset name, comma-separated */
+    char modes[SL_MODE_LIST_MAX];
 
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
@@ -177,8 +178,9 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         } else if (is_flag(a, "--mode")) {
             if (!value_of(argc, argv, &i, "--mode", &val, err, errlen))
                 return false;
-            if (!sl_mode_parse(val, &out->lab.mode))
-                FAIL("--mode '%.40s' is unknown: expected one of %s", val, sl_mode_list());
+            if (!sl_mode_parse(val, &out->lab.s.mode))
+                FAIL("--mode '%.40s' is unknown: expected one of %s", val,
+                     sl_mode_list(modes, sizeof modes));
         } else if (is_flag(a, "--compared")) {
             if (!value_of(argc, argv, &i, "--compared", &val, err, errlen))
                 return false;
@@ -186,7 +188,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!sl_mode_parse(val, &cm) || !sl_mode_is_geometry(cm))
                 FAIL("--compared '%.40s' is not valid: expected flat, interpolate or subdivide",
                      val);
-            out->lab.compared = cm;
+            out->lab.s.compared = cm;
         } else if (front == SL_FRONT_RENDER && strcmp(a, "--error") == 0) {
             out->error_stats = true;
             out->stats = true;
@@ -199,21 +201,21 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!sl_parse_int("--depth", val, 0, SL_MESH_MAX_DEPTH, &v, err, errlen))
                 FAIL("--depth '%.40s' is not valid: expected an integer from 0 to %d, or auto", val,
                      SL_MESH_MAX_DEPTH);
-            out->lab.depth = (int)v;
+            out->lab.s.depth = (int)v;
             depth_given = true;
-            if (out->lab.depth > out->lab.max_depth)
-                out->lab.max_depth = out->lab.depth;
+            if (out->lab.s.depth > out->lab.max_depth)
+                out->lab.max_depth = out->lab.s.depth;
         } else if (is_flag(a, "--rotate")) {
             if (!value_of(argc, argv, &i, "--rotate", &val, err, errlen) ||
-                !parse_rotate(val, &out->lab.rot_x, &out->lab.rot_y, err, errlen))
+                !parse_rotate(val, &out->lab.s.rot_x, &out->lab.s.rot_y, err, errlen))
                 return false;
         } else if (is_flag(a, "--polygon")) {
             if (!value_of(argc, argv, &i, "--polygon", &val, err, errlen))
                 return false;
             if (strcmp(val, "fill") == 0)
-                out->lab.line = false;
+                out->lab.s.line = false;
             else if (strcmp(val, "line") == 0)
-                out->lab.line = true;
+                out->lab.s.line = true;
             else
                 FAIL("--polygon '%.40s' is unknown: expected fill or line", val);
         } else if (is_flag(a, "--size")) {
@@ -235,9 +237,9 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!value_of(argc, argv, &i, "--draw", &val, err, errlen))
                 return false;
             sl_draw_path path;
-            out->draw = sl_draw_parse(val, &path) ? (int)path : -1;
-            if (out->draw < 0)
+            if (!sl_draw_parse(val, &path))
                 FAIL("--draw '%.40s' is unknown: expected immediate, dlist, arrays or vbo", val);
+            sl_lab_set_path(&out->lab, path);
         } else if (front == SL_FRONT_RENDER && (strcmp(a, "-o") == 0 || is_flag(a, "--output"))) {
             if (!value_of(argc, argv, &i, a[1] == 'o' ? "-o" : "--output", &val, err, errlen))
                 return false;
@@ -258,7 +260,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             out->frames = (int)v;
         } else if (strcmp(a, "--compare") == 0) {
-            out->lab.compare = true;
+            out->lab.ov.compare = true;
         } else if (front == SL_FRONT_LAB && is_flag(a, "--bench-frames")) {
             if (!value_of(argc, argv, &i, "--bench-frames", &val, err, errlen) ||
                 !sl_parse_int("--bench-frames", val, 2, 100000, &v, err, errlen))
@@ -268,7 +270,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             out->trace = true;
         } else if (front == SL_FRONT_LAB && strcmp(a, "--no-hud") == 0) {
             out->no_hud = true;
-            out->lab.hud = false;
+            out->lab.ov.hud = false;
         } else {
             FAIL("unknown option '%.60s': expected one of the options in --help", a);
         }
@@ -287,15 +289,15 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     if (out->depth_auto) {
         sl_depth_choice dc;
         sl_depth_auto(out->width, out->height, &scene, SL_MESH_MAX_DEPTH, &dc);
-        out->lab.depth = dc.depth;
+        out->lab.s.depth = dc.depth;
         if (dc.depth > out->lab.max_depth)
             out->lab.max_depth = dc.depth;
         snprintf(out->depth_reason, sizeof out->depth_reason, "%s", dc.reason);
     } else {
-        snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: %s", out->lab.depth,
+        snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: %s", out->lab.s.depth,
                  depth_given ? "--depth" : "the default");
     }
-    const int depth_before_keys = out->lab.depth;
+    const int depth_before_keys = out->lab.s.depth;
 
     if (keys) {
         int *codes = malloc(SL_CLI_MAX_KEYS * sizeof *codes);
@@ -309,10 +311,10 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         if (n < 0)
             return false;
     }
-    if (out->lab.depth != depth_before_keys) {
+    if (out->lab.s.depth != depth_before_keys) {
         size_t len = strlen(out->depth_reason);
         snprintf(out->depth_reason + len, sizeof out->depth_reason - len, "; keys: d%d",
-                 out->lab.depth);
+                 out->lab.s.depth);
     }
     return true;
 }

@@ -3,24 +3,30 @@
 
 #include <string.h>
 
-sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode, sl_draw_path path)
+sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
 {
+    const sl_state *s = &lab->s;
     sl_frame f;
     memset(&f, 0, sizeof f);
-    f.scene = &lab->scene;
-    f.rot_x = lab->rot_x;
-    f.rot_y = lab->rot_y;
-    f.line = lab->line;
-    f.path = path;
-    f.gizmo = lab->gizmo;
-    if (mode == SL_MODE_REFERENCE || mode == SL_MODE_ERROR) {
-        /* The error view draws the compared mode's geometry first. */
-        f.view = mode == SL_MODE_REFERENCE ? SL_VIEW_REFERENCE : SL_VIEW_ERROR;
-        mode = sl_mode_is_geometry(lab->compared) ? lab->compared : SL_MODE_SUBDIVIDE;
-    }
-    f.faceted = mode == SL_MODE_FLAT;
-    f.depth = mode == SL_MODE_SUBDIVIDE ? lab->depth : 0;
+    f.scene = &s->scene;
+    f.rot_x = s->rot_x;
+    f.rot_y = s->rot_y;
+    f.line = s->line;
+    f.path = s->path;
+    f.gizmo = lab->ov.gizmo;
+    const sl_mode_info *info = sl_mode_at(mode);
+    f.view = info ? info->view : SL_VIEW_GEOMETRY;
+    /* A per-pixel view draws (the error view) or stands beside (the
+     * reference) the compared mode's geometry. */
+    const sl_mode_info *g = f.view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
+    f.faceted = g && g->faceted;
+    f.depth = g && g->subdivided ? s->depth : 0;
     return f;
+}
+
+sl_mode sl_frame_compared(const sl_lab *lab)
+{
+    return sl_mode_is_geometry(lab->s.compared) ? lab->s.compared : SL_MODE_SUBDIVIDE;
 }
 
 void sl_view_ortho(int w, int h, double out[6])

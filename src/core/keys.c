@@ -15,6 +15,12 @@ static const struct {
     {"s-up", SL_KEY_SHIFT_UP},     {"s-down", SL_KEY_SHIFT_DOWN},
 };
 
+const char *sl_keys_named_list(void)
+{
+    return "<left> <right> <up> <down> <esc> <space> <lt> <gt> <s-left> <s-right> <s-up> "
+           "<s-down>";
+}
+
 int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen)
 {
     int n = 0;
@@ -39,10 +45,8 @@ int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t er
                     shown[i] = (p[i] >= 0x20 && p[i] <= 0x7e) ? p[i] : '?';
                 shown[len_shown] = '\0';
                 snprintf(err, errlen,
-                         "--keys: unknown key '%s': expected a printable character or one of "
-                         "<left> <right> <up> <down> <esc> <space> <lt> <gt> <s-left> "
-                         "<s-right> <s-up> <s-down>",
-                         shown);
+                         "--keys: unknown key '%s': expected a printable character or one of %s",
+                         shown, sl_keys_named_list());
                 return -1;
             }
             p = end + 1;

@@ -1,100 +1,148 @@
-/* lab.c - the lab's state and pure key handler (see lab.h). */
+/* lab.c - the lab's state, its key table and the pure key handler (see lab.h). */
 #include "shading/lab.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
-static const char *const mode_names[SL_MODE_COUNT] = {"flat", "interpolate", "subdivide",
-                                                       "reference", "error"};
+#include "shading/lab_lights.h"
 
-bool sl_mode_is_geometry(sl_mode m)
+static sl_action act(unsigned flags, const char *message)
 {
-    return m == SL_MODE_FLAT || m == SL_MODE_INTERPOLATE || m == SL_MODE_SUBDIVIDE;
+    sl_action a = {flags, message};
+    return a;
 }
 
-const char *sl_mode_name(sl_mode m)
+static sl_action redraw(const char *message)
 {
-    return m >= 0 && m < SL_MODE_COUNT ? mode_names[m] : "?";
+    return act(SL_ACT_REDRAW, message);
 }
 
-bool sl_mode_parse(const char *name, sl_mode *out)
+/* Leaving a geometry mode for the reference or error view makes it the
+ * one the error view compares: "how far is what I just saw". */
+static void set_mode(sl_state *s, sl_mode next)
 {
-    for (int i = 0; i < SL_MODE_COUNT; i++) {
-        if (strcmp(name, mode_names[i]) == 0) {
-            *out = (sl_mode)i;
-            return true;
-        }
+    if (sl_mode_is_geometry(s->mode) && !sl_mode_is_geometry(next))
+        s->compared = s->mode;
+    s->mode = next;
+}
+
+/* --- the handlers of the view keys ------------------------------------ */
+
+static sl_action key_next_mode(sl_lab *lab, int key)
+{
+    (void)key;
+    set_mode(&lab->s, (sl_mode)((lab->s.mode + 1) % SL_MODE_COUNT));
+    return redraw(NULL);
+}
+
+static sl_action key_depth(sl_lab *lab, int key)
+{
+    int *d = &lab->s.depth;
+    if (key == '-') {
+        if (*d <= 0)
+            return redraw("depth is already 0");
+        --*d;
+    } else {
+        if (*d >= lab->max_depth)
+            return redraw("depth is at its cap");
+        ++*d;
     }
-    return false;
+    return redraw(NULL);
 }
 
-const char *sl_mode_list(void)
+static sl_action key_turn(sl_lab *lab, int key)
 {
-    return "flat, interpolate, subdivide, reference, error";
+    sl_state *s = &lab->s;
+    switch (key) {
+    case SL_KEY_RIGHT: s->rot_y = sl_wrap_degrees(s->rot_y + SL_LAB_ROTATE_STEP); break;
+    case SL_KEY_LEFT: s->rot_y = sl_wrap_degrees(s->rot_y - SL_LAB_ROTATE_STEP); break;
+    case SL_KEY_DOWN: s->rot_x = sl_wrap_degrees(s->rot_x + SL_LAB_ROTATE_STEP); break;
+    default: s->rot_x = sl_wrap_degrees(s->rot_x - SL_LAB_ROTATE_STEP); break;
+    }
+    return redraw(NULL);
 }
 
-void sl_lab_init(sl_lab *lab)
+static sl_action key_polygon(sl_lab *lab, int key)
 {
-    memset(lab, 0, sizeof *lab);
-    lab->mode = SL_MODE_FLAT;
-    lab->compared = SL_MODE_SUBDIVIDE;
-    lab->depth = SL_LAB_DEFAULT_DEPTH;
-    lab->max_depth = SL_LAB_MAX_DEPTH;
-    lab->hud = true;
-    lab->light_setup = -1;
-    lab->material = -1;
-    sl_scene_preset("lecture", &lab->scene);
-    lab->start_scene = lab->scene;
+    (void)key;
+    lab->s.line = !lab->s.line;
+    return redraw(NULL);
 }
 
-void sl_lab_set_scene(sl_lab *lab, const sl_scene *scene)
+/* The picture returns to where it started; the overlays and the depth
+ * cap are the window's choices and stay. */
+static sl_action key_reset(sl_lab *lab, int key)
 {
-    lab->scene = *scene;
-    lab->start_scene = *scene;
+    (void)key;
+    lab->s = lab->start;
+    return redraw(NULL);
 }
 
-/* Keep in step with sl_lab_key's switch below (test_lab_keys checks). */
+static sl_action key_toggle(sl_lab *lab, int key)
+{
+    sl_overlays *o = &lab->ov;
+    bool *flag = key == 'h' ? &o->help
+                 : key == 'c' ? &o->compare
+                 : key == 'e' ? &o->error_hud
+                 : key == 'g' ? &o->glcalls
+                              : &o->gizmo;
+    *flag = !*flag;
+    return redraw(NULL);
+}
+
+static sl_action key_save(sl_lab *lab, int key)
+{
+    (void)lab;
+    (void)key;
+    return act(SL_ACT_SAVE, NULL);
+}
+
+static sl_action key_quit(sl_lab *lab, int key)
+{
+    (void)lab;
+    (void)key;
+    return act(SL_ACT_QUIT, NULL);
+}
+
+/* Every key but the mode keys (mode.h), in the order the help lists
+ * them. */
 static const sl_key_info key_table[] = {
-    {'1', "1", "flat: face normals"},
-    {'2', "2", "interpolate: Gouraud"},
-    {'3', "3", "subdivide: depth d"},
-    {'4', "4", "reference: per-pixel Phong"},
-    {'5', "5", "error: heat map vs reference"},
-    {'m', "m", "next mode"},
-    {'+', "+", "deeper subdivision"},
-    {'=', "=", "deeper subdivision"},
-    {'-', "-", "shallower subdivision"},
-    {SL_KEY_LEFT, "Left", "turn about y"},
-    {SL_KEY_RIGHT, "Right", "turn about y"},
-    {SL_KEY_UP, "Up", "turn about x"},
-    {SL_KEY_DOWN, "Down", "turn about x"},
-    {'p', "p", "fill / line polygons"},
-    {'r', "r", "reset the view and scene"},
-    {'c', "c", "compare all modes"},
-    {'e', "e", "error figures in the HUD"},
-    {'l', "l", "next light type"},
-    {'L', "L", "previous light type"},
-    {'t', "t", "next material"},
-    {'T', "T", "previous material"},
-    {'a', "a", "light ambient up"},
-    {'A', "A", "light ambient down"},
-    {'d', "d", "light diffuse up"},
-    {'D', "D", "light diffuse down"},
-    {'x', "x", "light specular up"},
-    {'X', "X", "light specular down"},
-    {'n', "n", "shininess up"},
-    {'N', "N", "shininess down"},
-    {SL_KEY_SHIFT_LEFT, "S-Left", "move the light"},
-    {SL_KEY_SHIFT_RIGHT, "S-Right", "move the light"},
-    {SL_KEY_SHIFT_UP, "S-Up", "move the light"},
-    {SL_KEY_SHIFT_DOWN, "S-Down", "move the light"},
-    {'o', "o", "normalization lesson"},
-    {'g', "g", "GL calls of the frame"},
-    {'z', "z", "light gizmo"},
-    {'h', "h", "this help"},
-    {'s', "s", "save a screenshot"},
-    {'q', "q", "quit"},
-    {SL_KEY_ESC, "Esc", "quit"},
+    {'m', "m", "next mode", key_next_mode},
+    {'+', "+", "deeper subdivision", key_depth},
+    {'=', "=", "deeper subdivision", key_depth},
+    {'-', "-", "shallower subdivision", key_depth},
+    {SL_KEY_LEFT, "Left", "turn about y", key_turn},
+    {SL_KEY_RIGHT, "Right", "turn about y", key_turn},
+    {SL_KEY_UP, "Up", "turn about x", key_turn},
+    {SL_KEY_DOWN, "Down", "turn about x", key_turn},
+    {'p', "p", "fill / line polygons", key_polygon},
+    {'r', "r", "reset the view and scene", key_reset},
+    {'c', "c", "compare all modes", key_toggle},
+    {'e', "e", "error figures in the HUD", key_toggle},
+    {'l', "l", "next light type", sl_key_light_setup},
+    {'L', "L", "previous light type", sl_key_light_setup},
+    {'t', "t", "next material", sl_key_material},
+    {'T', "T", "previous material", sl_key_material},
+    {'a', "a", "light ambient up", sl_key_ambient},
+    {'A', "A", "light ambient down", sl_key_ambient},
+    {'d', "d", "light diffuse up", sl_key_diffuse_specular},
+    {'D', "D", "light diffuse down", sl_key_diffuse_specular},
+    {'x', "x", "light specular up", sl_key_diffuse_specular},
+    {'X', "X", "light specular down", sl_key_diffuse_specular},
+    {'n', "n", "shininess up", sl_key_shininess},
+    {'N', "N", "shininess down", sl_key_shininess},
+    {SL_KEY_SHIFT_LEFT, "S-Left", "move the light", sl_key_move_light},
+    {SL_KEY_SHIFT_RIGHT, "S-Right", "move the light", sl_key_move_light},
+    {SL_KEY_SHIFT_UP, "S-Up", "move the light", sl_key_move_light},
+    {SL_KEY_SHIFT_DOWN, "S-Down", "move the light", sl_key_move_light},
+    {'o', "o", "normalization lesson", sl_key_normalization},
+    {'g', "g", "GL calls of the frame", key_toggle},
+    {'z', "z", "light gizmo", key_toggle},
+    {'h', "h", "this help", key_toggle},
+    {'s', "s", "save a screenshot", key_save},
+    {'q', "q", "quit", key_quit},
+    {SL_KEY_ESC, "Esc", "quit", key_quit},
 };
 
 const sl_key_info *sl_lab_keys(size_t *count)
@@ -103,97 +151,41 @@ const sl_key_info *sl_lab_keys(size_t *count)
     return key_table;
 }
 
-float sl_wrap_degrees(float deg)
+size_t sl_lab_help(sl_help_row *rows, size_t max)
 {
-    if (!isfinite(deg))
-        return 0.0f;
-    float r = fmodf(deg, 360.0f);
-    if (r < 0.0f)
-        r += 360.0f;
-    /* fmodf of a tiny negative number plus 360 rounds to 360 itself. */
-    return r >= 360.0f ? 0.0f : r;
-}
-
-static sl_action act(unsigned flags, const char *message)
-{
-    sl_action a = {flags, message};
-    return a;
-}
-
-/* Leaving a geometry mode for the reference or error view makes it the
- * one the error view compares: "how far is what I just saw". */
-static void set_mode(sl_lab *lab, sl_mode next)
-{
-    if (sl_mode_is_geometry(lab->mode) && !sl_mode_is_geometry(next))
-        lab->compared = lab->mode;
-    lab->mode = next;
+    size_t n = 0;
+    for (int m = 0; m < SL_MODE_COUNT && n < max; m++, n++) {
+        const sl_mode_info *i = sl_mode_at((sl_mode)m);
+        snprintf(rows[n].keys, sizeof rows[n].keys, "%c", i->key);
+        rows[n].what = i->help;
+    }
+    size_t count;
+    const sl_key_info *k = sl_lab_keys(&count);
+    for (size_t i = 0; i < count; i++) {
+        if (n > 0 && strcmp(rows[n - 1].what, k[i].what) == 0) {
+            size_t len = strlen(rows[n - 1].keys);
+            snprintf(rows[n - 1].keys + len, sizeof rows[0].keys - len, " %s", k[i].name);
+            continue;
+        }
+        if (n == max)
+            break;
+        snprintf(rows[n].keys, sizeof rows[n].keys, "%s", k[i].name);
+        rows[n++].what = k[i].what;
+    }
+    return n;
 }
 
 sl_action sl_lab_key(sl_lab *lab, int key)
 {
-    switch (key) {
-    case '1': case '2': case '3': case '4': case '5':
-        set_mode(lab, (sl_mode)(key - '1'));
-        return act(SL_ACT_REDRAW, NULL);
-    case 'm':
-        set_mode(lab, (sl_mode)((lab->mode + 1) % SL_MODE_COUNT));
-        return act(SL_ACT_REDRAW, NULL);
-    case '+': case '=':
-        if (lab->depth >= lab->max_depth)
-            return act(SL_ACT_REDRAW, "depth is at its cap");
-        lab->depth++;
-        return act(SL_ACT_REDRAW, NULL);
-    case '-':
-        if (lab->depth <= 0)
-            return act(SL_ACT_REDRAW, "depth is already 0");
-        lab->depth--;
-        return act(SL_ACT_REDRAW, NULL);
-    case SL_KEY_RIGHT:
-        lab->rot_y = sl_wrap_degrees(lab->rot_y + SL_LAB_ROTATE_STEP);
-        return act(SL_ACT_REDRAW, NULL);
-    case SL_KEY_LEFT:
-        lab->rot_y = sl_wrap_degrees(lab->rot_y - SL_LAB_ROTATE_STEP);
-        return act(SL_ACT_REDRAW, NULL);
-    case SL_KEY_DOWN:
-        lab->rot_x = sl_wrap_degrees(lab->rot_x + SL_LAB_ROTATE_STEP);
-        return act(SL_ACT_REDRAW, NULL);
-    case SL_KEY_UP:
-        lab->rot_x = sl_wrap_degrees(lab->rot_x - SL_LAB_ROTATE_STEP);
-        return act(SL_ACT_REDRAW, NULL);
-    case 'p':
-        lab->line = !lab->line;
-        return act(SL_ACT_REDRAW, NULL);
-    case 'r': {
-        /* Reset the picture, not the window's choices of overlay or cap. */
-        sl_lab keep = *lab;
-        sl_lab_init(lab);
-        lab->max_depth = keep.max_depth;
-        lab->hud = keep.hud;
-        lab->compare = keep.compare;
-        lab->error_hud = keep.error_hud;
-        lab->glcalls = keep.glcalls;
-        lab->gizmo = keep.gizmo;
-        sl_lab_set_scene(lab, &keep.start_scene);
-        return act(SL_ACT_REDRAW, NULL);
+    sl_mode m;
+    if (sl_mode_for_key(key, &m)) {
+        set_mode(&lab->s, m);
+        return redraw(NULL);
     }
-    case 'h':
-        lab->help = !lab->help;
-        return act(SL_ACT_REDRAW, NULL);
-    case 'e':
-        lab->error_hud = !lab->error_hud;
-        return act(SL_ACT_REDRAW, NULL);
-    case 'c':
-        lab->compare = !lab->compare;
-        return act(SL_ACT_REDRAW, NULL);
-    case 's':
-        return act(SL_ACT_SAVE, NULL);
-    case 'q': case SL_KEY_ESC:
-        return act(SL_ACT_QUIT, NULL);
-    default: {
-        const char *message = NULL;
-        if (sl_lab_lights_key(lab, key, &message))
-            return act(SL_ACT_REDRAW, message);
-        return act(SL_ACT_NONE, NULL);
-    }
-    }
+    size_t count;
+    const sl_key_info *k = sl_lab_keys(&count);
+    for (size_t i = 0; i < count; i++)
+        if (k[i].key == key)
+            return k[i].run(lab, key);
+    return act(SL_ACT_NONE, NULL);
 }

@@ -1,4 +1,4 @@
-/* lab_lights.c - issue 4's keys for lights and materials (see lab.h).
+/* lab_lights.c - the light and material keys (see lab_lights.h).
  *
  * Pure state changes like the rest of the key handler; each key keeps
  * every value inside what GL accepts (colours in [0,1] by habit,
@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "shading/lab.h"
+#include "shading/lab_lights.h"
 #include "shading/materials.h"
 
 /* One preset per light type, in the order of slides 3-24. */
@@ -69,32 +69,33 @@ static int cycle(int i, int count, int dir)
 static void rename_scene(sl_lab *lab)
 {
     const char *lights =
-        lab->light_setup >= 0 ? light_setups[lab->light_setup].preset : lab->start_scene.name;
-    if (lab->material >= 0)
-        snprintf(lab->scene.name, sizeof lab->scene.name, "%.30s, %.30s", lights,
-                 sl_material_at(lab->material)->name);
+        lab->s.light_setup >= 0 ? light_setups[lab->s.light_setup].preset : lab->start.scene.name;
+    char *name = lab->s.scene.name;
+    if (lab->s.material >= 0)
+        snprintf(name, SL_SCENE_NAME_MAX, "%.30s, %.30s", lights,
+                 sl_material_at(lab->s.material)->name);
     else
-        snprintf(lab->scene.name, sizeof lab->scene.name, "%s", lights);
+        snprintf(name, SL_SCENE_NAME_MAX, "%s", lights);
 }
 
 static void set_lights(sl_lab *lab, int i)
 {
     sl_scene p;
     sl_scene_preset(light_setups[i].preset, &p);
-    sl_scene *s = &lab->scene;
+    sl_scene *s = &lab->s.scene;
     /* The light type changes; the material, object and scaling stay. */
     memcpy(s->lights, p.lights, sizeof s->lights);
     memcpy(s->model_ambient, p.model_ambient, sizeof s->model_ambient);
     s->local_viewer = p.local_viewer;
     s->two_side = p.two_side;
     s->lighting = true;
-    lab->light_setup = i;
+    lab->s.light_setup = i;
     rename_scene(lab);
 }
 
 static const char *move_light(sl_lab *lab, int axis, float step)
 {
-    sl_light *l = &lab->scene.lights[0];
+    sl_light *l = &lab->s.scene.lights[0];
     if (!l->enabled)
         return "light 0 is off: l picks a light";
     float v = clampf(l->position[axis] + step, -SL_LAB_LIGHT_MOVE_MAX, SL_LAB_LIGHT_MOVE_MAX);
@@ -108,72 +109,75 @@ static const char *move_light(sl_lab *lab, int axis, float step)
     return NULL;
 }
 
-bool sl_lab_lights_key(sl_lab *lab, int key, const char **message)
+static sl_action redraw(const char *message)
 {
-    sl_scene *s = &lab->scene;
-    sl_light *l0 = &s->lights[0];
-    *message = NULL;
+    sl_action a = {SL_ACT_REDRAW, message};
+    return a;
+}
+
+sl_action sl_key_light_setup(sl_lab *lab, int key)
+{
+    set_lights(lab, cycle(lab->s.light_setup, LIGHT_SETUPS, key == 'l' ? 1 : -1));
+    return redraw(light_setups[lab->s.light_setup].message);
+}
+
+sl_action sl_key_material(sl_lab *lab, int key)
+{
+    sl_state *st = &lab->s;
+    st->material = cycle(st->material, sl_material_count(), key == 't' ? 1 : -1);
+    const sl_material_preset *m = sl_material_at(st->material);
+    st->scene.material = m->material;
+    rename_scene(lab);
+    return redraw(m->name);
+}
+
+sl_action sl_key_ambient(sl_lab *lab, int key)
+{
+    sl_scene *s = &lab->s.scene;
+    float step = key == 'a' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP;
+    if (s->lights[0].enabled) {
+        nudge(s->lights[0].ambient, step);
+        return redraw(NULL);
+    }
+    nudge(s->model_ambient, step);
+    return redraw("light 0 is off: the global ambient changed");
+}
+
+sl_action sl_key_diffuse_specular(sl_lab *lab, int key)
+{
+    sl_light *l0 = &lab->s.scene.lights[0];
+    if (!l0->enabled)
+        return redraw("light 0 is off: l picks a light");
+    nudge(key == 'd' || key == 'D' ? l0->diffuse : l0->specular,
+          key == 'd' || key == 'x' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP);
+    return redraw(NULL);
+}
+
+sl_action sl_key_shininess(sl_lab *lab, int key)
+{
+    sl_material *m = &lab->s.scene.material;
+    m->shininess = clampf(m->shininess + (key == 'n' ? SL_LAB_SHININESS_STEP
+                                                     : -SL_LAB_SHININESS_STEP),
+                          0.0f, 128.0f);
+    return redraw(NULL);
+}
+
+sl_action sl_key_move_light(sl_lab *lab, int key)
+{
     switch (key) {
-    case 'l': case 'L':
-        set_lights(lab, cycle(lab->light_setup, LIGHT_SETUPS, key == 'l' ? 1 : -1));
-        *message = light_setups[lab->light_setup].message;
-        return true;
-    case 't': case 'T': {
-        lab->material = cycle(lab->material, sl_material_count(), key == 't' ? 1 : -1);
-        const sl_material_preset *m = sl_material_at(lab->material);
-        s->material = m->material;
-        rename_scene(lab);
-        *message = m->name;
-        return true;
+    case SL_KEY_SHIFT_LEFT: return redraw(move_light(lab, 0, -SL_LAB_LIGHT_MOVE_STEP));
+    case SL_KEY_SHIFT_RIGHT: return redraw(move_light(lab, 0, SL_LAB_LIGHT_MOVE_STEP));
+    case SL_KEY_SHIFT_UP: return redraw(move_light(lab, 1, SL_LAB_LIGHT_MOVE_STEP));
+    default: return redraw(move_light(lab, 1, -SL_LAB_LIGHT_MOVE_STEP));
     }
-    case 'a': case 'A': {
-        float step = key == 'a' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP;
-        if (l0->enabled) {
-            nudge(l0->ambient, step);
-        } else {
-            nudge(s->model_ambient, step);
-            *message = "light 0 is off: the global ambient changed";
-        }
-        return true;
-    }
-    case 'd': case 'D': case 'x': case 'X':
-        if (!l0->enabled) {
-            *message = "light 0 is off: l picks a light";
-            return true;
-        }
-        nudge(key == 'd' || key == 'D' ? l0->diffuse : l0->specular,
-              key == 'd' || key == 'x' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP);
-        return true;
-    case 'n': case 'N':
-        s->material.shininess = clampf(s->material.shininess + (key == 'n' ? SL_LAB_SHININESS_STEP
-                                                                           : -SL_LAB_SHININESS_STEP),
-                                       0.0f, 128.0f);
-        return true;
-    case SL_KEY_SHIFT_LEFT:
-        *message = move_light(lab, 0, -SL_LAB_LIGHT_MOVE_STEP);
-        return true;
-    case SL_KEY_SHIFT_RIGHT:
-        *message = move_light(lab, 0, SL_LAB_LIGHT_MOVE_STEP);
-        return true;
-    case SL_KEY_SHIFT_UP:
-        *message = move_light(lab, 1, SL_LAB_LIGHT_MOVE_STEP);
-        return true;
-    case SL_KEY_SHIFT_DOWN:
-        *message = move_light(lab, 1, -SL_LAB_LIGHT_MOVE_STEP);
-        return true;
-    case 'o':
-        lab->norm_case = cycle(lab->norm_case, NORM_CASES, 1);
-        memcpy(s->scale, norm_cases[lab->norm_case].scale, sizeof s->scale);
-        s->normalize = norm_cases[lab->norm_case].mode;
-        *message = norm_cases[lab->norm_case].message;
-        return true;
-    case 'g':
-        lab->glcalls = !lab->glcalls;
-        return true;
-    case 'z':
-        lab->gizmo = !lab->gizmo;
-        return true;
-    default:
-        return false;
-    }
+}
+
+sl_action sl_key_normalization(sl_lab *lab, int key)
+{
+    (void)key;
+    sl_state *st = &lab->s;
+    st->norm_case = cycle(st->norm_case, NORM_CASES, 1);
+    memcpy(st->scene.scale, norm_cases[st->norm_case].scale, sizeof st->scene.scale);
+    st->scene.normalize = norm_cases[st->norm_case].mode;
+    return redraw(norm_cases[st->norm_case].message);
 }

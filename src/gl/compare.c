@@ -62,11 +62,11 @@ void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
     if (mode == SL_MODE_ERROR) {
         /* Say which mode the heat map measures (sl_frame_for's choice). */
         char of[48];
-        sl_mode m = sl_mode_is_geometry(lab->compared) ? lab->compared : SL_MODE_SUBDIVIDE;
+        sl_mode m = sl_mode_is_geometry(lab->s.compared) ? lab->s.compared : SL_MODE_SUBDIVIDE;
         sl_compare_label(lab, m, of, sizeof of);
         snprintf(buf, len, "error of %s", of);
     } else if (mode == SL_MODE_SUBDIVIDE)
-        snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->depth);
+        snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->s.depth);
     else
         snprintf(buf, len, "%s", sl_mode_name(mode));
 }
@@ -102,11 +102,11 @@ static void draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, i
     glDisable(GL_SCISSOR_TEST);
 }
 
-bool sl_render_lab(sl_renderer *r, const sl_lab *lab, sl_draw_path path, int w, int h, char *err,
+bool sl_render_lab(sl_renderer *r, const sl_lab *lab, int w, int h, char *err,
                    size_t errlen)
 {
-    if (!lab->compare) {
-        sl_frame f = sl_frame_for(lab, lab->mode, path);
+    if (!lab->ov.compare) {
+        sl_frame f = sl_frame_for(lab, lab->s.mode);
         return sl_render(r, &f, 0, 0, w, h, err, errlen);
     }
     /* A grid may have an empty cell, which no sl_render clears. */
@@ -120,7 +120,7 @@ bool sl_render_lab(sl_renderer *r, const sl_lab *lab, sl_draw_path path, int w, 
         sl_rect c = sl_compare_cell(w, h, n, i);
         if (c.w < 1 || c.h < 1)
             continue;
-        sl_frame f = sl_frame_for(lab, modes[i], path);
+        sl_frame f = sl_frame_for(lab, modes[i]);
         if (!sl_render(r, &f, c.x, c.y, c.w, c.h, err, errlen))
             return false;
     }

@@ -85,16 +85,16 @@ static void labels_name_mode_and_depth(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    lab.depth = 5;
+    lab.s.depth = 5;
     char buf[64];
     sl_compare_label(&lab, SL_MODE_SUBDIVIDE, buf, sizeof buf);
     assert_string_equal(buf, "subdivide d5");
     sl_compare_label(&lab, SL_MODE_FLAT, buf, sizeof buf);
     assert_string_equal(buf, "flat");
-    lab.compared = SL_MODE_INTERPOLATE;
+    lab.s.compared = SL_MODE_INTERPOLATE;
     sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
     assert_string_equal(buf, "error of interpolate");
-    lab.compared = SL_MODE_SUBDIVIDE;
+    lab.s.compared = SL_MODE_SUBDIVIDE;
     sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
     assert_string_equal(buf, "error of subdivide d5");
 }
@@ -107,7 +107,7 @@ static void render_into(int w, int h, const sl_lab *lab, sl_image *out)
         fail_msg("%s", err);
     sl_renderer *r = sl_renderer_create();
     assert_non_null(r);
-    if (!sl_render_lab(r, lab, SL_DRAW_DEFAULT, w, h, err, sizeof err))
+    if (!sl_render_lab(r, lab, w, h, err, sizeof err))
         fail_msg("%s", err);
     if (!sl_headless_read(ctx, out, err, sizeof err))
         fail_msg("%s", err);
@@ -123,10 +123,10 @@ static void each_cell_is_that_modes_image(void **state)
     const int w = 480, h = 200;
     sl_lab lab;
     sl_lab_init(&lab);
-    lab.rot_x = 20.0f;
-    lab.rot_y = 30.0f;
-    lab.depth = 3;
-    lab.compare = true;
+    lab.s.rot_x = 20.0f;
+    lab.s.rot_y = 30.0f;
+    lab.s.depth = 3;
+    lab.ov.compare = true;
     sl_image sheet = {0};
     render_into(w, h, &lab, &sheet);
     sl_mode modes[SL_MODE_COUNT];
@@ -134,8 +134,8 @@ static void each_cell_is_that_modes_image(void **state)
     for (int i = 0; i < n; i++) {
         sl_rect c = sl_compare_cell(w, h, n, i);
         sl_lab one = lab;
-        one.compare = false;
-        one.mode = modes[i];
+        one.ov.compare = false;
+        one.s.mode = modes[i];
         sl_image single = {0};
         render_into(c.w, c.h, &one, &single);
         char label[64];

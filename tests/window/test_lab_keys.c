@@ -1,10 +1,12 @@
 /*
- * test_lab_keys - lab.c's key table, which the help overlay lists, against
- * the key handler itself: every key the handler answers is in the table,
- * and every key in the table does something.  A key added to sl_lab_key's
- * switch without a row in the table fails here, naming the key.
+ * test_lab_keys - the key table (lab.c) and the mode table (mode.c), which
+ * the help lists, against the key handler itself: every key the handler
+ * answers is a row, every row does something, and the help has a line for
+ * every row.
  */
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "shading/lab.h"
 #include "sl_test.h"
@@ -22,8 +24,12 @@ static bool key_acts(const sl_lab *start, int key)
     return a.flags != SL_ACT_NONE || memcmp(&lab, start, sizeof lab) != 0;
 }
 
+/* In the key table, or a mode's key in mode.h's table. */
 static bool in_table(int key)
 {
+    sl_mode m;
+    if (sl_mode_for_key(key, &m))
+        return true;
     size_t n;
     const sl_key_info *t = sl_lab_keys(&n);
     for (size_t i = 0; i < n; i++)
@@ -38,14 +44,14 @@ static void states(sl_lab out[4])
 {
     for (int i = 0; i < 4; i++)
         sl_lab_init(&out[i]);
-    out[1].depth = 0;
-    out[1].mode = SL_MODE_SUBDIVIDE;
-    out[2].depth = out[2].max_depth;
-    out[2].line = true;
-    out[2].compare = true;
-    out[3].rot_x = 30.0f;
-    out[3].rot_y = 300.0f;
-    out[3].help = true;
+    out[1].s.depth = 0;
+    out[1].s.mode = SL_MODE_SUBDIVIDE;
+    out[2].s.depth = out[2].max_depth;
+    out[2].s.line = true;
+    out[2].ov.compare = true;
+    out[3].s.rot_x = 30.0f;
+    out[3].s.rot_y = 300.0f;
+    out[3].ov.help = true;
 }
 
 static void every_handled_key_is_in_the_table(void **state)
@@ -59,7 +65,7 @@ static void every_handled_key_is_in_the_table(void **state)
             acts = acts || key_acts(&s[i], key);
         if (acts && !in_table(key))
             fail_msg("key %d ('%c') is handled by sl_lab_key but missing from key_table in "
-                     "src/lab.c, so the help overlay would not list it",
+                     "src/core/lab.c (or mode.c), so the help would not list it",
                      key, key > 32 && key < 127 ? key : '?');
     }
 }
@@ -112,7 +118,44 @@ static void design_keys_are_listed(void **state)
             fail_msg("DESIGN.md's key %d is not in the key table", design[i]);
 }
 
+/* The help (overlay and --help) is generated from the tables: every key
+ * and every mode appears in it, each once. */
+static void help_lists_every_row(void **state)
+{
+    (void)state;
+    sl_help_row rows[128];
+    size_t n = sl_lab_help(rows, 128);
+    size_t count;
+    const sl_key_info *t = sl_lab_keys(&count);
+    assert_true(n < 128);
+    for (size_t i = 0; i < count; i++) {
+        int seen = 0;
+        for (size_t j = 0; j < n; j++) {
+            /* The folded names are space-separated: match a whole word. */
+            char keys[sizeof rows[0].keys + 2];
+            keys[0] = ' ';
+            strcpy(keys + 1, rows[j].keys);
+            strcat(keys, " ");
+            char word[40];
+            snprintf(word, sizeof word, " %s ", t[i].name);
+            if (strstr(keys, word) && strcmp(rows[j].what, t[i].what) == 0)
+                seen++;
+        }
+        if (seen != 1)
+            fail_msg("key '%s' appears %d times in the help", t[i].name, seen);
+    }
+    for (int m = 0; m < SL_MODE_COUNT; m++) {
+        const sl_mode_info *mi = sl_mode_at((sl_mode)m);
+        bool seen = false;
+        for (size_t j = 0; j < n; j++)
+            seen = seen || (rows[j].keys[0] == mi->key && rows[j].what == mi->help);
+        if (!seen)
+            fail_msg("mode %s (key %c) is not in the help", mi->name, mi->key);
+    }
+}
+
 static const struct CMUnitTest lab_keys_tests[] = {
+    cmocka_unit_test(help_lists_every_row),
     cmocka_unit_test(every_handled_key_is_in_the_table),
     cmocka_unit_test(every_table_key_acts),
     cmocka_unit_test(table_rows_are_complete_and_unique),

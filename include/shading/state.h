@@ -1,0 +1,105 @@
+/*
+ * state.h - the lab's state: no GL, no GLUT.
+ *
+ * One struct in two parts: sl_state, everything the picture depends on (a
+ * screenshot, --keys, a scene file and a saved state fix all of it), and
+ * sl_overlays, what the window lays over or around the picture (HUD, help,
+ * GL-call panel, gizmo, error figures, the compare layout).  Reset is one
+ * assignment: the picture returns to the start state, the overlays stay as
+ * they are.
+ */
+#ifndef SHADING_STATE_H
+#define SHADING_STATE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "shading/draw_path.h"
+#include "shading/mode.h"
+#include "shading/scene.h"
+
+/* Degrees an arrow key turns the model (DESIGN.md). */
+#define SL_LAB_ROTATE_STEP 5.0f
+/* Deepest depth + reaches interactively: depth 8 (1.3 M triangles) still
+ * draws in well under a second with llvmpipe; deeper depths can be asked
+ * for with --depth (up to SL_MESH_MAX_DEPTH). */
+#define SL_LAB_MAX_DEPTH 8
+#define SL_LAB_DEFAULT_DEPTH 2
+
+/* What the picture depends on. */
+typedef struct sl_state {
+    sl_mode mode;
+    sl_mode compared;  /* the geometry mode the error view measures: the one
+                          the user left to enter reference or error mode;
+                          subdivide to start with */
+    int depth;         /* used by subdivide; kept while other modes show */
+    float rot_x;       /* degrees in [0, 360), about x, applied first */
+    float rot_y;       /* degrees in [0, 360), about y */
+    bool line;         /* glPolygonMode GL_LINE instead of GL_FILL */
+    sl_draw_path path; /* how the mesh goes to GL (draw_path.h) */
+    sl_scene scene;    /* lights and material: keys may change them */
+    int light_setup;   /* l / L: index into lab_lights.c's light set-ups, -1 none yet */
+    int material;      /* t / T: index into materials.h's presets, -1 none yet */
+    int norm_case;     /* o: the normalization lesson's case, 0 = no scaling */
+} sl_state;
+
+/* What the window shows over or around the picture.  The compare layout
+ * is here too: it arranges the modes of one state, and r keeps it. */
+typedef struct sl_overlays {
+    bool hud;       /* the figures in the corner */
+    bool help;      /* the key list */
+    bool compare;   /* every mode side by side */
+    bool error_hud; /* the HUD adds the error figures against the reference */
+    bool glcalls;   /* the panel of the frame's GL calls */
+    bool gizmo;     /* the light gizmo over the picture */
+} sl_overlays;
+
+typedef struct sl_lab {
+    sl_state s;        /* the picture */
+    sl_state start;    /* what r returns to: the defaults with the flags' scene and path */
+    sl_overlays ov;
+    int max_depth;     /* what + may reach */
+} sl_lab;
+
+/* Keys: printable keys are their ASCII code; GLUT's special keys are
+ * mapped above 255. */
+enum {
+    SL_KEY_ESC = 27,
+    SL_KEY_LEFT = 256,
+    SL_KEY_RIGHT,
+    SL_KEY_UP,
+    SL_KEY_DOWN,
+    SL_KEY_SHIFT_LEFT, /* Shift+arrows move light 0 (<s-left> ... in --keys) */
+    SL_KEY_SHIFT_RIGHT,
+    SL_KEY_SHIFT_UP,
+    SL_KEY_SHIFT_DOWN,
+};
+
+/* Steps of the light and material keys (lab_lights.c). */
+#define SL_LAB_INTENSITY_STEP 0.05f
+#define SL_LAB_SHININESS_STEP 4.0f
+#define SL_LAB_LIGHT_MOVE_STEP 0.25f
+#define SL_LAB_LIGHT_MOVE_MAX 10.0f
+
+enum sl_action_flags {
+    SL_ACT_NONE = 0,
+    SL_ACT_REDRAW = 1 << 0,
+    SL_ACT_SAVE = 1 << 1,
+    SL_ACT_QUIT = 1 << 2,
+};
+
+typedef struct sl_action {
+    unsigned flags;
+    const char *message; /* for the HUD, or NULL; static storage */
+} sl_action;
+
+/* The state the lab starts in and r returns to, with the lecture scene. */
+void sl_lab_init(sl_lab *lab);
+/* Sets the scene shown and the one r returns to. */
+void sl_lab_set_scene(sl_lab *lab, const sl_scene *scene);
+/* Sets the draw path used now and after r. */
+void sl_lab_set_path(sl_lab *lab, sl_draw_path path);
+/* Brings an angle into [0, 360). */
+float sl_wrap_degrees(float deg);
+
+#endif
