@@ -92,6 +92,7 @@ endfunction()
 
 # --- unit tests: one program per module ----------------------------------
 sl_add_cmocka_test(image test_image.c LIBS shading_core)
+sl_add_cmocka_test(file_write test_file_write.c LIBS shading_core)
 sl_add_cmocka_test(vec test_vec.c LIBS shading_core)
 sl_add_cmocka_test(mesh test_mesh.c LIBS shading_core)
 sl_add_cmocka_test(lab test_lab.c LIBS shading_core)
