@@ -74,6 +74,8 @@ add_library(shading_core STATIC
   src/core/lab_lights.c
   src/core/keys.c
   src/core/image.c
+  src/core/png.c
+  src/core/golden.c
   src/core/file_write.c
   src/core/cli.c
   src/core/draw_path.c

@@ -28,6 +28,7 @@
 
 #include "bench_util.h"
 #include "shading/depth_auto.h"
+#include "shading/golden.h"
 #include "shading/headless.h"
 #include "shading/mesh.h"
 #include "shading/mesh_cache.h"

@@ -14,7 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/golden.h"
 #include "shading/image.h"
+#include "shading/png.h"
 
 static void require(int ok, const char *what)
 {

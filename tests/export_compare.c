@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "shading/image.h"
+#include "shading/png.h"
 
 static bool read_ppm(const char *path, sl_image *img, char *err, size_t errlen)
 {

@@ -15,7 +15,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "shading/golden.h"
 #include "shading/image.h"
+#include "shading/png.h"
 
 static const char *base_name(const char *path)
 {

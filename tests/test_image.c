@@ -1,5 +1,6 @@
 /*
- * test_image.c - images, PNG files and the golden comparison (src/image.c).
+ * test_image.c - images, PNG files and the golden comparison (src/core/
+ * image.c, png.c and golden.c; the writer underneath is test_file_write.c's).
  *
  * The odd-format PNGs are written with libpng directly, not with
  * sl_png_write, so that the reader is checked against a second encoder
@@ -18,7 +19,9 @@
 
 #include "sl_test.h"
 
+#include "shading/golden.h"
 #include "shading/image.h"
+#include "shading/png.h"
 
 #ifndef PATH_MAX
 #define PATH_MAX 4096
@@ -745,7 +748,7 @@ static void write_missing_directory(void **state)
     make_image(&img, 2, 2, 1);
     assert_false(sl_png_write(path, &img, err, sizeof err));
     assert_contains(err, path);
-    assert_contains(err, "cannot create file");
+    assert_contains(err, "cannot write '");
     assert_contains(err, strerror(ENOENT));
     assert_int_equal(stat(missing, &st), -1);
     list_dir(t->path, names, sizeof names);

@@ -17,6 +17,7 @@
 
 #include "sl_test.h"
 #include "shading/lab.h"
+#include "shading/png.h"
 #include "shading/reference.h"
 #include "shading/scene.h"
 

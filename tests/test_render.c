@@ -10,8 +10,10 @@
 #include <stdlib.h>
 
 #include "lecture_code.h"
+#include "shading/golden.h"
 #include "shading/headless.h"
 #include "shading/image.h"
+#include "shading/png.h"
 #include "shading/render.h"
 
 #define W 256

@@ -25,6 +25,7 @@
 #include "shading/glcalls.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
+#include "shading/png.h"
 #include "shading/reference.h"
 #include "shading/render.h"
 #include "shading/text.h"

@@ -13,9 +13,11 @@
 #include "shading/cli.h"
 #include "shading/glcalls.h"
 #include "shading/compare.h"
+#include "shading/golden.h"
 #include "shading/headless.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
+#include "shading/png.h"
 #include "shading/reference.h"
 #include "shading/render.h"
 

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "shading/file_write.h"
 #include "shading/mesh.h"
 
 static const char *const prologue =
@@ -362,57 +363,9 @@ bool sl_export_c_write(const char *path, const sl_frame *f, int w, int h, const 
         snprintf(err, errlen, "out of memory writing the C export");
         return false;
     }
-    size_t pl = strlen(path);
-    char *tmp = malloc(pl + 16);
-    if (!tmp) {
-        free(text);
-        snprintf(err, errlen, "out of memory writing the C export");
-        return false;
-    }
-    /* The temporary file sits beside the target, so rename is atomic. */
-    snprintf(tmp, pl + 16, "%s.XXXXXX", path);
-    /* rename would replace a read-only file (it needs only the directory's
-     * permission, and root passes access()): refuse one by its mode, as
-     * sl_png_write does (found by tests/badinput). */
-    struct stat st;
-    if (stat(path, &st) == 0 && S_ISREG(st.st_mode) &&
-        ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || access(path, W_OK) != 0)) {
-        snprintf(err, errlen, "cannot write '%.200s': read-only file (%s)", path, strerror(EACCES));
-        free(tmp);
-        free(text);
-        return false;
-    }
-    int fd = mkstemp(tmp);
-    bool ok = false;
-    if (fd < 0) {
-        snprintf(err, errlen, "cannot write '%.200s': %s", path, strerror(errno));
-    } else {
-        FILE *fp = fdopen(fd, "w");
-        size_t n = strlen(text);
-        if (!fp) {
-            snprintf(err, errlen, "cannot write '%.200s': %s", path, strerror(errno));
-            close(fd);
-        } else {
-            /* mkstemp makes the file 0600; an exported program is for
-             * sharing. */
-            fchmod(fd, 0644);
-            bool wrote = fwrite(text, 1, n, fp) == n;
-            int e = errno;
-            if (fclose(fp) != 0 && wrote) {
-                wrote = false;
-                e = errno;
-            }
-            if (!wrote)
-                snprintf(err, errlen, "cannot write '%.200s': %s", path, strerror(e));
-            else if (rename(tmp, path) != 0)
-                snprintf(err, errlen, "cannot write '%.200s': %s", path, strerror(errno));
-            else
-                ok = true;
-        }
-        if (!ok)
-            unlink(tmp);
-    }
-    free(tmp);
+    /* file_write.c: atomic for a file, in place for "-" or a FIFO; the
+     * mode follows the umask, like any file the program creates. */
+    bool ok = sl_write_bytes(path, text, strlen(text), NULL, err, errlen);
     free(text);
     return ok;
 }

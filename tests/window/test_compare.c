@@ -8,6 +8,7 @@
 #include <stdlib.h>
 
 #include "shading/compare.h"
+#include "shading/golden.h"
 #include "shading/headless.h"
 #include "shading/image.h"
 #include "shading/lab.h"

@@ -23,7 +23,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "shading/golden.h"
 #include "shading/image.h"
+#include "shading/png.h"
 
 #define TOL 2
 
