@@ -62,6 +62,18 @@ message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
 #   src/app       the mains
 
 # --- core ---
+# The C export's program is a real C file (its test compiles it as it
+# is); the build turns it into an array of lines for export_c.c, in the
+# build directory, with CMake alone.
+set(SL_EXPORT_TEMPLATE src/core/export/lab_program.c)
+set(SL_EXPORT_TEMPLATE_C ${CMAKE_BINARY_DIR}/generated/export_template.c)
+add_custom_command(OUTPUT ${SL_EXPORT_TEMPLATE_C}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${SL_EXPORT_TEMPLATE} -DOUTPUT=${SL_EXPORT_TEMPLATE_C}
+          -DNAME=sl_export_template -P ${CMAKE_SOURCE_DIR}/cmake/embed_lines.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/${SL_EXPORT_TEMPLATE} ${CMAKE_SOURCE_DIR}/cmake/embed_lines.cmake
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  COMMENT "Embedding ${SL_EXPORT_TEMPLATE}"
+  VERBATIM)
 add_library(shading_core STATIC
   src/core/vec.c
   src/core/mesh.c
@@ -85,6 +97,7 @@ add_library(shading_core STATIC
   src/core/depth_auto.c
   src/core/glcalls.c
   src/core/export_c.c
+  ${SL_EXPORT_TEMPLATE_C}
 )
 target_include_directories(shading_core PUBLIC include)
 target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})

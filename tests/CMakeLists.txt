@@ -208,6 +208,14 @@ sl_foreach_case(sl__export_case MIN 2 LINES
   "file-every-key-300x260|--scene ${SL_SRC}/scenes/every-key.ini --mode subdivide --depth 4 --rotate 10,70 --size 300x260"
   "neg-rotate-1deg|--scene spot --mode subdivide --depth 3 --rotate 20,30|--scene spot --mode subdivide --depth 3 --rotate 21,30"
   "neg-light-off|--scene two-lights --mode subdivide --depth 3|--scene directional --mode subdivide --depth 3")
+# The template every export is cut from, compiled as it is (and its fan
+# branch) with -Wpedantic, and its default state drawn.
+foreach(case builds-sphere builds-fan draws-default)
+  add_test(NAME export_template.${case}
+    COMMAND ${SL_TESTS}/test_export_template.sh ${SL_SRC}/src/core/export/lab_program.c
+            $<TARGET_FILE:shading-render> $<TARGET_FILE:export_compare>
+            ${CMAKE_BINARY_DIR}/export-template-out ${case})
+endforeach()
 
 # Bad scene files through shading-render: exit 2, one line naming the
 # file and line, nothing drawn, an existing output file untouched.
