@@ -129,7 +129,7 @@ add_test(NAME layers.no_include_from_above
   COMMAND ${SL_TESTS}/check_layers.sh ${SL_SRC})
 
 # --- shading-render's command-line contract ------------------------------
-foreach(case counts usage runtime help)
+foreach(case counts usage runtime help stdout links)
   add_test(NAME render_cli.${case}
     COMMAND ${SL_TESTS}/render_cli.sh $<TARGET_FILE:shading-render> ${case})
 endforeach()

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# shading-render's command-line contract (issue 2): --stats counts for
-# every depth 0-8, exit codes 0/1/2 with a one-line message, and no
-# clobbered output on failure.  Usage: render_cli.sh SHADING_RENDER CASE
+# shading-render's command-line contract: --stats counts for every depth
+# 0-8, exit codes 0/1/2 with a one-line message, no clobbered output on
+# failure, and -o - and -o through a symlink or into a FIFO.  Everything is
+# written inside one mktemp directory.
+#   render_cli.sh SHADING_RENDER CASE
 set -u
 render=$1 case=$2
 tmp=$(mktemp -d)
@@ -46,7 +48,7 @@ runtime)
   [ $rc -eq 1 ] || fail "missing directory exited $rc, expected 1"
   grep -q "missing/x.png" "$tmp/err" || fail "message lacks the path: $(cat "$tmp/err")"
   "$render" --mode flat -o "$tmp/dir.png" 2>"$tmp/err"; rc=$?
-  [ $rc -eq 1 ] || fail "directory target exited $rc, expected 1"
+  [ $rc -eq 2 ] || fail "directory target exited $rc, expected 2 (bad input)"
   "$render" --mode bogus -o "$tmp/keep.png" 2>/dev/null; rc=$?
   [ $rc -eq 2 ] || fail "bad mode exited $rc, expected 2"
   [ "$(cat "$tmp/keep.png")" = precious ] || fail "a failed run touched the existing output"
@@ -55,8 +57,58 @@ runtime)
   head -c 8 "$tmp/keep.png" | od -An -c | grep -q 'P   N   G' || fail "output is not a PNG"
   echo "runtime failures exit 1; existing output kept" ;;
 help)
-  "$render" --help | grep -q -- "--keys" || fail "--help lacks --keys"
+  "$render" --help >"$tmp/help" || fail "--help exited $?"
+  grep -q -- "--keys" "$tmp/help" || fail "--help lacks --keys"
+  # Every named key the --keys error lists is in --help too.
+  "$render" --keys '<nosuchkey>' --stats 2>"$tmp/err" >/dev/null
+  names=$(grep -o '<[a-z-]*>' "$tmp/err" | grep -v '^<nosuchkey>$')
+  [ -n "$names" ] || fail "the --keys error lists no named keys: $(cat "$tmp/err")"
+  for k in $names; do
+    grep -qF -- "$k" "$tmp/help" || fail "--help lacks the key $k (the --keys error lists it)"
+  done
   "$render" --version | grep -Eq '^shading-render [0-9]+\.[0-9]+' || fail "--version"
   echo "help and version ok" ;;
+stdout)
+  # -o - writes the PNG to standard output, byte for byte what -o FILE
+  # writes, through a file and through a pipe; no file named "-" appears.
+  cd "$tmp" || fail "cd $tmp"
+  args=(--mode subdivide --depth 2 --rotate 20,30 --size 48x32)
+  "$render" "${args[@]}" -o ref.png || fail "-o ref.png exited $?"
+  "$render" "${args[@]}" -o - >stdout.png 2>err || fail "-o - exited $?: $(cat err)"
+  [ ! -s err ] || fail "-o - printed on stderr: $(cat err)"
+  cmp -s ref.png stdout.png || fail "-o - wrote other bytes than -o ref.png"
+  "$render" "${args[@]}" -o - | cat >piped.png
+  [ "${PIPESTATUS[0]}" -eq 0 ] || fail "-o - into a pipe exited ${PIPESTATUS[0]}"
+  cmp -s ref.png piped.png || fail "-o - into a pipe wrote other bytes than -o ref.png"
+  head -c 8 stdout.png | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' || fail "not a PNG signature"
+  tail -c 8 stdout.png | od -An -c | grep -q 'I   E   N   D' || fail "the PNG does not end with IEND"
+  [ ! -e ./- ] || fail "-o - created a file named '-'"
+  "$render" "${args[@]}" -o UPPER.PNG || fail "-o UPPER.PNG exited $? (the suffix is case-insensitive)"
+  cmp -s ref.png UPPER.PNG || fail "-o UPPER.PNG wrote other bytes"
+  echo "-o - wrote the same PNG as -o FILE, to a file and to a pipe" ;;
+links)
+  # -o through a symlink writes its target (which need not exist yet) and
+  # leaves the link a link; -o into a FIFO writes into it in place.
+  cd "$tmp" || fail "cd $tmp"
+  args=(--mode flat --rotate 10,20 --size 40x40)
+  "$render" "${args[@]}" -o ref.png || fail "-o ref.png exited $?"
+  mkdir sub
+  ln -s sub/real.png link.png
+  for round in dangling existing; do
+    "$render" "${args[@]}" -o link.png || fail "$round link: exited $?"
+    [ -L link.png ] || fail "$round link: link.png is no longer a symlink"
+    [ "$(readlink link.png)" = sub/real.png ] || fail "$round link: the link changed"
+    cmp -s ref.png sub/real.png || fail "$round link: sub/real.png is not the image"
+    [ "$(ls sub)" = real.png ] || fail "$round link: left in sub: $(ls sub)"
+    [ "$(ls | tr '\n' ' ')" = "link.png ref.png sub " ] || fail "$round link: left: $(ls)"
+  done
+  mkfifo pipe.png
+  timeout 60 cat pipe.png >fromfifo.bin &
+  reader=$!
+  timeout 60 "$render" "${args[@]}" -o pipe.png || fail "-o FIFO exited $?"
+  wait "$reader" || fail "the FIFO's reader exited $?"
+  [ -p pipe.png ] || fail "pipe.png is no longer a FIFO"
+  cmp -s ref.png fromfifo.bin || fail "the FIFO's reader got other bytes than -o ref.png"
+  echo "-o through a symlink (dangling, then existing) and into a FIFO" ;;
 *) fail "unknown case $case" ;;
 esac

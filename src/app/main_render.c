@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "shading/cli.h"
+#include "shading/file_write.h"
 #include "shading/glcalls.h"
 #include "shading/compare.h"
 #include "shading/golden.h"
@@ -49,6 +50,27 @@ int main(int argc, char **argv)
         fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png, --stats or --export-c "
                         "FILE.c (see --help)\n");
         return 2;
+    }
+    /* "-" is standard output; two outputs there would interleave a PNG
+     * with text. */
+    const bool out_stdout = cli.output && strcmp(cli.output, "-") == 0;
+    const bool export_stdout = cli.export_c && strcmp(cli.export_c, "-") == 0;
+    if (out_stdout + export_stdout + cli.stats > 1) {
+        fprintf(stderr, "shading-render: %s and %s both write to standard output: expected at "
+                        "most one of them there (write the other to a file)\n",
+                out_stdout ? "-o -" : "--export-c -", cli.stats ? "--stats" : "--export-c -");
+        return 2;
+    }
+    /* An output that can never be written (a directory: exit 2) or not
+     * here (a missing directory, a read-only file: exit 1) is refused
+     * before the work, not after it (file_write.h). */
+    const char *outputs[] = {cli.output, cli.export_c};
+    for (size_t k = 0; k < sizeof outputs / sizeof outputs[0]; k++) {
+        sl_write_fail wf;
+        if (outputs[k] && !sl_write_check(outputs[k], &wf, err, sizeof err)) {
+            fprintf(stderr, "shading-render: %s\n", err);
+            return sl_write_exit_status(wf);
+        }
     }
     /* --export-c needs no context: the program is text (export_c.c),
      * drawn the way the immediate path draws. */

@@ -83,8 +83,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --polygon P         fill or line (default fill)\n"
             "  --scene S           a preset (%s) or a scene file\n"
             "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
-            "                      <left> <right> <up> <down> <esc> <space> <lt> name the others,\n"
-            "                      <s-left> <s-right> <s-up> <s-down> the Shift+arrows\n"
+            "                      <left> <right> <up> <down> <esc> <space> <lt> <gt> name the\n"
+            "                      others, <s-left> <s-right> <s-up> <s-down> the Shift+arrows\n"
             "  --size WxH          %s (default %s)\n"
             "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n"
             "  --compare           every mode side by side (the c key), for slides\n",
@@ -101,7 +101,9 @@ void sl_cli_usage(FILE *f, sl_front front)
     else
         fprintf(f,
                 "\noutput:\n"
-                "  -o FILE.png         write the image (atomically: a failed run leaves FILE as it was)\n"
+                "  -o FILE.png         write the image (atomically: a failed run leaves FILE as it was;\n"
+                "                      through a symlink to its target; a FIFO or device in place);\n"
+                "                      -o - writes it to standard output\n"
                 "  --stats             print key=value lines (mode, depth, triangles, vertices, times)\n"
                 "  --error             --stats plus rmse= max= psnr= interior_rmse= interior_max=\n"
                 "                      silhouette_px= of the image against the reference (8-bit levels)\n"
@@ -245,6 +247,15 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             if (!*val)
                 FAIL("-o '' is empty: expected a path ending in .png");
+            /* The file is PNG whatever its name: a name that says
+             * otherwise is a mistake (-o out.jpg).  "-" is standard output. */
+            size_t vn = strlen(val);
+            if (strcmp(val, "-") != 0 &&
+                (vn < 4 || val[vn - 4] != '.' || (val[vn - 3] | 0x20) != 'p' ||
+                 (val[vn - 2] | 0x20) != 'n' || (val[vn - 1] | 0x20) != 'g'))
+                FAIL("-o '%.200s' is not valid: expected a path ending in .png, or - for "
+                     "standard output",
+                     val);
             out->output = val;
         } else if (front == SL_FRONT_RENDER && strcmp(a, "--stats") == 0) {
             out->stats = true;

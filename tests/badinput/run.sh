@@ -46,7 +46,7 @@ fixture() {
   truncated.png) fixture img.png; head -c $(($(wc -c <"$T/img.png") / 2)) "$T/img.png" >"$f" ;;
   notpng.png) printf 'this is a text file, not a PNG\n' >"$f" ;;
   empty.png) : >"$f" ;;
-  out|out.png|*.out) ;;                         # outputs: never pre-made
+  out|out.png|out.jpg|*.out) ;;                 # outputs: never pre-made
   *) fail "unknown fixture $1" ;;
   esac
 }
