@@ -140,6 +140,11 @@ endforeach()
 # it is not the default), and four llvmpipe configurations (determinism).
 add_executable(golden_check golden_check.c)
 target_link_libraries(golden_check PRIVATE shading_core)
+# A failed comparison's page (expected, actual, diff and the figures).
+add_test(NAME golden.failure_page
+  COMMAND ${SL_TESTS}/render_cli.sh $<TARGET_FILE:shading-render> golden-page
+          $<TARGET_FILE:golden_check>)
+set_tests_properties(golden.failure_page PROPERTIES LABELS "golden")
 
 function(sl_golden_family prefix render out labels)
   cmake_parse_arguments(ARG "" "RUNNER;ENV" "" ${ARGN})

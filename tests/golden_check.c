@@ -5,8 +5,9 @@
  *
  * Prints one line: "exact", "drift" (with figures) or "FAIL" (with max,
  * RMSE and bad pixels), and on a failure writes OUTDIR/<name>.actual.png,
- * .expected.png and .diff.png (x16 amplified, bad pixels red) and prints
- * their paths.  --expect-fail is for negative controls: the check passes
+ * .expected.png, .diff.png (x16 amplified, bad pixels red) and <name>.html,
+ * a page with the three side by side and the figures, and prints their
+ * paths.  --expect-fail is for negative controls: the check passes
  * only when the comparison fails.  A missing golden is a failure, never
  * created here: goldens are made on purpose by scripts/update-goldens.sh.
  * Exit 0 pass, 1 fail, 2 usage or unreadable input.
@@ -25,24 +26,50 @@ static const char *base_name(const char *path)
     return s ? s + 1 : path;
 }
 
-static void write_artifacts(const char *outdir, const char *name, const sl_image *a,
-                            const sl_image *e)
+/* Writes one artifact and prints its path; its name relative to the page
+ * (they sit side by side in outdir), or NULL when it could not be written. */
+static const char *artifact(const char *outdir, const char *file, const sl_image *img,
+                            const char *label)
 {
     char path[4096], err[512];
+    snprintf(path, sizeof path, "%s/%s", outdir, file);
+    if (!sl_png_write(path, img, err, sizeof err)) {
+        printf("  %s: %s\n", label, err);
+        return NULL;
+    }
+    printf("  %-9s %s\n", label, path);
+    return file;
+}
+
+static void write_artifacts(const char *outdir, const char *name, const sl_image *a,
+                            const sl_image *e, const sl_cmp_result *r)
+{
+    enum { GAIN = 16 };
+    char path[4096], err[512];
+    char actual[300], expected[300], diff[300];
+    sl_golden_page page = {0};
+
     mkdir(outdir, 0777);
-    snprintf(path, sizeof path, "%s/%s.actual.png", outdir, name);
-    if (sl_png_write(path, a, err, sizeof err))
-        printf("  actual:   %s\n", path);
-    snprintf(path, sizeof path, "%s/%s.expected.png", outdir, name);
-    if (sl_png_write(path, e, err, sizeof err))
-        printf("  expected: %s\n", path);
+    snprintf(actual, sizeof actual, "%s.actual.png", name);
+    snprintf(expected, sizeof expected, "%s.expected.png", name);
+    snprintf(diff, sizeof diff, "%s.diff.png", name);
+    page.name = name;
+    page.result = *r;
+    page.diff_gain = GAIN;
+    page.actual_png = artifact(outdir, actual, a, "actual:");
+    page.expected_png = artifact(outdir, expected, e, "expected:");
     sl_image d;
-    if (sl_image_diff(a, e, 16, SL_CMP_CHANNEL_TOL, &d, err, sizeof err)) {
-        snprintf(path, sizeof path, "%s/%s.diff.png", outdir, name);
-        if (sl_png_write(path, &d, err, sizeof err))
-            printf("  diff:     %s (x16, red = beyond tolerance)\n", path);
+    if (sl_image_diff(a, e, GAIN, SL_CMP_CHANNEL_TOL, &d, err, sizeof err)) {
+        page.diff_png = artifact(outdir, diff, &d, "diff:");
         sl_image_free(&d);
     }
+    /* One page with the three side by side, for a person (DESIGN.md,
+     * "Golden images"): the PNGs alone need three viewers. */
+    snprintf(path, sizeof path, "%s/%s.html", outdir, name);
+    if (sl_golden_page_write(path, &page, NULL, err, sizeof err))
+        printf("  page:     %s (expected, actual, diff x%d side by side)\n", path, GAIN);
+    else
+        printf("  page: %s\n", err);
 }
 
 int main(int argc, char **argv)
@@ -78,7 +105,7 @@ int main(int argc, char **argv)
                r.verdict == SL_CMP_FAIL ? "FAIL" : sl_cmp_verdict_name(r.verdict), name,
                r.max_diff, r.rmse, r.bad_pixels, r.bad_block ? "yes" : "no");
         if (r.verdict == SL_CMP_FAIL && !expect_fail)
-            write_artifacts(argv[3], name, &a, &e);
+            write_artifacts(argv[3], name, &a, &e, &r);
         status = (r.verdict == SL_CMP_FAIL) == expect_fail ? 0 : 1;
     }
     if (expect_fail)

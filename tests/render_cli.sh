@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # shading-render's command-line contract: --stats counts for every depth
 # 0-8, exit codes 0/1/2 with a one-line message, no clobbered output on
-# failure, and -o - and -o through a symlink or into a FIFO.  Everything is
-# written inside one mktemp directory.
-#   render_cli.sh SHADING_RENDER CASE
+# failure, -o - and -o through a symlink or into a FIFO, and golden_check's
+# failure page.  Everything is written inside one mktemp directory.
+#   render_cli.sh SHADING_RENDER CASE [GOLDEN_CHECK]
 set -u
-render=$1 case=$2
+render=$1 case=$2 check=${3:-}
 tmp=$(mktemp -d)
 trap 'chmod -R u+w "$tmp"; rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -110,5 +110,34 @@ links)
   [ -p pipe.png ] || fail "pipe.png is no longer a FIFO"
   cmp -s ref.png fromfifo.bin || fail "the FIFO's reader got other bytes than -o ref.png"
   echo "-o through a symlink (dangling, then existing) and into a FIFO" ;;
+golden-page)
+  # A failed comparison leaves a page beside its PNGs: the three images,
+  # linked relative to the page, and the figures; golden_check prints it.
+  [ -n "$check" ] || fail "usage: render_cli.sh RENDER golden-page GOLDEN_CHECK"
+  "$render" --mode flat --size 64x64 -o "$tmp/a.png" || fail "render a: $?"
+  "$render" --mode flat --size 64x64 --rotate 0,25 -o "$tmp/g.png" || fail "render g: $?"
+  "$check" "$tmp/a.png" "$tmp/g.png" "$tmp/out" >"$tmp/log"; rc=$?
+  cat "$tmp/log"
+  [ $rc -eq 1 ] || fail "golden_check exited $rc on different images, expected 1"
+  page=$tmp/out/g.html
+  grep -qF "page:     $page" "$tmp/log" || fail "golden_check did not print the page's path"
+  [ -f "$page" ] || fail "no $page"
+  for img in g.expected.png g.actual.png g.diff.png; do
+    [ -f "$tmp/out/$img" ] || fail "no $img beside the page"
+    grep -qF "<img src=\"$img\"" "$page" || fail "the page does not show $img"
+  done
+  figs=$(sed -n 's/^FAIL g: //p' "$tmp/log")
+  max=$(sed -n 's/.*max=\([0-9]*\).*/\1/p' <<<"$figs")
+  rmse=$(sed -n 's/.*rmse=\([0-9.]*\).*/\1/p' <<<"$figs")
+  bad=$(sed -n 's/.*bad_pixels=\([0-9]*\).*/\1/p' <<<"$figs")
+  [ -n "$max" ] && [ -n "$rmse" ] && [ -n "$bad" ] || fail "no figures in: $figs"
+  grep -q "<th>max</th><td>$max " "$page" || fail "the page lacks max $max"
+  grep -q "<th>RMSE</th><td>$rmse " "$page" || fail "the page lacks RMSE $rmse"
+  grep -q "<th>bad pixels</th><td>$bad " "$page" || fail "the page lacks bad pixels $bad"
+  grep -q "<th>verdict</th><td>fail</td>" "$page" || fail "the page lacks the verdict"
+  # Same images: no page.
+  "$check" "$tmp/a.png" "$tmp/a.png" "$tmp/same" >/dev/null || fail "golden_check a a exited $?"
+  [ ! -e "$tmp/same" ] || fail "a passing comparison wrote $(ls "$tmp/same")"
+  echo "failure page $page: images and figures" ;;
 *) fail "unknown case $case" ;;
 esac

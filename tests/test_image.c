@@ -1179,6 +1179,59 @@ static void size_ok_matches_alloc(void **state)
     assert_non_null(strstr(err, "16384x16384"));
 }
 
+/* The failure page: the three images linked relative to the page, the
+ * figures, and names that would break HTML escaped. */
+static void golden_page_shows_images_and_figures(void **state)
+{
+    struct tmpdir *t = *state;
+    char path[PATH_MAX], err[512] = "", names[1024];
+    sl_golden_page page = {0};
+    uint8_t *html;
+    size_t n;
+
+    page.name = "spot<&>\"d3";
+    page.expected_png = "spot d3.expected.png";
+    page.actual_png = "spot#d3.actual.png";
+    page.diff_png = "spot.diff.png";
+    page.diff_gain = 16;
+    page.result.verdict = SL_CMP_FAIL;
+    page.result.max_diff = 87;
+    page.result.rmse = 3.25;
+    page.result.bad_pixels = 1234;
+    page.result.bad_block = true;
+    page.result.hash_actual = UINT64_C(0x0123456789abcdef);
+    in_dir(state, "spot.html", path, sizeof path);
+    if (!sl_golden_page_write(path, &page, NULL, err, sizeof err))
+        fail_msg("%s", err);
+    html = slurp(path, &n);
+    html[n] = '\0';
+    assert_contains((char *)html, "<title>golden spot&lt;&amp;&gt;&quot;d3: fail</title>");
+    assert_contains((char *)html, "<img src=\"spot%20d3.expected.png\"");
+    assert_contains((char *)html, "<img src=\"spot%23d3.actual.png\"");
+    assert_contains((char *)html, "<img src=\"spot.diff.png\"");
+    assert_contains((char *)html, "diff x16");
+    assert_contains((char *)html, "<th>max</th><td>87 ");
+    assert_contains((char *)html, "<th>RMSE</th><td>3.2500 ");
+    assert_contains((char *)html, "<th>bad pixels</th><td>1234 ");
+    assert_contains((char *)html, "<th>verdict</th><td>fail</td>");
+    assert_contains((char *)html, "0123456789abcdef");
+    /* Expected, actual, diff: left to right. */
+    assert_true(strstr((char *)html, "expected.png") < strstr((char *)html, "actual.png"));
+    assert_true(strstr((char *)html, "actual.png") < strstr((char *)html, "diff.png"));
+    assert_null(strstr((char *)html, "<&>"));
+    free(html);
+    list_dir(t->path, names, sizeof names);
+    assert_string_equal(names, "spot.html");
+
+    /* An image that could not be written is left out, not linked. */
+    page.diff_png = NULL;
+    assert_true(sl_golden_page_write(path, &page, NULL, err, sizeof err));
+    html = slurp(path, &n);
+    html[n] = '\0';
+    assert_null(strstr((char *)html, "diff.png"));
+    free(html);
+}
+
 static const struct CMUnitTest image_tests[] = {
     cmocka_unit_test(size_ok_matches_alloc),
     cmocka_unit_test(alloc_zeroed_and_free),
@@ -1219,6 +1272,8 @@ static const struct CMUnitTest image_tests[] = {
     cmocka_unit_test(verdict_names),
     cmocka_unit_test(diff_amplifies_and_marks_red),
     cmocka_unit_test(diff_size_mismatch_fails),
+    cmocka_unit_test_setup_teardown(golden_page_shows_images_and_figures, make_tmpdir,
+                                    remove_tmpdir),
 };
 
 SL_TEST_MAIN(image_tests)

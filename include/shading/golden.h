@@ -1,7 +1,7 @@
 /*
  * golden.h - the golden-image comparison of DESIGN.md ("Golden images"):
  * an exact hash, a per-channel tolerance, a bad-pixel budget, 3x3 blocks,
- * the amplified diff image.
+ * the amplified diff image and the failure page.
  *
  * Conventions as in image.h: false on failure with a one-line reason in
  * err, never a print, exit or abort.
@@ -12,7 +12,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
+#include "shading/file_write.h"
 #include "shading/image.h"
 
 /* The golden comparison of DESIGN.md: a pixel is bad when any channel
@@ -54,5 +56,26 @@ bool sl_image_diff(const sl_image *a, const sl_image *b, int gain, int tol, sl_i
 /* FNV-1a 64 of the size (little-endian 32-bit width, height) and the
  * pixels: equal hashes mean an exact match, on any machine. */
 uint64_t sl_image_hash(const sl_image *img);
+
+/* The page a failed golden comparison leaves beside its images: expected,
+ * actual and the amplified diff side by side, and the figures.  The image
+ * names are links relative to the page (the page sits beside them). */
+typedef struct sl_golden_page {
+    const char *name;         /* the test's name, the page's title */
+    const char *expected_png; /* relative to the page; NULL: none written */
+    const char *actual_png;
+    const char *diff_png;
+    int diff_gain;            /* the amplification of diff_png */
+    sl_cmp_result result;
+} sl_golden_page;
+
+/* Writes the page as HTML into f (pure: touches nothing else); false when
+ * a write to f fails.  Text is HTML-escaped and links percent-encoded, so
+ * any file name makes a valid page. */
+bool sl_golden_page_emit(FILE *f, const sl_golden_page *page);
+/* Writes the page to path through sl_write_file (atomically; fail as
+ * there, may be NULL). */
+bool sl_golden_page_write(const char *path, const sl_golden_page *page, sl_write_fail *fail,
+                          char *err, size_t errlen);
 
 #endif

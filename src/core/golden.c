@@ -209,3 +209,121 @@ bool sl_image_diff(const sl_image *a, const sl_image *b, int gain, int tol, sl_i
     return true;
 }
 
+/* ------------------------------------------------------------------ */
+/* The failure page                                                    */
+
+static void put_html(FILE *f, const char *s)
+{
+    for (; s && *s; s++) {
+        switch (*s) {
+        case '&':
+            fputs("&amp;", f);
+            break;
+        case '<':
+            fputs("&lt;", f);
+            break;
+        case '>':
+            fputs("&gt;", f);
+            break;
+        case '"':
+            fputs("&quot;", f);
+            break;
+        default:
+            fputc(*s, f);
+        }
+    }
+}
+
+/* A relative link: every byte outside RFC 3986's unreserved set (and '/')
+ * percent-encoded, so '#', '?', '%', spaces and quotes in a file name
+ * still name the file and cannot end the attribute. */
+static void put_href(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+            c == '-' || c == '.' || c == '_' || c == '~' || c == '/')
+            fputc(c, f);
+        else
+            fprintf(f, "%%%02X", c);
+    }
+}
+
+static void put_figure(FILE *f, const char *png, const char *caption)
+{
+    if (!png)
+        return;
+    fputs("<figure><a href=\"", f);
+    put_href(f, png);
+    fputs("\"><img src=\"", f);
+    put_href(f, png);
+    fputs("\" alt=\"", f);
+    put_html(f, caption);
+    fputs("\"></a><figcaption>", f);
+    put_html(f, caption);
+    fputs("</figcaption></figure>\n", f);
+}
+
+bool sl_golden_page_emit(FILE *f, const sl_golden_page *page)
+{
+    const sl_cmp_result *r;
+    char caption[96];
+
+    if (!f || !page)
+        return false;
+    r = &page->result;
+    fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>golden ",
+          f);
+    put_html(f, page->name);
+    fprintf(f, ": %s</title>\n", sl_cmp_verdict_name(r->verdict));
+    /* Pixelated, so that a one-pixel difference stays one sharp pixel when
+     * the browser scales the picture. */
+    fputs("<style>body{font-family:sans-serif;background:#202020;color:#e0e0e0}"
+          "figure{display:inline-block;margin:0 1em 1em 0;vertical-align:top}"
+          "img{image-rendering:pixelated;border:1px solid #606060;max-width:100%}"
+          "th,td{text-align:left;padding:0 1.5em 0 0}</style>\n</head>\n<body>\n<h1>golden ",
+          f);
+    put_html(f, page->name);
+    fprintf(f, ": %s</h1>\n<table>\n", sl_cmp_verdict_name(r->verdict));
+    fprintf(f, "<tr><th>verdict</th><td>%s</td></tr>\n", sl_cmp_verdict_name(r->verdict));
+    if (r->size_mismatch) {
+        fputs("<tr><th>size</th><td>the images differ in size</td></tr>\n", f);
+    } else {
+        fprintf(f, "<tr><th>max</th><td>%d (largest channel difference, tolerance %d)</td></tr>\n",
+                r->max_diff, SL_CMP_CHANNEL_TOL);
+        fprintf(f, "<tr><th>RMSE</th><td>%.4f (8-bit levels, all channels)</td></tr>\n", r->rmse);
+        fprintf(f, "<tr><th>bad pixels</th><td>%ld (budget %d)</td></tr>\n", r->bad_pixels,
+                SL_CMP_BAD_BUDGET);
+        fprintf(f, "<tr><th>3x3 block all bad</th><td>%s</td></tr>\n",
+                r->bad_block ? "yes" : "no");
+    }
+    fprintf(f, "<tr><th>hash</th><td>actual %016llx, expected %016llx</td></tr>\n</table>\n",
+            (unsigned long long)r->hash_actual, (unsigned long long)r->hash_expected);
+    /* A div, not a p: a figure may not sit inside a paragraph. */
+    fputs("<div>\n", f);
+    put_figure(f, page->expected_png, "expected (golden)");
+    put_figure(f, page->actual_png, "actual");
+    snprintf(caption, sizeof caption, "diff x%d, red = beyond tolerance", page->diff_gain);
+    put_figure(f, page->diff_png, caption);
+    fputs("</div>\n</body>\n</html>\n", f);
+    return !ferror(f);
+}
+
+static bool emit_page(FILE *f, void *ctx, char *err, size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    return sl_golden_page_emit(f, ctx);
+}
+
+bool sl_golden_page_write(const char *path, const sl_golden_page *page, sl_write_fail *fail,
+                          char *err, size_t errlen)
+{
+    if (!page) {
+        set_err(err, errlen, "cannot write '%.240s': no page to write", path ? path : "");
+        if (fail)
+            *fail = SL_WRITE_RUNTIME;
+        return false;
+    }
+    return sl_write_file(path, emit_page, (void *)page, fail, err, errlen);
+}
