@@ -109,6 +109,14 @@ links)
   wait "$reader" || fail "the FIFO's reader exited $?"
   [ -p pipe.png ] || fail "pipe.png is no longer a FIFO"
   cmp -s ref.png fromfifo.bin || fail "the FIFO's reader got other bytes than -o ref.png"
+  # A FIFO needs no .png in its name (nor does /dev/stdout): there is no
+  # file whose name could say another format.
+  mkfifo pipe
+  timeout 60 cat pipe >fromfifo2.bin &
+  reader=$!
+  timeout 60 "$render" "${args[@]}" -o pipe || fail "-o FIFO without .png exited $?"
+  wait "$reader" || fail "the second FIFO's reader exited $?"
+  cmp -s ref.png fromfifo2.bin || fail "the FIFO without .png got other bytes than -o ref.png"
   echo "-o through a symlink (dangling, then existing) and into a FIFO" ;;
 golden-page)
   # A failed comparison leaves a page beside its PNGs: the three images,

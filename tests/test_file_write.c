@@ -547,6 +547,31 @@ static void message_is_one_line(void **state)
     assert_contains(err, "missing?/x.png");
 }
 
+/* What a front end exempts from its file-name check: "-", FIFOs and
+ * devices (here a FIFO, and a link to it), never a file or a new name. */
+static void in_place_targets(void **state)
+{
+    char fifo[PATH_MAX], link[PATH_MAX], file[PATH_MAX], dir[PATH_MAX], missing[PATH_MAX];
+
+    in_dir(state, "pipe", fifo, sizeof fifo);
+    in_dir(state, "link", link, sizeof link);
+    in_dir(state, "file", file, sizeof file);
+    in_dir(state, "dir", dir, sizeof dir);
+    in_dir(state, "missing", missing, sizeof missing);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    assert_int_equal(symlink("pipe", link), 0);
+    spit(file, "x");
+    assert_int_equal(mkdir(dir, 0755), 0);
+    assert_true(sl_write_in_place("-"));
+    assert_true(sl_write_in_place(fifo));
+    assert_true(sl_write_in_place(link));
+    assert_false(sl_write_in_place(file));
+    assert_false(sl_write_in_place(dir));
+    assert_false(sl_write_in_place(missing));
+    assert_false(sl_write_in_place(""));
+    assert_false(sl_write_in_place(NULL));
+}
+
 static void exit_status_of_each_kind(void **state)
 {
     (void)state;
@@ -571,6 +596,7 @@ static const struct CMUnitTest file_write_tests[] = {
     cmocka_unit_test_setup_teardown(dash_writes_stdout, make_tmpdir, remove_tmpdir),
     cmocka_unit_test_setup_teardown(check_creates_nothing, make_tmpdir, remove_tmpdir),
     cmocka_unit_test_setup_teardown(message_is_one_line, make_tmpdir, remove_tmpdir),
+    cmocka_unit_test_setup_teardown(in_place_targets, make_tmpdir, remove_tmpdir),
     cmocka_unit_test(exit_status_of_each_kind),
 };
 

@@ -80,6 +80,12 @@ bool sl_write_bytes(const char *path, const void *data, size_t size, sl_write_fa
  * The write itself may still fail. */
 bool sl_write_check(const char *path, sl_write_fail *fail, char *err, size_t errlen);
 
+/* True when path would be written in place rather than replaced: "-" or
+ * an existing character device, FIFO or socket (links followed).  Such a
+ * target has no name to judge a format by (-o /dev/stdout, a named pipe),
+ * so a front end that checks a file name's suffix exempts it. */
+bool sl_write_in_place(const char *path);
+
 /* The exit status for a failure kind: 0 for SL_WRITE_OK, 2 for bad input,
  * 1 for a runtime failure. */
 int sl_write_exit_status(sl_write_fail fail);

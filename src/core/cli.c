@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "shading/draw_path.h"
+#include "shading/file_write.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
 #include "shading/reference.h"
@@ -248,9 +249,10 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!*val)
                 FAIL("-o '' is empty: expected a path ending in .png");
             /* The file is PNG whatever its name: a name that says
-             * otherwise is a mistake (-o out.jpg).  "-" is standard output. */
+             * otherwise is a mistake (-o out.jpg).  "-" (standard output),
+             * a FIFO or a device (/dev/stdout) has no such name. */
             size_t vn = strlen(val);
-            if (strcmp(val, "-") != 0 &&
+            if (!sl_write_in_place(val) &&
                 (vn < 4 || val[vn - 4] != '.' || (val[vn - 3] | 0x20) != 'p' ||
                  (val[vn - 2] | 0x20) != 'n' || (val[vn - 1] | 0x20) != 'g'))
                 FAIL("-o '%.200s' is not valid: expected a path ending in .png, or - for "

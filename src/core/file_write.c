@@ -544,6 +544,17 @@ bool sl_write_bytes(const char *path, const void *data, size_t size, sl_write_fa
     return sl_write_file(path, emit_bytes, &b, fail, err, errlen);
 }
 
+bool sl_write_in_place(const char *path)
+{
+    struct stat st;
+    if (!path || !*path)
+        return false;
+    if (strcmp(path, "-") == 0)
+        return true;
+    return stat(path, &st) == 0 &&
+           (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode));
+}
+
 int sl_write_exit_status(sl_write_fail fail)
 {
     switch (fail) {
