@@ -84,6 +84,7 @@ add_library(shading_core STATIC
   src/core/state.c
   src/core/lab.c
   src/core/lab_lights.c
+  src/core/lab_lessons.c
   src/core/keys.c
   src/core/image.c
   src/core/png.c
@@ -92,6 +93,7 @@ add_library(shading_core STATIC
   src/core/cli.c
   src/core/draw_path.c
   src/core/frame.c
+  src/core/camera.c
   src/core/mode.c
   src/core/reference.c
   src/core/depth_auto.c

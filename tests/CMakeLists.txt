@@ -103,6 +103,7 @@ sl_add_cmocka_test(glcalls test_glcalls.c LIBS shading_core)
 sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_core)
 sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
 # Floods: 10 000 random keys through the handler and a mesh cache.
+sl_add_cmocka_test(lab_lessons test_lab_lessons.c LIBS shading_core)
 sl_add_cmocka_test(flood test_flood.c LIBS shading_core)
 # The numerical hard cases of the geometry: every name contains "hard"
 # (and the depth-cap test "stability"); the depth cap builds 20.9 M
@@ -135,6 +136,13 @@ foreach(case counts usage runtime help stdout links)
 endforeach()
 
 # --- goldens: one ctest test per line of golden_cases.txt (see its header),
+# --stats names what was drawn (the fan's counts, both depths, the compared
+# mode, line mode under --error).
+foreach(case fan-counts fan-per-pixel-modes depth-drawn compared error-line-mode)
+  add_test(NAME stats_cli.${case}
+    COMMAND ${SL_TESTS}/stats_cli.sh $<TARGET_FILE:shading-render> ${case})
+endforeach()
+
 # in four families: the primary renderer, the EGL backend into its pbuffer
 # (exact) and its FBO (within tolerance: platform/headless_egl.c says why
 # it is not the default), and four llvmpipe configurations (determinism).

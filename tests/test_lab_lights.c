@@ -32,8 +32,9 @@ static void l_cycles_light_types_and_keeps_material(void **state)
     sl_action a = sl_lab_key(&lab, 'l');
     assert_true(a.flags & SL_ACT_REDRAW);
     assert_non_null(a.message);
-    assert_int_equal(lab.s.light_setup, 0); /* the lecture's */
-    press(&lab, 'l', 2);                  /* ambient, directional */
+    /* The lecture's set-up is shown already: the first l moves on. */
+    assert_int_equal(lab.s.light_setup, 1);
+    press(&lab, 'l', 1);                  /* ambient, then directional */
     sl_scene want;
     assert_true(sl_scene_preset("directional", &want));
     assert_memory_equal(lab.s.scene.lights, want.lights, sizeof want.lights);
@@ -67,7 +68,7 @@ static void t_cycles_the_material_table(void **state)
     press(&lab, 't', brass);
     assert_memory_equal(&lab.s.scene.material, &sl_material_at(brass)->material, sizeof(sl_material));
     assert_string_equal(lab.s.scene.name, "lecture, brass");
-    press(&lab, 'l', 4);
+    press(&lab, 'l', 3); /* from the lecture's: ambient, directional, point */
     assert_string_equal(lab.s.scene.name, "point, brass");
     press(&lab, 'r', 1);
     assert_string_equal(lab.s.scene.name, "lecture");
@@ -107,7 +108,7 @@ static void ambient_keys_without_a_light(void **state)
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    press(&lab, 'l', 2); /* ambient only */
+    press(&lab, 'l', 1); /* ambient only (the lecture's is shown) */
     assert_false(lab.s.scene.lights[0].enabled);
     float g = lab.s.scene.model_ambient[0];
     sl_action a = sl_lab_key(&lab, 'a');
@@ -117,6 +118,88 @@ static void ambient_keys_without_a_light(void **state)
     assert_non_null(a.message); /* says the light is off */
     press(&lab, 'a', 100);
     assert_true(lab.s.scene.model_ambient[1] == 1.0f);
+}
+
+/* The first press of a cycle shows something new: l and t started at the
+ * set-up and material already shown, and looked broken. */
+static void first_l_and_t_change_the_picture(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_scene start = lab.s.scene;
+    (void)sl_lab_key(&lab, 'l');
+    assert_true(memcmp(lab.s.scene.lights, start.lights, sizeof start.lights) != 0 ||
+                memcmp(lab.s.scene.model_ambient, start.model_ambient,
+                       sizeof start.model_ambient) != 0);
+    sl_lab_init(&lab);
+    (void)sl_lab_key(&lab, 't');
+    assert_true(memcmp(&lab.s.scene.material, &start.material, sizeof start.material) != 0);
+    sl_lab_init(&lab);
+    (void)sl_lab_key(&lab, 'T');
+    assert_true(memcmp(&lab.s.scene.material, &start.material, sizeof start.material) != 0);
+}
+
+/* Keys that cannot show anything in this scene say why, and what to press. */
+static void keys_that_show_nothing_say_why(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab); /* the lecture's material: specular 0 */
+    sl_action a = sl_lab_key(&lab, 'x');
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "specular"));
+    a = sl_lab_key(&lab, 'n');
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "specular"));
+    sl_lab_init(&lab);
+    press(&lab, 't', 1); /* slide 5's material: white specular */
+    a = sl_lab_key(&lab, 'x');
+    assert_null(a.message);
+    sl_lab_init(&lab);
+    a = sl_lab_key(&lab, '+'); /* flat mode draws the 20 faces */
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "subdivide"));
+    (void)sl_lab_key(&lab, '3');
+    a = sl_lab_key(&lab, '+');
+    assert_null(a.message);
+}
+
+/* Ten steps of 0.05 land on 0.5 exactly, not 0.50000006 (the panel
+ * prints the stored float). */
+static void intensity_steps_stay_on_the_step(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    lab.s.scene.lights[0].specular[0] = 0.0f;
+    press(&lab, 'x', 10);
+    assert_true(lab.s.scene.lights[0].specular[0] == 0.5f);
+    press(&lab, 'X', 3);
+    assert_true(lab.s.scene.lights[0].specular[0] == 0.35f);
+    press(&lab, 'a', 7);
+    float a = lab.s.scene.lights[0].ambient[0];
+    assert_true(a == (float)(round((double)a * 20.0) / 20.0));
+}
+
+/* The fan is unlit (slides 33-38): its light keys change nothing and say
+ * so, and its name stays (l renamed it to "lecture" and drew the same). */
+static void fan_light_keys_say_unlit(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_scene fan;
+    assert_true(sl_scene_preset("fan", &fan));
+    sl_lab_set_scene(&lab, &fan);
+    static const int keys[] = {'l', 'L', 't', 'T', 'a', 'd', 'x', 'n', 'o', SL_KEY_SHIFT_LEFT};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+        sl_state before = lab.s;
+        sl_action a = sl_lab_key(&lab, keys[k]);
+        assert_non_null(a.message);
+        assert_memory_equal(&lab.s, &before, sizeof before);
+    }
+    assert_string_equal(lab.s.scene.name, "fan");
 }
 
 static void shininess_keys_clamp_to_0_128(void **state)
@@ -269,6 +352,10 @@ static void keys_names_for_shift_arrows(void **state)
 }
 
 static const struct CMUnitTest lab_lights_tests[] = {
+    cmocka_unit_test(first_l_and_t_change_the_picture),
+    cmocka_unit_test(keys_that_show_nothing_say_why),
+    cmocka_unit_test(intensity_steps_stay_on_the_step),
+    cmocka_unit_test(fan_light_keys_say_unlit),
     cmocka_unit_test(l_cycles_light_types_and_keeps_material),
     cmocka_unit_test(t_cycles_the_material_table),
     cmocka_unit_test(intensity_keys_step_and_clamp),

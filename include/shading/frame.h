@@ -7,15 +7,18 @@
 #define SHADING_FRAME_H
 
 #include <stdbool.h>
+#include <stdint.h>
 
+#include "shading/camera.h"
 #include "shading/draw_path.h"
-#include "shading/lab.h"
+#include "shading/state.h"
 #include "shading/scene.h"
 
 /* What one viewport shows: the lab's state reduced to what GL needs. */
 typedef struct sl_frame {
     const sl_scene *scene;
     float rot_x, rot_y;  /* degrees */
+    sl_camera camera;    /* projection and orbit; zero is the lecture's view */
     bool line;           /* GL_LINE polygon mode */
     bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH */
     int depth;           /* subdivision depth of the geometry */
@@ -34,6 +37,16 @@ typedef struct sl_frame {
  * interpolate -> smooth depth 0, subdivide -> smooth at the state's depth;
  * the state's scene lights it, its path draws it. */
 sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode);
+/* What a frame sends to GL: the triangles, the distinct vertices and the
+ * vertices GL is handed (every triangle's three for the faceted copy and
+ * the immediate path, the shared ones otherwise).  The fan of slides
+ * 33-38 is 8 triangles on 10 vertices whatever the depth; a per-pixel
+ * view counts the geometry it compares. */
+typedef struct sl_frame_counts {
+    uint64_t triangles, vertices, gl_vertices;
+} sl_frame_counts;
+sl_frame_counts sl_frame_count(const sl_frame *f);
+
 /* The geometry mode the error view measures: the state's compared mode,
  * or subdivide when that is not a geometry mode. */
 sl_mode sl_frame_compared(const sl_lab *lab);

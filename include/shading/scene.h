@@ -50,12 +50,24 @@ typedef enum sl_shade {
 #define SL_SHADE_IS_FLAT(scene, faceted)                                                 \
     ((scene)->shade == SL_SHADE_FLAT || ((scene)->shade == SL_SHADE_FROM_MODE && (faceted)))
 
+/* Where glLightfv(GL_POSITION) is called (camera.h): before the camera
+ * transform (eye: the light moves with the viewer), after it (world: fixed
+ * in the scene, the default), or after the model's rotation (model: it
+ * turns with the sphere).  Slides 3 and 20. */
+typedef enum sl_light_frame {
+    SL_LIGHT_FRAME_WORLD = 0,
+    SL_LIGHT_FRAME_EYE,
+    SL_LIGHT_FRAME_MODEL,
+} sl_light_frame;
+
 typedef struct sl_light {
     bool enabled;
     float ambient[4];
     float diffuse[4];
     float specular[4];
-    float position[4];       /* eye coordinates: set under the identity modelview */
+    float position[4];       /* in the light's frame (below): GL transforms it by the
+                                modelview in force when it is set */
+    sl_light_frame frame;
     float spot_direction[3];
     float spot_cutoff;       /* degrees, [0,90] or 180 (no spot) */
     float spot_exponent;     /* [0,128] */
@@ -76,6 +88,9 @@ typedef struct sl_scene {
     float model_ambient[4];      /* GL_LIGHT_MODEL_AMBIENT */
     bool local_viewer;           /* GL_LIGHT_MODEL_LOCAL_VIEWER */
     bool two_side;               /* GL_LIGHT_MODEL_TWO_SIDE */
+    bool clip;                   /* glClipPlane(GL_CLIP_PLANE0) cuts the sphere open (the
+                                    model's z > 0 half is removed), so its inside shows:
+                                    lit with two_side, dark without (slide 17's back faces) */
     sl_color_material color_material;
     float color[4];              /* glColor4fv: used when color material is on or lighting off */
     sl_material material;        /* front (and back: the lab sets GL_FRONT_AND_BACK) */

@@ -14,6 +14,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/camera.h"
 #include "shading/draw_path.h"
 #include "shading/mode.h"
 #include "shading/scene.h"
@@ -37,10 +38,12 @@ typedef struct sl_state {
     float rot_y;       /* degrees in [0, 360), about y */
     bool line;         /* glPolygonMode GL_LINE instead of GL_FILL */
     sl_draw_path path; /* how the mesh goes to GL (draw_path.h) */
+    sl_camera camera;  /* projection and orbit (camera.h); home is all zero */
     sl_scene scene;    /* lights and material: keys may change them */
     int light_setup;   /* l / L: index into lab_lights.c's light set-ups, -1 none yet */
     int material;      /* t / T: index into materials.h's presets, -1 none yet */
     int norm_case;     /* o: the normalization lesson's case, 0 = no scaling */
+    int light_sel;     /* j: the light the spot, attenuation, w and on/off keys change */
 } sl_state;
 
 /* What the window shows over or around the picture.  The compare layout

@@ -165,16 +165,24 @@ int main(int argc, char **argv)
         goto done;
     }
     if (cli.stats) {
-        uint64_t tris = sl_icosphere_triangles(frame.depth);
+        sl_frame_counts n = sl_frame_count(&frame);
         printf("mode=%s\n", sl_mode_name(cli.lab.s.mode));
-        printf("depth=%d\n", frame.depth);
+        /* The state's depth is what + and - change; the drawn depth is the
+         * mesh this mode draws (0 in flat and interpolate, the fan has none). */
+        printf("depth=%d\n", cli.lab.s.depth);
+        printf("depth_drawn=%d\n",
+               cli.lab.s.scene.object == SL_OBJECT_FAN ? 0 : frame.depth);
         printf("depth_reason=%s\n", cli.depth_reason);
-        printf("triangles=%llu\n", (unsigned long long)tris);
-        printf("vertices=%llu\n", (unsigned long long)sl_icosphere_vertices(frame.depth));
-        printf("gl_vertices=%llu\n",
-               (unsigned long long)(frame.faceted || frame.path == SL_DRAW_IMMEDIATE
-                                        ? 3 * tris
-                                        : sl_icosphere_vertices(frame.depth)));
+        if (frame.view != SL_VIEW_GEOMETRY)
+            printf("compared=%s\n", sl_mode_name(sl_frame_compared(&cli.lab)));
+        if (frame.view != SL_VIEW_GEOMETRY && cli.lab.s.line)
+            printf("note=the %s view measures the filled geometry: polygon line applies to "
+                   "geometry modes only\n",
+                   sl_mode_name(cli.lab.s.mode));
+        printf("object=%s\n", cli.lab.s.scene.object == SL_OBJECT_FAN ? "fan" : "sphere");
+        printf("triangles=%llu\n", (unsigned long long)n.triangles);
+        printf("vertices=%llu\n", (unsigned long long)n.vertices);
+        printf("gl_vertices=%llu\n", (unsigned long long)n.gl_vertices);
         printf("polygon=%s\n", cli.lab.s.line ? "line" : "fill");
         printf("rotate=%g,%g\n", (double)cli.lab.s.rot_x, (double)cli.lab.s.rot_y);
         printf("scene=%s\n", cli.lab.s.scene.name);
@@ -194,7 +202,15 @@ int main(int argc, char **argv)
         /* Issue 5: the image (for error mode, the compared mode's image)
          * against the per-pixel reference, in 8-bit levels. */
         sl_error_figures ef;
-        if (!sl_render_error_figures(r, &frame, cli.width, cli.height, &ef, err, sizeof err)) {
+        /* Pixels against the reference's disc: line mode would count the
+         * background between the edges as error, so the filled geometry is
+         * measured and the output says so. */
+        sl_frame measured = frame;
+        if (measured.line) {
+            measured.line = false;
+            printf("error_polygon=fill (polygon line is measured filled)\n");
+        }
+        if (!sl_render_error_figures(r, &measured, cli.width, cli.height, &ef, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;

@@ -88,7 +88,10 @@ void sl_cli_usage(FILE *f, sl_front front)
             "                      others, <s-left> <s-right> <s-up> <s-down> the Shift+arrows\n"
             "  --size WxH          %s (default %s)\n"
             "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n"
-            "  --compare           every mode side by side (the c key), for slides\n",
+            "  --compare           every mode side by side (the c key), for slides\n"
+            "  --camera C          ortho or perspective (default ortho; the v key)\n"
+            "  --orbit YAW,PITCH   the camera's orbit about the origin in degrees (default 0,0)\n"
+            "  --light-frame F     where every light is set: world (default), eye or model\n",
             lab ? "shading-lab" : "shading-render",
             lab ? "The lighting and shading lab in a window (keys: press h)."
                 : "Renders the lab's state headless (OSMesa) into a PNG.",
@@ -168,6 +171,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     out->scene_arg = "lecture";
     const char *keys = NULL;
     bool depth_given = false;
+    sl_light_frame light_frame = SL_LIGHT_FRAME_WORLD;
+    bool light_frame_given = false;
     long v;
     char names[1024]; /* every preset name, comma-separated */
     char modes[SL_MODE_LIST_MAX];
@@ -212,6 +217,26 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!value_of(argc, argv, &i, "--rotate", &val, err, errlen) ||
                 !parse_rotate(val, &out->lab.s.rot_x, &out->lab.s.rot_y, err, errlen))
                 return false;
+        } else if (is_flag(a, "--camera")) {
+            if (!value_of(argc, argv, &i, "--camera", &val, err, errlen))
+                return false;
+            if (!sl_projection_parse(val, &out->lab.s.camera.projection))
+                FAIL("--camera '%.40s' is unknown: expected ortho or perspective", val);
+        } else if (is_flag(a, "--orbit")) {
+            if (!value_of(argc, argv, &i, "--orbit", &val, err, errlen))
+                return false;
+            float yaw, pitch;
+            if (!parse_rotate(val, &yaw, &pitch, err, errlen))
+                FAIL("--orbit '%.40s' is not valid: expected YAW,PITCH, two numbers of degrees "
+                     "within +-1e6", val);
+            out->lab.s.camera.yaw = yaw;
+            out->lab.s.camera.pitch = pitch;
+        } else if (is_flag(a, "--light-frame")) {
+            if (!value_of(argc, argv, &i, "--light-frame", &val, err, errlen))
+                return false;
+            if (!sl_light_frame_parse(val, &light_frame))
+                FAIL("--light-frame '%.40s' is unknown: expected world, eye or model", val);
+            light_frame_given = true;
         } else if (is_flag(a, "--polygon")) {
             if (!value_of(argc, argv, &i, "--polygon", &val, err, errlen))
                 return false;
@@ -298,7 +323,12 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         FAIL("--error needs the sphere: scene '%.60s' has no reference (expected a scene that "
              "shows the sphere, every scale factor non-zero)",
              scene.name);
+    if (light_frame_given)
+        for (int l = 0; l < SL_MAX_LIGHTS; l++)
+            scene.lights[l].frame = light_frame;
     sl_lab_set_scene(&out->lab, &scene);
+    /* r returns the camera to where the flags put it, like the scene. */
+    out->lab.start.camera = out->lab.s.camera;
     if (out->depth_auto) {
         sl_depth_choice dc;
         sl_depth_auto(out->width, out->height, &scene, SL_MESH_MAX_DEPTH, &dc);
@@ -324,6 +354,13 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         if (n < 0)
             return false;
     }
+    /* The reference and error views are per-pixel Phong of the sphere: a
+     * scene without one (the fan, a zero scale) has nothing to compare, so
+     * asking for them is refused like --error, not drawn as something else. */
+    if (!sl_mode_is_geometry(out->lab.s.mode) && !sl_reference_supports(&out->lab.s.scene))
+        FAIL("--mode %s needs the sphere: scene '%.60s' has no per-pixel reference (expected "
+             "flat, interpolate or subdivide, or a scene that shows the sphere)",
+             sl_mode_name(out->lab.s.mode), out->lab.s.scene.name);
     if (out->lab.s.depth != depth_before_keys) {
         size_t len = strlen(out->depth_reason);
         snprintf(out->depth_reason + len, sizeof out->depth_reason - len, "; keys: d%d",

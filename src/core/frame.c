@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "shading/mesh.h"
+
 sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
 {
     const sl_state *s = &lab->s;
@@ -11,6 +13,7 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
     f.scene = &s->scene;
     f.rot_x = s->rot_x;
     f.rot_y = s->rot_y;
+    f.camera = s->camera;
     f.line = s->line;
     f.path = s->path;
     f.gizmo = lab->ov.gizmo;
@@ -21,7 +24,29 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
     const sl_mode_info *g = f.view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
     f.faceted = g && g->faceted;
     f.depth = g && g->subdivided ? s->depth : 0;
+    /* The heat map compares pixels: in line mode most of the sphere would
+     * be background against the reference's disc (rmse 93 at depth 3), so
+     * the per-pixel views measure the filled geometry and say so. */
+    if (f.view != SL_VIEW_GEOMETRY)
+        f.line = false;
     return f;
+}
+
+sl_frame_counts sl_frame_count(const sl_frame *f)
+{
+    sl_frame_counts c;
+    if (f->scene && f->scene->object == SL_OBJECT_FAN) {
+        /* glBegin(GL_TRIANGLE_FAN): the centre and nine rim vertices, the
+         * last on the first (slide 33's loop runs i = 0..8). */
+        c.triangles = 8;
+        c.vertices = 10;
+        c.gl_vertices = 10;
+        return c;
+    }
+    c.triangles = sl_icosphere_triangles(f->depth);
+    c.vertices = sl_icosphere_vertices(f->depth);
+    c.gl_vertices = f->faceted || f->path == SL_DRAW_IMMEDIATE ? 3 * c.triangles : c.vertices;
+    return c;
 }
 
 sl_mode sl_frame_compared(const sl_lab *lab)

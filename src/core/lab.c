@@ -5,7 +5,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "shading/frame.h"
+#include "shading/lab_lessons.h"
 #include "shading/lab_lights.h"
+#include "shading/reference.h"
 
 static sl_action act(unsigned flags, const char *message)
 {
@@ -48,6 +51,12 @@ static sl_action key_depth(sl_lab *lab, int key)
             return redraw("depth is at its cap");
         ++*d;
     }
+    /* The depth is the state's even where this mode draws the 20 faces:
+     * say so, or + and - look broken (the HUD shows both depths). */
+    if (lab->s.scene.object == SL_OBJECT_FAN)
+        return redraw("depth changed for the sphere: the fan has no depth");
+    if (sl_frame_for(lab, lab->s.mode).depth != *d)
+        return redraw("depth changed: subdivide mode draws it, this mode the 20 faces");
     return redraw(NULL);
 }
 
@@ -137,6 +146,25 @@ static const sl_key_info key_table[] = {
     {SL_KEY_SHIFT_UP, "S-Up", "move the light", sl_key_move_light},
     {SL_KEY_SHIFT_DOWN, "S-Down", "move the light", sl_key_move_light},
     {'o', "o", "normalization lesson", sl_key_normalization},
+    {'v', "v", "ortho / perspective camera", sl_key_projection},
+    {'[', "[", "orbit the camera about y", sl_key_orbit},
+    {']', "]", "orbit the camera about y", sl_key_orbit},
+    {'{', "{", "orbit the camera about x", sl_key_orbit},
+    {'}', "}", "orbit the camera about x", sl_key_orbit},
+    {'f', "f", "lights' frame: world, eye, model", sl_key_light_frame},
+    {'i', "i", "lighting on / off", sl_key_lighting},
+    {'j', "j", "select the next light", sl_key_select_light},
+    {'J', "J", "selected light on / off", sl_key_toggle_light},
+    {'y', "y", "spot cutoff wider", sl_key_spot_cutoff},
+    {'Y', "Y", "spot cutoff narrower", sl_key_spot_cutoff},
+    {'u', "u", "spot exponent up", sl_key_spot_exponent},
+    {'U', "U", "spot exponent down", sl_key_spot_exponent},
+    {'b', "b", "turn the spot direction", sl_key_spot_turn},
+    {'B', "B", "turn the spot direction", sl_key_spot_turn},
+    {'k', "k", "next attenuation a b c", sl_key_attenuation},
+    {'w', "w", "w: point / directional", sl_key_w},
+    {'E', "E", "emission on / off", sl_key_emission},
+    {'W', "W", "cut open, then two-sided", sl_key_cut_open},
     {'g', "g", "GL calls of the frame", key_toggle},
     {'z', "z", "light gizmo", key_toggle},
     {'h', "h", "this help", key_toggle},
@@ -180,6 +208,9 @@ sl_action sl_lab_key(sl_lab *lab, int key)
     sl_mode m;
     if (sl_mode_for_key(key, &m)) {
         set_mode(&lab->s, m);
+        if (!sl_mode_is_geometry(m) && !sl_reference_supports(&lab->s.scene))
+            return redraw("no per-pixel reference without the sphere: the scene is shown as "
+                          "it is");
         return redraw(NULL);
     }
     size_t count;

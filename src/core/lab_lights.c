@@ -50,19 +50,69 @@ static float clampf(float v, float lo, float hi)
     return v < lo ? lo : v > hi ? hi : v;
 }
 
-/* Adds step to the RGB of a colour, each channel kept in [0,1]. */
+/* Adds step to the RGB of a colour, each channel kept in [0,1] and on a
+ * multiple of the step: float sums drift (ten steps of 0.05 from 0 made
+ * 0.50000006, which the GL-call panel then printed), rounding in double
+ * to the nearest multiple keeps the value the panel shows. */
 static void nudge(float *rgba, float step)
 {
-    for (int i = 0; i < 3; i++)
-        rgba[i] = clampf(rgba[i] + step, 0.0f, 1.0f);
+    double q = fabs((double)step);
+    for (int i = 0; i < 3; i++) {
+        double v = round(((double)rgba[i] + (double)step) / q) * q;
+        rgba[i] = clampf((float)v, 0.0f, 1.0f);
+    }
 }
 
-static int cycle(int i, int count, int dir)
+/* The next entry of a cycle; from "none yet" (-1) the entry after the one
+ * the scene already shows (`at`, or -1 when it shows none), so the first
+ * press always changes the picture. */
+static int cycle(int i, int at, int count, int dir)
 {
-    if (i < 0)
+    if (i < 0 && at < 0)
         return dir > 0 ? 0 : count - 1;
+    if (i < 0)
+        i = at;
     return ((i + dir) % count + count) % count;
 }
+
+/* The light set-up whose preset the start scene is, or -1. */
+static int setup_shown(const sl_lab *lab)
+{
+    for (int i = 0; i < LIGHT_SETUPS; i++)
+        if (strcmp(light_setups[i].preset, lab->start.scene.name) == 0)
+            return i;
+    return -1;
+}
+
+/* The material preset equal to the scene's material, or -1. */
+static int material_shown(const sl_scene *s)
+{
+    for (int i = 0; i < sl_material_count(); i++)
+        if (memcmp(&sl_material_at(i)->material, &s->material, sizeof s->material) == 0)
+            return i;
+    return -1;
+}
+
+/* Why a specular key changes nothing visible: the specular term is
+ * k_s L_s (n.h)^s (slide 19), zero whenever either factor is. */
+static const char *specular_hidden(const sl_scene *s)
+{
+    const float *ks = s->material.specular, *ls = s->lights[0].specular;
+    if (ks[0] == 0.0f && ks[1] == 0.0f && ks[2] == 0.0f)
+        return "no highlight: the material's specular is 0 (slides 66-67); t picks a shiny one";
+    if (ls[0] == 0.0f && ls[1] == 0.0f && ls[2] == 0.0f)
+        return "no highlight: light 0's specular is 0; x raises it";
+    return NULL;
+}
+
+/* The fan (slides 33-38) is drawn with lighting off: lights and materials
+ * change nothing in it, so their keys say so instead. */
+static bool is_fan(const sl_lab *lab)
+{
+    return lab->s.scene.object == SL_OBJECT_FAN;
+}
+#define FAN_UNLIT "the fan is drawn unlit (slides 33-38): lights and materials change nothing"
+
 
 /* The scene's name (HUD, --stats, the export's header) says what the
  * keys made of it: "point, brass". */
@@ -117,14 +167,19 @@ static sl_action redraw(const char *message)
 
 sl_action sl_key_light_setup(sl_lab *lab, int key)
 {
-    set_lights(lab, cycle(lab->s.light_setup, LIGHT_SETUPS, key == 'l' ? 1 : -1));
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
+    set_lights(lab, cycle(lab->s.light_setup, setup_shown(lab), LIGHT_SETUPS, key == 'l' ? 1 : -1));
     return redraw(light_setups[lab->s.light_setup].message);
 }
 
 sl_action sl_key_material(sl_lab *lab, int key)
 {
     sl_state *st = &lab->s;
-    st->material = cycle(st->material, sl_material_count(), key == 't' ? 1 : -1);
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
+    st->material = cycle(st->material, material_shown(&st->scene), sl_material_count(),
+                         key == 't' ? 1 : -1);
     const sl_material_preset *m = sl_material_at(st->material);
     st->scene.material = m->material;
     rename_scene(lab);
@@ -135,6 +190,8 @@ sl_action sl_key_ambient(sl_lab *lab, int key)
 {
     sl_scene *s = &lab->s.scene;
     float step = key == 'a' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP;
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
     if (s->lights[0].enabled) {
         nudge(s->lights[0].ambient, step);
         return redraw(NULL);
@@ -146,24 +203,36 @@ sl_action sl_key_ambient(sl_lab *lab, int key)
 sl_action sl_key_diffuse_specular(sl_lab *lab, int key)
 {
     sl_light *l0 = &lab->s.scene.lights[0];
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
     if (!l0->enabled)
         return redraw("light 0 is off: l picks a light");
-    nudge(key == 'd' || key == 'D' ? l0->diffuse : l0->specular,
+    bool diffuse = key == 'd' || key == 'D';
+    nudge(diffuse ? l0->diffuse : l0->specular,
           key == 'd' || key == 'x' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP);
-    return redraw(NULL);
+    return redraw(diffuse ? NULL : specular_hidden(&lab->s.scene));
 }
 
 sl_action sl_key_shininess(sl_lab *lab, int key)
 {
     sl_material *m = &lab->s.scene.material;
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
+    float before = m->shininess;
     m->shininess = clampf(m->shininess + (key == 'n' ? SL_LAB_SHININESS_STEP
                                                      : -SL_LAB_SHININESS_STEP),
                           0.0f, 128.0f);
-    return redraw(NULL);
+    if (m->shininess == before)
+        return redraw(key == 'n' ? "shininess is at GL's maximum, 128"
+                                 : "shininess is at GL's minimum, 0");
+    /* The exponent shapes the highlight only (slide 19's alpha). */
+    return redraw(specular_hidden(&lab->s.scene));
 }
 
 sl_action sl_key_move_light(sl_lab *lab, int key)
 {
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
     switch (key) {
     case SL_KEY_SHIFT_LEFT: return redraw(move_light(lab, 0, -SL_LAB_LIGHT_MOVE_STEP));
     case SL_KEY_SHIFT_RIGHT: return redraw(move_light(lab, 0, SL_LAB_LIGHT_MOVE_STEP));
@@ -176,7 +245,10 @@ sl_action sl_key_normalization(sl_lab *lab, int key)
 {
     (void)key;
     sl_state *st = &lab->s;
-    st->norm_case = cycle(st->norm_case, NORM_CASES, 1);
+    if (is_fan(lab))
+        return redraw("the fan has no normals (slides 33-38): the normalization lesson is the "
+                      "sphere's");
+    st->norm_case = cycle(st->norm_case, -1, NORM_CASES, 1);
     memcpy(st->scene.scale, norm_cases[st->norm_case].scale, sizeof st->scene.scale);
     st->scene.normalize = norm_cases[st->norm_case].mode;
     return redraw(norm_cases[st->norm_case].message);
