@@ -135,7 +135,6 @@ foreach(case counts usage runtime help stdout links)
     COMMAND ${SL_TESTS}/render_cli.sh $<TARGET_FILE:shading-render> ${case})
 endforeach()
 
-# --- goldens: one ctest test per line of golden_cases.txt (see its header),
 # --stats names what was drawn (the fan's counts, both depths, the compared
 # mode, line mode under --error).
 foreach(case fan-counts fan-per-pixel-modes depth-drawn compared error-line-mode)
@@ -143,6 +142,11 @@ foreach(case fan-counts fan-per-pixel-modes depth-drawn compared error-line-mode
     COMMAND ${SL_TESTS}/stats_cli.sh $<TARGET_FILE:shading-render> ${case})
 endforeach()
 
+# The README's key table lists every row of the key and mode tables.
+add_test(NAME readme.lists_every_key
+  COMMAND ${SL_TESTS}/check_readme_keys.sh $<TARGET_FILE:shading-render> ${SL_SRC}/README.md)
+
+# --- goldens: one ctest test per line of golden_cases.txt (see its header),
 # in four families: the primary renderer, the EGL backend into its pbuffer
 # (exact) and its FBO (within tolerance: platform/headless_egl.c says why
 # it is not the default), and four llvmpipe configurations (determinism).

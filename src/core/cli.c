@@ -118,6 +118,14 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --help              this text\n"
             "  --version           the version\n\n"
             "exit status: 0 done, 1 runtime failure, 2 bad usage or bad input\n");
+    /* The window's keys, from the key and mode tables (the help overlay's
+     * lines): --keys takes them, and the README's table is checked
+     * against this list. */
+    sl_help_row rows[160];
+    size_t n = sl_lab_help(rows, sizeof rows / sizeof rows[0]);
+    fprintf(f, "\nkeys (the window's, and --keys; named keys: %s):\n", sl_keys_named_list());
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "  %-20s  %s\n", rows[i].keys, rows[i].what);
 }
 
 /* Takes the value of a flag given as "--flag value" or "--flag=value". */
