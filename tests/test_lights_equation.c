@@ -7,10 +7,14 @@
  * spans [-1.5 + 256 * 3/513, -1.5 + 257 * 3/513]), so with no rotation
  * that pixel shows the colour GL computed at that vertex, with no
  * interpolation.  The test evaluates the fixed-function equation (OpenGL
- * 2.1 section 2.14.1, with Mesa's Blinn half vector, DESIGN.md) at
+ * 2.1 section 2.14.1, with the Blinn half vector, DESIGN.md) at
  * p = (0,0,1) scaled by the model's glScalef, n = the inverse transpose
  * of the scale applied to (0,0,1), in double, and compares with the
- * pixel to one level of 255. */
+ * pixel to one level of 255, and with the reference's colour of that
+ * vertex (reference.h) to 1e-6.  A scene where Mesa departs from the
+ * specification (sl_reference_departures) is checked against the
+ * equation through the reference only, and Mesa's pixel must show the
+ * departure. */
 #include "sl_test.h"
 
 #include <dirent.h>
@@ -20,6 +24,7 @@
 
 #include "shading/headless.h"
 #include "shading/image.h"
+#include "shading/reference.h"
 #include "shading/render.h"
 #include "shading/scene.h"
 
@@ -77,18 +82,23 @@ static void gl_equation(const sl_scene *s, double out[3])
             double d = sqrt(dot3(q, q));
             memcpy(L, q, sizeof L);
             unit3(L);
+            /* Distance attenuation: positional lights only. */
             att = 1.0 / (l->attenuation[0] + l->attenuation[1] * d + l->attenuation[2] * d * d);
-            if (l->spot_cutoff != 180.0f) {
-                double sd[3] = {l->spot_direction[0], l->spot_direction[1], l->spot_direction[2]};
-                unit3(sd);
-                double cosang = -dot3(L, sd);
-                spot = cosang >= cos(l->spot_cutoff * 3.14159265358979323846 / 180.0) ? pow(cosang, l->spot_exponent)
-                                                                    : 0.0;
-            }
         } else {
             for (int k = 0; k < 3; k++)
                 L[k] = l->position[k];
             unit3(L);
+        }
+        /* The spot factor: every light, directional ones too (spec
+         * 2.14.1; for w = 0, VP is the light's own direction).  Inside
+         * where -l.s >= cos(cutoff). */
+        if (l->spot_cutoff != 180.0f) {
+            double sd[3] = {l->spot_direction[0], l->spot_direction[1], l->spot_direction[2]};
+            unit3(sd);
+            double cosang = -dot3(L, sd);
+            spot = cosang >= cos(l->spot_cutoff * 3.14159265358979323846 / 180.0)
+                       ? pow(cosang, l->spot_exponent)
+                       : 0.0;
         }
         double ndotl = dot3(n, L);
         double V[3] = {0.0, 0.0, 1.0};
@@ -101,6 +111,7 @@ static void gl_equation(const sl_scene *s, double out[3])
         unit3(H);
         double ndoth = dot3(n, H);
         double spec = 0.0;
+        /* (n.h)^0 = 1 wherever n.l > 0, whatever the light. */
         if (ndotl > 0.0)
             spec = m.shininess == 0.0f ? 1.0 : pow(ndoth > 0.0 ? ndoth : 0.0, m.shininess);
         for (int c = 0; c < 3; c++)
@@ -135,10 +146,43 @@ static void centre_pixel(const sl_scene *s, int depth, unsigned char rgb[3])
     sl_headless_destroy(ctx);
 }
 
+/* The reference's colour at the same vertex: the reference's own
+ * modelview and normal transform, for the unrotated model. */
+static void reference_at_centre(const sl_scene *s, double out[3])
+{
+    double mv[16], n[3], c[4];
+    sl_reference_modelview(0.0, 0.0, s->scale, mv);
+    sl_reference_eye_normal(s, mv, (const float[3]){0.0f, 0.0f, 1.0f}, n);
+    const double p[3] = {0.0, 0.0, s->scale[2]};
+    sl_reference_vertex_color(s, p, n, false, c);
+    memcpy(out, c, 3 * sizeof *out);
+}
+
 static void check_scene(const sl_scene *s, const char *what)
 {
-    double want[3];
+    double want[3], ref[3];
     gl_equation(s, want);
+    reference_at_centre(s, ref);
+    for (int c = 0; c < 3; c++)
+        /* Two double evaluations of one equation: 1e-6 is far above
+         * their rounding and far below a level (3.9e-3). */
+        if (fabs(ref[c] - want[c]) > 1e-6)
+            fail_msg("%s: the reference gives (%.6f,%.6f,%.6f) at the centre vertex, the "
+                     "equation (%.6f,%.6f,%.6f)",
+                     what, ref[0], ref[1], ref[2], want[0], want[1], want[2]);
+    if (sl_reference_departures(s) != 0) {
+        /* Mesa departs here (reference.h): it must show at the pixel. */
+        unsigned char got[3];
+        centre_pixel(s, 1, got);
+        double worst = 0.0;
+        for (int c = 0; c < 3; c++)
+            worst = fmax(worst, fabs(got[c] - want[c] * 255.0));
+        if (worst <= 1.0)
+            fail_msg("%s: Mesa's centre pixel (%d,%d,%d) follows the specification; the listed "
+                     "departure '%s' has gone",
+                     what, got[0], got[1], got[2], sl_reference_departure_name(s));
+        return;
+    }
     for (int depth = 1; depth <= 5; depth += 4) {
         unsigned char got[3];
         centre_pixel(s, depth, got);
@@ -263,6 +307,84 @@ static void hand_numbers(void **state)
     assert_true(fabs(c[0] - 0.02) < 1e-6 && fabs(c[1] - 0.1) < 1e-6 && fabs(c[2] - 0.16) < 1e-6);
 }
 
+/* Scenes written as scene files, the way a student (or the issue) gives
+ * them: GL's defaults for everything left out. */
+static sl_scene scene_text(const char *text)
+{
+    sl_scene s;
+    char err[256];
+    if (!sl_scene_load_text("inline.ini", text, strlen(text), &s, err, sizeof err))
+        fail_msg("%s", err);
+    return s;
+}
+
+/* Directional spotlights (w = 0 with a cone): the spot factor applies.
+ * On GL's default material (ambient 0.2, diffuse 0.8, no specular) and
+ * global ambient 0.2: */
+#define DIRECTIONAL_SPOT_OUTSIDE \
+    "[light0]\nposition = 0 0 1 0\nspot_cutoff = 30\nspot_direction = 1 0 0\n"
+#define DIRECTIONAL_SPOT_EXPONENT                                                        \
+    "[light0]\nposition = 0 0 1 0\nspot_cutoff = 60\nspot_exponent = 20\n" \
+    "spot_direction = 0.3 0 -1\n"
+
+static void directional_spot_outside(void **state)
+{
+    (void)state;
+    sl_scene s = scene_text(DIRECTIONAL_SPOT_OUTSIDE);
+    /* -l.s = 0 < cos 30: the light adds nothing, not even its ambient;
+     * 0.2 * 0.2 = 0.04 is left (10 of 255).  Without the spot factor the
+     * diffuse 0.8 would come in: 0.84 (214). */
+    double c[3];
+    gl_equation(&s, c);
+    assert_true(fabs(c[0] - 0.04) < 1e-6 && fabs(c[1] - 0.04) < 1e-6 && fabs(c[2] - 0.04) < 1e-6);
+    check_scene(&s, "directional spot, outside its cone");
+}
+
+static void directional_spot_exponent(void **state)
+{
+    (void)state;
+    sl_scene s = scene_text(DIRECTIONAL_SPOT_EXPONENT);
+    /* -l.s = 1/sqrt(1.09) = 0.9578 > cos 60: 0.04 + 0.8 * 1.09^-10 =
+     * 0.3779 (96 of 255). */
+    double c[3];
+    gl_equation(&s, c);
+    assert_true(fabs(c[0] - (0.04 + 0.8 * pow(1.09, -10.0))) < 1e-6);
+    check_scene(&s, "directional spot, exponent 20");
+}
+
+/* Shininess 0 with a light Mesa attenuates: the spec's specular factor is
+ * 1 where n.l > 0, Mesa's (n.l)^(n.l) (reference.h, the departure
+ * shininess-0-attenuated).  Specular only: at the centre vertex n.l =
+ * 1/sqrt(2). */
+static void shininess_0_attenuated(void **state)
+{
+    (void)state;
+    sl_scene s = scene_text("[material]\nambient = 0 0 0 1\ndiffuse = 0 0 0 1\n"
+                            "specular = 1 1 1 1\nshininess = 0\n"
+                            "[light0]\nposition = 1 0 2 1\nattenuation = 1 0.1 0\n");
+    /* 1 / (1 + 0.1 sqrt 2) = 0.8761 of the white specular (223). */
+    double c[3];
+    gl_equation(&s, c);
+    assert_true(fabs(c[0] - 1.0 / (1.0 + 0.1 * sqrt(2.0))) < 1e-6);
+    check_scene(&s, "shininess 0, attenuated point light");
+    assert_true(sl_reference_departures(&s) & SL_DEPARTURE_SHININESS_0);
+}
+
+static void shininess_0_spot(void **state)
+{
+    (void)state;
+    sl_scene s = scene_text("[material]\nambient = 0 0 0 1\ndiffuse = 0 0 0 1\n"
+                            "specular = 1 1 1 1\nshininess = 0\n"
+                            "[light0]\nposition = 1 0 1 0\nspot_cutoff = 60\n"
+                            "spot_direction = -1 0 -1\n");
+    /* A directional spot along its own axis: spot factor 1, specular 1. */
+    double c[3];
+    gl_equation(&s, c);
+    assert_true(fabs(c[0] - 1.0) < 1e-6);
+    check_scene(&s, "shininess 0, directional spot");
+    assert_true(sl_reference_departures(&s) & SL_DEPARTURE_SHININESS_0);
+}
+
 /* A negative control: the check must notice a light that GL did not
  * get.  The equation of the two-lights scene against the image of light
  * 0 alone must differ by more than a level. */
@@ -311,6 +433,10 @@ static void scene_files(void **state)
 
 static const struct CMUnitTest lights_equation_tests[] = {
     cmocka_unit_test(hand_numbers),
+    cmocka_unit_test(directional_spot_outside),
+    cmocka_unit_test(directional_spot_exponent),
+    cmocka_unit_test(shininess_0_attenuated),
+    cmocka_unit_test(shininess_0_spot),
     cmocka_unit_test(negative_missing_light_is_seen),
     cmocka_unit_test(lecture),
     cmocka_unit_test(slide4),

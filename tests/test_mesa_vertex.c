@@ -4,14 +4,18 @@
  * Each case draws one large GL_FLAT triangle whose last vertex (the one
  * GL_FLAT takes the colour of) sits at a chosen eye-space position with a
  * chosen normal, reads back the pixel at the centre of the viewport and
- * compares it with sl_reference_vertex_color rounded to 8 bits: at most 1
- * level apart.  The projection is placed around the triangle so that any
+ * compares it with the reference rounded to 8 bits: at most 1 level
+ * apart.  The projection is placed around the triangle so that any
  * position can be tested; it does not enter the lighting (eye space).
  *
- * GL state is set here with plain GL calls, not through render.c, so this
- * test measures Mesa and the reference, not the renderer.  Tests whose
- * name contains "hard" are the numerical edge cases of issue 5; each says
- * which behaviour the reference follows where Mesa and the spec differ.
+ * The GL state is the renderer's own (mesa_probe.h: render.c sets the
+ * lights, the material, the light model and the normal mode for the
+ * frame, the probe only adds its triangle), so this checks the lab's
+ * renderer and Mesa against the reference, not a copy of the GL calls.
+ * Tests whose name contains "hard" are the numerical edge cases; each
+ * says what the specification, Mesa and the reference do there.  Where
+ * Mesa departs from the specification the test asserts the departure
+ * (reference.h's SL_DEPARTURE_*): it fails when Mesa changes.
  */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -22,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mesa_probe.h"
 #include "sl_test.h"
 #include "shading/headless.h"
 #include "shading/reference.h"
@@ -34,11 +39,7 @@
 
 #define VIEW 16
 
-typedef struct vcase {
-    double pos[3];    /* eye-space position of the provoking vertex */
-    float normal[3];  /* object-space normal given to glNormal */
-    bool back;        /* wind the triangle clockwise: a back face */
-} vcase;
+typedef probe_vertex vcase;
 
 static void set4(float *d, float a, float b, float c, float e)
 {
@@ -48,161 +49,57 @@ static void set4(float *d, float a, float b, float c, float e)
     d[3] = e;
 }
 
-static void apply_scene(const sl_scene *s)
+static sl_headless *ctx;
+static sl_renderer *renderer;
+
+/* The frame a case is drawn in: the scene, rotated by (rx, ry). */
+static sl_frame frame_of(const sl_scene *s, float rx, float ry)
 {
-    if (!s->lighting) {
-        glDisable(GL_LIGHTING);
-        return;
-    }
-    glEnable(GL_LIGHTING);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, s->model_ambient);
-    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, s->local_viewer);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, s->two_side);
-    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
-        const sl_light *l = &s->lights[i];
-        GLenum id = GL_LIGHT0 + (GLenum)i;
-        if (!l->enabled) {
-            glDisable(id);
-            continue;
-        }
-        glEnable(id);
-        glLightfv(id, GL_AMBIENT, l->ambient);
-        glLightfv(id, GL_DIFFUSE, l->diffuse);
-        glLightfv(id, GL_SPECULAR, l->specular);
-        glLightfv(id, GL_POSITION, l->position);
-        glLightfv(id, GL_SPOT_DIRECTION, l->spot_direction);
-        glLightf(id, GL_SPOT_CUTOFF, l->spot_cutoff);
-        glLightf(id, GL_SPOT_EXPONENT, l->spot_exponent);
-        glLightf(id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
-        glLightf(id, GL_LINEAR_ATTENUATION, l->attenuation[1]);
-        glLightf(id, GL_QUADRATIC_ATTENUATION, l->attenuation[2]);
-    }
-    glDisable(GL_COLOR_MATERIAL);
-    const sl_material *m = &s->material;
-    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m->ambient);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m->diffuse);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, m->specular);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, m->emission);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m->shininess);
-    if (s->color_material != SL_CM_OFF) {
-        static const GLenum cm[] = {0, GL_AMBIENT, GL_DIFFUSE, GL_AMBIENT_AND_DIFFUSE,
-                                    GL_SPECULAR, GL_EMISSION};
-        glColorMaterial(GL_FRONT_AND_BACK, cm[s->color_material]);
-        glEnable(GL_COLOR_MATERIAL);
-    }
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = s;
+    f.rot_x = rx;
+    f.rot_y = ry;
+    f.path = SL_DRAW_IMMEDIATE;
+    return f;
 }
 
-/* Column-major 4x4 inverse of an affine matrix with a 3x3 part a. */
-static void inverse_affine(const double m[16], double inv[16])
+/* Mesa's 8-bit colour of the case, through the renderer's state. */
+static void mesa_color(const sl_scene *s, float rx, float ry, const vcase *c,
+                       const probe_options *opt, uint8_t rgba[4])
 {
-    double a = m[0], b = m[4], c = m[8], d = m[1], e = m[5], f = m[9], g = m[2], h = m[6],
-           i = m[10];
-    double det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
-    double r[3][3] = {
-        {(e * i - f * h) / det, -(b * i - c * h) / det, (b * f - c * e) / det},
-        {-(d * i - f * g) / det, (a * i - c * g) / det, -(a * f - c * d) / det},
-        {(d * h - e * g) / det, -(a * h - b * g) / det, (a * e - b * d) / det},
-    };
-    for (int k = 0; k < 16; k++)
-        inv[k] = 0.0;
-    for (int row = 0; row < 3; row++)
-        for (int col = 0; col < 3; col++)
-            inv[col * 4 + row] = r[row][col];
-    inv[15] = 1.0;
-    /* No translation in the lab's modelview. */
+    sl_frame f = frame_of(s, rx, ry);
+    mesa_probe_pixel(renderer, &f, c, opt, rgba);
 }
 
-/* Set by one test: give glColor only before glBegin, as render.c does. */
-static bool c_outside_begin;
-
-/* Draws the case and returns Mesa's 8-bit colour at the viewport centre. */
-static void mesa_color(const sl_scene *s, const double mv[16], const vcase *c, uint8_t rgba[4])
-{
-    glViewport(0, 0, VIEW, VIEW);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glClearColor(0.5f, 0.5f, 0.5f, 1.0f); /* not a lighting result: a miss shows */
-    glClear(GL_COLOR_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    /* Window around (P.x, P.y - 10): the triangle's middle, far from P. */
-    glOrtho(c->pos[0] - 1.0, c->pos[0] + 1.0, c->pos[1] - 11.0, c->pos[1] - 9.0,
-            -c->pos[2] - 1000.0, -c->pos[2] + 1000.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    apply_scene(s); /* lights placed under the identity: eye space */
-    glShadeModel(GL_FLAT);
-    glDisable(GL_NORMALIZE);
-    glDisable(GL_RESCALE_NORMAL);
-    if (s->normalize == SL_NORMALIZE_ON)
-        glEnable(GL_NORMALIZE);
-    else if (s->normalize == SL_NORMALIZE_RESCALE)
-        glEnable(GL_RESCALE_NORMAL);
-    double mvf[16], inv[16];
-    for (int k = 0; k < 16; k++)
-        mvf[k] = mv[k];
-    glLoadMatrixd(mvf);
-    inverse_affine(mv, inv);
-    double eye[3][3] = {
-        {c->pos[0] - 1000.0, c->pos[1] - 1000.0, c->pos[2]},
-        {c->pos[0] + 1000.0, c->pos[1] - 1000.0, c->pos[2]},
-        {c->pos[0], c->pos[1], c->pos[2]},
-    };
-    if (c->back) {
-        double t[3] = {eye[0][0], eye[0][1], eye[0][2]};
-        for (int k = 0; k < 3; k++) {
-            eye[0][k] = eye[1][k];
-            eye[1][k] = t[k];
-        }
-    }
-    glColor4fv(s->color);
-    glBegin(GL_TRIANGLES);
-    for (int v = 0; v < 3; v++) {
-        double o[3];
-        for (int k = 0; k < 3; k++)
-            o[k] = inv[k] * eye[v][0] + inv[4 + k] * eye[v][1] + inv[8 + k] * eye[v][2];
-        /* Only the last vertex's normal matters under GL_FLAT.  The colour
-         * is given per vertex: Mesa 22.3 can miss a glColor made before
-         * glBegin for GL_COLOR_MATERIAL (see
-         * mesa_color_material_needs_color_per_vertex). */
-        glNormal3fv(c->normal);
-        if (!c_outside_begin)
-            glColor4fv(s->color);
-        glVertex3d(o[0], o[1], o[2]);
-    }
-    glEnd();
-    glFinish();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    assert_int_equal(glGetError(), GL_NO_ERROR);
-}
-
-/* Largest channel difference (RGB) between Mesa and the reference. */
-static int compare_case(const sl_scene *s, const double mv[16], const vcase *c, const char *label)
+/* Largest channel difference (RGB) between Mesa and the reference with
+ * the given departures evaluated the driver's way (0: the spec). */
+static int compare_case(const sl_scene *s, float rx, float ry, const vcase *c,
+                        unsigned departures, const char *label)
 {
     uint8_t got[4];
-    mesa_color(s, mv, c, got);
-    double n[3], col[4];
-    sl_reference_eye_normal(s, mv, c->normal, n);
-    sl_reference_vertex_color(s, c->pos, n, c->back, col);
-    int worst = 0;
-    uint8_t want[3];
-    for (int k = 0; k < 3; k++) {
-        want[k] = sl_reference_to_u8(col[k]);
-        int d = abs((int)got[k] - (int)want[k]);
-        if (d > worst)
-            worst = d;
-    }
+    mesa_color(s, rx, ry, c, NULL, got);
+    double mv[16], col[4];
+    mesa_probe_modelview(s, rx, ry, mv);
+    mesa_probe_reference(s, mv, c, departures, col);
+    int worst = mesa_probe_diff_u8(got, col, false);
     if (worst > 1 || getenv("SL_VERBOSE"))
         printf("%-40s mesa %3d %3d %3d  reference %3d %3d %3d (%.4f %.4f %.4f)  diff %d\n",
-               label, got[0], got[1], got[2], want[0], want[1], want[2], col[0], col[1], col[2],
+               label, got[0], got[1], got[2], sl_reference_to_u8(col[0]),
+               sl_reference_to_u8(col[1]), sl_reference_to_u8(col[2]), col[0], col[1], col[2],
                worst);
     return worst;
 }
 
-static const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-
-static sl_headless *ctx;
+/* The 8-bit reference colour of a case (with departures as above). */
+static void reference_u8(const sl_scene *s, const vcase *c, unsigned departures, uint8_t out[3])
+{
+    double mv[16], col[4];
+    mesa_probe_modelview(s, 0.0, 0.0, mv);
+    mesa_probe_reference(s, mv, c, departures, col);
+    for (int k = 0; k < 3; k++)
+        out[k] = sl_reference_to_u8(col[k]);
+}
 
 static int setup(void **state)
 {
@@ -213,49 +110,36 @@ static int setup(void **state)
         fprintf(stderr, "%s\n", err);
         return -1;
     }
-    return 0;
+    renderer = sl_renderer_create();
+    return renderer ? 0 : -1;
 }
 
 static int teardown(void **state)
 {
     (void)state;
+    sl_renderer_destroy(renderer, true);
     sl_headless_destroy(ctx);
     return 0;
 }
 
-/* Runs a case, asserting the 1-level bound, under the identity. */
-#define CHECK(s, label, ...)                                                            \
+/* Runs a case unrotated, asserting the 1-level bound against the spec;
+ * CHECK_AS against the reference with departures evaluated Mesa's way. */
+#define CHECK(s, label, ...) CHECK_AS(s, 0u, label, __VA_ARGS__)
+#define CHECK_AS(s, dep, label, ...)                                                    \
     do {                                                                                \
         vcase c_ = __VA_ARGS__;                                                         \
-        assert_true(compare_case((s), identity, &c_, (label)) <= 1);                    \
+        assert_true(compare_case((s), 0.0f, 0.0f, &c_, (dep), (label)) <= 1);           \
     } while (0)
 
-/* True when the reference's 8-bit colour jumps by more than a level
- * within 1e-5 of the case's normal: the sweep has landed on a
- * discontinuity of the equation (n.l = 0 with shininess 0, where the
- * specular steps from 0 to 1), where float (Mesa) and double (reference)
- * may take different sides.  The exact jumps are hard cases of their own
- * below, with inputs that are exact in float. */
-static bool near_jump(const sl_scene *s, const double mv[16], const vcase *c)
-{
-    double n[3], col[4];
-    sl_reference_eye_normal(s, mv, c->normal, n);
-    sl_reference_vertex_color(s, c->pos, n, c->back, col);
-    for (int k = 0; k < 6; k++) {
-        double m[3] = {n[0], n[1], n[2]}, o[4];
-        m[k / 2] += k % 2 ? 1e-5 : -1e-5;
-        sl_reference_vertex_color(s, c->pos, m, c->back, o);
-        for (int ch = 0; ch < 3; ch++)
-            if (abs((int)sl_reference_to_u8(o[ch]) - (int)sl_reference_to_u8(col[ch])) > 1)
-                return true;
-    }
-    return false;
-}
-
-/* A sweep of normals over the hemisphere facing the viewer and beyond. */
-static void sweep(const sl_scene *s, const double mv[16], const double pos[3], const char *name)
+/* A sweep of normals over the hemisphere facing the viewer and beyond,
+ * at one position, under the rotation (rx, ry).  A normal that lands on a
+ * discontinuity of the equation (mesa_probe_near_jump) is skipped. */
+static void sweep_as(const sl_scene *s, float rx, float ry, const double pos[3],
+                     unsigned departures, const char *name)
 {
     int worst = 0, skipped = 0;
+    double mv[16];
+    mesa_probe_modelview(s, rx, ry, mv);
     for (int i = 0; i <= 12; i++)
         for (int j = 0; j < 12; j++) {
             double th = i * M_PI / 12.0, ph = j * M_PI / 6.0;
@@ -264,13 +148,13 @@ static void sweep(const sl_scene *s, const double mv[16], const double pos[3], c
                        false};
             char label[128];
             snprintf(label, sizeof label, "%.90s th=%d ph=%d", name, i, j);
-            if (near_jump(s, mv, &c)) {
+            if (mesa_probe_near_jump(s, mv, &c, departures)) {
                 if (getenv("SL_VERBOSE"))
                     printf("%-40s skipped: on a jump of the equation\n", label);
                 skipped++;
                 continue;
             }
-            int d = compare_case(s, mv, &c, label);
+            int d = compare_case(s, rx, ry, &c, departures, label);
             if (d > worst)
                 worst = d;
         }
@@ -278,6 +162,11 @@ static void sweep(const sl_scene *s, const double mv[16], const double pos[3], c
      * when the light is on the axis) may sit on a jump. */
     assert_true(skipped <= 12);
     assert_true(worst <= 1);
+}
+
+static void sweep(const sl_scene *s, const double pos[3], const char *name)
+{
+    sweep_as(s, 0.0f, 0.0f, pos, 0u, name);
 }
 
 static void preset(const char *name, sl_scene *s)
@@ -292,7 +181,7 @@ static void directional_lecture(void **state)
     (void)state;
     sl_scene s;
     preset("lecture", &s);
-    sweep(&s, identity, (double[3]){0.3, -0.2, 0.9}, "lecture");
+    sweep(&s, (double[3]){0.3, -0.2, 0.9}, "lecture");
 }
 
 static void directional_specular(void **state)
@@ -300,9 +189,9 @@ static void directional_specular(void **state)
     (void)state;
     sl_scene s;
     preset("highlight", &s);
-    sweep(&s, identity, (double[3]){0.0, 0.0, 1.0}, "highlight");
+    sweep(&s, (double[3]){0.0, 0.0, 1.0}, "highlight");
     s.material.shininess = 5.0f;
-    sweep(&s, identity, (double[3]){0.0, 0.0, 1.0}, "shininess 5");
+    sweep(&s, (double[3]){0.0, 0.0, 1.0}, "shininess 5");
 }
 
 static sl_scene point_scene(void)
@@ -326,11 +215,11 @@ static void point_light(void **state)
 {
     (void)state;
     sl_scene s = point_scene();
-    sweep(&s, identity, (double[3]){0.2, 0.4, 0.6}, "point");
+    sweep(&s, (double[3]){0.2, 0.4, 0.6}, "point");
     s.lights[0].attenuation[0] = 1.0f;
     s.lights[0].attenuation[1] = 0.0f;
     s.lights[0].attenuation[2] = 0.0f;
-    sweep(&s, identity, (double[3]){-0.5, 0.1, 0.3}, "point unattenuated");
+    sweep(&s, (double[3]){-0.5, 0.1, 0.3}, "point unattenuated");
 }
 
 static sl_scene spot_scene(float cutoff, float exponent)
@@ -360,29 +249,83 @@ static void spot_light(void **state)
     }
 }
 
-/* A directional light (w = 0) with a cone and attenuation set: GL 2.1's
- * spot factor would apply to it, Mesa computes neither for directional
- * lights, and the reference follows Mesa. */
-static void directional_ignores_spot_and_attenuation(void **state)
+/* A directional light (w = 0) with a cone and attenuation set.  Spec
+ * 2.14.1: the spot factor applies to every light, the distance
+ * attenuation to positional ones only; Mesa (ffvertex_prog.c computes the
+ * spot for every light and skips only the distance term when w = 0)
+ * agrees.  The cone decides: pointing away from the light's direction it
+ * darkens the sphere, pointing back along it it changes nothing. */
+static void directional_spot_and_attenuation(void **state)
 {
     (void)state;
     sl_scene s;
     preset("highlight", &s);
-    sl_light *l = &s.lights[0];
+    sl_light *l = &s.lights[0]; /* position (-1, 1, 1, 0) */
     l->spot_direction[0] = 1.0f;
     l->spot_direction[1] = -1.0f;
-    l->spot_direction[2] = -1.0f;
+    l->spot_direction[2] = -1.0f; /* -l.s = 1: the axis */
     l->spot_cutoff = 30.0f;
     l->spot_exponent = 5.0f;
     l->attenuation[0] = 2.0f;
     l->attenuation[2] = 1.0f;
-    sweep(&s, identity, (double[3]){0.5, 0.5, 0.5}, "directional with a cone");
+    sweep(&s, (double[3]){0.5, 0.5, 0.5}, "directional, on the cone's axis");
     sl_scene plain;
     preset("highlight", &plain);
-    double n[3] = {-0.5, 0.5, 0.7}, a[4], b[4];
-    sl_reference_vertex_color(&s, (double[3]){0, 0, 0}, n, false, a);
-    sl_reference_vertex_color(&plain, (double[3]){0, 0, 0}, n, false, b);
-    assert_true(fabs(a[0] - b[0]) < 1e-12 && fabs(a[2] - b[2]) < 1e-12);
+    vcase c = {{0, 0, 0}, {-0.5f, 0.5f, 0.7f}, false};
+    uint8_t a[3], b[3];
+    reference_u8(&s, &c, 0u, a);
+    reference_u8(&plain, &c, 0u, b);
+    assert_memory_equal(a, b, 3); /* (-l.s)^5 = 1, attenuation ignored */
+    /* Off the axis: -l.s = 1/3, outside a 30 degree cone (cos = 0.866)
+     * and inside a 75 degree one (cos = 0.259), at (1/3)^5 = 0.0041. */
+    l->spot_direction[0] = 1.0f;
+    l->spot_direction[1] = 1.0f;
+    l->spot_direction[2] = -1.0f;
+    sweep(&s, (double[3]){0.5, 0.5, 0.5}, "directional, outside the cone");
+    uint8_t outside[4];
+    mesa_color(&s, 0.0f, 0.0f, &c, NULL, outside);
+    l->spot_cutoff = 75.0f;
+    sweep(&s, (double[3]){0.5, 0.5, 0.5}, "directional, inside a wide cone");
+    /* Outside the cone only the global ambient is left: 0.2 * (0.1,
+     * 0.5, 0.8) = (5, 26, 41) of 255. */
+    assert_true(abs(outside[0] - 5) <= 1 && abs(outside[1] - 26) <= 1 &&
+                abs(outside[2] - 41) <= 1);
+}
+
+/* Two scenes the scene parser accepts, directional spotlights on GL's
+ * defaults (material ambient 0.2, diffuse 0.8, no specular): light 0 at
+ * (0,0,1,0) with a 30 degree cone along +x leaves the sphere's centre
+ * (n = l = (0,0,1)) outside the cone, so only the global ambient is left,
+ * 0.2 * 0.2 = 0.04 (10 of 255; a reference without the directional spot
+ * factor gave 0.84, 214).  Along (0.3,0,-1), cutoff 60, exponent 20:
+ * -l.s = 1/sqrt(1.09) = 0.958, 0.04 + 0.958^20 * 0.8 = 0.378 (96; 214
+ * without the factor). */
+static void directional_spot_reproductions(void **state)
+{
+    (void)state;
+    static const char *const files[] = {
+        "[light0]\nposition = 0 0 1 0\nspot_cutoff = 30\nspot_direction = 1 0 0\n",
+        "[light0]\nposition = 0 0 1 0\nspot_cutoff = 60\nspot_exponent = 20\n"
+        "spot_direction = 0.3 0 -1\n",
+    };
+    static const int want_centre[] = {10, 96};
+    for (int k = 0; k < 2; k++) {
+        sl_scene s;
+        char err[256];
+        assert_true(sl_scene_load_text("directional-spot.ini", files[k], strlen(files[k]), &s, err,
+                                       sizeof err));
+        vcase centre = {{0, 0, 1}, {0.0f, 0.0f, 1.0f}, false};
+        uint8_t got[4], want[3];
+        mesa_color(&s, 0.0f, 0.0f, &centre, NULL, got);
+        reference_u8(&s, &centre, 0u, want);
+        printf("directional spot %d: mesa %d %d %d, reference %d %d %d\n", k, got[0], got[1],
+               got[2], want[0], want[1], want[2]);
+        assert_true(mesa_probe_diff_u8(got, (double[4]){want[0] / 255.0, want[1] / 255.0,
+                                                        want[2] / 255.0, 1.0},
+                                       false) <= 1);
+        assert_true(abs(want[0] - want_centre[k]) <= 1);
+        sweep(&s, (double[3]){0.2, -0.3, 0.9}, "directional spot");
+    }
 }
 
 static void multi_light(void **state)
@@ -405,7 +348,7 @@ static void multi_light(void **state)
     l2->spot_direction[2] = 0.0f;
     l2->spot_cutoff = 45.0f;
     l2->spot_exponent = 2.0f;
-    sweep(&s, identity, (double[3]){0.1, 0.2, 0.8}, "multi");
+    sweep(&s, (double[3]){0.1, 0.2, 0.8}, "multi");
 }
 
 static void local_viewer(void **state)
@@ -414,10 +357,10 @@ static void local_viewer(void **state)
     sl_scene s;
     preset("highlight", &s);
     s.local_viewer = true;
-    sweep(&s, identity, (double[3]){0.4, -0.3, -2.0}, "local viewer");
+    sweep(&s, (double[3]){0.4, -0.3, -2.0}, "local viewer");
     sl_scene p = point_scene();
     p.local_viewer = true;
-    sweep(&p, identity, (double[3]){-0.4, 0.3, -1.0}, "local viewer point");
+    sweep(&p, (double[3]){-0.4, 0.3, -1.0}, "local viewer point");
 }
 
 static void two_sided_back_faces(void **state)
@@ -446,7 +389,7 @@ static void color_material_and_emission(void **state)
                            "cm specular", "cm emission"};
     for (int m = SL_CM_OFF; m <= SL_CM_EMISSION; m++) {
         s.color_material = (sl_color_material)m;
-        sweep(&s, identity, (double[3]){0.0, 0.0, 0.0}, names[m]);
+        sweep(&s, (double[3]){0.0, 0.0, 0.0}, names[m]);
     }
     s.lighting = false;
     CHECK(&s, "lighting off", {{0, 0, 0}, {0.0f, 0.0f, 1.0f}, false});
@@ -486,9 +429,9 @@ static void hard_shininess_0_and_128(void **state)
     sl_scene s;
     preset("highlight", &s);
     s.material.shininess = 0.0f;
-    sweep(&s, identity, (double[3]){0, 0, 0}, "shininess 0 directional");
+    sweep(&s, (double[3]){0, 0, 0}, "shininess 0 directional");
     s.material.shininess = 128.0f;
-    sweep(&s, identity, (double[3]){0, 0, 0}, "shininess 128");
+    sweep(&s, (double[3]){0, 0, 0}, "shininess 128");
     /* Near the highlight's peak, where (n.h)^128 falls fastest. */
     for (int i = 0; i < 40; i++) {
         float a = (float)(i * 0.005);
@@ -500,17 +443,20 @@ static void hard_shininess_0_and_128(void **state)
         double len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
         for (int k = 0; k < 3; k++)
             c.normal[k] = (float)(nn[k] / len);
-        assert_true(compare_case(&s, identity, &c, label) <= 1);
+        assert_true(compare_case(&s, 0.0f, 0.0f, &c, 0u, label) <= 1);
     }
 }
 
-/* Shininess 0 with attenuation or a spotlight: Mesa's program takes
- * another path than the degenerate LIT, and its specular factor is
- * (n.l)^(n.l), not 1 as the spec's (n.h)^0 = 1 says.  The reference
- * follows Mesa; this test pins both the agreement and the difference. */
-static void hard_shininess_0_attenuated(void **state)
+/* Shininess 0.  The spec: (n.h)^0 = 1 wherever n.l > 0, for every light,
+ * and the reference says so.  Mesa agrees for a light it does not
+ * attenuate (its "degenerate LIT"); for a light it attenuates (a
+ * positional light with coefficients other than (1,0,0), or any spot,
+ * directional ones included) its program puts n.l into LIT's exponent
+ * slot and the factor is (n.l)^(n.l): the departure
+ * SL_DEPARTURE_SHININESS_0.  The test pins both: Mesa matches the
+ * departure's model everywhere, and is off the spec where the model says. */
+static sl_scene shininess_0_scene(void)
 {
-    (void)state;
     sl_scene s = point_scene();
     s.material.shininess = 0.0f;
     set4(s.material.specular, 1.0f, 1.0f, 1.0f, 1.0f);
@@ -521,59 +467,107 @@ static void hard_shininess_0_attenuated(void **state)
     s.lights[0].attenuation[0] = 1.0f;
     s.lights[0].attenuation[1] = 0.0f;
     s.lights[0].attenuation[2] = 0.0f;
-    /* Unattenuated positional light: the degenerate LIT, factor 1. */
-    sweep(&s, identity, (double[3]){0, 0, 0}, "shininess 0 point");
-    s.lights[0].attenuation[0] = 1.25f;
-    sweep(&s, identity, (double[3]){0, 0, 0}, "shininess 0 attenuated");
-    sl_scene sp = spot_scene(60.0f, 0.0f);
-    sp.material = s.material;
-    sp.lights[0].attenuation[0] = 1.0f;
-    sp.lights[0].attenuation[1] = 0.0f;
-    sp.lights[0].attenuation[2] = 0.0f;
-    memcpy(sp.lights[0].ambient, s.lights[0].ambient, sizeof sp.lights[0].ambient);
-    memcpy(sp.lights[0].diffuse, s.lights[0].diffuse, sizeof sp.lights[0].diffuse);
-    memcpy(sp.lights[0].specular, s.lights[0].specular, sizeof sp.lights[0].specular);
-    memcpy(sp.model_ambient, s.model_ambient, sizeof sp.model_ambient);
-    sweep(&sp, identity, (double[3]){0, 0, 0}, "shininess 0 spot");
-    /* The jump itself, exact in float: l = (0,0,1), n.l = 0 and 1e-30. */
-    CHECK(&sp, "shininess 0 spot n.l = 0", {{0, 0, 0}, {1.0f, 0.0f, 0.0f}, false});
-    CHECK(&sp, "shininess 0 spot n.l = 1e-30", {{0, 0, 0}, {1.0f, 0.0f, 1e-30f}, false});
-    CHECK(&sp, "shininess 0 spot n.l = 0.3679", {{0, 0, 0}, {0.92987f, 0.0f, 0.36788f}, false});
-    /* Where Mesa and the spec part: at n.l = 1/e the spec's factor is 1,
-     * Mesa's (1/e)^(1/e) = 0.692; the reference takes Mesa's. */
-    double n[3] = {0.92987, 0.0, 0.36788}, c[4];
-    sl_reference_vertex_color(&sp, (double[3]){0, 0, 0}, n, false, c);
-    assert_true(fabs(c[0] - pow(0.36788, 0.36788)) < 1e-3);
-    assert_true(c[0] < 0.7);
+    return s;
 }
 
+static void hard_shininess_0_attenuated(void **state)
+{
+    (void)state;
+    const unsigned dep = SL_DEPARTURE_SHININESS_0;
+    sl_scene s = shininess_0_scene();
+    /* Unattenuated positional light: Mesa and the spec agree, factor 1. */
+    sweep(&s, (double[3]){0, 0, 0}, "shininess 0 point");
+    assert_int_equal(sl_reference_departures(&s) & dep, 0);
+    s.lights[0].attenuation[0] = 1.25f;
+    sweep_as(&s, 0.0f, 0.0f, (double[3]){0, 0, 0}, dep, "shininess 0 attenuated");
+    assert_true(sl_reference_departures(&s) & dep);
+    sl_scene sp = shininess_0_scene();
+    set4(sp.lights[0].position, 0.0f, 0.0f, 3.0f, 1.0f);
+    sp.lights[0].spot_direction[2] = -1.0f;
+    sp.lights[0].spot_cutoff = 60.0f;
+    sweep_as(&sp, 0.0f, 0.0f, (double[3]){0, 0, 0}, dep, "shininess 0 spot");
+    /* A directional spot too: Mesa attenuates it by its spot factor. */
+    sl_scene ds = shininess_0_scene();
+    set4(ds.lights[0].position, 0.0f, 0.0f, 1.0f, 0.0f);
+    ds.lights[0].spot_direction[2] = -1.0f;
+    ds.lights[0].spot_cutoff = 60.0f;
+    sweep_as(&ds, 0.0f, 0.0f, (double[3]){0, 0, 0}, dep, "shininess 0 directional spot");
+    assert_true(sl_reference_departures(&ds) & dep);
+    /* The jump itself, exact in float: l = (0,0,1), n.l = 0 and 1e-30:
+     * both sides agree there, 0 and (1e-30)^(1e-30) = 1. */
+    CHECK(&sp, "shininess 0 spot n.l = 0", {{0, 0, 0}, {1.0f, 0.0f, 0.0f}, false});
+    CHECK(&sp, "shininess 0 spot n.l = 1e-30", {{0, 0, 0}, {1.0f, 0.0f, 1e-30f}, false});
+    /* Where they part most: at n.l = 1/e the spec's factor is 1, Mesa's
+     * (1/e)^(1/e) = 0.692: 255 and 176 for the unattenuated spots. */
+    const vcase at = {{0, 0, 0}, {0.92987f, 0.0f, 0.36788f}, false};
+    const sl_scene *cases[] = {&sp, &ds, &s};
+    for (int k = 0; k < 3; k++) {
+        uint8_t got[4], spec[3], mesa[3];
+        mesa_color(cases[k], 0.0f, 0.0f, &at, NULL, got);
+        reference_u8(cases[k], &at, 0u, spec);
+        reference_u8(cases[k], &at, dep, mesa);
+        printf("shininess 0 case %d at n.l = 1/e: mesa %d, spec %d, departure %d\n", k, got[0],
+               spec[0], mesa[0]);
+        assert_true(abs(got[0] - mesa[0]) <= 1);
+        assert_true(spec[0] - got[0] > 30);
+    }
+    /* The two spots see l = (0,0,1): n.l = 0.36788 exactly there. */
+    uint8_t got[4];
+    mesa_color(&sp, 0.0f, 0.0f, &at, NULL, got);
+    assert_true(abs(got[0] - 176) <= 1);
+}
+
+/* A point exactly on a cone's edge, -l.s = cos(cutoff).  The spec's spot
+ * factor is 0 only where -l.s < cos(cutoff): the edge is inside, and the
+ * reference says so.  Mesa compares strictly against its float cosine
+ * (-l.s > cos), so the edge is dark: the departure SL_DEPARTURE_SPOT_EDGE.
+ * Exact cases: cutoff 0 on the axis (cos 0 = 1 exactly) and cutoff 90
+ * with exponent 0 on the boundary plane (-l.s = 0 exactly; (0)^0 = 1). */
 static void hard_spot_cone_edge(void **state)
 {
     (void)state;
+    const unsigned dep = SL_DEPARTURE_SPOT_EDGE;
     sl_scene s = spot_scene(90.0f, 1.0f);
     set4(s.lights[0].position, 0.0f, 0.0f, 0.0f, 1.0f);
-    /* Exactly on the 90 degree cone: -l.s = 0.  Mesa keeps cos(90) as
-     * the float 6.1e-17 and compares strictly, so the point is dark (the
-     * global ambient alone); the spec's exact reading, cos 90 = 0 and
-     * ">=", lights it: (0)^1 = 0 here, but at exponent 0 the full light.
-     * The comparison itself shows at cutoff 0 below, where cos 0 = 1 is
-     * exact and ">=" would light the axis. */
+    /* Exponent 1: on the edge (0)^1 = 0, spec and Mesa agree. */
     CHECK(&s, "cutoff 90 on edge", {{1.0, 0.0, 0.0}, {-1.0f, 0.0f, 0.0f}, false});
     CHECK(&s, "cutoff 90 just inside", {{1.0, 0.0, -1e-3}, {-1.0f, 0.0f, 0.0f}, false});
     CHECK(&s, "cutoff 90 just outside", {{1.0, 0.0, 1e-3}, {-1.0f, 0.0f, 0.0f}, false});
     s.lights[0].spot_exponent = 0.0f;
-    CHECK(&s, "cutoff 90 exp 0 on edge", {{1.0, 0.0, 0.0}, {-1.0f, 0.0f, 0.0f}, false});
     CHECK(&s, "cutoff 90 exp 0 just inside", {{1.0, 0.0, -1e-3}, {-1.0f, 0.0f, 0.0f}, false});
-    /* The difference that matters: exponent 0 on the edge is dark in
-     * Mesa (and the reference), fully lit by the spec's exact reading. */
-    double n[3] = {-1, 0, 0}, on[4], inside[4];
-    sl_reference_vertex_color(&s, (double[3]){1, 0, 0}, n, false, on);
-    sl_reference_vertex_color(&s, (double[3]){1, 0, -1e-3}, n, false, inside);
-    assert_true(inside[0] - on[0] > 0.3);
-    /* Cutoff 0: a cone of no width, dark even on its axis, where
-     * -l.s = 1 = cos 0 exactly: strict ">" (Mesa's SLT), not ">=". */
+    CHECK(&s, "cutoff 90 exp 0 just outside", {{1.0, 0.0, 1e-3}, {-1.0f, 0.0f, 0.0f}, false});
+    CHECK_AS(&s, dep, "cutoff 90 exp 0 on edge, as Mesa",
+             {{1.0, 0.0, 0.0}, {-1.0f, 0.0f, 0.0f}, false});
+    /* The departure: on the edge the spec lights the point fully, Mesa
+     * leaves it dark (the global ambient alone). */
+    const vcase edge = {{1.0, 0.0, 0.0}, {-1.0f, 0.0f, 0.0f}, false};
+    uint8_t got[4], spec[3], inside[4];
+    mesa_color(&s, 0.0f, 0.0f, &edge, NULL, got);
+    reference_u8(&s, &edge, 0u, spec);
+    mesa_color(&s, 0.0f, 0.0f, &(vcase){{1.0, 0.0, -1e-3}, {-1.0f, 0.0f, 0.0f}, false}, NULL,
+               inside);
+    printf("cutoff 90 exp 0 on the edge: mesa %d, spec %d, just inside %d\n", got[0], spec[0],
+           inside[0]);
+    assert_true(inside[0] - got[0] > 50);       /* Mesa: dark on the edge */
+    assert_true(abs(spec[0] - inside[0]) <= 1); /* the spec: lit as inside */
+    /* Cutoff 0: a cone of no width.  The spec lights its axis (-l.s = 1 =
+     * cos 0), Mesa nothing. */
     sl_scene z = spot_scene(0.0f, 0.0f);
-    CHECK(&z, "cutoff 0 on axis", {{0.0, 0.0, 0.0}, {0.0f, 0.0f, 1.0f}, false});
+    const vcase axis = {{0.0, 0.0, 0.0}, {0.0f, 0.0f, 1.0f}, false};
+    CHECK_AS(&z, dep, "cutoff 0 on axis, as Mesa", {{0.0, 0.0, 0.0}, {0.0f, 0.0f, 1.0f}, false});
+    mesa_color(&z, 0.0f, 0.0f, &axis, NULL, got);
+    reference_u8(&z, &axis, 0u, spec);
+    printf("cutoff 0 on the axis: mesa %d, spec %d\n", got[0], spec[0]);
+    assert_true(spec[0] - got[0] > 50);
+    /* A directional spot on its edge is the whole sphere: the scene names it. */
+    sl_scene d = spot_scene(0.0f, 0.0f);
+    set4(d.lights[0].position, 0.0f, 0.0f, 1.0f, 0.0f);
+    assert_true(sl_reference_departures(&d) & dep);
+    mesa_color(&d, 0.0f, 0.0f, &(vcase){{0.3, 0.2, 0.5}, {0.0f, 0.6f, 0.8f}, false}, NULL, got);
+    reference_u8(&d, &(vcase){{0.3, 0.2, 0.5}, {0.0f, 0.6f, 0.8f}, false}, 0u, spec);
+    assert_true(spec[0] - got[0] > 50);
+    d.lights[0].spot_cutoff = 1.0f;
+    assert_int_equal(sl_reference_departures(&d) & dep, 0);
 }
 
 static void hard_spot_cutoff_180_and_exponents(void **state)
@@ -584,7 +578,7 @@ static void hard_spot_cutoff_180_and_exponents(void **state)
         char name[64];
         sl_scene s = spot_scene(180.0f, exponent);
         snprintf(name, sizeof name, "cutoff 180 exp %g", (double)exponent);
-        sweep(&s, identity, (double[3]){0.5, 0.5, 0.0}, name);
+        sweep(&s, (double[3]){0.5, 0.5, 0.0}, name);
         s = spot_scene(90.0f, exponent);
         for (int i = 0; i < 16; i++) {
             double r = i * 0.4;
@@ -629,45 +623,85 @@ static void hard_light_at_vertex(void **state)
     CHECK(&s, "q = 1e-3", {{1.5, 2.0, 2.999}, {0.0f, 0.0f, 1.0f}, false});
 }
 
-static void scaled(float sx, float sy, float sz, double mv[16])
-{
-    float sc[3] = {sx, sy, sz};
-    sl_reference_modelview(20.0, 30.0, sc, mv);
-}
 
 static void hard_non_unit_normals(void **state)
 {
     (void)state;
     sl_scene s;
     preset("highlight", &s);
-    double mv[16];
     const char *modes[] = {"off", "normalize", "rescale"};
     const float scales[][3] = {{1, 1, 1}, {2, 2, 2}, {0.5f, 0.5f, 0.5f}, {1, 2, 3}, {3, 1, 0.25f}};
     for (int nm = 0; nm < 3; nm++) {
         s.normalize = (sl_normalize_mode)nm;
         for (size_t k = 0; k < sizeof scales / sizeof scales[0]; k++) {
-            scaled(scales[k][0], scales[k][1], scales[k][2], mv);
+            memcpy(s.scale, scales[k], sizeof s.scale);
             char name[80];
             snprintf(name, sizeof name, "%s scale %g,%g,%g", modes[nm], (double)scales[k][0],
                      (double)scales[k][1], (double)scales[k][2]);
-            sweep(&s, mv, (double[3]){0, 0, 0}, name);
+            /* The renderer's rotation (20, 30) and glScalef(scale). */
+            sweep_as(&s, 20.0f, 30.0f, (double[3]){0, 0, 0}, 0u, name);
             /* A normal of length 2 and one of length 0.5. */
             vcase c2 = {{0, 0, 0}, {0.6f, 0.8f, 1.6f}, false};
             vcase ch = {{0, 0, 0}, {-0.15f, 0.2f, 0.4f}, false};
-            assert_true(compare_case(&s, mv, &c2, name) <= 1);
-            assert_true(compare_case(&s, mv, &ch, name) <= 1);
+            assert_true(compare_case(&s, 20.0f, 30.0f, &c2, 0u, name) <= 1);
+            assert_true(compare_case(&s, 20.0f, 30.0f, &ch, 0u, name) <= 1);
         }
     }
     /* RESCALE is right for uniform scale only: under (1,2,3) it leaves the
      * normal non-unit, and the reference shows the error GL makes. */
-    scaled(1, 2, 3, mv);
+    double mv[16], n[3];
     s.normalize = SL_NORMALIZE_RESCALE;
-    double n[3];
+    sl_reference_modelview(20.0, 30.0, (const float[3]){1, 2, 3}, mv);
     sl_reference_eye_normal(&s, mv, (float[3]){0.0f, 0.6f, 0.8f}, n);
     assert_true(fabs(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1.0) > 0.05);
-    scaled(2, 2, 2, mv);
+    sl_reference_modelview(20.0, 30.0, (const float[3]){2, 2, 2}, mv);
     sl_reference_eye_normal(&s, mv, (float[3]){0.0f, 0.6f, 0.8f}, n);
     assert_true(fabs(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1.0) < 1e-6);
+}
+
+/* A normal longer than 1 (GL_NORMALIZE off under a shrinking scale) takes
+ * (n.h)^s far past float's range: 12^90 = 1e97.  The spec's arithmetic is
+ * exact: a specular colour channel of 0 adds 0 there.  Mesa's float LIT
+ * gives infinity, and infinity times that 0 is NaN, which clamps to 1:
+ * the departure SL_DEPARTURE_FLOAT_OVERFLOW (the spec lets float range be
+ * the implementation's; the reference keeps exact arithmetic). */
+static void hard_float_overflow(void **state)
+{
+    (void)state;
+    const unsigned dep = SL_DEPARTURE_FLOAT_OVERFLOW;
+    sl_scene s;
+    preset("highlight", &s); /* light (-1,1,1,0), specular white */
+    /* No green anywhere but in the light: ambient, diffuse and specular
+     * material have none. */
+    set4(s.material.ambient, 0.1f, 0.0f, 0.8f, 1.0f);
+    set4(s.material.diffuse, 0.1f, 0.0f, 0.8f, 1.0f);
+    set4(s.material.specular, 1.0f, 0.0f, 1.0f, 1.0f);
+    s.material.shininess = 90.0f;
+    s.scale[0] = s.scale[1] = s.scale[2] = 1.0f / 12.0f; /* normals 12 long */
+    s.normalize = SL_NORMALIZE_OFF;
+    assert_true(sl_reference_departures(&s) & dep);
+    /* n along h = normalize(l + (0,0,1)): n.h = 12. */
+    double h[3] = {-1.0, 1.0, 1.0 + sqrt(3.0)}, len = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    vcase c = {{0, 0, 0}, {(float)(h[0] / len), (float)(h[1] / len), (float)(h[2] / len)}, false};
+    uint8_t got[4], spec[3], mesa[3];
+    mesa_color(&s, 0.0f, 0.0f, &c, NULL, got);
+    double mv[16], col[4];
+    mesa_probe_modelview(&s, 0.0, 0.0, mv);
+    mesa_probe_reference(&s, mv, &c, 0u, col);
+    for (int k = 0; k < 3; k++)
+        spec[k] = sl_reference_to_u8(col[k]);
+    mesa_probe_reference(&s, mv, &c, dep, col);
+    for (int k = 0; k < 3; k++)
+        mesa[k] = sl_reference_to_u8(col[k]);
+    printf("n.h = 12, shininess 90: mesa %d %d %d, spec %d %d %d, departure %d %d %d\n", got[0],
+           got[1], got[2], spec[0], spec[1], spec[2], mesa[0], mesa[1], mesa[2]);
+    assert_true(mesa_probe_diff_u8(got, col, false) <= 1);
+    assert_int_equal(got[1], 255);           /* NaN, clamped to 1 */
+    assert_int_equal(spec[1], 0);            /* exact: no green at all */
+    /* With GL_NORMALIZE the normal is unit and nothing overflows. */
+    s.normalize = SL_NORMALIZE_ON;
+    assert_int_equal(sl_reference_departures(&s) & dep, 0);
+    CHECK(&s, "n.h = 1 normalized", {{0, 0, 0}, {c.normal[0], c.normal[1], c.normal[2]}, false});
 }
 
 static void hard_denormal_and_tiny_normals(void **state)
@@ -693,11 +727,25 @@ static void hard_denormal_and_tiny_normals(void **state)
 }
 
 /* Mesa 22.3.6 and GL_COLOR_MATERIAL: a glColor given before glBegin, after
- * glMaterial has set the tracked property again (the order render.c uses
- * every frame), does not reach the material here, while a glColor per
- * vertex does.  In shading-render the first frame is right and the second
- * is not (--frames 2 draws the material's colour).  Pinned so a change in
- * Mesa, or in the lab's way of giving the colour, is noticed. */
+ * glMaterial has set the tracked property again and colour material is
+ * enabled once more, does not reach the material, while a glColor per
+ * vertex does (Mesa skips a glColor equal to the current one, and
+ * enabling colour material does not copy the current colour).  The
+ * renderer works around it (render.c sets the tracked property to the
+ * colour itself); the replay below makes the calls the plain way, to pin
+ * Mesa's behaviour, so a change in Mesa is noticed. */
+static void replay_color_material(const sl_scene *s)
+{
+    static const GLenum cm[] = {0, GL_AMBIENT, GL_DIFFUSE, GL_AMBIENT_AND_DIFFUSE, GL_SPECULAR,
+                                GL_EMISSION};
+    glDisable(GL_COLOR_MATERIAL);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, s->material.ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, s->material.diffuse);
+    glColorMaterial(GL_FRONT_AND_BACK, cm[s->color_material]);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor4fv(s->color);
+}
+
 static void mesa_color_material_needs_color_per_vertex(void **state)
 {
     (void)state;
@@ -708,13 +756,24 @@ static void mesa_color_material_needs_color_per_vertex(void **state)
     sl_scene off = s;
     off.color_material = SL_CM_OFF;
     vcase c = {{0, 0, 0}, {0.0f, 0.0f, 1.0f}, false};
-    c_outside_begin = true;
-    int as_if_off = compare_case(&off, identity, &c, "glColor before glBegin, as cm off");
-    int as_on = compare_case(&s, identity, &c, "glColor before glBegin, as cm on");
-    c_outside_begin = false;
-    assert_true(as_if_off <= 1);
-    assert_true(as_on > 50);
-    assert_true(compare_case(&s, identity, &c, "glColor per vertex") <= 1);
+    double mv[16], on_ref[4], off_ref[4];
+    mesa_probe_modelview(&s, 0.0, 0.0, mv);
+    mesa_probe_reference(&s, mv, &c, 0u, on_ref);
+    mesa_probe_reference(&off, mv, &c, 0u, off_ref);
+    uint8_t got[4];
+    /* The renderer's state, its glColor before glBegin only: right. */
+    const probe_options before = {true, NULL};
+    mesa_color(&s, 0.0f, 0.0f, &c, &before, got);
+    assert_true(mesa_probe_diff_u8(got, on_ref, false) <= 1);
+    /* The plain calls: the material's own colours, as if off. */
+    const probe_options replay = {true, replay_color_material};
+    mesa_color(&s, 0.0f, 0.0f, &c, &replay, got);
+    assert_true(mesa_probe_diff_u8(got, off_ref, false) <= 1);
+    assert_true(mesa_probe_diff_u8(got, on_ref, false) > 50);
+    /* A glColor per vertex after the same calls: right again. */
+    const probe_options per_vertex = {false, replay_color_material};
+    mesa_color(&s, 0.0f, 0.0f, &c, &per_vertex, got);
+    assert_true(mesa_probe_diff_u8(got, on_ref, false) <= 1);
 }
 
 /* GL_FLAT's provoking vertex: the slides (slide 32: "color of last
@@ -724,7 +783,9 @@ static void flat_color_of(GLenum prim, const float normals[3][3], uint8_t rgba[4
 {
     sl_scene s;
     preset("highlight", &s);
-    glViewport(0, 0, VIEW, VIEW);
+    sl_frame f = frame_of(&s, 0.0f, 0.0f);
+    double mv[16], proj[16];
+    mesa_probe_state(renderer, &f, VIEW, VIEW, mv, proj);
     glDisable(GL_DEPTH_TEST);
     glClearColor(0.5f, 0.5f, 0.5f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -732,10 +793,6 @@ static void flat_color_of(GLenum prim, const float normals[3][3], uint8_t rgba[4
     glLoadIdentity();
     glOrtho(-1, 1, -1, 1, -1, 1);
     glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    apply_scene(&s);
-    glDisable(GL_NORMALIZE);
-    glDisable(GL_RESCALE_NORMAL);
     glShadeModel(GL_FLAT);
     const float v[3][2] = {{-3, -3}, {3, -3}, {0, 3}};
     glBegin(prim);
@@ -812,7 +869,8 @@ static const struct CMUnitTest mesa_vertex_tests[] = {
     cmocka_unit_test(directional_specular),
     cmocka_unit_test(point_light),
     cmocka_unit_test(spot_light),
-    cmocka_unit_test(directional_ignores_spot_and_attenuation),
+    cmocka_unit_test(directional_spot_and_attenuation),
+    cmocka_unit_test(directional_spot_reproductions),
     cmocka_unit_test(multi_light),
     cmocka_unit_test(local_viewer),
     cmocka_unit_test(two_sided_back_faces),
@@ -825,6 +883,7 @@ static const struct CMUnitTest mesa_vertex_tests[] = {
     cmocka_unit_test(hard_attenuation_extremes),
     cmocka_unit_test(hard_light_at_vertex),
     cmocka_unit_test(hard_non_unit_normals),
+    cmocka_unit_test(hard_float_overflow),
     cmocka_unit_test(hard_denormal_and_tiny_normals),
     cmocka_unit_test(mesa_color_material_needs_color_per_vertex),
 };

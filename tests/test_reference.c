@@ -36,8 +36,9 @@ static void plain_unit(double v[3])
     v[2] /= d;
 }
 
-/* Spec 2.14.1 for one point of the unit sphere, distant viewer, no color
- * material, front face, shininess > 0 (where Mesa and the spec agree). */
+/* Spec 2.14.1 for one point of the unit sphere, no color material, front
+ * face.  The viewer: (0,0,1), or with a local viewer the direction from
+ * the point to the eye at the eye-space origin. */
 static void plain_color(const sl_scene *s, const double p[3], double out[3])
 {
     const sl_material *m = &s->material;
@@ -58,20 +59,31 @@ static void plain_color(const sl_scene *s, const double p[3], double out[3])
             att = 1.0 / (L->attenuation[0] + L->attenuation[1] * q + L->attenuation[2] * q * q);
         }
         plain_unit(l);
-        if (L->spot_cutoff != 180.0f && L->position[3] != 0.0f) {
+        /* Every light, directional ones too: the spot factor is 0 only
+         * where PV.s < cos(cutoff). */
+        if (L->spot_cutoff != 180.0f) {
             double d[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
             plain_unit(d);
             double c = -plain_dot(l, d);
-            spot = c > cos(L->spot_cutoff * 3.14159265358979323846 / 180.0)
+            spot = c >= cos(L->spot_cutoff * 3.14159265358979323846 / 180.0)
                        ? pow(c, L->spot_exponent)
                        : 0.0;
         }
+        double v[3] = {0.0, 0.0, 1.0};
+        if (s->local_viewer) {
+            v[0] = -p[0];
+            v[1] = -p[1];
+            v[2] = -p[2];
+            plain_unit(v);
+        }
         double ndl = plain_dot(p, l);
-        double h[3] = {l[0], l[1], l[2] + 1.0};
+        double h[3] = {l[0] + v[0], l[1] + v[1], l[2] + v[2]};
         plain_unit(h);
         double ndh = plain_dot(p, h);
         double dif = ndl > 0.0 ? ndl : 0.0;
-        double spe = ndl > 0.0 && ndh > 0.0 ? pow(ndh, m->shininess) : 0.0;
+        /* (n.h)^0 = 1 where n.l > 0: shininess 0 needs no special case
+         * but pow(0, 0) = 1 where n.h <= 0. */
+        double spe = ndl > 0.0 ? pow(ndh > 0.0 ? ndh : 0.0, m->shininess) : 0.0;
         for (int k = 0; k < 3; k++)
             out[k] += att * spot *
                       (L->ambient[k] * m->ambient[k] + dif * L->diffuse[k] * m->diffuse[k] +
@@ -128,22 +140,36 @@ static plain_stats against_plain(const sl_scene *s, double rx, double ry, int w,
     return st;
 }
 
-static void check_scene_against_plain(const char *preset, double rx, double ry)
+static void check_against_plain(const sl_scene *s, const char *name, double rx, double ry)
 {
-    sl_scene s;
-    assert_true(sl_scene_preset(preset, &s));
-    /* The plain code covers shininess > 0 only (Mesa's shininess-0
-     * departure is test_mesa_vertex's). */
-    assert_true(s.material.shininess > 0.0f);
-    assert_int_equal(s.color_material, SL_CM_OFF);
-    plain_stats st = against_plain(&s, rx, ry, 256, 256);
-    printf("%-12s rot %g,%g: rmse %.3f max %.3f levels over %ld pixels\n", preset, rx, ry,
+    /* The plain code has no color material, no scale and no back faces. */
+    assert_int_equal(s->color_material, SL_CM_OFF);
+    assert_true(s->scale[0] == 1.0f && s->scale[1] == 1.0f && s->scale[2] == 1.0f);
+    assert_false(s->two_side);
+    plain_stats st = against_plain(s, rx, ry, 256, 256);
+    printf("%-28s rot %g,%g: rmse %.3f max %.3f levels over %ld pixels\n", name, rx, ry,
            st.rmse, st.max, st.covered);
     /* 8-bit rounding of an exact value: RMSE 1/sqrt(12) = 0.289, max 0.5. */
     assert_true(st.rmse <= 0.35);
     assert_true(st.max <= 1.0);
     assert_int_equal(st.coverage_mismatch, 0);
     assert_true(st.covered > 20000);
+}
+
+static void check_scene_against_plain(const char *preset, double rx, double ry)
+{
+    sl_scene s;
+    assert_true(sl_scene_preset(preset, &s));
+    check_against_plain(&s, preset, rx, ry);
+}
+
+static sl_scene scene_text(const char *text)
+{
+    sl_scene s;
+    char err[256];
+    if (!sl_scene_load_text("inline.ini", text, strlen(text), &s, err, sizeof err))
+        fail_msg("%s", err);
+    return s;
 }
 
 static void image_lecture_matches_plain(void **state)
@@ -177,6 +203,60 @@ static void image_multi_light_matches_plain(void **state)
 {
     (void)state;
     check_scene_against_plain("two-lights", 20, 30);
+}
+
+/* Directional spotlights: the spot factor applies to w = 0 lights too
+ * (spec 2.14.1).  Outside the cone the whole sphere has the global
+ * ambient alone; inside, (-l.s)^e of the light. */
+static void image_directional_spot_matches_plain(void **state)
+{
+    (void)state;
+    sl_scene s = scene_text("[light0]\nposition = 0 0 1 0\nspot_cutoff = 30\n"
+                            "spot_direction = 1 0 0\n");
+    check_against_plain(&s, "directional spot outside", 0, 0);
+    s = scene_text("[light0]\nposition = 0 0 1 0\nspot_cutoff = 60\nspot_exponent = 20\n"
+                   "spot_direction = 0.3 0 -1\n");
+    check_against_plain(&s, "directional spot exponent 20", 20, 30);
+    s = scene_text("[material]\nspecular = 1 1 1 1\nshininess = 30\n"
+                   "[light0]\nposition = -1 1 1 0\nspot_cutoff = 45\nspot_exponent = 3\n"
+                   "spot_direction = 1 -1 -0.8\n"
+                   "[light1]\nposition = 1 0 0.2 0\ndiffuse = 0.3 0.9 0.2 1\n"
+                   "spot_cutoff = 90\nspot_direction = -1 0 0\n");
+    check_against_plain(&s, "two directional spots", 35, 5);
+}
+
+/* Shininess 0: (n.h)^0 = 1 wherever n.l > 0, with attenuated lights and
+ * spotlights as with any other (spec 2.14.1; Mesa departs, reference.h). */
+static void image_shininess_0_matches_plain(void **state)
+{
+    (void)state;
+    sl_scene s = scene_text("[material]\ndiffuse = 0.4 0.3 0.2 1\nspecular = 0.5 0.5 0.5 1\n"
+                            "shininess = 0\n"
+                            "[light0]\nposition = 1 1 2 1\nattenuation = 1 0.3 0.1\n");
+    check_against_plain(&s, "shininess 0 attenuated", 0, 0);
+    s = scene_text("[material]\ndiffuse = 0.4 0.3 0.2 1\nspecular = 0.5 0.5 0.5 1\n"
+                   "shininess = 0\n"
+                   "[light0]\nposition = 0 0 3 1\nspot_cutoff = 20\nspot_exponent = 10\n"
+                   "spot_direction = 0 0 -1\n");
+    check_against_plain(&s, "shininess 0 spot", 10, 20);
+    s = scene_text("[material]\nspecular = 1 1 1 1\nshininess = 0\n"
+                   "[light0]\nposition = -1 0.5 1 0\nspot_cutoff = 60\nspot_exponent = 2\n"
+                   "spot_direction = 1 -0.5 -1\n");
+    check_against_plain(&s, "shininess 0 directional spot", 0, 0);
+}
+
+/* The local viewer with the eye at the eye-space origin, as the renderer
+ * places it (no camera yet: the sphere's centre), and point lights. */
+static void image_local_viewer_matches_plain(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("highlight", &s));
+    s.local_viewer = true;
+    check_against_plain(&s, "highlight, local viewer", 20, 30);
+    assert_true(sl_scene_preset("attenuation", &s));
+    s.local_viewer = true;
+    check_against_plain(&s, "attenuation, local viewer", 0, 0);
 }
 
 /* The plain comparison bites: a light term switched off, or a mis-placed
@@ -489,6 +569,98 @@ static void cli_error_refuses_the_fan(void **state)
     assert_false(sl_reference_supports(&(sl_scene){.object = SL_OBJECT_SPHERE, .scale = {1, 0, 3}}));
 }
 
+/* A scene where Mesa departs from the specification: --error names the
+ * departure as the driver's; a scene without one prints no such line. */
+static void cli_error_names_the_driver_departure(void **state)
+{
+    (void)state;
+    const char *exe = getenv("SL_RENDER");
+    assert_non_null(exe);
+    char ini[256], cmd[1024], text[8192];
+    snprintf(ini, sizeof ini, "%s/reference-departure.ini", SL_BINARY_DIR);
+    FILE *f = fopen(ini, "w");
+    assert_non_null(f);
+    fputs("[material]\nspecular = 1 1 1 1\nshininess = 0\n"
+          "[light0]\nposition = 1 1 2 1\nattenuation = 1 0.2 0\n",
+          f);
+    assert_int_equal(fclose(f), 0);
+    const char *scenes[] = {ini, "highlight"};
+    for (int k = 0; k < 2; k++) {
+        snprintf(cmd, sizeof cmd, "'%s' --scene '%s' --mode subdivide --depth 3 --size 64x64 "
+                 "--stats --error",
+                 exe, scenes[k]);
+        FILE *p = popen(cmd, "r");
+        assert_non_null(p);
+        size_t n = fread(text, 1, sizeof text - 1, p);
+        text[n] = '\0';
+        assert_int_equal(pclose(p), 0);
+        const char *line = strstr(text, "driver_departure=");
+        if (k == 0) {
+            assert_non_null(line);
+            assert_int_equal(strncmp(line, "driver_departure=shininess-0-attenuated\n", 40), 0);
+        } else {
+            assert_null(line);
+        }
+    }
+    remove(ini);
+}
+
+/* The departure a scene shows, as the HUD and --stats name it: a pure
+ * function of the scene. */
+static void departures_named_for_the_scene(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("highlight", &s));
+    assert_int_equal(sl_reference_departures(&s), 0);
+    assert_null(sl_reference_departure(&s));
+    assert_null(sl_reference_departure_name(&s));
+    /* Shininess 0 with an attenuated light and a specular colour. */
+    s.material.shininess = 0.0f;
+    assert_null(sl_reference_departure(&s)); /* directional, no cone: Mesa's degenerate LIT */
+    s.lights[0].spot_cutoff = 45.0f;         /* a directional spot: Mesa attenuates it */
+    assert_int_equal(sl_reference_departures(&s), SL_DEPARTURE_SHININESS_0);
+    assert_string_equal(sl_reference_departure_name(&s), "shininess-0-attenuated");
+    const char *why = sl_reference_departure(&s);
+    assert_non_null(why);
+    assert_non_null(strstr(why, "driver"));
+    assert_null(strchr(why, '\n'));
+    s.material.specular[0] = s.material.specular[1] = s.material.specular[2] = 0.0f;
+    assert_int_equal(sl_reference_departures(&s), 0); /* no specular: nothing shows */
+    s.color_material = SL_CM_SPECULAR;               /* unless the colour is the specular */
+    assert_int_equal(sl_reference_departures(&s), SL_DEPARTURE_SHININESS_0);
+    s.lighting = false;
+    assert_int_equal(sl_reference_departures(&s), 0);
+    /* Float overflow: normals 12 long (scale 1/12, not normalized), (n.h)^90. */
+    assert_true(sl_scene_preset("highlight", &s));
+    s.scale[0] = s.scale[1] = s.scale[2] = 1.0f / 12.0f;
+    s.material.shininess = 90.0f;
+    assert_int_equal(sl_reference_departures(&s), SL_DEPARTURE_FLOAT_OVERFLOW);
+    s.material.shininess = 30.0f; /* 12^30 = 2.4e32 < FLT_MAX */
+    assert_int_equal(sl_reference_departures(&s), 0);
+    s.material.shininess = 90.0f;
+    s.normalize = SL_NORMALIZE_ON;
+    assert_int_equal(sl_reference_departures(&s), 0);
+    s.normalize = SL_NORMALIZE_RESCALE; /* |s_z| / min|s| = 1: unit normals */
+    assert_int_equal(sl_reference_departures(&s), 0);
+    /* A directional spot on its cone's edge: the whole sphere. */
+    assert_true(sl_scene_preset("highlight", &s));
+    const float axis[3] = {1.0f, -1.0f, -1.0f}; /* -l.s = 1 for l = (-1,1,1) */
+    memcpy(s.lights[0].spot_direction, axis, sizeof axis);
+    s.lights[0].spot_cutoff = 0.0f;
+    assert_int_equal(sl_reference_departures(&s), SL_DEPARTURE_SPOT_EDGE);
+    assert_string_equal(sl_reference_departure_name(&s), "spot-cone-edge");
+    s.lights[0].spot_cutoff = 10.0f;
+    assert_int_equal(sl_reference_departures(&s), 0);
+    /* Every bit has a name and a sentence; other values none. */
+    for (unsigned bit = 1u; bit <= SL_DEPARTURE_ALL; bit <<= 1) {
+        assert_non_null(sl_departure_name(bit));
+        assert_non_null(sl_departure_sentence(bit));
+    }
+    assert_null(sl_departure_name(0u));
+    assert_null(sl_departure_name(SL_DEPARTURE_ALL));
+}
+
 static void cli_error_flat(void **state)
 {
     (void)state;
@@ -630,6 +802,9 @@ static const struct CMUnitTest reference_tests[] = {
     cmocka_unit_test(image_point_matches_plain),
     cmocka_unit_test(image_spot_matches_plain),
     cmocka_unit_test(image_multi_light_matches_plain),
+    cmocka_unit_test(image_directional_spot_matches_plain),
+    cmocka_unit_test(image_shininess_0_matches_plain),
+    cmocka_unit_test(image_local_viewer_matches_plain),
     cmocka_unit_test(image_plain_comparison_can_fail),
     cmocka_unit_test(image_aspect_and_coverage),
     cmocka_unit_test(to_u8_rounds_to_nearest),
@@ -640,6 +815,8 @@ static const struct CMUnitTest reference_tests[] = {
     cmocka_unit_test(error_figures_match_simple_loop),
     cmocka_unit_test(error_identical_and_mismatched),
     cmocka_unit_test(cli_error_refuses_the_fan),
+    cmocka_unit_test(cli_error_names_the_driver_departure),
+    cmocka_unit_test(departures_named_for_the_scene),
     cmocka_unit_test(cli_error_flat),
     cmocka_unit_test(cli_error_interpolate_highlight),
     cmocka_unit_test(cli_error_subdivide),

@@ -4,34 +4,38 @@
  * sphere, the error figures of a rendered image against it, and the heat
  * map the error view shows.  No GL in here: render.c draws the results.
  *
- * The equation is OpenGL 2.1 section 2.14.1 as Mesa 22.3 evaluates it
- * (the vertex program src/mesa/main/ffvertex_prog.c builds from the
- * state), re-derived here and checked against Mesa's own vertex colours
- * by tests/test_mesa_vertex.c.  Where Mesa departs from the written spec
- * the reference follows Mesa, because that is what the student sees; each
- * departure is one of the SL_REF_* notes below and has a test:
+ * The equation is OpenGL 2.1 section 2.14.1, evaluated in double as the
+ * specification writes it, and checked against Mesa's own vertex colours
+ * (tests/test_mesa_vertex.c, tests/test_mesa_diff.c):
  *
  *   - specular uses the Blinn half vector (n.h)^s, h = l + (0,0,1) for a
  *     distant viewer or l - normalize(P) for a local one, and is 0 where
  *     n.l <= 0 (the spec's f_i);
- *   - shininess 0: the specular factor is 1 where n.l > 0 ("degenerate
- *     LIT") - unless the light is attenuated or a spotlight, where Mesa's
- *     program raises n.l to the power n.l instead: (n.l)^(n.l);
- *   - the spot cone test is strict: -l.s > cos(cutoff), with cos(cutoff)
- *     rounded to float as Mesa stores it, so a point exactly on the cone's
- *     edge is dark (the spec says >=);
- *   - spot and distance attenuation apply to positional lights only;
- *   - a normal component below FLT_MIN (a denormal) is flushed to 0, as
- *     llvmpipe's vertex shader does;
+ *   - shininess 0: the specular factor (n.h)^0 is 1 wherever n.l > 0, for
+ *     every kind of light;
+ *   - the spot factor (-l.s)^e inside the cone, 0 outside, multiplies
+ *     every light, directional ones too (for w = 0, l is the light's own
+ *     direction); a point exactly on the cone's edge (-l.s = cos(cutoff),
+ *     the cosine exact at 0, 60 and 90 degrees) is inside;
+ *   - distance attenuation applies to positional lights only.
+ *
+ * Where the specification leaves the result open, the reference does
+ * what Mesa 22.3 (llvmpipe) was measured to do:
+ *   - a normal component below FLT_MIN (a denormal) is flushed to 0;
  *   - a positional light at the vertex itself (q = 0) has no direction:
  *     Mesa normalizes the zero vector to NaN, which gives no diffuse and
  *     no specular (the light's ambient stays), and when the light is
- *     attenuated or a spot the NaN attenuation makes the colour white
- *     (llvmpipe's clamp turns NaN into 1); the reference does the same;
+ *     attenuated or a spot the NaN attenuation makes the colour white;
  *   - GL_NORMALIZE as Mesa's float DP3/RSQ/MUL: a normal whose squares
  *     underflow float (shorter than ~1e-19) is scaled by infinity, one
  *     whose squares overflow (longer than ~1e19) by 0;
- *   - a NaN colour channel clamps to 1 (measured on llvmpipe).
+ *   - a NaN colour channel clamps to 1.
+ *
+ * Where Mesa departs from the specification, the reference follows the
+ * specification, and the departure is one of the SL_DEPARTURE_* below:
+ * measured, listed in docs/accuracy.md with a test that asserts it, and
+ * named as the driver's by sl_reference_departure, so the error view and
+ * shading-render --error do not blame the shading for it.
  *
  * Found while measuring, and not the reference's business: Mesa 22.3 can
  * miss a glColor given before glBegin for GL_COLOR_MATERIAL once glMaterial
@@ -72,6 +76,47 @@ void sl_reference_eye_normal(const sl_scene *s, const double m[16], const float 
  * for color material and for lighting off is scene->color. */
 void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const double n[3], bool back,
                                double out[4]);
+
+/* Mesa 22.3.6 (llvmpipe)'s departures from spec 2.14.1, one bit each:
+ *   SL_DEPARTURE_SHININESS_0 "shininess-0-attenuated": with shininess 0,
+ *     a light Mesa attenuates (any spotlight, directional ones included,
+ *     or a positional light with attenuation other than (1,0,0)) gets the
+ *     specular factor (n.l)^(n.l) where n.l > 0, not 1 (ffvertex_prog.c
+ *     feeds n.l into LIT's exponent);
+ *   SL_DEPARTURE_SPOT_EDGE "spot-cone-edge": Mesa's cone test is strict
+ *     against cos(cutoff) rounded to float, -l.s > cos, so a point exactly
+ *     on the edge is dark (cutoff 0 lights nothing, not the axis; a 90
+ *     degree cone with exponent 0 leaves its boundary plane dark). */
+#define SL_DEPARTURE_SHININESS_0 (1u << 0)
+#define SL_DEPARTURE_SPOT_EDGE (1u << 1)
+#define SL_DEPARTURE_FLOAT_OVERFLOW (1u << 2)
+#define SL_DEPARTURE_ALL \
+    (SL_DEPARTURE_SHININESS_0 | SL_DEPARTURE_SPOT_EDGE | SL_DEPARTURE_FLOAT_OVERFLOW)
+
+/* The same colour with the listed departures evaluated the driver's way
+ * (departures: a mask of SL_DEPARTURE_*; 0 is sl_reference_vertex_color).
+ * For tests that hold Mesa to the reference everywhere else, and to show
+ * what the driver does; the reference image never uses it. */
+void sl_reference_vertex_color_driver(const sl_scene *s, const double pos[3], const double n[3],
+                                      bool back, unsigned departures, double out[4]);
+
+/* A departure's short name ("shininess-0-attenuated") and its one-line
+ * explanation for the HUD; NULL for anything but one SL_DEPARTURE_* bit. */
+const char *sl_departure_name(unsigned departure);
+const char *sl_departure_sentence(unsigned departure);
+
+/* Pure function of the scene (no GL): the departures that can change
+ * its picture under GL (a mask of SL_DEPARTURE_*, 0 for none).  Named:
+ * shininess 0 with an attenuated or spot light that has a specular
+ * colour; a directional spotlight whose direction lies on its cone's
+ * edge (within 1e-6 of cos(cutoff), where float can fall either way), so
+ * the whole sphere is lit by the spec and dark in Mesa.  A positional
+ * spotlight's edge is a curve no pixel centre meets in practice: not
+ * named.  sl_reference_departure gives the sentence of the first (lowest
+ * bit), sl_reference_departure_name its name, or NULL when there is none. */
+unsigned sl_reference_departures(const sl_scene *s);
+const char *sl_reference_departure(const sl_scene *s);
+const char *sl_reference_departure_name(const sl_scene *s);
 
 /* A colour in [0,1] to 8 bits as GL's unorm conversion rounds it:
  * floor(c * 255 + 0.5). */

@@ -225,6 +225,17 @@ int main(int argc, char **argv)
         printf("interior_px=%ld\n", ef.interior_px);
         printf("silhouette_px=%ld\n", ef.silhouette_px);
         printf("covered_px=%ld\n", ef.covered_px);
+        /* Where Mesa departs from the specification the reference follows
+         * (reference.h), the figures hold the driver's error as well as
+         * the shading's: name it. */
+        unsigned departures = sl_reference_departures(frame.scene);
+        char names[128] = "";
+        for (unsigned bit = 1u; bit <= SL_DEPARTURE_ALL; bit <<= 1)
+            if (departures & bit)
+                snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s",
+                         names[0] ? "," : "", sl_departure_name(bit));
+        if (names[0])
+            printf("driver_departure=%s\n", names);
     }
 
 done:

@@ -181,43 +181,91 @@ static void material_of(const sl_scene *s, mat_d *m)
     }
 }
 
+/* cos(cutoff) as the specification means it: exact where the cosine is
+ * rational (0, 60 and 90 degrees), so that a point exactly on such a cone's
+ * edge is inside it (spec 2.14.1: the spot factor is 0 only where
+ * PV.s < cos(cutoff)).  cos(M_PI / 2) in double is 6.1e-17, not 0. */
+static double cos_cutoff_exact(float cutoff)
+{
+    if (cutoff == 0.0f)
+        return 1.0;
+    if (cutoff == 60.0f)
+        return 0.5;
+    if (cutoff == 90.0f)
+        return 0.0;
+    return cos(cutoff * M_PI / 180.0);
+}
+
+/* cos(cutoff) as Mesa 22.3 stores it (main/light.c): cosf of the angle in
+ * radians rounded to float, negative values raised to 0, so cosf(90
+ * degrees) = -4.4e-8 becomes 0. */
+static double cos_cutoff_mesa(float cutoff)
+{
+    float c = cosf((float)(cutoff * M_PI / 180.0));
+    return c < 0.0f ? 0.0 : (double)c;
+}
+
+/* True when Mesa's vertex program multiplies this light by an attenuation
+ * term (ffvertex_prog.c's calculate_light_attenuation returns one): every
+ * spotlight, directional ones included, and a positional light whose
+ * coefficients are not GL's (1, 0, 0). */
+static bool mesa_has_attenuation(const sl_light *L)
+{
+    return L->spot_cutoff != 180.0f ||
+           (L->position[3] != 0.0f &&
+            (L->attenuation[0] != 1.0f || L->attenuation[1] != 0.0f || L->attenuation[2] != 0.0f));
+}
+
+/* The spot factor of spec 2.14.1 for a light whose unit direction from
+ * the vertex is l: 1 for cutoff 180, else (-l.s)^e inside the cone and 0
+ * outside, for every light, directional ones too (w = 0 gives l the
+ * light's own direction, the same at every vertex).  With the spot-edge
+ * departure, Mesa's test: -l.s > cos(cutoff) strictly, against its float
+ * cosine. */
+static double spot_factor(const sl_light *L, const double l[3], unsigned departures)
+{
+    if (L->spot_cutoff == 180.0f)
+        return 1.0;
+    double sd[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
+    sl_dvec3_normalize(sd);
+    double cosine = -dot3(l, sd);
+    /* A NaN direction (a positional light at the vertex itself) stays NaN
+     * through Mesa's product, and through this one. */
+    if (isnan(cosine))
+        return NAN;
+    bool inside = (departures & SL_DEPARTURE_SPOT_EDGE)
+                      ? cosine > cos_cutoff_mesa(L->spot_cutoff)
+                      : cosine >= cos_cutoff_exact(L->spot_cutoff);
+    /* Inside a cone of at most 90 degrees -l.s >= 0; pow(0, 0) = 1 is the
+     * limit of x^0 from inside the cone at its 90 degree edge. */
+    return inside ? pow(fmax(cosine, 0.0), L->spot_exponent) : 0.0;
+}
+
 /* One light's contribution (rgb), added into c. */
 static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, const double P[3],
-                      const double n[3], double c[3])
+                      const double n[3], unsigned departures, double c[3])
 {
     double l[3], att = 1.0;
-    bool attenuated = false; /* Mesa's program multiplies by an attenuation */
     if (L->position[3] != 0.0f) {
         double w = L->position[3];
         for (int k = 0; k < 3; k++)
             l[k] = L->position[k] / w - P[k];
         double d = sqrt(dot3(l, l));
+        bool attenuated =
+            L->attenuation[0] != 1.0f || L->attenuation[1] != 0.0f || L->attenuation[2] != 0.0f;
         if (d == 0.0) {
-            /* q = 0: Mesa's normalize of the zero vector gives NaN, which
-             * LIT's max and compare turn into no diffuse and no specular,
-             * and an attenuation 1/(k0 + k1 0*inf + ...) of NaN. */
+            /* q = 0: the spec gives the light no direction.  Mesa's
+             * normalize of the zero vector gives NaN, which LIT's max and
+             * compare turn into no diffuse and no specular, and an
+             * attenuation 1/(k0 + k1 0*inf + ...) of NaN; the reference
+             * does the same (measured: test_mesa_vertex.hard_light_at_vertex). */
             l[0] = l[1] = l[2] = NAN;
+            if (attenuated)
+                att = NAN;
         } else {
             sl_dvec3_normalize(l);
-        }
-        if (L->attenuation[0] != 1.0f || L->attenuation[1] != 0.0f || L->attenuation[2] != 0.0f) {
-            att = d == 0.0 ? NAN
-                           : 1.0 / (L->attenuation[0] + L->attenuation[1] * d +
-                                    L->attenuation[2] * d * d);
-            attenuated = true;
-        }
-        if (L->spot_cutoff != 180.0f) {
-            double sd[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
-            sl_dvec3_normalize(sd);
-            double cosine = -dot3(l, sd);
-            /* Mesa keeps cos(cutoff) as a float and compares strictly. */
-            float cut = (float)cos(L->spot_cutoff * M_PI / 180.0);
-            if (cut < 0.0f)
-                cut = 0.0f;
-            /* Mesa: SLT(cos, spot) * POW(spot, e); a NaN spot (q = 0)
-             * stays NaN through the product. */
-            att *= isnan(cosine) ? NAN : cosine > (double)cut ? pow(cosine, L->spot_exponent) : 0.0;
-            attenuated = true;
+            /* Spec 2.14.1: positional lights only; (1, 0, 0) gives 1. */
+            att = 1.0 / (L->attenuation[0] + L->attenuation[1] * d + L->attenuation[2] * d * d);
         }
     } else {
         for (int k = 0; k < 3; k++)
@@ -225,6 +273,7 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
         if (!sl_dvec3_normalize(l))
             l[0] = l[1] = l[2] = 0.0;
     }
+    att *= spot_factor(L, l, departures);
     double ndl = dot3(n, l);
     double h[3];
     if (local_viewer) {
@@ -240,24 +289,44 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
     sl_dvec3_normalize(h);
     double ndh = dot3(n, h);
     double spec = 0.0;
+    /* The spec's f_i: no specular where n.l <= 0. */
     if (ndl > 0.0) {
         if (m->shininess != 0.0)
             spec = pow(fmax(ndh, 0.0), fmin(m->shininess, 128.0));
-        else if (attenuated)
-            /* Mesa's shininess-0 program leaves n.l in LIT's exponent
-             * slot when it multiplies by an attenuation. */
+        else if ((departures & SL_DEPARTURE_SHININESS_0) && mesa_has_attenuation(L))
+            /* Mesa's shininess-0 program replicates n.l into every
+             * component of LIT's operand, exponent slot included, when
+             * it multiplies by an attenuation: (n.l)^(n.l). */
             spec = pow(ndl, ndl);
         else
-            spec = 1.0; /* Mesa's degenerate LIT */
+            spec = 1.0; /* (n.h)^0 = 1 wherever n.l > 0 */
+        /* A normal longer than 1 (no GL_NORMALIZE under a scale) can take
+         * (n.h)^s past float's range: Mesa's LIT gives infinity, and
+         * infinity times a zero factor (a specular colour channel of 0,
+         * a spot factor of 0) NaN, which clamps to 1. */
+        if ((departures & SL_DEPARTURE_FLOAT_OVERFLOW) && spec > FLT_MAX)
+            spec = INFINITY;
     }
     double diff = fmax(ndl, 0.0);
+    if (isinf(spec)) {
+        /* Mesa's order: LIT's result times the attenuation, then times
+         * the light-material product, so inf * 0 is NaN in either place;
+         * an attenuation below float's normal range (a spot factor
+         * (-l.s)^128 far out on the cone) is 0 in llvmpipe, which flushes
+         * denormals, and gives NaN too. */
+        double att_f = fabs(att) < FLT_MIN ? 0.0 : att;
+        for (int k = 0; k < 3; k++)
+            c[k] += att * (L->ambient[k] * m->ambient[k] + diff * L->diffuse[k] * m->diffuse[k]) +
+                    (att_f * spec) * (L->specular[k] * m->specular[k]);
+        return;
+    }
     for (int k = 0; k < 3; k++)
         c[k] += att * (L->ambient[k] * m->ambient[k] + diff * L->diffuse[k] * m->diffuse[k] +
                        spec * L->specular[k] * m->specular[k]);
 }
 
-void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const double n_in[3],
-                               bool back, double out[4])
+void sl_reference_vertex_color_driver(const sl_scene *s, const double pos[3], const double n_in[3],
+                                      bool back, unsigned departures, double out[4])
 {
     if (!s->lighting) {
         for (int k = 0; k < 4; k++)
@@ -275,10 +344,120 @@ void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const dou
         c[k] = m.emission[k] + s->model_ambient[k] * m.ambient[k];
     for (int i = 0; i < SL_MAX_LIGHTS; i++)
         if (s->lights[i].enabled)
-            add_light(&s->lights[i], &m, s->local_viewer, pos, n, c);
+            add_light(&s->lights[i], &m, s->local_viewer, pos, n, departures, c);
     for (int k = 0; k < 3; k++)
         out[k] = clamp01(c[k]);
     out[3] = clamp01(m.diffuse[3]);
+}
+
+void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const double n[3], bool back,
+                               double out[4])
+{
+    sl_reference_vertex_color_driver(s, pos, n, back, 0u, out);
+}
+
+/* --- the driver's departures ------------------------------------------- */
+
+static const struct {
+    unsigned bit;
+    const char *name, *sentence;
+} departures[] = {
+    {SL_DEPARTURE_SHININESS_0, "shininess-0-attenuated",
+     "Mesa gives shininess 0 with an attenuated or spot light (n.l)^(n.l), the spec 1: "
+     "the driver's error, not the shading's"},
+    {SL_DEPARTURE_FLOAT_OVERFLOW, "float-overflow",
+     "Mesa's float (n.h)^s overflows for a normal longer than 1, and inf * 0 shows white: "
+     "the driver's float range, not the shading's"},
+    {SL_DEPARTURE_SPOT_EDGE, "spot-cone-edge",
+     "Mesa leaves points exactly on a spot cone's edge dark, the spec lights them: "
+     "the driver's error, not the shading's"},
+};
+
+const char *sl_departure_name(unsigned departure)
+{
+    for (size_t i = 0; i < sizeof departures / sizeof departures[0]; i++)
+        if (departures[i].bit == departure)
+            return departures[i].name;
+    return NULL;
+}
+
+const char *sl_departure_sentence(unsigned departure)
+{
+    for (size_t i = 0; i < sizeof departures / sizeof departures[0]; i++)
+        if (departures[i].bit == departure)
+            return departures[i].sentence;
+    return NULL;
+}
+
+/* True when some colour channel of light * material specular is not 0:
+ * the only way the specular factor reaches the picture. */
+static bool has_specular(const sl_scene *s, const sl_light *L)
+{
+    for (int k = 0; k < 3; k++) {
+        double ms = s->color_material == SL_CM_SPECULAR ? s->color[k] : s->material.specular[k];
+        if (L->specular[k] * ms != 0.0)
+            return true;
+    }
+    return false;
+}
+
+/* The longest eye-space normal the sphere hands GL under the scene's
+ * scale: the unit normal n becomes S^-1 n (rotations keep lengths), at
+ * most 1 / min|s_i| long; GL_RESCALE_NORMAL multiplies that by |s_z| (the
+ * third row of the inverse modelview is R's third row over s_z);
+ * GL_NORMALIZE makes it 1. */
+static double longest_normal(const sl_scene *s)
+{
+    if (s->normalize == SL_NORMALIZE_ON)
+        return 1.0;
+    double lo = fmin(fabs(s->scale[0]), fmin(fabs(s->scale[1]), fabs(s->scale[2])));
+    double len = 1.0 / lo;
+    if (s->normalize == SL_NORMALIZE_RESCALE)
+        len *= fabs(s->scale[2]);
+    return len;
+}
+
+unsigned sl_reference_departures(const sl_scene *s)
+{
+    if (!s->lighting || s->object != SL_OBJECT_SPHERE)
+        return 0u;
+    unsigned hit = 0u;
+    /* n.h reaches |n| near the highlight. */
+    if (s->material.shininess > 0.0f &&
+        s->material.shininess * log(longest_normal(s)) > log(FLT_MAX))
+        hit |= SL_DEPARTURE_FLOAT_OVERFLOW;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const sl_light *L = &s->lights[i];
+        if (!L->enabled)
+            continue;
+        if (s->material.shininess == 0.0f && mesa_has_attenuation(L) && has_specular(s, L))
+            hit |= SL_DEPARTURE_SHININESS_0;
+        /* A directional spot has one -l.s for the whole sphere: on the
+         * cone's edge, the picture is lit by the spec and dark in Mesa.
+         * Within 1e-6 of it float may fall on either side.  A positional
+         * spot's edge is a curve that no pixel centre meets in practice,
+         * so it is not named. */
+        if (L->spot_cutoff != 180.0f && L->position[3] == 0.0f) {
+            double l[3] = {L->position[0], L->position[1], L->position[2]};
+            double sd[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
+            if (sl_dvec3_normalize(l) && sl_dvec3_normalize(sd) &&
+                fabs(-dot3(l, sd) - cos_cutoff_exact(L->spot_cutoff)) <= 1e-6)
+                hit |= SL_DEPARTURE_SPOT_EDGE;
+        }
+    }
+    return hit;
+}
+
+const char *sl_reference_departure(const sl_scene *s)
+{
+    unsigned hit = sl_reference_departures(s);
+    return hit ? sl_departure_sentence(hit & -hit) : NULL;
+}
+
+const char *sl_reference_departure_name(const sl_scene *s)
+{
+    unsigned hit = sl_reference_departures(s);
+    return hit ? sl_departure_name(hit & -hit) : NULL;
 }
 
 bool sl_reference_supports(const sl_scene *s)
