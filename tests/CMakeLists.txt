@@ -118,6 +118,9 @@ sl_add_cmocka_test(reference test_reference.c LIBS shading_core
 sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_code.c)
 # Mesa's own vertex colours against the reference.
 sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)
+# Random scenes through the renderer, Mesa against the reference
+# (docs/accuracy.md: SL_DIFF_SCENES=10000 for the long run).
+sl_add_cmocka_test(mesa_diff test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
 sl_add_cmocka_test(glcalls_draw test_glcalls_draw.c LIBS shading_headless)
 # Every preset and scene file against GL's equation at the vertex (0,0,1).
 sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)
