@@ -107,6 +107,12 @@ target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PkgConfig::INIH PNG::P
 # --- gl ---
 add_library(shading_gl STATIC
   src/gl/render.c
+  src/gl/gl_mesh.c
+  src/gl/mesh_draw.c
+  src/gl/gizmo.c
+  src/gl/readback.c
+  src/gl/pixel_views.c
+  src/gl/lab_frame.c
   src/gl/compare.c
   src/gl/text.c
   src/gl/glcalls_draw.c

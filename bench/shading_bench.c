@@ -32,6 +32,8 @@
 #include "shading/headless.h"
 #include "shading/mesh.h"
 #include "shading/mesh_cache.h"
+#include "shading/mesh_draw.h"
+#include "shading/readback.h"
 #include "shading/render.h"
 #include "shading/scene.h"
 #include "shading/reference.h"
@@ -86,6 +88,7 @@ typedef struct drawable {
     sl_renderer *r;
     sl_frame f;
     const sl_mesh *mesh; /* NULL: the renderer's own icosphere at f.depth */
+    sl_gl_mesh *gl;      /* the GL copy of mesh, owned by whoever made mesh */
     int size;
     sl_headless *ctx;
 } drawable;
@@ -119,7 +122,7 @@ static bool push(rows *rs, const row *r)
 
 static bool draw_once(drawable *d, char *err, size_t errlen)
 {
-    bool ok = d->mesh ? sl_render_mesh(d->r, &d->f, d->mesh, 0, 0, d->size, d->size, err, errlen)
+    bool ok = d->mesh ? sl_render_mesh(&d->f, d->mesh, d->gl, 0, 0, d->size, d->size, err, errlen)
                       : sl_render(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);
     glFinish();
     return ok;
@@ -361,6 +364,7 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                 row rw[2];
                 drawable dr[2];
                 sl_mesh smooth = {0}, flat = {0};
+                sl_gl_mesh uv_gl = {0};
                 for (int mi = 0; mi < 2 && ok; mi++) {
                     const geometry *g = &geo[mi][d];
                     row *w = &rw[mi];
@@ -380,7 +384,7 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                     w->normal_deg = g->err.normal_deg;
                     w->frame_ms = NAN;
 
-                    drawable one = {r, {0}, NULL, size, ctx};
+                    drawable one = {r, {0}, NULL, NULL, size, ctx};
                     one.f.scene = &scene;
                     one.f.faceted = w->faceted;
                     one.f.depth = d;
@@ -389,6 +393,7 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                         int sl, st;
                         ok = build_uv(d, w->faceted, &smooth, &flat, &sl, &st, err, errlen);
                         one.mesh = w->faceted ? &flat : &smooth;
+                        one.gl = &uv_gl;
                     }
                     ok = ok && measure_images(&one, &refs, p->rotations, w, err, errlen);
                     rotation(0, &one.f.rot_x, &one.f.rot_y);
@@ -400,7 +405,7 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                     rw[0].frame_ms = ms[0];
                     rw[1].frame_ms = ms[1];
                 }
-                sl_render_forget_mesh(r);
+                sl_gl_mesh_release(&uv_gl);
                 sl_mesh_free(&smooth);
                 sl_mesh_free(&flat);
                 for (int mi = 0; mi < 2 && ok; mi++) {
@@ -486,7 +491,7 @@ static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out
             int n = 0;
             for (int cull = 0; cull < culls; cull++) {
                 for (int pa = 0; pa < SL_DRAW_COUNT; pa++, n++) {
-                    drawable dr = {r, {0}, NULL, size, ctx};
+                    drawable dr = {r, {0}, NULL, NULL, size, ctx};
                     dr.f.scene = &scene;
                     dr.f.faceted = fa == 1;
                     dr.f.depth = d;
@@ -595,10 +600,12 @@ static bool time_rebuild(const plan *p, drawable *cached, saving *s, char *err, 
             sl_mesh m;
             if (!sl_mesh_icosphere(cached->f.depth, &m, err, errlen))
                 return false;
+            sl_gl_mesh gl = {0};
             drawable fresh = *cached;
             fresh.mesh = &m;
+            fresh.gl = &gl;
             bool ok = draw_once(&fresh, err, errlen);
-            sl_render_forget_mesh(cached->r);
+            sl_gl_mesh_release(&gl);
             sl_mesh_free(&m);
             if (!ok)
                 return false;
@@ -637,7 +644,7 @@ static bool run_left_out(const plan *p, sl_headless *ctx, sl_renderer *r, saving
     *n = 0;
     for (int di = 0; di < nd; di++) {
         int d = depths[di];
-        drawable base = {r, {0}, NULL, p->path_size, ctx};
+        drawable base = {r, {0}, NULL, NULL, p->path_size, ctx};
         base.f.scene = &plain;
         base.f.depth = d;
         base.f.path = SL_DRAW_DEFAULT;
@@ -1006,7 +1013,7 @@ static bool run_malloc_probe(const plan *p, malloc_probe *mp, build_vs_memset *b
         }
         drawable ds[3];
         for (int k = 0; k < 3; k++) {
-            drawable d = {r, {0}, NULL, p->path_size, ctx};
+            drawable d = {r, {0}, NULL, NULL, p->path_size, ctx};
             d.f.scene = &scene;
             d.f.depth = mp->depth;
             d.f.path = k == 0 ? SL_DRAW_IMMEDIATE : SL_DRAW_DEFAULT;

@@ -30,6 +30,8 @@
 #include "sl_test.h"
 #include "shading/headless.h"
 #include "shading/reference.h"
+#include "shading/lab_frame.h"
+#include "shading/pixel_views.h"
 #include "shading/render.h"
 #include "shading/scene.h"
 
@@ -846,13 +848,13 @@ static void views_without_a_sphere_draw_the_scene(void **state)
     char err[256];
     uint8_t geo[4], ref[4], er[4];
     sl_frame f = {.scene = &s, .path = SL_DRAW_IMMEDIATE};
-    assert_true(sl_render(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
+    assert_true(sl_render_view(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
     glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, geo);
     f.view = SL_VIEW_REFERENCE;
-    assert_true(sl_render(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
+    assert_true(sl_render_view(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
     glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, ref);
     f.view = SL_VIEW_ERROR;
-    assert_true(sl_render(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
+    assert_true(sl_render_view(r, &f, 0, 0, VIEW, VIEW, err, sizeof err));
     glReadPixels(VIEW / 2, VIEW / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, er);
     assert_memory_equal(geo, ref, 3);
     assert_memory_equal(geo, er, 3);

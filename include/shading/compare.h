@@ -1,13 +1,14 @@
 /*
- * compare.h - the compare view (slide 49 as a live demo) and the frame of
- * a whole lab state, shared by both front ends.
+ * compare.h - the compare view's layout and labels (slide 49 as a live
+ * demo), shared by both front ends.
  *
  * The compare view tiles the drawable with one viewport per mode, all at
  * the lab's rotation, depth and polygon mode, each labelled.  The modes
  * come from sl_compare_modes, which walks the sl_mode enum, so a mode
  * added to lab.h appears here without more work.  shading-lab draws it
  * in the window and shading-render --compare into a PNG through the same
- * sl_render_lab, so a capture of the window equals the headless sheet.
+ * sl_render_lab (lab_frame.h), so a capture of the window equals the
+ * headless sheet.
  */
 #ifndef SHADING_COMPARE_H
 #define SHADING_COMPARE_H
@@ -16,7 +17,6 @@
 #include <stddef.h>
 
 #include "shading/lab.h"
-#include "shading/render.h"
 
 /* A rectangle in window pixels, origin bottom-left as glViewport's. */
 typedef struct sl_rect {
@@ -38,11 +38,8 @@ sl_rect sl_compare_cell(int w, int h, int n, int i);
 /* The label of a mode's cell, e.g. "subdivide d3". */
 void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len);
 
-/* Draws the lab's picture into the whole w x h drawable: the compare view
- * when lab->compare is set, else the one frame of lab->mode.  No HUD: what
- * this draws is the image (screenshots, captures, shading-render).  False
- * with a reason when a mesh cannot be built. */
-bool sl_render_lab(sl_renderer *r, const sl_lab *lab, int w, int h, char *err,
-                   size_t errlen);
+/* Draws every cell's label and the one-pixel lines between cells over a
+ * w x h drawable whose cells (modes[0..n-1]) are drawn already. */
+void sl_compare_draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, int h);
 
 #endif

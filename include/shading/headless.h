@@ -23,7 +23,7 @@ sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
  * flipped to top-first as a PNG wants. */
 bool sl_headless_read(sl_headless *h, sl_image *out, char *err, size_t errlen);
 void sl_headless_destroy(sl_headless *h);
-/* "osmesa" or "egl".  (GL's renderer and version strings are render.h's
+/* "osmesa" or "egl".  (GL's renderer and version strings are readback.h's
  * sl_gl_renderer and sl_gl_version, whatever the backend.) */
 const char *sl_headless_backend(void);
 

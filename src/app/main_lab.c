@@ -4,7 +4,7 @@
  * Init (flags, window) / Update (GLUT callbacks -> sl_lab_key -> actions)
  * / Draw (sl_render_lab, then the HUD) / De-init.  The callbacks only turn
  * GLUT's arguments into a key for lab.c and carry out its answer; the
- * picture is compare.c's and render.c's, the same code shading-render
+ * picture is lab_frame.c's (render.c's frames), the same code shading-render
  * runs, so a window capture equals the headless image of the same state.
  *
  * Links freeglut + libGL and never OSMesa (DESIGN.md: one GL per process).
@@ -24,8 +24,11 @@
 #include "shading/compare.h"
 #include "shading/glcalls.h"
 #include "shading/image.h"
+#include "shading/lab_frame.h"
 #include "shading/mesh.h"
+#include "shading/pixel_views.h"
 #include "shading/png.h"
+#include "shading/readback.h"
 #include "shading/reference.h"
 #include "shading/render.h"
 #include "shading/text.h"

@@ -1,4 +1,4 @@
-/* compare.c - the compare view and the frame of a lab state (see compare.h). */
+/* compare.c - the compare view's grid and labels (see compare.h). */
 #include "shading/compare.h"
 
 #include <GL/gl.h>
@@ -71,8 +71,7 @@ void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
         snprintf(buf, len, "%s", sl_mode_name(mode));
 }
 
-/* The labels and the lines between cells, after every cell is drawn. */
-static void draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, int h)
+void sl_compare_draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, int h)
 {
     static const float panel[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     static const float white[3] = {1.0f, 1.0f, 1.0f};
@@ -100,30 +99,4 @@ static void draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, i
             sl_text_panel(c.x, c.y + c.h - 1, c.w, 1, line);
     }
     glDisable(GL_SCISSOR_TEST);
-}
-
-bool sl_render_lab(sl_renderer *r, const sl_lab *lab, int w, int h, char *err,
-                   size_t errlen)
-{
-    if (!lab->ov.compare) {
-        sl_frame f = sl_frame_for(lab, lab->s.mode);
-        return sl_render(r, &f, 0, 0, w, h, err, errlen);
-    }
-    /* A grid may have an empty cell, which no sl_render clears. */
-    glDisable(GL_SCISSOR_TEST);
-    glViewport(0, 0, w, h);
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    sl_mode modes[SL_MODE_COUNT];
-    int n = sl_compare_modes(modes, SL_MODE_COUNT);
-    for (int i = 0; i < n; i++) {
-        sl_rect c = sl_compare_cell(w, h, n, i);
-        if (c.w < 1 || c.h < 1)
-            continue;
-        sl_frame f = sl_frame_for(lab, modes[i]);
-        if (!sl_render(r, &f, c.x, c.y, c.w, c.h, err, errlen))
-            return false;
-    }
-    draw_labels(lab, modes, n, w, h);
-    return true;
 }

@@ -1,52 +1,27 @@
-/* render.c - the only module that issues GL calls for the scene (see render.h). */
-#define GL_GLEXT_PROTOTYPES 1
+/*
+ * render.c - the scene frame (see render.h): the state a frame sets (the
+ * viewport, the contract's projection, lights, material, shading, polygon
+ * mode, the model transform), the slides' sphere and fan, and the draw
+ * paths of the cached mesh (immediate recursion, display list, client
+ * arrays, buffer objects; their GL objects are gl_mesh.h's).
+ */
 #include "shading/render.h"
 
 #include <GL/gl.h>
-#include <GL/glext.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/gl_mesh.h"
 #include "shading/mesh.h"
-#include "shading/reference.h"
-#include "shading/vec.h"
-
-/* GL objects per cached mesh: they describe geometry that is a pure
- * function of (kind, depth), so they stay valid when the CPU copy is
- * evicted from the mesh cache. */
-typedef struct gl_mesh {
-    GLuint list;
-    GLuint vbo[3]; /* positions, normals (0 when shared), indices */
-    GLsizei index_count;
-} gl_mesh;
-
-/* The GL copy of the last mesh sl_render_mesh compiled, and what it was
- * made from. */
-typedef struct ext_mesh {
-    gl_mesh gl;
-    const sl_mesh *mesh;
-    const float *positions;
-    const uint32_t *indices;
-    uint32_t vertex_count, triangle_count;
-} ext_mesh;
 
 struct sl_renderer {
     sl_mesh_cache meshes;
-    gl_mesh gl[SL_MESH_KIND_COUNT][SL_MESH_MAX_DEPTH + 1];
-    ext_mesh ext;
+    /* GL copies of the cached meshes: pure functions of (kind, depth), so
+     * they stay valid when the CPU copy is evicted from the mesh cache. */
+    sl_gl_mesh gl[SL_MESH_KIND_COUNT][SL_MESH_MAX_DEPTH + 1];
 };
-
-static void delete_gl_mesh(gl_mesh *g)
-{
-    if (g->list)
-        glDeleteLists(g->list, 1);
-    for (int i = 0; i < 3; i++)
-        if (g->vbo[i])
-            glDeleteBuffers(1, &g->vbo[i]);
-    memset(g, 0, sizeof *g);
-}
 
 sl_renderer *sl_renderer_create(void)
 {
@@ -60,12 +35,10 @@ void sl_renderer_destroy(sl_renderer *r, bool gl_alive)
 {
     if (!r)
         return;
-    if (gl_alive) {
+    if (gl_alive)
         for (int k = 0; k < SL_MESH_KIND_COUNT; k++)
             for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++)
-                delete_gl_mesh(&r->gl[k][d]);
-        delete_gl_mesh(&r->ext.gl);
-    }
+                sl_gl_mesh_release(&r->gl[k][d]);
     sl_mesh_cache_free(&r->meshes);
     free(r);
 }
@@ -196,93 +169,6 @@ static void draw_recursive(int depth, bool faceted)
     glEnd();
 }
 
-static void emit_mesh(const sl_mesh *m)
-{
-    glBegin(GL_TRIANGLES);
-    for (size_t i = 0; i < (size_t)m->triangle_count * 3; i++) {
-        size_t v = 3 * (size_t)m->indices[i];
-        glNormal3fv(&m->normals[v]);
-        glVertex3fv(&m->positions[v]);
-    }
-    glEnd();
-}
-
-static void draw_arrays(const sl_mesh *m)
-{
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, m->positions);
-    glNormalPointer(GL_FLOAT, 0, m->normals);
-    glDrawElements(GL_TRIANGLES, (GLsizei)(m->triangle_count * 3), GL_UNSIGNED_INT, m->indices);
-    glDisableClientState(GL_NORMAL_ARRAY);
-    glDisableClientState(GL_VERTEX_ARRAY);
-}
-
-static void upload_vbo(gl_mesh *g, const sl_mesh *m)
-{
-    GLsizeiptr vbytes = (GLsizeiptr)m->vertex_count * 3 * (GLsizeiptr)sizeof(float);
-    glGenBuffers(1, &g->vbo[0]);
-    glBindBuffer(GL_ARRAY_BUFFER, g->vbo[0]);
-    glBufferData(GL_ARRAY_BUFFER, vbytes, m->positions, GL_STATIC_DRAW);
-    if (m->normals != m->positions) {
-        glGenBuffers(1, &g->vbo[1]);
-        glBindBuffer(GL_ARRAY_BUFFER, g->vbo[1]);
-        glBufferData(GL_ARRAY_BUFFER, vbytes, m->normals, GL_STATIC_DRAW);
-    }
-    glGenBuffers(1, &g->vbo[2]);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 (GLsizeiptr)m->triangle_count * 3 * (GLsizeiptr)sizeof(uint32_t), m->indices,
-                 GL_STATIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    g->index_count = (GLsizei)(m->triangle_count * 3);
-}
-
-static void draw_vbo(const gl_mesh *g)
-{
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glBindBuffer(GL_ARRAY_BUFFER, g->vbo[0]);
-    glVertexPointer(3, GL_FLOAT, 0, NULL);
-    if (g->vbo[1])
-        glBindBuffer(GL_ARRAY_BUFFER, g->vbo[1]);
-    glNormalPointer(GL_FLOAT, 0, NULL);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
-    glDrawElements(GL_TRIANGLES, g->index_count, GL_UNSIGNED_INT, NULL);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glDisableClientState(GL_NORMAL_ARRAY);
-    glDisableClientState(GL_VERTEX_ARRAY);
-}
-
-/* Draws m along a path that keeps GL objects in g (made on first use). */
-static void draw_cached(gl_mesh *g, const sl_mesh *m, sl_draw_path path)
-{
-    switch (path) {
-    case SL_DRAW_DLIST:
-        if (!g->list) {
-            g->list = glGenLists(1);
-            glNewList(g->list, GL_COMPILE);
-            emit_mesh(m);
-            glEndList();
-        }
-        glCallList(g->list);
-        break;
-    case SL_DRAW_VBO:
-        if (!g->vbo[0])
-            upload_vbo(g, m);
-        draw_vbo(g);
-        break;
-    case SL_DRAW_IMMEDIATE:
-        emit_mesh(m);
-        break;
-    default:
-        draw_arrays(m);
-        break;
-    }
-}
-
 static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t errlen)
 {
     if (f->depth < 0 || f->depth > SL_MESH_MAX_DEPTH) {
@@ -295,24 +181,20 @@ static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t err
         return true;
     }
     sl_mesh_kind kind = f->faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
-    gl_mesh *g = &r->gl[kind][f->depth];
-    if ((f->path == SL_DRAW_DLIST && g->list) || (f->path == SL_DRAW_VBO && g->vbo[0])) {
-        if (f->path == SL_DRAW_DLIST)
-            glCallList(g->list);
-        else
-            draw_vbo(g);
+    sl_gl_mesh *g = &r->gl[kind][f->depth];
+    if (sl_gl_mesh_draw_compiled(g, f->path))
         return true;
-    }
     const sl_mesh *m = sl_mesh_cache_get(&r->meshes, kind, f->depth, NULL, err, errlen);
     if (!m)
         return false;
-    draw_cached(g, m, f->path);
+    sl_gl_mesh_draw(g, m, f->path);
     return true;
 }
 
 /* Every piece of state a frame depends on, up to the model transform:
- * sl_render and sl_render_mesh share it, so their images agree. */
-static void begin_frame(const sl_frame *f, int x, int y, int w, int h)
+ * sl_render, mesh_draw.c and the per-pixel views all start here, so their
+ * images agree. */
+void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
 {
     const sl_scene *s = f->scene;
     glViewport(x, y, w, h);
@@ -376,297 +258,26 @@ static void draw_fan(void)
     glEnd();
 }
 
-static void cross3(const float a[3], const float b[3], float out[3])
+void sl_render_end(void)
 {
-    out[0] = a[1] * b[2] - a[2] * b[1];
-    out[1] = a[2] * b[0] - a[0] * b[2];
-    out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-/* Two unit vectors perpendicular to the unit vector d and each other. */
-static void gizmo_basis(const float d[3], float u[3], float v[3])
-{
-    float a[3] = {0.0f, 0.0f, 0.0f};
-    a[fabsf(d[0]) < 0.6f ? 0 : 1] = 1.0f;
-    cross3(d, a, u);
-    sl_vec3_normalize(u);
-    cross3(d, u, v);
-}
-
-static void gizmo_cross(const float p[3], float r)
-{
-    glBegin(GL_LINES);
-    for (int k = 0; k < 3; k++) {
-        float a[3] = {p[0], p[1], p[2]}, b[3] = {p[0], p[1], p[2]};
-        a[k] -= r;
-        b[k] += r;
-        glVertex3fv(a);
-        glVertex3fv(b);
-    }
-    glEnd();
-}
-
-/* The light gizmo, drawn in eye coordinates (where the lights are), in
- * yellow, over the picture: lighting and depth test off so a light
- * behind the sphere still shows.  A marker at a positional light, an
- * arrow towards the centre for a directional one, and for a spotlight
- * its cone (eight edges and the rim, 2 units long). */
-static void draw_gizmo(const sl_scene *s)
-{
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_LIGHTING);
-    glDisable(GL_COLOR_MATERIAL);
-    glDisable(GL_DEPTH_TEST);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    glColor3f(1.0f, 1.0f, 0.0f);
-    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
-        const sl_light *l = &s->lights[i];
-        if (!l->enabled)
-            continue;
-        float d[3] = {l->position[0], l->position[1], l->position[2]};
-        if (l->position[3] == 0.0f) {
-            if (!sl_vec3_normalize(d))
-                continue;
-            float a[3], b[3], u[3], v[3];
-            for (int k = 0; k < 3; k++) {
-                a[k] = 1.7f * d[k];
-                b[k] = 1.15f * d[k];
-            }
-            gizmo_basis(d, u, v);
-            glBegin(GL_LINES);
-            glVertex3fv(a);
-            glVertex3fv(b);
-            for (int sgn = -1; sgn <= 1; sgn += 2) {
-                float h[3];
-                for (int k = 0; k < 3; k++)
-                    h[k] = b[k] + 0.12f * d[k] + 0.06f * (float)sgn * (u[k] + v[k]);
-                glVertex3fv(b);
-                glVertex3fv(h);
-            }
-            glEnd();
-            gizmo_cross(a, 0.05f);
-            continue;
-        }
-        float p[3];
-        for (int k = 0; k < 3; k++)
-            p[k] = l->position[k] / l->position[3];
-        gizmo_cross(p, 0.1f);
-        float sd[3] = {l->spot_direction[0], l->spot_direction[1], l->spot_direction[2]};
-        if (l->spot_cutoff == 180.0f || !sl_vec3_normalize(sd))
-            continue;
-        float u[3], v[3];
-        gizmo_basis(sd, u, v);
-        const double pi = 3.14159265358979323846;
-        float t = (float)tan(l->spot_cutoff * pi / 180.0);
-        const float len = 2.0f;
-        float rim[16][3];
-        for (int j = 0; j < 16; j++) {
-            float c = (float)cos(j * pi / 8), sn = (float)sin(j * pi / 8);
-            for (int k = 0; k < 3; k++)
-                rim[j][k] = p[k] + len * (sd[k] + t * (c * u[k] + sn * v[k]));
-        }
-        glBegin(GL_LINES);
-        for (int j = 0; j < 16; j += 2) {
-            glVertex3fv(p);
-            glVertex3fv(rim[j]);
-        }
-        glEnd();
-        glBegin(GL_LINE_LOOP);
-        for (int j = 0; j < 16; j++)
-            glVertex3fv(rim[j]);
-        glEnd();
-    }
-}
-
-/* --- issue 5: the reference and error views ---------------------------
- * Their pixels come from reference.c (no GL); GL only reads the geometry
- * back and draws the result with glDrawPixels, so the views stay in the
- * legacy pipeline.  A teaching view, not a hot path: the reference costs
- * one lighting evaluation per pixel on the CPU. */
-
-/* Colour and coverage (depth < 1: something was drawn) of a viewport,
- * top row first as image.h wants. */
-bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
-{
-    if (!sl_image_alloc(out, w, h, err, errlen))
-        return false;
-    glFinish();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
-    sl_image_flip_rows(out);
-    GLenum e = glGetError();
-    if (e != GL_NO_ERROR) {
-        snprintf(err, errlen, "GL error 0x%04x while reading the image", (unsigned)e);
-        sl_image_free(out);
-        return false;
-    }
-    return true;
-}
-
-bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen)
-{
-    float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
-    if (!depth) {
-        snprintf(err, errlen, "out of memory reading a %dx%d depth buffer", w, h);
-        return false;
-    }
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
-    /* GL's rows are bottom-up; the image and the reference are top-first. */
-    for (int row = 0; row < h; row++)
-        for (int col = 0; col < w; col++)
-            cov[(size_t)row * w + col] = depth[(size_t)(h - 1 - row) * w + col] < 1.0f;
-    free(depth);
-    GLenum e = glGetError();
-    if (e != GL_NO_ERROR) {
-        snprintf(err, errlen, "GL error 0x%04x while reading the depth buffer", (unsigned)e);
-        return false;
-    }
-    return true;
-}
-
-static bool read_viewport(int x, int y, int w, int h, sl_image *img, uint8_t *cov, char *err,
-                          size_t errlen)
-{
-    if (!sl_read_rgb(x, y, w, h, img, err, errlen))
-        return false;
-    if (!sl_read_coverage(x, y, w, h, cov, err, errlen)) {
-        sl_image_free(img);
-        return false;
-    }
-    return true;
-}
-
-static void draw_image(sl_image *img, int x, int y)
-{
-    sl_image_flip_rows(img); /* GL's rows run bottom-up */
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelZoom(1.0f, 1.0f);
-    glWindowPos2i(x, y);
-    glDrawPixels(img->width, img->height, GL_RGB, GL_UNSIGNED_BYTE, img->pixels);
-}
-
-/* The reference (and, for the error view, the geometry read back and the
- * heat map) for a frame in a viewport. */
-static bool render_pixels(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
-                          char *err, size_t errlen)
-{
-    if (!sl_reference_supports(f->scene)) {
-        /* No reference for the fan (or a flattened sphere): the views
-         * show the scene as it is rather than stop the lab. */
-        sl_frame g = *f;
-        g.view = SL_VIEW_GEOMETRY;
-        return sl_render(r, &g, x, y, w, h, err, errlen);
-    }
-    sl_image ref = {0}, got = {0}, heat = {0};
-    size_t n = (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
-    uint8_t *cov = malloc(2 * n);
-    bool ok = cov != NULL;
-    if (!ok)
-        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
-    if (ok && f->view == SL_VIEW_ERROR) {
-        sl_frame g = *f;
-        g.view = SL_VIEW_GEOMETRY;
-        ok = sl_render(r, &g, x, y, w, h, err, errlen) &&
-             read_viewport(x, y, w, h, &got, cov + n, err, errlen);
-    }
-    ok = ok && sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen);
-    if (ok && f->view == SL_VIEW_ERROR)
-        ok = sl_heat_map(&got, cov + n, &ref, cov, &heat, err, errlen);
-    if (ok) {
-        begin_frame(f, x, y, w, h);
-        draw_image(f->view == SL_VIEW_ERROR ? &heat : &ref, x, y);
-    }
-    sl_image_free(&ref);
-    sl_image_free(&got);
-    sl_image_free(&heat);
-    free(cov);
-    return ok;
-}
-
-bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
-                             sl_error_figures *out, char *err, size_t errlen)
-{
-    sl_image ref = {0}, got = {0};
-    size_t n = (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
-    uint8_t *cov = malloc(2 * n);
-    if (!cov) {
-        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
-        return false;
-    }
-    bool ok = sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen);
-    if (ok && f->view == SL_VIEW_REFERENCE) {
-        ok = sl_error_measure(&ref, cov, &ref, cov, out, err, errlen);
-    } else if (ok) {
-        sl_frame g = *f;
-        g.view = SL_VIEW_GEOMETRY;
-        ok = sl_render(r, &g, 0, 0, w, h, err, errlen) &&
-             read_viewport(0, 0, w, h, &got, cov + n, err, errlen) &&
-             sl_error_measure(&got, cov + n, &ref, cov, out, err, errlen);
-    }
-    sl_image_free(&ref);
-    sl_image_free(&got);
-    free(cov);
-    return ok;
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_CULL_FACE);
 }
 
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen)
 {
-    if (f->view != SL_VIEW_GEOMETRY)
-        return render_pixels(r, f, x, y, w, h, err, errlen);
-    begin_frame(f, x, y, w, h);
+    if (f->view != SL_VIEW_GEOMETRY) {
+        snprintf(err, errlen, "sl_render draws geometry frames: a per-pixel view goes through "
+                              "sl_render_view");
+        return false;
+    }
+    sl_render_begin(f, x, y, w, h);
     bool ok = true;
     if (f->scene->object == SL_OBJECT_FAN)
         draw_fan();
     else
         ok = draw_sphere(r, f, err, errlen);
-    if (ok && f->gizmo)
-        draw_gizmo(f->scene);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    sl_render_end();
     return ok;
-}
-
-void sl_render_forget_mesh(sl_renderer *r)
-{
-    delete_gl_mesh(&r->ext.gl);
-    memset(&r->ext, 0, sizeof r->ext);
-}
-
-bool sl_render_mesh(sl_renderer *r, const sl_frame *f, const sl_mesh *m, int x, int y, int w,
-                    int h, char *err, size_t errlen)
-{
-    if (!m || !m->positions || !m->normals || !m->indices) {
-        snprintf(err, errlen, "sl_render_mesh: the mesh has no arrays");
-        return false;
-    }
-    ext_mesh *e = &r->ext;
-    if (e->mesh != m || e->positions != m->positions || e->indices != m->indices ||
-        e->vertex_count != m->vertex_count || e->triangle_count != m->triangle_count) {
-        sl_render_forget_mesh(r);
-        e->mesh = m;
-        e->positions = m->positions;
-        e->indices = m->indices;
-        e->vertex_count = m->vertex_count;
-        e->triangle_count = m->triangle_count;
-    }
-    begin_frame(f, x, y, w, h);
-    draw_cached(&e->gl, m, f->path);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    return true;
-}
-
-const char *sl_gl_renderer(void)
-{
-    const GLubyte *s = glGetString(GL_RENDERER);
-    return s ? (const char *)s : "unknown";
-}
-
-const char *sl_gl_version(void)
-{
-    const GLubyte *s = glGetString(GL_VERSION);
-    return s ? (const char *)s : "unknown";
 }

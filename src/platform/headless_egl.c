@@ -31,7 +31,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/render.h"
+#include "shading/readback.h"
 
 struct sl_headless {
     EGLDisplay dpy;

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "shading/render.h"
+#include "shading/readback.h"
 
 struct sl_headless {
     OSMesaContext ctx;

@@ -12,6 +12,7 @@
 #include "shading/headless.h"
 #include "shading/image.h"
 #include "shading/lab.h"
+#include "shading/lab_frame.h"
 #include "shading/render.h"
 #include "shading/text.h"
 #include "sl_test.h"

@@ -1,0 +1,38 @@
+/*
+ * pixel_views.h - the views computed per pixel: the reference (the exact
+ * sphere lit per pixel, Phong shading, slide 48) and the error view (the
+ * heat map of a geometry frame against it), and the error figures.
+ *
+ * They compose three things that know nothing of each other: the scene
+ * frame (render.h) draws the compared geometry, read-back (readback.h)
+ * takes its colour and coverage, and the reference (reference.h, no GL)
+ * computes the exact image and the heat map; GL then only draws the
+ * result with glDrawPixels, so the views stay in the legacy pipeline.
+ */
+#ifndef SHADING_PIXEL_VIEWS_H
+#define SHADING_PIXEL_VIEWS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "shading/frame.h"
+#include "shading/reference.h"
+#include "shading/render.h"
+
+/* Draws f's per-pixel view (reference or error) into the viewport (x, y,
+ * w, h).  A scene with no reference (the fan, a flattened sphere) shows
+ * its geometry instead, so a key in the window never stops the lab.
+ * False with a reason (no memory, a mesh that cannot be built). */
+bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                        char *err, size_t errlen);
+
+/* The error figures (reference.h) of what the frame shows against the
+ * reference, for a w x h image: the geometry frame is drawn at (0,0) of
+ * the current drawable and read back (colour, and coverage from the
+ * depth buffer); an error frame measures the geometry it compares, a
+ * reference frame measures itself (all zero).  Leaves the geometry in
+ * the drawable.  False with a reason (no memory, no sphere). */
+bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
+                             sl_error_figures *out, char *err, size_t errlen);
+
+#endif
