@@ -1,13 +1,18 @@
 /*
  * materials.h - named material presets: the lecture's and the classic
- * published table (no GL).
+ * published tables (no GL).
  *
- * The metals, stones, plastics and rubbers are the well-known table of
- * McReynolds & Blythe, "Advanced Graphics Programming Using OpenGL"
- * (2005), the one Nate Robins' lightmaterial tutor and many course pages
- * reproduce.  The table gives shininess as a fraction of 128; here it is
- * the GL value (fraction * 128).  Alpha is 1 everywhere: the lab draws
- * opaque spheres, and a varying alpha would change nothing on screen.
+ * The stones, metals, plastics and rubbers come from two sources that
+ * agree where they overlap.  The Red Book's teapots.c (the OpenGL
+ * Programming Guide's example) draws 24 of them and gives shininess as a
+ * fraction of 128 (shine * 128.0); the ten coloured plastics and rubbers
+ * (cyan, green, red, white, yellow) are found there only.  McReynolds &
+ * Blythe, "Advanced Graphics Programming Using OpenGL" (2005), and Nate
+ * Robins' lightmaterial tutor give GL's shininess directly (brass
+ * 27.8974, chrome 76.8) and add the polished metals and pewter.  Here
+ * shininess is the GL value; each preset's source names where it is from.
+ * Alpha is 1 everywhere: the lab draws opaque spheres, and a varying alpha
+ * would change nothing on screen.
  */
 #ifndef SHADING_MATERIALS_H
 #define SHADING_MATERIALS_H
