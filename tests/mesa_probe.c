@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/gl_mesh.h"
+#include "shading/mesh_draw.h"
 #include "shading/reference.h"
 
 #ifndef M_PI
@@ -113,23 +115,12 @@ int mesa_probe_diff_u8(const uint8_t got[4], const double want[4], bool with_alp
     return worst;
 }
 
-/* The renderer's whole state for the frame: sl_render_mesh with a mesh
- * of no triangles (the immediate path sends an empty glBegin/glEnd). */
+/* The renderer's whole state for the frame, without its geometry
+ * (render.h's sl_render_begin: what sl_render and sl_render_mesh set). */
 static void renderer_state(sl_renderer *r, const sl_frame *f, int w, int h)
 {
-    static float origin[3] = {0.0f, 0.0f, 0.0f};
-    static uint32_t none[3] = {0, 0, 0};
-    sl_mesh empty = {origin, origin, none, 1, 0, -1};
-    sl_frame g = *f;
-    g.path = SL_DRAW_IMMEDIATE;
-    char err[256];
-    if (!sl_render_mesh(r, &g, &empty, 0, 0, w, h, err, sizeof err)) {
-        fprintf(stderr, "mesa_probe: %s\n", err);
-        abort();
-    }
-    /* The empty mesh is static: the renderer must not keep it as its
-     * last mesh. */
-    sl_render_forget_mesh(r);
+    (void)r; /* the frame's state is the renderer's, not per handle */
+    sl_render_begin(f, 0, 0, w, h);
 }
 
 void mesa_probe_state(sl_renderer *r, const sl_frame *f, int w, int h, double mv[16],
@@ -266,9 +257,12 @@ bool mesa_probe_feedback(sl_renderer *r, const sl_frame *f, const sl_mesh *m, in
     /* The state pass in feedback mode too: Mesa builds another vertex
      * program for feedback, and this one is then the draw's. */
     mesa_probe_state(r, f, w, h, saved_mv, saved_proj);
-    bool drew = sl_render_mesh(r, f, m, 0, 0, w, h, err, errlen);
+    /* The mesh's GL copy (a display list or buffers on those paths) is
+     * this draw's alone. */
+    sl_gl_mesh gl = {0};
+    bool drew = sl_render_mesh(f, m, &gl, 0, 0, w, h, err, errlen);
     GLint used = glRenderMode(GL_RENDER);
-    sl_render_forget_mesh(r);
+    sl_gl_mesh_release(&gl);
     if (!drew) {
         free(buf);
         return false;

@@ -10,7 +10,7 @@
  *   - mesa_probe_pixel: the renderer's state, then one GL_FLAT triangle
  *     whose last vertex is the case, read back at the viewport's centre.
  *     Any eye-space position (the projection is placed around it).
- *   - mesa_probe_feedback: a mesh drawn by sl_render_mesh itself, in GL
+ *   - mesa_probe_feedback: a mesh drawn by sl_render_mesh (mesh_draw.h), in GL
  *     feedback mode (GL_3D_COLOR): every vertex's colour as a float, many
  *     vertices per draw.  Positions must lie inside the view volume
  *     (mesa_probe_state gives the matrices that say where it is).
@@ -40,9 +40,9 @@ typedef struct probe_vertex {
 void mesa_probe_modelview(const sl_scene *s, double rot_x, double rot_y, double mv[16]);
 
 /* Lets the renderer set its whole GL state for frame f in a w x h
- * viewport at (0, 0) (sl_render_mesh with a mesh of no triangles), then
- * returns the modelview and projection GL holds, column-major.  The
- * caller may draw under that state. */
+ * viewport at (0, 0) (render.h's sl_render_begin), then returns the
+ * modelview and projection GL holds, column-major.  The caller may draw
+ * under that state. */
 void mesa_probe_state(sl_renderer *r, const sl_frame *f, int w, int h, double mv[16],
                       double proj[16]);
 
