@@ -97,7 +97,9 @@ add_library(shading_core STATIC
   src/core/mode.c
   src/core/reference.c
   src/core/depth_auto.c
+  src/core/decimal.c
   src/core/glcalls.c
+  src/core/state_file.c
   src/core/export_c.c
   ${SL_EXPORT_TEMPLATE_C}
 )

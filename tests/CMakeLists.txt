@@ -99,6 +99,7 @@ sl_add_cmocka_test(lab test_lab.c LIBS shading_core)
 sl_add_cmocka_test(scene test_scene.c LIBS shading_core)
 sl_add_cmocka_test(cli test_cli.c LIBS shading_core)
 sl_add_cmocka_test(scene_file test_scene_file.c LIBS shading_core)
+sl_add_cmocka_test(state_file test_state_file.c LIBS shading_core)
 sl_add_cmocka_test(glcalls test_glcalls.c LIBS shading_core)
 sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_core)
 sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
@@ -236,6 +237,14 @@ foreach(case builds-sphere builds-fan draws-default)
             $<TARGET_FILE:shading-render> $<TARGET_FILE:export_compare>
             ${CMAKE_BINARY_DIR}/export-template-out ${case})
 endforeach()
+
+# A saved state reopens exactly: shading-render --save-state, then --scene
+# of it, gives the same PNG byte for byte and the same text, for every
+# preset and keys that change each part of the state.
+add_test(NAME state_file.cli_round_trip
+  COMMAND ${SL_TESTS}/test_state_cli.sh $<TARGET_FILE:shading-render>
+          ${CMAKE_BINARY_DIR}/state-cli-out)
+set_tests_properties(state_file.cli_round_trip PROPERTIES TIMEOUT 300)
 
 # Bad scene files through shading-render: exit 2, one line naming the
 # file and line, nothing drawn, an existing output file untouched.

@@ -38,6 +38,8 @@ typedef struct sl_cli {
     bool no_hud;
     int frames;          /* --frames: frames to render, >= 1 */
     const char *export_c; /* shading-render --export-c FILE.c: the state as a C program, or NULL */
+    const char *save_state; /* shading-render --save-state FILE.ini: the state as a scene
+                               file (state_file.h), or NULL */
     int bench_frames;    /* shading-lab --bench-frames: draw N frames, print fps, exit; 0 off */
     bool trace;          /* shading-lab --trace: a stdout line per key and per frame (tests) */
     bool depth_auto;     /* --depth auto: lab.depth is depth_auto.h's choice for the

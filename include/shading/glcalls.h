@@ -43,7 +43,8 @@ void sl_text_buf_free(sl_text_buf *b);
 
 /* The shortest decimal that reads back (as a C double literal converted
  * to float) to exactly v, with ".0" added to whole numbers: "0.2", "1.0",
- * "-1.5", "1e-05".  buf needs 32 bytes; returns buf. */
+ * "-1.5", "1e-05" (decimal.h's sl_decimal_float).  buf needs 32 bytes;
+ * returns buf. */
 const char *sl_glcalls_float(float v, char buf[32]);
 
 /* The state a frame sets, one statement per line, each line starting

@@ -20,4 +20,10 @@ sl_action sl_key_shininess(sl_lab *lab, int key);     /* n N */
 sl_action sl_key_move_light(sl_lab *lab, int key);    /* Shift+arrows */
 sl_action sl_key_normalization(sl_lab *lab, int key); /* o */
 
+/* The light set-ups l / L walk, by index (sl_state.light_setup): the
+ * preset each one loads, NULL past the last (saved states name them). */
+const char *sl_light_setup_name(int i);
+/* How many cases o walks (sl_state.norm_case is 0 to this - 1). */
+int sl_norm_case_count(void);
+
 #endif

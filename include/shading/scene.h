@@ -141,7 +141,21 @@ bool sl_scene_resolve(const char *name_or_path, sl_scene *out, char *err, size_t
  *   [lightN]    position (x y z w), ambient, diffuse, specular (r g b a),
  *               spot_direction (x y z), spot_cutoff (0-90 or 180),
  *               spot_exponent (0-128), attenuation (constant linear
- *               quadratic)
+ *               quadratic), enabled (true/false, default true: a saved
+ *               state keeps a light that is off but holds values of its
+ *               own)
+ *   [view]      the lab's state beyond the scene, as a saved state
+ *               (state_file.h) writes it: name (the scene's name), mode
+ *               (--mode's names), compared (flat interpolate subdivide),
+ *               depth (0 to SL_MESH_MAX_DEPTH), rotate (X Y degrees),
+ *               polygon (fill line), draw (immediate dlist arrays vbo),
+ *               camera (ortho perspective), orbit (YAW PITCH degrees),
+ *               light_setup and material (the l and t cycles' positions:
+ *               a preset name or none), norm_case (o's case), light_sel
+ *               (j's light), compare, gizmo, plate (true/false: what
+ *               shows in the image), size (W H pixels).  --scene applies
+ *               it where it stands among the flags: flags after it
+ *               override the file.
  * ';' and '#' start comments.  Every value is checked as it is read; the
  * one-line message reads "FILE:LINE: [section] key 'k' = v: expected ...".
  * False (out untouched) on any error. */
@@ -149,5 +163,21 @@ bool sl_scene_load_file(const char *path, sl_scene *out, char *err, size_t errle
 /* The same from text in memory; `file` names it in messages. */
 bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene *out, char *err,
                         size_t errlen);
+/* The same two, also returning what the file's [view] section says
+ * (state_file.h; view may be NULL, untouched on any error).  The scene
+ * functions above read [view] too, check it and keep only its name. */
+struct sl_view;
+bool sl_scene_load_file_view(const char *path, sl_scene *out, struct sl_view *view, char *err,
+                             size_t errlen);
+bool sl_scene_load_text_view(const char *file, const char *text, size_t len, sl_scene *out,
+                             struct sl_view *view, char *err, size_t errlen);
+/* sl_scene_resolve with the file's [view] (cleared for a preset). */
+bool sl_scene_resolve_view(const char *name_or_path, sl_scene *out, struct sl_view *view,
+                           char *err, size_t errlen);
+/* Reads exactly n finite numbers (within float range) separated by blanks
+ * or commas, as every numeric key does; false with a reason that names
+ * the bad token and says "expected n numbers (what)". */
+bool sl_scene_parse_numbers(const char *value, float *out, int n, const char *what, char *why,
+                            size_t whylen);
 
 #endif

@@ -46,6 +46,16 @@ typedef struct sl_state {
     int light_sel;     /* j: the light the spot, attenuation, w and on/off keys change */
 } sl_state;
 
+/* A number of the GL-call panel (panel.h): which field (kind 0: none
+ * selected), the light it belongs to and its channel.  A field, not a
+ * position in the text: the selection stays on its number when keys add
+ * or remove lines above it. */
+typedef struct sl_panel_sel {
+    int kind;    /* panel.h's sl_panel_kind */
+    int light;   /* light index of a light's field */
+    int channel; /* component of a vector: 0..3 */
+} sl_panel_sel;
+
 /* What the window shows over or around the picture.  The compare layout
  * is here too: it arranges the modes of one state, and r keeps it. */
 typedef struct sl_overlays {
@@ -55,6 +65,8 @@ typedef struct sl_overlays {
     bool error_hud; /* the HUD adds the error figures against the reference */
     bool glcalls;   /* the panel of the frame's GL calls */
     bool gizmo;     /* the light gizmo over the picture */
+    bool plate;     /* the material plate instead of the picture (plate.h) */
+    sl_panel_sel panel; /* the panel's selected number (Tab), or kind 0 */
 } sl_overlays;
 
 typedef struct sl_lab {
@@ -76,7 +88,9 @@ enum {
     SL_KEY_SHIFT_RIGHT,
     SL_KEY_SHIFT_UP,
     SL_KEY_SHIFT_DOWN,
+    SL_KEY_SHIFT_TAB, /* <s-tab>: the panel's previous number (Tab is 9: <tab>) */
 };
+#define SL_KEY_TAB 9
 
 /* Steps of the light and material keys (lab_lights.c). */
 #define SL_LAB_INTENSITY_STEP 0.05f

@@ -23,6 +23,7 @@
 #include "shading/readback.h"
 #include "shading/reference.h"
 #include "shading/render.h"
+#include "shading/state_file.h"
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -48,9 +49,9 @@ int main(int argc, char **argv)
         printf("shading-render %s\n", SHADING_VERSION);
         return 0;
     }
-    if (!cli.output && !cli.stats && !cli.export_c) {
-        fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png, --stats or --export-c "
-                        "FILE.c (see --help)\n");
+    if (!cli.output && !cli.stats && !cli.export_c && !cli.save_state) {
+        fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png, --stats, --export-c "
+                        "FILE.c or --save-state FILE.ini (see --help)\n");
         return 2;
     }
     /* "-" is standard output; two outputs there would interleave a PNG
@@ -66,13 +67,24 @@ int main(int argc, char **argv)
     /* An output that can never be written (a directory: exit 2) or not
      * here (a missing directory, a read-only file: exit 1) is refused
      * before the work, not after it (file_write.h). */
-    const char *outputs[] = {cli.output, cli.export_c};
+    const char *outputs[] = {cli.output, cli.export_c, cli.save_state};
     for (size_t k = 0; k < sizeof outputs / sizeof outputs[0]; k++) {
         sl_write_fail wf;
         if (outputs[k] && !sl_write_check(outputs[k], &wf, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             return sl_write_exit_status(wf);
         }
+    }
+    /* --save-state needs no context either: the state as a scene file
+     * (state_file.h), after the flags and --keys. */
+    if (cli.save_state) {
+        sl_write_fail wf;
+        if (!sl_state_save(cli.save_state, &cli.lab, cli.width, cli.height, &wf, err, sizeof err)) {
+            fprintf(stderr, "shading-render: %s\n", err);
+            return sl_write_exit_status(wf);
+        }
+        if (!cli.output && !cli.stats && !cli.export_c)
+            return 0;
     }
     /* --export-c needs no context: the program is text (export_c.c),
      * drawn the way the immediate path draws. */

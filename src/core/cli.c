@@ -11,6 +11,7 @@
 #include "shading/image.h"
 #include "shading/mesh.h"
 #include "shading/reference.h"
+#include "shading/state_file.h"
 
 #define FAIL(...)                                   \
     do {                                            \
@@ -82,7 +83,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "                      pixel and shading within 1 level RMSE of the reference\n"
             "  --rotate X,Y        degrees about x, then about y (default 0,0)\n"
             "  --polygon P         fill or line (default fill)\n"
-            "  --scene S           a preset (%s) or a scene file\n"
+            "  --scene S           a preset (%s) or a scene file; a saved state's [view]\n"
+            "                      applies where --scene stands: later flags override it\n"
             "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
             "                      <left> <right> <up> <down> <esc> <space> <lt> <gt> name the\n"
             "                      others, <s-left> <s-right> <s-up> <s-down> the Shift+arrows\n"
@@ -112,6 +114,8 @@ void sl_cli_usage(FILE *f, sl_front front)
                 "  --error             --stats plus rmse= max= psnr= interior_rmse= interior_max=\n"
                 "                      silhouette_px= of the image against the reference (8-bit levels)\n"
                 "  --frames N          render N frames; --stats reports their median frame_ms\n"
+                "  --save-state F.ini  write the state after the flags and --keys as a scene file\n"
+                "                      with a [view] section: --scene F.ini draws the same image\n"
                 "  --export-c FILE.c   write the state as a standalone C program in the lecture's\n"
                 "                      style (GLUT; -DSHADING_EXPORT_HEADLESS -lOSMesa: writes a PPM)\n");
     fprintf(f,
@@ -179,6 +183,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     out->scene_arg = "lecture";
     const char *keys = NULL;
     bool depth_given = false;
+    sl_scene scene;              /* --scene's, resolved where it stands */
+    bool scene_resolved = false;
     sl_light_frame light_frame = SL_LIGHT_FRAME_WORLD;
     bool light_frame_given = false;
     long v;
@@ -265,6 +271,21 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 FAIL("--scene '' is empty: expected a preset (%s) or a scene file",
                      sl_scene_preset_list(names, sizeof names));
             out->scene_arg = val;
+            /* A saved state's [view] (state_file.h) applies here, in the
+             * flags' order: flags after --scene override the file. */
+            sl_view view;
+            if (!sl_scene_resolve_view(val, &scene, &view, err, errlen))
+                return false;
+            scene_resolved = true;
+            sl_view_apply(&view, &out->lab);
+            if (view.width > 0) {
+                out->width = view.width;
+                out->height = view.height;
+            }
+            if (sl_view_gives(&view, "depth")) {
+                depth_given = true;
+                out->depth_auto = false;
+            }
         } else if (is_flag(a, "--keys")) {
             if (!value_of(argc, argv, &i, "--keys", &val, err, errlen))
                 return false;
@@ -300,6 +321,14 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!*val)
                 FAIL("--export-c '' is empty: expected a path ending in .c");
             out->export_c = val;
+        } else if (front == SL_FRONT_RENDER && is_flag(a, "--save-state")) {
+            if (!value_of(argc, argv, &i, "--save-state", &val, err, errlen))
+                return false;
+            size_t vn = strlen(val);
+            if (strcmp(val, "-") != 0 && (vn < 5 || strcmp(val + vn - 4, ".ini") != 0))
+                FAIL("--save-state '%.200s' is not valid: expected a path ending in .ini, or - "
+                     "for standard output", val);
+            out->save_state = val;
         } else if (front == SL_FRONT_RENDER && is_flag(a, "--frames")) {
             if (!value_of(argc, argv, &i, "--frames", &val, err, errlen) ||
                 !sl_parse_int("--frames", val, 1, 100000, &v, err, errlen))
@@ -322,8 +351,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         }
     }
 
-    sl_scene scene;
-    if (!sl_scene_resolve(out->scene_arg, &scene, err, errlen))
+    if (!scene_resolved && !sl_scene_resolve(out->scene_arg, &scene, err, errlen))
         return false;
     if (!sl_scene_validate(&scene, err, errlen))
         return false;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/decimal.h"
 #include "shading/mesh.h"
 
 void sl_text_buf_printf(sl_text_buf *b, const char *fmt, ...)
@@ -49,44 +50,9 @@ void sl_text_buf_free(sl_text_buf *b)
     memset(b, 0, sizeof *b);
 }
 
-/* The shortest decimal for v that `back` accepts: fixed notation with the
- * fewest decimals for magnitudes a person reads as plain numbers, else
- * the fewest significant digits in exponent form. */
-static void shortest(double v, char buf[32], int max_digits, bool (*back)(const char *, double))
-{
-    double a = fabs(v);
-    if (a == 0.0 || (a >= 1e-4 && a < 1e9)) {
-        for (int d = 1; d <= max_digits + 4; d++) {
-            snprintf(buf, 32, "%.*f", d, v);
-            if (back(buf, v))
-                return;
-        }
-    }
-    for (int p = 1; p <= max_digits; p++) {
-        snprintf(buf, 32, "%.*g", p, v);
-        if (back(buf, v))
-            break;
-    }
-    if (!strpbrk(buf, ".enai"))
-        strcat(buf, ".0");
-}
-
-/* The compiler reads a literal as a double and converts it to float,
- * so the check goes the same way. */
-static bool back_float(const char *s, double v)
-{
-    return (float)strtod(s, NULL) == (float)v;
-}
-
-static bool back_double(const char *s, double v)
-{
-    return strtod(s, NULL) == v;
-}
-
 const char *sl_glcalls_float(float v, char buf[32])
 {
-    shortest((double)v, buf, 9, back_float);
-    return buf;
+    return sl_decimal_float(v, buf);
 }
 
 static void vec(sl_text_buf *b, const char *indent, const char *name, const float *v, int n)
@@ -237,7 +203,7 @@ void sl_glcalls_projection(sl_text_buf *b, int w, int h, const char *in)
     }
     char t[6][32];
     for (int i = 0; i < 6; i++)
-        shortest(o[i], t[i], 17, back_double);
+        sl_decimal_double(o[i], t[i]);
     sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w, h);
     sl_text_buf_printf(b, "%sglMatrixMode(GL_PROJECTION);\n%sglLoadIdentity();\n", in, in);
     sl_text_buf_printf(b, "%sglOrtho(%s, %s, %s, %s, %s, %s);\n", in, t[0], t[1], t[2], t[3], t[4],

@@ -253,3 +253,13 @@ sl_action sl_key_normalization(sl_lab *lab, int key)
     st->scene.normalize = norm_cases[st->norm_case].mode;
     return redraw(norm_cases[st->norm_case].message);
 }
+
+const char *sl_light_setup_name(int i)
+{
+    return i >= 0 && i < LIGHT_SETUPS ? light_setups[i].preset : NULL;
+}
+
+int sl_norm_case_count(void)
+{
+    return NORM_CASES;
+}

@@ -18,11 +18,15 @@
 #include <string.h>
 
 #include "shading/materials.h"
+#include "shading/state_file.h"
 
 /* A scene file is a screenful of text; a megabyte is a mistake. */
 #define SF_MAX_BYTES (1u << 20)
 
-enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_COUNT };
+enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_VIEW, SEC_COUNT };
+
+/* Most keys a section has: [view]'s table is the longest. */
+#define SF_MAX_KEYS SL_VIEW_MAX_KEYS
 
 typedef struct sf_parse {
     const char *file;     /* as named in messages */
@@ -31,12 +35,13 @@ typedef struct sf_parse {
     int line;
     int section;          /* SEC_*, or a light index */
     int section_line[SEC_COUNT];
-    unsigned seen[SEC_COUNT];     /* keys already given, one bit per key */
-    int key_line[SEC_COUNT][16];
+    unsigned long long seen[SEC_COUNT]; /* keys already given, one bit per key */
+    int key_line[SEC_COUNT][SF_MAX_KEYS];
     bool failed;
     char *err;
     size_t errlen;
     sl_scene *s;
+    sl_view *view;        /* what [view] says (state_file.h) */
 } sf_parse;
 
 #if defined(__GNUC__)
@@ -64,6 +69,8 @@ static const char *section_name(int sec, char *buf, size_t size)
         return "[model]";
     if (sec == SEC_MATERIAL)
         return "[material]";
+    if (sec == SEC_VIEW)
+        return "[view]";
     snprintf(buf, size, "[light%d]", sec);
     return buf;
 }
@@ -97,13 +104,15 @@ static void sf_header(sf_parse *p, const char *text)
         sec = SEC_MODEL;
     } else if (strcmp(name, "material") == 0) {
         sec = SEC_MATERIAL;
+    } else if (strcmp(name, "view") == 0) {
+        sec = SEC_VIEW;
     } else if (strncmp(name, "light", 5) == 0 && name[5] >= '0' && name[5] <= '9') {
         char *end;
         errno = 0;
         long i = strtol(name + 5, &end, 10);
         if (*end) {
-            sf_fail(p, "unknown section '[%.40s]': expected [model], [material] or [light0] to [light%d]",
-                    name, SL_MAX_LIGHTS - 1);
+            sf_fail(p, "unknown section '[%.40s]': expected [model], [material], [light0] to "
+                    "[light%d] or [view]", name, SL_MAX_LIGHTS - 1);
             return;
         }
         if (errno == ERANGE || i >= SL_MAX_LIGHTS) {
@@ -114,8 +123,8 @@ static void sf_header(sf_parse *p, const char *text)
         sec = (int)i;
     }
     if (sec == SEC_NONE) {
-        sf_fail(p, "unknown section '[%.40s]': expected [model], [material] or [light0] to [light%d]",
-                name, SL_MAX_LIGHTS - 1);
+        sf_fail(p, "unknown section '[%.40s]': expected [model], [material], [light0] to "
+                "[light%d] or [view]", name, SL_MAX_LIGHTS - 1);
         return;
     }
     char buf[16];
@@ -178,8 +187,8 @@ static char *sf_reader(char *str, int num, void *stream)
     else if (str[0] && str[0] == '=')
         sf_fail(p, "'%.40s' has no key before '=': expected key = value", str);
     else if (str[0] && p->section == SEC_NONE)
-        sf_fail(p, "'%.40s' comes before any section: expected [model], [material] or [lightN] first",
-                str);
+        sf_fail(p, "'%.40s' comes before any section: expected [model], [material], [lightN] or "
+                "[view] first", str);
     if (p->failed)
         return NULL;
     /* inih would take ':' as a separator too; '=' is the only one here. */
@@ -197,12 +206,9 @@ static char *sf_reader(char *str, int num, void *stream)
 
 /* ---- values ---- */
 
-/* Reads exactly n finite numbers separated by blanks or commas. */
-static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *out, int n,
-                       const char *what)
+bool sl_scene_parse_numbers(const char *value, float *out, int n, const char *what, char *why,
+                            size_t whylen)
 {
-    char sec[16];
-    const char *sname = section_name(p->section, sec, sizeof sec);
     int count = 0;
     const char *s = value;
     for (;;) {
@@ -215,14 +221,14 @@ static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *o
         double v = strtod(s, &end);
         size_t toklen = strcspn(s, " \t,");
         if (end == s || (size_t)(end - s) != toklen) {
-            sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not a number: expected %d number%s (%s)",
-                    sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n, n == 1 ? "" : "s", what);
+            snprintf(why, whylen, "'%.*s' is not a number: expected %d number%s (%s)",
+                     (int)(toklen > 20 ? 20 : toklen), s, n, n == 1 ? "" : "s", what);
             return false;
         }
         if (!isfinite(v) || fabs(v) > 3.4e38) {
-            sf_fail(p, "%s key '%s' = '%.40s': '%.*s' is not finite (NaN or infinity): expected %d "
-                    "finite number%s (%s)", sname, key, value, (int)(toklen > 20 ? 20 : toklen), s, n,
-                    n == 1 ? "" : "s", what);
+            snprintf(why, whylen, "'%.*s' is not finite (NaN or infinity): expected %d finite "
+                     "number%s (%s)", (int)(toklen > 20 ? 20 : toklen), s, n, n == 1 ? "" : "s",
+                     what);
             return false;
         }
         if (count < n)
@@ -231,11 +237,23 @@ static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *o
         s = end;
     }
     if (count != n) {
-        sf_fail(p, "%s key '%s' = '%.40s': %d number%s: expected %d (%s)", sname, key, value, count,
-                count == 1 ? "" : "s", n, what);
+        snprintf(why, whylen, "%d number%s: expected %d (%s)", count, count == 1 ? "" : "s", n,
+                 what);
         return false;
     }
     return true;
+}
+
+/* Reads exactly n finite numbers separated by blanks or commas. */
+static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *out, int n,
+                       const char *what)
+{
+    char sec[16], why[200];
+    if (sl_scene_parse_numbers(value, out, n, what, why, sizeof why))
+        return true;
+    sf_fail(p, "%s key '%s' = '%.40s': %s", section_name(p->section, sec, sizeof sec), key, value,
+            why);
+    return false;
 }
 
 static bool sf_bool(sf_parse *p, const char *key, const char *value, bool *out)
@@ -297,7 +315,7 @@ static const char *const material_keys[] = {"preset", "ambient", "diffuse", "spe
                                             "shininess"};
 static const char *const light_keys[] = {"position", "ambient", "diffuse", "specular",
                                          "spot_direction", "spot_cutoff", "spot_exponent",
-                                         "attenuation"};
+                                         "attenuation", "enabled"};
 #define NKEYS(a) ((int)(sizeof a / sizeof a[0]))
 
 static void sf_model(sf_parse *p, int k, const char *key, const char *v)
@@ -373,6 +391,12 @@ static void sf_light(sf_parse *p, int k, const char *key, const char *v)
     sl_light *l = &p->s->lights[p->section];
     char sec[16];
     const char *sname = section_name(p->section, sec, sizeof sec);
+    if (strcmp(key, "enabled") == 0) {
+        /* A saved state keeps a light that is off but holds values of its
+         * own (a preset's): its section is there, the light stays off. */
+        sf_bool(p, key, v, &l->enabled);
+        return;
+    }
     switch (k) {
     case 0: sf_numbers(p, key, v, l->position, 4, "x y z w; w = 0 directional, 1 positional"); break;
     case 1: sf_numbers(p, key, v, l->ambient, 4, "r g b a"); break;
@@ -407,12 +431,43 @@ static void sf_light(sf_parse *p, int k, const char *key, const char *v)
     }
 }
 
+/* [view]: the lab's state beyond the scene (state_file.h's table). */
+static int sf_view(sf_parse *p, const char *name, const char *value)
+{
+    int k = 0, n = sl_view_key_count();
+    while (k < n && strcmp(name, sl_view_key_name(k)) != 0)
+        k++;
+    if (k == n) {
+        char list[400];
+        size_t len = 0;
+        list[0] = '\0';
+        for (int i = 0; i < n && len < sizeof list; i++)
+            len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "",
+                                    sl_view_key_name(i));
+        sf_fail(p, "[view] has no key '%.40s': expected one of %s", name, list);
+        return 0;
+    }
+    if (p->seen[SEC_VIEW] & (1ull << k)) {
+        sf_fail(p, "[view] key '%s' is given twice (first on line %d): expected each key once",
+                name, p->key_line[SEC_VIEW][k]);
+        return 0;
+    }
+    p->seen[SEC_VIEW] |= 1ull << k;
+    p->key_line[SEC_VIEW][k] = p->line;
+    char why[300];
+    if (!sl_view_key_read(k, value, p->view, why, sizeof why))
+        sf_fail(p, "[view] key '%s' = '%.40s': %s", name, value, why);
+    return p->failed ? 0 : 1;
+}
+
 static int sf_handler(void *user, const char *section, const char *name, const char *value)
 {
     (void)section; /* the reader tracked it, with its line */
     sf_parse *p = user;
     if (p->failed)
         return 0;
+    if (p->section == SEC_VIEW)
+        return sf_view(p, name, value);
     const char *const *keys = light_keys;
     int nkeys = NKEYS(light_keys);
     if (p->section == SEC_MODEL) {
@@ -436,12 +491,12 @@ static int sf_handler(void *user, const char *section, const char *name, const c
         sf_fail(p, "%s has no key '%.40s': expected one of %s", sname, name, list);
         return 0;
     }
-    if (p->seen[p->section] & (1u << k)) {
+    if (p->seen[p->section] & (1ull << k)) {
         sf_fail(p, "%s key '%s' is given twice (first on line %d): expected each key once", sname,
                 name, p->key_line[p->section][k]);
         return 0;
     }
-    p->seen[p->section] |= 1u << k;
+    p->seen[p->section] |= 1ull << k;
     p->key_line[p->section][k] = p->line;
     if (p->section == SEC_MODEL)
         sf_model(p, k, name, value);
@@ -455,6 +510,12 @@ static int sf_handler(void *user, const char *section, const char *name, const c
 bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene *out, char *err,
                         size_t errlen)
 {
+    return sl_scene_load_text_view(file, text, len, out, NULL, err, errlen);
+}
+
+bool sl_scene_load_text_view(const char *file, const char *text, size_t len, sl_scene *out,
+                             struct sl_view *view_out, char *err, size_t errlen)
+{
     sf_parse p;
     memset(&p, 0, sizeof p);
     p.file = file;
@@ -466,6 +527,9 @@ bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene
     sl_scene scene;
     sl_scene_gl_defaults(&scene);
     p.s = &scene;
+    sl_view view;
+    sl_view_clear(&view);
+    p.view = &view;
 
     /* Text only: a NUL or a control byte means a binary file (or the
      * wrong file), which inih would read as garbage keys. */
@@ -511,6 +575,9 @@ bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene
     if (bl > 4 && strcmp(base + bl - 4, ".ini") == 0)
         bl -= 4;
     snprintf(scene.name, sizeof scene.name, "%.*s", (int)(bl < SL_SCENE_NAME_MAX - 1 ? bl : SL_SCENE_NAME_MAX - 1), base);
+    /* A saved state names its scene as the lab did ("point, brass"). */
+    if (sl_view_gives(&view, "name"))
+        snprintf(scene.name, sizeof scene.name, "%s", view.scene_name);
 
     char why[256];
     if (!sl_scene_validate(&scene, why, sizeof why)) {
@@ -519,10 +586,18 @@ bool sl_scene_load_text(const char *file, const char *text, size_t len, sl_scene
         return false;
     }
     *out = scene;
+    if (view_out)
+        *view_out = view;
     return true;
 }
 
 bool sl_scene_load_file(const char *path, sl_scene *out, char *err, size_t errlen)
+{
+    return sl_scene_load_file_view(path, out, NULL, err, errlen);
+}
+
+bool sl_scene_load_file_view(const char *path, sl_scene *out, struct sl_view *view, char *err,
+                             size_t errlen)
 {
     FILE *f = fopen(path, "rb");
     if (!f) {
@@ -545,7 +620,7 @@ bool sl_scene_load_file(const char *path, sl_scene *out, char *err, size_t errle
         snprintf(err, errlen, "scene file '%.200s' is over %u bytes: expected a small text file",
                  path, SF_MAX_BYTES);
     else
-        ok = sl_scene_load_text(path, buf, n, out, err, errlen);
+        ok = sl_scene_load_text_view(path, buf, n, out, view, err, errlen);
     free(buf);
     return ok;
 }

@@ -37,6 +37,15 @@ fixture() {
   truncated.ini) printf '[light0]\nposition = 0 0 1 0\ndiffuse = 1 0.5' >"$f" ;;  # cut mid-value
   truncated-header.ini) printf '[light0]\nposition = 0 0 1 0\n[mater' >"$f" ;;
   longline.ini) { printf '[material]\ndiffuse = '; head -c 102400 /dev/zero | tr '\0' '1'; printf '\n'; } >"$f" ;;
+  # Saved states: a bad [view] value on line 3 (state_file.h).
+  view-bad-mode.ini) printf '[light0]\n[view]\nmode = gouraud\n' >"$f" ;;
+  view-bad-depth.ini) printf '[light0]\n[view]\ndepth = 11\n' >"$f" ;;
+  view-bad-rotate.ini) printf '[light0]\n[view]\nrotate = 30 nan\n' >"$f" ;;
+  view-bad-size.ini) printf '[light0]\n[view]\nsize = 0 480\n' >"$f" ;;
+  view-bad-material.ini) printf '[light0]\n[view]\nmaterial = unobtainium\n' >"$f" ;;
+  view-unknown-key.ini) printf '[light0]\n[view]\nzoom = 2\n' >"$f" ;;
+  view-twice.ini) printf '[view]\nmode = flat\nmode = flat\n' >"$f" ;;
+  light-enabled-bad.ini) printf '[model]\n[light0]\nenabled = sometimes\n' >"$f" ;;
   # PNG files: the same 32x24 picture in several pixel formats.
   img.png) "$mkpng" rgb8 32 24 "$f" ;;
   img16.png) "$mkpng" rgb16 32 24 "$f" ;;
@@ -46,7 +55,7 @@ fixture() {
   truncated.png) fixture img.png; head -c $(($(wc -c <"$T/img.png") / 2)) "$T/img.png" >"$f" ;;
   notpng.png) printf 'this is a text file, not a PNG\n' >"$f" ;;
   empty.png) : >"$f" ;;
-  out|out.png|out.jpg|*.out) ;;                 # outputs: never pre-made
+  out|out.png|out.jpg|out.ini|*.out) ;;         # outputs: never pre-made
   *) fail "unknown fixture $1" ;;
   esac
 }
