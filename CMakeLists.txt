@@ -97,6 +97,7 @@ add_library(shading_core STATIC
   src/core/mode.c
   src/core/reference.c
   src/core/depth_auto.c
+  src/core/mesh_adaptive.c
   src/core/decimal.c
   src/core/glcalls.c
   src/core/state_file.c

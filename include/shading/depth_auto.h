@@ -56,6 +56,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/frame.h"
+#include "shading/mesh_adaptive.h"
 #include "shading/scene.h"
 
 /* The bound --depth auto meets. */
@@ -106,5 +108,22 @@ sl_depth_estimate sl_auto_estimate(int depth, int w, int h, const sl_scene *s);
  * line for the HUD and --stats: the depth, the bound that decided it and
  * the figures of the depth below. */
 void sl_depth_auto(int w, int h, const sl_scene *s, int max_depth, sl_depth_choice *out);
+
+/* The same bound for the adaptive mesh (mesh_adaptive.h): its parameters
+ * for frame f (its scene, rotation and camera) in a w x h viewport, with
+ * the shading tolerance `tolerance` levels (the largest error of a
+ * triangle, where the bound above is an RMSE; shading-bench measures
+ * which tolerance meets it) and the outline to SL_AUTO_SILHOUETTE_PX.
+ * The view and the lights are taken into the model frame, wherever the
+ * lights are set (eye, world, model: camera.h).  The generator's model is
+ * directional lights and a distant viewer: a positional light counts as
+ * the direction from the sphere's centre to it, at most 1/constant as
+ * bright (as K1 and K2 above), the perspective camera as a distant one
+ * along its axis; a spotlight's cone and a local viewer are left out; all
+ * of which makes the mesh approximate for such scenes.  False with a
+ * reason for a scene the unit sphere does not model (scale other than 1)
+ * or bad values (sl_adaptive_params_check). */
+bool sl_auto_adaptive_params(const sl_frame *f, int w, int h, double tolerance,
+                             sl_adaptive_params *out, char *err, size_t errlen);
 
 #endif
