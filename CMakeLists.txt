@@ -86,6 +86,8 @@ add_library(shading_core STATIC
   src/core/lab_lights.c
   src/core/lab_lessons.c
   src/core/keys.c
+  src/core/tour.c
+  src/core/tour_file.c
   src/core/image.c
   src/core/png.c
   src/core/golden.c
@@ -167,7 +169,7 @@ target_link_libraries(shading-bench PRIVATE shading_bench_util)
 # --- libFuzzer targets: only in a clang build made by scripts/fuzz.sh,
 # which puts -fsanitize=fuzzer-no-link,address,undefined into CMAKE_C_FLAGS
 # so the core itself carries coverage counters. ---
-set(SL_FUZZ_TARGETS keys cli png scene)
+set(SL_FUZZ_TARGETS keys cli png scene tour)
 if(SHADING_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SHADING_FUZZ needs clang (libFuzzer): configure with CC=clang")

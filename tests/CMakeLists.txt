@@ -127,6 +127,10 @@ sl_add_cmocka_test(glcalls_draw test_glcalls_draw.c LIBS shading_headless)
 # Every preset and scene file against GL's equation at the vertex (0,0,1).
 sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)
 sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)
+# The guided tour: tours/lecture10.ini covers every lesson, each step loads
+# and renders; shading-render --all writes the figures and their captions.
+sl_add_cmocka_test(tour test_tour.c LIBS shading_headless
+  ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
 # --depth auto's model (core code) against measured errors.
 sl_add_cmocka_test(depth_auto test_depth_auto.c LIBS shading_bench_util)
 

@@ -45,10 +45,19 @@ typedef struct sl_cli {
     bool depth_auto;     /* --depth auto: lab.depth is depth_auto.h's choice for the
                             size and scene given, before --keys */
     char depth_reason[SL_AUTO_REASON_MAX]; /* why lab.depth (--stats depth_reason=, the HUD) */
+    const char *tour_arg; /* --tour FILE, or NULL */
+    struct sl_tour *tour; /* --tour FILE, loaded (tour.h); lab.tour points at it; freed by
+                             sl_cli_free */
+    int tour_step;       /* --step N (the step applied before --keys), 0 without */
+    bool tour_all;       /* shading-render --all: every step of --tour into --out DIR */
+    const char *out_dir; /* --out DIR, or NULL */
 } sl_cli;
 
-/* Parses argv.  True on success; false with err set for bad usage. */
+/* Parses argv.  True on success; false with err set for bad usage (and
+ * nothing left to free).  After a success, sl_cli_free releases what the
+ * parse loaded (the tour). */
 bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err, size_t errlen);
+void sl_cli_free(sl_cli *cli);
 void sl_cli_usage(FILE *f, sl_front front);
 
 /* Strict number parsers for flags: the whole string must be the number,

@@ -44,6 +44,8 @@ typedef struct sl_state {
     int material;      /* t / T: index into materials.h's presets, -1 none yet */
     int norm_case;     /* o: the normalization lesson's case, 0 = no scaling */
     int light_sel;     /* j: the light the spot, attenuation, w and on/off keys change */
+    int tour_step;     /* PgDn / PgUp: the guided tour's step shown (tour.h), 1-based;
+                          0 off the tour.  Here, not in the window, so --keys replays it */
 } sl_state;
 
 /* A number of the GL-call panel (panel.h): which field (kind 0: none
@@ -69,11 +71,16 @@ typedef struct sl_overlays {
     sl_panel_sel panel; /* the panel's selected number (Tab), or kind 0 */
 } sl_overlays;
 
+struct sl_tour;
+
 typedef struct sl_lab {
     sl_state s;        /* the picture */
-    sl_state start;    /* what r returns to: the defaults with the flags' scene and path */
+    sl_state start;    /* what r returns to: the defaults with the flags' scene and path,
+                          or the tour step last shown (tour.h) */
     sl_overlays ov;
     int max_depth;     /* what + may reach */
+    const struct sl_tour *tour; /* what PgDn / PgUp walk (tour.h): loaded once by the
+                                   front end (--tour), not owned here; NULL without one */
 } sl_lab;
 
 /* Keys: printable keys are their ASCII code; GLUT's special keys are
@@ -88,6 +95,8 @@ enum {
     SL_KEY_SHIFT_RIGHT,
     SL_KEY_SHIFT_UP,
     SL_KEY_SHIFT_DOWN,
+    SL_KEY_PAGE_DOWN, /* the guided tour's next / previous step (<pgdn> <pgup>) */
+    SL_KEY_PAGE_UP,
     SL_KEY_SHIFT_TAB, /* <s-tab>: the panel's previous number (Tab is 9: <tab>) */
 };
 #define SL_KEY_TAB 9

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "shading/cli.h"
 #include "shading/file_write.h"
@@ -23,12 +24,133 @@
 #include "shading/readback.h"
 #include "shading/reference.h"
 #include "shading/render.h"
+#include "shading/text.h"
+#include "shading/tour.h"
 #include "shading/state_file.h"
 
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
+}
+
+/* --tour FILE --all --out DIR: every step as a figure for slides, its
+ * caption in a strip above the picture (--size), so that the caption
+ * covers none of it.  The strip is as tall as the longest caption needs,
+ * the same for every figure.  Each picture must be exactly --step N's
+ * image, so strips and pictures are drawn apart and stacked here, and each
+ * picture in a fresh context of its own size: with llvmpipe a viewport at
+ * the foot of a taller drawable, and a context that had drawn a step with
+ * a non-uniform glScalef, each moved one pixel by one level (the spot
+ * step; the compare step).  Fresh contexts cost about a second: the 40
+ * steps of tours/lecture10.ini at 512x512 took 3.2-3.5 s against 2.4-3.0 s
+ * reusing one (two runs each, shared 2-core machine).  Then
+ * DIR/captions.txt, a line per figure: "NAME<TAB>caption". */
+static int render_tour_figures(sl_cli *cli)
+{
+    enum { PAD = 6, MAX_LINES = 32 };
+    static const float backing[4] = {0.12f, 0.12f, 0.14f, 1.0f};
+    static const float ink[3] = {0.95f, 0.95f, 0.9f};
+    const sl_tour *t = cli->tour;
+    const int w = cli->width, h = cli->height, count = sl_tour_count(t);
+    char err[512];
+    size_t cols = (size_t)(w > 2 * PAD + SL_TEXT_CHAR_W ? (w - 2 * PAD) / SL_TEXT_CHAR_W : 1);
+    size_t starts[MAX_LINES], lens[MAX_LINES], lines = 1;
+    for (int n = 1; n <= count; n++) {
+        size_t k = sl_tour_wrap(sl_tour_step_caption(t, n), cols, starts, lens, MAX_LINES);
+        lines = k > lines ? k : lines;
+    }
+    lines = lines < MAX_LINES ? lines : MAX_LINES;
+    const int strip = 2 * PAD + (int)lines * SL_TEXT_LINE_H;
+    if (!sl_image_size_ok(w, h + strip, err, sizeof err)) {
+        fprintf(stderr, "shading-render: --size %dx%d and a %d-pixel caption strip: %s\n", w, h,
+                strip, err);
+        return 2;
+    }
+    struct stat st;
+    if (stat(cli->out_dir, &st) == 0 ? !S_ISDIR(st.st_mode) : mkdir(cli->out_dir, 0777) != 0) {
+        bool exists = stat(cli->out_dir, &st) == 0;
+        fprintf(stderr, "shading-render: --out '%.200s' %s: expected a directory for the "
+                        "figures\n",
+                cli->out_dir, exists ? "is not a directory" : "cannot be made");
+        return exists ? 2 : 1;
+    }
+    const size_t strip_bytes = (size_t)w * (size_t)strip * 3;
+    const size_t pic_bytes = (size_t)w * (size_t)h * 3;
+    uint8_t *strips = malloc((size_t)count * strip_bytes);
+    char *captions = malloc((size_t)count * (SL_TOUR_LINE_MAX + 64));
+    sl_image fig = {w, h + strip, malloc(strip_bytes + pic_bytes)}, img = {0};
+    sl_headless *ctx = NULL;
+    sl_renderer *r = NULL;
+    int status = 1;
+    if (!strips || !captions || !fig.pixels) {
+        snprintf(err, sizeof err, "out of memory");
+        goto done;
+    }
+    /* The captions. */
+    if (!(ctx = sl_headless_create(w, strip, err, sizeof err)))
+        goto done;
+    size_t used = 0;
+    for (int n = 1; n <= count; n++) {
+        const char *caption = sl_tour_step_caption(t, n);
+        sl_text_begin(w, strip);
+        sl_text_panel(0, 0, w, strip, backing);
+        size_t k = sl_tour_wrap(caption, cols, starts, lens, MAX_LINES);
+        for (size_t i = 0; i < k && i < lines; i++) {
+            char line[SL_TOUR_LINE_MAX];
+            snprintf(line, sizeof line, "%.*s", (int)lens[i], caption + starts[i]);
+            sl_text_draw(PAD, strip - PAD - (int)(i + 1) * SL_TEXT_LINE_H + SL_TEXT_DESCENT, line,
+                         ink);
+        }
+        if (!sl_headless_read(ctx, &img, err, sizeof err))
+            goto done;
+        memcpy(strips + (size_t)(n - 1) * strip_bytes, img.pixels, strip_bytes);
+        sl_image_free(&img);
+        char name[64];
+        sl_tour_figure_name(t, n, name, sizeof name);
+        used += (size_t)snprintf(captions + used, SL_TOUR_LINE_MAX + 64, "%s\t%s\n", name, caption);
+    }
+    sl_headless_destroy(ctx);
+    ctx = NULL;
+    /* The pictures, each as --step N draws it, under its strip. */
+    for (int n = 1; n <= count; n++) {
+        char name[64], path[4096];
+        sl_tour_figure_name(t, n, name, sizeof name);
+        snprintf(path, sizeof path, "%s/%s", cli->out_dir, name);
+        sl_tour_apply(t, n, &cli->lab);
+        if (!(ctx = sl_headless_create(w, h, err, sizeof err)))
+            goto done;
+        if (!(r = sl_renderer_create())) {
+            snprintf(err, sizeof err, "out of memory");
+            goto done;
+        }
+        if (!sl_render_lab(r, &cli->lab, w, h, err, sizeof err) ||
+            !sl_headless_read(ctx, &img, err, sizeof err))
+            goto done;
+        sl_renderer_destroy(r, true);
+        sl_headless_destroy(ctx);
+        r = NULL;
+        ctx = NULL;
+        memcpy(fig.pixels, strips + (size_t)(n - 1) * strip_bytes, strip_bytes);
+        memcpy(fig.pixels + strip_bytes, img.pixels, pic_bytes);
+        sl_image_free(&img);
+        if (!sl_png_write(path, &fig, err, sizeof err))
+            goto done;
+    }
+    char path[4096];
+    snprintf(path, sizeof path, "%s/captions.txt", cli->out_dir);
+    if (sl_write_bytes(path, captions, used, NULL, err, sizeof err))
+        status = 0;
+done:
+    if (status)
+        fprintf(stderr, "shading-render: %s\n", err);
+    sl_image_free(&img);
+    sl_image_free(&fig);
+    free(strips);
+    free(captions);
+    sl_renderer_destroy(r, ctx != NULL);
+    sl_headless_destroy(ctx);
+    return status;
 }
 
 int main(int argc, char **argv)
@@ -48,6 +170,11 @@ int main(int argc, char **argv)
     if (cli.version) {
         printf("shading-render %s\n", SHADING_VERSION);
         return 0;
+    }
+    if (cli.tour_all) {
+        int st = render_tour_figures(&cli);
+        sl_cli_free(&cli);
+        return st;
     }
     if (!cli.output && !cli.stats && !cli.export_c && !cli.save_state) {
         fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png, --stats, --export-c "
@@ -258,5 +385,6 @@ done:
     sl_image_free(&img);
     sl_renderer_destroy(r, true);
     sl_headless_destroy(ctx);
+    sl_cli_free(&cli);
     return status;
 }

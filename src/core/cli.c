@@ -11,6 +11,7 @@
 #include "shading/image.h"
 #include "shading/mesh.h"
 #include "shading/reference.h"
+#include "shading/tour.h"
 #include "shading/state_file.h"
 
 #define FAIL(...)                                   \
@@ -119,6 +120,16 @@ void sl_cli_usage(FILE *f, sl_front front)
                 "  --export-c FILE.c   write the state as a standalone C program in the lecture's\n"
                 "                      style (GLUT; -DSHADING_EXPORT_HEADLESS -lOSMesa: writes a PPM)\n");
     fprintf(f,
+            "\nthe guided tour (tours/lecture10.ini, docs/tour.md):\n"
+            "  --tour FILE         load a tour: PgDn and PgUp (<pgdn> <pgup>) walk its steps\n"
+            "  --step N            show step N of the tour: its state replaces the state flags,\n"
+            "                      --keys apply after it\n");
+    if (!lab)
+        fprintf(f,
+                "  --all --out DIR     every step into DIR/step-NN-slide-SS.png, its caption in a\n"
+                "                      strip above the picture (--size is the picture's), and\n"
+                "                      DIR/captions.txt\n");
+    fprintf(f,
             "  --help              this text\n"
             "  --version           the version\n\n"
             "exit status: 0 done, 1 runtime failure, 2 bad usage or bad input\n");
@@ -182,6 +193,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     out->frames = 1;
     out->scene_arg = "lecture";
     const char *keys = NULL;
+    const char *step_arg = NULL; /* --step, read once the tour is loaded */
     bool depth_given = false;
     sl_scene scene;              /* --scene's, resolved where it stands */
     bool scene_resolved = false;
@@ -336,6 +348,24 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             out->frames = (int)v;
         } else if (strcmp(a, "--compare") == 0) {
             out->lab.ov.compare = true;
+        } else if (is_flag(a, "--tour")) {
+            if (!value_of(argc, argv, &i, "--tour", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("--tour '' is empty: expected a tour file (tours/lecture10.ini)");
+            out->tour_arg = val;
+        } else if (is_flag(a, "--step")) {
+            if (!value_of(argc, argv, &i, "--step", &val, err, errlen))
+                return false;
+            step_arg = val;
+        } else if (front == SL_FRONT_RENDER && strcmp(a, "--all") == 0) {
+            out->tour_all = true;
+        } else if (front == SL_FRONT_RENDER && is_flag(a, "--out")) {
+            if (!value_of(argc, argv, &i, "--out", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("--out '' is empty: expected a directory for the figures");
+            out->out_dir = val;
         } else if (front == SL_FRONT_LAB && is_flag(a, "--bench-frames")) {
             if (!value_of(argc, argv, &i, "--bench-frames", &val, err, errlen) ||
                 !sl_parse_int("--bench-frames", val, 2, 100000, &v, err, errlen))
@@ -376,6 +406,34 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: %s", out->lab.s.depth,
                  depth_given ? "--depth" : "the default");
     }
+    /* The tour, loaded once; --step shows a step before --keys, so keys
+     * (<pgdn> too) go on from there as in the window. */
+    if (!out->tour_arg && (step_arg || out->tour_all))
+        FAIL("%s needs --tour FILE: expected a tour to take the step%s from",
+             step_arg ? "--step" : "--all", step_arg ? "" : "s");
+    if (out->tour_all && (step_arg || keys || out->output || out->export_c || out->stats))
+        FAIL("--all renders every step as the tour gives it: expected no %s (--step N renders "
+             "one)", step_arg ? "--step" : keys ? "--keys" : out->output ? "-o"
+                     : out->export_c ? "--export-c" : "--stats");
+    if (out->tour_all != (out->out_dir != NULL))
+        FAIL("%s: expected --all and --out DIR together",
+             out->tour_all ? "--all needs --out DIR" : "--out DIR needs --all");
+    if (out->tour_arg) {
+        out->tour = sl_tour_load_file(out->tour_arg, err, errlen);
+        if (!out->tour)
+            return false;
+        out->lab.tour = out->tour;
+    }
+    if (step_arg) {
+        int count = sl_tour_count(out->tour);
+        if (!sl_parse_int("--step", step_arg, 1, count, &v, err, errlen))
+            FAIL("--step '%.40s' is not a step of '%.200s': expected an integer from 1 to %d",
+                 step_arg, out->tour_arg, count);
+        out->tour_step = (int)v;
+        sl_tour_apply(out->tour, out->tour_step, &out->lab);
+        snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: tour step %d",
+                 out->lab.s.depth, out->tour_step);
+    }
     const int depth_before_keys = out->lab.s.depth;
 
     if (keys) {
@@ -412,8 +470,16 @@ bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err,
 {
     if (parse_args(argc, argv, front, out, err, errlen))
         return true;
+    sl_cli_free(out);
     for (char *c = err; errlen && *c; c++)
         if ((unsigned char)*c < 0x20 || (unsigned char)*c == 0x7f)
             *c = '?';
     return false;
+}
+
+void sl_cli_free(sl_cli *cli)
+{
+    sl_tour_free(cli->tour);
+    cli->tour = NULL;
+    cli->lab.tour = NULL;
 }

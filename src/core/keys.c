@@ -13,12 +13,13 @@ static const struct {
     {"lt", '<'},           {"gt", '>'},
     {"s-left", SL_KEY_SHIFT_LEFT}, {"s-right", SL_KEY_SHIFT_RIGHT},
     {"s-up", SL_KEY_SHIFT_UP},     {"s-down", SL_KEY_SHIFT_DOWN},
+    {"pgdn", SL_KEY_PAGE_DOWN},    {"pgup", SL_KEY_PAGE_UP},
 };
 
 const char *sl_keys_named_list(void)
 {
     return "<left> <right> <up> <down> <esc> <space> <lt> <gt> <s-left> <s-right> <s-up> "
-           "<s-down>";
+           "<s-down> <pgdn> <pgup>";
 }
 
 int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen)

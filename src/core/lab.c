@@ -8,6 +8,7 @@
 #include "shading/frame.h"
 #include "shading/lab_lessons.h"
 #include "shading/lab_lights.h"
+#include "shading/tour.h"
 #include "shading/reference.h"
 
 static sl_action act(unsigned flags, const char *message)
@@ -146,6 +147,8 @@ static const sl_key_info key_table[] = {
     {SL_KEY_SHIFT_UP, "S-Up", "move the light", sl_key_move_light},
     {SL_KEY_SHIFT_DOWN, "S-Down", "move the light", sl_key_move_light},
     {'o', "o", "normalization lesson", sl_key_normalization},
+    {SL_KEY_PAGE_DOWN, "PgDn", "next step of the tour", sl_key_tour},
+    {SL_KEY_PAGE_UP, "PgUp", "previous step of the tour", sl_key_tour},
     {'v', "v", "ortho / perspective camera", sl_key_projection},
     {'[', "[", "orbit the camera about y", sl_key_orbit},
     {']', "]", "orbit the camera about y", sl_key_orbit},

@@ -37,6 +37,11 @@ fixture() {
   truncated.ini) printf '[light0]\nposition = 0 0 1 0\ndiffuse = 1 0.5' >"$f" ;;  # cut mid-value
   truncated-header.ini) printf '[light0]\nposition = 0 0 1 0\n[mater' >"$f" ;;
   longline.ini) { printf '[material]\ndiffuse = '; head -c 102400 /dev/zero | tr '\0' '1'; printf '\n'; } >"$f" ;;
+  # Tour files: one step, and one bad key on line 4.
+  tour-one-step.ini) printf '[step]\nslides = 3\ncaption = one\n' >"$f" ;;
+  tour-unknown-key.ini) printf '[step]\nslides = 3\ncaption = one\ncolour = red\n' >"$f" ;;
+  tour-bad-mode.ini) printf '[step]\nslides = 3\ncaption = one\nmode = gouraud\n' >"$f" ;;
+  tour-bad-depth.ini) printf '[step]\nslides = 3\ncaption = one\ndepth = 9\n' >"$f" ;;
   # Saved states: a bad [view] value on line 3 (state_file.h).
   view-bad-mode.ini) printf '[light0]\n[view]\nmode = gouraud\n' >"$f" ;;
   view-bad-depth.ini) printf '[light0]\n[view]\ndepth = 11\n' >"$f" ;;
