@@ -241,15 +241,48 @@ static double longest_edge_range(int depth, bool largest)
     return best;
 }
 
+/* The outline of a convex mesh drawn whole is the hull of its projected
+ * vertices: along a screen direction u it reaches max over vertices of
+ * p.u, the sphere reaches 1.  The largest shortfall over 7200 directions,
+ * in pixels: an independent measure of the outline error. */
+static void unit3(const double in[3], double out[3]);
+
+static double outline_error_px(const sl_mesh *m, const double v[3], double radius_px)
+{
+    double e1[3], e2[3];
+    double a[3] = {fabs(v[0]) < 0.6 ? 1.0 : 0.0, fabs(v[0]) < 0.6 ? 0.0 : 1.0, 0.0};
+    e1[0] = v[1] * a[2] - v[2] * a[1];
+    e1[1] = v[2] * a[0] - v[0] * a[2];
+    e1[2] = v[0] * a[1] - v[1] * a[0];
+    unit3(e1, e1);
+    e2[0] = v[1] * e1[2] - v[2] * e1[1];
+    e2[1] = v[2] * e1[0] - v[0] * e1[2];
+    e2[2] = v[0] * e1[1] - v[1] * e1[0];
+    double worst = 0.0;
+    for (int i = 0; i < 7200; i++) {
+        double phi = 2.0 * 3.14159265358979323846 * i / 7200.0;
+        double u[3] = {cos(phi) * e1[0] + sin(phi) * e2[0], cos(phi) * e1[1] + sin(phi) * e2[1],
+                       cos(phi) * e1[2] + sin(phi) * e2[2]};
+        double h = -1.0;
+        for (uint32_t k = 0; k < m->vertex_count; k++) {
+            const float *p = &m->positions[3 * (size_t)k];
+            h = fmax(h, p[0] * u[0] + p[1] * u[1] + p[2] * u[2]);
+        }
+        worst = fmax(worst, (1.0 - h) * radius_px);
+    }
+    return worst;
+}
+
 /* The estimate the mesh was refined by holds for the result, the outline
- * is fine and the hidden half coarse: it refines where the error is. */
+ * is within its tolerance as the hull measures it, the hidden half stays
+ * coarse: it refines where the error is. */
 static void refined_where_the_error_is(void **state)
 {
     (void)state;
     const config c = {"lecture", 11.0f, 23.0f, 512, 4.0};
     sl_adaptive_params p;
     params_for(&c, &p);
-    sl_mesh m;
+    sl_mesh m, d3;
     sl_adaptive_stats st;
     char err[256] = "";
     assert_true(sl_mesh_adaptive(&p, &m, &st, err, sizeof err));
@@ -259,23 +292,28 @@ static void refined_where_the_error_is(void **state)
     assert_true(shade <= p.tolerance);
     assert_true(fabs(sil - st.silhouette_px) < 1e-12);
     assert_true(fabs(shade - st.shading_levels) < 1e-12);
-    double v[3], len = sqrt(p.view[0] * p.view[0] + p.view[1] * p.view[1] + p.view[2] * p.view[2]);
-    for (int k = 0; k < 3; k++)
-        v[k] = p.view[k] / len;
-    /* Edge lengths as levels, from the icosphere itself: the hidden cap
-     * (view.p < -0.5) stays at depth <= 2, the outline (view.p changes
-     * sign) is at depth 4, where the sagitta is 0.19 px at this radius
-     * (depth 3: 0.77 px, over the bound). */
-    double d2_shortest = longest_edge_range(2, false), d4_longest = longest_edge_range(4, true);
-    uint32_t hidden = 0, outline = 0;
+    double v[3];
+    unit3(p.view, v);
+    /* The hull's outline: within the tolerance (half a pixel here), where
+     * the uniform depth 3 is not. */
+    double hull = outline_error_px(&m, v, p.radius_px);
+    assert_true(sl_mesh_icosphere(3, &d3, NULL, 0));
+    double hull3 = outline_error_px(&d3, v, p.radius_px);
+    print_message("outline: adaptive %.3f px (%u triangles), uniform d3 %.3f px\n", hull,
+                  m.triangle_count, hull3);
+    assert_true(hull <= p.silhouette_px * 1.001);
+    assert_true(hull3 > p.silhouette_px);
+    assert_true(hull <= sil * 1.001); /* the estimate bounds the hull's error */
+    /* The hidden cap (view.p < -0.5) stays at depth <= 2, whose
+     * triangles' longest edges are all at least this long. */
+    double d2_shortest = longest_edge_range(2, false);
+    uint32_t hidden = 0;
     for (uint32_t t = 0; t < m.triangle_count; t++) {
-        double lo = 1e9, hi = -1e9, longest = 0.0;
+        double hi = -1e9, longest = 0.0;
         for (int k = 0; k < 3; k++) {
             const float *a = &m.positions[3 * (size_t)m.indices[3 * t + k]];
             const float *b = &m.positions[3 * (size_t)m.indices[3 * t + (k + 1) % 3]];
-            double d = a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
-            lo = fmin(lo, d);
-            hi = fmax(hi, d);
+            hi = fmax(hi, a[0] * v[0] + a[1] * v[1] + a[2] * v[2]);
             longest = fmax(longest, edge_len(a, b));
         }
         if (hi < -0.5) {
@@ -283,14 +321,9 @@ static void refined_where_the_error_is(void **state)
             if (longest < d2_shortest * (1.0 - 1e-9))
                 fail_msg("hidden triangle %u refined: longest edge %g", t, longest);
         }
-        if (lo <= 0.0 && hi >= 0.0) {
-            outline++;
-            if (longest > d4_longest * (1.0 + 1e-9))
-                fail_msg("outline triangle %u is coarse: longest edge %g", t, longest);
-        }
     }
-    assert_true(hidden > 0 && outline > 0);
-    assert_int_equal(st.deepest, 4);
+    assert_true(hidden > 0);
+    sl_mesh_free(&d3);
     sl_mesh_free(&m);
 }
 
@@ -607,6 +640,41 @@ static void dense_check_holds_the_tolerance(void **state)
     }
 }
 
+/* A configuration (found by a random search: about 2% of random views,
+ * lights and tolerances are like it) where a green pair exceeds the
+ * tolerance its unsplit triangle met, so the last pass must split that
+ * triangle again; without it the result would miss the tolerance. */
+static void green_pairs_held_to_the_tolerance(void **state)
+{
+    (void)state;
+    sl_adaptive_params p;
+    sl_adaptive_params_init(&p);
+    p.view[0] = -0.098707052692168895;
+    p.view[1] = 0.10137581387598804;
+    p.view[2] = 0.27265527461313421;
+    p.radius_px = 414.0;
+    p.tolerance = 2.8363496327476341;
+    p.silhouette_px = 0.99927324075217983;
+    p.max_depth = 7;
+    p.n_lights = 1;
+    p.lights[0] = (sl_adaptive_light){
+        {0.47772721153578124, -0.1618484676172251, 0.38174989348358934},
+        {81.119837929084824, 58.743288341790105, 250.58316379114203},
+        {216.92620973192444, 194.39762068418676, 85.914371377282947},
+        116.0};
+    sl_mesh m;
+    char err[256] = "";
+    if (!sl_mesh_adaptive(&p, &m, NULL, err, sizeof err))
+        fail_msg("%s", err);
+    double sil, shade;
+    assert_true(sl_mesh_adaptive_error(&m, &p, &sil, &shade, err, sizeof err));
+    assert_true(sil <= p.silhouette_px);
+    assert_true(shade <= p.tolerance);
+    assert_true(dense_error(&m, &p) <= 1.25 * p.tolerance);
+    assert_closed_orientable(&m);
+    sl_mesh_free(&m);
+}
+
 /* The scene bridge: the view and the light in the model frame, as the
  * contract's glRotatef(rot_x, x) glRotatef(rot_y, y) and the camera put
  * them, for lights set in each frame. */
@@ -662,6 +730,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(refined_where_the_error_is),
     cmocka_unit_test(fewer_triangles_than_uniform_of_equal_error),
     cmocka_unit_test(dense_check_holds_the_tolerance),
+    cmocka_unit_test(green_pairs_held_to_the_tolerance),
     cmocka_unit_test(deterministic),
     cmocka_unit_test(tolerance_orders_the_count),
     cmocka_unit_test(degenerate_inputs_refused_with_reason),

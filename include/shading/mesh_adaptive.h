@@ -28,23 +28,29 @@
  *
  * The error estimate of one triangle, for an orthographic view along
  * `view` (DESIGN.md's contract) and the unit sphere:
- *   - outline: a triangle that the outline crosses (its vertices on both
- *     sides of the great circle view.p = 0) lies inside the sphere by its
- *     sagitta, 1 - the distance of its plane from the centre, and so does
- *     the outline there: sagitta * radius_px pixels;
+ *   - outline: where the sphere's outline (the great circle view.p = 0)
+ *     crosses a triangle, the drawn outline lies inside it by at most the
+ *     facet's radial gap along that direction; the largest over the arc,
+ *     times radius_px, in pixels (for the whole icosphere this is within 2%
+ *     of the hull's own shortfall: 0.76 against 0.75 px at depth 3, 512²);
  *   - shading (front-facing triangles only; a back face is hidden by the
  *     front ones of the closed sphere): at ten points of the triangle (its
- *     edge midpoints, centroid and the six thirds) and at the pixel of each
- *     highlight (the half vector h = normalize(l + view), where (n.h)^s
- *     peaks, when it falls on this triangle), the colour Gouraud gives the
- *     pixel (the vertex colours, clamped to [0,255] as GL clamps them,
- *     interpolated) against the colour per-pixel lighting gives the exact
- *     sphere point under the same pixel, the largest channel difference.
- *     This holds both of Gouraud's errors: the interpolation and the rim
- *     (the facet lies inside the sphere, so near the outline the pixel's
- *     sphere point is not the facet point's).  Points within margin_px of
- *     the outline are left to the outline criterion, as the bound's
- *     interior figures leave them (reference.h, SL_ERROR_INTERIOR_MARGIN).
+ *     edge midpoints, its centroid, three points towards the corners and
+ *     three between the centroid and the edge midpoints) and at the pixel
+ *     of each highlight (the half vector h = normalize(l + view), where
+ *     (n.h)^s peaks, when it falls on this triangle), the colour Gouraud
+ *     gives the pixel (the vertex colours, clamped to [0,255] as GL clamps
+ *     them, interpolated) against the colour per-pixel lighting gives the
+ *     exact sphere point under the same pixel, the largest channel
+ *     difference.  This holds both of Gouraud's errors: the interpolation
+ *     and the rim (the facet lies inside the sphere, so near the outline
+ *     the pixel's sphere point is not the facet point's).  Points within
+ *     margin_px of the outline are left to the outline criterion, as the
+ *     bound's interior figures leave them (reference.h,
+ *     SL_ERROR_INTERIOR_MARGIN); a point beyond the margin is moved onto it
+ *     along its direction from the centre, where the rim error of a
+ *     triangle across the margin is largest.  On a dense grid the result
+ *     stays within 12% of the tolerance (tests/test_mesh_adaptive.c).
  * The lit colour is GL's for directional lights and a distant viewer
  * (spec 2.14.1): base + sum over lights of diffuse max(n.l, 0) +
  * specular (n.h)^shininess where n.l > 0, per channel, clamped.

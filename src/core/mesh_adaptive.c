@@ -306,13 +306,49 @@ static estimate estimate_tri(const ctx *c, const float *fa, const float *fb, con
     for (int k = 0; k < 3; k++)
         F.nf[k] /= F.area2;
     F.d = dot3(F.nf, a);
-    const double gap = F.d < 1.0 ? 1.0 - F.d : 0.0;
 
-    /* The outline crosses the triangle where view.p changes sign. */
-    double va = dot3(a, c->v), vb = dot3(b, c->v), vc = dot3(cv, c->v);
-    double lo = fmin(va, fmin(vb, vc)), hi = fmax(va, fmax(vb, vc));
-    if (lo <= 0.0 && hi >= 0.0)
-        e.sil = gap * c->radius_px;
+    /* The outline: where the sphere's outline (the great circle view.p = 0)
+     * crosses this triangle, the mesh's outline lies inside it by the
+     * facet's radial gap along that rim direction u, 1 - d / (nf.u): the
+     * facet point on the ray u projects onto itself, and the drawn outline
+     * (the hull of the projected mesh) reaches at least that far.  Along
+     * the rim's arc across the triangle the gap is largest where u is
+     * nearest the facet's normal, at u* = nf without its view component,
+     * when u* is on the triangle; otherwise at an end of the arc, where it
+     * crosses an edge and the facet is the edge's chord.  Checked against
+     * the hull itself in tests/test_mesh_adaptive.c. */
+    const double *P[3] = {a, b, cv};
+    double vd[3] = {dot3(a, c->v), dot3(b, c->v), dot3(cv, c->v)};
+    bool crossed = false;
+    for (int k = 0; k < 3; k++) {
+        double v0 = vd[k], v1 = vd[(k + 1) % 3];
+        if ((v0 > 0.0 && v1 > 0.0) || (v0 < 0.0 && v1 < 0.0) || v0 == v1)
+            continue;
+        crossed = true;
+        double t = v0 / (v0 - v1);
+        const double *p0 = P[k], *p1 = P[(k + 1) % 3];
+        double q[3] = {p0[0] + t * (p1[0] - p0[0]), p0[1] + t * (p1[1] - p0[1]),
+                       p0[2] + t * (p1[2] - p0[2])};
+        double g = 1.0 - sqrt(dot3(q, q));
+        if (g * c->radius_px > e.sil)
+            e.sil = g * c->radius_px;
+    }
+    if (crossed) {
+        double nv = dot3(F.nf, c->v);
+        double us[3] = {F.nf[0] - nv * c->v[0], F.nf[1] - nv * c->v[1], F.nf[2] - nv * c->v[2]};
+        double len = sqrt(dot3(us, us));
+        bool inside = len > 0.0;
+        for (int k = 0; k < 3 && inside; k++) {
+            double ek[3];
+            cross3(P[k], P[(k + 1) % 3], ek);
+            inside = dot3(ek, us) >= 0.0;
+        }
+        if (inside) {
+            double g = 1.0 - F.d / len;
+            if (g * c->radius_px > e.sil)
+                e.sil = g * c->radius_px;
+        }
+    }
 
     F.facing = dot3(F.nf, c->v);
     if (!c->shade || !(F.facing > 0.0) || c->rho2_max < 0.0)
