@@ -103,6 +103,8 @@ add_library(shading_core STATIC
   src/core/decimal.c
   src/core/glcalls.c
   src/core/state_file.c
+  src/core/panel.c
+  src/core/plate.c
   src/core/export_c.c
   ${SL_EXPORT_TEMPLATE_C}
 )
@@ -121,6 +123,8 @@ add_library(shading_gl STATIC
   src/gl/compare.c
   src/gl/text.c
   src/gl/glcalls_draw.c
+  src/gl/panel_draw.c
+  src/gl/plate_draw.c
 )
 target_include_directories(shading_gl PUBLIC include ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_gl PUBLIC shading_core)

@@ -46,7 +46,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     for (int i = 0; i < n; i++)
         require((keys[i] >= 0x20 && keys[i] <= 0x7e) || keys[i] == SL_KEY_ESC ||
-                    (keys[i] >= SL_KEY_LEFT && keys[i] <= SL_KEY_SHIFT_DOWN),
+                    (keys[i] >= SL_KEY_LEFT && keys[i] <= SL_KEY_SHIFT_DOWN) ||
+                    keys[i] == SL_KEY_TAB || keys[i] == SL_KEY_SHIFT_TAB,
                 "every key printable or named");
     /* The same keys through the handler: the state must stay in range. */
     sl_lab lab;

@@ -101,6 +101,8 @@ sl_add_cmocka_test(scene test_scene.c LIBS shading_core)
 sl_add_cmocka_test(cli test_cli.c LIBS shading_core)
 sl_add_cmocka_test(scene_file test_scene_file.c LIBS shading_core)
 sl_add_cmocka_test(state_file test_state_file.c LIBS shading_core)
+sl_add_cmocka_test(panel test_panel.c LIBS shading_core)
+sl_add_cmocka_test(plate test_plate.c LIBS shading_core)
 sl_add_cmocka_test(glcalls test_glcalls.c LIBS shading_core)
 sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_core)
 sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
@@ -124,6 +126,7 @@ sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES 
 # (docs/accuracy.md: SL_DIFF_SCENES=10000 for the long run).
 sl_add_cmocka_test(mesa_diff test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
 sl_add_cmocka_test(glcalls_draw test_glcalls_draw.c LIBS shading_headless)
+sl_add_cmocka_test(panel_draw test_panel_draw.c LIBS shading_headless)
 # Every preset and scene file against GL's equation at the vertex (0,0,1).
 sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)
 sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)

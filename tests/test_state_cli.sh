@@ -62,6 +62,11 @@ trip normalization-all --keys 'ooooooo3'
 trip depth-cap --keys '3++++++++'
 trip compare --scene spot --keys 'c'
 trip gizmo --scene spot --keys 'z3'
+trip plate --scene highlight --keys 'P3'
+trip materials-flag --materials --scene highlight --mode subdivide --depth 2 --size 400x300
+trip panel-edits --scene spot --keys '3<tab><tab><up><up><s-up>'
+trip panel-cutoff --scene spot --keys "3$(printf '<tab>%.0s' $(seq 1 24))<up><up><up>"
+trip panel-shininess --scene highlight --keys '3g<s-tab><s-tab><s-tab><s-tab><up><up>'
 trip size --size 320x200 --keys '3+<right>'
 trip draw-immediate --draw immediate --keys '3+'
 trip file-scene --scene "$(dirname "$0")/../scenes/every-key.ini" --keys '3+<left>'

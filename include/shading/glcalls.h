@@ -27,12 +27,52 @@
 
 #include "shading/frame.h"
 
+/* The fields behind the numbers the live panel (panel.h) can edit: the
+ * generator records each with its kind (sl_panel_sel.kind). */
+typedef enum sl_panel_kind {
+    SL_PK_NONE = 0,
+    SL_PK_LIGHT_AMBIENT, /* light's fields: sel.light, channel 0-3 */
+    SL_PK_LIGHT_DIFFUSE,
+    SL_PK_LIGHT_SPECULAR,
+    SL_PK_LIGHT_POSITION,
+    SL_PK_SPOT_DIRECTION, /* channel 0-2 */
+    SL_PK_SPOT_CUTOFF,
+    SL_PK_SPOT_EXPONENT,
+    SL_PK_ATTENUATION,    /* channel 0-2: constant, linear, quadratic */
+    SL_PK_MODEL_AMBIENT,  /* channel 0-3 */
+    SL_PK_COLOR,
+    SL_PK_MAT_AMBIENT,
+    SL_PK_MAT_DIFFUSE,
+    SL_PK_MAT_SPECULAR,
+    SL_PK_MAT_EMISSION,
+    SL_PK_SHININESS,
+    SL_PK_ROT_X,
+    SL_PK_ROT_Y,
+    SL_PK_DEPTH,
+    SL_PK_COUNT
+} sl_panel_kind;
+
+/* An editable number of the live panel (panel.h): its bytes [start,
+ * end) in the text and the state field behind it. */
+typedef struct sl_glcalls_span {
+    size_t start, end;
+    sl_panel_sel field;
+} sl_glcalls_span;
+typedef struct sl_glcalls_spans {
+    sl_glcalls_span *v;
+    size_t n, cap;
+    bool failed; /* out of memory: the list is incomplete */
+} sl_glcalls_spans;
+
 /* A growing string.  After an allocation failure it stops growing and
- * `failed` is set; the text so far stays valid. */
+ * `failed` is set; the text so far stays valid.  The live panel sets the
+ * last two fields; {0} (the export, the read-only panel) leaves them off. */
 typedef struct sl_text_buf {
     char *s;
     size_t len, cap;
     bool failed;
+    sl_glcalls_spans *spans; /* when set, editable numbers are recorded here */
+    bool every_call;         /* write light parameters equal to GL's initial values too */
 } sl_text_buf;
 
 #if defined(__GNUC__)
@@ -66,6 +106,14 @@ void sl_glcalls_projection(sl_text_buf *b, int w, int h, const char *indent);
  * naming what is drawn (the sphere's triangles, or the fan).  Returns a
  * malloc'd string (free it), or NULL when memory runs out. */
 char *sl_glcalls_panel(const sl_frame *f, int w, int h);
+/* The live panel's text (panel.h): the same calls, but every parameter of
+ * an enabled light written even where it is GL's initial value (so that
+ * it can be edited), the depth of a subdivided sphere (subdivided: the
+ * mode bisects) on the glBegin line, and each editable number's bytes
+ * recorded in spans (cleared by the caller; free spans->v).  NULL when
+ * memory runs out. */
+char *sl_glcalls_panel_live(const sl_frame *f, int w, int h, bool subdivided,
+                            sl_glcalls_spans *spans);
 
 /* The frame as a standalone C program in the lecture's style (GLUT,
  * legacy GL only, the icosahedron of slides 52-53 with mesh.c's two

@@ -20,6 +20,7 @@
 #include "shading/lab_frame.h"
 #include "shading/mesh.h"
 #include "shading/pixel_views.h"
+#include "shading/plate_draw.h"
 #include "shading/png.h"
 #include "shading/readback.h"
 #include "shading/reference.h"
@@ -281,8 +282,11 @@ int main(int argc, char **argv)
     double first_ms = 0.0;
     for (int i = 0; i < cli.frames; i++) {
         double t0 = sl_now_ms();
-        /* The lab's picture: one frame, or the compare view (--compare, c). */
-        if (!sl_render_lab(r, &cli.lab, cli.width, cli.height, err, sizeof err)) {
+        /* The lab's picture: one frame, or the compare view (--compare, c),
+         * or the material plate (--materials, P). */
+        if (!(cli.lab.ov.plate ? sl_plate_draw(r, &cli.lab, cli.width, cli.height, NULL, err,
+                                               sizeof err)
+                               : sl_render_lab(r, &cli.lab, cli.width, cli.height, err, sizeof err))) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;

@@ -92,6 +92,7 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --size WxH          %s (default %s)\n"
             "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n"
             "  --compare           every mode side by side (the c key), for slides\n"
+            "  --materials         every material preset as a labelled sphere (the P key)\n"
             "  --camera C          ortho or perspective (default ortho; the v key)\n"
             "  --orbit YAW,PITCH   the camera's orbit about the origin in degrees (default 0,0)\n"
             "  --light-frame F     where every light is set: world (default), eye or model\n",
@@ -348,6 +349,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             out->frames = (int)v;
         } else if (strcmp(a, "--compare") == 0) {
             out->lab.ov.compare = true;
+        } else if (strcmp(a, "--materials") == 0) {
+            out->lab.ov.plate = true;
         } else if (is_flag(a, "--tour")) {
             if (!value_of(argc, argv, &i, "--tour", &val, err, errlen))
                 return false;

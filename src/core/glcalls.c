@@ -55,12 +55,47 @@ const char *sl_glcalls_float(float v, char buf[32])
     return sl_decimal_float(v, buf);
 }
 
-static void vec(sl_text_buf *b, const char *indent, const char *name, const float *v, int n)
+/* Prints a number the live panel can edit: its bytes in the text are
+ * recorded with the field behind it (panel.h), when the buffer asks. */
+static void num(sl_text_buf *b, const char *text, int kind, int light, int channel)
 {
-    char f[4][32];
+    size_t start = b->len;
+    sl_text_buf_printf(b, "%s", text);
+    sl_glcalls_spans *sp = b->spans;
+    if (!sp || !kind || b->failed || sp->failed)
+        return;
+    if (sp->n == sp->cap) {
+        size_t cap = sp->cap ? 2 * sp->cap : 64;
+        sl_glcalls_span *v = realloc(sp->v, cap * sizeof *v);
+        if (!v) {
+            sp->failed = true;
+            return;
+        }
+        sp->v = v;
+        sp->cap = cap;
+    }
+    sl_glcalls_span *x = &sp->v[sp->n++];
+    x->start = start;
+    x->end = b->len;
+    x->field.kind = kind;
+    x->field.light = light;
+    x->field.channel = channel;
+}
+
+static void fnum(sl_text_buf *b, float v, int kind, int light, int channel)
+{
+    char f[32];
+    num(b, sl_glcalls_float(v, f), kind, light, channel);
+}
+
+static void vec_of(sl_text_buf *b, const char *indent, const char *name, const float *v, int n,
+                   int kind, int light)
+{
     sl_text_buf_printf(b, "%sGLfloat %s[] = {", indent, name);
-    for (int i = 0; i < n; i++)
-        sl_text_buf_printf(b, "%s%s", i ? ", " : "", sl_glcalls_float(v[i], f[i]));
+    for (int i = 0; i < n; i++) {
+        sl_text_buf_printf(b, "%s", i ? ", " : "");
+        fnum(b, v[i], kind, light, i);
+    }
     sl_text_buf_printf(b, "};\n");
 }
 
@@ -80,58 +115,69 @@ static void light(sl_text_buf *b, const sl_light *l, int i, const char *in)
 {
     sl_light gl;
     sl_light_gl_defaults(&gl, i);
-    char name[32], f[32];
+    char name[32];
     static const struct {
         const char *suffix, *param;
         size_t offset;
+        int kind;
     } colours[] = {
-        {"ambient", "GL_AMBIENT", offsetof(sl_light, ambient)},
-        {"diffuse", "GL_DIFFUSE", offsetof(sl_light, diffuse)},
-        {"specular", "GL_SPECULAR", offsetof(sl_light, specular)},
-        {"position", "GL_POSITION", offsetof(sl_light, position)},
+        {"ambient", "GL_AMBIENT", offsetof(sl_light, ambient), SL_PK_LIGHT_AMBIENT},
+        {"diffuse", "GL_DIFFUSE", offsetof(sl_light, diffuse), SL_PK_LIGHT_DIFFUSE},
+        {"specular", "GL_SPECULAR", offsetof(sl_light, specular), SL_PK_LIGHT_SPECULAR},
+        {"position", "GL_POSITION", offsetof(sl_light, position), SL_PK_LIGHT_POSITION},
     };
+    /* The live panel writes every parameter, GL's defaults too: a number
+     * that is not there cannot be edited. */
+    const bool every = b->every_call;
     for (int k = 0; k < 4; k++) {
         snprintf(name, sizeof name, "light%d_%s", i, colours[k].suffix);
-        vec(b, in, name, (const float *)((const char *)l + colours[k].offset), 4);
+        vec_of(b, in, name, (const float *)((const char *)l + colours[k].offset), 4,
+               colours[k].kind, i);
     }
     for (int k = 0; k < 4; k++)
         sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, %s, light%d_%s);\n", in, i, colours[k].param, i,
                            colours[k].suffix);
-    if (!same(l->spot_direction, gl.spot_direction, 3)) {
+    if (every || !same(l->spot_direction, gl.spot_direction, 3)) {
         snprintf(name, sizeof name, "light%d_spot_direction", i);
-        vec(b, in, name, l->spot_direction, 3);
+        vec_of(b, in, name, l->spot_direction, 3, SL_PK_SPOT_DIRECTION, i);
         sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, %s);\n", in, i, name);
     }
-    if (l->spot_cutoff != gl.spot_cutoff)
-        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, %s);\n", in, i,
-                           sl_glcalls_float(l->spot_cutoff, f));
-    if (l->spot_exponent != gl.spot_exponent)
-        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, %s);\n", in, i,
-                           sl_glcalls_float(l->spot_exponent, f));
+    if (every || l->spot_cutoff != gl.spot_cutoff) {
+        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, ", in, i);
+        fnum(b, l->spot_cutoff, SL_PK_SPOT_CUTOFF, i, 0);
+        sl_text_buf_printf(b, ");\n");
+    }
+    if (every || l->spot_exponent != gl.spot_exponent) {
+        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, ", in, i);
+        fnum(b, l->spot_exponent, SL_PK_SPOT_EXPONENT, i, 0);
+        sl_text_buf_printf(b, ");\n");
+    }
     static const char *const att[3] = {"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
                                        "GL_QUADRATIC_ATTENUATION"};
-    for (int k = 0; k < 3; k++)
-        if (l->attenuation[k] != gl.attenuation[k])
-            sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, %s, %s);\n", in, i, att[k],
-                               sl_glcalls_float(l->attenuation[k], f));
+    for (int k = 0; k < 3; k++) {
+        if (every || l->attenuation[k] != gl.attenuation[k]) {
+            sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, %s, ", in, i, att[k]);
+            fnum(b, l->attenuation[k], SL_PK_ATTENUATION, i, k);
+            sl_text_buf_printf(b, ");\n");
+        }
+    }
     sl_text_buf_printf(b, "%sglEnable(GL_LIGHT%d);\n", in, i);
 }
 
 void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
 {
     const sl_scene *s = f->scene;
-    char c[32];
     if (!s->lighting || s->object == SL_OBJECT_FAN) {
         /* Slide 18: no lighting, the colour is glColor's (the fan sets
          * its own per vertex). */
         if (s->object != SL_OBJECT_FAN) {
-            vec(b, in, "color", s->color, 4);
+            vec_of(b, in, "color", s->color, 4, SL_PK_COLOR, 0);
             sl_text_buf_printf(b, "%sglColor4fv(color);\n", in);
         }
     } else {
         sl_scene gl;
         sl_scene_gl_defaults(&gl);
-        vec(b, in, "model_ambient", s->model_ambient, 4);
+        vec_of(b, in, "model_ambient", s->model_ambient, 4, SL_PK_MODEL_AMBIENT, 0);
         sl_text_buf_printf(b, "%sglLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);\n", in);
         if (s->local_viewer)
             sl_text_buf_printf(b, "%sglLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);\n", in);
@@ -141,23 +187,24 @@ void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
             if (s->lights[i].enabled)
                 light(b, &s->lights[i], i, in);
         const sl_material *m = &s->material;
-        vec(b, in, "mat_ambient", m->ambient, 4);
-        vec(b, in, "mat_diffuse", m->diffuse, 4);
-        vec(b, in, "mat_specular", m->specular, 4);
-        vec(b, in, "mat_emission", m->emission, 4);
+        vec_of(b, in, "mat_ambient", m->ambient, 4, SL_PK_MAT_AMBIENT, 0);
+        vec_of(b, in, "mat_diffuse", m->diffuse, 4, SL_PK_MAT_DIFFUSE, 0);
+        vec_of(b, in, "mat_specular", m->specular, 4, SL_PK_MAT_SPECULAR, 0);
+        vec_of(b, in, "mat_emission", m->emission, 4, SL_PK_MAT_EMISSION, 0);
         sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, mat_ambient);\n", in);
         sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, mat_diffuse);\n", in);
         sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mat_specular);\n", in);
         sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, mat_emission);\n", in);
-        sl_text_buf_printf(b, "%sglMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, %s);\n", in,
-                           sl_glcalls_float(m->shininess, c));
+        sl_text_buf_printf(b, "%sglMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, ", in);
+        fnum(b, m->shininess, SL_PK_SHININESS, 0, 0);
+        sl_text_buf_printf(b, ");\n");
         if (s->color_material != SL_CM_OFF) {
             /* Slide 28: enabling copies the current colour into the
              * tracked property at once, so glColor comes after. */
             sl_text_buf_printf(b, "%sglColorMaterial(GL_FRONT_AND_BACK, %s);\n", in,
                                sl_glcalls_cm_name(s->color_material));
             sl_text_buf_printf(b, "%sglEnable(GL_COLOR_MATERIAL);\n", in);
-            vec(b, in, "color", s->color, 4);
+            vec_of(b, in, "color", s->color, 4, SL_PK_COLOR, 0);
             sl_text_buf_printf(b, "%sglColor4fv(color);\n", in);
         }
         sl_text_buf_printf(b, "%sglEnable(GL_LIGHTING);\n", in);
@@ -177,8 +224,11 @@ void sl_glcalls_transform(sl_text_buf *b, const sl_frame *f, const char *in)
 {
     const sl_scene *s = f->scene;
     char x[32], y[32], z[32];
-    sl_text_buf_printf(b, "%sglRotatef(%s, 1.0, 0.0, 0.0);\n", in, sl_glcalls_float(f->rot_x, x));
-    sl_text_buf_printf(b, "%sglRotatef(%s, 0.0, 1.0, 0.0);\n", in, sl_glcalls_float(f->rot_y, y));
+    sl_text_buf_printf(b, "%sglRotatef(", in);
+    fnum(b, f->rot_x, SL_PK_ROT_X, 0, 0);
+    sl_text_buf_printf(b, ", 1.0, 0.0, 0.0);\n%sglRotatef(", in);
+    fnum(b, f->rot_y, SL_PK_ROT_Y, 0, 0);
+    sl_text_buf_printf(b, ", 0.0, 1.0, 0.0);\n");
     if (s->scale[0] != 1.0f || s->scale[1] != 1.0f || s->scale[2] != 1.0f)
         sl_text_buf_printf(b, "%sglScalef(%s, %s, %s);\n", in, sl_glcalls_float(s->scale[0], x),
                            sl_glcalls_float(s->scale[1], y), sl_glcalls_float(s->scale[2], z));
@@ -211,24 +261,50 @@ void sl_glcalls_projection(sl_text_buf *b, int w, int h, const char *in)
     sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n%sglLoadIdentity();\n", in, in);
 }
 
-char *sl_glcalls_panel(const sl_frame *f, int w, int h)
+static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
+                   sl_glcalls_spans *spans)
 {
     sl_text_buf b = {0};
-    sl_text_buf_printf(&b, "/* the GL calls of this frame (g hides) */\n");
+    b.spans = spans;
+    b.every_call = live;
+    if (live)
+        sl_text_buf_printf(&b, "/* this frame's GL calls: Tab picks a number, Up/Down */\n");
+    else
+        sl_text_buf_printf(&b, "/* the GL calls of this frame (g hides) */\n");
     sl_glcalls_projection(&b, w, h, "");
     sl_glcalls_state(&b, f, "");
     sl_text_buf_printf(&b, "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n");
     sl_glcalls_transform(&b, f, "");
     if (f->scene->object == SL_OBJECT_FAN)
         sl_text_buf_printf(&b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
-    else
+    else if (live && subdivided) {
+        /* Slides 61-65: the depth the recursion is called with. */
+        char d[16];
+        snprintf(d, sizeof d, "%d", f->depth);
+        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* depth ");
+        num(&b, d, SL_PK_DEPTH, 0, 0);
+        sl_text_buf_printf(&b, ": %llu triangles, %s normals */\n",
+                           (unsigned long long)sl_icosphere_triangles(f->depth),
+                           f->faceted ? "face" : "sphere");
+    } else
         sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* %llu triangles, %s normals */\n",
                            (unsigned long long)sl_icosphere_triangles(f->depth),
                            f->faceted ? "face" : "sphere");
     sl_text_buf_printf(&b, "glEnd();\n");
-    if (b.failed) {
+    if (b.failed || (spans && spans->failed)) {
         sl_text_buf_free(&b);
         return NULL;
     }
     return b.s;
+}
+
+char *sl_glcalls_panel(const sl_frame *f, int w, int h)
+{
+    return panel(f, w, h, false, false, NULL);
+}
+
+char *sl_glcalls_panel_live(const sl_frame *f, int w, int h, bool subdivided,
+                            sl_glcalls_spans *spans)
+{
+    return panel(f, w, h, true, subdivided, spans);
 }

@@ -14,12 +14,13 @@ static const struct {
     {"s-left", SL_KEY_SHIFT_LEFT}, {"s-right", SL_KEY_SHIFT_RIGHT},
     {"s-up", SL_KEY_SHIFT_UP},     {"s-down", SL_KEY_SHIFT_DOWN},
     {"pgdn", SL_KEY_PAGE_DOWN},    {"pgup", SL_KEY_PAGE_UP},
+    {"tab", SL_KEY_TAB},           {"s-tab", SL_KEY_SHIFT_TAB},
 };
 
 const char *sl_keys_named_list(void)
 {
     return "<left> <right> <up> <down> <esc> <space> <lt> <gt> <s-left> <s-right> <s-up> "
-           "<s-down> <pgdn> <pgup>";
+           "<s-down> <pgdn> <pgup> <tab> <s-tab>";
 }
 
 int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen)

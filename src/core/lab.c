@@ -8,6 +8,8 @@
 #include "shading/frame.h"
 #include "shading/lab_lessons.h"
 #include "shading/lab_lights.h"
+#include "shading/panel.h"
+#include "shading/plate.h"
 #include "shading/tour.h"
 #include "shading/reference.h"
 
@@ -73,6 +75,18 @@ static sl_action key_turn(sl_lab *lab, int key)
     return redraw(NULL);
 }
 
+/* Up and Down change the panel's selected number while the panel shows
+ * one (panel.h); otherwise they turn the model and Shift+Up / Shift+Down
+ * move light 0. */
+static sl_action key_up_down(sl_lab *lab, int key)
+{
+    if (sl_panel_editing(lab))
+        return sl_panel_key_change(lab, key);
+    if (key == SL_KEY_UP || key == SL_KEY_DOWN)
+        return key_turn(lab, key);
+    return sl_key_move_light(lab, key);
+}
+
 static sl_action key_polygon(sl_lab *lab, int key)
 {
     (void)key;
@@ -124,8 +138,8 @@ static const sl_key_info key_table[] = {
     {'-', "-", "shallower subdivision", key_depth},
     {SL_KEY_LEFT, "Left", "turn about y", key_turn},
     {SL_KEY_RIGHT, "Right", "turn about y", key_turn},
-    {SL_KEY_UP, "Up", "turn about x", key_turn},
-    {SL_KEY_DOWN, "Down", "turn about x", key_turn},
+    {SL_KEY_UP, "Up", "turn about x (a panel number: change it)", key_up_down},
+    {SL_KEY_DOWN, "Down", "turn about x (a panel number: change it)", key_up_down},
     {'p', "p", "fill / line polygons", key_polygon},
     {'r', "r", "reset the view and scene", key_reset},
     {'c', "c", "compare all modes", key_toggle},
@@ -144,8 +158,8 @@ static const sl_key_info key_table[] = {
     {'N', "N", "shininess down", sl_key_shininess},
     {SL_KEY_SHIFT_LEFT, "S-Left", "move the light", sl_key_move_light},
     {SL_KEY_SHIFT_RIGHT, "S-Right", "move the light", sl_key_move_light},
-    {SL_KEY_SHIFT_UP, "S-Up", "move the light", sl_key_move_light},
-    {SL_KEY_SHIFT_DOWN, "S-Down", "move the light", sl_key_move_light},
+    {SL_KEY_SHIFT_UP, "S-Up", "move the light", key_up_down},
+    {SL_KEY_SHIFT_DOWN, "S-Down", "move the light", key_up_down},
     {'o', "o", "normalization lesson", sl_key_normalization},
     {SL_KEY_PAGE_DOWN, "PgDn", "next step of the tour", sl_key_tour},
     {SL_KEY_PAGE_UP, "PgUp", "previous step of the tour", sl_key_tour},
@@ -169,6 +183,9 @@ static const sl_key_info key_table[] = {
     {'E', "E", "emission on / off", sl_key_emission},
     {'W', "W", "cut open, then two-sided", sl_key_cut_open},
     {'g', "g", "GL calls of the frame", key_toggle},
+    {SL_KEY_TAB, "Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
+    {SL_KEY_SHIFT_TAB, "S-Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
+    {'P', "P", "material plate (click picks)", sl_key_plate},
     {'z', "z", "light gizmo", key_toggle},
     {'h', "h", "this help", key_toggle},
     {'s', "s", "save a screenshot", key_save},

@@ -1,0 +1,53 @@
+/* panel_draw.c - draws the live code panel (see panel_draw.h): an opaque
+ * box, the selected number's highlight and the lines placed by
+ * sl_panel_place, in the built-in font. */
+#include "shading/panel_draw.h"
+
+#include <GL/gl.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "shading/text.h"
+
+void sl_panel_draw(const sl_panel_view *v, int win_w, int win_h)
+{
+    static const float back[4] = {0.0f, 0.0f, 0.0f, 0.85f};
+    static const float mark[4] = {1.0f, 0.85f, 0.2f, 1.0f};
+    static const float ink[][3] = {
+        [SL_PANEL_INK_CALL] = {1.0f, 1.0f, 1.0f},     [SL_PANEL_INK_DATA] = {0.6f, 0.9f, 1.0f},
+        [SL_PANEL_INK_NOTE] = {0.6f, 0.6f, 0.6f},     [SL_PANEL_INK_SELECTED] = {0.0f, 0.0f, 0.0f},
+        [SL_PANEL_INK_INFO] = {1.0f, 0.9f, 0.4f},
+    };
+    if (v->w <= 0 || v->h <= 0)
+        return;
+    sl_text_begin(win_w, win_h);
+    sl_text_panel(v->x, v->y, v->w, v->h, back);
+    if (v->highlight)
+        sl_text_panel(v->hx, v->hy, v->hw, v->hh, mark);
+    for (int i = 0; i < v->nlines; i++) {
+        const sl_panel_line *l = &v->lines[i];
+        char buf[256];
+        snprintf(buf, sizeof buf, "%.*s", l->len, l->text);
+        sl_text_draw(l->x, l->y, buf, ink[l->ink]);
+    }
+}
+
+bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int win_h, int x, int y,
+                       int w, int h, sl_panel_layout *layout)
+{
+    sl_panel p;
+    if (!sl_panel_build(lab, pic_w, pic_h, &p))
+        return false;
+    sl_panel_view *v = malloc(sizeof *v);
+    if (!v) {
+        sl_panel_free(&p);
+        return false;
+    }
+    sl_panel_place(&p, lab, x, y, w, h, SL_TEXT_CHAR_W, SL_TEXT_LINE_H, 6, v);
+    sl_panel_draw(v, win_w, win_h);
+    if (layout)
+        *layout = v->layout;
+    free(v);
+    sl_panel_free(&p);
+    return true;
+}

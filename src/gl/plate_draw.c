@@ -1,0 +1,66 @@
+/* plate_draw.c - draws the material plate (plate.h): each preset's sphere in
+ * its cell through the scene frame (render.h), the lab's lights, mode,
+ * depth and rotation, then the labels in the built-in font. */
+#include <GL/gl.h>
+#include <string.h>
+
+#include "shading/materials.h"
+#include "shading/plate.h"
+#include "shading/plate_draw.h"
+#include "shading/render.h"
+#include "shading/text.h"
+
+/* The cell of the material the scene has, or -1 (a material changed by
+ * hand is none of them). */
+static int current(const sl_lab *lab)
+{
+    for (int i = 0; i < sl_material_count(); i++)
+        if (memcmp(&sl_material_at(i)->material, &lab->s.scene.material,
+                   sizeof lab->s.scene.material) == 0)
+            return i;
+    return -1;
+}
+
+bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_layout *layout,
+                   char *err, size_t errlen)
+{
+    static const float label[3] = {1.0f, 1.0f, 1.0f};
+    static const float frame[4] = {1.0f, 0.85f, 0.2f, 1.0f};
+    sl_plate_layout l;
+    sl_plate_layout_make(w, h, SL_TEXT_CHAR_W, SL_TEXT_LINE_H, SL_TEXT_DESCENT, &l);
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, w > 0 ? w : 1, h > 0 ? h : 1);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* The lab's sphere: its mode's geometry (the compared mode's for the
+     * per-pixel views, which the plate does not compute 30 times). */
+    sl_mode mode = sl_mode_is_geometry(lab->s.mode) ? lab->s.mode : sl_frame_compared(lab);
+    for (int i = 0; i < l.count; i++) {
+        const sl_plate_cell *c = &l.cells[i];
+        if (c->ss < 1)
+            continue;
+        sl_scene s = lab->s.scene;
+        s.material = sl_material_at(i)->material;
+        sl_frame f = sl_frame_for(lab, mode);
+        f.scene = &s;
+        f.view = SL_VIEW_GEOMETRY;
+        f.gizmo = false;
+        if (!sl_render(r, &f, c->sx, c->sy, c->ss, c->ss, err, errlen))
+            return false;
+    }
+    sl_text_begin(w, h);
+    int at = current(lab);
+    if (at >= 0) {
+        /* The material the picture has: a frame round its cell. */
+        const sl_plate_cell *c = &l.cells[at];
+        sl_text_panel(c->x, c->y, c->w, 1, frame);
+        sl_text_panel(c->x, c->y + c->h - 1, c->w, 1, frame);
+        sl_text_panel(c->x, c->y, 1, c->h, frame);
+        sl_text_panel(c->x + c->w - 1, c->y, 1, c->h, frame);
+    }
+    for (int i = 0; i < l.count; i++)
+        sl_text_draw(l.cells[i].lx, l.cells[i].ly, l.cells[i].label, label);
+    if (layout)
+        *layout = l;
+    return true;
+}
