@@ -83,6 +83,12 @@ void sl_reference_vertex_color(const sl_scene *s, const double pos[3], const dou
  *     or a positional light with attenuation other than (1,0,0)) gets the
  *     specular factor (n.l)^(n.l) where n.l > 0, not 1 (ffvertex_prog.c
  *     feeds n.l into LIT's exponent);
+ *   SL_DEPARTURE_FLOAT_OVERFLOW "float-overflow": Mesa computes in float;
+ *     a normal longer than 1 (no GL_NORMALIZE under a shrinking scale)
+ *     takes (n.h)^s, or that times a large attenuation, past FLT_MAX:
+ *     infinity, and infinity times 0 or plus minus infinity is NaN,
+ *     which clamps to 1 (white where the exact arithmetic gives 0; the
+ *     spec leaves float's range to the implementation);
  *   SL_DEPARTURE_SPOT_EDGE "spot-cone-edge": Mesa's cone test is strict
  *     against cos(cutoff) rounded to float, -l.s > cos, so a point exactly
  *     on the edge is dark (cutoff 0 lights nothing, not the axis; a 90
@@ -108,7 +114,9 @@ const char *sl_departure_sentence(unsigned departure);
 /* Pure function of the scene (no GL): the departures that can change
  * its picture under GL (a mask of SL_DEPARTURE_*, 0 for none).  Named:
  * shininess 0 with an attenuated or spot light that has a specular
- * colour; a directional spotlight whose direction lies on its cone's
+ * colour; a largest |n|^s times attenuation, for the sphere's normals
+ * under the scene's scale, past FLT_MAX; a directional spotlight whose
+ * direction lies on its cone's
  * edge (within 1e-6 of cos(cutoff), where float can fall either way), so
  * the whole sphere is lit by the spec and dark in Mesa.  A positional
  * spotlight's edge is a curve no pixel centre meets in practice: not

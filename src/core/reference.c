@@ -241,6 +241,19 @@ static double spot_factor(const sl_light *L, const double l[3], unsigned departu
     return inside ? pow(fmax(cosine, 0.0), L->spot_exponent) : 0.0;
 }
 
+/* A double as float holds it: past FLT_MAX it is an infinity of its
+ * sign (NaN stays NaN). */
+static double float_range(double x)
+{
+    return fabs(x) > FLT_MAX ? copysign(INFINITY, x) : x;
+}
+
+/* Below float's normal range, 0: llvmpipe flushes denormals. */
+static double float_flush(double x)
+{
+    return fabs(x) < FLT_MIN ? 0.0 : x;
+}
+
 /* One light's contribution (rgb), added into c. */
 static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, const double P[3],
                       const double n[3], unsigned departures, double c[3])
@@ -300,24 +313,25 @@ static void add_light(const sl_light *L, const mat_d *m, bool local_viewer, cons
             spec = pow(ndl, ndl);
         else
             spec = 1.0; /* (n.h)^0 = 1 wherever n.l > 0 */
-        /* A normal longer than 1 (no GL_NORMALIZE under a scale) can take
-         * (n.h)^s past float's range: Mesa's LIT gives infinity, and
-         * infinity times a zero factor (a specular colour channel of 0,
-         * a spot factor of 0) NaN, which clamps to 1. */
-        if ((departures & SL_DEPARTURE_FLOAT_OVERFLOW) && spec > FLT_MAX)
-            spec = INFINITY;
     }
     double diff = fmax(ndl, 0.0);
-    if (isinf(spec)) {
-        /* Mesa's order: LIT's result times the attenuation, then times
-         * the light-material product, so inf * 0 is NaN in either place;
-         * an attenuation below float's normal range (a spot factor
-         * (-l.s)^128 far out on the cone) is 0 in llvmpipe, which flushes
-         * denormals, and gives NaN too. */
-        double att_f = fabs(att) < FLT_MIN ? 0.0 : att;
-        for (int k = 0; k < 3; k++)
-            c[k] += att * (L->ambient[k] * m->ambient[k] + diff * L->diffuse[k] * m->diffuse[k]) +
-                    (att_f * spec) * (L->specular[k] * m->specular[k]);
+    if (departures & SL_DEPARTURE_FLOAT_OVERFLOW) {
+        /* Mesa's order, in float's range: LIT's (1, diffuse, specular)
+         * times the attenuation, then each times its light-material
+         * product and added to the colour.  A normal longer than 1 (no
+         * GL_NORMALIZE under a scale) can take (n.h)^s past FLT_MAX, as
+         * can that times a large attenuation (1/k0 for a small k0): float
+         * gives infinity there, and infinity times a zero factor (a
+         * specular colour channel of 0, a spot factor of 0, an
+         * attenuation below float's normal range, which llvmpipe
+         * flushes) or plus minus infinity is NaN, which clamps to 1. */
+        double a = float_flush(att), lit_y = float_range(diff * a);
+        double lit_z = float_range(float_range(spec) * a);
+        for (int k = 0; k < 3; k++) {
+            double t = float_range(c[k] + float_range(a * (L->ambient[k] * m->ambient[k])));
+            t = float_range(t + float_range(lit_y * (L->diffuse[k] * m->diffuse[k])));
+            c[k] = float_range(t + float_range(lit_z * (L->specular[k] * m->specular[k])));
+        }
         return;
     }
     for (int k = 0; k < 3; k++)
@@ -417,15 +431,36 @@ static double longest_normal(const sl_scene *s)
     return len;
 }
 
+/* The largest attenuation a light can give a point of the sphere: 1 for a
+ * directional light, else 1 / (k0 + k1 d + k2 d^2) at the least distance
+ * d the light can be from the (scaled) sphere, |P| - the largest scale
+ * factor, at least 0.  The spot factor is at most 1. */
+static double largest_attenuation(const sl_scene *s, const sl_light *L)
+{
+    if (L->position[3] == 0.0f)
+        return 1.0;
+    double p[3] = {L->position[0] / L->position[3], L->position[1] / L->position[3],
+                   L->position[2] / L->position[3]};
+    double reach = fmax(fabs(s->scale[0]), fmax(fabs(s->scale[1]), fabs(s->scale[2])));
+    double d = fmax(sqrt(dot3(p, p)) - reach, 0.0);
+    double den = L->attenuation[0] + L->attenuation[1] * d + L->attenuation[2] * d * d;
+    return den > 0.0 ? 1.0 / den : INFINITY;
+}
+
 unsigned sl_reference_departures(const sl_scene *s)
 {
     if (!s->lighting || s->object != SL_OBJECT_SPHERE)
         return 0u;
     unsigned hit = 0u;
-    /* n.h reaches |n| near the highlight. */
-    if (s->material.shininess > 0.0f &&
-        s->material.shininess * log(longest_normal(s)) > log(FLT_MAX))
-        hit |= SL_DEPARTURE_FLOAT_OVERFLOW;
+    /* n.h reaches |n| near the highlight: the specular factor reaches
+     * |n|^s, and LIT's result is multiplied by the attenuation. */
+    double spec_log = s->material.shininess > 0.0f
+                          ? s->material.shininess * log(longest_normal(s))
+                          : 0.0;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        if (s->lights[i].enabled &&
+            spec_log + log(largest_attenuation(s, &s->lights[i])) > log(FLT_MAX))
+            hit |= SL_DEPARTURE_FLOAT_OVERFLOW;
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *L = &s->lights[i];
         if (!L->enabled)
