@@ -276,6 +276,77 @@ static void faceted_has_face_normals(void **state)
     sl_mesh_free(&s);
 }
 
+/* The copy is bit for bit sl_triangle_normal's per triangle, whatever
+ * number of threads writes it: at depth 6 (81920 triangles, above
+ * SL_FACETED_THREAD_MIN) and on a mesh of that size with degenerate and
+ * non-finite triangles spread through every thread's range, which take
+ * the guarded path inside the threads. */
+static void assert_faceted_is_per_triangle(const sl_mesh *s, const sl_mesh *f)
+{
+    assert_int_equal(f->triangle_count, s->triangle_count);
+    assert_int_equal(f->vertex_count, 3 * s->triangle_count);
+    for (uint32_t t = 0; t < s->triangle_count; t++) {
+        const float *v[3];
+        for (int k = 0; k < 3; k++) {
+            v[k] = &s->positions[3 * (size_t)s->indices[3 * t + k]];
+            assert_int_equal(f->indices[3 * t + k], 3 * t + k);
+            assert_memory_equal(&f->positions[9 * (size_t)t + 3 * k], v[k], 12);
+        }
+        float n[3];
+        sl_triangle_normal(v[0], v[1], v[2], n);
+        for (int k = 0; k < 3; k++)
+            if (memcmp(&f->normals[9 * (size_t)t + 3 * k], n, sizeof n) != 0)
+                fail_msg("triangle %u corner %d: normal differs from sl_triangle_normal", t, k);
+    }
+}
+
+static void faceted_threads_write_the_same_bits(void **state)
+{
+    (void)state;
+    sl_mesh s, f;
+    assert_true(sl_mesh_icosphere(6, &s, NULL, 0));
+    assert_true(s.triangle_count >= SL_FACETED_THREAD_MIN);
+    assert_true(sl_mesh_faceted(&s, &f, NULL, 0));
+    assert_faceted_is_per_triangle(&s, &f);
+    for (int n = 1; n <= SL_FACETED_MAX_THREADS; n++) {
+        sl_mesh g;
+        assert_true(sl_mesh_faceted_threads(&s, n, &g, NULL, 0));
+        assert_memory_equal(g.positions, f.positions, (size_t)f.vertex_count * 3 * sizeof(float));
+        assert_memory_equal(g.normals, f.normals, (size_t)f.vertex_count * 3 * sizeof(float));
+        assert_memory_equal(g.indices, f.indices, (size_t)f.triangle_count * 3 * sizeof(uint32_t));
+        sl_mesh_free(&g);
+    }
+    sl_mesh_free(&f);
+
+    /* Every 997th triangle made degenerate (two corners the same), every
+     * 1499th non-finite (a corner at infinity or NaN). */
+    const uint32_t nv = s.vertex_count + 2;
+    float *pos = malloc((size_t)nv * 3 * sizeof *pos);
+    uint32_t *idx = malloc((size_t)s.triangle_count * 3 * sizeof *idx);
+    assert_non_null(pos);
+    assert_non_null(idx);
+    memcpy(pos, s.positions, (size_t)s.vertex_count * 3 * sizeof *pos);
+    memcpy(idx, s.indices, (size_t)s.triangle_count * 3 * sizeof *idx);
+    float *inf = &pos[3 * (size_t)s.vertex_count], *nan = inf + 3;
+    inf[0] = INFINITY; inf[1] = 0.0f; inf[2] = 1.0f;
+    nan[0] = NAN; nan[1] = 0.5f; nan[2] = 0.5f;
+    for (uint32_t t = 0; t < s.triangle_count; t++) {
+        if (t % 997 == 0)
+            idx[3 * t + 1] = idx[3 * t];
+        if (t % 1499 == 0)
+            idx[3 * t + 2] = t % 2998 ? s.vertex_count : s.vertex_count + 1;
+    }
+    sl_mesh bad = {pos, pos, idx, nv, s.triangle_count, -1};
+    for (int n = 1; n <= SL_FACETED_MAX_THREADS; n++) {
+        assert_true(sl_mesh_faceted_threads(&bad, n, &f, NULL, 0));
+        assert_faceted_is_per_triangle(&bad, &f);
+        sl_mesh_free(&f);
+    }
+    free(pos);
+    free(idx);
+    sl_mesh_free(&s);
+}
+
 static void faceted_degenerate_triangle_gets_finite_normal(void **state)
 {
     (void)state;
@@ -401,6 +472,7 @@ static const struct CMUnitTest mesh_tests[] = {
     cmocka_unit_test(depth_out_of_range_is_refused),
     cmocka_unit_test(faceted_has_face_normals),
     cmocka_unit_test(faceted_degenerate_triangle_gets_finite_normal),
+    cmocka_unit_test(faceted_threads_write_the_same_bits),
     cmocka_unit_test(uv_sphere_counts_and_winding),
     cmocka_unit_test(sphere_error_matches_measured_figures),
     cmocka_unit_test(cache_builds_once_per_depth),

@@ -55,10 +55,20 @@ uint64_t sl_icosphere_vertices(int depth);
 bool sl_mesh_icosphere(int depth, sl_mesh *out, char *err, size_t errlen);
 
 /* A faceted copy of a mesh for flat shading: three vertices of its own per
- * triangle, each carrying the triangle's unit face normal (slide 55).  The
- * positions are the source's, unchanged.  A degenerate triangle gets the
- * normalized centroid direction instead of a NaN. */
+ * triangle, each carrying the triangle's unit face normal (slide 55,
+ * bit-identical to sl_triangle_normal).  The positions are the source's,
+ * unchanged; vertex 3t + k is corner k of triangle t.  A degenerate
+ * triangle gets the normalized centroid direction instead of a NaN.
+ * From SL_FACETED_THREAD_MIN triangles up the copy is written by up to
+ * SL_FACETED_MAX_THREADS threads (one per online CPU), each its own range
+ * of triangles: the same bits for any number of threads. */
+#define SL_FACETED_THREAD_MIN 65536
+#define SL_FACETED_MAX_THREADS 4
 bool sl_mesh_faceted(const sl_mesh *src, sl_mesh *out, char *err, size_t errlen);
+/* The same with the number of threads given (1 to SL_FACETED_MAX_THREADS;
+ * 0 chooses as above), for the benchmark and the tests. */
+bool sl_mesh_faceted_threads(const sl_mesh *src, int threads, sl_mesh *out, char *err,
+                             size_t errlen);
 
 /* A UV sphere in gluSphere's layout (slices around z, stacks from +z to
  * -z), unit radius, sphere normals, poles as triangle fans.  Triangles:

@@ -8,6 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+#if !defined(__STDC_NO_THREADS__)
+#include <threads.h>
+#endif
 
 #include "shading/vec.h"
 
@@ -232,7 +236,99 @@ void sl_triangle_normal(const float a[3], const float b[3], const float c[3], fl
         out[2] = 1.0f;
 }
 
+/* One triangle range of a faceted copy: what one thread writes. */
+typedef struct facet_job {
+    const float *src_pos;
+    const uint32_t *src_idx;
+    float *pos, *nrm;
+    uint32_t *idx;
+    size_t t0, t1;
+} facet_job;
+
+/* The faceted copy's loop.  The copy is bound by memory, not arithmetic:
+ * at depth 8 it writes 110 MB (four times the smooth mesh's 24 MB), and
+ * the call per triangle to sl_triangle_normal plus three memcpy per
+ * corner made it 9x the smooth build.  Here the face normal is computed
+ * inline with sl_face_normal's float operations in the same order
+ * ((a - b) x (b - c), the sum of squares left to right, sqrtf, three
+ * divisions), so the bits are the same; a squared length outside
+ * [FLT_MIN, FLT_MAX] (a degenerate or non-finite triangle; also NaN,
+ * which fails both comparisons) takes sl_triangle_normal's guarded path. */
+static int facet_range(void *arg)
+{
+    const facet_job *j = arg;
+    const float *P = j->src_pos;
+    const uint32_t *I = j->src_idx;
+    for (size_t t = j->t0; t < j->t1; t++) {
+        const float *a = &P[3 * (size_t)I[3 * t]];
+        const float *b = &P[3 * (size_t)I[3 * t + 1]];
+        const float *c = &P[3 * (size_t)I[3 * t + 2]];
+        const float ax = a[0], ay = a[1], az = a[2];
+        const float bx = b[0], by = b[1], bz = b[2];
+        const float cx = c[0], cy = c[1], cz = c[2];
+        float *p = &j->pos[9 * t];
+        p[0] = ax; p[1] = ay; p[2] = az;
+        p[3] = bx; p[4] = by; p[5] = bz;
+        p[6] = cx; p[7] = cy; p[8] = cz;
+        const float d1x = ax - bx, d1y = ay - by, d1z = az - bz;
+        const float d2x = bx - cx, d2y = by - cy, d2z = bz - cz;
+        const float nx = d1y * d2z - d1z * d2y;
+        const float ny = d1z * d2x - d1x * d2z;
+        const float nz = d1x * d2y - d1y * d2x;
+        const float s = nx * nx + ny * ny + nz * nz;
+        float n[3];
+        if (s >= FLT_MIN && s <= FLT_MAX) {
+            const float d = sqrtf(s);
+            n[0] = nx / d;
+            n[1] = ny / d;
+            n[2] = nz / d;
+        } else {
+            sl_triangle_normal(a, b, c, n);
+        }
+        float *q = &j->nrm[9 * t];
+        q[0] = n[0]; q[1] = n[1]; q[2] = n[2];
+        q[3] = n[0]; q[4] = n[1]; q[5] = n[2];
+        q[6] = n[0]; q[7] = n[1]; q[8] = n[2];
+        uint32_t *ix = &j->idx[3 * t];
+        ix[0] = (uint32_t)(3 * t);
+        ix[1] = (uint32_t)(3 * t + 1);
+        ix[2] = (uint32_t)(3 * t + 2);
+    }
+    return 0;
+}
+
+/* Threads for a copy of nt triangles.  A fresh page costs this machine
+ * about 0.5 ms per MB to fault in (the kernel zeroes and maps it), so the
+ * copy's 110 MB at depth 8 take 55 ms on one core whatever the loop does,
+ * against 20 ms for the smooth build (measured, docs/bench.md); each
+ * thread faults in the pages of its own range, so the cores share that
+ * work.  Below SL_FACETED_THREAD_MIN triangles one thread is faster than
+ * starting another. */
+static int facet_threads(size_t nt, int asked)
+{
+#if defined(__STDC_NO_THREADS__)
+    (void)nt;
+    (void)asked;
+    return 1;
+#else
+    if (asked > 0)
+        return asked < SL_FACETED_MAX_THREADS ? asked : SL_FACETED_MAX_THREADS;
+    if (nt < SL_FACETED_THREAD_MIN)
+        return 1;
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    if (cpus < 1)
+        return 1;
+    return cpus < SL_FACETED_MAX_THREADS ? (int)cpus : SL_FACETED_MAX_THREADS;
+#endif
+}
+
 bool sl_mesh_faceted(const sl_mesh *src, sl_mesh *out, char *err, size_t errlen)
+{
+    return sl_mesh_faceted_threads(src, 0, out, err, errlen);
+}
+
+bool sl_mesh_faceted_threads(const sl_mesh *src, int threads, sl_mesh *out, char *err,
+                             size_t errlen)
 {
     memset(out, 0, sizeof *out);
     const size_t nt = src->triangle_count;
@@ -246,18 +342,29 @@ bool sl_mesh_faceted(const sl_mesh *src, sl_mesh *out, char *err, size_t errlen)
         return fail(err, errlen, "out of memory building a faceted mesh of %u triangles",
                     src->triangle_count);
     }
-    for (size_t t = 0; t < nt; t++) {
-        const float *v[3];
-        for (int k = 0; k < 3; k++) {
-            v[k] = &src->positions[3 * (size_t)src->indices[3 * t + k]];
-            memcpy(&pos[9 * t + 3 * k], v[k], 3 * sizeof(float));
-            idx[3 * t + k] = (uint32_t)(3 * t + k);
-        }
-        float n[3];
-        sl_triangle_normal(v[0], v[1], v[2], n);
-        for (int k = 0; k < 3; k++)
-            memcpy(&nrm[9 * t + 3 * k], n, sizeof n);
+    /* Every thread writes a range of its own with the same arithmetic, so
+     * the copy is the same bits whatever the number of threads; a thread
+     * that cannot be started leaves its range to this one. */
+    facet_job jobs[SL_FACETED_MAX_THREADS];
+    const int n = facet_threads(nt, threads);
+    for (int i = 0; i < n; i++)
+        jobs[i] = (facet_job){src->positions, src->indices, pos, nrm, idx,
+                              nt * (size_t)i / (size_t)n, nt * (size_t)(i + 1) / (size_t)n};
+#if !defined(__STDC_NO_THREADS__)
+    thrd_t th[SL_FACETED_MAX_THREADS];
+    bool started[SL_FACETED_MAX_THREADS] = {false};
+    for (int i = 1; i < n; i++)
+        started[i] = thrd_create(&th[i], facet_range, &jobs[i]) == thrd_success;
+    facet_range(&jobs[0]);
+    for (int i = 1; i < n; i++) {
+        if (started[i])
+            thrd_join(th[i], NULL);
+        else
+            facet_range(&jobs[i]);
     }
+#else
+    facet_range(&jobs[0]);
+#endif
     out->positions = pos;
     out->normals = nrm;
     out->indices = idx;
