@@ -242,7 +242,29 @@ static void switches_toggle_and_reset(void **state)
     assert_memory_equal(&lab.s, &fresh.s, sizeof fresh.s);
 }
 
+/* Scene files name a light's frame and the cut-open sphere; a bad frame
+ * gets the format's line-numbered message. */
+static void scene_files_take_frames_and_clip(void **state)
+{
+    (void)state;
+    static const char good[] = "[model]\nclip = true\n[light0]\nposition = 1 1 1 1\n"
+                               "light_frame = model\n[light1]\nlight_frame = eye\n";
+    sl_scene s;
+    char err[256];
+    assert_true(sl_scene_load_text("good.ini", good, sizeof good - 1, &s, err, sizeof err));
+    assert_true(s.clip);
+    assert_int_equal(s.lights[0].frame, SL_LIGHT_FRAME_MODEL);
+    assert_int_equal(s.lights[1].frame, SL_LIGHT_FRAME_EYE);
+    assert_int_equal(s.lights[2].frame, SL_LIGHT_FRAME_WORLD);
+    static const char bad[] = "[light0]\nposition = 0 0 1 0\nlight_frame = camera\n";
+    assert_false(sl_scene_load_text("bad.ini", bad, sizeof bad - 1, &s, err, sizeof err));
+    assert_non_null(strstr(err, "bad.ini:3"));
+    assert_non_null(strstr(err, "camera"));
+    assert_non_null(strstr(err, "world"));
+}
+
 static const struct CMUnitTest lab_lessons_tests[] = {
+    cmocka_unit_test(scene_files_take_frames_and_clip),
     cmocka_unit_test(camera_view_matches_the_gl_calls),
     cmocka_unit_test(eye_position_is_the_inverse),
     cmocka_unit_test(world_frame_at_home_is_the_lecture),

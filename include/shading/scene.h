@@ -135,15 +135,18 @@ bool sl_scene_resolve(const char *name_or_path, sl_scene *out, char *err, size_t
  *               color_material (off ambient diffuse ambient_and_diffuse
  *               specular emission), color (r g b a, the glColor),
  *               lighting (true/false), object (sphere fan),
- *               scale (x y z), normalize (off normalize rescale)
+ *               scale (x y z), normalize (off normalize rescale),
+ *               shade (mode flat smooth), clip (true/false: the sphere cut
+ *               open by a clip plane)
  *   [material]  preset (a name of materials.h, first), ambient, diffuse,
  *               specular, emission (r g b a), shininess (0-128)
  *   [lightN]    position (x y z w), ambient, diffuse, specular (r g b a),
  *               spot_direction (x y z), spot_cutoff (0-90 or 180),
  *               spot_exponent (0-128), attenuation (constant linear
- *               quadratic), enabled (true/false, default true: a saved
- *               state keeps a light that is off but holds values of its
- *               own)
+ *               quadratic), light_frame (world eye model: where the
+ *               position is set, camera.h), enabled (true/false, default
+ *               true: a saved state keeps a light that is off but holds
+ *               values of its own)
  *   [view]      the lab's state beyond the scene, as a saved state
  *               (state_file.h) writes it: name (the scene's name), mode
  *               (--mode's names), compared (flat interpolate subdivide),

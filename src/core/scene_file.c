@@ -310,12 +310,12 @@ static bool sf_range(sf_parse *p, const char *key, const char *value, float *out
 
 static const char *const model_keys[] = {"ambient", "local_viewer", "two_side", "color_material",
                                          "color", "lighting", "object", "scale", "normalize",
-                                         "shade"};
+                                         "shade", "clip"};
 static const char *const material_keys[] = {"preset", "ambient", "diffuse", "specular", "emission",
                                             "shininess"};
 static const char *const light_keys[] = {"position", "ambient", "diffuse", "specular",
                                          "spot_direction", "spot_cutoff", "spot_exponent",
-                                         "attenuation", "enabled"};
+                                         "attenuation", "light_frame", "enabled"};
 #define NKEYS(a) ((int)(sizeof a / sizeof a[0]))
 
 static void sf_model(sf_parse *p, int k, const char *key, const char *v)
@@ -351,10 +351,11 @@ static void sf_model(sf_parse *p, int k, const char *key, const char *v)
         if ((c = sf_choice(p, key, v, norm, 3)) >= 0)
             s->normalize = (sl_normalize_mode)c;
         break;
-    default:
+    case 9:
         if ((c = sf_choice(p, key, v, shades, 3)) >= 0)
             s->shade = (sl_shade)c;
         break;
+    default: sf_bool(p, key, v, &s->clip); break;
     }
 }
 
@@ -414,6 +415,14 @@ static void sf_light(sf_parse *p, int k, const char *key, const char *v)
             sf_fail(p, "%s key 'spot_cutoff' = %.40s: expected 0 to 90, or 180 (no spotlight)", sname, v);
         break;
     case 6: sf_range(p, key, v, &l->spot_exponent, 0.0f, 128.0f, "the spot exponent"); break;
+    case 8: {
+        /* Where glLightfv(GL_POSITION) is called (camera.h). */
+        static const char *const frames[] = {"world", "eye", "model"};
+        int c = sf_choice(p, key, v, frames, 3);
+        if (c >= 0)
+            l->frame = (sl_light_frame)c;
+        break;
+    }
     default:
         if (!sf_numbers(p, key, v, l->attenuation, 3, "constant linear quadratic"))
             break;
