@@ -1,5 +1,5 @@
 /*
- * shading_bench.c - shading-bench: speed against error (issue 6).
+ * shading_bench.c - shading-bench: speed against error.
  *
  * For the icosphere and a UV sphere of matched triangle count, flat and
  * Gouraud, depths 0-8, three image sizes and two scenes it measures the

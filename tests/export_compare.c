@@ -1,6 +1,6 @@
 /* export_compare.c - compares the binary PPM an exported program wrote
  * with shading-render's PNG: same size, every channel within 2 levels
- * (issue 4).  Prints the figures; exit 0 on a match, 1 on a mismatch, 2
+ * Prints the figures; exit 0 on a match, 1 on a mismatch, 2
  * on unreadable input. */
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A burst of random keys through the real window (issue 7, floods):
+# A burst of random keys through the real window (a flood):
 #   flood_window.sh LAB RENDER WINCMP OUTDIR [COUNT] [SEED]
 # Starts its own Xvfb, opens shading-lab --no-hud --trace, types COUNT
 # (default 200) keys drawn from a fixed seed with xdotool, and checks:

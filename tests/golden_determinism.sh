@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# One golden case under several llvmpipe configurations (issue 7):
+# One golden case under several llvmpipe configurations:
 #   golden_determinism.sh GOLDEN_SH RENDER CHECK GOLDEN_DIR OUT_DIR NAME [--expect-fail G] -- ARGS
 # Runs tests/golden.sh as it is, once per configuration: the default, then
 # LP_NUM_THREADS=1, LP_NUM_THREADS=8 and LP_NATIVE_VECTOR_WIDTH=128.  Every

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # test_export.sh - an exported C program builds, runs and draws what
-# shading-render draws (issue 4).
+# shading-render draws.
 #   test_export.sh RENDER COMPARE OUTDIR NAME [--expect-fail] -- ARGS... [-- RENDER_ARGS...]
 # Exports ARGS with --export-c, compiles the program twice with cc -Wall
 # -Wextra -Werror (headless with -DSHADING_EXPORT_HEADLESS -lOSMesa -lm,

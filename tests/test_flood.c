@@ -1,5 +1,5 @@
 /*
- * test_flood.c - floods and long sessions (issue 7): 10 000 random keys
+ * test_flood.c - floods and long sessions: 10 000 random keys
  * through the pure key handler, with a fixed seed so that a failure names
  * the key index that broke it and replays exactly.
  *

@@ -1,5 +1,5 @@
 /*
- * test_hard_mesh.c - numerical hard cases of the geometry (issue 5): the
+ * test_hard_mesh.c - numerical hard cases of the geometry: the
  * subdivision at its depth cap in float, face normals where the edges are
  * tiny, normalize at the ends of float's range, degenerate triangles and
  * nearly antipodal midpoints.  Every test names its bound; each was run

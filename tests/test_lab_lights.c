@@ -1,4 +1,4 @@
-/* test_lab_lights.c - issue 4's keys: what each does, that repeated
+/* test_lab_lights.c - the light and material keys: what each does, that repeated
  * presses stay inside GL's valid ranges, and that no key sequence reaches
  * a scene sl_scene_validate refuses. */
 #include "sl_test.h"

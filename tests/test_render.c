@@ -115,7 +115,7 @@ static sl_image lab_image(view v)
     return img;
 }
 
-/* Issue 2's acceptance: flat, interpolate and subdivide at depths 0-5, at
+/* The lab's core promise: flat, interpolate and subdivide at depths 0-5, at
  * any rotation, within 2 levels per channel but for a handful of edge
  * pixels (the golden comparison's budget), the mis-wound face aside (the
  * lecture side has it turned round here; see the next test). */

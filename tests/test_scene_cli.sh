@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# test_scene_cli.sh - bad scene files through the front ends (issue 4):
+# test_scene_cli.sh - bad scene files through the front ends:
 # exit 2, one line on stderr naming FILE:LINE, nothing drawn, existing
 # output files (-o and --export-c) left byte for byte as they were; a
 # good file renders.

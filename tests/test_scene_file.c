@@ -1,5 +1,5 @@
 /* test_scene_file.c - INI scene files: every key read, GL's defaults for
- * keys left out, and one test per kind of bad input of issue 4 (each must
+ * keys left out, and one test per kind of bad input (each must
  * name the file, the line, the key and what is allowed). */
 #include "sl_test.h"
 
@@ -186,7 +186,7 @@ static void example_scenes_load(void **state)
     assert_true(n >= 3);
 }
 
-/* ---- bad input: one test per case of issue 4 ---- */
+/* ---- bad input: one test per case ---- */
 
 static void bad_unknown_section(void **state)
 {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# shading-render under valgrind memcheck (issue 7):
+# shading-render under valgrind memcheck:
 #   valgrind_render.sh RENDER SUPPRESSIONS ARGS...
 # Fails on any memory error and on any definitely or indirectly lost block
 # that tests/valgrind.supp does not explain (those are the GL driver's own),

@@ -2,7 +2,7 @@
  * depth_auto.h - --depth auto: the cheapest subdivision depth that is good
  * enough for a viewport and a scene, from an error model.  No GL.
  *
- * "Good enough" is the bound of issue 6, against the per-pixel reference
+ * "Good enough" is the bound the README states, against the per-pixel reference
  * (reference.h): the silhouette is off by less than half a pixel, and the
  * interior shading (Gouraud, the subdivide mode) is at most one 8-bit
  * level RMSE from per-pixel lighting.  Frame time grows with depth, so the

@@ -344,7 +344,7 @@ int main(int argc, char **argv)
         printf("gl_version=%s\n", sl_gl_version());
     }
     if (cli.error_stats) {
-        /* Issue 5: the image (for error mode, the compared mode's image)
+        /* The image (for error mode, the compared mode's image)
          * against the per-pixel reference, in 8-bit levels. */
         sl_error_figures ef;
         /* Pixels against the reference's disc: line mode would count the

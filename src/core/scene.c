@@ -96,7 +96,7 @@ static void preset_highlight(sl_scene *s)
     s->material.shininess = 40.0f;
 }
 
-/* ---- one preset per light type (issue 4), with the lecture's values ---- */
+/* ---- one preset per light type (slides 3-24), with the lecture's values ---- */
 
 /* Slides 22 and 26: the white light of slide 22 with the blue material of
  * slide 26 (shininess 5).  Slide 22 puts the light at (-1,1,-1), behind

@@ -567,7 +567,7 @@ bool sl_scene_load_text_view(const char *file, const char *text, size_t len, sl_
     /* A file with no section at all (empty, or comments only) is a
      * mistake - a cut-off copy, a wrong redirect - not a request for GL's
      * defaults, which would draw an unlit-looking sphere without a word
-     * (issue 7: an empty scene file exits 2). */
+     * (an empty scene file is bad input: exit 2). */
     bool any_section = false;
     for (int i = 0; i < SEC_COUNT; i++)
         any_section = any_section || p.section_line[i] != 0;
