@@ -102,6 +102,13 @@ add_library(shading_core STATIC
   src/core/mesh_adaptive.c
   src/core/decimal.c
   src/core/glcalls.c
+  src/core/textbox.c
+  src/core/hud.c
+  src/core/help_layout.c
+  src/core/keepout.c
+  src/core/layout.c
+  src/core/lab_view.c
+  src/core/mouse.c
   src/core/state_file.c
   src/core/panel.c
   src/core/plate.c

@@ -4,7 +4,8 @@
 # headless into PNGs and says where they are.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$here/scripts/setup.sh"
+# Only the two programs: the tests are scripts/test.sh's to build.
+"$here/scripts/setup.sh" --only shading-lab shading-render
 build=${BUILD_DIR:-$here/build}
 if [ -z "${DISPLAY:-}" ]; then
   why="no display (DISPLAY is unset)"

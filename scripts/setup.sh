@@ -2,7 +2,18 @@
 # Installs the Debian packages in scripts/packages.txt that are missing,
 # then configures and builds into build/ (or $BUILD_DIR).  Idempotent: a
 # second run installs nothing and rebuilds only what changed.
+#   setup.sh                    everything, the tests included
+#   setup.sh --only T1 T2 ...   only those targets (scripts/lab.sh: the two programs)
 set -euo pipefail
+targets=()
+if [ "${1:-}" = --only ]; then
+  shift
+  [ $# -gt 0 ] || { echo "setup: --only needs target names, for example shading-lab" >&2; exit 2; }
+  targets=("$@")
+elif [ $# -gt 0 ]; then
+  echo "setup: unknown argument '$1': expected nothing, or --only TARGET..." >&2
+  exit 2
+fi
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
 build_type=${BUILD_TYPE:-Release}
@@ -22,4 +33,8 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE="$build_type" ${CMAKE_ARGS:-} >/dev/null
-cmake --build "$build" -j"$(nproc)"
+if ((${#targets[@]})); then
+  cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
+else
+  cmake --build "$build" -j"$(nproc)"
+fi

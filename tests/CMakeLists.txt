@@ -130,6 +130,10 @@ sl_add_cmocka_test(panel_draw test_panel_draw.c LIBS shading_headless)
 # Every preset and scene file against GL's equation at the vertex (0,0,1).
 sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)
 sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)
+# The window's overlays laid out (layout.h, core); the compare grid is compare.c's.
+sl_add_cmocka_test(hud test_hud.c LIBS shading_headless)
+# The mouse as keys, the window's own keys, --depth auto following the size.
+sl_add_cmocka_test(mouse test_mouse.c LIBS shading_core)
 # The guided tour: tours/lecture10.ini covers every lesson, each step loads
 # and renders; shading-render --all writes the figures and their captions.
 sl_add_cmocka_test(tour test_tour.c LIBS shading_headless
@@ -336,6 +340,9 @@ foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-li
   set_tests_properties(window.${case} PROPERTIES LABELS window TIMEOUT 180)
 endforeach()
 set_tests_properties(window.valgrind PROPERTIES LABELS "window;valgrind" TIMEOUT 400)
+# scripts/lab.sh builds the lab's two programs, not the test suite.
+add_test(NAME scripts.lab-builds-only-the-programs
+  COMMAND ${SL_TESTS}/window/lab_script.sh ${SL_SRC})
 # A burst of random keys through the real window under Xvfb.
 add_test(NAME flood.window
   COMMAND ${SL_TESTS}/flood_window.sh $<TARGET_FILE:shading-lab>

@@ -52,5 +52,9 @@ int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t er
 /* The names <...> that sl_keys_parse takes, space-separated, for --help
  * and its own message. */
 const char *sl_keys_named_list(void);
+/* The --keys spelling of a key code ("a", "<left>", "<lt>"), written into
+ * buf (16 bytes hold any); NULL for a code that has none.  The window's
+ * --trace names each key so that a test can replay what the mouse sent. */
+const char *sl_keys_name(int key, char *buf, size_t size);
 
 #endif

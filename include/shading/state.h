@@ -69,6 +69,8 @@ typedef struct sl_overlays {
     bool gizmo;     /* the light gizmo over the picture */
     bool plate;     /* the material plate instead of the picture (plate.h) */
     sl_panel_sel panel; /* the panel's selected number (Tab), or kind 0 */
+    int text_scale; /* HUD, help and panel text: 1-4 (--text-scale, >), 0 follows the
+                       window's size (hud.h) */
 } sl_overlays;
 
 struct sl_tour;
@@ -98,6 +100,10 @@ enum {
     SL_KEY_PAGE_DOWN, /* the guided tour's next / previous step (<pgdn> <pgup>) */
     SL_KEY_PAGE_UP,
     SL_KEY_SHIFT_TAB, /* <s-tab>: the panel's previous number (Tab is 9: <tab>) */
+    SL_KEY_CTRL_LEFT, /* Ctrl+arrows (and Shift+drag) turn the model by 1 degree */
+    SL_KEY_CTRL_RIGHT, /* (<c-left> ... in --keys) */
+    SL_KEY_CTRL_UP,
+    SL_KEY_CTRL_DOWN,
 };
 #define SL_KEY_TAB 9
 

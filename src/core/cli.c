@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "shading/draw_path.h"
+#include "shading/lab_view.h"
 #include "shading/file_write.h"
 #include "shading/image.h"
 #include "shading/mesh.h"
@@ -104,6 +105,8 @@ void sl_cli_usage(FILE *f, sl_front front)
     if (lab)
         fprintf(f,
                 "  --no-hud            start without the overlay (h still shows the keys)\n"
+                "  --text-scale N      HUD, help and panel text 1-4 times the font (default: by\n"
+                "                      the window's size; the > key)\n"
                 "  --bench-frames N    draw N frames as fast as possible, print fps, exit\n"
                 "  --trace             print a line per key and per frame drawn (for tests)\n");
     else
@@ -374,6 +377,11 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 !sl_parse_int("--bench-frames", val, 2, 100000, &v, err, errlen))
                 return false;
             out->bench_frames = (int)v;
+        } else if (front == SL_FRONT_LAB && is_flag(a, "--text-scale")) {
+            if (!value_of(argc, argv, &i, "--text-scale", &val, err, errlen) ||
+                !sl_parse_int("--text-scale", val, 1, SL_TEXT_SCALE_MAX, &v, err, errlen))
+                return false;
+            out->lab.ov.text_scale = (int)v;
         } else if (front == SL_FRONT_LAB && strcmp(a, "--trace") == 0) {
             out->trace = true;
         } else if (front == SL_FRONT_LAB && strcmp(a, "--no-hud") == 0) {
@@ -444,9 +452,13 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         if (!codes)
             FAIL("out of memory parsing --keys");
         int n = sl_keys_parse(keys, codes, SL_CLI_MAX_KEYS, err, errlen);
-        /* Keys change the picture only; save and quit are the window's. */
-        for (int k = 0; k < n; k++)
+        /* Keys change the picture only; save and quit are the window's.
+         * --depth auto picks again after each key, as the window does. */
+        sl_depth_follow follow = {out->depth_auto, out->depth_auto, ""};
+        for (int k = 0; k < n; k++) {
             (void)sl_lab_key(&out->lab, codes[k]);
+            sl_depth_follow_update(&follow, &out->lab, codes[k], out->width, out->height);
+        }
         free(codes);
         if (n < 0)
             return false;

@@ -14,13 +14,28 @@ static const struct {
     {"s-left", SL_KEY_SHIFT_LEFT}, {"s-right", SL_KEY_SHIFT_RIGHT},
     {"s-up", SL_KEY_SHIFT_UP},     {"s-down", SL_KEY_SHIFT_DOWN},
     {"pgdn", SL_KEY_PAGE_DOWN},    {"pgup", SL_KEY_PAGE_UP},
+    {"c-left", SL_KEY_CTRL_LEFT},  {"c-right", SL_KEY_CTRL_RIGHT},
+    {"c-up", SL_KEY_CTRL_UP},      {"c-down", SL_KEY_CTRL_DOWN},
     {"tab", SL_KEY_TAB},           {"s-tab", SL_KEY_SHIFT_TAB},
 };
 
 const char *sl_keys_named_list(void)
 {
     return "<left> <right> <up> <down> <esc> <space> <lt> <gt> <s-left> <s-right> <s-up> "
-           "<s-down> <pgdn> <pgup> <tab> <s-tab>";
+           "<s-down> <pgdn> <pgup> <c-left> <c-right> <c-up> <c-down> <tab> <s-tab>";
+}
+
+const char *sl_keys_name(int key, char *buf, size_t size)
+{
+    for (size_t i = 0; i < sizeof named / sizeof named[0]; i++)
+        if (named[i].key == key) {
+            snprintf(buf, size, "<%s>", named[i].name);
+            return buf;
+        }
+    if (key < 0x20 || key > 0x7e)
+        return NULL;
+    snprintf(buf, size, "%c", key);
+    return buf;
 }
 
 int sl_keys_parse(const char *seq, int *keys, int max_keys, char *err, size_t errlen)

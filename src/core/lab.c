@@ -8,6 +8,7 @@
 #include "shading/frame.h"
 #include "shading/lab_lessons.h"
 #include "shading/lab_lights.h"
+#include "shading/lab_view.h"
 #include "shading/panel.h"
 #include "shading/plate.h"
 #include "shading/tour.h"
@@ -140,6 +141,10 @@ static const sl_key_info key_table[] = {
     {SL_KEY_RIGHT, "Right", "turn about y", key_turn},
     {SL_KEY_UP, "Up", "turn about x (a panel number: change it)", key_up_down},
     {SL_KEY_DOWN, "Down", "turn about x (a panel number: change it)", key_up_down},
+    {SL_KEY_CTRL_LEFT, "C-Left", "turn about y by 1 degree", sl_key_turn_fine},
+    {SL_KEY_CTRL_RIGHT, "C-Right", "turn about y by 1 degree", sl_key_turn_fine},
+    {SL_KEY_CTRL_UP, "C-Up", "turn about x by 1 degree", sl_key_turn_fine},
+    {SL_KEY_CTRL_DOWN, "C-Down", "turn about x by 1 degree", sl_key_turn_fine},
     {'p', "p", "fill / line polygons", key_polygon},
     {'r', "r", "reset the view and scene", key_reset},
     {'c', "c", "compare all modes", key_toggle},
@@ -187,6 +192,7 @@ static const sl_key_info key_table[] = {
     {SL_KEY_SHIFT_TAB, "S-Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
     {'P', "P", "material plate (click picks)", sl_key_plate},
     {'z', "z", "light gizmo", key_toggle},
+    {'>', ">", "text size 1-4, or the window's", sl_key_text_scale},
     {'h', "h", "this help", key_toggle},
     {'s', "s", "save a screenshot", key_save},
     {'q', "q", "quit", key_quit},

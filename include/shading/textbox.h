@@ -1,0 +1,113 @@
+/*
+ * textbox.h - boxes, lines and words of the window's text (no GL): the
+ * pieces the layout (layout.h) is made of and the window draws
+ * (text.h's sl_text_draw_layout).
+ *
+ * Coordinates are window pixels with the origin at the bottom-left, as
+ * glViewport's; a text line's (x, y) is its baseline's left end.
+ */
+#ifndef SHADING_TEXTBOX_H
+#define SHADING_TEXTBOX_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* text.h's built-in font at text scale 1 (text.c checks they agree):
+ * 8x13 cells, 3 rows below the baseline, capitals 9 rows tall. */
+#define SL_HUD_CHAR_W 8
+#define SL_HUD_GLYPH_H 13
+#define SL_HUD_DESCENT 3
+#define SL_HUD_CAP_H 9
+/* A line is the glyph and two rows of air. */
+#define SL_HUD_LINE_H 15
+/* Space between a box's edge and its text. */
+#define SL_HUD_PAD 4
+
+/* A rectangle in window pixels, origin bottom-left. */
+typedef struct sl_box {
+    int x, y, w, h;
+} sl_box;
+
+/* A box; a negative width or height is taken as 0. */
+sl_box sl_box_make(int x, int y, int w, int h);
+bool sl_box_overlap(sl_box a, sl_box b);
+bool sl_box_inside(sl_box inner, sl_box outer);
+/* True when a pixel of b lies within r of (cx, cy). */
+bool sl_box_meets_disc(sl_box b, int cx, int cy, int r);
+
+/* What colour a line is drawn in (text.c maps these to RGB). */
+typedef enum sl_ink {
+    SL_INK_TEXT = 0, /* white */
+    SL_INK_DIM,      /* grey: hints */
+    SL_INK_MESSAGE,  /* yellow: what the last key said */
+    SL_INK_KEY,      /* cyan: key names in the help */
+    SL_INK_COUNT
+} sl_ink;
+
+/* What a backing box holds: the HUD's is translucent over the picture,
+ * the help's and the panel's are opaque, beside it. */
+typedef enum sl_box_kind {
+    SL_BOX_HUD = 0,
+    SL_BOX_HELP,
+    SL_BOX_CODE,
+} sl_box_kind;
+
+#define SL_HUD_TEXT_MAX 160
+typedef struct sl_text_line {
+    int x, y; /* baseline-left */
+    sl_ink ink;
+    sl_box_kind kind; /* the overlay it belongs to */
+    char text[SL_HUD_TEXT_MAX];
+} sl_text_line;
+
+#define SL_LAYOUT_MAX_LINES 320
+#define SL_LAYOUT_MAX_BOXES 8
+
+/* The window's overlays, laid out (layout.h's sl_layout_make). */
+typedef struct sl_layout {
+    int w, h;         /* the window */
+    float scale;      /* the text scale in force */
+    int char_w;       /* pixels per character at that scale */
+    int line_h;       /* pixels per line */
+    sl_box picture;   /* the picture's cell: the frame's viewport (or the
+                         compare grid's); at the origin, 0x0 when the help
+                         needs the whole window */
+    sl_box side;      /* the help or the code panel beside it, else 0x0 */
+    sl_box_kind side_kind;
+    int nboxes;
+    sl_box boxes[SL_LAYOUT_MAX_BOXES];
+    sl_box_kind box_kind[SL_LAYOUT_MAX_BOXES];
+    int nlines;
+    sl_text_line lines[SL_LAYOUT_MAX_LINES];
+    int hud_hidden;   /* HUD lines left out for want of room */
+    int help_hidden;  /* help rows left out */
+    int code_hidden;  /* panel lines the box is too low for (panel.h scrolls) */
+} sl_layout;
+
+/* A text scale's cells: character advance, line, padding, in pixels. */
+typedef struct sl_text_metrics {
+    float scale;
+    int cw, lh, pad;
+} sl_text_metrics;
+sl_text_metrics sl_text_metrics_for(float scale);
+
+/* Splits text into lines of at most width characters, at spaces; a word
+ * longer than a line breaks after its last '/' that fits (a path), else
+ * where the line ends.  Continuation lines start with indent spaces.
+ * Writes at most max lines into out (out may be NULL to count) and
+ * returns how many the text needs; a width of no use returns a count no
+ * room holds (1 << 20). */
+int sl_wrap(const char *text, int width, int indent, char (*out)[SL_HUD_TEXT_MAX], int max);
+/* The longest word (between spaces). */
+int sl_longest_word(const char *s);
+/* The longest run sl_wrap cannot break: a word, or in a path the part
+ * between two slashes. */
+int sl_longest_run(const char *s);
+
+/* Adds a line whose slot (line_h tall) has its top at slot_top, and a
+ * backing box; both stop quietly when the layout is full. */
+void sl_layout_add_line(sl_layout *L, const sl_text_metrics *m, int x, int slot_top,
+                        const char *text, sl_ink ink, sl_box_kind kind);
+void sl_layout_add_box(sl_layout *L, sl_box b, sl_box_kind kind);
+
+#endif

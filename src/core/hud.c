@@ -1,0 +1,185 @@
+/* hud.c - what the window's HUD says (see hud.h). */
+#include "shading/hud.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "shading/frame.h"
+
+/* --- text scale ---------------------------------------------------------- */
+
+float sl_text_scale_auto(int w, int h)
+{
+    int m = w < h ? w : h;
+    /* Below 768 pixels the font's own size reads best (a zoomed bitmap
+     * font repeats rows unevenly) and the room is short anyway. */
+    if (m < 768)
+        return 1.0f;
+    float s = floorf((float)m / 384.0f * 4.0f) / 4.0f;
+    return s > (float)SL_TEXT_SCALE_MAX ? (float)SL_TEXT_SCALE_MAX : s;
+}
+
+float sl_text_scale(const sl_overlays *ov, int w, int h)
+{
+    if (ov->text_scale >= 1 && ov->text_scale <= SL_TEXT_SCALE_MAX)
+        return (float)ov->text_scale;
+    return sl_text_scale_auto(w, h);
+}
+
+/* --- what the HUD says ---------------------------------------------------- */
+
+/* "subdivide d3" or "flat": the geometry a mode draws. */
+static void geometry_label(const sl_lab *lab, sl_mode m, char *buf, size_t len)
+{
+    const sl_mode_info *i = sl_mode_at(m);
+    if (i && i->subdivided)
+        snprintf(buf, len, "%s d%d", i->name, lab->s.depth);
+    else
+        snprintf(buf, len, "%s", sl_mode_name(m));
+}
+
+/* What the state shows, in words: the mode or "error of <geometry>",
+ * whether the depth is the one drawn, and the geometry's mode. */
+typedef struct shown {
+    char what[64];
+    bool subdivided; /* the geometry drawn is the subdivided sphere */
+    bool reference;  /* no geometry: the exact sphere per pixel */
+    const char *geometry;
+} shown;
+
+static shown shown_of(const sl_lab *lab)
+{
+    shown w;
+    memset(&w, 0, sizeof w);
+    const sl_mode_info *i = sl_mode_at(lab->s.mode);
+    w.reference = i && i->view == SL_VIEW_REFERENCE;
+    sl_mode g = i && i->view == SL_VIEW_ERROR ? sl_frame_compared(lab) : lab->s.mode;
+    const sl_mode_info *gi = sl_mode_at(g);
+    w.subdivided = gi && gi->subdivided && !w.reference;
+    w.geometry = sl_mode_name(g);
+    if (i && i->view == SL_VIEW_ERROR) {
+        char of[48];
+        geometry_label(lab, g, of, sizeof of);
+        snprintf(w.what, sizeof w.what, "error of %s", of);
+    } else {
+        snprintf(w.what, sizeof w.what, "%s", sl_mode_name(lab->s.mode));
+    }
+    return w;
+}
+
+void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len)
+{
+    int d = lab->s.depth;
+    if (lab->ov.compare) {
+        snprintf(buf, len, "compare view  depth %d", d);
+        return;
+    }
+    shown w = shown_of(lab);
+    if (w.reference)
+        snprintf(buf, len, "mode reference  depth %d (drawn: the exact sphere)", d);
+    else if (w.subdivided && strncmp(w.what, "error", 5) == 0)
+        snprintf(buf, len, "mode %s", w.what); /* the depth is in the label */
+    else if (w.subdivided || d == 0)
+        snprintf(buf, len, "mode %s  depth %d", w.what, d);
+    else
+        /* The state keeps its depth for subdivide while this mode draws
+         * the 20 faces: both are named, so + and - are no mystery. */
+        snprintf(buf, len, "mode %s  depth %d (drawn: 0, %s mode)", w.what, d, w.geometry);
+}
+
+void sl_hud_title(const sl_lab *lab, char *buf, size_t len)
+{
+    int d = lab->s.depth;
+    if (lab->ov.compare) {
+        snprintf(buf, len, "shading-lab: compare, depth %d", d);
+        return;
+    }
+    shown w = shown_of(lab);
+    if (w.reference)
+        snprintf(buf, len, "shading-lab: reference (depth %d unused)", d);
+    else if (w.subdivided && strncmp(w.what, "error", 5) == 0)
+        snprintf(buf, len, "shading-lab: %s", w.what);
+    else if (w.subdivided || d == 0)
+        snprintf(buf, len, "shading-lab: %s, depth %d", w.what, d);
+    else
+        snprintf(buf, len, "shading-lab: %s, depth %d (drawn: 0)", w.what, d);
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 6, 7)))
+#endif
+static void add(sl_hud_item *h, int *n, int max, int priority, sl_ink ink, const char *fmt, ...)
+{
+    if (*n >= max)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(h[*n].line.text, sizeof h[*n].line.text, fmt, ap);
+    va_end(ap);
+    h[*n].line.ink = ink;
+    h[*n].line.x = h[*n].line.y = 0;
+    h[*n].priority = priority;
+    ++*n;
+}
+
+int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, int max)
+{
+    int n = 0;
+    char mode[128];
+    sl_hud_mode_line(lab, mode, sizeof mode);
+    add(h, &n, max, 0, SL_INK_TEXT, "%s", mode);
+    /* In the compare view the counts are the subdivided sphere's: the
+     * other cells are the 20-face icosahedron. */
+    sl_frame f = sl_frame_for(lab, lab->ov.compare ? SL_MODE_SUBDIVIDE : lab->s.mode);
+    sl_frame_counts c = sl_frame_count(&f);
+    add(h, &n, max, 5, SL_INK_TEXT, "%llu triangles  %llu vertices",
+        (unsigned long long)c.triangles, (unsigned long long)c.vertices);
+    add(h, &n, max, 6, SL_INK_TEXT, "polygon %s  scene %s", lab->s.line ? "line" : "fill",
+        lab->s.scene.name);
+    if (fig && fig->picture_ms >= 0.0)
+        /* Measured in this frame, before this HUD was drawn (glFinish), so
+         * the figure is the picture shown, not the one before it. */
+        add(h, &n, max, 4, SL_INK_TEXT, "this frame %.1f ms (%.0f fps)", fig->picture_ms,
+            fig->picture_ms > 0.0 ? 1000.0 / fig->picture_ms : 0.0);
+    if (fig && fig->depth_reason && *fig->depth_reason)
+        add(h, &n, max, 7, SL_INK_TEXT, "%s", fig->depth_reason);
+    if (fig && fig->error) {
+        const sl_error_figures *e = fig->error;
+        add(h, &n, max, 8, SL_INK_TEXT, "vs reference: rmse %.2f  max %d  psnr %.1f dB", e->rmse,
+            e->max, e->psnr);
+        add(h, &n, max, 8, SL_INK_TEXT, "interior rmse %.2f  max %d  silhouette %ld px",
+            e->interior_rmse, e->interior_max, e->silhouette_px);
+    }
+    if (fig && fig->caption && *fig->caption)
+        add(h, &n, max, 1, SL_INK_TEXT, "%s", fig->caption);
+    if (fig && fig->build && *fig->build)
+        add(h, &n, max, 2, SL_INK_MESSAGE, "%s", fig->build);
+    if (fig && fig->message && *fig->message)
+        add(h, &n, max, 1, SL_INK_MESSAGE, "%s", fig->message);
+    add(h, &n, max, 9, SL_INK_DIM, "h: keys");
+    return n;
+}
+
+/* --- messages ------------------------------------------------------------ */
+
+void sl_note_set(sl_note *n, const char *text, unsigned long key, double now_ms)
+{
+    n->set = text && *text;
+    snprintf(n->text, sizeof n->text, "%s", text ? text : "");
+    n->key = key;
+    n->t_ms = now_ms;
+}
+
+double sl_note_left_ms(const sl_note *n, unsigned long key, double now_ms)
+{
+    if (!n->set || n->key != key)
+        return 0.0;
+    double left = SL_HUD_NOTE_MS - (now_ms - n->t_ms);
+    return left > 0.0 ? left : 0.0;
+}
+
+const char *sl_note_text(const sl_note *n, unsigned long key, double now_ms)
+{
+    return sl_note_left_ms(n, key, now_ms) > 0.0 ? n->text : NULL;
+}
