@@ -120,6 +120,8 @@ sl_add_cmocka_test(reference test_reference.c LIBS shading_core
 
 # In-process renders through the headless context.
 sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_code.c)
+# Back-face culling: the rule, and culled images differ only on the outline.
+sl_add_cmocka_test(cull test_cull.c LIBS shading_headless)
 # Mesa's own vertex colours against the reference.
 sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)
 # Random scenes through the renderer, Mesa against the reference

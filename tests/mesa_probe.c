@@ -120,7 +120,11 @@ int mesa_probe_diff_u8(const uint8_t got[4], const double want[4], bool with_alp
 static void renderer_state(sl_renderer *r, const sl_frame *f, int w, int h)
 {
     (void)r; /* the frame's state is the renderer's, not per handle */
-    sl_render_begin(f, 0, 0, w, h);
+    /* The probes draw single triangles, back-facing ones on purpose: the
+     * frame's state with every face kept (frame.h: no_cull). */
+    sl_frame g = *f;
+    g.no_cull = true;
+    sl_render_begin(&g, 0, 0, w, h);
 }
 
 void mesa_probe_state(sl_renderer *r, const sl_frame *f, int w, int h, double mv[16],
@@ -260,7 +264,9 @@ bool mesa_probe_feedback(sl_renderer *r, const sl_frame *f, const sl_mesh *m, in
     /* The mesh's GL copy (a display list or buffers on those paths) is
      * this draw's alone. */
     sl_gl_mesh gl = {0};
-    bool drew = sl_render_mesh(f, m, &gl, 0, 0, w, h, err, errlen);
+    sl_frame all = *f; /* every triangle comes back: none culled */
+    all.no_cull = true;
+    bool drew = sl_render_mesh(&all, m, &gl, 0, 0, w, h, err, errlen);
     GLint used = glRenderMode(GL_RENDER);
     sl_gl_mesh_release(&gl);
     if (!drew) {

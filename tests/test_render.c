@@ -14,6 +14,7 @@
 #include "shading/headless.h"
 #include "shading/image.h"
 #include "shading/png.h"
+#include "shading/readback.h"
 #include "shading/render.h"
 
 #define W 256
@@ -115,34 +116,81 @@ static sl_image lab_image(view v)
     return img;
 }
 
-/* The lab's core promise: flat, interpolate and subdivide at depths 0-5, at
- * any rotation, within 2 levels per channel but for a handful of edge
- * pixels (the golden comparison's budget), the mis-wound face aside (the
- * lecture side has it turned round here; see the next test). */
+/* Pixels whose 3x3 neighbourhood (clipped to the image) in cov holds
+ * both covered and uncovered pixels: within one pixel of the outline. */
+static bool outline_at(const uint8_t *cov, int w, int h, int x, int y)
+{
+    bool in = false, out = false;
+    for (int v = y - 1; v <= y + 1; v++)
+        for (int u = x - 1; u <= x + 1; u++)
+            if (u >= 0 && v >= 0 && u < w && v < h) {
+                in |= cov[v * w + u] != 0;
+                out |= cov[v * w + u] == 0;
+            }
+    return in && out;
+}
+
+/* Flat, interpolate and subdivide at depths 0-5, at any rotation, within
+ * 2 levels per channel everywhere but on the outline, the mis-wound face
+ * aside (the lecture side has it turned round here; see the next test).
+ * The lecture's code culls nothing and the lab culls back faces: where a
+ * front and a back face tie at the silhouette, GL may give the pixel to
+ * either, so the outline pixels (of the lecture's image, whose coverage
+ * is the unculled sphere's) may differ by any amount, and no others. */
 static void same_image_as_the_lecture_code(void **state)
 {
     (void)state;
     srand(12345);
     int checked = 0;
+    long on_outline = 0;
+    uint8_t *cov = malloc((size_t)W * H);
+    assert_non_null(cov);
     for (int mode = LECTURE_FLAT; mode <= LECTURE_SUBDIVIDE; mode++) {
         int max_depth = mode == LECTURE_SUBDIVIDE ? 5 : 0;
         for (int d = 0; d <= max_depth; d++) {
             for (int k = 0; k < 3; k++) {
+                char err[256];
                 float rx = k == 0 ? 0.0f : (float)(rand() % 3600) / 10.0f;
                 float ry = k == 0 ? 0.0f : (float)(rand() % 3600) / 10.0f;
                 view v = {(sl_mode)mode, d, rx, ry, false};
                 sl_image ours = lab_image(v);
-                sl_image theirs = lecture_image(mode, d, rx, ry, 0);
-                sl_cmp_result c = sl_image_compare(&ours, &theirs);
-                if (c.verdict == SL_CMP_FAIL)
-                    fail_msg("mode %d depth %d rot %g,%g: max %d, %ld bad pixels", mode, d,
-                             (double)rx, (double)ry, c.max_diff, c.bad_pixels);
+                sl_headless *ctx = context();
+                lecture_display(mode, d, rx, ry, W, H, 0);
+                sl_image theirs;
+                if (!sl_headless_read(ctx, &theirs, err, sizeof err) ||
+                    !sl_read_coverage(0, 0, W, H, cov, err, sizeof err))
+                    fail_msg("read: %s", err);
+                sl_headless_destroy(ctx);
+                long off = 0;
+                int worst = 0;
+                for (int y = 0; y < H; y++)
+                    for (int x = 0; x < W; x++) {
+                        const uint8_t *a = &ours.pixels[3 * ((size_t)y * W + x)];
+                        const uint8_t *b = &theirs.pixels[3 * ((size_t)y * W + x)];
+                        int m = 0;
+                        for (int c = 0; c < 3; c++)
+                            m = abs(a[c] - b[c]) > m ? abs(a[c] - b[c]) : m;
+                        if (m == 0)
+                            continue;
+                        if (outline_at(cov, W, H, x, y))
+                            on_outline++;
+                        else if (m > 2) {
+                            off++;
+                            worst = m > worst ? m : worst;
+                        }
+                    }
+                if (off)
+                    fail_msg("mode %d depth %d rot %g,%g: %ld pixels off the outline differ by "
+                             "more than 2 levels (max %d)",
+                             mode, d, (double)rx, (double)ry, off, worst);
                 sl_image_free(&ours);
                 sl_image_free(&theirs);
                 checked++;
             }
         }
     }
+    free(cov);
+    print_message("%ld outline pixels differ in all\n", on_outline);
     assert_int_equal(checked, 3 * (1 + 1 + 6));
 }
 

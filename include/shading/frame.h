@@ -24,9 +24,7 @@ typedef struct sl_frame {
     int depth;           /* subdivision depth of the geometry */
     sl_draw_path path;
     sl_frame_view view;  /* zero (geometry) unless sl_frame_for says otherwise */
-    bool cull_back;      /* glEnable(GL_CULL_FACE) for back faces: no pixel of the
-                            closed sphere changes in fill mode (shading-bench
-                            measures the saving); off unless asked for */
+    bool no_cull;        /* culling forced off; otherwise sl_frame_culls decides */
     bool gizmo;          /* the light gizmo (z): a marker at each positional light,
                             an arrow for a directional one, a spotlight's cone;
                             off unless asked for, so never in a golden by chance */
@@ -50,6 +48,18 @@ sl_frame_counts sl_frame_count(const sl_frame *f);
 /* The geometry mode the error view measures: the state's compared mode,
  * or subdivide when that is not a geometry mode. */
 sl_mode sl_frame_compared(const sl_lab *lab);
+
+/* Whether the frame culls back faces (glCullFace(GL_BACK)): the closed,
+ * opaque sphere in fill mode, where a back face is never seen; it halves
+ * the triangles set up, the cost of a deep frame on llvmpipe.  Not in line
+ * mode (the back edges are part of the lesson), not with two-sided
+ * lighting or a clip plane (back faces are seen), not for the fan (flat,
+ * drawn as the slide draws it), not under a mirroring scale (it turns the
+ * front faces' winding round), and not when no_cull forces it off.
+ * Culled and unculled images differ only on outline pixels, where a front
+ * and a back face tie and GL's rasterization rules give the pixel to
+ * either (tests/test_cull.c). */
+bool sl_frame_culls(const sl_frame *f);
 
 /* The contract's projection for a w x h viewport, as glOrtho's six
  * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */

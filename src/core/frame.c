@@ -49,6 +49,18 @@ sl_frame_counts sl_frame_count(const sl_frame *f)
     return c;
 }
 
+bool sl_frame_culls(const sl_frame *f)
+{
+    const sl_scene *s = f->scene;
+    if (f->no_cull || f->line || !s || s->object != SL_OBJECT_SPHERE || s->two_side || s->clip)
+        return false;
+    /* GL_BACK is decided by the winding in window space: an odd number of
+     * negative scale factors mirrors the sphere and makes its outside
+     * faces wind clockwise, so culling would remove the visible half. */
+    return (s->scale[0] < 0.0f) == (s->scale[1] < 0.0f) ? s->scale[2] > 0.0f
+                                                         : s->scale[2] < 0.0f;
+}
+
 sl_mode sl_frame_compared(const sl_lab *lab)
 {
     return sl_mode_is_geometry(lab->s.compared) ? lab->s.compared : SL_MODE_SUBDIVIDE;

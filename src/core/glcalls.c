@@ -218,6 +218,10 @@ void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
     else if (s->normalize == SL_NORMALIZE_RESCALE)
         sl_text_buf_printf(b, "%sglEnable(GL_RESCALE_NORMAL);\n", in);
     sl_text_buf_printf(b, "%sglEnable(GL_DEPTH_TEST);\n", in);
+    /* The lab culls the closed sphere's back faces (frame.h's rule);
+     * GL_BACK and counter-clockwise fronts are GL's initial values. */
+    if (sl_frame_culls(f))
+        sl_text_buf_printf(b, "%sglEnable(GL_CULL_FACE);\n", in);
 }
 
 void sl_glcalls_transform(sl_text_buf *b, const sl_frame *f, const char *in)

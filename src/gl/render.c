@@ -216,12 +216,14 @@ void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (f->cull_back) {
-        glCullFace(GL_BACK);
+    /* Back faces of the closed sphere are never seen: culling them halves
+     * the triangles llvmpipe sets up (frame.h says when it applies). */
+    glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);
+    if (sl_frame_culls(f))
         glEnable(GL_CULL_FACE);
-    } else {
+    else
         glDisable(GL_CULL_FACE);
-    }
     glDisable(GL_BLEND);
     glDisable(GL_TEXTURE_2D);
     apply_scene(s);
