@@ -128,6 +128,8 @@ sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES 
 # (docs/accuracy.md: SL_DIFF_SCENES=10000 for the long run).
 sl_add_cmocka_test(mesa_diff test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
 sl_add_cmocka_test(glcalls_draw test_glcalls_draw.c LIBS shading_headless)
+# Light frames and the cut-open sphere, drawn.
+sl_add_cmocka_test(frames test_frames.c LIBS shading_headless)
 sl_add_cmocka_test(panel_draw test_panel_draw.c LIBS shading_headless)
 # Every preset and scene file against GL's equation at the vertex (0,0,1).
 sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)

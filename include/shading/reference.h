@@ -130,9 +130,11 @@ const char *sl_reference_departure_name(const sl_scene *s);
  * floor(c * 255 + 0.5). */
 uint8_t sl_reference_to_u8(double c);
 
-/* True when the scene has a reference: it shows the sphere (not the fan
- * of slides 33-38) under a scale with no zero component.  The reference
- * and error views draw other scenes as they are. */
+/* True when the scene has a reference: it shows the whole sphere (not the
+ * fan of slides 33-38, not cut open) under a scale with no zero
+ * component, every light in the world or eye frame (the reference sets
+ * lights under the identity; the model frame is not evaluated yet).  The
+ * reference and error views draw other scenes as they are. */
 bool sl_reference_supports(const sl_scene *s);
 
 /* The per-pixel reference image of the scene's sphere (scaled by

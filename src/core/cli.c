@@ -252,6 +252,11 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             if (!sl_projection_parse(val, &out->lab.s.camera.projection))
                 FAIL("--camera '%.40s' is unknown: expected ortho or perspective", val);
+            /* Refused rather than ignored: the renderer draws the camera
+             * at home, orthographic, so far (camera.h holds the rest). */
+            if (out->lab.s.camera.projection != SL_PROJ_ORTHO)
+                FAIL("--camera '%.40s' is not drawn yet: expected ortho (the lecture's view)",
+                     val);
         } else if (is_flag(a, "--orbit")) {
             if (!value_of(argc, argv, &i, "--orbit", &val, err, errlen))
                 return false;
@@ -261,6 +266,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                      "within +-1e6", val);
             out->lab.s.camera.yaw = yaw;
             out->lab.s.camera.pitch = pitch;
+            if (!sl_camera_at_home(&out->lab.s.camera))
+                FAIL("--orbit '%.40s' is not drawn yet: expected 0,0 (the camera at home)", val);
         } else if (is_flag(a, "--light-frame")) {
             if (!value_of(argc, argv, &i, "--light-frame", &val, err, errlen))
                 return false;
@@ -396,13 +403,14 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         return false;
     if (!sl_scene_validate(&scene, err, errlen))
         return false;
-    if (out->error_stats && !sl_reference_supports(&scene))
-        FAIL("--error needs the sphere: scene '%.60s' has no reference (expected a scene that "
-             "shows the sphere, every scale factor non-zero)",
-             scene.name);
     if (light_frame_given)
         for (int l = 0; l < SL_MAX_LIGHTS; l++)
             scene.lights[l].frame = light_frame;
+    if (out->error_stats && !sl_reference_supports(&scene))
+        FAIL("--error needs the sphere: scene '%.60s' has no reference (expected a scene that "
+             "shows the whole sphere, every scale factor non-zero, lights in the world or eye "
+             "frame)",
+             scene.name);
     sl_lab_set_scene(&out->lab, &scene);
     /* r returns the camera to where the flags put it, like the scene. */
     out->lab.start.camera = out->lab.s.camera;
@@ -468,7 +476,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
      * asking for them is refused like --error, not drawn as something else. */
     if (!sl_mode_is_geometry(out->lab.s.mode) && !sl_reference_supports(&out->lab.s.scene))
         FAIL("--mode %s needs the sphere: scene '%.60s' has no per-pixel reference (expected "
-             "flat, interpolate or subdivide, or a scene that shows the sphere)",
+             "flat, interpolate or subdivide, or a scene that shows the whole sphere with its "
+             "lights in the world or eye frame)",
              sl_mode_name(out->lab.s.mode), out->lab.s.scene.name);
     if (out->lab.s.depth != depth_before_keys) {
         size_t len = strlen(out->depth_reason);

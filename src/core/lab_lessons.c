@@ -23,8 +23,11 @@ sl_action sl_key_projection(sl_lab *lab, int key)
     (void)key;
     sl_camera *c = &lab->s.camera;
     c->projection = c->projection == SL_PROJ_ORTHO ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
+    /* The state and its matrices are ready (camera.h); the renderer and
+     * the reference do not draw them yet, so the key says so rather than
+     * look broken. */
     return redraw(c->projection == SL_PROJ_PERSPECTIVE
-                      ? "perspective: glFrustum, the eye 6 units from the centre"
+                      ? "perspective set, not drawn yet: the lab draws the lecture's glOrtho"
                       : "orthographic: glOrtho, the lecture's view");
 }
 
@@ -37,8 +40,9 @@ sl_action sl_key_orbit(sl_lab *lab, int key)
     case '{': c->pitch = sl_wrap_degrees(c->pitch - SL_LAB_ORBIT_STEP); break;
     default: c->pitch = sl_wrap_degrees(c->pitch + SL_LAB_ORBIT_STEP); break;
     }
-    /* Which lights move with the orbit is slide 20's lesson. */
-    return redraw("camera orbits: world and model lights stay, eye lights move with it");
+    if (sl_camera_at_home(c))
+        return redraw("the camera is home at (0,0,6)");
+    return redraw("orbit set, not drawn yet: the lab draws the camera at home");
 }
 
 sl_action sl_key_light_frame(sl_lab *lab, int key)
@@ -57,7 +61,9 @@ sl_action sl_key_light_frame(sl_lab *lab, int key)
         s->lights[i].frame = f;
     switch (f) {
     case SL_LIGHT_FRAME_EYE:
-        return redraw("lights in the eye frame: set before the camera, they move with it");
+        /* With the camera at home (the only one drawn yet) eye and world
+         * are the same matrix. */
+        return redraw("lights in the eye frame: set before the camera; at home the same as world");
     case SL_LIGHT_FRAME_MODEL:
         return redraw("lights in the model frame: set after glRotatef, they turn with it");
     default:

@@ -497,8 +497,14 @@ const char *sl_reference_departure_name(const sl_scene *s)
 
 bool sl_reference_supports(const sl_scene *s)
 {
-    return s->object == SL_OBJECT_SPHERE && s->scale[0] != 0.0f && s->scale[1] != 0.0f &&
-           s->scale[2] != 0.0f;
+    /* The reference sets every light under the identity (the eye and world
+     * frames at home); a light that turns with the model (the model frame)
+     * or a cut-open sphere is not evaluated yet. */
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        if (s->lights[i].enabled && s->lights[i].frame == SL_LIGHT_FRAME_MODEL)
+            return false;
+    return s->object == SL_OBJECT_SPHERE && !s->clip && s->scale[0] != 0.0f &&
+           s->scale[1] != 0.0f && s->scale[2] != 0.0f;
 }
 
 bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,

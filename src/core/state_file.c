@@ -435,7 +435,10 @@ static void write_scene(sl_text_buf *b, const sl_scene *s)
     vec(b, "scale", s->scale, 3);
     sl_text_buf_printf(b, "normalize = %s\n", norm[s->normalize]);
     sl_text_buf_printf(b, "shade = %s\n", shades[s->shade]);
-    sl_text_buf_printf(b, "clip = %s\n", s->clip ? "true" : "false");
+    /* Written only when on: the reader of the lab's first state files
+     * has no such key, and off is the default. */
+    if (s->clip)
+        sl_text_buf_printf(b, "clip = true\n");
 
     const sl_material *m = &s->material;
     sl_text_buf_printf(b, "\n[material]\n");
@@ -466,7 +469,9 @@ static void write_scene(sl_text_buf *b, const sl_scene *s)
         one(b, "spot_cutoff", l->spot_cutoff);
         one(b, "spot_exponent", l->spot_exponent);
         vec(b, "attenuation", l->attenuation, 3);
-        sl_text_buf_printf(b, "light_frame = %s\n", sl_light_frame_name(l->frame));
+        /* Like clip: only when it is not the default, world. */
+        if (l->frame != SL_LIGHT_FRAME_WORLD)
+            sl_text_buf_printf(b, "light_frame = %s\n", sl_light_frame_name(l->frame));
     }
 }
 

@@ -60,11 +60,6 @@ static void apply_light(GLenum id, const sl_light *l)
     glLightfv(id, GL_AMBIENT, l->ambient);
     glLightfv(id, GL_DIFFUSE, l->diffuse);
     glLightfv(id, GL_SPECULAR, l->specular);
-    /* Transformed by the modelview in force, the identity here: the
-     * lights stay fixed to the viewer while the model turns (slide 4's
-     * warning). */
-    glLightfv(id, GL_POSITION, l->position);
-    glLightfv(id, GL_SPOT_DIRECTION, l->spot_direction);
     glLightf(id, GL_SPOT_CUTOFF, l->spot_cutoff);
     glLightf(id, GL_SPOT_EXPONENT, l->spot_exponent);
     glLightf(id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
@@ -191,6 +186,25 @@ static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t err
     return true;
 }
 
+/* Slides 3 and 20: GL transforms a light's position (by the modelview)
+ * and spot direction (by its upper 3x3) when glLightfv is called, so the
+ * lights of each frame are set where that frame's matrix is in force.
+ * The camera transform of camera.h is not drawn yet: the eye and world
+ * frames are both the identity here (the lecture's own code), the model
+ * frame is after the model's rotation. */
+static void place_lights(const sl_scene *s, bool model_frame)
+{
+    if (!s->lighting || s->object == SL_OBJECT_FAN)
+        return;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const sl_light *l = &s->lights[i];
+        if (!l->enabled || (l->frame == SL_LIGHT_FRAME_MODEL) != model_frame)
+            continue;
+        glLightfv(GL_LIGHT0 + (GLenum)i, GL_POSITION, l->position);
+        glLightfv(GL_LIGHT0 + (GLenum)i, GL_SPOT_DIRECTION, l->spot_direction);
+    }
+}
+
 /* Every piece of state a frame depends on, up to the model transform:
  * sl_render, mesh_draw.c and the per-pixel views all start here, so their
  * images agree. */
@@ -236,8 +250,21 @@ void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
     else if (s->normalize == SL_NORMALIZE_RESCALE)
         glEnable(GL_RESCALE_NORMAL);
 
+    place_lights(s, false);
     glRotatef(f->rot_x, 1.0f, 0.0f, 0.0f);
     glRotatef(f->rot_y, 0.0f, 1.0f, 0.0f);
+    place_lights(s, true);
+    /* The cut-open sphere: GL keeps the points where the plane's equation
+     * is >= 0, in the coordinates in force when it is set (the model's,
+     * before the scale), so -z >= 0 removes the half that faces the
+     * viewer at rotation 0,0 and the inside shows. */
+    if (s->clip && s->object == SL_OBJECT_SPHERE) {
+        static const GLdouble cut[4] = {0.0, 0.0, -1.0, 0.0};
+        glClipPlane(GL_CLIP_PLANE0, cut);
+        glEnable(GL_CLIP_PLANE0);
+    } else {
+        glDisable(GL_CLIP_PLANE0);
+    }
     glScalef(s->scale[0], s->scale[1], s->scale[2]);
 }
 
@@ -263,6 +290,7 @@ static void draw_fan(void)
 void sl_render_end(void)
 {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_CLIP_PLANE0);
     glDisable(GL_CULL_FACE);
 }
 

@@ -1,0 +1,145 @@
+/*
+ * test_frames - where a light is set changes the picture (slides 3 and 20:
+ * "light positions will be transformed by the modelview matrix"), and the
+ * cut-open sphere shows its inside, lit only with two-sided lighting.
+ * Rendered headless through the lab's own frame (sl_render_lab).
+ */
+#include <stdlib.h>
+
+#include "shading/golden.h"
+#include "shading/headless.h"
+#include "shading/lab.h"
+#include "shading/lab_frame.h"
+#include "shading/render.h"
+#include "sl_test.h"
+
+#define SIZE 160
+
+static sl_image draw(const sl_lab *lab)
+{
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    if (!ctx)
+        fail_msg("context: %s", err);
+    sl_renderer *r = sl_renderer_create();
+    assert_non_null(r);
+    if (!sl_render_lab(r, lab, SIZE, SIZE, err, sizeof err))
+        fail_msg("render: %s", err);
+    sl_image img;
+    if (!sl_headless_read(ctx, &img, err, sizeof err))
+        fail_msg("read: %s", err);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    return img;
+}
+
+static void lab_with(sl_lab *lab, const char *preset, float rx, float ry)
+{
+    sl_lab_init(lab);
+    sl_scene s;
+    assert_true(sl_scene_preset(preset, &s));
+    sl_lab_set_scene(lab, &s);
+    lab->s.rot_x = rx;
+    lab->s.rot_y = ry;
+}
+
+static void set_frame(sl_lab *lab, sl_light_frame f)
+{
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        lab->s.scene.lights[i].frame = f;
+}
+
+static long differing(const sl_image *a, const sl_image *b)
+{
+    return sl_image_compare(a, b).bad_pixels;
+}
+
+/* Turned to 40,30 in flat mode, a light set after glRotatef turns with the
+ * sphere: another picture.  At 0,0 the rotation is the identity and the two
+ * frames draw the same, byte for byte. */
+static void model_frame_turns_with_the_sphere(void **state)
+{
+    (void)state;
+    const char *presets[] = {"point", "directional", "spot"};
+    for (int p = 0; p < 3; p++) {
+        sl_lab lab;
+        lab_with(&lab, presets[p], 40.0f, 30.0f);
+        sl_image world = draw(&lab);
+        set_frame(&lab, SL_LIGHT_FRAME_MODEL);
+        sl_image model = draw(&lab);
+        if (differing(&world, &model) < 100)
+            fail_msg("%s at 40,30: world and model frames differ in %ld pixels", presets[p],
+                     differing(&world, &model));
+        sl_image_free(&world);
+        sl_image_free(&model);
+
+        lab_with(&lab, presets[p], 0.0f, 0.0f);
+        world = draw(&lab);
+        set_frame(&lab, SL_LIGHT_FRAME_MODEL);
+        model = draw(&lab);
+        assert_true(sl_image_compare(&world, &model).hash_actual ==
+                    sl_image_compare(&world, &model).hash_expected);
+        sl_image_free(&world);
+        sl_image_free(&model);
+    }
+}
+
+/* With the camera at home (the only one drawn so far) the eye frame is the
+ * world frame: the same picture at any rotation. */
+static void eye_frame_is_world_at_home(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    lab_with(&lab, "point", 40.0f, 30.0f);
+    sl_image world = draw(&lab);
+    set_frame(&lab, SL_LIGHT_FRAME_EYE);
+    sl_image eye = draw(&lab);
+    assert_int_equal(differing(&world, &eye), 0);
+    assert_true(sl_image_compare(&world, &eye).max_diff == 0);
+    sl_image_free(&world);
+    sl_image_free(&eye);
+}
+
+/* W: cut open, the half facing the viewer is gone and the inside shows:
+ * dark with one-sided lighting (back faces lit as if facing away), lit
+ * with GL_LIGHT_MODEL_TWO_SIDE. */
+static void cut_open_shows_the_inside(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    lab_with(&lab, "lecture", 20.0f, 30.0f);
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.depth = 3;
+    sl_image closed = draw(&lab);
+    (void)sl_lab_key(&lab, 'W');
+    assert_true(lab.s.scene.clip && !lab.s.scene.two_side);
+    sl_image one = draw(&lab);
+    (void)sl_lab_key(&lab, 'W');
+    assert_true(lab.s.scene.clip && lab.s.scene.two_side);
+    sl_image two = draw(&lab);
+    assert_true(differing(&closed, &one) > 1000);
+    assert_true(differing(&one, &two) > 1000);
+    /* The inside is brighter lit two-sided than one-sided, summed over the
+     * picture. */
+    long sum_one = 0, sum_two = 0;
+    for (size_t i = 0; i < (size_t)SIZE * SIZE * 3; i++) {
+        sum_one += one.pixels[i];
+        sum_two += two.pixels[i];
+    }
+    assert_true(sum_two > sum_one);
+    (void)sl_lab_key(&lab, 'W');
+    sl_image back = draw(&lab);
+    assert_int_equal(differing(&closed, &back), 0);
+    sl_image_free(&closed);
+    sl_image_free(&one);
+    sl_image_free(&two);
+    sl_image_free(&back);
+}
+
+static const struct CMUnitTest frames_tests[] = {
+    cmocka_unit_test(model_frame_turns_with_the_sphere),
+    cmocka_unit_test(eye_frame_is_world_at_home),
+    cmocka_unit_test(cut_open_shows_the_inside),
+};
+
+SL_TEST_MAIN(frames_tests)
