@@ -8,11 +8,17 @@
  * time (median of repeats, glFinish per frame); then the four draw paths
  * against the slides' immediate-mode recursion, the work the lab leaves
  * out on purpose, the mesh build against a memset, and --depth auto
- * against the measured cheapest depth.  Progress goes to stderr, results
- * to stdout and, with --out DIR, to DIR/speed-vs-error.{csv,md,png}.
+ * against the measured cheapest depth.  The adaptive mesh (mesh_adaptive.h)
+ * is a curve of its own, one point per shading tolerance, its images
+ * measured with the mesh rebuilt for every rotation.  The speed targets
+ * are each a ratio of drawables timed in turns in the same run, drawn as
+ * the lab draws them (sl_frame_for: its draw path and culling), so the
+ * figures follow the lab's code as it changes.  Progress goes to stderr,
+ * results to stdout and, with --out DIR, to DIR/speed-vs-error.{csv,md,png}.
  *
- * Run it with scripts/bench.sh (a full run takes about 15 minutes on two
- * cores); --quick is a reduced run for checking, under a minute.
+ * Run it with scripts/bench.sh (a full run takes about 20 minutes on two
+ * cores); --quick is a reduced run for checking, under a minute; --targets
+ * the targets and the adaptive curve only.
  * Exit: 0 done, 1 runtime failure, 2 bad usage.
  */
 #include <GL/gl.h>
@@ -24,6 +30,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "bench_util.h"
@@ -33,10 +40,12 @@
 #include "shading/lab_frame.h"
 #include "shading/mesh.h"
 #include "shading/mesh_cache.h"
+#include "shading/mesh_adaptive.h"
 #include "shading/mesh_draw.h"
 #include "shading/readback.h"
 #include "shading/render.h"
 #include "shading/scene.h"
+#include "shading/state.h"
 #include "shading/reference.h"
 
 #define MAX_DEPTH 8
@@ -47,6 +56,7 @@ static const char *const scene_names[N_SCENES] = {"lecture", "highlight"};
 
 typedef struct plan {
     bool quick;
+    bool targets_only; /* --targets: the targets and the adaptive curve only */
     int sizes[3];
     int n_sizes;
     int max_depth;
@@ -57,9 +67,10 @@ typedef struct plan {
 } plan;
 
 typedef struct row {
-    const char *method;   /* icosphere, uvsphere */
+    const char *method;   /* icosphere, uvsphere, adaptive */
     bool faceted;
-    int depth;            /* the icosphere depth (the UV sphere's matched one) */
+    int depth;            /* the icosphere depth (the UV sphere's matched one; the
+                             adaptive mesh's deepest level) */
     int size;
     const char *scene;
     char path[24];        /* draw path, "+cull" when back faces were culled */
@@ -69,6 +80,8 @@ typedef struct row {
     double build_ms, frame_ms, tris_per_s;
     double radial, normal_deg;
     double rmse, interior_rmse, interior_max, silhouette_px, silhouette_dist;
+    double tolerance;     /* adaptive only: the shading tolerance, levels */
+    double d0_ms;         /* adaptive only: the depth-0 frame, timed in turns with it */
 } row;
 
 typedef struct rows {
@@ -84,6 +97,19 @@ typedef struct geometry {
     int slices, stacks;
 } geometry;
 
+/* The adaptive mesh (mesh_adaptive.h) of a drawable: it depends on the
+ * view, so it is rebuilt whenever the drawable's rotation changes (the
+ * images are measured at several), and kept while it does not. */
+typedef struct adaptive {
+    double tol;
+    sl_mesh mesh;
+    sl_gl_mesh gl;
+    bool built;
+    float rx, ry;
+    sl_adaptive_stats st;
+    double build_ms;
+} adaptive;
+
 /* What one timed or measured frame draws. */
 typedef struct drawable {
     sl_renderer *r;
@@ -92,6 +118,7 @@ typedef struct drawable {
     sl_gl_mesh *gl;      /* the GL copy of mesh, owned by whoever made mesh */
     int size;
     sl_headless *ctx;
+    adaptive *ad;        /* not NULL: draws this adaptive mesh instead */
 } drawable;
 
 #if defined(__GNUC__)
@@ -121,10 +148,45 @@ static bool push(rows *rs, const row *r)
     return true;
 }
 
+static void adaptive_free(adaptive *a)
+{
+    sl_gl_mesh_release(&a->gl);
+    sl_mesh_free(&a->mesh);
+    a->built = false;
+}
+
+/* The adaptive mesh for d's frame and size, built when the view changed. */
+static bool adaptive_update(drawable *d, char *err, size_t errlen)
+{
+    adaptive *a = d->ad;
+    if (a->built && a->rx == d->f.rot_x && a->ry == d->f.rot_y)
+        return true;
+    adaptive_free(a);
+    sl_adaptive_params prm;
+    if (!sl_auto_adaptive_params(&d->f, d->size, d->size, a->tol, &prm, err, errlen))
+        return false;
+    double t0 = sl_now_ms();
+    if (!sl_mesh_adaptive(&prm, &a->mesh, &a->st, err, errlen))
+        return false;
+    a->build_ms = sl_now_ms() - t0;
+    a->built = true;
+    a->rx = d->f.rot_x;
+    a->ry = d->f.rot_y;
+    return true;
+}
+
 static bool draw_once(drawable *d, char *err, size_t errlen)
 {
-    bool ok = d->mesh ? sl_render_mesh(&d->f, d->mesh, d->gl, 0, 0, d->size, d->size, err, errlen)
-                      : sl_render(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);
+    bool ok;
+    if (d->ad)
+        ok = adaptive_update(d, err, errlen) &&
+             sl_render_mesh(&d->f, &d->ad->mesh, &d->ad->gl, 0, 0, d->size, d->size, err, errlen);
+    else if (d->mesh)
+        ok = sl_render_mesh(&d->f, d->mesh, d->gl, 0, 0, d->size, d->size, err, errlen);
+    else if (d->f.view != SL_VIEW_GEOMETRY)
+        ok = sl_render_view(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);
+    else
+        ok = sl_render(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);
     glFinish();
     return ok;
 }
@@ -341,6 +403,87 @@ static bool timed_config(const plan *p, int size, int scene)
     return scene == 0 || size == p->path_size;
 }
 
+/* Shading tolerances of the adaptive curve, levels: from coarser than the
+ * uniform depth 3 to finer than depth 6 (tests/test_mesh_adaptive.c has
+ * the uniform depths' own figures on the same estimate). */
+static const double adaptive_tols[] = {64.0, 32.0, 16.0, 12.0, 8.0, 6.0, 4.0, 3.0, 2.0, 1.5, 1.0};
+#define N_ADAPTIVE_TOLS (sizeof adaptive_tols / sizeof adaptive_tols[0])
+
+static bool run_adaptive(const plan *p, sl_headless *ctx, sl_renderer *r, int size, int sc,
+                         const sl_scene *scene, const refset *refs, rows *out, char *err,
+                         size_t errlen)
+{
+    for (size_t ti = 0; ti < N_ADAPTIVE_TOLS; ti++) {
+        row w;
+        memset(&w, 0, sizeof w);
+        w.method = "adaptive";
+        w.size = size;
+        w.scene = scene_names[sc];
+        snprintf(w.path, sizeof w.path, "%s", sl_draw_name(SL_DRAW_DEFAULT));
+        w.tolerance = adaptive_tols[ti];
+        adaptive a;
+        memset(&a, 0, sizeof a);
+        a.tol = w.tolerance;
+        drawable d = {r, {0}, NULL, NULL, size, ctx, &a};
+        d.f.scene = scene;
+        d.f.path = SL_DRAW_DEFAULT;
+        /* Build time: the median of three builds at the first rotation. */
+        double tb[3];
+        bool ok = true;
+        rotation(0, &d.f.rot_x, &d.f.rot_y);
+        for (int k = 0; k < 3 && ok; k++) {
+            adaptive_free(&a);
+            ok = adaptive_update(&d, err, errlen);
+            tb[k] = a.build_ms;
+        }
+        if (!ok) {
+            /* Finer than the generator's depth cap can meet: not a point of
+             * the curve (the reason says which bound). */
+            progress("%s adaptive tol %g %d: %s", w.scene, w.tolerance, size, err);
+            adaptive_free(&a);
+            continue;
+        }
+        w.build_ms = sl_bench_median(tb, 3);
+        w.triangles = a.st.triangles;
+        w.vertices = a.st.vertices;
+        w.depth = a.st.deepest;
+        sl_mesh_error ge = sl_mesh_sphere_error(&a.mesh);
+        w.radial = ge.radial;
+        w.normal_deg = ge.normal_deg;
+        ok = measure_images(&d, refs, p->rotations, &w, err, errlen);
+        if (!ok && strstr(err, "adaptive mesh:")) {
+            progress("%s adaptive tol %g %d: %s", w.scene, w.tolerance, size, err);
+            adaptive_free(&a);
+            continue;
+        }
+        if (ok) {
+            rotation(0, &d.f.rot_x, &d.f.rot_y);
+            drawable d0 = {r, {0}, NULL, NULL, size, ctx, NULL};
+            d0.f.scene = scene;
+            d0.f.path = SL_DRAW_DEFAULT;
+            rotation(0, &d0.f.rot_x, &d0.f.rot_y);
+            drawable pair[2] = {d, d0};
+            double ms[2];
+            ok = time_frames_n(pair, 2, p, ms, err, errlen);
+            w.frame_ms = ms[0];
+            w.d0_ms = ms[1];
+            w.tris_per_s = (double)w.triangles / (w.frame_ms * 1e-3);
+        }
+        adaptive_free(&a);
+        if (!ok)
+            return false;
+        if (!push(out, &w)) {
+            snprintf(err, errlen, "out of memory for the results");
+            return false;
+        }
+        progress("%s adaptive tol %g %d: %llu tris (deepest %d), build %.2f ms, frame %.3f ms "
+                 "(d0 %.3f), rmse %.3f, interior %.3f, silhouette %.2f px",
+                 w.scene, w.tolerance, size, (unsigned long long)w.triangles, w.depth, w.build_ms,
+                 w.frame_ms, w.d0_ms, w.rmse, w.interior_rmse, w.silhouette_dist);
+    }
+    return true;
+}
+
 static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                      geometry geo[2][MAX_DEPTH + 1], rows *out, char *err, size_t errlen)
 {
@@ -358,7 +501,7 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
             return false;
         }
         bool ok = true;
-        for (int fa = 0; fa < 2 && ok; fa++) {
+        for (int fa = 0; fa < 2 && ok && !p->targets_only; fa++) {
             for (int d = 0; d <= p->max_depth && ok; d++) {
                 /* The icosphere and its matched UV sphere side by side:
                  * images first, then their frames timed in turns. */
@@ -385,7 +528,7 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                     w->normal_deg = g->err.normal_deg;
                     w->frame_ms = NAN;
 
-                    drawable one = {r, {0}, NULL, NULL, size, ctx};
+                    drawable one = {r, {0}, NULL, NULL, size, ctx, NULL};
                     one.f.scene = &scene;
                     one.f.faceted = w->faceted;
                     one.f.depth = d;
@@ -425,6 +568,11 @@ static bool run_grid(const plan *p, sl_headless *ctx, sl_renderer *r, int size,
                 }
             }
         }
+        /* The adaptive mesh's own curve, where the plot and the targets
+         * are: its images at every rotation (the mesh rebuilt for each
+         * view), its frame at the first timed in turns with depth 0's. */
+        if (ok && size == p->path_size && timed_config(p, size, sc))
+            ok = run_adaptive(p, ctx, r, size, sc, &scene, &refs, out, err, errlen);
         refset_free(&refs);
         if (!ok)
             return false;
@@ -469,6 +617,18 @@ static const row *find_row(const rows *rs, bool paths, const char *method, bool 
     return NULL;
 }
 
+/* The adaptive curve's row at a tolerance. */
+static const row *find_adaptive(const rows *rs, const char *scene, int size, double tol)
+{
+    for (size_t i = 0; i < rs->n; i++) {
+        const row *r = &rs->v[i];
+        if (strcmp(r->method, "adaptive") == 0 && r->size == size &&
+            strcmp(r->scene, scene) == 0 && r->tolerance == tol)
+            return r;
+    }
+    return NULL;
+}
+
 static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out, char *err,
                       size_t errlen)
 {
@@ -492,7 +652,7 @@ static bool run_paths(const plan *p, sl_headless *ctx, sl_renderer *r, rows *out
             int n = 0;
             for (int cull = 0; cull < culls; cull++) {
                 for (int pa = 0; pa < SL_DRAW_COUNT; pa++, n++) {
-                    drawable dr = {r, {0}, NULL, NULL, size, ctx};
+                    drawable dr = {r, {0}, NULL, NULL, size, ctx, NULL};
                     dr.f.scene = &scene;
                     dr.f.faceted = fa == 1;
                     dr.f.depth = d;
@@ -645,7 +805,7 @@ static bool run_left_out(const plan *p, sl_headless *ctx, sl_renderer *r, saving
     *n = 0;
     for (int di = 0; di < nd; di++) {
         int d = depths[di];
-        drawable base = {r, {0}, NULL, NULL, p->path_size, ctx};
+        drawable base = {r, {0}, NULL, NULL, p->path_size, ctx, NULL};
         base.f.scene = &plain;
         base.f.depth = d;
         base.f.path = SL_DRAW_DEFAULT;
@@ -829,7 +989,7 @@ static void budget_verdict(const rows *rs, int size, const char *scene, char *bu
     for (size_t i = 0; i < rs->n; i++) {
         const row *r = &rs->v[i];
         if (r->faceted || r->paths || r->size != size || strcmp(r->scene, scene) ||
-            strcmp(r->path, path) ||
+            strcmp(r->path, path) || strcmp(r->method, "adaptive") == 0 ||
             isnan(r->frame_ms) || isnan(r->rmse))
             continue;
         budgets++;
@@ -881,7 +1041,7 @@ static bool write_csv(const char *path, const rows *rs)
         return false;
     fputs("method,shading,depth,size,triangles,vertices,build_ms,frame_ms,tris_per_s,radial_err,"
           "normal_err_deg,rmse,interior_max,silhouette_px,interior_rmse,silhouette_dist_px,scene,"
-          "path,set,slices,stacks\n",
+          "path,set,slices,stacks,tolerance,d0_frame_ms\n",
           f);
     for (size_t i = 0; i < rs->n; i++) {
         const row *r = &rs->v[i];
@@ -897,8 +1057,12 @@ static bool write_csv(const char *path, const rows *rs)
         csv_num(f, r->silhouette_px);
         csv_num(f, r->interior_rmse);
         csv_num(f, r->silhouette_dist);
-        fprintf(f, ",%s,%s,%s,%d,%d\n", r->scene, r->path, r->paths ? "paths" : "grid",
+        fprintf(f, ",%s,%s,%s,%d,%d", r->scene, r->path, r->paths ? "paths" : "grid",
                 r->slices, r->stacks);
+        bool ad = strcmp(r->method, "adaptive") == 0;
+        csv_num(f, ad ? r->tolerance : NAN);
+        csv_num(f, ad ? r->d0_ms : NAN);
+        fputc('\n', f);
     }
     return fclose(f) == 0;
 }
@@ -932,6 +1096,19 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
                 fputs("\n\n", f);
                 block++;
             }
+    /* Then one block per scene for the adaptive mesh: frame_ms rmse
+     * tolerance (its label). */
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        fprintf(f, "# %s adaptive gouraud\n", scene_names[sc]);
+        for (size_t ti = 0; ti < N_ADAPTIVE_TOLS; ti++) {
+            const row *r = find_adaptive(rs, scene_names[sc], p->path_size, adaptive_tols[ti]);
+            if (r && !isnan(r->frame_ms))
+                fprintf(f, "%.6g %.6g t%g\n", r->frame_ms, isnan(r->rmse) ? r->radial : r->rmse,
+                        r->tolerance);
+        }
+        fputs("\n\n", f);
+        block++;
+    }
     fclose(f);
     bool have_ref = rs->n && !isnan(rs->v[0].rmse);
     snprintf(path, sizeof path, "%s/speed-vs-error.gp", dir);
@@ -958,15 +1135,18 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
         if (!timed_config(p, p->path_size, sc))
             continue;
         fprintf(f,
-                "set title '%s scene, %dx%d: error against frame time (labels: depth)'\n"
+                "set title '%s scene, %dx%d: error against frame time (black labels: depth)'\n"
                 "plot '%s/speed-vs-error.dat' index %d with linespoints lw 2 pt 7 title "
                 "'icosphere Gouraud', \\\n"
                 "  '' index %d with linespoints lw 2 pt 5 title 'icosphere flat', \\\n"
                 "  '' index %d with linespoints lw 2 pt 9 dt 2 title 'UV sphere Gouraud', \\\n"
                 "  '' index %d with linespoints lw 2 pt 11 dt 2 title 'UV sphere flat', \\\n"
-                "  '' index %d using 1:2:3 with labels offset 0,1 notitle\n",
+                "  '' index %d with linespoints lw 2 pt 13 lc rgb '#c00000' title "
+                "'adaptive Gouraud (labels: tolerance, levels)', \\\n"
+                "  '' index %d using 1:2:3 with labels offset 0,1 notitle, \\\n"
+                "  '' index %d using 1:2:3 with labels offset 0,-1 tc rgb '#c00000' notitle\n",
                 scene_names[sc], p->path_size, p->path_size, dir, 4 * sc, 4 * sc + 1,
-                4 * sc + 2, 4 * sc + 3, 4 * sc);
+                4 * sc + 2, 4 * sc + 3, 4 * N_SCENES + sc, 4 * sc, 4 * N_SCENES + sc);
     }
     fputs("unset multiplot\n", f);
     fclose(f);
@@ -1014,11 +1194,11 @@ static bool run_malloc_probe(const plan *p, malloc_probe *mp, build_vs_memset *b
         }
         drawable ds[3];
         for (int k = 0; k < 3; k++) {
-            drawable d = {r, {0}, NULL, NULL, p->path_size, ctx};
+            drawable d = {r, {0}, NULL, NULL, p->path_size, ctx, NULL};
             d.f.scene = &scene;
             d.f.depth = mp->depth;
             d.f.path = k == 0 ? SL_DRAW_IMMEDIATE : SL_DRAW_DEFAULT;
-            d.f.no_cull = k != 2;
+            d.f.no_cull = k < 2;
             rotation(0, &d.f.rot_x, &d.f.rot_y);
             ds[k] = d;
         }
@@ -1034,6 +1214,356 @@ static bool run_malloc_probe(const plan *p, malloc_probe *mp, build_vs_memset *b
     return ok;
 }
 
+/* --- the targets, each a ratio measured in one run --------------------- */
+
+/* The faceted copy against the smooth build it is made from, one process
+ * per memory regime (glibc's allocator settings are the process's).
+ * "fresh": every array from the kernel (M_MMAP_THRESHOLD fixed at 128 KiB,
+ * so each build faults its pages in, as the lab's first visit to a depth
+ * does: its cache builds each mesh once); "kept": freed memory kept and
+ * reused (thresholds at 1 GiB), the build's own work without the kernel's. */
+typedef struct facet_build {
+    double smooth_ms, faceted_ms; /* medians, built in turns */
+    double one_thread_ms;         /* the copy written by one thread */
+    int threads;                  /* what sl_mesh_faceted chose */
+    bool ok;
+} facet_build;
+
+static void measure_facet_child(int depth, bool fresh, int rounds, facet_build *out)
+{
+    enum { MAX_ROUNDS = 15 };
+    double ts[MAX_ROUNDS], tf[MAX_ROUNDS], t1[MAX_ROUNDS];
+    if (rounds > MAX_ROUNDS)
+        rounds = MAX_ROUNDS;
+    if (fresh) {
+        mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+    } else {
+        mallopt(M_MMAP_THRESHOLD, 1 << 30);
+        mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    }
+    out->ok = true;
+    for (int k = 0; k < rounds && out->ok; k++) {
+        sl_mesh m, f, g;
+        double a = sl_now_ms();
+        out->ok = sl_mesh_icosphere(depth, &m, NULL, 0);
+        double b = sl_now_ms();
+        out->ok = out->ok && sl_mesh_faceted(&m, &f, NULL, 0);
+        double c = sl_now_ms();
+        if (out->ok)
+            sl_mesh_free(&f);
+        double d = sl_now_ms();
+        out->ok = out->ok && sl_mesh_faceted_threads(&m, 1, &g, NULL, 0);
+        double e = sl_now_ms();
+        ts[k] = b - a;
+        tf[k] = c - b;
+        t1[k] = e - d;
+        if (out->ok)
+            sl_mesh_free(&g);
+        sl_mesh_free(&m);
+    }
+    out->smooth_ms = sl_bench_median(ts, rounds);
+    out->faceted_ms = sl_bench_median(tf, rounds);
+    out->one_thread_ms = sl_bench_median(t1, rounds);
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    out->threads = cpus < 1 ? 1 : cpus > SL_FACETED_MAX_THREADS ? SL_FACETED_MAX_THREADS : (int)cpus;
+}
+
+static bool measure_facet_build(int depth, bool fresh, int rounds, facet_build *out, char *err,
+                                size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    int fd[2];
+    if (pipe(fd) != 0) {
+        snprintf(err, errlen, "pipe: %s", strerror(errno));
+        return false;
+    }
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        snprintf(err, errlen, "fork: %s", strerror(errno));
+        close(fd[0]);
+        close(fd[1]);
+        return false;
+    }
+    if (pid == 0) {
+        close(fd[0]);
+        facet_build fb;
+        measure_facet_child(depth, fresh, rounds, &fb);
+        ssize_t w = write(fd[1], &fb, sizeof fb);
+        _exit(w == (ssize_t)sizeof fb ? 0 : 1);
+    }
+    close(fd[1]);
+    ssize_t got = read(fd[0], out, sizeof *out);
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (got != (ssize_t)sizeof *out || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !out->ok) {
+        snprintf(err, errlen, "the faceted build measurement (depth %d, %s memory) failed", depth,
+                 fresh ? "fresh" : "kept");
+        return false;
+    }
+    progress("faceted copy d%d, %s memory: smooth %.2f ms, faceted %.2f ms (%.2fx), one thread "
+             "%.2f ms (%.2fx)",
+             depth, fresh ? "fresh" : "kept", out->smooth_ms, out->faceted_ms,
+             out->faceted_ms / out->smooth_ms, out->one_thread_ms,
+             out->one_thread_ms / out->smooth_ms);
+    return true;
+}
+
+typedef struct targets {
+    /* The lab's default frame against the slides' immediate recursion
+     * (no culling, glBegin every frame), per scene, at d7 and d6. */
+    double dflt_ms[N_SCENES][2], imm_ms[N_SCENES][2];
+    /* The frame at the depth --depth auto picks against depth 0's, and
+     * the adaptive mesh at the cheapest tolerance that met the bound. */
+    int auto_depth[N_SCENES];
+    double auto_ms[N_SCENES], d0_ms[N_SCENES], adapt_ms[N_SCENES];
+    double adapt_tol[N_SCENES];
+    uint64_t adapt_tris[N_SCENES], auto_tris[N_SCENES];
+    bool adapt_meets[N_SCENES], have_adapt[N_SCENES];
+    /* The first frame after a depth change (from depth - 1), median and
+     * worst of the repeats, a fresh renderer each. */
+    int first_depth[2];
+    double first_ms[2], first_max[2];
+    int first_reps;
+    /* The same first frame along each draw path, for where the time goes. */
+    double first_path_ms[SL_DRAW_COUNT][2];
+    /* The faceted copy's build against the smooth one. */
+    int facet_depth;
+    facet_build facet_fresh, facet_kept;
+    /* Unchanged per-pixel frames against the subdivide frame at the auto
+     * depth, and the reference's first (computed) frame. */
+    int view_size, view_depth;
+    double view_sub_ms, view_ref_ms, view_err_ms, view_ref_first_ms;
+} targets;
+
+/* The first frame after a depth change: a fresh renderer draws `before`
+ * (the depth below), then `after`, whose mesh is built and compiled inside
+ * the timed frame, as after + in the window. */
+static bool time_first_frame(const sl_frame *before, const sl_frame *after, int size, double *ms,
+                             char *err, size_t errlen)
+{
+    sl_renderer *fresh = sl_renderer_create();
+    if (!fresh) {
+        snprintf(err, errlen, "out of memory");
+        return false;
+    }
+    bool ok = sl_render_view(fresh, before, 0, 0, size, size, err, errlen);
+    glFinish();
+    double t0 = sl_now_ms();
+    ok = ok && sl_render_view(fresh, after, 0, 0, size, size, err, errlen);
+    glFinish();
+    *ms = sl_now_ms() - t0;
+    sl_renderer_destroy(fresh, true);
+    return ok;
+}
+
+/* A frame as the lab draws it: sl_frame_for on a fresh lab state with the
+ * scene, the depth and the first rotation, so the figures follow whatever
+ * the lab's defaults are (the draw path for the depth, culling). */
+static sl_frame lab_frame(sl_lab *lab, const sl_scene *scene, sl_mode mode, int depth)
+{
+    sl_lab_init(lab);
+    sl_lab_set_scene(lab, scene);
+    lab->s.mode = mode;
+    lab->s.depth = depth;
+    rotation(0, &lab->s.rot_x, &lab->s.rot_y);
+    return sl_frame_for(lab, mode);
+}
+
+/* The cheapest adaptive row (largest tolerance) meeting the bound as
+ * measured; failing that the finest one, with *meets false. */
+static const row *adaptive_choice(const rows *rs, const char *scene, int size, bool *meets)
+{
+    const row *finest = NULL;
+    *meets = false;
+    for (size_t ti = 0; ti < N_ADAPTIVE_TOLS; ti++) {
+        const row *r = find_adaptive(rs, scene, size, adaptive_tols[ti]);
+        if (!r)
+            continue;
+        if (meets_bound(r)) {
+            *meets = true;
+            return r;
+        }
+        finest = r;
+    }
+    return finest;
+}
+
+static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const rows *rs,
+                        targets *t, char *err, size_t errlen)
+{
+    static sl_lab labs[4];
+    const int size = p->path_size;
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        sl_scene scene;
+        sl_scene_preset(scene_names[sc], &scene);
+        /* Default against immediate at d7 and d6, all four in turns. */
+        drawable ds[4];
+        const int depths[2] = {7, 6};
+        for (int i = 0; i < 2; i++) {
+            drawable d = {r, lab_frame(&labs[i], &scene, SL_MODE_SUBDIVIDE, depths[i]), NULL, NULL,
+                          size, ctx, NULL};
+            drawable imm = d;
+            imm.f.path = SL_DRAW_IMMEDIATE;
+            imm.f.no_cull = true;
+            ds[2 * i] = d;
+            ds[2 * i + 1] = imm;
+        }
+        double ms[4];
+        if (!time_frames_n(ds, 4, p, ms, err, errlen))
+            return false;
+        for (int i = 0; i < 2; i++) {
+            t->dflt_ms[sc][i] = ms[2 * i];
+            t->imm_ms[sc][i] = ms[2 * i + 1];
+            progress("target %s d%d: default %.3f ms, immediate %.3f ms (%.2fx)", scene_names[sc],
+                     depths[i], ms[2 * i], ms[2 * i + 1], ms[2 * i + 1] / ms[2 * i]);
+        }
+
+        /* The auto depth against depth 0, with the adaptive mesh. */
+        sl_depth_choice ch;
+        sl_depth_auto(size, size, &scene, MAX_DEPTH, &ch);
+        t->auto_depth[sc] = ch.depth;
+        t->auto_tris[sc] = sl_icosphere_triangles(ch.depth);
+        drawable da = {r, lab_frame(&labs[0], &scene, SL_MODE_SUBDIVIDE, ch.depth), NULL, NULL,
+                       size, ctx, NULL};
+        drawable d0 = {r, lab_frame(&labs[1], &scene, SL_MODE_SUBDIVIDE, 0), NULL, NULL, size,
+                       ctx, NULL};
+        drawable set[3] = {da, d0, da};
+        int n = 2;
+        adaptive a;
+        memset(&a, 0, sizeof a);
+        bool meets;
+        const row *ar = adaptive_choice(rs, scene_names[sc], size, &meets);
+        t->have_adapt[sc] = ar != NULL;
+        if (ar) {
+            a.tol = ar->tolerance;
+            set[2].ad = &a;
+            n = 3;
+            t->adapt_tol[sc] = ar->tolerance;
+            t->adapt_meets[sc] = meets;
+        }
+        bool ok = time_frames_n(set, n, p, ms, err, errlen);
+        if (ar)
+            t->adapt_tris[sc] = a.st.triangles;
+        adaptive_free(&a);
+        if (!ok)
+            return false;
+        t->auto_ms[sc] = ms[0];
+        t->d0_ms[sc] = ms[1];
+        t->adapt_ms[sc] = n == 3 ? ms[2] : NAN;
+        progress("target %s: auto d%d %.3f ms, d0 %.3f ms (%.2fx); adaptive %.3f ms (%.2fx)",
+                 scene_names[sc], ch.depth, ms[0], ms[1], ms[0] / ms[1], t->adapt_ms[sc],
+                 t->adapt_ms[sc] / ms[1]);
+    }
+
+    /* The first frame after a depth change: a fresh renderer draws depth
+     * d - 1, then d; the second frame is timed (its mesh build, its GL
+     * copy, its drawing), the two depths in turns. */
+    sl_scene lecture;
+    sl_scene_preset("lecture", &lecture);
+    enum { MAX_FIRST = 8 };
+    double first[2][MAX_FIRST];
+    t->first_depth[0] = 6;
+    t->first_depth[1] = 8;
+    t->first_reps = p->quick ? 2 : 5;
+    for (int k = 0; k < t->first_reps; k++) {
+        for (int i = 0; i < 2; i++) {
+            sl_frame before = lab_frame(&labs[2], &lecture, SL_MODE_SUBDIVIDE,
+                                        t->first_depth[i] - 1);
+            sl_frame after = lab_frame(&labs[3], &lecture, SL_MODE_SUBDIVIDE, t->first_depth[i]);
+            if (!time_first_frame(&before, &after, size, &first[i][k], err, errlen))
+                return false;
+        }
+    }
+    for (int i = 0; i < 2; i++) {
+        t->first_max[i] = 0.0;
+        for (int k = 0; k < t->first_reps; k++)
+            t->first_max[i] = fmax(t->first_max[i], first[i][k]);
+        t->first_ms[i] = sl_bench_median(first[i], t->first_reps);
+        progress("target first frame at d%d: median %.1f ms, worst %.1f ms of %d",
+                 t->first_depth[i], t->first_ms[i], t->first_max[i], t->first_reps);
+    }
+    /* Along each path (the lab's frame with the path forced): the mesh
+     * build is the same for all, the GL copy is not. */
+    const int path_reps = p->quick ? 1 : 3;
+    for (int pa = 0; pa < SL_DRAW_COUNT; pa++) {
+        double pt[2][MAX_FIRST];
+        for (int k = 0; k < path_reps; k++) {
+            for (int i = 0; i < 2; i++) {
+                sl_frame before = lab_frame(&labs[2], &lecture, SL_MODE_SUBDIVIDE,
+                                            t->first_depth[i] - 1);
+                sl_frame after = lab_frame(&labs[3], &lecture, SL_MODE_SUBDIVIDE,
+                                           t->first_depth[i]);
+                before.path = after.path = (sl_draw_path)pa;
+                if (!time_first_frame(&before, &after, size, &pt[i][k], err, errlen))
+                    return false;
+            }
+        }
+        for (int i = 0; i < 2; i++)
+            t->first_path_ms[pa][i] = sl_bench_median(pt[i], path_reps);
+        progress("first frame along %s: d6 %.1f ms, d8 %.1f ms", sl_draw_name((sl_draw_path)pa),
+                 t->first_path_ms[pa][0], t->first_path_ms[pa][1]);
+    }
+    return true;
+}
+
+/* Unchanged reference and error frames against the subdivide frame at the
+ * auto depth, in a context of their own (the target's 600²). */
+static bool run_view_targets(const plan *p, targets *t, char *err, size_t errlen)
+{
+    static sl_lab labs[3];
+    const int size = 600;
+    sl_headless *ctx = sl_headless_create(size, size, err, errlen);
+    sl_renderer *r = ctx ? sl_renderer_create() : NULL;
+    if (!r) {
+        if (ctx)
+            snprintf(err, errlen, "out of memory");
+        sl_headless_destroy(ctx);
+        return false;
+    }
+    sl_scene scene;
+    sl_scene_preset("lecture", &scene);
+    sl_depth_choice ch;
+    sl_depth_auto(size, size, &scene, MAX_DEPTH, &ch);
+    t->view_size = size;
+    t->view_depth = ch.depth;
+    drawable ds[3] = {
+        {r, lab_frame(&labs[0], &scene, SL_MODE_SUBDIVIDE, ch.depth), NULL, NULL, size, ctx, NULL},
+        {r, lab_frame(&labs[1], &scene, SL_MODE_REFERENCE, ch.depth), NULL, NULL, size, ctx, NULL},
+        {r, lab_frame(&labs[2], &scene, SL_MODE_ERROR, ch.depth), NULL, NULL, size, ctx, NULL},
+    };
+    double t0 = sl_now_ms();
+    bool ok = draw_once(&ds[1], err, errlen);
+    t->view_ref_first_ms = sl_now_ms() - t0;
+    double ms[3];
+    ok = ok && time_frames_n(ds, 3, p, ms, err, errlen);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    if (!ok)
+        return false;
+    t->view_sub_ms = ms[0];
+    t->view_ref_ms = ms[1];
+    t->view_err_ms = ms[2];
+    progress("target views %d²: subdivide d%d %.3f ms, reference %.3f ms (first %.1f), error "
+             "%.3f ms",
+             size, ch.depth, ms[0], ms[1], t->view_ref_first_ms, ms[2]);
+    return true;
+}
+
+/* /proc/loadavg's three figures, or "unknown". */
+static void load_average(char *buf, size_t n)
+{
+    snprintf(buf, n, "unknown");
+    FILE *f = fopen("/proc/loadavg", "r");
+    if (!f)
+        return;
+    double a, b, c;
+    if (fscanf(f, "%lf %lf %lf", &a, &b, &c) == 3)
+        snprintf(buf, n, "%.2f %.2f %.2f", a, b, c);
+    fclose(f);
+}
+
 typedef struct results {
     rows rows;
     saving left_out[16];
@@ -1045,12 +1575,154 @@ typedef struct results {
     char cpu[128];
     long cpus;
     char renderer[128], gl_version[128];
+    targets t;
+    char load_start[64], load_end[64];
+    double seconds;
 } results;
 
 static double path_ms(const rows *rs, const plan *p, bool faceted, int d, const char *path)
 {
     const row *r = find_row(rs, true, "icosphere", faceted, d, p->path_size, "lecture", path);
     return r ? r->frame_ms : NAN;
+}
+
+/* "met", or by how much the ratio missed: at_least targets are lower
+ * bounds (speed-ups), the others upper bounds (costs). */
+static const char *verdict(double v, double target, bool at_least, const char *unit, char *buf,
+                           size_t n)
+{
+    if (isnan(v))
+        snprintf(buf, n, "not measured");
+    else if (at_least ? v >= target : v <= target)
+        snprintf(buf, n, "met");
+    else
+        snprintf(buf, n, "**missed** by %.2f%s (%.0f%%)", at_least ? target - v : v - target, unit,
+                 100.0 * fabs(v - target) / target);
+    return buf;
+}
+
+static void write_targets(FILE *f, const plan *p, const results *res)
+{
+    const targets *t = &res->t;
+    char v[96];
+    fprintf(f, "## Targets\n\nEach a ratio of drawables timed in turns in this run (frames with "
+               "glFinish, the lab's own frame for the state: sl_frame_for, so its draw path and "
+               "culling are the lab's defaults).\n\n"
+               "| target | measured | target | verdict |\n|---|---|---|---|\n");
+    const int depths[2] = {7, 6};
+    const double need[2] = {1.7, 1.4};
+    for (int i = 0; i < 2; i++)
+        for (int sc = 0; sc < N_SCENES; sc++) {
+            double r = t->imm_ms[sc][i] / t->dflt_ms[sc][i];
+            fprintf(f,
+                    "| default frame against the slides' immediate recursion, d%d, %s, %d² | "
+                    "%.2f ms against %.2f ms: **%.2fx** | >= %.1fx | %s |\n",
+                    depths[i], scene_names[sc], p->path_size, t->dflt_ms[sc][i], t->imm_ms[sc][i],
+                    r, need[i], verdict(r, need[i], true, "x", v, sizeof v));
+        }
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        double r = t->auto_ms[sc] / t->d0_ms[sc];
+        fprintf(f,
+                "| frame at the --depth auto depth against depth 0, %s, %d², uniform icosphere | "
+                "d%d (%llu triangles) %.3f ms against %.3f ms: **%.2fx** | <= 2.0x | %s |\n",
+                scene_names[sc], p->path_size, t->auto_depth[sc],
+                (unsigned long long)t->auto_tris[sc], t->auto_ms[sc], t->d0_ms[sc], r,
+                verdict(r, 2.0, false, "x", v, sizeof v));
+        if (!t->have_adapt[sc])
+            continue;
+        r = t->adapt_ms[sc] / t->d0_ms[sc];
+        fprintf(f,
+                "| the same bound with the adaptive mesh, %s, %d² | tolerance %g levels (%llu "
+                "triangles, %s the bound as measured) %.3f ms against %.3f ms: **%.2fx** | <= "
+                "2.0x | %s |\n",
+                scene_names[sc], p->path_size, t->adapt_tol[sc],
+                (unsigned long long)t->adapt_tris[sc], t->adapt_meets[sc] ? "meets" : "MISSES",
+                t->adapt_ms[sc], t->d0_ms[sc], r,
+                t->adapt_meets[sc] ? verdict(r, 2.0, false, "x", v, sizeof v)
+                                   : "missed (the bound)");
+    }
+    const double first_need[2] = {30.0, 150.0};
+    for (int i = 1; i >= 0; i--)
+        fprintf(f,
+                "| first frame after a depth change to d%d (from d%d, a fresh renderer), lecture, "
+                "%d² | median %.1f ms, worst %.1f ms of %d | <= %.0f ms | %s |\n",
+                t->first_depth[i], t->first_depth[i] - 1, p->path_size, t->first_ms[i],
+                t->first_max[i], t->first_reps, first_need[i],
+                verdict(t->first_ms[i], first_need[i], false, " ms", v, sizeof v));
+    {
+        const facet_build *a = &t->facet_fresh, *b = &t->facet_kept;
+        double r = a->faceted_ms / a->smooth_ms;
+        fprintf(f,
+                "| faceted copy d%d built against the smooth mesh | fresh memory (as the lab's "
+                "first visit to a depth), %d threads: %.2f ms against %.2f ms: **%.2fx** (one "
+                "thread %.2f ms: %.2fx); memory kept and reused: %.2f against %.2f ms: %.2fx "
+                "(one thread %.2fx) | <= 2.0x | %s |\n",
+                t->facet_depth, a->threads, a->faceted_ms, a->smooth_ms, r, a->one_thread_ms,
+                a->one_thread_ms / a->smooth_ms, b->faceted_ms, b->smooth_ms,
+                b->faceted_ms / b->smooth_ms, b->one_thread_ms / b->smooth_ms,
+                verdict(r, 2.0, false, "x", v, sizeof v));
+    }
+    {
+        double rr = t->view_ref_ms / t->view_sub_ms, re = t->view_err_ms / t->view_sub_ms;
+        char v2[96];
+        fprintf(f,
+                "| unchanged reference frame against the subdivide frame at the auto depth "
+                "(d%d), lecture, %d² | %.3f ms against %.3f ms: **%.2fx** (the first, computed: "
+                "%.1f ms) | <= 1.5x | %s |\n"
+                "| unchanged error frame, the same | %.3f ms against %.3f ms: **%.2fx** | <= 1.5x "
+                "| %s |\n",
+                t->view_depth, t->view_size, t->view_ref_ms, t->view_sub_ms, rr,
+                t->view_ref_first_ms, verdict(rr, 1.5, false, "x", v, sizeof v), t->view_err_ms,
+                t->view_sub_ms, re, verdict(re, 1.5, false, "x", v2, sizeof v2));
+    }
+}
+
+static void write_first_frames(FILE *f, const plan *p, const targets *t)
+{
+    fprintf(f,
+            "\n## The first frame after a depth change, by draw path (lecture, %d², the lab's "
+            "frame with the path forced; median of %d)\n\n| depth | the lab's default |",
+            p->path_size, p->quick ? 1 : 3);
+    for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+        fprintf(f, " %s |", sl_draw_name((sl_draw_path)pa));
+    fputs("\n|---|---|", f);
+    for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+        fputs("---|", f);
+    for (int i = 1; i >= 0; i--) {
+        fprintf(f, "\n| d%d | %.1f ms |", t->first_depth[i], t->first_ms[i]);
+        for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+            fprintf(f, " %.1f ms |", t->first_path_ms[pa][i]);
+    }
+    fputc('\n', f);
+}
+
+static void write_adaptive(FILE *f, const plan *p, const rows *rs)
+{
+    for (int sc = 0; sc < N_SCENES; sc++) {
+        if (!timed_config(p, p->path_size, sc))
+            continue;
+        fprintf(f,
+                "\n## The adaptive mesh: %s scene, %d² (Gouraud, its frame timed in turns with "
+                "depth 0's)\n\n"
+                "| tolerance (levels) | triangles | deepest | build ms | frame ms | d0 frame ms | "
+                "frame / d0 | RMSE | interior RMSE | interior max | silhouette dist px | bound |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+                scene_names[sc], p->path_size);
+        for (size_t ti = 0; ti < N_ADAPTIVE_TOLS; ti++) {
+            const row *r = find_adaptive(rs, scene_names[sc], p->path_size, adaptive_tols[ti]);
+            if (!r) {
+                fprintf(f, "| %g | (needs more than depth %d) | | | | | | | | | | |\n",
+                        adaptive_tols[ti], MAX_DEPTH);
+                continue;
+            }
+            fprintf(f,
+                    "| %g | %llu | %d | %.2f | %.3f | %.3f | %.2fx | %.3f | %.3f | %.2f | %.2f | "
+                    "%s |\n",
+                    r->tolerance, (unsigned long long)r->triangles, r->depth, r->build_ms,
+                    r->frame_ms, r->d0_ms, r->frame_ms / r->d0_ms, r->rmse, r->interior_rmse,
+                    r->interior_max, r->silhouette_dist, meets_bound(r) ? "meets" : "misses");
+        }
+    }
 }
 
 static void write_md(FILE *f, const plan *p, const results *res)
@@ -1064,21 +1736,12 @@ static void write_md(FILE *f, const plan *p, const results *res)
                "image error: mean over %d rotations against the per-pixel reference.\n\n",
             p->repeats, p->min_ms, p->rotations);
 
-    fprintf(f, "## Targets\n\n| target | measured | verdict |\n|---|---|---|\n");
-    int tdepths[2] = {7, 6};
-    double tneed[2] = {1.7, 1.4};
-    for (int i = 0; i < 2; i++) {
-        double imm = path_ms(rs, p, false, tdepths[i], "immediate");
-        double dft = path_ms(rs, p, false, tdepths[i], def);
-        char cullname[32];
-        snprintf(cullname, sizeof cullname, "%s+cull", def);
-        double dcull = path_ms(rs, p, false, tdepths[i], cullname);
-        fprintf(f,
-                "| d%d, %d², default path (%s) >= %.1fx faster than immediate recursion | "
-                "%.2f ms vs %.2f ms: **%.2fx** (with back faces culled: %.2fx) | %s |\n",
-                tdepths[i], p->path_size, def, tneed[i], dft, imm, imm / dft, imm / dcull,
-                isnan(imm / dft) ? "not measured" : imm / dft >= tneed[i] ? "met" : "missed");
-    }
+    fprintf(f, "Load average (1, 5, 15 min, /proc/loadavg): %s at the start, %s at the end; "
+               "%.0f s in all.\n\n",
+            res->load_start, res->load_end, res->seconds);
+    write_targets(f, p, res);
+    write_first_frames(f, p, &res->t);
+    fprintf(f, "\n## More figures\n\n| what | measured | verdict |\n|---|---|---|\n");
     const build_vs_memset *b = &res->build;
     fprintf(f,
             "| d%d mesh build <= 4x a memset of its %zu bytes | build %.2f ms, memset %.2f ms "
@@ -1106,6 +1769,8 @@ static void write_md(FILE *f, const plan *p, const results *res)
                    "%d² | %s | shown |\n",
                 scene_names[sc], p->path_size, v);
     }
+
+    write_adaptive(f, p, rs);
 
     fprintf(f, "\n## --depth auto\n\n| scene | size | chosen | reason |\n|---|---|---|---|\n");
     for (int i = 0; i < res->n_autos; i++)
@@ -1196,7 +1861,7 @@ static void write_md(FILE *f, const plan *p, const results *res)
         for (size_t i = 0; i < rs->n; i++) {
             const row *r = &rs->v[i];
             if (r->size != p->path_size || strcmp(r->scene, scene_names[sc]) ||
-                strcmp(r->path, def) || r->paths)
+                strcmp(r->path, def) || r->paths || strcmp(r->method, "adaptive") == 0)
                 continue;
             char m[48];
             if (strcmp(r->method, "uvsphere") == 0)
@@ -1374,21 +2039,9 @@ static bool measure_paths(sl_headless *ctx, const sl_scene *s, int size, char *e
             fs[pa] = measure_frame(s, d, false, (sl_draw_path)pa);
             double t[3];
             for (int k = 0; k < 3; k++) {
-                sl_renderer *fresh = sl_renderer_create();
-                if (!fresh) {
-                    snprintf(err, errlen, "out of memory");
-                    return false;
-                }
                 sl_frame before = fs[pa];
                 before.depth = d > 0 ? d - 1 : 0;
-                bool ok = sl_render(fresh, &before, 0, 0, size, size, err, errlen);
-                glFinish();
-                double t0 = sl_now_ms();
-                ok = ok && sl_render(fresh, &fs[pa], 0, 0, size, size, err, errlen);
-                glFinish();
-                t[k] = sl_now_ms() - t0;
-                sl_renderer_destroy(fresh, true);
-                if (!ok)
+                if (!time_first_frame(&before, &fs[pa], size, &t[k], err, errlen))
                     return false;
             }
             first[pa] = sl_bench_median(t, 3);
@@ -1447,17 +2100,19 @@ static int run_measure(const char *what)
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: shading-bench [--out DIR] [--quick]\n"
+            "usage: shading-bench [--out DIR] [--quick | --targets | --measure WHAT]\n"
             "Speed against error: icosphere and UV sphere, flat and Gouraud, depths 0-8,\n"
             "sizes 256, 512 and 1024, the lecture and highlight scenes; draw paths, the\n"
             "work left out on purpose, mesh build against memset, --depth auto.\n\n"
             "  --out DIR   write DIR/speed-vs-error.csv, .md and .png (gnuplot)\n"
             "  --quick     a reduced run (256x256, depths 0-4, short repeats): under a minute\n"
+            "  --targets   the targets and the adaptive mesh's curve only (512x512): a few\n"
+            "              minutes, no plot\n"
             "  --measure cull|views|paths\n"
             "              one short focused run (seconds to a minute), Markdown on stdout\n"
             "  --help      this text\n\n"
             "Progress on stderr; the Markdown report on stdout.  A full run takes about\n"
-            "15 minutes: run it on a quiet machine (scripts/bench.sh).\n"
+            "20 minutes: run it on a quiet machine (scripts/bench.sh).\n"
             "exit status: 0 done, 1 runtime failure, 2 bad usage\n");
 }
 
@@ -1487,7 +2142,7 @@ int main(int argc, char **argv)
 {
     const char *out_dir = NULL;
     const char *measure = NULL;
-    plan p = {false, {256, 512, 1024}, 3, MAX_DEPTH, MAX_ROT, 5, 500.0, 512};
+    plan p = {false, false, {256, 512, 1024}, 3, MAX_DEPTH, MAX_ROT, 5, 500.0, 512};
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
@@ -1496,6 +2151,8 @@ int main(int argc, char **argv)
             measure = argv[++i];
         } else if (strcmp(argv[i], "--quick") == 0) {
             p.quick = true;
+        } else if (strcmp(argv[i], "--targets") == 0) {
+            p.targets_only = true;
         } else if (strcmp(argv[i], "--out") == 0 || strncmp(argv[i], "--out=", 6) == 0) {
             out_dir = argv[i][5] == '=' ? argv[i] + 6 : (i + 1 < argc ? argv[++i] : NULL);
             if (!out_dir || !*out_dir) {
@@ -1503,8 +2160,8 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            fprintf(stderr, "shading-bench: unknown option '%.60s': expected --out DIR, --quick "
-                            "or --help\n",
+            fprintf(stderr, "shading-bench: unknown option '%.60s': expected --out DIR, --quick, "
+                            "--targets or --help\n",
                     argv[i]);
             return 2;
         }
@@ -1520,6 +2177,10 @@ int main(int argc, char **argv)
         p.min_ms = 40.0;
         p.path_size = 256;
     }
+    if (p.targets_only) {
+        p.sizes[0] = p.path_size;
+        p.n_sizes = 1;
+    }
     if (out_dir && mkdir(out_dir, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "shading-bench: cannot create %s: %s\n", out_dir, strerror(errno));
         return 1;
@@ -1528,10 +2189,18 @@ int main(int argc, char **argv)
     char err[512];
     static results res;
     machine(&res);
+    load_average(res.load_start, sizeof res.load_start);
     geometry geo[2][MAX_DEPTH + 1];
     memset(geo, 0, sizeof geo);
     double t_start = sl_now_ms();
-    if (!measure_geometry(&p, geo, err, sizeof err) ||
+    /* The faceted copy first, before any GL context: the children it forks
+     * then copy no driver threads. */
+    res.t.facet_depth = MAX_DEPTH;
+    if (!measure_facet_build(MAX_DEPTH, true, p.quick ? 3 : 7, &res.t.facet_fresh, err,
+                             sizeof err) ||
+        !measure_facet_build(MAX_DEPTH, false, p.quick ? 3 : 7, &res.t.facet_kept, err,
+                             sizeof err) ||
+        !measure_geometry(&p, geo, err, sizeof err) ||
         !measure_build(MAX_DEPTH, &res.build, err, sizeof err)) {
         fprintf(stderr, "shading-bench: %s\n", err);
         return 1;
@@ -1549,8 +2218,10 @@ int main(int argc, char **argv)
         snprintf(res.gl_version, sizeof res.gl_version, "%s", sl_gl_version());
         bool ok = run_grid(&p, ctx, r, size, geo, &res.rows, err, sizeof err);
         if (ok && size == p.path_size)
-            ok = run_paths(&p, ctx, r, &res.rows, err, sizeof err) &&
-                 run_left_out(&p, ctx, r, res.left_out, &res.n_left_out, err, sizeof err);
+            ok = run_targets(&p, ctx, r, &res.rows, &res.t, err, sizeof err) &&
+                 (p.targets_only ||
+                  (run_paths(&p, ctx, r, &res.rows, err, sizeof err) &&
+                   run_left_out(&p, ctx, r, res.left_out, &res.n_left_out, err, sizeof err)));
         sl_renderer_destroy(r, true);
         sl_headless_destroy(ctx);
         if (!ok) {
@@ -1559,11 +2230,14 @@ int main(int argc, char **argv)
         }
         progress("size %d done, %.0f s so far", size, (sl_now_ms() - t_start) * 1e-3);
     }
-    if (!run_malloc_probe(&p, &res.probe, &res.build_tuned, err, sizeof err)) {
+    if (!run_view_targets(&p, &res.t, err, sizeof err) ||
+        (!p.targets_only && !run_malloc_probe(&p, &res.probe, &res.build_tuned, err, sizeof err))) {
         fprintf(stderr, "shading-bench: %s\n", err);
         return 1;
     }
     qsort(res.rows.v, res.rows.n, sizeof *res.rows.v, row_order);
+    load_average(res.load_end, sizeof res.load_end);
+    res.seconds = (sl_now_ms() - t_start) * 1e-3;
     check_auto(&p, &res.rows, res.autos, &res.n_autos);
 
     write_md(stdout, &p, &res);
@@ -1585,7 +2259,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "shading-bench: cannot write %s\n", path);
             return 1;
         }
-        if (!write_plot(out_dir, &p, &res.rows, err, sizeof err)) {
+        if (!p.targets_only && !write_plot(out_dir, &p, &res.rows, err, sizeof err)) {
             fprintf(stderr, "shading-bench: %s\n", err);
             return 1;
         }

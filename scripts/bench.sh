@@ -4,13 +4,17 @@
 #   scripts/bench.sh [--quick] [OUT_DIR]   build, then run shading-bench into
 #                                          OUT_DIR (default out/bench): the CSV,
 #                                          the Markdown table and the Pareto plot
+#   scripts/bench.sh --targets [OUT_DIR]   the targets and the adaptive mesh's
+#                                          curve only, at 512² (a few minutes, no
+#                                          plot): for checking a change to them
 #   scripts/bench.sh --docs                a full run, then copy its results to
 #                                          docs/bench/ and docs/images/ (commit them)
 #   scripts/bench.sh --check BENCH DIR     ctest's smoke test: BENCH --quick --out DIR
 #                                          must finish and write the documented columns
 #
-# A full run takes about 15 minutes on two cores and measures frame times:
-# run it when the machine is otherwise quiet.  Progress goes to stderr.
+# A full run takes about 20 minutes on two cores and measures frame times:
+# run it when the machine is otherwise quiet (uptime; the run records the
+# load average at its start and end).  Progress goes to stderr.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 columns="method,shading,depth,size,triangles,vertices,build_ms,frame_ms,tris_per_s,radial_err,normal_err_deg,rmse,interior_max,silhouette_px"
@@ -39,16 +43,20 @@ for a in "$@"; do
   case "$a" in
     --docs) docs=1 ;;
     --quick) args+=(--quick) ;;
-    -*) echo "bench.sh: unknown option '$a': expected --quick, --docs or OUT_DIR" >&2; exit 2 ;;
+    --targets) args+=(--targets) ;;
+    -*) echo "bench.sh: unknown option '$a': expected --quick, --targets, --docs or OUT_DIR" >&2; exit 2 ;;
     *) out=$a ;;
   esac
 done
+if [ "$docs" -eq 1 ] && [[ " ${args[*]:-} " == *" --"[qt]* ]]; then
+  echo "bench.sh: --docs copies a full run: not with --quick or --targets" >&2; exit 2
+fi
 out=${out:-$here/out/bench}
 "$here/scripts/setup.sh" >/dev/null
 build=${BUILD_DIR:-$here/build}
 mkdir -p "$out"
 "$build/shading-bench" "${args[@]}" --out "$out" > "$out/stdout.md"
-echo "bench.sh: wrote $out/speed-vs-error.csv, .md and .png"
+echo "bench.sh: wrote $out/speed-vs-error.csv, .md and .png (load average now: $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown))"
 if [ "$docs" -eq 1 ]; then
   mkdir -p "$here/docs/bench" "$here/docs/images"
   cp "$out/speed-vs-error.csv" "$out/speed-vs-error.md" "$here/docs/bench/"

@@ -67,6 +67,9 @@ trip materials-flag --materials --scene highlight --mode subdivide --depth 2 --s
 trip panel-edits --scene spot --keys '3<tab><tab><up><up><s-up>'
 trip panel-cutoff --scene spot --keys "3$(printf '<tab>%.0s' $(seq 1 24))<up><up><up>"
 trip panel-shininess --scene highlight --keys '3g<s-tab><s-tab><s-tab><s-tab><up><up>'
+trip light-frames --scene two-lights --keys '3+ff<left><up>'
+trip clip-two-sided --scene highlight --keys '3+WW<left><left>'
+trip camera --scene spot --keys '3v[[{'
 trip size --size 320x200 --keys '3+<right>'
 trip draw-immediate --draw immediate --keys '3+'
 trip file-scene --scene "$(dirname "$0")/../scenes/every-key.ini" --keys '3+<left>'

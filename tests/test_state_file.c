@@ -98,7 +98,7 @@ static const char *const key_runs[] = {
     "3+++++++++", "3-----",
     "mmm", "lltTnnaxxd3+<up>o",
     /* The camera, the lights' frames and the lecture's switches. */
-    "v", "v[[{", "]]]}}}", "jjy", "jJ", "E", "k", "w", "i",
+    "v", "v[[{", "]]]}}}", "f", "ff", "fff", "jjy", "jJ", "W", "WW", "E", "k", "w", "i",
 };
 
 static void every_preset_and_key_run_reopens_exactly(void **state)

@@ -435,10 +435,7 @@ static void write_scene(sl_text_buf *b, const sl_scene *s)
     vec(b, "scale", s->scale, 3);
     sl_text_buf_printf(b, "normalize = %s\n", norm[s->normalize]);
     sl_text_buf_printf(b, "shade = %s\n", shades[s->shade]);
-    /* Written only when on: the reader of the lab's first state files
-     * has no such key, and off is the default. */
-    if (s->clip)
-        sl_text_buf_printf(b, "clip = true\n");
+    sl_text_buf_printf(b, "clip = %s\n", s->clip ? "true" : "false");
 
     const sl_material *m = &s->material;
     sl_text_buf_printf(b, "\n[material]\n");
@@ -469,9 +466,7 @@ static void write_scene(sl_text_buf *b, const sl_scene *s)
         one(b, "spot_cutoff", l->spot_cutoff);
         one(b, "spot_exponent", l->spot_exponent);
         vec(b, "attenuation", l->attenuation, 3);
-        /* Like clip: only when it is not the default, world. */
-        if (l->frame != SL_LIGHT_FRAME_WORLD)
-            sl_text_buf_printf(b, "light_frame = %s\n", sl_light_frame_name(l->frame));
+        sl_text_buf_printf(b, "light_frame = %s\n", sl_light_frame_name(l->frame));
     }
 }
 
