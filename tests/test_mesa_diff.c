@@ -622,8 +622,8 @@ static long compare_case(uint64_t seed, uint64_t index, const diff_case *c, cons
                    driver[2], driver[3], d);
         /* 1 level of 255: float arithmetic in Mesa against double here
          * is worth far less (the largest difference measured over 10 000
-         * scenes is in docs/accuracy.md, a few thousandths of a level);
-         * more than a level is a wrong equation or a wrong state. */
+         * scenes, docs/accuracy.md, is a few hundredths of a level); more
+         * than a level is a wrong equation or a wrong state. */
         if (!(d <= 1.0)) {
             if (report && bad == 0)
                 report_failure(seed, index, c, i, got[i], driver, spec, d);
