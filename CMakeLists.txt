@@ -109,6 +109,7 @@ add_library(shading_core STATIC
   src/core/layout.c
   src/core/lab_view.c
   src/core/mouse.c
+  src/core/shot.c
   src/core/state_file.c
   src/core/panel.c
   src/core/plate.c
@@ -152,8 +153,12 @@ sl_add_headless(shading_headless ${SHADING_HEADLESS})
 add_executable(shading-render src/app/main_render.c)
 target_link_libraries(shading-render PRIVATE shading_headless)
 # shading-lab links freeglut and libGL, never OSMesa (DESIGN.md).
-add_executable(shading-lab src/app/main_lab.c)
-target_link_libraries(shading-lab PRIVATE shading_gl GLUT::GLUT OpenGL::GL)
+# --- platform: the window, freeglut + libGL ---
+add_library(shading_glut STATIC src/platform/glut_shell.c)
+target_include_directories(shading_glut PUBLIC include)
+target_link_libraries(shading_glut PUBLIC shading_gl GLUT::GLUT OpenGL::GL)
+add_executable(shading-lab src/app/main_lab.c src/app/lab_window.c)
+target_link_libraries(shading-lab PRIVATE shading_glut)
 
 # The EGL backend beside OSMesa: shading-render-egl is the same
 # main_render.c linked with headless_egl.c, libEGL and glvnd's libOpenGL

@@ -4,7 +4,13 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <math.h>
 #include <string.h>
+
+/* The layout (hud.h, core) measures text in this font's cells. */
+_Static_assert(SL_TEXT_CHAR_W == SL_HUD_CHAR_W && SL_TEXT_LINE_H == SL_HUD_GLYPH_H &&
+                   SL_TEXT_DESCENT == SL_HUD_DESCENT,
+               "hud.h's font metrics are text.c's");
 
 /* 95 glyphs, ' ' to '~', 13 rows each, bottom row first as glBitmap wants;
  * row SL_TEXT_DESCENT is the baseline.  Read back pixel by pixel from
@@ -159,4 +165,74 @@ void sl_text_panel(int x, int y, int w, int h, const float rgba[4])
     glColor4fv(rgba);
     glRecti(x, y, x + w, y + h);
     glDisable(GL_BLEND);
+}
+
+void sl_text_draw_scaled(int x, int y, const char *s, const float rgb[3], float scale)
+{
+    if (scale <= 1.0f) {
+        sl_text_draw(x, y, s, rgb);
+        return;
+    }
+    /* One line of RGBA, its pixels the glyphs' set bits in rgb. */
+    static GLubyte buf[SL_HUD_TEXT_MAX * SL_TEXT_CHAR_W * SL_TEXT_LINE_H * 4];
+    int len = (int)strlen(s);
+    if (len > SL_HUD_TEXT_MAX)
+        len = SL_HUD_TEXT_MAX;
+    if (len == 0)
+        return;
+    int w = len * SL_TEXT_CHAR_W;
+    GLubyte r = (GLubyte)lroundf(rgb[0] * 255.0f), g = (GLubyte)lroundf(rgb[1] * 255.0f),
+            b = (GLubyte)lroundf(rgb[2] * 255.0f);
+    for (int row = 0; row < SL_TEXT_LINE_H; row++) {
+        for (int i = 0; i < len; i++) {
+            unsigned char c = (unsigned char)s[i];
+            if (c < 32 || c > 126)
+                c = '?';
+            GLubyte bits = glyphs[c - 32][row];
+            for (int k = 0; k < SL_TEXT_CHAR_W; k++) {
+                GLubyte *p = buf + 4 * ((size_t)row * w + i * SL_TEXT_CHAR_W + k);
+                bool on = (bits >> (7 - k)) & 1;
+                p[0] = r;
+                p[1] = g;
+                p[2] = b;
+                p[3] = on ? 255 : 0;
+            }
+        }
+    }
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glPixelZoom(scale, scale);
+    glWindowPos2i(x, y - (int)lroundf(SL_TEXT_DESCENT * scale));
+    glDrawPixels(w, SL_TEXT_LINE_H, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    glPixelZoom(1.0f, 1.0f);
+    glDisable(GL_ALPHA_TEST);
+}
+
+const float *sl_text_ink(sl_ink ink)
+{
+    static const float rgb[SL_INK_COUNT][3] = {
+        [SL_INK_TEXT] = {1.0f, 1.0f, 1.0f},    [SL_INK_DIM] = {0.7f, 0.7f, 0.7f},
+        [SL_INK_MESSAGE] = {1.0f, 0.85f, 0.2f}, [SL_INK_KEY] = {0.5f, 0.9f, 1.0f},
+    };
+    return rgb[ink >= 0 && ink < SL_INK_COUNT ? ink : SL_INK_TEXT];
+}
+
+void sl_text_draw_layout(const sl_layout *L)
+{
+    /* Translucent black behind the HUD keeps it legible on the lit
+     * sphere, the black background and the wireframe alike; the help
+     * has a side of the window to itself. */
+    static const float hud[4] = {0.0f, 0.0f, 0.0f, 0.7f};
+    static const float side[4] = {0.06f, 0.06f, 0.08f, 1.0f};
+    sl_text_begin(L->w, L->h);
+    for (int i = 0; i < L->nboxes; i++) {
+        const sl_box *b = &L->boxes[i];
+        if (L->box_kind[i] != SL_BOX_CODE)
+            sl_text_panel(b->x, b->y, b->w, b->h, L->box_kind[i] == SL_BOX_HUD ? hud : side);
+    }
+    for (int i = 0; i < L->nlines; i++) {
+        const sl_text_line *t = &L->lines[i];
+        if (t->kind != SL_BOX_CODE)
+            sl_text_draw_scaled(t->x, t->y, t->text, sl_text_ink(t->ink), L->scale);
+    }
 }

@@ -26,7 +26,7 @@ trap 'exit 1' INT TERM HUP
 
 fail() {
   echo "FAIL window.$case_name: $*"
-  if [ -s "$tmp/lab.out" ]; then echo "--- lab stdout (last lines)"; tail -n 8 "$tmp/lab.out"; fi
+  if [ -s "$tmp/lab.out" ]; then echo "--- lab stdout (last lines)"; grep -v "^hud " "$tmp/lab.out" | tail -n ${TRACE_LINES:-8}; fi
   if [ -s "$tmp/lab.err" ]; then echo "--- lab stderr"; tail -n 8 "$tmp/lab.err"; fi
   exit 1
 }
@@ -107,6 +107,9 @@ to_seq() {
       Escape) s+="<esc>" ;;
       shift+Left) s+="<s-left>" ;; shift+Right) s+="<s-right>" ;;
       shift+Up) s+="<s-up>" ;; shift+Down) s+="<s-down>" ;;
+      ctrl+Left) s+="<c-left>" ;; ctrl+Right) s+="<c-right>" ;;
+      ctrl+Up) s+="<c-up>" ;; ctrl+Down) s+="<c-down>" ;;
+      greater) s+="<gt>" ;;
       *) s+=$k ;;
     esac
   done
@@ -151,6 +154,39 @@ wait_exit() { # expected status
 
 mkdir -p "$tmp/cwd" "$outdir"
 start_x
+
+# The mouse, with xdotool's pointer (XTEST, as a person's mouse): the
+# window is at (0,0), so window and screen coordinates agree.  Each helper
+# waits for the keys the lab's trace says the mouse sent (mouse.h: a key
+# per step of a drag, one per wheel click).
+mouse_drag() { # BUTTON X0 Y0 X1 Y1 KEYS-EXPECTED [MODIFIER]
+  local b=$1 x0=$2 y0=$3 x1=$4 y1=$5 n=$6 mod=${7:-} i
+  [ -n "$mod" ] && xdotool keydown "$mod"
+  xdotool mousemove --sync "$x0" "$y0" mousedown "$b" || fail "xdotool could not press button $b"
+  # Several motion events on the way, as a hand makes them.
+  for i in 1 2 3 4 5; do
+    xdotool mousemove --sync $((x0 + (x1 - x0) * i / 5)) $((y0 + (y1 - y0) * i / 5))
+  done
+  xdotool mouseup "$b"
+  [ -n "$mod" ] && xdotool keyup "$mod"
+  sent=$((sent + n))
+  wait_drawn "$sent"
+}
+wheel() { # CLICKS... (4 away from the user, 5 toward)
+  local c
+  # Over the window: the X server sends a click where the pointer is.
+  xdotool mousemove --sync 100 100
+  for c in "$@"; do xdotool click "$c" || fail "xdotool could not click $c"; done
+  sent=$((sent + $#))
+  wait_drawn "$sent"
+}
+# The HUD's lines of the last frame drawn (--trace prints them after it).
+last_hud() { awk '/^frame /{h=""; next} /^hud /{h=h substr($0, 5) "\n"} END{printf "%s", h}' "$tmp/lab.out"; }
+last_frame() { grep '^frame ' "$tmp/lab.out" | tail -n 1; }
+hud_has() { last_hud | grep -qF -- "$1" || { last_hud; fail "the HUD does not say '$1'"; }; }
+hud_lacks() { ! last_hud | grep -qF -- "$1" || { last_hud; fail "the HUD still says '$1'"; }; }
+# Repeats a word: rep 3 Right -> Right Right Right.
+rep() { local i; for ((i = 0; i < $1; i++)); do printf '%s ' "$2"; done; }
 
 # The keys typed so far, for the headless render of the same sequence.
 all=()
@@ -234,14 +270,133 @@ case $case_name in
     echo keep >"$tmp/cwd/lab-0001.png"
     type_keys 3 plus p s
     path=$(sed -n 's/^saved //p' "$tmp/lab.out" | tail -n 1)
-    [ "$path" = "lab-0002.png" ] || fail "expected 'saved lab-0002.png' on stdout, got '$path'"
+    # The absolute path, so that a student finds the file.
+    cwd=$(cd "$tmp/cwd" && pwd -P)
+    [ "$path" = "$cwd/lab-0002.png" ] || fail "expected 'saved $cwd/lab-0002.png' on stdout, got '$path'"
     [ "$(cat "$tmp/cwd/lab-0001.png")" = keep ] || fail "lab-0001.png was overwritten"
     "$render" --size "$SIZE" --rotate 20,30 --keys "3+p" -o "$tmp/expected.png" || fail "shading-render failed"
-    "$wincmp" same "$tmp/cwd/$path" "$tmp/expected.png" "$outdir" "$case_name" ||
+    "$wincmp" same "$path" "$tmp/expected.png" "$outdir" "$case_name" ||
       fail "the screenshot differs from shading-render's image of the same state"
     type_keys s
     [ -s "$tmp/cwd/lab-0003.png" ] || fail "a second s did not write lab-0003.png"
     ls "$tmp/cwd"/.*tmp* >/dev/null 2>&1 && fail "a temporary file was left behind"
+    ;;
+  keys-shift-arrows)
+    # All four Shift+arrows, each alone, on a point light that is not at
+    # the centre (a direction key that sent its opposite would be caught).
+    start_lab --scene point --mode subdivide --depth 3 --rotate 20,30
+    step shift+Up; step shift+Down shift+Down; step shift+Left; step shift+Right shift+Right
+    ;;
+  keys-normalize)
+    # o through all seven cases of slides 43-45 and back to the first: a
+    # case that leaves GL_NORMALIZE or GL_RESCALE_NORMAL on would make the
+    # next "wrong" case look right in the window, not in shading-render.
+    start_lab --mode subdivide --depth 3 --rotate 20,30
+    for _ in 1 2 3 4 5 6 7; do step o; done
+    ;;
+  keys-fine)
+    # Ctrl+arrows turn 1 degree (the mouse's Shift+drag sends them).
+    start_lab --mode subdivide --depth 3; step ctrl+Right ctrl+Right; step ctrl+Up; step ctrl+Left ctrl+Down ctrl+Down
+    ;;
+  mouse-drag)
+    # 100 pixels right and 50 down with the left button: 10 Right and 5
+    # Down (5 degrees per 10 pixels), the same picture as those keys.
+    start_lab --mode subdivide --depth 3
+    mouse_drag 1 100 100 200 150 15
+    all+=($(rep 10 Right) $(rep 5 Down)); expect_render drag "${all[@]}"
+    # Back up and left again, part of it: 30 left and 20 up.
+    mouse_drag 1 150 120 120 100 5
+    all+=($(rep 3 Left) $(rep 2 Up)); expect_render back "${all[@]}"
+    ;;
+  mouse-fine)
+    # Shift+drag: 30 right and 20 up are 3 and 2 one-degree turns.
+    start_lab --mode subdivide --depth 3
+    mouse_drag 1 100 100 130 80 5 shift
+    all+=($(rep 3 ctrl+Right) $(rep 2 ctrl+Up)); expect_render fine "${all[@]}"
+    ;;
+  mouse-wheel)
+    # Three clicks away from the user, one toward: + + + -.
+    start_lab --mode subdivide --depth 1
+    wheel 4 4 4 5
+    last_frame | grep -q ' depth=3 ' || fail "the wheel did not leave depth 3: $(last_frame)"
+    all+=(plus plus plus minus); expect_render wheel "${all[@]}"
+    ;;
+  mouse-light)
+    # Right-drag moves light 0: a point light in the view plane, 50 right
+    # and 30 up are 5 Shift+Right and 3 Shift+Up; a directional light turns.
+    start_lab --scene point --mode subdivide --depth 3 --rotate 20,30
+    mouse_drag 3 120 100 170 70 8
+    all+=($(rep 5 shift+Right) $(rep 3 shift+Up)); expect_render point "${all[@]}"
+    ;;
+  mouse-light-directional)
+    start_lab --scene directional --mode subdivide --depth 3
+    mouse_drag 3 120 100 80 140 8
+    all+=($(rep 4 shift+Left) $(rep 4 shift+Down)); expect_render directional "${all[@]}"
+    ;;
+  hud-words)
+    # What the HUD says, read from --trace's copy of its lines.
+    NOHUD="" SIZE=600x600
+    start_lab --depth 5
+    # Flat keeps the state's depth for subdivide: both are named.
+    hud_has "mode flat  depth 5 (drawn: 0, flat mode)"
+    # The error view names what it measures, and so does the title.
+    type_keys 1 5
+    hud_has "mode error of flat  depth 5 (drawn: 0, flat mode)"
+    title=$(xdotool getwindowname "$wid")
+    [ "$title" = "shading-lab: error of flat, depth 5 (drawn: 0)" ] || fail "title '$title'"
+    type_keys 3 5
+    hud_has "mode error of subdivide d5"
+    # The figure is the frame's own: the one the trace measured for it.
+    ms=$(last_frame | sed 's/.*picture_ms=\([0-9.]*\).*/\1/')
+    hud_has "this frame $ms ms"
+    # The build of a deep mesh belongs to the key that asked for it.
+    type_keys 3 plus plus plus
+    if grep -q '^hud depth 8 mesh built once' "$tmp/lab.out"; then
+      type_keys r
+      hud_lacks "mesh built once"
+    else
+      echo "note: no depth 8 build took 100 ms here, the build message was not shown"
+    fi
+    # A message is the key's: the next key takes it away (cheap frames:
+    # r is back at the default depth 2).
+    type_keys r minus minus minus
+    hud_has "depth is already 0"
+    type_keys p
+    hud_lacks "depth is already 0"
+    # And a message goes by itself after a few seconds: a frame comes
+    # without it, with no key pressed.
+    type_keys minus
+    hud_has "depth is already 0"
+    keys_now=$(keys_handled)
+    for _ in $(seq 600); do
+      last_frame | grep -q " keys=$keys_now " && ! last_hud | grep -qF "depth is already 0" && break
+      sleep 0.05
+    done
+    hud_lacks "depth is already 0"
+    [ "$(keys_handled)" = "$keys_now" ] || fail "a key came while waiting for the message to go"
+    # A screenshot's absolute path, in the HUD as on stdout.
+    type_keys s
+    cwd=$(cd "$tmp/cwd" && pwd -P)
+    grep -q "^saved $cwd/lab-0001.png\$" "$tmp/lab.out" || fail "stdout lacks 'saved $cwd/lab-0001.png'"
+    hud_has "saved $cwd/lab-0001.png"
+    ;;
+  depth-auto)
+    # --depth auto picks again for a new size and after a key that changes
+    # the scene, as shading-render --depth auto --size --keys does.
+    start_lab --depth auto --mode subdivide
+    want=$("$render" --depth auto --size "$SIZE" --stats | sed -n 's/^depth=//p')
+    last_frame | grep -q " depth=$want " || fail "start: expected depth $want: $(last_frame)"
+    all+=($(rep 6 t)); type_keys "${all[@]}"
+    want=$("$render" --depth auto --size "$SIZE" --keys tttttt --stats | sed -n 's/^depth=//p')
+    last_frame | grep -q " depth=$want " || fail "after t x6: expected depth $want: $(last_frame)"
+    expect_render pearl "${all[@]}"
+    xdotool windowsize "$wid" 400 400
+    SIZE=400x400
+    all+=(p p); type_keys p p
+    last_frame | grep -q "size=400x400" || fail "the lab did not draw at 400x400: $(last_frame)"
+    want=$("$render" --depth auto --size 400x400 --keys ttttttpp --stats | sed -n 's/^depth=//p')
+    last_frame | grep -q " depth=$want " || fail "at 400x400: expected depth $want: $(last_frame)"
+    expect_render resized "${all[@]}"
     ;;
   quit-q) start_lab; type_keys 3; xdotool key q; wait_exit 0 ;;
   quit-esc) start_lab; type_keys 3; xdotool key Escape; wait_exit 0 ;;

@@ -1,0 +1,211 @@
+/* lab_window.c - shading-lab's window: Draw, the screenshot and the mouse
+ * on the panel and the plate (see lab_window.h). */
+#define GL_GLEXT_PROTOTYPES 1
+#include "shading/lab_window.h"
+
+#include <GL/gl.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "shading/compare.h"
+#include "shading/glut_shell.h"
+#include "shading/lab_frame.h"
+#include "shading/pixel_views.h"
+#include "shading/plate_draw.h"
+#include "shading/png.h"
+#include "shading/readback.h"
+#include "shading/shot.h"
+#include "shading/state_file.h"
+#include "shading/text.h"
+#include "shading/tour.h"
+
+/* A first frame at a depth that takes this long says so (a person
+ * notices a pause of a tenth of a second). */
+#define LAB_SLOW_BUILD_MS 100.0
+
+static sl_box cell_of(int w, int h, int n, int i)
+{
+    sl_rect r = sl_compare_cell(w, h, n, i);
+    return (sl_box){r.x, r.y, r.w, r.h};
+}
+
+/* The overlays for this window; figures NULL when only the cells count. */
+void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
+{
+    /* The plate's spheres and labels, as the last frame drew them. */
+    static sl_box keep[2 * SL_PLATE_MAX];
+    int nkeep = 0;
+    const sl_plate_layout *p = &a->plate;
+    for (int i = 0; a->lab.ov.plate && i < p->count && i < SL_PLATE_MAX; i++) {
+        const sl_plate_cell *c = &p->cells[i];
+        keep[nkeep++] = (sl_box){c->sx, c->sy, c->ss, c->ss};
+        keep[nkeep++] = (sl_box){c->lx, c->ly - p->descent,
+                                 (int)strlen(c->label) * p->char_w, p->line_h};
+    }
+    sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL},
+                       code, SL_MODE_COUNT, cell_of, sl_compare_label, keep, nkeep};
+    if (fig)
+        in.fig = *fig;
+    sl_layout_make(&in, &a->layout);
+}
+
+void sl_window_title(sl_window *a)
+{
+    char title[160];
+    sl_hud_title(&a->lab, title, sizeof title);
+    sl_shell_title(title);
+}
+
+/* --- Draw ------------------------------------------------------------ */
+
+/* Every mesh the cache has built: a test sees that a depth visited twice
+ * was built once, a frame that a key's depth took long to build. */
+static unsigned mesh_builds(sl_window *a)
+{
+    const sl_mesh_cache *mc = sl_renderer_meshes(a->renderer);
+    unsigned n = 0;
+    for (int k = 0; k < SL_MESH_KIND_COUNT; k++)
+        for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++)
+            n += mc->builds[k][d];
+    return n;
+}
+
+/* The picture alone, into the w x h rectangle at the window's origin:
+ * what the picture's cell shows, and what a screenshot holds. */
+bool sl_window_picture(sl_window *a, int w, int h)
+{
+    char err[512];
+    unsigned before = mesh_builds(a);
+    double t0 = sl_now_ms();
+    bool ok = a->lab.ov.plate
+                  ? sl_plate_draw(a->renderer, &a->lab, w, h, &a->plate, err, sizeof err)
+                  : sl_render_lab(a->renderer, &a->lab, w, h, err, sizeof err);
+    if (!ok) {
+        fprintf(stderr, "shading-lab: %s\n", err);
+        a->status = 1;
+        sl_shell_quit();
+        return false;
+    }
+    if (mesh_builds(a) != before) {
+        /* A first frame at a depth builds the mesh and compiles its
+         * list, once; the message belongs to the key that asked. */
+        glFinish();
+        double ms = sl_now_ms() - t0;
+        char msg[96];
+        snprintf(msg, sizeof msg, "depth %d mesh built once in %.0f ms", a->lab.s.depth, ms);
+        if (ms >= LAB_SLOW_BUILD_MS) {
+            sl_note_set(&a->build, msg, a->keys, sl_now_ms());
+            sl_shell_redraw_after(SL_HUD_NOTE_MS);
+        }
+        a->built_now = true;
+    }
+    return true;
+}
+
+void sl_window_trace(sl_window *a, double picture_ms)
+{
+    const sl_state *s = &a->lab.s;
+    /* picture_ms is the figure this frame's HUD shows. */
+    printf("frame %lu keys=%lu mode=%s depth=%d rotate=%g,%g polygon=%s compare=%d "
+           "size=%dx%d mesh_builds=%u picture=%dx%d picture_ms=%.1f\n",
+           a->frames, a->keys, sl_mode_name(s->mode), s->depth, (double)s->rot_x,
+           (double)s->rot_y, s->line ? "line" : "fill", a->lab.ov.compare ? 1 : 0, a->width,
+           a->height, mesh_builds(a), a->layout.picture.w, a->layout.picture.h, picture_ms);
+    for (int i = 0; i < a->layout.nlines; i++)
+        if (a->layout.lines[i].kind == SL_BOX_HUD)
+            printf("hud %s\n", a->layout.lines[i].text);
+    fflush(stdout);
+}
+
+void sl_window_bench(sl_window *a)
+{
+    /* The first frame builds the mesh: timing starts after it. */
+    if (a->frames == 1)
+        a->bench_t0 = sl_now_ms();
+    if (--a->bench_left > 0) {
+        sl_shell_redraw();
+        return;
+    }
+    double s = (sl_now_ms() - a->bench_t0) / 1000.0;
+    int timed = a->bench_total - 1;
+    printf("frames=%d\nseconds=%.3f\nfps=%.1f\nframe_ms=%.3f\n", timed, s, timed / s,
+           1000.0 * s / timed);
+    fflush(stdout);
+    sl_shell_quit();
+}
+
+/* Saves the picture at the window's size, without overlays, as the first
+ * free lab-NNNN.png in the working directory and the state beside it as
+ * lab-NNNN.ini (shot.h); the absolute path goes to stdout and the HUD. */
+void sl_window_save(sl_window *a)
+{
+    char err[512], msg[2 * SL_HUD_TEXT_MAX];
+    sl_image img = {0};
+    sl_shot shot;
+    if (!sl_window_picture(a, a->width, a->height))
+        return;
+    glReadBuffer(GL_BACK); /* the picture just drawn */
+    bool ok = sl_read_rgb(0, 0, a->width, a->height, &img, err, sizeof err) &&
+              sl_shot_reserve(&shot, err, sizeof err);
+    if (ok && !(ok = sl_png_write(shot.name, &img, err, sizeof err)))
+        sl_shot_release(&shot);
+    /* --scene lab-NNNN.ini reopens the state. */
+    ok = ok && sl_state_save(shot.ini, &a->lab, a->width, a->height, NULL, err, sizeof err);
+    if (ok) {
+        printf("saved %s\n", shot.path);
+        fflush(stdout);
+        snprintf(msg, sizeof msg, "saved %.200s (and .ini)", shot.path);
+    } else {
+        fprintf(stderr, "shading-lab: cannot save a screenshot: %s\n", err);
+        snprintf(msg, sizeof msg, "screenshot failed: see the terminal");
+    }
+    sl_note_set(&a->note, msg, a->keys, sl_now_ms());
+    sl_image_free(&img);
+}
+
+/* A left press on the plate picks a material (as t presses); on the code
+ * panel it grabs a number; anywhere else it turns the model (the shell). */
+bool sl_window_press(sl_window *a, int x, int y, bool shift, void (*key)(void *, int))
+{
+    sl_box c = a->layout.picture, s = a->layout.side;
+    int material;
+    if (a->lab.ov.plate && x < c.x + c.w && y < c.y + c.h &&
+        sl_plate_pick(&a->plate, x - c.x, y - c.y, &material)) {
+        for (int n = sl_plate_choose_keys(&a->lab, material); n > 0; n--)
+            key(a, 't');
+        return true;
+    }
+    if (a->layout.side_kind != SL_BOX_CODE || x < s.x || y < s.y || x >= s.x + s.w ||
+        y >= s.y + s.h)
+        return false;
+    sl_panel panel;
+    if (!sl_panel_build(&a->lab, c.w, c.h, &panel))
+        return true;
+    int hit = sl_panel_hit(&panel, &a->panel, x, y);
+    if (hit >= 0) {
+        a->drag_field = panel.spans[hit].field;
+        a->lab.ov.panel = a->drag_field;
+        a->drag_start = sl_panel_get(&a->lab, a->drag_field);
+        a->drag_y0 = y;
+        a->drag_fine = shift;
+        sl_shell_redraw();
+    }
+    sl_panel_free(&panel);
+    return true;
+}
+
+void sl_window_drag(sl_window *a, int y)
+{
+    if (a->drag_field.kind == 0)
+        return;
+    const char *msg = sl_panel_drag(&a->lab, a->drag_field, a->drag_start, y - a->drag_y0,
+                                    a->drag_fine);
+    sl_note_set(&a->note, msg, a->keys, sl_now_ms());
+    sl_shell_redraw();
+}
+
+void sl_window_release(sl_window *a)
+{
+    a->drag_field.kind = 0;
+}
+
