@@ -263,7 +263,26 @@ static void scene_files_take_frames_and_clip(void **state)
     assert_non_null(strstr(err, "world"));
 }
 
+/* The gizmo and the overlays' keep-out read where the renderer puts a
+ * light: a model-frame light turns with the sphere, a world one does not. */
+static void lights_as_drawn_follow_their_frame(void **state)
+{
+    (void)state;
+    sl_light l, d;
+    sl_light_gl_defaults(&l, 0);
+    const float p[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+    memcpy(l.position, p, sizeof p);
+    sl_light_as_drawn(0.0f, 90.0f, &l, &d);
+    assert_true(d.position[0] == 1.0f && d.position[1] == 0.0f && d.position[2] == 0.0f);
+    l.frame = SL_LIGHT_FRAME_MODEL;
+    sl_light_as_drawn(0.0f, 90.0f, &l, &d); /* Ry(90) takes +x to -z */
+    assert_true(fabsf(d.position[0]) < 1e-6f && fabsf(d.position[2] + 1.0f) < 1e-6f);
+    assert_true(fabsf(d.spot_direction[0] + 1.0f) < 1e-6f); /* (0,0,-1) to (-1,0,0) */
+    assert_int_equal(d.frame, SL_LIGHT_FRAME_EYE);
+}
+
 static const struct CMUnitTest lab_lessons_tests[] = {
+    cmocka_unit_test(lights_as_drawn_follow_their_frame),
     cmocka_unit_test(scene_files_take_frames_and_clip),
     cmocka_unit_test(camera_view_matches_the_gl_calls),
     cmocka_unit_test(eye_position_is_the_inverse),

@@ -11,12 +11,13 @@
 #ifndef SHADING_GIZMO_H
 #define SHADING_GIZMO_H
 
-#include "shading/scene.h"
+#include "shading/frame.h"
 
-/* Draws the gizmo of s with the projection and viewport in force (the
- * frame's, just drawn): in eye coordinates, where the lab sets the lights,
+/* Draws the gizmo of the frame's lights with the projection and viewport
+ * in force (the frame's, just drawn): where GL has each light after its
+ * frame's matrix (camera.h; a model-frame light turns with the sphere),
  * with lighting and the depth test off so a light behind the sphere still
  * shows.  Leaves filled polygons, lighting and the depth test off. */
-void sl_gizmo_draw(const sl_scene *s);
+void sl_gizmo_draw(const sl_frame *f);
 
 #endif

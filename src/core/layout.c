@@ -263,9 +263,13 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
         int tw = (int)strlen(label) * SL_HUD_CHAR_W;
         grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - 26, tw + 14, 26));
     }
+    /* Where the gizmo draws each light: a model-frame light turns with
+     * the sphere (camera.h). */
+    sl_scene drawn = lab->s.scene;
     for (int l = 0; lab->ov.gizmo && l < SL_MAX_LIGHTS; l++) {
+        sl_light_as_drawn(lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[l], &drawn.lights[l]);
         sl_box mk;
-        if (sl_layout_marker(&lab->s.scene, l, cell, &mk))
+        if (sl_layout_marker(&drawn, l, cell, &mk))
             grid_keep_box(g, mk);
     }
 }
@@ -298,7 +302,9 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
     sl_hud_item hint = h[n - 1];
     n--;
     for (int i = 0; lab->ov.gizmo && !lab->ov.compare && i < SL_MAX_LIGHTS; i++) {
-        const sl_light *l = &lab->s.scene.lights[i];
+        sl_light drawn;
+        sl_light_as_drawn(lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i], &drawn);
+        const sl_light *l = &drawn;
         if (!sl_light_outside(l, P))
             continue;
         h[n].priority = 3;

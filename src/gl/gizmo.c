@@ -92,8 +92,9 @@ static void draw_cone(const vec3 p, vec3 sd, float cutoff_deg)
     glEnd();
 }
 
-void sl_gizmo_draw(const sl_scene *s)
+void sl_gizmo_draw(const sl_frame *f)
 {
+    const sl_scene *s = f->scene;
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glDisable(GL_LIGHTING);
@@ -105,17 +106,21 @@ void sl_gizmo_draw(const sl_scene *s)
         const sl_light *l = &s->lights[i];
         if (!l->enabled)
             continue;
-        if (l->position[3] == 0.0f) {
-            vec3 d = {l->position[0], l->position[1], l->position[2]};
+        /* Where GL has the light: its frame's matrix applied (camera.h). */
+        sl_light drawn;
+        sl_light_as_drawn(f->rot_x, f->rot_y, l, &drawn);
+        const float *pos = drawn.position, *dir = drawn.spot_direction;
+        if (pos[3] == 0.0f) {
+            vec3 d = {pos[0], pos[1], pos[2]};
             /* A direction of (0,0,0) is possible in a scene file: no arrow. */
             if (sl_vec3_normalize(d))
                 draw_directional(d);
             continue;
         }
-        vec3 p = {l->position[0], l->position[1], l->position[2]};
-        glm_vec3_divs(p, l->position[3], p);
+        vec3 p = {pos[0], pos[1], pos[2]};
+        glm_vec3_divs(p, pos[3], p);
         gizmo_cross(p, 0.1f);
-        vec3 sd = {l->spot_direction[0], l->spot_direction[1], l->spot_direction[2]};
+        vec3 sd = {dir[0], dir[1], dir[2]};
         if (l->spot_cutoff != 180.0f && sl_vec3_normalize(sd))
             draw_cone(p, sd, l->spot_cutoff);
     }

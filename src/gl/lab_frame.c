@@ -17,7 +17,7 @@ bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
     /* A scene without a reference shows its geometry in every view, and
      * the gizmo with it. */
     if (ok && f->gizmo && (geometry || !sl_reference_supports(f->scene)))
-        sl_gizmo_draw(f->scene);
+        sl_gizmo_draw(f);
     return ok;
 }
 
