@@ -88,6 +88,8 @@ add_library(shading_core STATIC
   src/core/keys.c
   src/core/tour.c
   src/core/tour_file.c
+  src/core/exercise.c
+  src/core/exercise_file.c
   src/core/image.c
   src/core/png.c
   src/core/golden.c
@@ -133,6 +135,7 @@ add_library(shading_gl STATIC
   src/gl/glcalls_draw.c
   src/gl/panel_draw.c
   src/gl/plate_draw.c
+  src/gl/exercise_view.c
 )
 target_include_directories(shading_gl PUBLIC include ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_gl PUBLIC shading_core)
@@ -185,7 +188,7 @@ target_link_libraries(shading-bench PRIVATE shading_bench_util)
 # --- libFuzzer targets: only in a clang build made by scripts/fuzz.sh,
 # which puts -fsanitize=fuzzer-no-link,address,undefined into CMAKE_C_FLAGS
 # so the core itself carries coverage counters. ---
-set(SL_FUZZ_TARGETS keys cli png scene tour)
+set(SL_FUZZ_TARGETS keys cli png scene tour exercise)
 if(SHADING_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SHADING_FUZZ needs clang (libFuzzer): configure with CC=clang")

@@ -142,6 +142,18 @@ sl_add_cmocka_test(mouse test_mouse.c LIBS shading_core)
 # and renders; shading-render --all writes the figures and their captions.
 sl_add_cmocka_test(tour test_tour.c LIBS shading_headless
   ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
+# Exercises: exercises/lecture10.ini loads, starts and targets, the keys,
+# the locks, bad files, the flags, and grading drawn headless and side by side.
+sl_add_cmocka_test(exercise test_exercise.c LIBS shading_headless)
+# Every exercise of the starter set through shading-render --check: its
+# target passes, the default state and its start fail.
+add_test(NAME exercise.cli_targets_pass_defaults_fail
+  COMMAND ${SL_TESTS}/test_exercise_cli.sh $<TARGET_FILE:shading-render>
+          ${SL_SRC}/exercises/lecture10.ini)
+set_tests_properties(exercise.cli_targets_pass_defaults_fail PROPERTIES TIMEOUT 300)
+# scripts/grade.sh, the README's CI example: a class's table and exit status.
+add_test(NAME exercise.grade_script_grades_a_class
+  COMMAND ${SL_TESTS}/test_grade_script.sh $<TARGET_FILE:shading-render> ${SL_SRC})
 # --depth auto's model (core code) against measured errors.
 sl_add_cmocka_test(depth_auto test_depth_auto.c LIBS shading_bench_util)
 
@@ -346,6 +358,13 @@ foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-li
   set_tests_properties(window.${case} PROPERTIES LABELS window TIMEOUT 180)
 endforeach()
 set_tests_properties(window.valgrind PROPERTIES LABELS "window;valgrind" TIMEOUT 400)
+# An exercise solved by keys in the real window: the lab says it is solved
+# (skipped, exit 77, while the window does not draw the exercise view).
+add_test(NAME window.exercise-solved-by-keys
+  COMMAND ${SL_TESTS}/window/exercise_window.sh $<TARGET_FILE:shading-lab>
+          ${SL_SRC}/exercises/lecture10.ini)
+set_tests_properties(window.exercise-solved-by-keys PROPERTIES LABELS window TIMEOUT 180
+                     SKIP_RETURN_CODE 77)
 # scripts/lab.sh builds the lab's two programs, not the test suite.
 add_test(NAME scripts.lab-builds-only-the-programs
   COMMAND ${SL_TESTS}/window/lab_script.sh ${SL_SRC})

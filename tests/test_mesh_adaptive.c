@@ -465,6 +465,12 @@ static void degenerate_inputs_refused_with_reason(void **state)
     p.margin_px = -1.0;
     expect_refused(&p, "margin -1 px");
     p = good;
+    p.small_px2 = NAN;
+    expect_refused(&p, "small-triangle area nan");
+    p = good;
+    p.small_px2 = -4.0;
+    expect_refused(&p, "small-triangle area -4");
+    p = good;
     p.max_depth = SL_MESH_MAX_DEPTH + 1;
     expect_refused(&p, "max depth 11");
     p = good;
@@ -561,7 +567,9 @@ static void lit_spec(const sl_adaptive_params *p, const double n[3], double out[
 
 /* The largest Gouraud error over a 24-step barycentric grid of every
  * front-facing triangle: the pixel at a facet point against per-pixel
- * lighting of the sphere point under that pixel, away from the outline. */
+ * lighting of the sphere point under that pixel, away from the outline;
+ * a triangle smaller on screen than small_px2 counts its error times
+ * sqrt(area / small_px2), as the parameters say. */
 static double dense_error(const sl_mesh *m, const sl_adaptive_params *p)
 {
     enum { N = 24 };
@@ -576,6 +584,20 @@ static double dense_error(const sl_mesh *m, const sl_adaptive_params *p)
         }
         if (!sl_dface_normal(P[0], P[1], P[2], n) || dot(n, v) <= 0.0)
             continue;
+        double weight = 1.0;
+        if (p->small_px2 > 0.0) {
+            double e1[3], e2[3], x[3];
+            for (int k = 0; k < 3; k++) {
+                e1[k] = P[1][k] - P[0][k];
+                e2[k] = P[2][k] - P[0][k];
+            }
+            x[0] = e1[1] * e2[2] - e1[2] * e2[1];
+            x[1] = e1[2] * e2[0] - e1[0] * e2[2];
+            x[2] = e1[0] * e2[1] - e1[1] * e2[0];
+            double area = 0.5 * fabs(dot(x, v)) * p->radius_px * p->radius_px;
+            if (area < p->small_px2)
+                weight = sqrt(area / p->small_px2);
+        }
         for (int i = 0; i <= N; i++) {
             for (int j = 0; i + j <= N; j++) {
                 double w[3] = {(double)i / N, (double)j / N, (double)(N - i - j) / N};
@@ -594,7 +616,7 @@ static double dense_error(const sl_mesh *m, const sl_adaptive_params *p)
                     q[k] = s[k] + sqrt(1.0 - rho2) * v[k];
                 lit_spec(p, q, e);
                 for (int k = 0; k < 3; k++)
-                    worst = fmax(worst, fabs(g[k] - e[k]));
+                    worst = fmax(worst, weight * fabs(g[k] - e[k]));
             }
         }
     }
@@ -638,6 +660,28 @@ static void dense_check_holds_the_tolerance(void **state)
         assert_true(dense <= 1.25 * p.tolerance);
         sl_mesh_free(&m);
     }
+}
+
+/* For the bound's RMSE, small triangles may err more: fewer triangles at
+ * the same tolerance, the same closed mesh. */
+static void small_triangles_may_err_more(void **state)
+{
+    (void)state;
+    const config c = {"highlight", 11.0f, 23.0f, 512, 4.0};
+    sl_adaptive_params p;
+    params_for(&c, &p);
+    assert_true(p.small_px2 == SL_AUTO_ADAPTIVE_SMALL_PX2);
+    sl_mesh weighted, plain;
+    char err[256] = "";
+    assert_true(sl_mesh_adaptive(&p, &weighted, NULL, err, sizeof err));
+    p.small_px2 = 0.0;
+    assert_true(sl_mesh_adaptive(&p, &plain, NULL, err, sizeof err));
+    print_message("highlight 512² tolerance 4: %u triangles, %u holding every triangle to it\n",
+                  weighted.triangle_count, plain.triangle_count);
+    assert_true(weighted.triangle_count < plain.triangle_count);
+    assert_closed_orientable(&weighted);
+    sl_mesh_free(&weighted);
+    sl_mesh_free(&plain);
 }
 
 /* A configuration (found by a random search: about 2% of random views,
@@ -731,6 +775,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(fewer_triangles_than_uniform_of_equal_error),
     cmocka_unit_test(dense_check_holds_the_tolerance),
     cmocka_unit_test(green_pairs_held_to_the_tolerance),
+    cmocka_unit_test(small_triangles_may_err_more),
     cmocka_unit_test(deterministic),
     cmocka_unit_test(tolerance_orders_the_count),
     cmocka_unit_test(degenerate_inputs_refused_with_reason),

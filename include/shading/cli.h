@@ -51,6 +51,14 @@ typedef struct sl_cli {
     int tour_step;       /* --step N (the step applied before --keys), 0 without */
     bool tour_all;       /* shading-render --all: every step of --tour into --out DIR */
     const char *out_dir; /* --out DIR, or NULL */
+    const char *exercise_arg;  /* --exercise FILE, or NULL */
+    struct sl_exercises *exercises; /* --exercise FILE, loaded (exercise.h); lab.exercises
+                                       points at it; freed by sl_cli_free */
+    int exercise_step;   /* --step N with --exercise (not --tour): the exercise shown and
+                            graded; 0 without --step (the first is shown, --check grades all) */
+    const char *check_arg; /* shading-render --check STATE.ini, or NULL */
+    sl_lab check;        /* --check's saved state, loaded as --scene loads it */
+    int check_width, check_height; /* its [view] size, else --size's */
 } sl_cli;
 
 /* Parses argv.  True on success; false with err set for bad usage (and

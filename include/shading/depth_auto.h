@@ -109,11 +109,19 @@ sl_depth_estimate sl_auto_estimate(int depth, int w, int h, const sl_scene *s);
  * the figures of the depth below. */
 void sl_depth_auto(int w, int h, const sl_scene *s, int max_depth, sl_depth_choice *out);
 
+/* Triangles smaller than this on screen (px²) are held to the adaptive
+ * tolerance in proportion to sqrt(area / this), the bound being an RMSE:
+ * shading-bench measured, at 512², the cheapest tolerance meeting the bound
+ * with 1528 triangles for the lecture scene and 1520 for the highlight one
+ * at 256 px², against 1686 and 2058 holding every triangle to it. */
+#define SL_AUTO_ADAPTIVE_SMALL_PX2 256.0
+
 /* The same bound for the adaptive mesh (mesh_adaptive.h): its parameters
  * for frame f (its scene, rotation and camera) in a w x h viewport, with
  * the shading tolerance `tolerance` levels (the largest error of a
- * triangle, where the bound above is an RMSE; shading-bench measures
- * which tolerance meets it) and the outline to SL_AUTO_SILHOUETTE_PX.
+ * triangle of SL_AUTO_ADAPTIVE_SMALL_PX2 pixels or more, where the bound
+ * above is an RMSE; shading-bench measures which tolerance meets it) and
+ * the outline to SL_AUTO_SILHOUETTE_PX.
  * The view and the lights are taken into the model frame, wherever the
  * lights are set (eye, world, model: camera.h).  The generator's model is
  * directional lights and a distant viewer: a positional light counts as

@@ -50,7 +50,10 @@
  *     SL_ERROR_INTERIOR_MARGIN); a point beyond the margin is moved onto it
  *     along its direction from the centre, where the rim error of a
  *     triangle across the margin is largest.  On a dense grid the result
- *     stays within 12% of the tolerance (tests/test_mesh_adaptive.c).
+ *     stays within 12% of the tolerance (tests/test_mesh_adaptive.c);
+ *     with small_px2 set, a triangle smaller than that on screen may err
+ *     more, in proportion to 1 / sqrt(its area): for an RMSE bound, where
+ *     a thin band of large error costs little.
  * The lit colour is GL's for directional lights and a distant viewer
  * (spec 2.14.1): base + sum over lights of diffuse max(n.l, 0) +
  * specular (n.h)^shininess where n.l > 0, per channel, clamped.
@@ -87,6 +90,11 @@ typedef struct sl_adaptive_params {
     double tolerance;        /* shading: the largest estimated error of a
                                 triangle, 8-bit levels, in (0, 255] */
     double margin_px;        /* shading is not estimated this close to the outline */
+    double small_px2;        /* 0, or: a triangle covering fewer pixels than this is
+                                held to tolerance * sqrt(small_px2 / its area), so
+                                that its share of the image's squared error is at
+                                most a small_px2 triangle's at the tolerance (for an
+                                RMSE bound; 0 holds every triangle to the tolerance) */
     int max_depth;           /* no triangle finer than the icosphere's at this
                                 depth, [0, SL_MESH_MAX_DEPTH] */
     uint32_t max_triangles;  /* refused above this, >= 20 */
@@ -104,14 +112,16 @@ typedef struct sl_adaptive_stats {
 } sl_adaptive_stats;
 
 /* No lights, view +z, silhouette 0.5 px and 1 level (depth_auto.h's
- * bound), margin 2 px, radius 1 px, max depth 8, the default budget. */
+ * bound), margin 2 px, every triangle held to the tolerance (small_px2
+ * 0), radius 1 px, max depth 8, the default budget. */
 void sl_adaptive_params_init(sl_adaptive_params *p);
 
 /* Checks p: false with a reason naming the field for a view or light
  * direction with no direction (zero, NaN, infinite), NaN or infinite
  * colours, shininess outside [0, 128], a radius, silhouette or tolerance
  * that is not positive and finite, a tolerance above 255 levels (the
- * whole range of a channel: nothing would be refined), a negative margin,
+ * whole range of a channel: nothing would be refined), a negative margin
+ * or small-triangle area,
  * a depth outside [0, SL_MESH_MAX_DEPTH], a budget under 20 triangles. */
 bool sl_adaptive_params_check(const sl_adaptive_params *p, char *err, size_t errlen);
 

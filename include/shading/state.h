@@ -71,6 +71,9 @@ typedef struct sl_overlays {
     sl_panel_sel panel; /* the panel's selected number (Tab), or kind 0 */
     int text_scale; /* HUD, help and panel text: 1-4 (--text-scale, >), 0 follows the
                        window's size (hud.h) */
+    int exercise;   /* the exercise shown (exercise.h), 1-based; 0 none.  r keeps it: r
+                       returns the picture to the exercise's start */
+    int exercise_hints; /* its hints shown so far (H) */
 } sl_overlays;
 
 struct sl_tour;
@@ -83,6 +86,8 @@ typedef struct sl_lab {
     int max_depth;     /* what + may reach */
     const struct sl_tour *tour; /* what PgDn / PgUp walk (tour.h): loaded once by the
                                    front end (--tour), not owned here; NULL without one */
+    const struct sl_exercises *exercises; /* what ',' '.' H walk (exercise.h): --exercise's,
+                                             not owned here; NULL without one */
 } sl_lab;
 
 /* Keys: printable keys are their ASCII code; GLUT's special keys are

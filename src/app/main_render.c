@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "shading/cli.h"
+#include "shading/exercise_view.h"
 #include "shading/file_write.h"
 #include "shading/glcalls.h"
 #include "shading/golden.h"
@@ -154,6 +155,37 @@ done:
     return status;
 }
 
+/* --exercise FILE --check STATE.ini: the saved state against each
+ * exercise's target at the state's size (exercise_view.h), a line each.
+ * 0 when the state passes exercise --step N, or without --step any of
+ * them; 1 when it does not (or drawing failed). */
+static int grade_exercises(sl_cli *cli)
+{
+    const int w = cli->check_width, h = cli->check_height;
+    const int count = sl_exercises_count(cli->exercises);
+    const int first = cli->exercise_step ? cli->exercise_step : 1;
+    const int last = cli->exercise_step ? cli->exercise_step : count;
+    char err[512], line[256];
+    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
+    sl_renderer *r = ctx ? sl_renderer_create() : NULL;
+    bool passed = false, ok = r != NULL;
+    if (ctx && !r)
+        snprintf(err, sizeof err, "out of memory");
+    for (int n = first; ok && n <= last; n++) {
+        const sl_exercise *e = sl_exercise_at(cli->exercises, n);
+        sl_exercise_match m;
+        ok = sl_exercise_grade(r, e, &cli->check, w, h, &m, err, sizeof err);
+        if (ok)
+            printf("%s\n", sl_exercise_check_line(e, &m, line, sizeof line));
+        passed = passed || (ok && m.pass);
+    }
+    if (!ok)
+        fprintf(stderr, "shading-render: %s\n", err);
+    sl_renderer_destroy(r, ctx != NULL);
+    sl_headless_destroy(ctx);
+    return ok && passed ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     char err[512];
@@ -174,6 +206,11 @@ int main(int argc, char **argv)
     }
     if (cli.tour_all) {
         int st = render_tour_figures(&cli);
+        sl_cli_free(&cli);
+        return st;
+    }
+    if (cli.check_arg) {
+        int st = grade_exercises(&cli);
         sl_cli_free(&cli);
         return st;
     }

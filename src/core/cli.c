@@ -13,6 +13,7 @@
 #include "shading/mesh.h"
 #include "shading/reference.h"
 #include "shading/tour.h"
+#include "shading/exercise.h"
 #include "shading/state_file.h"
 
 #define FAIL(...)                                   \
@@ -134,6 +135,15 @@ void sl_cli_usage(FILE *f, sl_front front)
                 "                      strip above the picture (--size is the picture's), and\n"
                 "                      DIR/captions.txt\n");
     fprintf(f,
+            "\nexercises (exercises/lecture10.ini, docs/exercises.md):\n"
+            "  --exercise FILE     load exercises: . and , walk them, H shows a hint; the\n"
+            "                      first is shown (--step N: exercise N when there is no --tour)\n");
+    if (!lab)
+        fprintf(f,
+                "  --check STATE.ini   grade a saved state against each exercise's target:\n"
+                "                      exercise=ID rmse= max= pass= lines; exit 0 when it passes\n"
+                "                      (exercise --step N, else any), 1 when not\n");
+    fprintf(f,
             "  --help              this text\n"
             "  --version           the version\n\n"
             "exit status: 0 done, 1 runtime failure, 2 bad usage or bad input\n");
@@ -185,6 +195,52 @@ static bool parse_rotate(const char *s, float *rx, float *ry, char *err, size_t 
         FAIL("--rotate '%.40s' is not valid: expected X,Y, two numbers of degrees within +-1e6", s);
     *rx = sl_wrap_degrees((float)x);
     *ry = sl_wrap_degrees((float)y);
+    return true;
+}
+
+/* --exercise FILE: loaded once; the exercise shown (--step N, else the
+ * first) before --keys, as a tour step.  --check STATE.ini: the saved
+ * state loaded as --scene loads it, into a lab of its own, graded by
+ * shading-render alone. */
+static bool load_exercises(sl_cli *out, const char *step_arg, const char *keys, char *err,
+                           size_t errlen)
+{
+    out->exercises = sl_exercises_load_file(out->exercise_arg, err, errlen);
+    if (!out->exercises)
+        return false;
+    out->lab.exercises = out->exercises;
+    int count = sl_exercises_count(out->exercises);
+    long v = 1;
+    if (step_arg && !sl_parse_int("--step", step_arg, 1, count, &v, err, errlen))
+        FAIL("--step '%.40s' is not an exercise of '%.200s': expected an integer from 1 to %d",
+             step_arg, out->exercise_arg, count);
+    out->exercise_step = step_arg ? (int)v : 0;
+    if (!out->tour_arg || step_arg) {
+        sl_exercise_apply(out->exercises, (int)v, &out->lab);
+        snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: exercise %ld",
+                 out->lab.s.depth, v);
+    }
+    if (!out->check_arg)
+        return true;
+    if (out->output || out->stats || out->export_c || out->save_state || keys || out->tour_all)
+        FAIL("--check grades a saved state: expected no %s with it",
+             out->output ? "-o" : out->stats ? "--stats" : out->export_c ? "--export-c"
+             : out->save_state ? "--save-state" : keys ? "--keys" : "--all");
+    sl_scene scene;
+    sl_view view;
+    if (!sl_scene_resolve_view(out->check_arg, &scene, &view, err, errlen) ||
+        !sl_scene_validate(&scene, err, errlen))
+        return false;
+    sl_lab_init(&out->check);
+    sl_lab_set_scene(&out->check, &scene);
+    sl_view_apply(&view, &out->check);
+    out->check.exercises = out->exercises;
+    out->check_width = view.width > 0 ? view.width : out->width;
+    out->check_height = view.width > 0 ? view.height : out->height;
+    if (!sl_mode_is_geometry(out->check.s.mode) && !sl_reference_supports(&out->check.s.scene))
+        FAIL("--check '%.200s': mode %s needs the sphere: the state's scene has no per-pixel "
+             "reference (expected flat, interpolate or subdivide)",
+             out->check_arg, sl_mode_name(out->check.s.mode));
     return true;
 }
 
@@ -371,6 +427,18 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!value_of(argc, argv, &i, "--step", &val, err, errlen))
                 return false;
             step_arg = val;
+        } else if (is_flag(a, "--exercise")) {
+            if (!value_of(argc, argv, &i, "--exercise", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("--exercise '' is empty: expected an exercise file (exercises/lecture10.ini)");
+            out->exercise_arg = val;
+        } else if (front == SL_FRONT_RENDER && is_flag(a, "--check")) {
+            if (!value_of(argc, argv, &i, "--check", &val, err, errlen))
+                return false;
+            if (!*val)
+                FAIL("--check '' is empty: expected a saved state (a scene file with [view])");
+            out->check_arg = val;
         } else if (front == SL_FRONT_RENDER && strcmp(a, "--all") == 0) {
             out->tour_all = true;
         } else if (front == SL_FRONT_RENDER && is_flag(a, "--out")) {
@@ -427,9 +495,15 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     }
     /* The tour, loaded once; --step shows a step before --keys, so keys
      * (<pgdn> too) go on from there as in the window. */
-    if (!out->tour_arg && (step_arg || out->tour_all))
-        FAIL("%s needs --tour FILE: expected a tour to take the step%s from",
-             step_arg ? "--step" : "--all", step_arg ? "" : "s");
+    if (!out->tour_arg && ((step_arg && !out->exercise_arg) || out->tour_all))
+        FAIL("%s needs --tour FILE%s: expected a tour to take the step%s from",
+             step_arg ? "--step" : "--all", step_arg ? " or --exercise FILE" : "",
+             step_arg ? "" : "s");
+    if (out->check_arg && !out->exercise_arg)
+        FAIL("--check needs --exercise FILE: expected the exercises to grade the state against");
+    if (step_arg && out->tour_arg && out->exercise_arg)
+        FAIL("--step with both --tour and --exercise: expected one of them (--step N is a step "
+             "of the tour or an exercise)");
     if (out->tour_all && (step_arg || keys || out->output || out->export_c || out->stats))
         FAIL("--all renders every step as the tour gives it: expected no %s (--step N renders "
              "one)", step_arg ? "--step" : keys ? "--keys" : out->output ? "-o"
@@ -443,7 +517,10 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             return false;
         out->lab.tour = out->tour;
     }
-    if (step_arg) {
+    if (out->exercise_arg && !load_exercises(out, out->tour_arg ? NULL : step_arg, keys, err,
+                                             errlen))
+        return false;
+    if (step_arg && out->tour_arg) {
         int count = sl_tour_count(out->tour);
         if (!sl_parse_int("--step", step_arg, 1, count, &v, err, errlen))
             FAIL("--step '%.40s' is not a step of '%.200s': expected an integer from 1 to %d",
@@ -503,6 +580,10 @@ bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err,
 
 void sl_cli_free(sl_cli *cli)
 {
+    sl_exercises_free(cli->exercises);
+    cli->exercises = NULL;
+    cli->lab.exercises = NULL;
+    cli->check.exercises = NULL;
     sl_tour_free(cli->tour);
     cli->tour = NULL;
     cli->lab.tour = NULL;

@@ -191,6 +191,7 @@ bool sl_auto_adaptive_params(const sl_frame *f, int w, int h, double tolerance,
     out->radius_px = sl_auto_radius_px(w, h, s);
     out->silhouette_px = SL_AUTO_SILHOUETTE_PX;
     out->margin_px = SL_AUTO_INTERIOR_MARGIN;
+    out->small_px2 = SL_AUTO_ADAPTIVE_SMALL_PX2;
     out->tolerance = tolerance;
     if (!s->lighting) {
         for (int c = 0; c < 3; c++)

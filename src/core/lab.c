@@ -12,6 +12,7 @@
 #include "shading/panel.h"
 #include "shading/plate.h"
 #include "shading/tour.h"
+#include "shading/exercise.h"
 #include "shading/reference.h"
 
 static sl_action act(unsigned flags, const char *message)
@@ -168,6 +169,9 @@ static const sl_key_info key_table[] = {
     {'o', "o", "normalization lesson", sl_key_normalization},
     {SL_KEY_PAGE_DOWN, "PgDn", "next step of the tour", sl_key_tour},
     {SL_KEY_PAGE_UP, "PgUp", "previous step of the tour", sl_key_tour},
+    {SL_KEY_EXERCISE_NEXT, ".", "next exercise", sl_key_exercise},
+    {SL_KEY_EXERCISE_PREV, ",", "previous exercise", sl_key_exercise},
+    {SL_KEY_EXERCISE_HINT, "H", "the exercise's next hint", sl_key_exercise},
     {'v', "v", "ortho / perspective camera", sl_key_projection},
     {'[', "[", "orbit the camera about y", sl_key_orbit},
     {']', "]", "orbit the camera about y", sl_key_orbit},

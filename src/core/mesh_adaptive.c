@@ -110,6 +110,9 @@ bool sl_adaptive_params_check(const sl_adaptive_params *p, char *err, size_t err
                     "adaptive mesh: tolerance %g levels is above 255, the whole range of an "
                     "8-bit channel: nothing would be refined for shading",
                     p->tolerance);
+    if (!(p->small_px2 >= 0.0) || !isfinite(p->small_px2))
+        return fail(err, errlen, "adaptive mesh: small-triangle area %g px²: expected 0 or more",
+                    p->small_px2);
     if (!(p->margin_px >= 0.0) || !isfinite(p->margin_px))
         return fail(err, errlen, "adaptive mesh: margin %g px: expected 0 or more pixels",
                     p->margin_px);
@@ -137,7 +140,7 @@ typedef struct ctx {
     double base[3];
     lightc lights[SL_ADAPTIVE_MAX_LIGHTS];
     int n;
-    double radius_px, sil_px, tol;
+    double radius_px, sil_px, tol, small_px2;
     double rho2_max; /* squared screen radius (sphere units) where shading stops */
     bool shade;      /* false: the colour is constant, nothing to estimate */
 } ctx;
@@ -179,6 +182,7 @@ static void ctx_init(ctx *c, const sl_adaptive_params *p)
     c->radius_px = p->radius_px;
     c->sil_px = p->silhouette_px;
     c->tol = p->tolerance;
+    c->small_px2 = p->small_px2;
     double rho = 1.0 - p->margin_px / p->radius_px;
     c->rho2_max = rho > 0.0 ? rho * rho : -1.0;
 }
@@ -388,6 +392,17 @@ static estimate estimate_tri(const ctx *c, const float *fa, const float *fb, con
         double err = pixel_error(c, &F, sh);
         if (err > worst)
             worst = err;
+    }
+    /* A triangle covering fewer than small_px2 pixels is held to the
+     * tolerance scaled by sqrt(small_px2 / area): its share of the squared
+     * error summed over the image is then no more than a small_px2 triangle
+     * at the tolerance would add, which is what an RMSE bound asks (the
+     * thin bands along the outline and along a clamped highlight's edge,
+     * where the error is large on few pixels). */
+    if (c->small_px2 > 0.0) {
+        double area = 0.5 * F.area2 * F.facing * c->radius_px * c->radius_px;
+        if (area < c->small_px2)
+            worst *= sqrt(area / c->small_px2);
     }
     e.shade = worst;
     return e;

@@ -51,6 +51,13 @@ fixture() {
   view-unknown-key.ini) printf '[light0]\n[view]\nzoom = 2\n' >"$f" ;;
   view-twice.ini) printf '[view]\nmode = flat\nmode = flat\n' >"$f" ;;
   light-enabled-bad.ini) printf '[model]\n[light0]\nenabled = sometimes\n' >"$f" ;;
+  # Exercise files (exercise.h): one good exercise, and one bad key each.
+  ex-one.ini) printf '[exercise]\nid = a\nslides = 3\nprompt = p\nanswer = 3\nrmse = 0.5\nmax = 8\n' >"$f" ;;
+  ex-unknown-key.ini) printf '[exercise]\nid = a\ncolour = red\n' >"$f" ;;
+  ex-bad-mode.ini) fixture ex-one.ini; { cat "$T/ex-one.ini"; printf 'mode = gouraud\n'; } >"$f" ;;
+  ex-bad-answer.ini) printf '[exercise]\nid = a\nslides = 3\nprompt = p\nanswer = c\nrmse = 0.5\nmax = 8\n' >"$f" ;;
+  ex-bad-rmse.ini) printf '[exercise]\nrmse = lots\n' >"$f" ;;
+  state-flat.ini) printf '[light0]\n[view]\nmode = flat\n' >"$f" ;;
   # PNG files: the same 32x24 picture in several pixel formats.
   img.png) "$mkpng" rgb8 32 24 "$f" ;;
   img16.png) "$mkpng" rgb16 32 24 "$f" ;;
@@ -79,7 +86,8 @@ fixture readonly.png
 
 own_output=false
 for a in "${args[@]}"; do
-  case $a in -o|--output|--output=*) own_output=true ;; esac
+  # --check grades a state and writes nothing: it takes no -o.
+  case $a in -o|--output|--output=*|--check|--check=*) own_output=true ;; esac
 done
 case $prog in
 render|render-nobody)

@@ -1,0 +1,180 @@
+/* exercise_view.c - an exercise's target and the student's picture drawn,
+ * read back and compared (see exercise_view.h). */
+#include "shading/exercise_view.h"
+
+#include <GL/gl.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "shading/compare.h"
+#include "shading/golden.h"
+#include "shading/lab_frame.h"
+#include "shading/readback.h"
+#include "shading/text.h"
+#include "shading/tour.h"
+
+static void match_of(const sl_image *student, const sl_image *target, const sl_exercise *e,
+                     sl_exercise_match *m)
+{
+    sl_cmp_result c = sl_image_compare(student, target);
+    m->rmse = c.rmse;
+    m->max = c.max_diff;
+    m->size_mismatch = c.size_mismatch;
+    sl_exercise_judge(e, m);
+}
+
+bool sl_exercise_grade(sl_renderer *r, const sl_exercise *e, const sl_lab *student, int w, int h,
+                       sl_exercise_match *m, char *err, size_t errlen)
+{
+    /* Two labs of a few kilobytes each: static, not on the stack. */
+    static sl_lab target_lab, student_lab;
+    sl_exercise_target_lab(e, student, &target_lab);
+    sl_exercise_student_lab(e, student, &student_lab);
+    sl_image target = {0}, mine = {0};
+    bool ok = sl_render_lab(r, &target_lab, w, h, err, errlen) &&
+              sl_read_rgb(0, 0, w, h, &target, err, errlen) &&
+              sl_render_lab(r, &student_lab, w, h, err, errlen) &&
+              sl_read_rgb(0, 0, w, h, &mine, err, errlen);
+    if (ok)
+        match_of(&mine, &target, e, m);
+    sl_image_free(&target);
+    sl_image_free(&mine);
+    return ok;
+}
+
+bool sl_exercise_picture(sl_renderer *r, const sl_lab *lab, int x, int y, int w, int h, char *err,
+                         size_t errlen)
+{
+    if (w < 1 || h < 1)
+        return true;
+    if (!lab->ov.compare) {
+        sl_frame f = sl_frame_for(lab, lab->s.mode);
+        return sl_render_view(r, &f, x, y, w, h, err, errlen);
+    }
+    /* The compare grid inside the rectangle; an empty cell is cleared with it. */
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    glViewport(x, y, w, h);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    sl_mode modes[SL_MODE_COUNT];
+    int n = sl_compare_modes(modes, SL_MODE_COUNT);
+    for (int i = 0; i < n; i++) {
+        sl_rect c = sl_compare_cell(w, h, n, i);
+        if (c.w < 1 || c.h < 1)
+            continue;
+        sl_frame f = sl_frame_for(lab, modes[i]);
+        if (!sl_render_view(r, &f, x + c.x, y + c.y, c.w, c.h, err, errlen))
+            return false;
+    }
+    return true;
+}
+
+/* Text over the pictures, on a backing that keeps it legible: each text
+ * wrapped to the width, the lines stacked downwards from `top` (a
+ * baseline-free pixel row).  Returns the row below the last line. */
+typedef struct text_item {
+    const char *text;
+    const float *ink;
+} text_item;
+
+enum { PAD = 4, MAX_WRAPPED = 32 };
+
+static int wrapped_lines(const text_item *items, int n, int w, size_t *start, size_t *len,
+                         int *item)
+{
+    size_t cols = w > 2 * PAD + SL_TEXT_CHAR_W ? (size_t)((w - 2 * PAD) / SL_TEXT_CHAR_W) : 1;
+    int lines = 0;
+    for (int i = 0; i < n && lines < MAX_WRAPPED; i++) {
+        size_t k = sl_tour_wrap(items[i].text, cols, start + lines, len + lines,
+                                (size_t)(MAX_WRAPPED - lines));
+        if (k > (size_t)(MAX_WRAPPED - lines))
+            k = (size_t)(MAX_WRAPPED - lines);
+        for (size_t j = 0; j < k; j++)
+            item[lines + (int)j] = i;
+        lines += (int)k;
+    }
+    return lines;
+}
+
+static void draw_lines(int x, int top, int w, const text_item *items, int n)
+{
+    static const float backing[4] = {0.0f, 0.0f, 0.0f, 0.75f};
+    size_t start[MAX_WRAPPED], len[MAX_WRAPPED];
+    int item[MAX_WRAPPED];
+    int lines = wrapped_lines(items, n, w, start, len, item);
+    for (int i = 0; i < lines; i++) {
+        char line[SL_EXERCISE_LINE_MAX];
+        snprintf(line, sizeof line, "%.*s", (int)len[i], items[item[i]].text + start[i]);
+        int row = top - (i + 1) * SL_TEXT_LINE_H;
+        int tw = sl_text_width(line) + 2 * PAD;
+        sl_text_panel(x, row, tw < w ? tw : w, SL_TEXT_LINE_H, backing);
+        sl_text_draw(x + PAD, row + SL_TEXT_DESCENT, line, items[item[i]].ink);
+    }
+}
+
+/* The height n texts take wrapped to w. */
+static int lines_height(const text_item *items, int n, int w)
+{
+    size_t start[MAX_WRAPPED], len[MAX_WRAPPED];
+    int item[MAX_WRAPPED];
+    return wrapped_lines(items, n, w, start, len, item) * SL_TEXT_LINE_H;
+}
+
+bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int w, int h,
+                           int win_w, int win_h, sl_exercise_match *m, char *err, size_t errlen)
+{
+    const sl_exercise *e = sl_exercise_shown(lab);
+    if (!e) {
+        snprintf(err, errlen, "no exercise shown: start the lab with --exercise FILE");
+        return false;
+    }
+    static sl_lab target_lab, student_lab;
+    sl_exercise_target_lab(e, lab, &target_lab);
+    sl_exercise_student_lab(e, lab, &student_lab);
+    const int hw = w / 2;
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(x, y, w, h);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    sl_image target = {0}, mine = {0};
+    memset(m, 0, sizeof *m);
+    bool ok = hw < 1 || h < 1 ||
+              (sl_exercise_picture(r, &target_lab, x, y, hw, h, err, errlen) &&
+               sl_exercise_picture(r, &student_lab, x + hw, y, hw, h, err, errlen) &&
+               sl_read_rgb(x, y, hw, h, &target, err, errlen) &&
+               sl_read_rgb(x + hw, y, hw, h, &mine, err, errlen));
+    if (ok && target.pixels)
+        match_of(&mine, &target, e, m);
+    sl_image_free(&target);
+    sl_image_free(&mine);
+    if (!ok)
+        return false;
+
+    static const float white[3] = {0.95f, 0.95f, 0.9f}, grey[3] = {0.75f, 0.75f, 0.75f},
+                       yellow[3] = {1.0f, 0.9f, 0.3f}, green[3] = {0.4f, 1.0f, 0.4f};
+    static const float rule[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    sl_text_begin(win_w, win_h);
+    /* The line between the halves, then the text over everything. */
+    sl_text_panel(x + hw - 1, y, 1, h, rule);
+    /* Above: the caption, then "target" and "yours" over their halves. */
+    text_item caption = {sl_exercise_caption(lab), white};
+    int top = y + h;
+    draw_lines(x, top, w, &caption, 1);
+    top -= lines_height(&caption, 1, w) + 2;
+    text_item target_label = {"target", grey}, yours_label = {"yours", grey};
+    draw_lines(x, top, hw, &target_label, 1);
+    draw_lines(x + hw, top, hw, &yours_label, 1);
+    /* Below: the hints shown, then the status line at the foot. */
+    text_item below[SL_EXERCISE_MAX_HINTS + 1];
+    int n = 0;
+    for (int i = 0; i < lab->ov.exercise_hints && n < SL_EXERCISE_MAX_HINTS; i++)
+        if (sl_exercise_hint(lab, i))
+            below[n++] = (text_item){sl_exercise_hint(lab, i), yellow};
+    char status[SL_EXERCISE_LINE_MAX];
+    below[n++] = (text_item){sl_exercise_status(lab, m, status, sizeof status),
+                             m->pass ? green : yellow};
+    draw_lines(x, y + lines_height(below, n, w), w, below, n);
+    return true;
+}
