@@ -4,6 +4,7 @@
  * student tried, the text is large enough on a projector, the help never
  * cuts a word, and the HUD says what the picture is.
  */
+#include "shading/reference.h"
 #include "sl_test.h"
 
 #include <math.h>
@@ -490,6 +491,34 @@ static void frame_figure_is_labelled(void **state)
         assert_null(strstr(items[i].line.text, " ms"));
 }
 
+/* A scene where Mesa departs from the specification: the error view's HUD
+ * names the departure as the driver's; a geometry mode without figures
+ * does not. */
+static void error_view_names_a_driver_departure(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_scene s;
+    assert_true(sl_scene_preset("attenuation", &s));
+    s.material.shininess = 0.0f;
+    s.material.specular[0] = s.material.specular[1] = s.material.specular[2] = 1.0f;
+    sl_lab_set_scene(&lab, &s);
+    assert_non_null(sl_reference_departure(&lab.s.scene));
+    sl_hud_item items[SL_HUD_ITEMS_MAX];
+    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL};
+    lab.s.mode = SL_MODE_ERROR;
+    int n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
+    bool found = false;
+    for (int i = 0; i < n; i++)
+        found = found || strstr(items[i].line.text, sl_reference_departure(&lab.s.scene)) != NULL;
+    assert_true(found);
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
+    for (int i = 0; i < n; i++)
+        assert_null(strstr(items[i].line.text, "driver, not shading"));
+}
+
 static void text_scale_follows_the_window(void **state)
 {
     (void)state;
@@ -554,6 +583,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(error_mode_says_what_it_measures),
     cmocka_unit_test(messages_expire),
     cmocka_unit_test(frame_figure_is_labelled),
+    cmocka_unit_test(error_view_names_a_driver_departure),
     cmocka_unit_test(text_scale_follows_the_window),
 };
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "shading/frame.h"
+#include "shading/reference.h"
 
 /* --- text scale ---------------------------------------------------------- */
 
@@ -151,6 +152,12 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
         add(h, &n, max, 8, SL_INK_TEXT, "interior rmse %.2f  max %d  silhouette %ld px",
             e->interior_rmse, e->interior_max, e->silhouette_px);
     }
+    /* Where llvmpipe departs from the specification the reference follows
+     * (reference.h), the difference is the driver's, not the shading's:
+     * the views that measure against the reference say so. */
+    const char *departure = sl_reference_departure(&lab->s.scene);
+    if (departure && (f.view != SL_VIEW_GEOMETRY || (fig && fig->error)))
+        add(h, &n, max, 3, SL_INK_MESSAGE, "driver, not shading: %s", departure);
     if (fig && fig->caption && *fig->caption)
         add(h, &n, max, 1, SL_INK_TEXT, "%s", fig->caption);
     if (fig && fig->build && *fig->build)
