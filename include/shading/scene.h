@@ -90,7 +90,7 @@ typedef struct sl_scene {
     bool two_side;               /* GL_LIGHT_MODEL_TWO_SIDE */
     bool clip;                   /* glClipPlane(GL_CLIP_PLANE0) cuts the sphere open (the
                                     model's z > 0 half is removed), so its inside shows:
-                                    lit with two_side, dark without (slide 17's back faces) */
+                                    lit with two_side, dark without */
     sl_color_material color_material;
     float color[4];              /* glColor4fv: used when color material is on or lighting off */
     sl_material material;        /* front (and back: the lab sets GL_FRONT_AND_BACK) */
