@@ -260,6 +260,16 @@ static void bad_cutoff_above_90(void **state)
     expect_error("[light2]\nspot_cutoff = 95\n", 2, "[light2] key 'spot_cutoff' = 95", "expected 0 to 90, or 180");
 }
 
+/* Just past GL's edge: the file's own check must refuse it with its line
+ * (a looser file check still left the scene refused by validation, but
+ * without the line number). */
+static void bad_cutoff_just_above_90(void **state)
+{
+    (void)state;
+    expect_error("[light0]\nposition = 0 0 1 1\nspot_cutoff = 90.5\n", 3,
+                 "[light0] key 'spot_cutoff' = 90.5", "expected 0 to 90, or 180");
+}
+
 static void bad_cutoff_negative(void **state)
 {
     (void)state;
@@ -516,6 +526,7 @@ static const struct CMUnitTest scene_file_tests[] = {
     cmocka_unit_test(bad_infinity),
     cmocka_unit_test(bad_float_overflow),
     cmocka_unit_test(bad_cutoff_above_90),
+    cmocka_unit_test(bad_cutoff_just_above_90),
     cmocka_unit_test(bad_cutoff_negative),
     cmocka_unit_test(bad_cutoff_between_90_and_180),
     cmocka_unit_test(bad_exponent_above_128),
