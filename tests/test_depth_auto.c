@@ -253,7 +253,24 @@ static void model_matches_measured_images(void **state)
     }
 }
 
+/* The bound is the README's: interior RMSE within 1 level.  At 300x300 the
+ * lecture scene's depth 3 is estimated at 1.03 levels, so the bound alone
+ * decides between 3 and 4: a bound raised to 1.25 picked 3 and no test saw
+ * it. */
+static void lecture_at_300_picks_depth_4(void **state)
+{
+    (void)state;
+    assert_true(SL_AUTO_RMSE_LEVELS == 1.0);
+    sl_scene lec = preset("lecture");
+    sl_depth_choice c;
+    sl_depth_auto(300, 300, &lec, SL_MESH_MAX_DEPTH, &c);
+    assert_int_equal(c.depth, 4);
+    assert_true(c.below.shading_rmse > SL_AUTO_RMSE_LEVELS);
+    assert_true(c.below.shading_rmse < 1.25);
+}
+
 static const struct CMUnitTest depth_auto_tests[] = {
+    cmocka_unit_test(lecture_at_300_picks_depth_4),
     cmocka_unit_test(sagitta_bounds_mesh),
     cmocka_unit_test(radius_of_viewport),
     cmocka_unit_test(gradient_and_curvature_of_presets),
