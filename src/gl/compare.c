@@ -4,6 +4,8 @@
 #include <GL/gl.h>
 #include <stdio.h>
 
+#include "shading/frame.h"
+#include "shading/reference.h"
 #include "shading/text.h"
 
 int sl_compare_modes(sl_mode *out, int max)
@@ -59,11 +61,14 @@ sl_rect sl_compare_cell(int w, int h, int n, int i)
 
 void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
 {
-    if (mode == SL_MODE_ERROR) {
+    if (!sl_mode_is_geometry(mode) && !sl_reference_supports(&lab->s.scene)) {
+        /* The cell shows the scene as it is (the fan, a cut-open sphere):
+         * say so instead of naming a heat map that is not there. */
+        snprintf(buf, len, "%s: no reference", sl_mode_name(mode));
+    } else if (mode == SL_MODE_ERROR) {
         /* Say which mode the heat map measures (sl_frame_for's choice). */
         char of[48];
-        sl_mode m = sl_mode_is_geometry(lab->s.compared) ? lab->s.compared : SL_MODE_SUBDIVIDE;
-        sl_compare_label(lab, m, of, sizeof of);
+        sl_compare_label(lab, sl_frame_compared(lab), of, sizeof of);
         snprintf(buf, len, "error of %s", of);
     } else if (mode == SL_MODE_SUBDIVIDE)
         snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->s.depth);

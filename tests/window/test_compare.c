@@ -99,6 +99,17 @@ static void labels_name_mode_and_depth(void **state)
     lab.s.compared = SL_MODE_SUBDIVIDE;
     sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
     assert_string_equal(buf, "error of subdivide d5");
+    /* The fan has no reference: its per-pixel cells show it as it is and
+     * say so (they were labelled "error of subdivide d2"). */
+    sl_scene fan;
+    assert_true(sl_scene_preset("fan", &fan));
+    sl_lab_set_scene(&lab, &fan);
+    sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
+    assert_string_equal(buf, "error: no reference");
+    sl_compare_label(&lab, SL_MODE_REFERENCE, buf, sizeof buf);
+    assert_string_equal(buf, "reference: no reference");
+    sl_compare_label(&lab, SL_MODE_FLAT, buf, sizeof buf);
+    assert_string_equal(buf, "flat");
 }
 
 static void render_into(int w, int h, const sl_lab *lab, sl_image *out)
