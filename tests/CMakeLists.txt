@@ -358,13 +358,11 @@ foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-li
   set_tests_properties(window.${case} PROPERTIES LABELS window TIMEOUT 180)
 endforeach()
 set_tests_properties(window.valgrind PROPERTIES LABELS "window;valgrind" TIMEOUT 400)
-# An exercise solved by keys in the real window: the lab says it is solved
-# (skipped, exit 77, while the window does not draw the exercise view).
+# An exercise solved by keys in the real window: the lab says it is solved.
 add_test(NAME window.exercise-solved-by-keys
   COMMAND ${SL_TESTS}/window/exercise_window.sh $<TARGET_FILE:shading-lab>
           ${SL_SRC}/exercises/lecture10.ini)
-set_tests_properties(window.exercise-solved-by-keys PROPERTIES LABELS window TIMEOUT 180
-                     SKIP_RETURN_CODE 77)
+set_tests_properties(window.exercise-solved-by-keys PROPERTIES LABELS window TIMEOUT 180)
 # scripts/lab.sh builds the lab's two programs, not the test suite.
 add_test(NAME scripts.lab-builds-only-the-programs
   COMMAND ${SL_TESTS}/window/lab_script.sh ${SL_SRC})

@@ -10,6 +10,7 @@
 
 #include <stdbool.h>
 
+#include "shading/exercise.h"
 #include "shading/layout.h"
 #include "shading/lab_view.h"
 #include "shading/panel.h"
@@ -35,6 +36,8 @@ typedef struct sl_window {
     double drag_start;
     int drag_y0;
     bool drag_fine;
+    sl_exercise_match match;     /* this frame's exercise figures (exercise_drawn) */
+    bool exercise_drawn;
 } sl_window;
 
 /* The overlays of this window into a->layout; fig NULL when only the

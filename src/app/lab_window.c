@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "shading/compare.h"
+#include "shading/exercise_view.h"
 #include "shading/glut_shell.h"
 #include "shading/lab_frame.h"
 #include "shading/pixel_views.h"
@@ -33,7 +34,7 @@ static sl_box cell_of(int w, int h, int n, int i)
 void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
 {
     /* The plate's spheres and labels, as the last frame drew them. */
-    static sl_box keep[2 * SL_PLATE_MAX];
+    static sl_box keep[2 * SL_PLATE_MAX + 8];
     int nkeep = 0;
     const sl_plate_layout *p = &a->plate;
     for (int i = 0; a->lab.ov.plate && i < p->count && i < SL_PLATE_MAX; i++) {
@@ -42,6 +43,12 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
         keep[nkeep++] = (sl_box){c->lx, c->ly - p->descent,
                                  (int)strlen(c->label) * p->char_w, p->line_h};
     }
+    /* An exercise's texts and its two spheres (exercise_view.h), in the
+     * cell the last layout gave the picture. */
+    const sl_box P = a->layout.picture;
+    if (sl_exercise_shown(&a->lab) && P.w > 0 && P.h > 0)
+        nkeep += sl_exercise_view_keep(&a->lab, P.x, P.y, P.w, P.h, keep + nkeep,
+                                       (int)(sizeof keep / sizeof keep[0]) - nkeep);
     sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL},
                        code, SL_MODE_COUNT, cell_of, sl_compare_label, keep, nkeep};
     if (fig)
@@ -111,6 +118,11 @@ void sl_window_trace(sl_window *a, double picture_ms)
            a->frames, a->keys, sl_mode_name(s->mode), s->depth, (double)s->rot_x,
            (double)s->rot_y, s->line ? "line" : "fill", a->lab.ov.compare ? 1 : 0, a->width,
            a->height, mesh_builds(a), a->layout.picture.w, a->layout.picture.h, picture_ms);
+    if (a->exercise_drawn) {
+        char line[256];
+        printf("%s\n", sl_exercise_check_line(sl_exercise_shown(&a->lab), &a->match, line,
+                                              sizeof line));
+    }
     for (int i = 0; i < a->layout.nlines; i++)
         if (a->layout.lines[i].kind == SL_BOX_HUD)
             printf("hud %s\n", a->layout.lines[i].text);

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 
 #include "shading/cli.h"
+#include "shading/exercise_view.h"
 #include "shading/panel_draw.h"
 #include "shading/glut_shell.h"
 #include "shading/lab_window.h"
@@ -49,8 +50,21 @@ static void on_draw(void *p)
         ef_ok = sl_render_error_figures(a->renderer, &ef_frame, cell.w, cell.h, &ef, err,
                                         sizeof err);
     }
-    if (cell.w > 0 && cell.h > 0 && !sl_window_picture(a, cell.w, cell.h))
+    /* An exercise: its target and the student's picture side by side,
+     * compared (exercise_view.h); else the picture alone. */
+    a->exercise_drawn = false;
+    if (cell.w > 0 && cell.h > 0 && sl_exercise_shown(&a->lab)) {
+        if (!sl_exercise_view_draw(a->renderer, &a->lab, 0, 0, cell.w, cell.h, a->width,
+                                   a->height, &a->match, err, sizeof err)) {
+            fprintf(stderr, "shading-lab: %s\n", err);
+            a->status = 1;
+            sl_shell_quit();
+            return;
+        }
+        a->exercise_drawn = true;
+    } else if (cell.w > 0 && cell.h > 0 && !sl_window_picture(a, cell.w, cell.h)) {
         return;
+    }
     /* The figure is this frame's: the picture is finished before the HUD
      * that shows its time is laid out. */
     glFinish();

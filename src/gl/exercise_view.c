@@ -8,6 +8,7 @@
 
 #include "shading/compare.h"
 #include "shading/golden.h"
+#include "shading/keepout.h"
 #include "shading/lab_frame.h"
 #include "shading/readback.h"
 #include "shading/text.h"
@@ -122,6 +123,56 @@ static int lines_height(const text_item *items, int n, int w)
     return wrapped_lines(items, n, w, start, len, item) * SL_TEXT_LINE_H;
 }
 
+/* The texts over the view: the caption above, the halves' labels, the
+ * hints shown and the status line below. */
+typedef struct view_text {
+    text_item caption, labels[2];
+    text_item below[SL_EXERCISE_MAX_HINTS + 1];
+    int nbelow;
+    char status[SL_EXERCISE_LINE_MAX];
+} view_text;
+
+static void view_texts(const sl_lab *lab, const sl_exercise_match *m, view_text *t)
+{
+    static const float white[3] = {0.95f, 0.95f, 0.9f}, grey[3] = {0.75f, 0.75f, 0.75f},
+                       yellow[3] = {1.0f, 0.9f, 0.3f}, green[3] = {0.4f, 1.0f, 0.4f};
+    t->caption = (text_item){sl_exercise_caption(lab), white};
+    t->labels[0] = (text_item){"target", grey};
+    t->labels[1] = (text_item){"yours", grey};
+    t->nbelow = 0;
+    for (int i = 0; i < lab->ov.exercise_hints && i < SL_EXERCISE_MAX_HINTS; i++)
+        if (sl_exercise_hint(lab, i))
+            t->below[t->nbelow++] = (text_item){sl_exercise_hint(lab, i), yellow};
+    t->below[t->nbelow++] = (text_item){sl_exercise_status(lab, m, t->status, sizeof t->status),
+                                        m->pass ? green : yellow};
+}
+
+int sl_exercise_view_keep(const sl_lab *lab, int x, int y, int w, int h, sl_box *out, int max)
+{
+    if (!sl_exercise_shown(lab) || max < 5 || w < 2 || h < 1)
+        return 0;
+    const int hw = w / 2;
+    /* The status line at its longest: solved, or the largest figures. */
+    view_text t;
+    sl_exercise_match solved = {0.0, 0, false, true}, worst = {255.0, 255, false, false};
+    view_texts(lab, &solved, &t);
+    int below = lines_height(t.below, t.nbelow, w);
+    view_texts(lab, &worst, &t);
+    int b2 = lines_height(t.below, t.nbelow, w);
+    below = b2 > below ? b2 : below;
+    int above = lines_height(&t.caption, 1, w) + 2 + SL_TEXT_LINE_H;
+    int n = 0;
+    out[n++] = sl_box_make(x, y + h - above, w, above);
+    out[n++] = sl_box_make(x, y, w, below);
+    for (int half = 0; half < 2; half++) {
+        int cx, cy, rad;
+        sl_keep_disc(sl_box_make(x + half * hw, y, hw, h), &lab->s.scene, &cx, &cy, &rad);
+        out[n++] = sl_box_make(cx - rad, cy - rad, 2 * rad, 2 * rad);
+    }
+    out[n++] = sl_box_make(x + hw - 1, y, 1, h); /* the rule */
+    return n;
+}
+
 bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int w, int h,
                            int win_w, int win_h, sl_exercise_match *m, char *err, size_t errlen)
 {
@@ -152,29 +203,19 @@ bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int 
     if (!ok)
         return false;
 
-    static const float white[3] = {0.95f, 0.95f, 0.9f}, grey[3] = {0.75f, 0.75f, 0.75f},
-                       yellow[3] = {1.0f, 0.9f, 0.3f}, green[3] = {0.4f, 1.0f, 0.4f};
     static const float rule[4] = {0.5f, 0.5f, 0.5f, 1.0f};
     sl_text_begin(win_w, win_h);
     /* The line between the halves, then the text over everything. */
     sl_text_panel(x + hw - 1, y, 1, h, rule);
+    view_text t;
+    view_texts(lab, m, &t);
     /* Above: the caption, then "target" and "yours" over their halves. */
-    text_item caption = {sl_exercise_caption(lab), white};
     int top = y + h;
-    draw_lines(x, top, w, &caption, 1);
-    top -= lines_height(&caption, 1, w) + 2;
-    text_item target_label = {"target", grey}, yours_label = {"yours", grey};
-    draw_lines(x, top, hw, &target_label, 1);
-    draw_lines(x + hw, top, hw, &yours_label, 1);
+    draw_lines(x, top, w, &t.caption, 1);
+    top -= lines_height(&t.caption, 1, w) + 2;
+    draw_lines(x, top, hw, &t.labels[0], 1);
+    draw_lines(x + hw, top, hw, &t.labels[1], 1);
     /* Below: the hints shown, then the status line at the foot. */
-    text_item below[SL_EXERCISE_MAX_HINTS + 1];
-    int n = 0;
-    for (int i = 0; i < lab->ov.exercise_hints && n < SL_EXERCISE_MAX_HINTS; i++)
-        if (sl_exercise_hint(lab, i))
-            below[n++] = (text_item){sl_exercise_hint(lab, i), yellow};
-    char status[SL_EXERCISE_LINE_MAX];
-    below[n++] = (text_item){sl_exercise_status(lab, m, status, sizeof status),
-                             m->pass ? green : yellow};
-    draw_lines(x, y + lines_height(below, n, w), w, below, n);
+    draw_lines(x, y + lines_height(t.below, t.nbelow, w), w, t.below, t.nbelow);
     return true;
 }

@@ -8,7 +8,7 @@
 # start is not solved, types the answer (w), and checks that the lab says
 # it is solved; then '.' offers the next exercise, not solved yet, and q
 # quits with status 0.  The keys go through xdotool (XTEST, as a person's
-# keyboard).  Exit 77 (skipped) when the window draws no exercise view.
+# keyboard).
 set -u
 lab=$1 file=$2
 SIZE=480x300
@@ -59,11 +59,8 @@ exercise_after() {
 
 exercise_after 0
 first=$ex_line
-if [ -z "$first" ]; then
-  echo "SKIP window.exercise: the window draws no exercise view (--trace prints no" \
-       "exercise= line): main_lab.c does not call sl_exercise_view_draw yet"
-  exit 77
-fi
+[ -n "$first" ] ||
+  fail "the first frame has no exercise= line: the window draws no exercise view"
 echo "start:  $first"
 [[ $first == "exercise=w-directional rmse="*" pass=no" ]] ||
   fail "the start should be exercise w-directional, not solved: $first"
