@@ -128,6 +128,7 @@ add_library(shading_gl STATIC
   src/gl/mesh_draw.c
   src/gl/gizmo.c
   src/gl/readback.c
+  src/gl/view_cache.c
   src/gl/pixel_views.c
   src/gl/lab_frame.c
   src/gl/compare.c

@@ -122,6 +122,8 @@ sl_add_cmocka_test(reference test_reference.c LIBS shading_core
 sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_code.c)
 # Back-face culling: the rule, and culled images differ only on the outline.
 sl_add_cmocka_test(cull test_cull.c LIBS shading_headless)
+# The per-pixel views' cache: cached equals fresh, every key field counts.
+sl_add_cmocka_test(pixel_views test_pixel_views.c LIBS shading_headless)
 # Mesa's own vertex colours against the reference.
 sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)
 # Random scenes through the renderer, Mesa against the reference

@@ -18,19 +18,24 @@
 
 #include "shading/frame.h"
 #include "shading/mesh_cache.h"
+#include "shading/view_cache.h"
 
 /* sl_frame, what one viewport shows, is frame.h's (core: no GL). */
 
 typedef struct sl_renderer sl_renderer;
 
-/* Creates a renderer: its mesh cache and the GL copies of those meshes.
- * Needs no context; GL objects are made on first use in the current
- * context. */
+/* Creates a renderer: its mesh cache, the GL copies of those meshes, the
+ * per-pixel views' cache.  Needs no context; GL objects are made on first
+ * use in the current context. */
 sl_renderer *sl_renderer_create(void);
 /* Frees everything; GL objects are deleted, so the context it drew in
  * must be current (or already gone, with gl_alive false). */
 void sl_renderer_destroy(sl_renderer *r, bool gl_alive);
 sl_mesh_cache *sl_renderer_meshes(sl_renderer *r);
+/* The images of the per-pixel views drawn with this renderer (pixel_views.c
+ * fills it): owned here so that one handle holds every cache a front end
+ * draws with. */
+sl_view_cache *sl_renderer_views(sl_renderer *r);
 
 /* Draws one geometry frame into the viewport (x, y, w, h) of the current
  * drawable: clears it, sets the projection of DESIGN.md's contract for its

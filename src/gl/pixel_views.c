@@ -1,6 +1,7 @@
 /* pixel_views.c - the reference and error views and the error figures (see
- * pixel_views.h).  A teaching view, not a hot path: the reference costs one
- * lighting evaluation per pixel on the CPU. */
+ * pixel_views.h).  A teaching view, not a hot path when it changes: the
+ * reference costs one lighting evaluation per pixel on the CPU; unchanged,
+ * it costs one glDrawPixels. */
 #define GL_GLEXT_PROTOTYPES 1
 #include "shading/pixel_views.h"
 
@@ -8,6 +9,7 @@
 #include <GL/glext.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "shading/readback.h"
 
@@ -21,9 +23,84 @@ static sl_frame geometry_of(const sl_frame *f)
     return g;
 }
 
+sl_view_key sl_pixel_view_key(const sl_frame *f, int x, int y, int w, int h)
+{
+    sl_view_key k;
+    sl_view_key_init(&k);
+    k.view = (int)f->view;
+    k.w = w;
+    k.h = h;
+    k.rot_x = f->rot_x;
+    k.rot_y = f->rot_y;
+    k.camera = f->camera;
+    memcpy(&k.scene, f->scene, sizeof k.scene);
+    if (f->view == SL_VIEW_ERROR) {
+        k.x = x;
+        k.y = y;
+        k.depth = f->depth;
+        k.faceted = f->faceted;
+        k.line = f->line;
+        k.culls = sl_frame_culls(f);
+    }
+    return k;
+}
+
 static size_t pixels_of(int w, int h)
 {
     return (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
+}
+
+/* Reverses the row order of a w x h coverage mask in place. */
+static void flip_coverage(uint8_t *cov, int w, int h)
+{
+    for (int top = 0, bottom = h - 1; top < bottom; top++, bottom--)
+        for (int x = 0; x < w; x++) {
+            uint8_t t = cov[(size_t)top * w + x];
+            cov[(size_t)top * w + x] = cov[(size_t)bottom * w + x];
+            cov[(size_t)bottom * w + x] = t;
+        }
+}
+
+/* The reference of f's scene at its rotation for a w x h viewport, from
+ * the cache or computed into it (rows bottom-up, with its coverage). */
+static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, int w, int h,
+                                            char *err, size_t errlen)
+{
+    sl_frame rf = *f;
+    rf.view = SL_VIEW_REFERENCE;
+    sl_view_key k = sl_pixel_view_key(&rf, 0, 0, w, h);
+    sl_view_cache *c = sl_renderer_views(r);
+    const sl_view_entry *e = sl_view_cache_find(c, &k);
+    if (e)
+        return e;
+    uint8_t *cov = malloc(pixels_of(w, h));
+    if (!cov) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        return NULL;
+    }
+    sl_image ref = {0};
+    if (!sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen)) {
+        free(cov);
+        return NULL;
+    }
+    sl_image_flip_rows(&ref);
+    flip_coverage(cov, w, h);
+    return sl_view_cache_put(c, &k, &ref, cov);
+}
+
+/* A cached reference top row first, as reference.h's measures want it:
+ * img allocated here, cov the caller's w * h bytes. */
+static bool top_first(const sl_view_entry *e, sl_image *img, uint8_t *cov, char *err,
+                      size_t errlen)
+{
+    int w = e->img.width, h = e->img.height;
+    if (!sl_image_alloc(img, w, h, err, errlen))
+        return false;
+    memcpy(img->pixels, e->img.pixels, (size_t)w * (size_t)h * 3);
+    sl_image_flip_rows(img);
+    memcpy(cov, e->cov, (size_t)w * (size_t)h);
+    flip_coverage(cov, w, h);
+    return true;
 }
 
 /* The geometry frame of f drawn at (x, y, w, h) and read back. */
@@ -40,6 +117,34 @@ static bool draw_and_read(sl_renderer *r, const sl_frame *f, int x, int y, int w
     return true;
 }
 
+/* The heat map of f's geometry against the reference, computed into the
+ * cache under k. */
+static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x, int y, int w,
+                                        int h, const sl_view_key *k, char *err, size_t errlen)
+{
+    size_t n = pixels_of(w, h);
+    uint8_t *cov = malloc(2 * n);
+    if (!cov) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        return NULL;
+    }
+    sl_image got = {0}, ref = {0}, heat = {0};
+    const sl_view_entry *e = NULL;
+    bool ok = draw_and_read(r, f, x, y, w, h, &got, cov + n, err, errlen);
+    const sl_view_entry *re = ok ? reference_entry(r, f, w, h, err, errlen) : NULL;
+    ok = re && top_first(re, &ref, cov, err, errlen) &&
+         sl_heat_map(&got, cov + n, &ref, cov, &heat, err, errlen);
+    if (ok) {
+        sl_image_flip_rows(&heat);
+        e = sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL);
+    }
+    sl_image_free(&got);
+    sl_image_free(&ref);
+    sl_image_free(&heat);
+    free(cov);
+    return e;
+}
+
 bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
                         char *err, size_t errlen)
 {
@@ -49,49 +154,49 @@ bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, 
         sl_frame g = geometry_of(f);
         return sl_render(r, &g, x, y, w, h, err, errlen);
     }
-    sl_image ref = {0}, got = {0}, heat = {0};
-    size_t n = pixels_of(w, h);
-    uint8_t *cov = malloc(2 * n);
-    bool ok = cov != NULL;
-    if (!ok)
-        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
-    if (ok && f->view == SL_VIEW_ERROR)
-        ok = draw_and_read(r, f, x, y, w, h, &got, cov + n, err, errlen);
-    ok = ok && sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen);
-    if (ok && f->view == SL_VIEW_ERROR)
-        ok = sl_heat_map(&got, cov + n, &ref, cov, &heat, err, errlen);
-    if (ok) {
-        sl_image *img = f->view == SL_VIEW_ERROR ? &heat : &ref;
-        sl_image_flip_rows(img); /* GL's rows run bottom-up */
-        /* The frame's own clear and state, then the pixels over its
-         * viewport: no lighting, texture or depth test touches them. */
-        sl_render_begin(f, x, y, w, h);
-        glDisable(GL_LIGHTING);
-        glDisable(GL_DEPTH_TEST);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glPixelZoom(1.0f, 1.0f);
-        glWindowPos2i(x, y);
-        glDrawPixels(img->width, img->height, GL_RGB, GL_UNSIGNED_BYTE, img->pixels);
-        sl_render_end();
+    sl_view_key k = sl_pixel_view_key(f, x, y, w, h);
+    const sl_view_entry *e = sl_view_cache_find(sl_renderer_views(r), &k);
+    if (!e)
+        e = f->view == SL_VIEW_ERROR ? error_entry(r, f, x, y, w, h, &k, err, errlen)
+                                     : reference_entry(r, f, w, h, err, errlen);
+    if (!e)
+        return false;
+    /* The frame's own clear and state, then the pixels over its viewport:
+     * no lighting, texture or depth test touches them.  Only the parts
+     * that are not black: the clear has drawn the rest. */
+    sl_render_begin(f, x, y, w, h);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, e->img.width);
+    glPixelZoom(1.0f, 1.0f);
+    for (int i = 0; i < e->n_parts; i++) {
+        const sl_view_part *p = &e->parts[i];
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, p->x);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, p->y);
+        glWindowPos2i(x + p->x, y + p->y);
+        glDrawPixels(p->w, p->h, GL_RGB, GL_UNSIGNED_BYTE, e->img.pixels);
     }
-    sl_image_free(&ref);
-    sl_image_free(&got);
-    sl_image_free(&heat);
-    free(cov);
-    return ok;
+    /* Unpack state is shared with glBitmap and glTexImage: as GL starts. */
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    sl_render_end();
+    return true;
 }
 
 bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
                              sl_error_figures *out, char *err, size_t errlen)
 {
-    sl_image ref = {0}, got = {0};
     size_t n = pixels_of(w, h);
     uint8_t *cov = malloc(2 * n);
     if (!cov) {
         snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
         return false;
     }
-    bool ok = sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen);
+    sl_image ref = {0}, got = {0};
+    const sl_view_entry *re = reference_entry(r, f, w, h, err, errlen);
+    bool ok = re && top_first(re, &ref, cov, err, errlen);
     if (ok && f->view == SL_VIEW_REFERENCE)
         ok = sl_error_measure(&ref, cov, &ref, cov, out, err, errlen);
     else if (ok)

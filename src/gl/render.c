@@ -21,13 +21,16 @@ struct sl_renderer {
     /* GL copies of the cached meshes: pure functions of (kind, depth), so
      * they stay valid when the CPU copy is evicted from the mesh cache. */
     sl_gl_mesh gl[SL_MESH_KIND_COUNT][SL_MESH_MAX_DEPTH + 1];
+    sl_view_cache views;
 };
 
 sl_renderer *sl_renderer_create(void)
 {
     sl_renderer *r = calloc(1, sizeof *r);
-    if (r)
+    if (r) {
         sl_mesh_cache_init(&r->meshes);
+        sl_view_cache_init(&r->views);
+    }
     return r;
 }
 
@@ -40,12 +43,18 @@ void sl_renderer_destroy(sl_renderer *r, bool gl_alive)
             for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++)
                 sl_gl_mesh_release(&r->gl[k][d]);
     sl_mesh_cache_free(&r->meshes);
+    sl_view_cache_free(&r->views);
     free(r);
 }
 
 sl_mesh_cache *sl_renderer_meshes(sl_renderer *r)
 {
     return &r->meshes;
+}
+
+sl_view_cache *sl_renderer_views(sl_renderer *r)
+{
+    return &r->views;
 }
 
 static void apply_light(GLenum id, const sl_light *l)
