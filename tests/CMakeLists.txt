@@ -171,7 +171,7 @@ endforeach()
 
 # --stats names what was drawn (the fan's counts, both depths, the compared
 # mode, line mode under --error).
-foreach(case fan-counts fan-per-pixel-modes depth-drawn compared error-line-mode)
+foreach(case fan-counts fan-per-pixel-modes depth-drawn compared error-line-mode light-angle)
   add_test(NAME stats_cli.${case}
     COMMAND ${SL_TESTS}/stats_cli.sh $<TARGET_FILE:shading-render> ${case})
 endforeach()

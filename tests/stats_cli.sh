@@ -54,6 +54,17 @@ case $case in
     a=$("$render" --mode error --polygon line --size 96x96 --stats | sed -n 's/^hash=//p')
     b=$("$render" --mode error --size 96x96 --stats | sed -n 's/^hash=//p')
     [ "$a" = "$b" ] || fail "the error view in line mode differs from fill" ;;
+  light-angle)
+    # --light-angle turns light 0 about y: a whole turn is the start, a
+    # quarter turn another picture (the point light moves round).
+    h() { "$render" --scene point --mode subdivide --depth 3 --size 64x64 --stats "$@" |
+          sed -n 's/^hash=//p'; }
+    base=$(h) full=$(h --light-angle 360) quarter=$(h --light-angle 90)
+    [ "$base" = "$full" ] || fail "--light-angle 360 differs from none"
+    [ "$base" != "$quarter" ] || fail "--light-angle 90 draws the same picture"
+    err=$("$render" --light-angle x --stats 2>&1 >/dev/null); rc=$?
+    [ $rc -eq 2 ] || fail "--light-angle x exited $rc, expected 2"
+    grep -q "light-angle" <<<"$err" || fail "the message does not name the flag: $err" ;;
   *) fail "unknown case" ;;
 esac
 echo "ok $case"

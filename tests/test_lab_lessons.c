@@ -9,6 +9,7 @@
 
 #include "shading/camera.h"
 #include "shading/lab.h"
+#include "shading/lab_lessons.h"
 #include "sl_test.h"
 
 static const double pi = 3.14159265358979323846;
@@ -281,7 +282,42 @@ static void lights_as_drawn_follow_their_frame(void **state)
     assert_int_equal(d.frame, SL_LIGHT_FRAME_EYE);
 }
 
+/* Light 0 in motion: turned about y as glRotatef turns it, w kept; ten
+ * steps of a tenth of the time land where one step of the whole does (the
+ * speed is the time's, not the frame count's), and O toggles the motion. */
+static void light_in_motion_turns_light_0(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_light *l = &lab.s.scene.lights[0];
+    const float p[4] = {1.0f, 0.5f, 0.0f, 1.0f};
+    memcpy(l->position, p, sizeof p);
+    sl_lab_turn_light(&lab, 90.0);
+    assert_true(fabsf(l->position[0]) < 1e-6f && fabsf(l->position[2] + 1.0f) < 1e-6f);
+    assert_true(l->position[1] == 0.5f && l->position[3] == 1.0f);
+    sl_lab one = lab, ten = lab;
+    sl_lab_turn_light(&one, SL_LAB_ORBIT_DEG_PER_S * 1.0);
+    for (int i = 0; i < 10; i++)
+        sl_lab_turn_light(&ten, SL_LAB_ORBIT_DEG_PER_S * 0.1);
+    for (int k = 0; k < 3; k++)
+        assert_true(fabsf(one.s.scene.lights[0].position[k] - ten.s.scene.lights[0].position[k]) <
+                    1e-5f);
+    sl_lab_turn_light(&lab, 270.0 + 720.0);
+    assert_true(fabsf(l->position[0] - 1.0f) < 1e-5f && fabsf(l->position[2]) < 1e-5f);
+    sl_lab_turn_light(&lab, NAN); /* ignored, never a NaN position */
+    assert_true(isfinite(l->position[0]));
+    sl_action a = sl_lab_key(&lab, 'O');
+    assert_true(lab.ov.light_orbit);
+    assert_non_null(a.message);
+    (void)sl_lab_key(&lab, 'r'); /* an overlay: r keeps it */
+    assert_true(lab.ov.light_orbit);
+    (void)sl_lab_key(&lab, 'O');
+    assert_false(lab.ov.light_orbit);
+}
+
 static const struct CMUnitTest lab_lessons_tests[] = {
+    cmocka_unit_test(light_in_motion_turns_light_0),
     cmocka_unit_test(lights_as_drawn_follow_their_frame),
     cmocka_unit_test(scene_files_take_frames_and_clip),
     cmocka_unit_test(camera_view_matches_the_gl_calls),

@@ -15,6 +15,9 @@
  *   w        its w: point (1) <-> directional (0) (slides 22-23)
  *   E        the material's emission on / off
  *   W        the sphere cut open by a clip plane, then two-sided lighting
+ *   O        light 0 in motion: it circles the sphere about the y axis on
+ *            the window's timer, SL_LAB_ORBIT_DEG_PER_S whatever the frame
+ *            rate (shading-render --light-angle A puts it at one angle)
  * Each keeps every value in GL's range and says in its message what it
  * did, or why the picture cannot change.
  */
@@ -42,5 +45,17 @@ sl_action sl_key_attenuation(sl_lab *lab, int key);  /* k */
 sl_action sl_key_w(sl_lab *lab, int key);            /* w */
 sl_action sl_key_emission(sl_lab *lab, int key);     /* E */
 sl_action sl_key_cut_open(sl_lab *lab, int key);     /* W */
+sl_action sl_key_light_orbit(sl_lab *lab, int key);  /* O */
+
+/* Degrees a second light 0 circles while O is on: a turn in 12 s, slow
+ * enough to watch Gouraud's highlight jump from vertex to vertex at a low
+ * depth and glide when subdivided. */
+#define SL_LAB_ORBIT_DEG_PER_S 30.0
+/* Turns light 0's position (and spot direction) by degrees about the y
+ * axis, in double, keeping w: a directional light turns its direction, a
+ * point light circles the sphere's centre at its distance.  The angle a
+ * frame turns is the time since the last one times the rate, so the speed
+ * does not depend on the frame rate. */
+void sl_lab_turn_light(sl_lab *lab, double degrees);
 
 #endif

@@ -67,6 +67,7 @@ typedef struct sl_overlays {
     bool error_hud; /* the HUD adds the error figures against the reference */
     bool glcalls;   /* the panel of the frame's GL calls */
     bool gizmo;     /* the light gizmo over the picture */
+    bool light_orbit; /* O: light 0 circles the sphere on a timer (the window's) */
     bool plate;     /* the material plate instead of the picture (plate.h) */
     sl_panel_sel panel; /* the panel's selected number (Tab), or kind 0 */
     int text_scale; /* HUD, help and panel text: 1-4 (--text-scale, >), 0 follows the

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "shading/draw_path.h"
+#include "shading/lab_lessons.h"
 #include "shading/lab_view.h"
 #include "shading/file_write.h"
 #include "shading/image.h"
@@ -97,7 +98,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --materials         every material preset as a labelled sphere (the P key)\n"
             "  --camera C          ortho or perspective (default ortho; the v key)\n"
             "  --orbit YAW,PITCH   the camera's orbit about the origin in degrees (default 0,0)\n"
-            "  --light-frame F     where every light is set: world (default), eye or model\n",
+            "  --light-frame F     where every light is set: world (default), eye or model\n"
+            "  --light-angle A     light 0 turned A degrees about the y axis (the O key's motion)\n",
             lab ? "shading-lab" : "shading-render",
             lab ? "The lighting and shading lab in a window (keys: press h)."
                 : "Renders the lab's state headless (OSMesa) into a PNG.",
@@ -259,6 +261,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     bool scene_resolved = false;
     sl_light_frame light_frame = SL_LIGHT_FRAME_WORLD;
     bool light_frame_given = false;
+    double light_angle = 0.0;
     long v;
     char names[1024]; /* every preset name, comma-separated */
     char modes[SL_MODE_LIST_MAX];
@@ -324,6 +327,10 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             out->lab.s.camera.pitch = pitch;
             if (!sl_camera_at_home(&out->lab.s.camera))
                 FAIL("--orbit '%.40s' is not drawn yet: expected 0,0 (the camera at home)", val);
+        } else if (is_flag(a, "--light-angle")) {
+            if (!value_of(argc, argv, &i, "--light-angle", &val, err, errlen) ||
+                !sl_parse_float("--light-angle", val, -1e6, 1e6, &light_angle, err, errlen))
+                return false;
         } else if (is_flag(a, "--light-frame")) {
             if (!value_of(argc, argv, &i, "--light-frame", &val, err, errlen))
                 return false;
@@ -480,6 +487,12 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
              "frame)",
              scene.name);
     sl_lab_set_scene(&out->lab, &scene);
+    /* Light 0 where the O key's motion would have it: the scene r returns
+     * to is turned too, as a scene file's light would be. */
+    if (light_angle != 0.0) {
+        sl_lab_turn_light(&out->lab, light_angle);
+        out->lab.start.scene = out->lab.s.scene;
+    }
     /* r returns the camera to where the flags put it, like the scene. */
     out->lab.start.camera = out->lab.s.camera;
     if (out->depth_auto) {

@@ -247,6 +247,39 @@ sl_action sl_key_emission(sl_lab *lab, int key)
                      : "GL_EMISSION 0.3 0.15 0: added everywhere, lit or not");
 }
 
+static void turn_y(float *v, double degrees)
+{
+    double a = degrees * 3.14159265358979323846 / 180.0, c = cos(a), s = sin(a);
+    double x = v[0], z = v[2];
+    /* As glRotatef(degrees, 0, 1, 0) turns a vector. */
+    v[0] = (float)(c * x + s * z);
+    v[2] = (float)(-s * x + c * z);
+}
+
+void sl_lab_turn_light(sl_lab *lab, double degrees)
+{
+    if (!isfinite(degrees))
+        return;
+    sl_light *l = &lab->s.scene.lights[0];
+    double d = fmod(degrees, 360.0);
+    turn_y(l->position, d);
+    turn_y(l->spot_direction, d);
+}
+
+sl_action sl_key_light_orbit(sl_lab *lab, int key)
+{
+    (void)key;
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
+    lab->ov.light_orbit = !lab->ov.light_orbit;
+    if (!lab->ov.light_orbit)
+        return redraw("light 0 stops where it is");
+    if (!lab->s.scene.lights[0].enabled)
+        return redraw("light 0 circles, but it is off: J (with light 0 selected) turns it on");
+    return redraw("light 0 circles the sphere: at depth 0-1 Gouraud's highlight jumps from "
+                  "vertex to vertex, subdivided it glides");
+}
+
 sl_action sl_key_cut_open(sl_lab *lab, int key)
 {
     (void)key;
