@@ -34,6 +34,7 @@ typedef struct sl_window {
     sl_plate_layout plate;       /* where the plate's spheres are */
     sl_panel_sel drag_field;     /* a number dragged in the panel, kind 0 none */
     double drag_start;
+    double orbit_ms;       /* O: when light 0 was last turned, 0 while it rests */
     int drag_y0;
     bool drag_fine;
     sl_exercise_match match;     /* this frame's exercise figures (exercise_drawn) */

@@ -18,6 +18,7 @@
 #include "shading/exercise_view.h"
 #include "shading/panel_draw.h"
 #include "shading/glut_shell.h"
+#include "shading/lab_lessons.h"
 #include "shading/lab_window.h"
 #include "shading/pixel_views.h"
 #include "shading/text.h"
@@ -30,6 +31,18 @@ static void on_draw(void *p)
     sl_window *a = p;
     if (!a->renderer)
         return;
+    /* O: light 0 turns by the time since the last frame, so its speed is
+     * the same at any frame rate (lab_lessons.h); the next frame is asked
+     * for at about 60 Hz while it moves. */
+    if (a->lab.ov.light_orbit) {
+        double now = sl_now_ms();
+        if (a->orbit_ms > 0.0)
+            sl_lab_turn_light(&a->lab, SL_LAB_ORBIT_DEG_PER_S * (now - a->orbit_ms) / 1000.0);
+        a->orbit_ms = now;
+        sl_shell_redraw_after(16.0);
+    } else {
+        a->orbit_ms = 0.0;
+    }
     char err[256];
     sl_panel code = {0};
     if (a->lab.ov.glcalls && !sl_panel_build(&a->lab, a->width, a->height, &code))

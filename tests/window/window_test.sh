@@ -294,6 +294,26 @@ case $case_name in
     start_lab --mode subdivide --depth 3 --rotate 20,30
     for _ in 1 2 3 4 5 6 7; do step o; done
     ;;
+  light-motion)
+    # O: light 0 circles on the window's timer, with no key pressed; a
+    # second O stops it where it is.
+    start_lab --scene point --mode subdivide --depth 3
+    capture before
+    type_keys O
+    sleep 1
+    capture moving1
+    sleep 1
+    capture moving2
+    "$wincmp" differ "$tmp/moving1.png" "$tmp/before.png" >/dev/null || fail "O does not move the light"
+    "$wincmp" differ "$tmp/moving2.png" "$tmp/moving1.png" >/dev/null || fail "the light stops by itself"
+    type_keys O
+    sleep 0.3
+    capture stopped1
+    sleep 1
+    capture stopped2
+    "$wincmp" same "$tmp/stopped2.png" "$tmp/stopped1.png" "$outdir" "$case_name" >/dev/null ||
+      fail "a second O does not stop the light"
+    ;;
   keys-fine)
     # Ctrl+arrows turn 1 degree (the mouse's Shift+drag sends them).
     start_lab --mode subdivide --depth 3; step ctrl+Right ctrl+Right; step ctrl+Up; step ctrl+Left ctrl+Down ctrl+Down
