@@ -80,6 +80,7 @@ add_library(shading_core STATIC
   src/core/mesh_cache.c
   src/core/scene.c
   src/core/scene_file.c
+  src/core/ini_lines.c
   src/core/materials.c
   src/core/state.c
   src/core/lab.c

@@ -8,6 +8,7 @@
  * so each message names the file, the line, the key and what is allowed,
  * before any GL call is made. */
 #include "shading/scene.h"
+#include "shading/ini_lines.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -79,25 +80,11 @@ static const char *section_name(int sec, char *buf, size_t size)
  * on a copy: inih still has to read the line. */
 static void sf_header(sf_parse *p, const char *text)
 {
-    char line[256];
-    snprintf(line, sizeof line, "%s", text);
-    char *close = strchr(line, ']');
-    if (!close) {
-        sf_fail(p, "section header '%.40s' is not closed: expected ']'", line);
+    char name[256], why[200];
+    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
+        sf_fail(p, "%s", why);
         return;
     }
-    for (const char *t = close + 1; *t; t++) {
-        if (*t != ' ' && *t != '\t') {
-            sf_fail(p, "text '%.30s' after section header: expected nothing or a comment", t);
-            return;
-        }
-    }
-    *close = '\0';
-    char *name = line + 1;
-    while (*name == ' ' || *name == '\t')
-        name++;
-    for (char *e = close; e > name && (e[-1] == ' ' || e[-1] == '\t');)
-        *--e = '\0';
 
     int sec = SEC_NONE;
     if (strcmp(name, "model") == 0) {
@@ -146,61 +133,33 @@ static void sf_header(sf_parse *p, const char *text)
 static char *sf_reader(char *str, int num, void *stream)
 {
     sf_parse *p = stream;
-    if (p->failed || p->pos >= p->len)
+    if (p->failed)
         return NULL;
-    size_t start = p->pos, end = start;
-    while (end < p->len && p->text[end] != '\n')
-        end++;
-    p->pos = end < p->len ? end + 1 : end;
-    p->line++;
-    size_t n = end - start;
-    if (n && p->text[start + n - 1] == '\r')
-        n--;
-    /* inih needs room for "\r\n\0" in its buffer. */
-    size_t max = num > 3 ? (size_t)num - 3 : 0;
-    if (n > max) {
-        sf_fail(p, "line is %zu characters long: expected at most %zu", n, max);
+    sl_ini_text t = {p->text, p->len, p->pos, p->line};
+    char why[200];
+    sl_ini_step step = sl_ini_next(&t, str, num, NULL, why, sizeof why);
+    p->pos = t.pos;
+    p->line = t.line;
+    if (step == SL_INI_END)
+        return NULL;
+    if (step == SL_INI_ERROR) {
+        sf_fail(p, "%s", why);
         return NULL;
     }
-    const char *src = p->text + start;
-    /* A UTF-8 byte order mark, as some editors write one. */
-    if (p->line == 1 && n >= 3 && memcmp(src, "\xef\xbb\xbf", 3) == 0) {
-        src += 3;
-        n -= 3;
-    }
-    while (n && (*src == ' ' || *src == '\t')) {
-        src++;
-        n--;
-    }
-    memcpy(str, src, n);
-    str[n] = '\0';
-    /* ';' and '#' start a comment anywhere: no value of the format
-     * contains either. */
-    str[strcspn(str, ";#")] = '\0';
-    for (size_t k = strlen(str); k && (str[k - 1] == ' ' || str[k - 1] == '\t');)
-        str[--k] = '\0';
     if (str[0] == '[')
         sf_header(p, str);
-    else if (str[0] && !strchr(str, '='))
-        sf_fail(p, "'%.40s' is not a key = value line: expected key = value, a [section] or a comment",
-                str);
-    else if (str[0] && str[0] == '=')
-        sf_fail(p, "'%.40s' has no key before '=': expected key = value", str);
+    else if (!sl_ini_check_pair(str, why, sizeof why))
+        sf_fail(p, "%s", why);
     else if (str[0] && p->section == SEC_NONE)
         sf_fail(p, "'%.40s' comes before any section: expected [model], [material], [lightN] or "
                 "[view] first", str);
     if (p->failed)
         return NULL;
-    /* inih would take ':' as a separator too; '=' is the only one here. */
-    char *eq = strchr(str, '=');
-    if (eq && memchr(str, ':', (size_t)(eq - str))) {
-        sf_fail(p, "key '%.*s' contains ':': expected key = value", (int)(eq - str), str);
+    if (!sl_ini_check_colon(str, why, sizeof why)) {
+        sf_fail(p, "%s", why);
         return NULL;
     }
-    /* inih must see the newline to end the line. */
-    size_t k = strlen(str);
-    str[k] = '\n';
-    str[k + 1] = '\0';
+    sl_ini_end_line(str);
     return str;
 }
 

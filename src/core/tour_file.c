@@ -12,6 +12,7 @@
  * A step is checked as a whole when its section ends: its keys are replayed
  * on a lab of its own, so the state PgDn shows is computed once, here. */
 #include "shading/tour.h"
+#include "shading/ini_lines.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -194,25 +195,11 @@ static void draft_end(tour_parse *p)
 
 static void header(tour_parse *p, const char *text)
 {
-    char line[256];
-    snprintf(line, sizeof line, "%s", text);
-    char *close = strchr(line, ']');
-    if (!close) {
-        FAIL(p, "section header '%.40s' is not closed: expected ']'", line);
+    char name[256], why[200];
+    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
+        FAIL(p, "%s", why);
         return;
     }
-    for (const char *c = close + 1; *c; c++) {
-        if (*c != ' ' && *c != '\t') {
-            FAIL(p, "text '%.30s' after section header: expected nothing or a comment", c);
-            return;
-        }
-    }
-    *close = '\0';
-    char *name = line + 1;
-    while (*name == ' ' || *name == '\t')
-        name++;
-    for (char *e = close; e > name && (e[-1] == ' ' || e[-1] == '\t');)
-        *--e = '\0';
     int sec = strcmp(name, "step") == 0   ? SEC_STEP
               : strcmp(name, "tour") == 0 ? SEC_TOUR
                                           : SEC_NONE;
@@ -241,59 +228,32 @@ static void header(tour_parse *p, const char *text)
 static char *reader(char *str, int num, void *stream)
 {
     tour_parse *p = stream;
-    if (p->failed || p->pos >= p->len)
+    if (p->failed)
         return NULL;
-    size_t start = p->pos, end = start;
-    while (end < p->len && p->text[end] != '\n')
-        end++;
-    p->pos = end < p->len ? end + 1 : end;
-    p->line++;
-    size_t n = end - start;
-    if (n && p->text[start + n - 1] == '\r')
-        n--;
-    size_t max = num > 3 ? (size_t)num - 3 : 0; /* room for "\r\n\0" */
-    if (n > max) {
-        FAIL(p, "line is %zu characters long: expected at most %zu", n, max);
+    sl_ini_text t = {p->text, p->len, p->pos, p->line};
+    char why[200];
+    sl_ini_step step = sl_ini_next(&t, str, num, &p->cut, why, sizeof why);
+    p->pos = t.pos;
+    p->line = t.line;
+    if (step == SL_INI_END)
+        return NULL;
+    if (step == SL_INI_ERROR) {
+        FAIL(p, "%s", why);
         return NULL;
     }
-    const char *src = p->text + start;
-    if (p->line == 1 && n >= 3 && memcmp(src, "\xef\xbb\xbf", 3) == 0) {
-        src += 3;
-        n -= 3;
-    }
-    while (n && (*src == ' ' || *src == '\t')) { /* no inih continuation lines */
-        src++;
-        n--;
-    }
-    memcpy(str, src, n);
-    str[n] = '\0';
-    /* ';' and '#' start a comment anywhere, as in scene files.  A caption
-     * is prose, where a ';' is natural: the text line remembers that it
-     * was cut, so a caption cut short is refused, not shown half. */
-    size_t cut = strcspn(str, ";#");
-    p->cut = str[cut] != '\0';
-    str[cut] = '\0';
-    for (size_t k = strlen(str); k && (str[k - 1] == ' ' || str[k - 1] == '\t');)
-        str[--k] = '\0';
     if (str[0] == '[')
         header(p, str);
-    else if (str[0] && !strchr(str, '='))
-        FAIL(p, "'%.40s' is not a key = value line: expected key = value, a [section] or a comment",
-             str);
-    else if (str[0] == '=')
-        FAIL(p, "'%.40s' has no key before '=': expected key = value", str);
+    else if (!sl_ini_check_pair(str, why, sizeof why))
+        FAIL(p, "%s", why);
     else if (str[0] && p->section == SEC_NONE)
         FAIL(p, "'%.40s' comes before any section: expected [tour] or [step] first", str);
     if (p->failed)
         return NULL;
-    char *eq = strchr(str, '=');
-    if (eq && memchr(str, ':', (size_t)(eq - str))) {
-        FAIL(p, "key '%.*s' contains ':': expected key = value", (int)(eq - str), str);
+    if (!sl_ini_check_colon(str, why, sizeof why)) {
+        FAIL(p, "%s", why);
         return NULL;
     }
-    size_t k = strlen(str);
-    str[k] = '\n';
-    str[k + 1] = '\0';
+    sl_ini_end_line(str);
     return str;
 }
 

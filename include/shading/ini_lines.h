@@ -1,0 +1,51 @@
+/*
+ * ini_lines.h - the line checks every INI format of the lab shares (scene
+ * files, tours, exercises), before libinih parses a line.
+ *
+ * inih is lenient where a student's typo should be an error: it continues
+ * a line that starts with a blank, takes ':' for '=', and silently skips a
+ * line with neither.  Each format's reader hands inih its lines through
+ * sl_ini_next, which cleans them (CR, a UTF-8 byte order mark, leading and
+ * trailing blanks, comments from ';' or '#' anywhere), and the format then
+ * checks them with the functions below, so all three formats refuse the
+ * same mistakes with the same words.  Messages name what is wrong and what
+ * was expected; the caller adds "FILE:LINE: ".
+ */
+#ifndef SHADING_INI_LINES_H
+#define SHADING_INI_LINES_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Where a reader is in its text. */
+typedef struct sl_ini_text {
+    const char *text;
+    size_t len, pos;
+    int line; /* the line last read, 1-based; 0 before the first */
+} sl_ini_text;
+
+typedef enum sl_ini_step {
+    SL_INI_END = 0, /* no more lines */
+    SL_INI_LINE,    /* str holds the cleaned line (may be empty) */
+    SL_INI_ERROR,   /* why says what is wrong with the line */
+} sl_ini_step;
+
+/* Reads the next line into str (inih's buffer of num bytes; room is kept
+ * for the "\n" sl_ini_end_line appends), cleaned as the opening comment
+ * says; *cut (may be NULL) tells whether a comment was cut off, for formats
+ * whose prose must not lose half a sentence. */
+sl_ini_step sl_ini_next(sl_ini_text *t, char *str, int num, bool *cut, char *why,
+                        size_t whylen);
+/* A cleaned line that is not a section header: false with why when it is
+ * not "key = value" or has no key before '='. */
+bool sl_ini_check_pair(const char *str, char *why, size_t whylen);
+/* false with why when the key holds ':' (inih would split there). */
+bool sl_ini_check_colon(const char *str, char *why, size_t whylen);
+/* "[name]" with nothing after it: the name, trimmed, into name (size
+ * bytes); false with why when the header is not closed or has text after
+ * it. */
+bool sl_ini_header(const char *text, char *name, size_t size, char *why, size_t whylen);
+/* Appends the newline inih needs to end the line. */
+void sl_ini_end_line(char *str);
+
+#endif
