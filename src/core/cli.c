@@ -1,4 +1,5 @@
-/* cli.c - the shared command line (see cli.h). */
+/* cli.c - the shared command line (see cli.h).  Over 500 lines: every
+ * flag of both front ends is parsed here, so that they take the same state. */
 #include "shading/cli.h"
 
 #include <errno.h>

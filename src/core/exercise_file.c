@@ -12,7 +12,8 @@
  * The reading follows tour_file.c: inih splits sections and key = value
  * pairs, fed line by line by a reader that first checks what inih would
  * take loosely (text only, line length, headers, "key = value"), because
- * Debian's inih does not give its handler the line number. */
+ * Debian's inih does not give its handler the line number.  Over 500
+ * lines: one format's keys, checks and messages. */
 #include "shading/exercise.h"
 #include "shading/ini_lines.h"
 

@@ -1,4 +1,6 @@
-/* file_write.c - atomic file writes (see file_write.h). */
+/* file_write.c - atomic file writes (see file_write.h).  Over 500 lines:
+ * each kind of target (a file, a chain of links, a FIFO or device, "-")
+ * has its own path and failure handling under one contract. */
 
 /* realpath(3) is XSI in glibc's headers (POSIX.1-2008 has it in base, the
  * build's _POSIX_C_SOURCE alone does not declare it). */

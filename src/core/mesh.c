@@ -1,5 +1,7 @@
 /* mesh.c - icosahedron, shared-midpoint subdivision, faceted copies, UV
- * sphere and geometric error (see mesh.h). */
+ * sphere and geometric error (see mesh.h).  Just over 500 lines: the
+ * subdivision, its faceted copy and the error measures share the edge table
+ * and the slides' vertex order, and are tested as one. */
 #include "shading/mesh.h"
 
 #include <float.h>

@@ -1,5 +1,7 @@
 /* mesh_adaptive.c - conforming red-green refinement of the icosphere where
- * the estimated error is (see mesh_adaptive.h). */
+ * the estimated error is (see mesh_adaptive.h).  Over 500 lines: the error
+ * estimates, the red refinement and the green closure that keeps it
+ * crack-free are one algorithm. */
 #include "shading/mesh_adaptive.h"
 
 #include <math.h>

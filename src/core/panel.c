@@ -1,6 +1,7 @@
 /* panel.c - the live code panel's numbers: what each one is, its step and
  * range, the keys that select and change it, the mouse's hit test and
- * drag (see panel.h).  The text itself is glcalls.c's. */
+ * drag (see panel.h).  The text itself is glcalls.c's.  Over 500 lines:
+ * one row per editable number of the lecture (field, step, range, words). */
 #include "shading/panel.h"
 
 #include <math.h>

@@ -1,7 +1,9 @@
 /* reference.c - GL's lighting equation in double, the per-pixel reference
  * image, error figures and the heat map (see reference.h).  Independent of
  * render.c on purpose: it re-derives everything from the spec and from
- * what Mesa was measured to do, so the two can check each other. */
+ * what Mesa was measured to do, so the two can check each other.  Over 500
+ * lines: the equation, the image, the error figures and the heat map are
+ * measured together and share the spec's edge cases. */
 #include "shading/reference.h"
 
 #include <float.h>

@@ -6,7 +6,8 @@
  * inih does not pass to the handler): text only, line length, section
  * headers, "key = value" syntax.  Every value is checked where it is read,
  * so each message names the file, the line, the key and what is allowed,
- * before any GL call is made. */
+ * before any GL call is made.  Over 500 lines: one format's sections, keys,
+ * checks and messages. */
 #include "shading/scene.h"
 #include "shading/ini_lines.h"
 

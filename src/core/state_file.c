@@ -1,6 +1,8 @@
 /* state_file.c - the lab's state as a scene file, and back (see
  * state_file.h).  The [view] keys are the rows of view_keys below; the
- * scene's own sections are written here and read by scene_file.c. */
+ * scene's own sections are written here and read by scene_file.c.  Over
+ * 500 lines because it writes every section of the format: one format's
+ * writer stays in one place. */
 #include "shading/state_file.h"
 
 #include <errno.h>

@@ -10,7 +10,8 @@
  * what inih would take loosely (text only, line length, headers, "key =
  * value"), because Debian's inih does not give its handler the line number.
  * A step is checked as a whole when its section ends: its keys are replayed
- * on a lab of its own, so the state PgDn shows is computed once, here. */
+ * on a lab of its own, so the state PgDn shows is computed once, here.
+ * Over 500 lines: one format's keys, checks and messages. */
 #include "shading/tour.h"
 #include "shading/ini_lines.h"
 
