@@ -270,6 +270,27 @@ static void allow_locks_the_other_panel_numbers(void **state)
     assert_true(sl_exercise_allows(&lab, shin));
     assert_true(sl_exercise_allows(&lab, depth));
     assert_false(sl_exercise_allows(&lab, diffuse));
+    /* The panel refuses a locked number, by key (and so by the mouse,
+     * whose drag goes through the same nudge), and Tab skips it. */
+    lab.ov.glcalls = true;
+    lab.ov.panel = x0;
+    float before = lab.s.scene.lights[0].position[0];
+    sl_action a = sl_lab_key(&lab, SL_KEY_UP);
+    assert_true(lab.s.scene.lights[0].position[0] == before);
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "locked"));
+    assert_non_null(strstr(sl_panel_drag(&lab, x0, before, 60, false), "locked"));
+    assert_true(lab.s.scene.lights[0].position[0] == before);
+    memset(&lab.ov.panel, 0, sizeof lab.ov.panel);
+    int picked = 0;
+    for (int k = 0; k < 60; k++) {
+        (void)sl_lab_key(&lab, SL_KEY_TAB);
+        if (lab.ov.panel.kind) {
+            assert_true(sl_exercise_allows(&lab, lab.ov.panel));
+            picked++;
+        }
+    }
+    assert_true(picked > 0);
     sl_lab_key(&lab, '.');
     assert_false(sl_exercise_allows(&lab, w0));
     assert_false(sl_exercise_allows(&lab, depth));

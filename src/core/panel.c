@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "shading/decimal.h"
+#include "shading/exercise.h"
 #include "shading/frame.h"
 #include "shading/glcalls.h"
 
@@ -318,6 +319,10 @@ const char *sl_panel_nudge(sl_lab *lab, sl_panel_sel f, int steps, bool fine)
 {
     if (!valid(f))
         return "no number selected: Tab picks one";
+    /* An exercise names the numbers the student may change; the rest are
+     * locked, by keys and by the mouse alike (both come here). */
+    if (!sl_exercise_allows(lab, f))
+        return "locked in this exercise: Tab picks the numbers it lets you change";
     /* More steps than any range holds change nothing more. */
     if (steps > 100000)
         steps = 100000;
@@ -338,6 +343,8 @@ const char *sl_panel_drag(sl_lab *lab, sl_panel_sel f, double start, int dy_up, 
 {
     if (!valid(f))
         return "no number selected: Tab picks one";
+    if (!sl_exercise_allows(lab, f))
+        return sl_panel_nudge(lab, f, 1, fine); /* says it is locked, changes nothing */
     set(lab, f, start);
     int steps = dy_up / SL_PANEL_DRAG_PX;
     return steps ? sl_panel_nudge(lab, f, steps, fine) : NULL;
@@ -596,6 +603,9 @@ sl_action sl_panel_key_select(sl_lab *lab, int key)
         next = back ? n - 1 : 0;
     else
         next = back ? i - 1 : i + 1;
+    /* In an exercise Tab walks only the numbers it lets the student change. */
+    while (next >= 0 && next < n && !sl_exercise_allows(lab, p.spans[next].field))
+        next += back ? -1 : 1;
     lab->ov.glcalls = true;
     if (next < 0 || next >= n) {
         sl_panel_free(&p);
