@@ -85,7 +85,42 @@ static void live_panel_highlights_the_selected_number(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* The panel's cells follow the text scale like the HUD's (a projector
+ * reads 2x), and the hit test still lands on the number under a cell. */
+static void panel_follows_the_text_scale(void **state)
+{
+    (void)state;
+    const int w = 1280, h = 960;
+    char err[512];
+    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
+    assert_non_null(ctx);
+    sl_lab lab;
+    sl_lab_init(&lab);
+    lab.ov.glcalls = true;
+    lab.ov.panel.kind = SL_PK_SHININESS;
+    sl_panel p;
+    assert_true(sl_panel_build(&lab, 600, 600, &p));
+    int sel = sl_panel_find(&p, lab.ov.panel);
+    assert_true(sel >= 0);
+    int cells[2];
+    for (int k = 0; k < 2; k++) {
+        lab.ov.text_scale = k + 1;
+        sl_panel_layout l;
+        assert_true(sl_panel_draw_lab(&lab, 600, 600, w, h, 600, 20, 670, 920, &l));
+        cells[k] = l.cell_h;
+        const sl_panel_span *sp = &p.spans[sel];
+        int row = sp->line - l.first_line;
+        assert_true(row >= 0 && row < l.shown);
+        int x = l.x + sp->col0 * l.cell_w + l.cell_w / 2, y = l.top - row * l.cell_h - l.cell_h / 2;
+        assert_int_equal(sl_panel_hit(&p, &l, x, y), sel);
+    }
+    assert_int_equal(cells[1], 2 * cells[0]);
+    sl_panel_free(&p);
+    sl_headless_destroy(ctx);
+}
+
 static const struct CMUnitTest panel_draw_tests[] = {
+    cmocka_unit_test(panel_follows_the_text_scale),
     cmocka_unit_test(live_panel_highlights_the_selected_number),
 };
 

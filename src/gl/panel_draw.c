@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "shading/hud.h"
 #include "shading/text.h"
 
 void sl_panel_draw(const sl_panel_view *v, int win_w, int win_h)
@@ -20,6 +21,9 @@ void sl_panel_draw(const sl_panel_view *v, int win_w, int win_h)
     };
     if (v->w <= 0 || v->h <= 0)
         return;
+    /* The cells were placed at the text scale (sl_panel_draw_lab): glyphs
+     * drawn at the same scale fill them. */
+    float scale = v->cell_w > 0 ? (float)v->cell_w / (float)SL_TEXT_CHAR_W : 1.0f;
     sl_text_begin(win_w, win_h);
     sl_text_panel(v->x, v->y, v->w, v->h, back);
     if (v->highlight)
@@ -28,7 +32,7 @@ void sl_panel_draw(const sl_panel_view *v, int win_w, int win_h)
         const sl_panel_line *l = &v->lines[i];
         char buf[256];
         snprintf(buf, sizeof buf, "%.*s", l->len, l->text);
-        sl_text_draw(l->x, l->y, buf, ink[l->ink]);
+        sl_text_draw_scaled(l->x, l->y, buf, ink[l->ink], scale);
     }
 }
 
@@ -43,7 +47,12 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
         sl_panel_free(&p);
         return false;
     }
-    sl_panel_place(&p, lab, x, y, w, h, SL_TEXT_CHAR_W, SL_TEXT_LINE_H, 6, v);
+    /* The panel follows the text scale like the HUD and the help (a
+     * projector at 1280x960 reads 2.5x), its cells whole pixels so the
+     * hit test and the drawing agree. */
+    float scale = sl_text_scale(&lab->ov, win_w, win_h);
+    int cell_w = (int)(SL_TEXT_CHAR_W * scale + 0.5f), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
+    sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, (int)(6 * scale + 0.5f), v);
     sl_panel_draw(v, win_w, win_h);
     if (layout)
         *layout = v->layout;
