@@ -106,7 +106,7 @@ static void panel_follows_the_text_scale(void **state)
     for (int k = 0; k < 2; k++) {
         lab.ov.text_scale = k + 1;
         sl_panel_layout l;
-        assert_true(sl_panel_draw_lab(&lab, 600, 600, w, h, 600, 20, 670, 920, &l));
+        assert_true(sl_panel_draw_lab(&lab, 600, 600, w, h, 100, 20, 1150, 920, &l));
         cells[k] = l.cell_h;
         const sl_panel_span *sp = &p.spans[sel];
         int row = sp->line - l.first_line;
@@ -115,6 +115,12 @@ static void panel_follows_the_text_scale(void **state)
         assert_int_equal(sl_panel_hit(&p, &l, x, y), sel);
     }
     assert_int_equal(cells[1], 2 * cells[0]);
+    /* A narrow box holds the widest line at a smaller scale, never cut. */
+    lab.ov.text_scale = 4;
+    sl_panel_layout l;
+    assert_true(sl_panel_draw_lab(&lab, 600, 600, w, h, 600, 20, 670, 920, &l));
+    assert_true(p.widest * l.cell_w <= 670);
+    assert_true(l.cell_w >= cells[0] / 2);
     sl_panel_free(&p);
     sl_headless_destroy(ctx);
 }

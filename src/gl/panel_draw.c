@@ -48,9 +48,18 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
         return false;
     }
     /* The panel follows the text scale like the HUD and the help (a
-     * projector at 1280x960 reads 2.5x), its cells whole pixels so the
-     * hit test and the drawing agree. */
+     * projector at 1280x960 reads 2.5x), but never past the scale at which
+     * its widest line still fits the box: a call cut before its numbers
+     * teaches nothing (seen at 1280x960, 2.5x in a 560-pixel box).  Cells
+     * are whole pixels so the hit test and the drawing agree. */
     float scale = sl_text_scale(&lab->ov, win_w, win_h);
+    if (p.widest > 0) {
+        float fit = (float)(w - 12) / (float)(p.widest * SL_TEXT_CHAR_W);
+        if (scale > fit)
+            scale = fit;
+    }
+    if (scale < 1.0f)
+        scale = 1.0f;
     int cell_w = (int)(SL_TEXT_CHAR_W * scale + 0.5f), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
     sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, (int)(6 * scale + 0.5f), v);
     sl_panel_draw(v, win_w, win_h);
