@@ -2,6 +2,8 @@
  * sphere and geometric error (see mesh.h).  Just over 500 lines: the
  * subdivision, its faceted copy and the error measures share the edge table
  * and the slides' vertex order, and are tested as one. */
+/* madvise and MADV_HUGEPAGE are not POSIX: see big_alloc. */
+#define _DEFAULT_SOURCE
 #include "shading/mesh.h"
 
 #include <float.h>
@@ -10,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 #if !defined(__STDC_NO_THREADS__)
 #include <threads.h>
@@ -58,6 +61,34 @@ static bool fail(char *err, size_t errlen, const char *fmt, ...)
         va_end(ap);
     }
     return false;
+}
+
+/* malloc for the builders' big arrays, with the kernel asked for 2 MiB
+ * pages (transparent huge pages) over the block's aligned interior.  A
+ * mesh's arrays are written once, straight after they are allocated, and
+ * the first touch of each page is what a deep build costs: on this VM a
+ * 4 KiB page costs about 0.5 ms per MB to fault in (malloc + memset of
+ * 110 MB, the depth-8 faceted copy: 57 ms, into pages already mapped:
+ * 16 ms), a 2 MiB one about 0.2 ms per MB (24 ms).  Measured with every
+ * array fresh from the kernel, in turns, median of 9, load average 6: the
+ * depth-8 faceted copy 61-63 ms with the advice against 102-108 ms
+ * without, the smooth build 30-35 ms either way.  Advice only: where the
+ * kernel has no such pages (or they are off) it changes nothing, and the
+ * block is freed with free() as any other.  Below 8 MiB the aligned
+ * interior is too small a share to matter. */
+static void *big_alloc(size_t n)
+{
+    void *p = malloc(n);
+#if defined(MADV_HUGEPAGE)
+    const uintptr_t huge = (uintptr_t)2 << 20;
+    if (p && n >= ((size_t)8 << 20)) {
+        uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1);
+        uintptr_t b = ((uintptr_t)p + n) & ~(huge - 1);
+        if (b > a)
+            (void)madvise((void *)a, (size_t)(b - a), MADV_HUGEPAGE);
+    }
+#endif
+    return p;
 }
 
 uint64_t sl_icosphere_triangles(int depth)
@@ -136,17 +167,17 @@ bool sl_mesh_icosphere(int depth, sl_mesh *out, char *err, size_t errlen)
 
     const size_t nv = (size_t)sl_icosphere_vertices(depth);
     const size_t nt = (size_t)sl_icosphere_triangles(depth);
-    float *pos = malloc(nv * 3 * sizeof *pos);
-    uint32_t *tri = malloc(nt * 3 * sizeof *tri);
+    float *pos = big_alloc(nv * 3 * sizeof *pos);
+    uint32_t *tri = big_alloc(nt * 3 * sizeof *tri);
     /* Edge bookkeeping is needed only up to the last split. */
     size_t max_edges = depth > 0 ? (size_t)30 << (2 * (depth - 1)) : 30;
     size_t max_tris_prev = depth > 0 ? (size_t)20 << (2 * (depth - 1)) : 20;
     /* Level k reads E_k edges and writes E_{k+1}; the two buffers swap, so
      * both hold the largest, E_{depth-1} (likewise for triangle edges). */
-    edge *edges = malloc(max_edges * sizeof *edges);
-    edge *next_edges = malloc(max_edges * sizeof *next_edges);
-    uint32_t *tedge = malloc(max_tris_prev * 3 * sizeof *tedge);
-    uint32_t *next_tedge = malloc(max_tris_prev * 3 * sizeof *next_tedge);
+    edge *edges = big_alloc(max_edges * sizeof *edges);
+    edge *next_edges = big_alloc(max_edges * sizeof *next_edges);
+    uint32_t *tedge = big_alloc(max_tris_prev * 3 * sizeof *tedge);
+    uint32_t *next_tedge = big_alloc(max_tris_prev * 3 * sizeof *next_tedge);
     if (!pos || !tri || !edges || !next_edges || !tedge || !next_tedge) {
         free(pos); free(tri); free(edges); free(next_edges); free(tedge); free(next_tedge);
         return fail(err, errlen, "out of memory building the depth %d mesh", depth);
@@ -336,9 +367,9 @@ bool sl_mesh_faceted_threads(const sl_mesh *src, int threads, sl_mesh *out, char
     const size_t nt = src->triangle_count;
     if ((uint64_t)nt * 3 > UINT32_MAX)
         return fail(err, errlen, "faceted mesh of %u triangles is too large", src->triangle_count);
-    float *pos = malloc(nt * 9 * sizeof *pos);
-    float *nrm = malloc(nt * 9 * sizeof *nrm);
-    uint32_t *idx = malloc(nt * 3 * sizeof *idx);
+    float *pos = big_alloc(nt * 9 * sizeof *pos);
+    float *nrm = big_alloc(nt * 9 * sizeof *nrm);
+    uint32_t *idx = big_alloc(nt * 3 * sizeof *idx);
     if (!pos || !nrm || !idx) {
         free(pos); free(nrm); free(idx);
         return fail(err, errlen, "out of memory building a faceted mesh of %u triangles",
@@ -388,8 +419,8 @@ bool sl_mesh_uv_sphere(int slices, int stacks, sl_mesh *out, char *err, size_t e
     if (nt64 * 3 > UINT32_MAX)
         return fail(err, errlen, "UV sphere with %d slices is too large", slices);
     const size_t nv = (size_t)nv64, nt = (size_t)nt64;
-    float *pos = malloc(nv * 3 * sizeof *pos);
-    uint32_t *idx = malloc(nt * 3 * sizeof *idx);
+    float *pos = big_alloc(nv * 3 * sizeof *pos);
+    uint32_t *idx = big_alloc(nt * 3 * sizeof *idx);
     if (!pos || !idx) {
         free(pos); free(idx);
         return fail(err, errlen, "out of memory building a UV sphere of %d slices", slices);
