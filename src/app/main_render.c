@@ -186,53 +186,53 @@ static int grade_exercises(sl_cli *cli)
     return ok && passed ? 0 : 1;
 }
 
-int main(int argc, char **argv)
+/* Every path out of run returns to main, which frees what the command
+ * line loaded (a tour, exercises): an early exit leaked them (LeakSanitizer
+ * on --exercise --save-state). */
+static int run(int argc, char **argv, sl_cli *c)
 {
     char err[512];
-    sl_cli cli;
 
     /* --- Init --- */
-    if (!sl_cli_parse(argc, argv, SL_FRONT_RENDER, &cli, err, sizeof err)) {
+    if (!sl_cli_parse(argc, argv, SL_FRONT_RENDER, c, err, sizeof err)) {
         fprintf(stderr, "shading-render: %s\n", err);
         return 2;
     }
-    if (cli.help) {
+    if (c->help) {
         sl_cli_usage(stdout, SL_FRONT_RENDER);
         return 0;
     }
-    if (cli.version) {
+    if (c->version) {
         printf("shading-render %s\n", SHADING_VERSION);
         return 0;
     }
-    if (cli.tour_all) {
-        int st = render_tour_figures(&cli);
-        sl_cli_free(&cli);
+    if (c->tour_all) {
+        int st = render_tour_figures(c);
         return st;
     }
-    if (cli.check_arg) {
-        int st = grade_exercises(&cli);
-        sl_cli_free(&cli);
+    if (c->check_arg) {
+        int st = grade_exercises(c);
         return st;
     }
-    if (!cli.output && !cli.stats && !cli.export_c && !cli.save_state) {
+    if (!c->output && !c->stats && !c->export_c && !c->save_state) {
         fprintf(stderr, "shading-render: nothing to do: expected -o FILE.png, --stats, --export-c "
                         "FILE.c or --save-state FILE.ini (see --help)\n");
         return 2;
     }
     /* "-" is standard output; two outputs there would interleave a PNG
      * with text. */
-    const bool out_stdout = cli.output && strcmp(cli.output, "-") == 0;
-    const bool export_stdout = cli.export_c && strcmp(cli.export_c, "-") == 0;
-    if (out_stdout + export_stdout + cli.stats > 1) {
+    const bool out_stdout = c->output && strcmp(c->output, "-") == 0;
+    const bool export_stdout = c->export_c && strcmp(c->export_c, "-") == 0;
+    if (out_stdout + export_stdout + c->stats > 1) {
         fprintf(stderr, "shading-render: %s and %s both write to standard output: expected at "
                         "most one of them there (write the other to a file)\n",
-                out_stdout ? "-o -" : "--export-c -", cli.stats ? "--stats" : "--export-c -");
+                out_stdout ? "-o -" : "--export-c -", c->stats ? "--stats" : "--export-c -");
         return 2;
     }
     /* An output that can never be written (a directory: exit 2) or not
      * here (a missing directory, a read-only file: exit 1) is refused
      * before the work, not after it (file_write.h). */
-    const char *outputs[] = {cli.output, cli.export_c, cli.save_state};
+    const char *outputs[] = {c->output, c->export_c, c->save_state};
     for (size_t k = 0; k < sizeof outputs / sizeof outputs[0]; k++) {
         sl_write_fail wf;
         if (outputs[k] && !sl_write_check(outputs[k], &wf, err, sizeof err)) {
@@ -242,24 +242,24 @@ int main(int argc, char **argv)
     }
     /* --save-state needs no context either: the state as a scene file
      * (state_file.h), after the flags and --keys. */
-    if (cli.save_state) {
+    if (c->save_state) {
         sl_write_fail wf;
-        if (!sl_state_save(cli.save_state, &cli.lab, cli.width, cli.height, &wf, err, sizeof err)) {
+        if (!sl_state_save(c->save_state, &c->lab, c->width, c->height, &wf, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             return sl_write_exit_status(wf);
         }
-        if (!cli.output && !cli.stats && !cli.export_c)
+        if (!c->output && !c->stats && !c->export_c)
             return 0;
     }
     /* --export-c needs no context: the program is text (export_c.c),
      * drawn the way the immediate path draws. */
-    if (cli.export_c) {
+    if (c->export_c) {
         char origin[400];
         size_t n = 0;
         origin[0] = '\0';
         for (int i = 0; i < argc && n < sizeof origin; i++)
             n += (size_t)snprintf(origin + n, sizeof origin - n, "%s%s", i ? " " : "", argv[i]);
-        sl_frame ef = sl_frame_for(&cli.lab, cli.lab.s.mode);
+        sl_frame ef = sl_frame_for(&c->lab, c->lab.s.mode);
         ef.path = SL_DRAW_IMMEDIATE;
         if (ef.view != SL_VIEW_GEOMETRY) {
             /* Those views are computed per pixel (reference.c), not by GL's
@@ -267,31 +267,31 @@ int main(int argc, char **argv)
             fprintf(stderr, "shading-render: --export-c with --mode %s: expected --mode flat, "
                             "interpolate or subdivide (the %s view is computed per pixel, not "
                             "with GL calls)\n",
-                    sl_mode_name(cli.lab.s.mode), sl_mode_name(cli.lab.s.mode));
+                    sl_mode_name(c->lab.s.mode), sl_mode_name(c->lab.s.mode));
             return 2;
         }
         /* The exported program sets every light before glRotatef and has no
          * clip plane yet: a state it would draw differently is refused. */
         bool model_light = false;
         for (int i = 0; i < SL_MAX_LIGHTS; i++)
-            model_light = model_light || (cli.lab.s.scene.lights[i].enabled &&
-                                          cli.lab.s.scene.lights[i].frame == SL_LIGHT_FRAME_MODEL);
-        if (model_light || cli.lab.s.scene.clip) {
+            model_light = model_light || (c->lab.s.scene.lights[i].enabled &&
+                                          c->lab.s.scene.lights[i].frame == SL_LIGHT_FRAME_MODEL);
+        if (model_light || c->lab.s.scene.clip) {
             fprintf(stderr, "shading-render: --export-c of a scene %s: expected lights in the "
                             "world or eye frame and the whole sphere (the export does not "
                             "write those calls yet)\n",
                     model_light ? "with a light in the model frame" : "cut open (clip)");
             return 2;
         }
-        if (!sl_export_c_write(cli.export_c, &ef, cli.width, cli.height, origin, err, sizeof err)) {
+        if (!sl_export_c_write(c->export_c, &ef, c->width, c->height, origin, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             return 1;
         }
-        if (!cli.output && !cli.stats)
+        if (!c->output && !c->stats)
             return 0;
     }
 
-    sl_headless *ctx = sl_headless_create(cli.width, cli.height, err, sizeof err);
+    sl_headless *ctx = sl_headless_create(c->width, c->height, err, sizeof err);
     if (!ctx) {
         fprintf(stderr, "shading-render: %s\n", err);
         return 1;
@@ -305,7 +305,7 @@ int main(int argc, char **argv)
     int status = 0;
     sl_image img = {0};
     double *times = NULL;
-    sl_frame frame = sl_frame_for(&cli.lab, cli.lab.s.mode);
+    sl_frame frame = sl_frame_for(&c->lab, c->lab.s.mode);
 
     /* Build the mesh before timing frames, so build_ms and render_ms
      * measure one thing each (the immediate path recurses instead). */
@@ -323,20 +323,20 @@ int main(int argc, char **argv)
     }
 
     /* --- Render --- */
-    times = malloc((size_t)cli.frames * sizeof *times);
+    times = malloc((size_t)c->frames * sizeof *times);
     if (!times) {
         fprintf(stderr, "shading-render: out of memory\n");
         status = 1;
         goto done;
     }
     double first_ms = 0.0;
-    for (int i = 0; i < cli.frames; i++) {
+    for (int i = 0; i < c->frames; i++) {
         double t0 = sl_now_ms();
         /* The lab's picture: one frame, or the compare view (--compare, c),
          * or the material plate (--materials, P). */
-        if (!(cli.lab.ov.plate ? sl_plate_draw(r, &cli.lab, cli.width, cli.height, NULL, err,
+        if (!(c->lab.ov.plate ? sl_plate_draw(r, &c->lab, c->width, c->height, NULL, err,
                                                sizeof err)
-                               : sl_render_lab(r, &cli.lab, cli.width, cli.height, err, sizeof err))) {
+                               : sl_render_lab(r, &c->lab, c->width, c->height, err, sizeof err))) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;
@@ -346,7 +346,7 @@ int main(int argc, char **argv)
         if (i == 0)
             first_ms = times[0];
     }
-    qsort(times, (size_t)cli.frames, sizeof *times, cmp_double);
+    qsort(times, (size_t)c->frames, sizeof *times, cmp_double);
 
     /* --- Output --- */
     if (!sl_headless_read(ctx, &img, err, sizeof err)) {
@@ -354,46 +354,46 @@ int main(int argc, char **argv)
         status = 1;
         goto done;
     }
-    if (cli.output && !sl_png_write(cli.output, &img, err, sizeof err)) {
+    if (c->output && !sl_png_write(c->output, &img, err, sizeof err)) {
         fprintf(stderr, "shading-render: %s\n", err);
         status = 1;
         goto done;
     }
-    if (cli.stats) {
+    if (c->stats) {
         sl_frame_counts n = sl_frame_count(&frame);
-        printf("mode=%s\n", sl_mode_name(cli.lab.s.mode));
+        printf("mode=%s\n", sl_mode_name(c->lab.s.mode));
         /* The state's depth is what + and - change; the drawn depth is the
          * mesh this mode draws (0 in flat and interpolate, the fan has none). */
-        printf("depth=%d\n", cli.lab.s.depth);
+        printf("depth=%d\n", c->lab.s.depth);
         printf("depth_drawn=%d\n",
-               cli.lab.s.scene.object == SL_OBJECT_FAN ? 0 : frame.depth);
-        printf("depth_reason=%s\n", cli.depth_reason);
+               c->lab.s.scene.object == SL_OBJECT_FAN ? 0 : frame.depth);
+        printf("depth_reason=%s\n", c->depth_reason);
         if (frame.view != SL_VIEW_GEOMETRY)
-            printf("compared=%s\n", sl_mode_name(sl_frame_compared(&cli.lab)));
-        if (frame.view != SL_VIEW_GEOMETRY && cli.lab.s.line)
+            printf("compared=%s\n", sl_mode_name(sl_frame_compared(&c->lab)));
+        if (frame.view != SL_VIEW_GEOMETRY && c->lab.s.line)
             printf("note=the %s view measures the filled geometry: polygon line applies to "
                    "geometry modes only\n",
-                   sl_mode_name(cli.lab.s.mode));
-        printf("object=%s\n", cli.lab.s.scene.object == SL_OBJECT_FAN ? "fan" : "sphere");
+                   sl_mode_name(c->lab.s.mode));
+        printf("object=%s\n", c->lab.s.scene.object == SL_OBJECT_FAN ? "fan" : "sphere");
         printf("triangles=%llu\n", (unsigned long long)n.triangles);
         printf("vertices=%llu\n", (unsigned long long)n.vertices);
         printf("gl_vertices=%llu\n", (unsigned long long)n.gl_vertices);
-        printf("polygon=%s\n", cli.lab.s.line ? "line" : "fill");
-        printf("rotate=%g,%g\n", (double)cli.lab.s.rot_x, (double)cli.lab.s.rot_y);
-        printf("scene=%s\n", cli.lab.s.scene.name);
-        printf("size=%dx%d\n", cli.width, cli.height);
+        printf("polygon=%s\n", c->lab.s.line ? "line" : "fill");
+        printf("rotate=%g,%g\n", (double)c->lab.s.rot_x, (double)c->lab.s.rot_y);
+        printf("scene=%s\n", c->lab.s.scene.name);
+        printf("size=%dx%d\n", c->width, c->height);
         printf("draw=%s\n", sl_draw_name(frame.path));
-        printf("frames=%d\n", cli.frames);
+        printf("frames=%d\n", c->frames);
         printf("build_ms=%.3f\n", build_ms);
         printf("first_frame_ms=%.3f\n", first_ms);
-        printf("render_ms=%.3f\n", times[cli.frames / 2]);
-        printf("frame_ms=%.3f\n", times[cli.frames / 2]);
+        printf("render_ms=%.3f\n", times[c->frames / 2]);
+        printf("frame_ms=%.3f\n", times[c->frames / 2]);
         printf("hash=%016llx\n", (unsigned long long)sl_image_hash(&img));
         printf("backend=%s\n", sl_headless_backend());
         printf("renderer=%s\n", sl_gl_renderer());
         printf("gl_version=%s\n", sl_gl_version());
     }
-    if (cli.error_stats) {
+    if (c->error_stats) {
         /* The image (for error mode, the compared mode's image)
          * against the per-pixel reference, in 8-bit levels. */
         sl_error_figures ef;
@@ -405,12 +405,12 @@ int main(int argc, char **argv)
             measured.line = false;
             printf("error_polygon=fill (polygon line is measured filled)\n");
         }
-        if (!sl_render_error_figures(r, &measured, cli.width, cli.height, &ef, err, sizeof err)) {
+        if (!sl_render_error_figures(r, &measured, c->width, c->height, &ef, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;
         }
-        sl_mode of = cli.lab.s.mode == SL_MODE_ERROR ? cli.lab.s.compared : cli.lab.s.mode;
+        sl_mode of = c->lab.s.mode == SL_MODE_ERROR ? c->lab.s.compared : c->lab.s.mode;
         printf("error_of=%s\n", sl_mode_name(of));
         printf("rmse=%.4f\n", ef.rmse);
         printf("max=%d\n", ef.max);
@@ -439,6 +439,14 @@ done:
     sl_image_free(&img);
     sl_renderer_destroy(r, true);
     sl_headless_destroy(ctx);
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    sl_cli cli;
+    memset(&cli, 0, sizeof cli);
+    int status = run(argc, argv, &cli);
     sl_cli_free(&cli);
     return status;
 }
