@@ -64,7 +64,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     SL_IMAGE_MAX_BYTES,
                 "size within the byte limit");
         require(cli.frames >= 1, "frames >= 1");
-        require(l->s.path >= 0 && l->s.path < 4, "draw path in range");
+        require(l->s.path >= 0 && l->s.path < SL_DRAW_COUNT, "draw path in range");
         require(sl_scene_validate(&l->s.scene, err, sizeof err), "the scene validates");
     } else {
         require(err[0] != '\0', "a refusal has a reason");

@@ -1,6 +1,6 @@
 /*
  * test_render.c - the renderer through OSMesa, in-process: every draw path
- * draws the same image, the image equals the lecture's own code (slides
+ * (the per-depth default among them) draws the same image, the image equals the lecture's own code (slides
  * 54, 58, 62-67), no GL state leaks between modes, and the negative
  * controls that need a changed scene or mesh fail the golden comparison.
  */
@@ -397,6 +397,36 @@ static void view_ortho_follows_the_contract(void **state)
     assert_true(o[1] == 150.0 && o[3] == 1.5);
 }
 
+/* The default path is picked per depth (render.c has the measurements):
+ * the display list to depth 2, buffer objects from depth 3, flat or not;
+ * a path asked for is kept at every depth. */
+static void auto_path_by_depth(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.path = SL_DRAW_DEFAULT;
+    assert_int_equal(f.path, SL_DRAW_AUTO);
+    for (int d = 0; d <= 8; d++)
+        for (int fa = 0; fa < 2; fa++) {
+            f.depth = d;
+            f.faceted = fa == 1;
+            assert_int_equal(sl_render_path(&f), d <= 2 ? SL_DRAW_DLIST : SL_DRAW_VBO);
+        }
+    for (int p = 0; p < SL_DRAW_AUTO; p++) {
+        f.path = (sl_draw_path)p;
+        f.depth = 8;
+        assert_int_equal(sl_render_path(&f), p);
+        f.depth = 0;
+        assert_int_equal(sl_render_path(&f), p);
+    }
+    assert_int_equal(sl_render_path_for(SL_DRAW_AUTO, 320), SL_DRAW_DLIST);
+    assert_int_equal(sl_render_path_for(SL_DRAW_AUTO, 321), SL_DRAW_VBO);
+}
+
 static const struct CMUnitTest render_tests[] = {
     cmocka_unit_test(draw_paths_draw_the_same_image),
     cmocka_unit_test(same_image_as_the_lecture_code),
@@ -408,6 +438,7 @@ static const struct CMUnitTest render_tests[] = {
     cmocka_unit_test(negative_control_missing_triangle_fails),
     cmocka_unit_test(viewport_draws_only_inside),
     cmocka_unit_test(view_ortho_follows_the_contract),
+    cmocka_unit_test(auto_path_by_depth),
 };
 
 SL_TEST_MAIN(render_tests)

@@ -15,11 +15,15 @@ typedef enum sl_draw_path {
     SL_DRAW_DLIST,         /* the cached mesh compiled once into a display list */
     SL_DRAW_ARRAYS,        /* client vertex arrays, glDrawElements on shared vertices */
     SL_DRAW_VBO,           /* the same from buffer objects (GL 1.5) */
+    SL_DRAW_AUTO,          /* one of the above, picked per depth by measurement
+                              (render.c: sl_render_path) */
     SL_DRAW_COUNT
 } sl_draw_path;
 
-/* The default path.  Chosen by measurement (README, "Draw paths"). */
-#define SL_DRAW_DEFAULT SL_DRAW_DLIST
+/* The default: the renderer picks the path per depth (a display list is
+ * the cheapest to draw but slow to compile deep, where buffer objects
+ * win the first frame after a depth change). */
+#define SL_DRAW_DEFAULT SL_DRAW_AUTO
 
 const char *sl_draw_name(sl_draw_path p);
 bool sl_draw_parse(const char *name, sl_draw_path *out);

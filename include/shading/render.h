@@ -15,6 +15,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "shading/frame.h"
 #include "shading/mesh_cache.h"
@@ -45,6 +46,12 @@ sl_view_cache *sl_renderer_views(sl_renderer *r);
  * the mesh cannot be built. */
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen);
+
+/* The path f's mesh goes to GL along: f->path, or for SL_DRAW_AUTO the
+ * one measured best for a mesh of that many triangles (render.c has the
+ * figures).  sl_render_mesh resolves its path the same way. */
+sl_draw_path sl_render_path(const sl_frame *f);
+sl_draw_path sl_render_path_for(sl_draw_path path, uint64_t triangles);
 
 /* The frame's state without its geometry: clears the viewport (x, y, w,
  * h) and sets everything sl_render sets, the model transform included.

@@ -94,7 +94,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "                      <left> <right> <up> <down> <esc> <space> <lt> <gt> name the\n"
             "                      others, <s-left> <s-right> <s-up> <s-down> the Shift+arrows\n"
             "  --size WxH          %s (default %s)\n"
-            "  --draw P            immediate, dlist, arrays or vbo (default dlist)\n"
+            "  --draw P            immediate, dlist, arrays, vbo, or auto (the default:\n"
+            "                      the renderer picks per depth, by measurement)\n"
             "  --compare           every mode side by side (the c key), for slides\n"
             "  --materials         every material preset as a labelled sphere (the P key)\n"
             "  --camera C          ortho or perspective (default ortho; the v key)\n"
@@ -382,7 +383,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             sl_draw_path path;
             if (!sl_draw_parse(val, &path))
-                FAIL("--draw '%.40s' is unknown: expected immediate, dlist, arrays or vbo", val);
+                FAIL("--draw '%.40s' is unknown: expected immediate, dlist, arrays, vbo or auto", val);
             sl_lab_set_path(&out->lab, path);
         } else if (front == SL_FRONT_RENDER && (strcmp(a, "-o") == 0 || is_flag(a, "--output"))) {
             if (!value_of(argc, argv, &i, a[1] == 'o' ? "-o" : "--output", &val, err, errlen))

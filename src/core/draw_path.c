@@ -3,7 +3,8 @@
 
 #include <string.h>
 
-static const char *const draw_names[SL_DRAW_COUNT] = {"immediate", "dlist", "arrays", "vbo"};
+static const char *const draw_names[SL_DRAW_COUNT] = {"immediate", "dlist", "arrays", "vbo",
+                                                       "auto"};
 
 const char *sl_draw_name(sl_draw_path p)
 {

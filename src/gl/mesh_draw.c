@@ -17,7 +17,7 @@ bool sl_render_mesh(const sl_frame *f, const sl_mesh *m, sl_gl_mesh *gl, int x, 
         return false;
     }
     sl_render_begin(f, x, y, w, h);
-    sl_gl_mesh_draw(gl, m, f->path);
+    sl_gl_mesh_draw(gl, m, sl_render_path_for(f->path, m->triangle_count));
     sl_render_end();
     return true;
 }

@@ -173,6 +173,45 @@ static void draw_recursive(int depth, bool faceted)
     glEnd();
 }
 
+/* SL_DRAW_AUTO's choice, by the triangles a mesh has.  Measured as
+ * shading-bench --measure paths measures (512x512, lecture scene, back
+ * faces culled; the first frame after a depth change, by a fresh renderer
+ * that builds and compiles the mesh inside it, and the steady frame), in
+ * wall ms and, in brackets, the process's CPU ms, which the shared
+ * machine's load (4-7 on 2 cores) inflates less; Gouraud unless flat.
+ *
+ *   depth  dlist first    vbo first      dlist steady   vbo steady
+ *   0      under 1        under 1        0.37 (0.36)    0.41 (0.41)
+ *   2      0.85 (0.81)    0.72 (0.71)    0.82 (0.61)    0.77 (0.60)
+ *   3      3.19 (1.69)    1.01 (1.01)    1.42 (0.95)    1.55 (0.90)
+ *   5      13.2 (8.71)    8.51 (4.01)    3.37 (3.36)    3.51 (3.48)
+ *   6      48.2 (31.7)    21.4 (13.1)    24.6 (15.3)    23.0 (14.6)
+ *   7      187  (123)     74.5 (49.4)    53.2 (51.6)    54.3 (51.1)
+ *   8      641  (412)     248  (156)     201  (134)     199  (135)
+ *   8 flat 1362 (917)     385  (257)     269  (167)     224  (153)
+ *
+ * The steady frames of the two are within the run's noise at every depth
+ * but the shallowest, where the list's one call per frame against the
+ * buffers' ten saves some 40 us; compiling a list costs from depth 3 on,
+ * and 2.3-3.5x the first frame from depth 6.  Client arrays' first frame
+ * is a little cheaper still (no upload: d8 222 ms) but they are sent
+ * again every frame (d8 steady 241 ms).  So: the display list to depth 2,
+ * buffer objects from depth 3. */
+#define AUTO_DLIST_MAX_TRIANGLES (20u << (2 * 2))
+
+sl_draw_path sl_render_path_for(sl_draw_path path, uint64_t triangles)
+{
+    if (path != SL_DRAW_AUTO)
+        return path;
+    return triangles <= AUTO_DLIST_MAX_TRIANGLES ? SL_DRAW_DLIST : SL_DRAW_VBO;
+}
+
+sl_draw_path sl_render_path(const sl_frame *f)
+{
+    int d = f->depth < 0 ? 0 : f->depth > SL_MESH_MAX_DEPTH ? SL_MESH_MAX_DEPTH : f->depth;
+    return sl_render_path_for(f->path, sl_icosphere_triangles(d));
+}
+
 static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t errlen)
 {
     if (f->depth < 0 || f->depth > SL_MESH_MAX_DEPTH) {
@@ -180,18 +219,19 @@ static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t err
                  SL_MESH_MAX_DEPTH);
         return false;
     }
-    if (f->path == SL_DRAW_IMMEDIATE) {
+    sl_draw_path path = sl_render_path(f);
+    if (path == SL_DRAW_IMMEDIATE) {
         draw_recursive(f->depth, f->faceted);
         return true;
     }
     sl_mesh_kind kind = f->faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
     sl_gl_mesh *g = &r->gl[kind][f->depth];
-    if (sl_gl_mesh_draw_compiled(g, f->path))
+    if (sl_gl_mesh_draw_compiled(g, path))
         return true;
     const sl_mesh *m = sl_mesh_cache_get(&r->meshes, kind, f->depth, NULL, err, errlen);
     if (!m)
         return false;
-    sl_gl_mesh_draw(g, m, f->path);
+    sl_gl_mesh_draw(g, m, path);
     return true;
 }
 
