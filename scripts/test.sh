@@ -21,8 +21,17 @@ if [ "${SANITIZE:-1}" != 0 ]; then
   cmake --build "$asan" -j"$(nproc)"
   export LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ASAN_OPTIONS=detect_leaks=1 \
+  # intercept_tls_get_addr=0: GCC 12's sanitizer runtime takes a dynamic
+  # TLS block that happens to start 16 bytes into a page for a pre-2.25
+  # glibc header, reads a bogus range from the two words before it, and
+  # LeakSanitizer's tracer then dies with SIGSEGV at exit ("Tracer caught
+  # signal 11", no leak reported).  Where Mesa's llvmpipe threads put
+  # their TLS decides it, so it struck one scene (attenuation, d4) every
+  # time on a fresh machine.  Without the interceptor LSan still scans
+  # every thread's static TLS; dynamic TLS is Mesa's, not ours.
+  asan_common=intercept_tls_get_addr=0
+  ASAN_OPTIONS=detect_leaks=1:$asan_common \
     ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -LE 'valgrind|window' "$@"
-  ASAN_OPTIONS=detect_leaks=0 \
+  ASAN_OPTIONS=detect_leaks=0:$asan_common \
     ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L window -LE valgrind "$@"
 fi
