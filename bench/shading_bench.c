@@ -200,11 +200,14 @@ static bool draw_once(drawable *d, char *err, size_t errlen)
 static bool time_frames_n(drawable *ds, int n, const plan *p, double *out_ms, char *err,
                           size_t errlen)
 {
-    enum { MAX_N = 8, MAX_REPS = 16 };
+    /* Every draw path, culled and not, in one set. */
+    enum { MAX_N = 2 * SL_DRAW_COUNT, MAX_REPS = 16 };
     double t[MAX_N][MAX_REPS];
     int reps = p->repeats < MAX_REPS ? p->repeats : MAX_REPS;
-    if (n > MAX_N)
-        n = MAX_N;
+    if (n > MAX_N) {
+        snprintf(err, errlen, "%d drawables timed in turns: at most %d", n, (int)MAX_N);
+        return false;
+    }
     for (int i = 0; i < n; i++)
         if (!draw_once(&ds[i], err, errlen))
             return false;
@@ -925,6 +928,9 @@ static bool meets_bound(const row *r)
 static void check_auto(const plan *p, const rows *rs, auto_check *out, int *n)
 {
     *n = 0;
+    /* --targets times no uniform grid: there is no cheapest depth to find. */
+    if (p->targets_only)
+        return;
     for (int si = 0; si < p->n_sizes; si++) {
         for (int sc = 0; sc < N_SCENES; sc++) {
             if (!timed_config(p, p->sizes[si], sc))
@@ -1079,7 +1085,7 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
         return false;
     }
     /* One gnuplot index block per (scene, method, shading) at the plot's
-     * size: frame_ms rmse depth. */
+     * size: frame_ms rmse depth interior_rmse. */
     int block = 0;
     for (int sc = 0; sc < N_SCENES; sc++)
         for (int mi = 0; mi < 2; mi++)
@@ -1090,21 +1096,26 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
                     const row *r = find_row(rs, false, mi ? "uvsphere" : "icosphere", fa == 1, d,
                                             p->path_size, scene_names[sc], path_name);
                     if (r && !isnan(r->frame_ms))
-                        fprintf(f, "%.6g %.6g %d\n", r->frame_ms,
-                                isnan(r->rmse) ? r->radial : r->rmse, d);
+                        fprintf(f, "%.6g %.6g %d %.6g\n", r->frame_ms,
+                                isnan(r->rmse) ? r->radial : r->rmse, d, r->interior_rmse);
                 }
                 fputs("\n\n", f);
                 block++;
             }
     /* Then one block per scene for the adaptive mesh: frame_ms rmse
-     * tolerance (its label). */
+     * tolerance interior_rmse label (every other tolerance, the points are
+     * close together). */
     for (int sc = 0; sc < N_SCENES; sc++) {
         fprintf(f, "# %s adaptive gouraud\n", scene_names[sc]);
         for (size_t ti = 0; ti < N_ADAPTIVE_TOLS; ti++) {
             const row *r = find_adaptive(rs, scene_names[sc], p->path_size, adaptive_tols[ti]);
-            if (r && !isnan(r->frame_ms))
-                fprintf(f, "%.6g %.6g t%g\n", r->frame_ms, isnan(r->rmse) ? r->radial : r->rmse,
-                        r->tolerance);
+            if (!r || isnan(r->frame_ms))
+                continue;
+            char label[16] = "";
+            if (ti % 2 == 0)
+                snprintf(label, sizeof label, "t%g", r->tolerance);
+            fprintf(f, "%.6g %.6g %g %.6g \"%s\"\n", r->frame_ms,
+                    isnan(r->rmse) ? r->radial : r->rmse, r->tolerance, r->interior_rmse, label);
         }
         fputs("\n\n", f);
         block++;
@@ -1117,36 +1128,50 @@ static bool write_plot(const char *dir, const plan *p, const rows *rs, char *err
         snprintf(err, errlen, "cannot write %.300s: %s", path, strerror(errno));
         return false;
     }
+    const int cols = timed_config(p, p->path_size, 1) ? 2 : 1;
     fprintf(f,
-            "set terminal pngcairo size 1200,520 font ',10'\n"
+            "set terminal pngcairo size 1200,1000 font ',10'\n"
             "set output '%s/speed-vs-error.png'\n"
             "set datafile missing 'nan'\n"
             "set logscale xy\n"
             "set grid\n"
             "set key top right\n"
             "set xlabel 'frame time, ms (median, glFinish per frame, %s path)'\n"
-            "set ylabel '%s'\n"
-            "set multiplot layout 1,%d\n",
-            dir, path_name,
-            have_ref ? "RMSE against the per-pixel reference, 8-bit levels"
-                     : "max radial error (no reference module)",
-            timed_config(p, p->path_size, 1) ? 2 : 1);
-    for (int sc = 0; sc < N_SCENES; sc++) {
-        if (!timed_config(p, p->path_size, sc))
-            continue;
-        fprintf(f,
-                "set title '%s scene, %dx%d: error against frame time (black labels: depth)'\n"
-                "plot '%s/speed-vs-error.dat' index %d with linespoints lw 2 pt 7 title "
-                "'icosphere Gouraud', \\\n"
-                "  '' index %d with linespoints lw 2 pt 5 title 'icosphere flat', \\\n"
-                "  '' index %d with linespoints lw 2 pt 9 dt 2 title 'UV sphere Gouraud', \\\n"
-                "  '' index %d with linespoints lw 2 pt 11 dt 2 title 'UV sphere flat', \\\n"
-                "  '' index %d with linespoints lw 2 pt 13 lc rgb '#c00000' title "
-                "'adaptive Gouraud (labels: tolerance, levels)', \\\n"
-                "  '' index %d using 1:2:3 with labels offset 0,1 notitle, \\\n"
-                "  '' index %d using 1:2:3 with labels offset 0,-1 tc rgb '#c00000' notitle\n",
-                scene_names[sc], p->path_size, p->path_size, dir, 4 * sc, 4 * sc + 1,
-                4 * sc + 2, 4 * sc + 3, 4 * N_SCENES + sc, 4 * sc, 4 * N_SCENES + sc);
+            "set multiplot layout 2,%d\n",
+            dir, path_name, cols);
+    /* Row 1: RMSE over the whole image (outline pixels included); row 2:
+     * the interior RMSE, the figure the bound of --depth auto holds to one
+     * level (the dashed line), which the adaptive mesh is refined for. */
+    for (int rowi = 0; rowi < 2; rowi++) {
+        const int ycol = rowi == 0 ? 2 : 4;
+        for (int sc = 0; sc < N_SCENES; sc++) {
+            if (!timed_config(p, p->path_size, sc))
+                continue;
+            fprintf(f, "set ylabel '%s'\n",
+                    !have_ref ? "max radial error (no reference module)"
+                    : rowi == 0 ? "RMSE against the per-pixel reference, 8-bit levels"
+                                : "interior RMSE (2 px inside the outlines), levels");
+            fprintf(f,
+                    "set title '%s scene, %dx%d: %s against frame time (black labels: depth)'\n"
+                    "plot '%s/speed-vs-error.dat' index %d using 1:%d with linespoints lw 2 pt 7 "
+                    "title 'icosphere Gouraud', \\\n"
+                    "  '' index %d using 1:%d with linespoints lw 2 pt 5 title 'icosphere flat', "
+                    "\\\n"
+                    "  '' index %d using 1:%d with linespoints lw 2 pt 9 dt 2 title 'UV sphere "
+                    "Gouraud', \\\n"
+                    "  '' index %d using 1:%d with linespoints lw 2 pt 11 dt 2 title 'UV sphere "
+                    "flat', \\\n"
+                    "  '' index %d using 1:%d with linespoints lw 2 pt 13 lc rgb '#c00000' title "
+                    "'adaptive Gouraud (labels: tolerance, levels)', \\\n"
+                    "  '' index %d using 1:%d:3 with labels offset 0,1 notitle, \\\n"
+                    "  '' index %d using 1:%d:5 with labels offset 0,-1 tc rgb '#c00000' "
+                    "notitle%s\n",
+                    scene_names[sc], p->path_size, p->path_size,
+                    rowi == 0 ? "error" : "interior error", dir, 4 * sc, ycol, 4 * sc + 1, ycol,
+                    4 * sc + 2, ycol, 4 * sc + 3, ycol, 4 * N_SCENES + sc, ycol, 4 * sc, ycol,
+                    4 * N_SCENES + sc, ycol,
+                    rowi == 1 ? ", \\\n  1 with lines dt 3 lc rgb 'black' title 'the bound'" : "");
+        }
     }
     fputs("unset multiplot\n", f);
     fclose(f);
@@ -1325,6 +1350,7 @@ typedef struct targets {
      * worst of the repeats, a fresh renderer each. */
     int first_depth[2];
     double first_ms[2], first_max[2];
+    double first_build_ms[2], first_steady_ms[2]; /* medians of first_split's */
     int first_reps;
     /* The same first frame along each draw path, for where the time goes. */
     double first_path_ms[SL_DRAW_COUNT][2];
@@ -1337,11 +1363,20 @@ typedef struct targets {
     double view_sub_ms, view_ref_ms, view_err_ms, view_ref_first_ms;
 } targets;
 
+/* Where a first frame's time goes: the mesh build inside it (the mesh
+ * cache's own clock) and the same frame drawn again once the mesh is
+ * compiled (median of three), so first - build - steady is the GL copy
+ * (list compile or buffer upload). */
+typedef struct first_split {
+    double build_ms, steady_ms;
+} first_split;
+
 /* The first frame after a depth change: a fresh renderer draws `before`
  * (the depth below), then `after`, whose mesh is built and compiled inside
- * the timed frame, as after + in the window. */
+ * the timed frame, as after + in the window.  With split, also the build
+ * and the steady frame of the same renderer. */
 static bool time_first_frame(const sl_frame *before, const sl_frame *after, int size, double *ms,
-                             char *err, size_t errlen)
+                             first_split *split, char *err, size_t errlen)
 {
     sl_renderer *fresh = sl_renderer_create();
     if (!fresh) {
@@ -1354,6 +1389,19 @@ static bool time_first_frame(const sl_frame *before, const sl_frame *after, int 
     ok = ok && sl_render_view(fresh, after, 0, 0, size, size, err, errlen);
     glFinish();
     *ms = sl_now_ms() - t0;
+    if (ok && split) {
+        const sl_mesh_cache *c = sl_renderer_meshes(fresh);
+        const int kind = after->faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
+        split->build_ms = c->build_ms[kind][after->depth];
+        double st[3];
+        for (int k = 0; k < 3 && ok; k++) {
+            double a = sl_now_ms();
+            ok = sl_render_view(fresh, after, 0, 0, size, size, err, errlen);
+            glFinish();
+            st[k] = sl_now_ms() - a;
+        }
+        split->steady_ms = sl_bench_median(st, 3);
+    }
     sl_renderer_destroy(fresh, true);
     return ok;
 }
@@ -1463,7 +1511,7 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
     sl_scene lecture;
     sl_scene_preset("lecture", &lecture);
     enum { MAX_FIRST = 8 };
-    double first[2][MAX_FIRST];
+    double first[2][MAX_FIRST], fbuild[2][MAX_FIRST], fsteady[2][MAX_FIRST];
     t->first_depth[0] = 6;
     t->first_depth[1] = 8;
     t->first_reps = p->quick ? 2 : 5;
@@ -1472,8 +1520,11 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
             sl_frame before = lab_frame(&labs[2], &lecture, SL_MODE_SUBDIVIDE,
                                         t->first_depth[i] - 1);
             sl_frame after = lab_frame(&labs[3], &lecture, SL_MODE_SUBDIVIDE, t->first_depth[i]);
-            if (!time_first_frame(&before, &after, size, &first[i][k], err, errlen))
+            first_split sp;
+            if (!time_first_frame(&before, &after, size, &first[i][k], &sp, err, errlen))
                 return false;
+            fbuild[i][k] = sp.build_ms;
+            fsteady[i][k] = sp.steady_ms;
         }
     }
     for (int i = 0; i < 2; i++) {
@@ -1481,8 +1532,12 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
         for (int k = 0; k < t->first_reps; k++)
             t->first_max[i] = fmax(t->first_max[i], first[i][k]);
         t->first_ms[i] = sl_bench_median(first[i], t->first_reps);
-        progress("target first frame at d%d: median %.1f ms, worst %.1f ms of %d",
-                 t->first_depth[i], t->first_ms[i], t->first_max[i], t->first_reps);
+        t->first_build_ms[i] = sl_bench_median(fbuild[i], t->first_reps);
+        t->first_steady_ms[i] = sl_bench_median(fsteady[i], t->first_reps);
+        progress("target first frame at d%d: median %.1f ms, worst %.1f ms of %d (mesh build "
+                 "%.1f ms, the same frame once compiled %.1f ms)",
+                 t->first_depth[i], t->first_ms[i], t->first_max[i], t->first_reps,
+                 t->first_build_ms[i], t->first_steady_ms[i]);
     }
     /* Along each path (the lab's frame with the path forced): the mesh
      * build is the same for all, the GL copy is not. */
@@ -1496,7 +1551,7 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
                 sl_frame after = lab_frame(&labs[3], &lecture, SL_MODE_SUBDIVIDE,
                                            t->first_depth[i]);
                 before.path = after.path = (sl_draw_path)pa;
-                if (!time_first_frame(&before, &after, size, &pt[i][k], err, errlen))
+                if (!time_first_frame(&before, &after, size, &pt[i][k], NULL, err, errlen))
                     return false;
             }
         }
@@ -1645,9 +1700,12 @@ static void write_targets(FILE *f, const plan *p, const results *res)
     for (int i = 1; i >= 0; i--)
         fprintf(f,
                 "| first frame after a depth change to d%d (from d%d, a fresh renderer), lecture, "
-                "%d² | median %.1f ms, worst %.1f ms of %d | <= %.0f ms | %s |\n",
+                "%d² | median %.1f ms, worst %.1f ms of %d (in it: the mesh build %.1f ms; "
+                "the same frame once compiled %.1f ms; the rest, the GL copy, %.1f ms) | <= "
+                "%.0f ms | %s |\n",
                 t->first_depth[i], t->first_depth[i] - 1, p->path_size, t->first_ms[i],
-                t->first_max[i], t->first_reps, first_need[i],
+                t->first_max[i], t->first_reps, t->first_build_ms[i], t->first_steady_ms[i],
+                t->first_ms[i] - t->first_build_ms[i] - t->first_steady_ms[i], first_need[i],
                 verdict(t->first_ms[i], first_need[i], false, " ms", v, sizeof v));
     {
         const facet_build *a = &t->facet_fresh, *b = &t->facet_kept;
@@ -1729,7 +1787,10 @@ static void write_md(FILE *f, const plan *p, const results *res)
 {
     const rows *rs = &res->rows;
     const char *def = sl_draw_name(SL_DRAW_DEFAULT);
-    fprintf(f, "# shading-bench results%s\n\n", p->quick ? " (--quick: a reduced run)" : "");
+    fprintf(f, "# shading-bench results%s\n\n",
+            p->quick          ? " (--quick: a reduced run)"
+            : p->targets_only ? " (--targets: the targets and the adaptive curve only)"
+                              : "");
     fprintf(f, "Machine: %ld CPUs, %s; renderer %s; GL %s.  ", res->cpus, res->cpu, res->renderer,
             res->gl_version);
     fprintf(f, "Frame time: median of %d repeats of at least %.0f ms each, glFinish per frame; "
@@ -1760,7 +1821,7 @@ static void write_md(FILE *f, const plan *p, const results *res)
                 a->chosen_meets ? "meets" : "MISSES", a->cheapest, a->cheapest_ms,
                 a->chosen_ms / a->cheapest_ms, ok ? "met" : "missed");
     }
-    for (int sc = 0; sc < N_SCENES; sc++) {
+    for (int sc = 0; sc < N_SCENES && !p->targets_only; sc++) {
         if (!timed_config(p, p->path_size, sc))
             continue;
         char v[256];
@@ -1771,6 +1832,11 @@ static void write_md(FILE *f, const plan *p, const results *res)
     }
 
     write_adaptive(f, p, rs);
+    if (p->targets_only) {
+        fprintf(f, "\n--targets: the uniform meshes' grid, the draw paths, the work left out and "
+                   "the malloc probe are measured by a full run only.\n");
+        return;
+    }
 
     fprintf(f, "\n## --depth auto\n\n| scene | size | chosen | reason |\n|---|---|---|---|\n");
     for (int i = 0; i < res->n_autos; i++)
@@ -1780,7 +1846,13 @@ static void write_md(FILE *f, const plan *p, const results *res)
     fprintf(f, "\n## Draw paths (lecture scene, %d², Gouraud; ms per frame and speed-up over "
                "the slides' immediate-mode recursion)\n\n",
             p->path_size);
-    fprintf(f, "| depth | triangles | immediate | dlist | arrays | vbo |\n|---|---|---|---|---|---|\n");
+    fprintf(f, "| depth | triangles |");
+    for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+        fprintf(f, " %s |", sl_draw_name((sl_draw_path)pa));
+    fprintf(f, "\n|---|---|");
+    for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+        fputs("---|", f);
+    fputc('\n', f);
     for (int d = 0; d <= p->max_depth; d++) {
         double imm = path_ms(rs, p, false, d, "immediate");
         fprintf(f, "| %d | %llu | %.3f", d, (unsigned long long)sl_icosphere_triangles(d), imm);
@@ -1894,10 +1966,12 @@ static void write_md(FILE *f, const plan *p, const results *res)
 static bool measure_turns(sl_renderer *r, const sl_frame *fs, int n, int size, int reps,
                           double min_ms, double *ms, char *err, size_t errlen)
 {
-    enum { MAX_N = 8, MAX_REPS = 9 };
+    enum { MAX_N = 2 * SL_DRAW_COUNT, MAX_REPS = 9 };
     double t[MAX_N][MAX_REPS];
-    if (n > MAX_N)
-        n = MAX_N;
+    if (n > MAX_N) {
+        snprintf(err, errlen, "%d frames timed in turns: at most %d", n, (int)MAX_N);
+        return false;
+    }
     if (reps > MAX_REPS)
         reps = MAX_REPS;
     for (int i = 0; i < n; i++) {
@@ -2041,7 +2115,7 @@ static bool measure_paths(sl_headless *ctx, const sl_scene *s, int size, char *e
             for (int k = 0; k < 3; k++) {
                 sl_frame before = fs[pa];
                 before.depth = d > 0 ? d - 1 : 0;
-                if (!time_first_frame(&before, &fs[pa], size, &t[k], err, errlen))
+                if (!time_first_frame(&before, &fs[pa], size, &t[k], NULL, err, errlen))
                     return false;
             }
             first[pa] = sl_bench_median(t, 3);
