@@ -347,6 +347,27 @@ static void faceted_threads_write_the_same_bits(void **state)
     sl_mesh_free(&s);
 }
 
+/* From 8 MiB up the builders' arrays come from a 2 MiB-aligned block (huge
+ * pages: mesh.c big_alloc).  Depth 7's faceted copy (11.8 MB per array)
+ * takes that path, so it is checked there against the per-triangle
+ * construction, and its blocks are seen to be aligned. */
+static void faceted_big_arrays_match_per_triangle(void **state)
+{
+    (void)state;
+    sl_mesh s, f;
+    assert_true(sl_mesh_icosphere(7, &s, NULL, 0));
+    assert_true(sl_mesh_faceted(&s, &f, NULL, 0));
+    assert_true((size_t)f.vertex_count * 3 * sizeof(float) >= ((size_t)8 << 20));
+#if defined(__linux__)
+    const uintptr_t huge = (uintptr_t)2 << 20;
+    assert_int_equal((uintptr_t)f.positions % huge, 0);
+    assert_int_equal((uintptr_t)f.normals % huge, 0);
+#endif
+    assert_faceted_is_per_triangle(&s, &f);
+    sl_mesh_free(&f);
+    sl_mesh_free(&s);
+}
+
 static void faceted_degenerate_triangle_gets_finite_normal(void **state)
 {
     (void)state;
@@ -473,6 +494,7 @@ static const struct CMUnitTest mesh_tests[] = {
     cmocka_unit_test(faceted_has_face_normals),
     cmocka_unit_test(faceted_degenerate_triangle_gets_finite_normal),
     cmocka_unit_test(faceted_threads_write_the_same_bits),
+    cmocka_unit_test(faceted_big_arrays_match_per_triangle),
     cmocka_unit_test(uv_sphere_counts_and_winding),
     cmocka_unit_test(sphere_error_matches_measured_figures),
     cmocka_unit_test(cache_builds_once_per_depth),
