@@ -4,6 +4,7 @@
 #include "sl_test.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -92,7 +93,7 @@ static void lecture_panel_reads_like_the_slides(void **state)
     has(t, "glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);\n");
     has(t, "glEnable(GL_LIGHTING);\n");
     has(t, "glShadeModel(GL_FLAT);\n");
-    has(t, "glOrtho(-1.5, 1.5, -1.5, 1.5, -10.0, 10.0);\n");
+    has(t, "glOrtho(-1.5, 1.5, -1.5, 1.5, 1.0, 20.0);\n");
     has(t, "glRotatef(20.0, 1.0, 0.0, 0.0);\n");
     has(t, "glRotatef(30.0, 0.0, 1.0, 0.0);\n");
     has(t, "20 triangles, face normals");
@@ -102,8 +103,158 @@ static void lecture_panel_reads_like_the_slides(void **state)
     lacks(t, "LOCAL_VIEWER");
     lacks(t, "GL_LIGHT1");
     lacks(t, "glScalef");
-    /* Lights are positioned under the identity, before the rotation. */
-    before(t, "glLightfv(GL_LIGHT0, GL_POSITION", "glRotatef");
+    /* The lecture's light is in the world frame: placed after the camera,
+     * before the model's rotation; the camera at home writes 0, not -0. */
+    has(t, "glLoadIdentity();\nglTranslatef(0.0, 0.0, -6.0);\nglRotatef(0.0, 1.0, 0.0, 0.0);\n"
+           "glRotatef(0.0, 0.0, 1.0, 0.0);\nGLfloat light0_position[]");
+    before(t, "glLightfv(GL_LIGHT0, GL_POSITION", "glRotatef(20.0");
+    lacks(t, "-0.0");
+    /* The position is not set with the colours, before the camera. */
+    before(t, "glTranslatef", "light0_position");
+    free(t);
+}
+
+/* Position of `needle` in `text`, failing when absent. */
+static size_t at(const char *text, const char *needle)
+{
+    const char *p = strstr(text, needle);
+    if (!p)
+        fail_msg("expected '%s' in:\n%s", needle, text);
+    return (size_t)(p - text);
+}
+
+/* Slides 3 and 20 with camera.h's list: each light's GL_POSITION and
+ * GL_SPOT_DIRECTION stand where its frame's matrix is in force, in the
+ * modelview, after the state. */
+static void lights_are_placed_in_their_frames(void **state)
+{
+    (void)state;
+    static sl_scene s;
+    assert_true(sl_scene_preset("two-lights", &s));
+    s.lights[2] = s.lights[1];
+    s.lights[2].enabled = true;
+    s.lights[0].frame = SL_LIGHT_FRAME_MODEL;
+    s.lights[1].frame = SL_LIGHT_FRAME_EYE;
+    s.lights[2].frame = SL_LIGHT_FRAME_WORLD;
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.rot_x = 20.0f;
+    f.rot_y = 30.0f;
+    f.camera.yaw = 30.0f;
+    f.camera.pitch = 340.0f;
+    char *t = sl_glcalls_panel(&f, 512, 512);
+    assert_non_null(t);
+    size_t clear = at(t, "glClear("), ident = at(t, "glLoadIdentity();\nGLfloat light1_position");
+    size_t push = at(t, "glTranslatef(0.0, 0.0, -6.0);\n");
+    size_t pitch = at(t, "glRotatef(340.0, 1.0, 0.0, 0.0);\n");
+    size_t yaw = at(t, "glRotatef(-30.0, 0.0, 1.0, 0.0);\n");
+    size_t rx = at(t, "glRotatef(20.0, 1.0, 0.0, 0.0);\n");
+    size_t ry = at(t, "glRotatef(30.0, 0.0, 1.0, 0.0);\n");
+    size_t eye = at(t, "glLightfv(GL_LIGHT1, GL_POSITION, light1_position);\n");
+    size_t world = at(t, "glLightfv(GL_LIGHT2, GL_POSITION, light2_position);\n");
+    size_t model = at(t, "glLightfv(GL_LIGHT0, GL_POSITION, light0_position);\n");
+    assert_true(clear < ident && ident < eye && eye < push && push < pitch && pitch < yaw);
+    assert_true(yaw < world && world < rx && rx < ry && ry < model);
+    /* The colours stay with the state, once, before the clear. */
+    assert_true(at(t, "glLightfv(GL_LIGHT0, GL_DIFFUSE") < clear);
+    assert_true(at(t, "glEnable(GL_LIGHTING)") < clear);
+    /* One GL_POSITION per light, no more. */
+    int n = 0;
+    for (const char *p = t; (p = strstr(p, "GL_POSITION")) != NULL; p++)
+        n++;
+    assert_int_equal(n, 3);
+    free(t);
+}
+
+/* A spot's direction is transformed like its position: outside the eye
+ * frame GL's initial (0,0,-1) would point the wrong way, so it is set
+ * even at that value; without a spot, or in the eye frame, it is not. */
+static void spot_direction_is_placed_with_the_light(void **state)
+{
+    (void)state;
+    static sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.rot_x = 20.0f;
+    char *t = sl_glcalls_panel(&f, 512, 512);
+    lacks(t, "GL_SPOT_DIRECTION");
+    free(t);
+    s.lights[0].spot_cutoff = 30.0f;
+    t = sl_glcalls_panel(&f, 512, 512);
+    has(t, "GLfloat light0_spot_direction[] = {0.0, 0.0, -1.0};\n");
+    before(t, "glTranslatef", "glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION");
+    before(t, "glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION", "glRotatef(20.0, 1.0");
+    free(t);
+    s.lights[0].frame = SL_LIGHT_FRAME_EYE;
+    t = sl_glcalls_panel(&f, 512, 512);
+    lacks(t, "GL_SPOT_DIRECTION");
+    before(t, "glLightfv(GL_LIGHT0, GL_POSITION", "glTranslatef");
+    free(t);
+}
+
+/* The cut-open sphere: the plane is set in the model's coordinates,
+ * after the model-frame lights and before glScalef, as render.c sets it. */
+static void clip_plane_before_the_scale(void **state)
+{
+    (void)state;
+    static sl_scene s;
+    assert_true(sl_scene_preset("norm-uniform-rescale", &s));
+    s.clip = true;
+    s.lights[0].frame = SL_LIGHT_FRAME_MODEL;
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.rot_y = 30.0f;
+    char *t = sl_glcalls_panel(&f, 512, 512);
+    has(t, "GLdouble cut[] = {0.0, 0.0, -1.0, 0.0};");
+    has(t, "glClipPlane(GL_CLIP_PLANE0, cut);\nglEnable(GL_CLIP_PLANE0);\nglScalef(0.5, 0.5, 0.5);\n");
+    before(t, "glRotatef(30.0, 0.0, 1.0, 0.0)", "glLightfv(GL_LIGHT0, GL_POSITION");
+    before(t, "glLightfv(GL_LIGHT0, GL_POSITION", "glClipPlane");
+    free(t);
+    s.clip = false;
+    t = sl_glcalls_panel(&f, 512, 512);
+    lacks(t, "glClipPlane");
+    free(t);
+}
+
+/* The perspective camera: glFrustum with sl_camera_projection's numbers,
+ * +-1.5 / 6 at the near plane, widened along the longer side. */
+static void perspective_is_the_cameras_frustum(void **state)
+{
+    (void)state;
+    static sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.camera.projection = SL_PROJ_PERSPECTIVE;
+    char *t = sl_glcalls_panel(&f, 512, 512);
+    has(t, "glMatrixMode(GL_PROJECTION);\nglLoadIdentity();\n"
+           "glFrustum(-0.25, 0.25, -0.25, 0.25, 1.0, 20.0);\nglMatrixMode(GL_MODELVIEW);\n");
+    lacks(t, "glOrtho");
+    free(t);
+    t = sl_glcalls_panel(&f, 200, 400);
+    has(t, "glFrustum(-0.25, 0.25, -0.5, 0.5, 1.0, 20.0);\n");
+    free(t);
+    /* The same digits as camera.c's doubles, whatever the aspect. */
+    double o[6];
+    sl_camera_projection(&f.camera, 320, 200, o);
+    char d[6][32];
+    for (int i = 0; i < 6; i++)
+        snprintf(d[i], sizeof d[i], "%.17g", o[i]);
+    t = sl_glcalls_panel(&f, 320, 200);
+    const char *p = strstr(t, "glFrustum(");
+    assert_non_null(p);
+    double got[6];
+    assert_int_equal(sscanf(p, "glFrustum(%lf, %lf, %lf, %lf, %lf, %lf);", &got[0], &got[1], &got[2],
+                            &got[3], &got[4], &got[5]),
+                     6);
+    for (int i = 0; i < 6; i++)
+        if (got[i] != o[i])
+            fail_msg("glFrustum argument %d is %.17g, camera.c's %s", i, got[i], d[i]);
     free(t);
 }
 
@@ -115,10 +266,10 @@ static void smooth_mode_and_wide_projection(void **state)
     has(t, "glViewport(0, 0, 320, 200);\n");
     /* 1.5 * (320/200) in double is 2.4000000000000004: the panel shows
      * the value GL gets. */
-    has(t, "glOrtho(-2.4000000000000004, 2.4000000000000004, -1.5, 1.5, -10.0, 10.0);\n");
+    has(t, "glOrtho(-2.4000000000000004, 2.4000000000000004, -1.5, 1.5, 1.0, 20.0);\n");
     free(t);
     t = panel_for("lecture", false, 200, 400);
-    has(t, "glOrtho(-1.5, 1.5, -3.0, 3.0, -10.0, 10.0);\n");
+    has(t, "glOrtho(-1.5, 1.5, -3.0, 3.0, 1.0, 20.0);\n");
     free(t);
 }
 
@@ -255,6 +406,45 @@ static void export_has_the_lecture_structure(void **state)
     has(t, "glutCreateWindow");
     has(t, "P6");
     lacks(t, "fan(void)");
+    /* Lights are placed in display(), in the modelview, not in init(). */
+    before(t, "static void display(void)", "glLightfv(GL_LIGHT0, GL_POSITION");
+    before(t, "static void display(void)", "glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION");
+    before(t, "glLightf(GL_LIGHT0, GL_SPOT_CUTOFF", "static void display(void)");
+    free(t);
+}
+
+/* The export's camera: its angles are variables the keys change, written
+ * into the modelview by name, and its projection is computed in reshape
+ * from the window's aspect. */
+static void export_has_the_camera(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    s.lights[0].frame = SL_LIGHT_FRAME_MODEL;
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    f.camera.projection = SL_PROJ_PERSPECTIVE;
+    f.camera.yaw = 30.0f;
+    f.camera.pitch = 340.0f;
+    f.rot_x = 10.0f;
+    char *t = sl_export_c(&f, 512, 512, "test");
+    assert_non_null(t);
+    has(t, "static GLfloat yaw = 30.0, pitch = 340.0;");
+    has(t, "static GLfloat rot_x = 10.0, rot_y = 0.0;");
+    has(t, "        glFrustum(-0.25 * a, 0.25 * a, -0.25, 0.25, 1.0, 20.0);\n");
+    has(t, "        glFrustum(-0.25, 0.25, -0.25 / a, 0.25 / a, 1.0, 20.0);\n");
+    lacks(t, "glOrtho");
+    has(t, "    glLoadIdentity();\n    glTranslatef(0.0, 0.0, -6.0);\n"
+           "    glRotatef(pitch, 1.0, 0.0, 0.0);\n    glRotatef(-yaw, 0.0, 1.0, 0.0);\n"
+           "    glRotatef(rot_x, 1.0, 0.0, 0.0);\n    glRotatef(rot_y, 0.0, 1.0, 0.0);\n"
+           "    GLfloat light0_position[]");
+    free(t);
+    f.camera.projection = SL_PROJ_ORTHO;
+    t = sl_export_c(&f, 512, 512, "test");
+    has(t, "        glOrtho(-1.5 * a, 1.5 * a, -1.5, 1.5, 1.0, 20.0);\n");
+    lacks(t, "glFrustum");
     free(t);
 }
 
@@ -262,6 +452,10 @@ static const struct CMUnitTest glcalls_tests[] = {
     cmocka_unit_test(floats_are_shortest_and_exact),
     cmocka_unit_test(lecture_panel_reads_like_the_slides),
     cmocka_unit_test(smooth_mode_and_wide_projection),
+    cmocka_unit_test(lights_are_placed_in_their_frames),
+    cmocka_unit_test(spot_direction_is_placed_with_the_light),
+    cmocka_unit_test(clip_plane_before_the_scale),
+    cmocka_unit_test(perspective_is_the_cameras_frustum),
     cmocka_unit_test(spotlight_calls_carry_its_values),
     cmocka_unit_test(attenuation_calls_carry_its_values),
     cmocka_unit_test(two_lights_both_and_only_them),
@@ -271,6 +465,7 @@ static const struct CMUnitTest glcalls_tests[] = {
     cmocka_unit_test(normalization_lesson_calls),
     cmocka_unit_test(panel_follows_the_state),
     cmocka_unit_test(export_has_the_lecture_structure),
+    cmocka_unit_test(export_has_the_camera),
 };
 
 SL_TEST_MAIN(glcalls_tests)

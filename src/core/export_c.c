@@ -18,6 +18,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "shading/camera.h"
+#include "shading/decimal.h"
 #include "shading/file_write.h"
 #include "shading/mesh.h"
 
@@ -104,29 +106,52 @@ static void write_polygon(sl_text_buf *b, const export_job *j, const char *inden
                        j->f->line ? 1 : 0);
 }
 
-/* The angles are variables, the ones the arrow keys change. */
+/* The angles are variables, the ones the arrow keys and the camera keys
+ * change. */
 static void write_rotation(sl_text_buf *b, const export_job *j, const char *indent)
 {
-    char rx[32], ry[32];
+    char rx[32], ry[32], yw[32], pt[32];
     (void)indent;
     sl_text_buf_printf(b, "static GLfloat rot_x = %s, rot_y = %s; /* degrees (arrows) */\n",
                        sl_glcalls_float(j->f->rot_x, rx), sl_glcalls_float(j->f->rot_y, ry));
+    sl_text_buf_printf(b, "static GLfloat yaw = %s, pitch = %s; /* the camera's orbit ([ ] { }) */\n",
+                       sl_glcalls_float(j->f->camera.yaw, yw),
+                       sl_glcalls_float(j->f->camera.pitch, pt));
 }
 
-/* init()'s body: the state, set once under the identity modelview, so the
- * light positions are in eye coordinates (slide 4's warning). */
+/* reshape()'s projection, computed from the window's aspect as
+ * sl_camera_projection computes it (camera.h): the same half size, scaled
+ * by the same a = w / h, so the numbers GL gets are render.c's.  Only
+ * `half` differs between the two cameras: +-1.5 in the plane through the
+ * origin is +-1.5 * near / 6 at the frustum's near plane. */
+static void write_projection(sl_text_buf *b, const export_job *j, const char *in)
+{
+    double o[6];
+    sl_camera_projection(&j->f->camera, 1, 1, o);
+    char half[32], n[32], f[32];
+    sl_decimal_double(o[1], half);
+    sl_decimal_double(o[4], n);
+    sl_decimal_double(o[5], f);
+    const char *call = j->f->camera.projection == SL_PROJ_PERSPECTIVE ? "glFrustum" : "glOrtho";
+    sl_text_buf_printf(b, "%sif (w >= h)\n%s    %s(-%s * a, %s * a, -%s, %s, %s, %s);\n", in, in,
+                       call, half, half, half, half, n, f);
+    sl_text_buf_printf(b, "%selse\n%s    %s(-%s, %s, -%s / a, %s / a, %s, %s);\n", in, in, call,
+                       half, half, half, half, n, f);
+}
+
+/* init()'s body: the state, set once (lights' positions are not part of
+ * it: they depend on the modelview, which display() sets). */
 static void write_state(sl_text_buf *b, const export_job *j, const char *indent)
 {
     sl_glcalls_state(b, j->f, indent);
 }
 
-static void write_scale(sl_text_buf *b, const export_job *j, const char *indent)
+/* display()'s modelview, lights in their frames (camera.h), with the
+ * angles as the program's variables so that the keys move them and a
+ * model-frame light turns with the sphere. */
+static void write_modelview(sl_text_buf *b, const export_job *j, const char *indent)
 {
-    const float *s = j->f->scene->scale;
-    char x[32], y[32], z[32];
-    if (s[0] != 1.0f || s[1] != 1.0f || s[2] != 1.0f)
-        sl_text_buf_printf(b, "%sglScalef(%s, %s, %s);\n", indent, sl_glcalls_float(s[0], x),
-                           sl_glcalls_float(s[1], y), sl_glcalls_float(s[2], z));
+    sl_glcalls_modelview(b, j->f, indent, true);
 }
 
 static const struct {
@@ -139,8 +164,9 @@ static const struct {
     {"subdivision", write_subdivision},
     {"polygon", write_polygon},
     {"rotation", write_rotation},
+    {"projection", write_projection},
     {"state", write_state},
-    {"scale", write_scale},
+    {"modelview", write_modelview},
 };
 
 /* When `line` is a mark, a comment holding only "export: KIND NAME"

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/camera.h"
 #include "shading/decimal.h"
 #include "shading/mesh.h"
 
@@ -111,6 +112,8 @@ const char *sl_glcalls_cm_name(int color_material)
     return color_material >= 0 && color_material < 6 ? names[color_material] : "";
 }
 
+/* A light's colours, spot shape and attenuation: GL keeps these as given,
+ * whatever the modelview, so they are set with the rest of the state. */
 static void light(sl_text_buf *b, const sl_light *l, int i, const char *in)
 {
     sl_light gl;
@@ -124,24 +127,18 @@ static void light(sl_text_buf *b, const sl_light *l, int i, const char *in)
         {"ambient", "GL_AMBIENT", offsetof(sl_light, ambient), SL_PK_LIGHT_AMBIENT},
         {"diffuse", "GL_DIFFUSE", offsetof(sl_light, diffuse), SL_PK_LIGHT_DIFFUSE},
         {"specular", "GL_SPECULAR", offsetof(sl_light, specular), SL_PK_LIGHT_SPECULAR},
-        {"position", "GL_POSITION", offsetof(sl_light, position), SL_PK_LIGHT_POSITION},
     };
     /* The live panel writes every parameter, GL's defaults too: a number
      * that is not there cannot be edited. */
     const bool every = b->every_call;
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < 3; k++) {
         snprintf(name, sizeof name, "light%d_%s", i, colours[k].suffix);
         vec_of(b, in, name, (const float *)((const char *)l + colours[k].offset), 4,
                colours[k].kind, i);
     }
-    for (int k = 0; k < 4; k++)
+    for (int k = 0; k < 3; k++)
         sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, %s, light%d_%s);\n", in, i, colours[k].param, i,
                            colours[k].suffix);
-    if (every || !same(l->spot_direction, gl.spot_direction, 3)) {
-        snprintf(name, sizeof name, "light%d_spot_direction", i);
-        vec_of(b, in, name, l->spot_direction, 3, SL_PK_SPOT_DIRECTION, i);
-        sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, %s);\n", in, i, name);
-    }
     if (every || l->spot_cutoff != gl.spot_cutoff) {
         sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, ", in, i);
         fnum(b, l->spot_cutoff, SL_PK_SPOT_CUTOFF, i, 0);
@@ -162,6 +159,43 @@ static void light(sl_text_buf *b, const sl_light *l, int i, const char *in)
         }
     }
     sl_text_buf_printf(b, "%sglEnable(GL_LIGHT%d);\n", in, i);
+}
+
+/* Slides 3 and 20: GL transforms a light's position by the modelview, and
+ * its spot direction by the modelview's upper 3x3, when glLightfv is
+ * called, so these two calls stand where the light's frame's matrix is in
+ * force (camera.h), as render.c's place_lights sets them. */
+static void light_place(sl_text_buf *b, const sl_light *l, int i, const char *in)
+{
+    sl_light gl;
+    sl_light_gl_defaults(&gl, i);
+    char name[32];
+    snprintf(name, sizeof name, "light%d_position", i);
+    vec_of(b, in, name, l->position, 4, SL_PK_LIGHT_POSITION, i);
+    sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_POSITION, %s);\n", in, i, name);
+    /* GL's initial direction (0,0,-1) is in eye coordinates: under any
+     * other matrix the same numbers point elsewhere, so a spot (cutoff not
+     * 180) outside the eye frame gets its direction set even at the
+     * default.  Without a spot the direction changes nothing. */
+    bool spot_moved = l->spot_cutoff != 180.0f && l->frame != SL_LIGHT_FRAME_EYE;
+    if (b->every_call || spot_moved || !same(l->spot_direction, gl.spot_direction, 3)) {
+        snprintf(name, sizeof name, "light%d_spot_direction", i);
+        vec_of(b, in, name, l->spot_direction, 3, SL_PK_SPOT_DIRECTION, i);
+        sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, %s);\n", in, i, name);
+    }
+}
+
+/* The lights of one frame, placed (render.c: none when lighting is off or
+ * for the unlit fan). */
+static void place_lights(sl_text_buf *b, const sl_frame *f, sl_light_frame frame,
+                         const char *in)
+{
+    const sl_scene *s = f->scene;
+    if (!s->lighting || s->object == SL_OBJECT_FAN)
+        return;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        if (s->lights[i].enabled && s->lights[i].frame == frame)
+            light_place(b, &s->lights[i], i, in);
 }
 
 void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
@@ -224,45 +258,64 @@ void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
         sl_text_buf_printf(b, "%sglEnable(GL_CULL_FACE);\n", in);
 }
 
-void sl_glcalls_transform(sl_text_buf *b, const sl_frame *f, const char *in)
+/* An angle for glRotatef: the program's variable by name, or its value
+ * (0 for -0, which rotates the same). */
+static void angle(sl_text_buf *b, const char *in, float v, bool negate, const char *var, int kind,
+                  const char *axis)
+{
+    sl_text_buf_printf(b, "%sglRotatef(", in);
+    if (var)
+        sl_text_buf_printf(b, "%s%s", negate ? "-" : "", var);
+    else {
+        float x = negate ? -v : v;
+        fnum(b, x == 0.0f ? 0.0f : x, kind, 0, 0);
+    }
+    sl_text_buf_printf(b, ", %s);\n", axis);
+}
+
+void sl_glcalls_modelview(sl_text_buf *b, const sl_frame *f, const char *in, bool by_name)
 {
     const sl_scene *s = f->scene;
+    static const char *const x_axis = "1.0, 0.0, 0.0", *const y_axis = "0.0, 1.0, 0.0";
+    char d[32];
+    sl_text_buf_printf(b, "%sglLoadIdentity();\n", in);
+    place_lights(b, f, SL_LIGHT_FRAME_EYE, in);
+    /* The camera: the world pushed 6 back and turned, the inverse of the
+     * camera's orbit (camera.h). */
+    sl_text_buf_printf(b, "%sglTranslatef(0.0, 0.0, %s);\n", in,
+                       sl_glcalls_float(-(float)SL_CAMERA_DISTANCE, d));
+    angle(b, in, f->camera.pitch, false, by_name ? "pitch" : NULL, SL_PK_NONE, x_axis);
+    angle(b, in, f->camera.yaw, true, by_name ? "yaw" : NULL, SL_PK_NONE, y_axis);
+    place_lights(b, f, SL_LIGHT_FRAME_WORLD, in);
+    angle(b, in, f->rot_x, false, by_name ? "rot_x" : NULL, SL_PK_ROT_X, x_axis);
+    angle(b, in, f->rot_y, false, by_name ? "rot_y" : NULL, SL_PK_ROT_Y, y_axis);
+    place_lights(b, f, SL_LIGHT_FRAME_MODEL, in);
+    /* The cut-open sphere: the plane is taken in the coordinates in force
+     * when it is set, the model's before the scale, as render.c sets it. */
+    if (s->clip && s->object == SL_OBJECT_SPHERE) {
+        sl_text_buf_printf(b, "%sGLdouble cut[] = {0.0, 0.0, -1.0, 0.0}; /* keeps z <= 0 */\n", in);
+        sl_text_buf_printf(b, "%sglClipPlane(GL_CLIP_PLANE0, cut);\n", in);
+        sl_text_buf_printf(b, "%sglEnable(GL_CLIP_PLANE0);\n", in);
+    }
     char x[32], y[32], z[32];
-    sl_text_buf_printf(b, "%sglRotatef(", in);
-    fnum(b, f->rot_x, SL_PK_ROT_X, 0, 0);
-    sl_text_buf_printf(b, ", 1.0, 0.0, 0.0);\n%sglRotatef(", in);
-    fnum(b, f->rot_y, SL_PK_ROT_Y, 0, 0);
-    sl_text_buf_printf(b, ", 0.0, 1.0, 0.0);\n");
     if (s->scale[0] != 1.0f || s->scale[1] != 1.0f || s->scale[2] != 1.0f)
         sl_text_buf_printf(b, "%sglScalef(%s, %s, %s);\n", in, sl_glcalls_float(s->scale[0], x),
                            sl_glcalls_float(s->scale[1], y), sl_glcalls_float(s->scale[2], z));
 }
 
-void sl_glcalls_projection(sl_text_buf *b, int w, int h, const char *in)
+void sl_glcalls_projection(sl_text_buf *b, const sl_camera *c, int w, int h, const char *in)
 {
-    /* DESIGN.md's projection, as sl_view_ortho computes it (that one is
-     * in the GL library; this module is pure text). */
-    if (w < 1)
-        w = 1;
-    if (h < 1)
-        h = 1;
-    double a = (double)w / (double)h;
-    double o[6] = {-1.5, 1.5, -1.5, 1.5, -10.0, 10.0};
-    if (w >= h) {
-        o[0] = -1.5 * a;
-        o[1] = 1.5 * a;
-    } else {
-        o[2] = -1.5 / a;
-        o[3] = 1.5 / a;
-    }
+    double o[6];
+    sl_camera_projection(c, w, h, o);
     char t[6][32];
     for (int i = 0; i < 6; i++)
         sl_decimal_double(o[i], t[i]);
-    sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w, h);
+    sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w < 1 ? 1 : w, h < 1 ? 1 : h);
     sl_text_buf_printf(b, "%sglMatrixMode(GL_PROJECTION);\n%sglLoadIdentity();\n", in, in);
-    sl_text_buf_printf(b, "%sglOrtho(%s, %s, %s, %s, %s, %s);\n", in, t[0], t[1], t[2], t[3], t[4],
-                       t[5]);
-    sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n%sglLoadIdentity();\n", in, in);
+    sl_text_buf_printf(b, "%s%s(%s, %s, %s, %s, %s, %s);\n", in,
+                       c && c->projection == SL_PROJ_PERSPECTIVE ? "glFrustum" : "glOrtho", t[0],
+                       t[1], t[2], t[3], t[4], t[5]);
+    sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n", in);
 }
 
 static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
@@ -275,10 +328,10 @@ static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
         sl_text_buf_printf(&b, "/* this frame's GL calls: Tab picks a number, Up/Down */\n");
     else
         sl_text_buf_printf(&b, "/* the GL calls of this frame (g hides) */\n");
-    sl_glcalls_projection(&b, w, h, "");
+    sl_glcalls_projection(&b, &f->camera, w, h, "");
     sl_glcalls_state(&b, f, "");
     sl_text_buf_printf(&b, "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n");
-    sl_glcalls_transform(&b, f, "");
+    sl_glcalls_modelview(&b, f, "", false);
     if (f->scene->object == SL_OBJECT_FAN)
         sl_text_buf_printf(&b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
     else if (live && subdivided) {

@@ -9,8 +9,10 @@
  *   - A region between the comment lines "export: begin NAME" and
  *     "export: end NAME" is replaced, marks included, by the frame's own
  *     text: header (this comment becomes the export's header), size,
- *     faces (mesh.c's table), subdivision, polygon, rotation, state (the
- *     GL calls of glcalls.c, the window panel's generator) and scale.
+ *     faces (mesh.c's table), subdivision, polygon, rotation (the model's
+ *     and the camera's angles), projection (glOrtho or glFrustum), state
+ *     and modelview (the GL calls of glcalls.c, the window panel's
+ *     generator: lights are placed in the modelview, in their frames).
  *
  *   - The branches of "#ifndef SHADING_TEMPLATE_FAN": the exporter keeps
  *     the sphere's or the fan's and drops the three directive lines, so an
@@ -20,10 +22,10 @@
  *
  * What a region holds here is the text the exporter writes for
  * shading-render's default state (the lecture scene, flat, 512x512, no
- * rotation), so this file, compiled as it is, is that export: the test
- * export_template.* builds it headless and with GLUT, sphere and fan
- * branch, with -Wall -Wextra -Wpedantic -Werror, and compares its image
- * with shading-render's.  When a region's text changes, change the
+ * rotation, the orthographic camera at home), so this file, compiled as
+ * it is, is that export: the test export_template.* builds it headless
+ * and with GLUT, sphere and fan branch, with -Wall -Wextra -Wpedantic
+ * -Werror, and compares its image with shading-render's.  When a region's text changes, change the
  * exporter's with it.
  *   window:   cc -Wall lab_program.c -lglut -lGL -lm && ./a.out
  *   headless: cc -Wall -DSHADING_EXPORT_HEADLESS lab_program.c -lOSMesa -lm
@@ -83,6 +85,7 @@ static int line = 0;       /* glPolygonMode GL_LINE (p) */
 #endif
 /* export: begin rotation */
 static GLfloat rot_x = 0.0, rot_y = 0.0; /* degrees (arrows) */
+static GLfloat yaw = 0.0, pitch = 0.0; /* the camera's orbit ([ ] { }) */
 /* export: end rotation */
 
 #ifndef SHADING_TEMPLATE_FAN
@@ -170,8 +173,11 @@ static void fan(void)
 }
 #endif
 
-/* DESIGN.md's view: the whole window, glOrtho 1.5 about the centre,
- * widened along the longer side. */
+/* DESIGN.md's view: the whole window; the shorter side shows +-1.5 in
+ * the plane through the origin, 6 in front of the camera, widened along
+ * the longer side; near 1 and far 20 hold the unit sphere at distance 6
+ * whatever the orbit.  A frustum shows that +-1.5 as +-1.5 / 6 at its
+ * near plane (similar triangles). */
 static void reshape(int w, int h)
 {
     GLdouble a;
@@ -183,12 +189,13 @@ static void reshape(int w, int h)
     glViewport(0, 0, w, h);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
+    /* export: begin projection */
     if (w >= h)
-        glOrtho(-1.5 * a, 1.5 * a, -1.5, 1.5, -10.0, 10.0);
+        glOrtho(-1.5 * a, 1.5 * a, -1.5, 1.5, 1.0, 20.0);
     else
-        glOrtho(-1.5, 1.5, -1.5 / a, 1.5 / a, -10.0, 10.0);
+        glOrtho(-1.5, 1.5, -1.5 / a, 1.5 / a, 1.0, 20.0);
+    /* export: end projection */
     glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
 }
 
 static void init(void)
@@ -200,11 +207,9 @@ static void init(void)
     GLfloat light0_ambient[] = {0.2, 0.2, 0.2, 1.0};
     GLfloat light0_diffuse[] = {1.0, 1.0, 1.0, 1.0};
     GLfloat light0_specular[] = {0.0, 0.0, 0.0, 1.0};
-    GLfloat light0_position[] = {0.0, 0.0, 1.0, 0.0};
     glLightfv(GL_LIGHT0, GL_AMBIENT, light0_ambient);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, light0_diffuse);
     glLightfv(GL_LIGHT0, GL_SPECULAR, light0_specular);
-    glLightfv(GL_LIGHT0, GL_POSITION, light0_position);
     glEnable(GL_LIGHT0);
     GLfloat mat_ambient[] = {0.8, 0.6, 0.4, 1.0};
     GLfloat mat_diffuse[] = {0.8, 0.6, 0.4, 1.0};
@@ -218,6 +223,7 @@ static void init(void)
     glEnable(GL_LIGHTING);
     glShadeModel(GL_FLAT);
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
     /* export: end state */
 }
 
@@ -227,11 +233,21 @@ static void display(void)
     int i;
 #endif
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* Slides 3 and 20: glLightfv(GL_POSITION) is transformed by the
+     * modelview in force, so each light is placed where its frame's
+     * matrix is: after glLoadIdentity it moves with the viewer, after the
+     * camera it stays in the scene, after the model's rotation it turns
+     * with the sphere.  Placed here, every frame, the keys move them. */
+    /* export: begin modelview */
     glLoadIdentity();
+    glTranslatef(0.0, 0.0, -6.0);
+    glRotatef(pitch, 1.0, 0.0, 0.0);
+    glRotatef(-yaw, 0.0, 1.0, 0.0);
+    GLfloat light0_position[] = {0.0, 0.0, 1.0, 0.0};
+    glLightfv(GL_LIGHT0, GL_POSITION, light0_position);
     glRotatef(rot_x, 1.0, 0.0, 0.0);
     glRotatef(rot_y, 0.0, 1.0, 0.0);
-    /* export: begin scale */
-    /* export: end scale */
+    /* export: end modelview */
 #ifndef SHADING_TEMPLATE_FAN
     glBegin(GL_TRIANGLES);
     for (i = 0; i < 20; i++)
@@ -291,7 +307,8 @@ int main(int argc, char **argv)
 }
 #else
 /* Slide 51's keys: arrows rotate, p switches fill and line, + and -
- * change the depth, q or Esc quits. */
+ * change the depth, q or Esc quits; the lab's [ ] and { } orbit the
+ * camera about y and about x. */
 static void keyboard(unsigned char key, int x, int y)
 {
     (void)x;
@@ -301,6 +318,10 @@ static void keyboard(unsigned char key, int x, int y)
     case '+': case '=': if (depth < 8) depth++; break;
     case '-': if (depth > 0) depth--; break;
 #endif
+    case '[': yaw -= 5.0f; break;
+    case ']': yaw += 5.0f; break;
+    case '{': pitch -= 5.0f; break;
+    case '}': pitch += 5.0f; break;
     case 'p':
         line = !line;
         glPolygonMode(GL_FRONT_AND_BACK, line ? GL_LINE : GL_FILL);
