@@ -257,8 +257,25 @@ sl_foreach_case(sl__export_case MIN 2 LINES
   "sphere-normals-flat|--scene sphere-normals-flat --mode subdivide --depth 2 --rotate 20,30"
   "file-brass-local-viewer|--scene ${SL_SRC}/scenes/brass-local-viewer.ini --mode subdivide --depth 4"
   "file-every-key-300x260|--scene ${SL_SRC}/scenes/every-key.ini --mode subdivide --depth 4 --rotate 10,70 --size 300x260"
+  "perspective-spot|--scene spot --mode subdivide --depth 3 --rotate 20,30 --keys v"
+  "perspective-wide-320x200|--scene attenuation --mode interpolate --size 320x200 --keys v"
+  "pitch-eye-frame|--scene spot --mode subdivide --depth 3 --light-frame eye --keys }}}}"
+  "clip-model-frame|--scene point --mode subdivide --depth 3 --rotate 30,40 --light-frame model --keys W"
   "neg-rotate-1deg|--scene spot --mode subdivide --depth 3 --rotate 20,30|--scene spot --mode subdivide --depth 3 --rotate 21,30"
+  "neg-pitch-5deg|--scene spot --mode subdivide --depth 3 --keys }}}}|--scene spot --mode subdivide --depth 3 --keys }}}"
+  "neg-perspective|--scene spot --mode subdivide --depth 3 --keys v|--scene spot --mode subdivide --depth 3"
+  "neg-light-frame|--scene spot --mode subdivide --depth 3 --rotate 20,30 --light-frame model|--scene spot --mode subdivide --depth 3 --rotate 20,30"
   "neg-light-off|--scene two-lights --mode subdivide --depth 3|--scene directional --mode subdivide --depth 3")
+# The camera's yaw (keys ] and [): one call each, with the keys last,
+# because CMake's list splitting counts square brackets, and after an
+# unmatched ']' it no longer splits the rest of a list at ';'.
+sl__export_case(orbit-point-local-viewer
+  "--scene ${SL_SRC}/scenes/brass-local-viewer.ini --mode subdivide --depth 3 --keys ]]]]]]}}}}")
+sl__export_case(orbit-perspective-spot-tall-200x300
+  "--scene spot --mode subdivide --depth 3 --size 200x300 --keys v]]]]]]]]]}}}}}}")
+sl__export_case(orbit-model-frame-rotated
+  "--scene two-lights --mode subdivide --depth 3 --rotate 20,40 --light-frame model --keys v]]]]]]}}}}")
+sl__export_case(orbit-fan-perspective "--scene fan --mode flat --keys v]]]]]]}}}}")
 # The template every export is cut from, compiled as it is (and its fan
 # branch) with -Wpedantic, and its default state drawn.
 foreach(case builds-sphere builds-fan draws-default)

@@ -270,19 +270,6 @@ static int run(int argc, char **argv, sl_cli *c)
                     sl_mode_name(c->lab.s.mode), sl_mode_name(c->lab.s.mode));
             return 2;
         }
-        /* The exported program sets every light before glRotatef and has no
-         * clip plane yet: a state it would draw differently is refused. */
-        bool model_light = false;
-        for (int i = 0; i < SL_MAX_LIGHTS; i++)
-            model_light = model_light || (c->lab.s.scene.lights[i].enabled &&
-                                          c->lab.s.scene.lights[i].frame == SL_LIGHT_FRAME_MODEL);
-        if (model_light || c->lab.s.scene.clip) {
-            fprintf(stderr, "shading-render: --export-c of a scene %s: expected lights in the "
-                            "world or eye frame and the whole sphere (the export does not "
-                            "write those calls yet)\n",
-                    model_light ? "with a light in the model frame" : "cut open (clip)");
-            return 2;
-        }
         if (!sl_export_c_write(c->export_c, &ef, c->width, c->height, origin, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             return 1;
