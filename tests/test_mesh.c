@@ -347,10 +347,9 @@ static void faceted_threads_write_the_same_bits(void **state)
     sl_mesh_free(&s);
 }
 
-/* From 8 MiB up the builders' arrays come from a 2 MiB-aligned block (huge
- * pages: mesh.c big_alloc).  Depth 7's faceted copy (11.8 MB per array)
- * takes that path, so it is checked there against the per-triangle
- * construction, and its blocks are seen to be aligned. */
+/* From 8 MiB up the builders' arrays are advised onto huge pages (mesh.c
+ * big_alloc).  Depth 7's faceted copy (11.8 MB per array) takes that path,
+ * so it is checked there against the per-triangle construction. */
 static void faceted_big_arrays_match_per_triangle(void **state)
 {
     (void)state;
@@ -358,11 +357,6 @@ static void faceted_big_arrays_match_per_triangle(void **state)
     assert_true(sl_mesh_icosphere(7, &s, NULL, 0));
     assert_true(sl_mesh_faceted(&s, &f, NULL, 0));
     assert_true((size_t)f.vertex_count * 3 * sizeof(float) >= ((size_t)8 << 20));
-#if defined(__linux__)
-    const uintptr_t huge = (uintptr_t)2 << 20;
-    assert_int_equal((uintptr_t)f.positions % huge, 0);
-    assert_int_equal((uintptr_t)f.normals % huge, 0);
-#endif
     assert_faceted_is_per_triangle(&s, &f);
     sl_mesh_free(&f);
     sl_mesh_free(&s);

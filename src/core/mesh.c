@@ -64,38 +64,36 @@ static bool fail(char *err, size_t errlen, const char *fmt, ...)
 }
 
 /* malloc for the builders' big arrays, with the kernel asked for 2 MiB
- * pages (transparent huge pages).  A mesh's arrays are written once,
- * straight after they are allocated, and the first touch of each page is
- * what a deep build costs: on this VM a 4 KiB page costs about 0.5 ms per
- * MB to fault in (malloc + memset of 110 MB, the depth-8 faceted copy:
- * 57 ms, into pages already mapped: 16 ms), a 2 MiB one about 0.2 ms per
- * MB (24 ms).  Measured with every array fresh from the kernel, in turns,
- * median of 9, load average 6: the depth-8 faceted copy 61-63 ms with the
- * advice against 102-108 ms without, the smooth build 30-35 ms either way.
- * From 8 MiB up the block is aligned to 2 MiB and its length rounded up
- * to one, so every page of it can be a huge one: malloc's block starts 16
- * bytes into a 4 KiB page, which left on average 2 MiB of each array (the
- * unaligned head and tail) in small pages; aligned, the depth-8 faceted
- * copy written by one thread measured 1.82-1.90x the smooth build against
- * 1.90-2.01x (three runs of 21 builds in turns, load average 2.3).  The
- * rounding costs at most the rest of the last huge page (zeroed whole when
- * the array's end is first written).  Advice only: where the kernel has
- * no such pages (or they are off) it changes nothing, and the block is
- * freed with free() as any other. */
+ * pages (transparent huge pages) over the block's aligned interior.  A
+ * mesh's arrays are written once, straight after they are allocated, and
+ * the first touch of each page is what a deep build costs: on this VM a
+ * 4 KiB page costs about 0.5 ms per MB to fault in (malloc + memset of
+ * 110 MB, the depth-8 faceted copy: 57 ms, into pages already mapped:
+ * 16 ms), a 2 MiB one about 0.2 ms per MB (24 ms).  Measured with every
+ * array fresh from the kernel, in turns, median of 9, load average 6: the
+ * depth-8 faceted copy 61-63 ms with the advice against 102-108 ms
+ * without, the smooth build 30-35 ms either way.  Advice only: where the
+ * kernel has no such pages (or they are off) it changes nothing, and the
+ * block is freed with free() as any other.  Below 8 MiB the aligned
+ * interior is too small a share to matter.  Aligning the block itself
+ * (posix_memalign to 2 MiB, all of it advised) was measured and dropped:
+ * with freed memory kept by glibc, as the smaller arrays are once its
+ * mmap threshold has risen, the depth-8 faceted copy took 28-164 ms
+ * against 20-22 ms (one thread, median of 9 builds; with every array
+ * fresh, no gain beyond the noise). */
 static void *big_alloc(size_t n)
 {
+    void *p = malloc(n);
 #if defined(MADV_HUGEPAGE)
-    const size_t huge = (size_t)2 << 20;
-    if (n >= ((size_t)8 << 20) && n <= SIZE_MAX - huge) {
-        const size_t len = (n + huge - 1) & ~(huge - 1);
-        void *p = NULL;
-        if (posix_memalign(&p, huge, len) != 0)
-            return NULL;
-        (void)madvise(p, len, MADV_HUGEPAGE);
-        return p;
+    const uintptr_t huge = (uintptr_t)2 << 20;
+    if (p && n >= ((size_t)8 << 20)) {
+        uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1);
+        uintptr_t b = ((uintptr_t)p + n) & ~(huge - 1);
+        if (b > a)
+            (void)madvise((void *)a, (size_t)(b - a), MADV_HUGEPAGE);
     }
 #endif
-    return malloc(n);
+    return p;
 }
 
 uint64_t sl_icosphere_triangles(int depth)
