@@ -158,6 +158,7 @@ add_test(NAME exercise.grade_script_grades_a_class
   COMMAND ${SL_TESTS}/test_grade_script.sh $<TARGET_FILE:shading-render> ${SL_SRC})
 # --depth auto's model (core code) against measured errors.
 sl_add_cmocka_test(depth_auto test_depth_auto.c LIBS shading_bench_util)
+sl_add_cmocka_test(camera_view test_camera_view.c LIBS shading_bench_util)
 
 # The layers of src/ (README "Layout"): no file includes from a layer above.
 add_test(NAME layers.no_include_from_above

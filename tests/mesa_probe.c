@@ -22,17 +22,29 @@
  * well inside the triangle. */
 #define PIXEL_VIEW 16
 
+static const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+
 void mesa_probe_modelview(const sl_scene *s, double rot_x, double rot_y, double mv[16])
 {
-    sl_reference_modelview(rot_x, rot_y, s->scale, mv);
+    sl_reference_modelview_camera(&home, rot_x, rot_y, s->scale, mv);
+}
+
+/* The probes' scenes keep their lights in the world or eye frame, which
+ * the rotation does not move: their eye-space lights need only the
+ * camera at home. */
+static void eye_scene(const sl_scene *s, sl_scene *out)
+{
+    sl_reference_eye_scene(s, &home, 0.0, 0.0, out);
 }
 
 void mesa_probe_reference(const sl_scene *s, const double mv[16], const probe_vertex *v,
                           unsigned departures, double rgba[4])
 {
     double n[3];
-    sl_reference_eye_normal(s, mv, v->normal, n);
-    sl_reference_vertex_color_driver(s, v->pos, n, v->back, departures, rgba);
+    sl_scene es;
+    eye_scene(s, &es);
+    sl_reference_eye_normal(&es, mv, v->normal, n);
+    sl_reference_vertex_color_driver(&es, v->pos, n, v->back, departures, rgba);
 }
 
 /* The reference at an eye-space normal and position given directly. */
@@ -69,9 +81,12 @@ static bool near_cone_edge(const sl_scene *s, const double pos[3])
     return false;
 }
 
-bool mesa_probe_near_jump(const sl_scene *s, const double mv[16], const probe_vertex *v,
+bool mesa_probe_near_jump(const sl_scene *scene, const double mv[16], const probe_vertex *v,
                           unsigned departures)
 {
+    sl_scene es;
+    eye_scene(scene, &es);
+    const sl_scene *s = &es;
     if (s->lighting && near_cone_edge(s, v->pos))
         return true;
     double n[3];

@@ -36,7 +36,8 @@ typedef struct probe_vertex {
 } probe_vertex;
 
 /* The modelview the reference assumes for a frame of scene s rotated by
- * (rot_x, rot_y): reference.h's, in double. */
+ * (rot_x, rot_y), the camera at home: reference.h's, in double.  The
+ * sphere's centre is at (0,0,-6) in eye space (camera.h). */
 void mesa_probe_modelview(const sl_scene *s, double rot_x, double rot_y, double mv[16]);
 
 /* Lets the renderer set its whole GL state for frame f in a w x h
@@ -51,7 +52,8 @@ bool mesa_probe_invert4(const double m[16], double inv[16]);
 
 /* The reference's colour of the vertex under modelview mv, RGBA in
  * [0,1]: sl_reference_vertex_color_driver with the given departures (0:
- * the specification). */
+ * the specification), the scene's lights (world or eye frame) taken to
+ * eye space as the renderer sets them with the camera at home. */
 void mesa_probe_reference(const sl_scene *s, const double mv[16], const probe_vertex *v,
                           unsigned departures, double rgba[4]);
 

@@ -4,6 +4,7 @@
  * cut-open sphere shows its inside, lit only with two-sided lighting.
  * Rendered headless through the lab's own frame (sl_render_lab).
  */
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "shading/golden.h"
@@ -84,18 +85,63 @@ static void model_frame_turns_with_the_sphere(void **state)
     }
 }
 
-/* With the camera at home (the only one drawn so far) the eye frame is the
- * world frame: the same picture at any rotation. */
-static void eye_frame_is_world_at_home(void **state)
+/* The eye frame is set before the camera's glTranslatef(0,0,-6), the
+ * world frame after it (camera.h).  A direction is not moved by a
+ * translation, so with the camera at home a directional light draws the
+ * same in both; a positional light's numbers in the eye frame are 6 units
+ * nearer the viewer, and the eye light at the world light's place minus
+ * (0,0,6) draws the world light's picture byte for byte. */
+static void eye_frame_is_world_pushed_back_6(void **state)
 {
     (void)state;
     sl_lab lab;
-    lab_with(&lab, "point", 40.0f, 30.0f);
+    lab_with(&lab, "directional", 40.0f, 30.0f);
     sl_image world = draw(&lab);
     set_frame(&lab, SL_LIGHT_FRAME_EYE);
     sl_image eye = draw(&lab);
     assert_int_equal(differing(&world, &eye), 0);
-    assert_true(sl_image_compare(&world, &eye).max_diff == 0);
+    sl_image_free(&world);
+    sl_image_free(&eye);
+
+    lab_with(&lab, "point", 40.0f, 30.0f);
+    world = draw(&lab);
+    set_frame(&lab, SL_LIGHT_FRAME_EYE);
+    eye = draw(&lab);
+    if (differing(&world, &eye) < 100)
+        fail_msg("point light, same numbers: eye and world differ in only %ld pixels",
+                 differing(&world, &eye));
+    sl_image_free(&eye);
+    sl_light *l = &lab.s.scene.lights[0];
+    assert_true(l->position[3] == 1.0f);
+    l->position[2] -= (float)SL_CAMERA_DISTANCE;
+    eye = draw(&lab);
+    assert_int_equal(differing(&world, &eye), 0);
+    sl_image_free(&world);
+    sl_image_free(&eye);
+}
+
+/* The orbit moves the viewer: a world light stays in the scene (the lit
+ * side turns away with the camera), an eye light goes with the viewer, so
+ * the sphere, the same from every side, looks nearly the same. */
+static void orbit_moves_world_lights_not_eye_lights(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    lab_with(&lab, "directional", 0.0f, 0.0f);
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.depth = 5;
+    sl_image home = draw(&lab);
+    lab.s.camera.yaw = 90.0f;
+    sl_image world = draw(&lab);
+    set_frame(&lab, SL_LIGHT_FRAME_EYE);
+    sl_image eye = draw(&lab);
+    long moved = differing(&home, &world), kept = differing(&home, &eye);
+    printf("orbit 90: world light %ld pixels differ, eye light %ld\n", moved, kept);
+    assert_true(moved > 2000);
+    /* Only the mesh's own asymmetry at depth 5, seen from another side:
+     * a few outline pixels. */
+    assert_true(kept * 50 < moved);
+    sl_image_free(&home);
     sl_image_free(&world);
     sl_image_free(&eye);
 }
@@ -138,7 +184,8 @@ static void cut_open_shows_the_inside(void **state)
 
 static const struct CMUnitTest frames_tests[] = {
     cmocka_unit_test(model_frame_turns_with_the_sphere),
-    cmocka_unit_test(eye_frame_is_world_at_home),
+    cmocka_unit_test(eye_frame_is_world_pushed_back_6),
+    cmocka_unit_test(orbit_moves_world_lights_not_eye_lights),
     cmocka_unit_test(cut_open_shows_the_inside),
 };
 

@@ -265,21 +265,33 @@ static void scene_files_take_frames_and_clip(void **state)
 }
 
 /* The gizmo and the overlays' keep-out read where the renderer puts a
- * light: a model-frame light turns with the sphere, a world one does not. */
+ * light: a model-frame light turns with the sphere, a world one does not;
+ * the orbit turns both, and an eye light sits 6 units further back. */
 static void lights_as_drawn_follow_their_frame(void **state)
 {
+    static const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
     (void)state;
     sl_light l, d;
     sl_light_gl_defaults(&l, 0);
     const float p[4] = {1.0f, 0.0f, 0.0f, 1.0f};
     memcpy(l.position, p, sizeof p);
-    sl_light_as_drawn(0.0f, 90.0f, &l, &d);
+    sl_light_as_drawn(&home, 0.0f, 90.0f, &l, &d);
     assert_true(d.position[0] == 1.0f && d.position[1] == 0.0f && d.position[2] == 0.0f);
     l.frame = SL_LIGHT_FRAME_MODEL;
-    sl_light_as_drawn(0.0f, 90.0f, &l, &d); /* Ry(90) takes +x to -z */
+    sl_light_as_drawn(&home, 0.0f, 90.0f, &l, &d); /* Ry(90) takes +x to -z */
     assert_true(fabsf(d.position[0]) < 1e-6f && fabsf(d.position[2] + 1.0f) < 1e-6f);
     assert_true(fabsf(d.spot_direction[0] + 1.0f) < 1e-6f); /* (0,0,-1) to (-1,0,0) */
     assert_int_equal(d.frame, SL_LIGHT_FRAME_EYE);
+    /* The camera swung to +x (yaw 90) sees the world's +x light in front
+     * of the sphere, towards the viewer. */
+    const sl_camera east = {SL_PROJ_ORTHO, 90.0f, 0.0f};
+    l.frame = SL_LIGHT_FRAME_WORLD;
+    sl_light_as_drawn(&east, 0.0f, 0.0f, &l, &d);
+    assert_true(fabsf(d.position[0]) < 1e-6f && fabsf(d.position[2] - 1.0f) < 1e-6f);
+    /* An eye light is placed before the camera's push back to z = -6. */
+    l.frame = SL_LIGHT_FRAME_EYE;
+    sl_light_as_drawn(&east, 0.0f, 0.0f, &l, &d);
+    assert_true(d.position[0] == 1.0f && fabsf(d.position[2] - 6.0f) < 1e-6f);
 }
 
 /* Light 0 in motion: turned about y as glRotatef turns it, w kept; ten

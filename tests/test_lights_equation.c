@@ -43,7 +43,9 @@ static void unit3(double *v)
             v[i] /= l;
 }
 
-/* GL's colour at the vertex (0,0,1) of the unrotated model, RGB in [0,1]. */
+/* GL's colour at the vertex (0,0,1) of the unrotated model, RGB in [0,1],
+ * in coordinates centred on the sphere: the world frame's, the camera at
+ * home, 6 units up +z (DESIGN.md). */
 static void gl_equation(const sl_scene *s, double out[3])
 {
     double p[3] = {0.0, 0.0, s->scale[2]};
@@ -103,8 +105,9 @@ static void gl_equation(const sl_scene *s, double out[3])
         double ndotl = dot3(n, L);
         double V[3] = {0.0, 0.0, 1.0};
         if (s->local_viewer) {
+            /* The local viewer's direction to the eye at (0,0,6). */
             for (int k = 0; k < 3; k++)
-                V[k] = -p[k];
+                V[k] = (k == 2 ? 6.0 : 0.0) - p[k];
             unit3(V);
         }
         double H[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]};
@@ -147,14 +150,18 @@ static void centre_pixel(const sl_scene *s, int depth, unsigned char rgb[3])
 }
 
 /* The reference's colour at the same vertex: the reference's own
- * modelview and normal transform, for the unrotated model. */
+ * modelview, lights and normal transform, for the unrotated model and the
+ * camera at home (the vertex is at (0,0,c - 6) in eye space). */
 static void reference_at_centre(const sl_scene *s, double out[3])
 {
+    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
     double mv[16], n[3], c[4];
-    sl_reference_modelview(0.0, 0.0, s->scale, mv);
-    sl_reference_eye_normal(s, mv, (const float[3]){0.0f, 0.0f, 1.0f}, n);
-    const double p[3] = {0.0, 0.0, s->scale[2]};
-    sl_reference_vertex_color(s, p, n, false, c);
+    sl_scene es;
+    sl_reference_eye_scene(s, &home, 0.0, 0.0, &es);
+    sl_reference_modelview_camera(&home, 0.0, 0.0, s->scale, mv);
+    sl_reference_eye_normal(&es, mv, (const float[3]){0.0f, 0.0f, 1.0f}, n);
+    const double p[3] = {0.0, 0.0, s->scale[2] - SL_CAMERA_DISTANCE};
+    sl_reference_vertex_color(&es, p, n, false, c);
     memcpy(out, c, 3 * sizeof *out);
 }
 

@@ -868,7 +868,8 @@ static void comparison_can_fail(void **state)
 }
 
 /* The comparison takes the modelview from GL; the reference image takes
- * it from sl_reference_modelview and the projection from sl_view_ortho.
+ * it from sl_reference_modelview_camera and the projection from
+ * sl_camera_projection (camera.h), the camera at home.
  * They must be the renderer's: the same matrices to float precision. */
 static void renderer_matrices_are_the_references(void **state)
 {
@@ -883,13 +884,14 @@ static void renderer_matrices_are_the_references(void **state)
             if (fabs(mv[k] - want[k]) > 1e-6 * (1.0 + fabs(want[k])))
                 fail_msg("scene %llu: GL's modelview[%d] = %.9g, the reference's %.9g",
                          (unsigned long long)index, k, mv[k], want[k]);
-        sl_view_ortho(VIEW, VIEW, o);
+        const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+        sl_camera_projection(&home, VIEW, VIEW, o);
         double ortho[16] = {2.0 / (o[1] - o[0]), 0, 0, 0, 0, 2.0 / (o[3] - o[2]), 0, 0, 0, 0,
                             -2.0 / (o[5] - o[4]), 0, -(o[1] + o[0]) / (o[1] - o[0]),
                             -(o[3] + o[2]) / (o[3] - o[2]), -(o[5] + o[4]) / (o[5] - o[4]), 1};
         for (int k = 0; k < 16; k++)
             if (fabs(proj[k] - ortho[k]) > 1e-6)
-                fail_msg("scene %llu: GL's projection[%d] = %.9g, sl_view_ortho's %.9g",
+                fail_msg("scene %llu: GL's projection[%d] = %.9g, sl_camera_projection's %.9g",
                          (unsigned long long)index, k, proj[k], ortho[k]);
         free(c);
     }

@@ -66,19 +66,35 @@ static sl_frame frame_of(const sl_scene *s, float rx, float ry)
     return f;
 }
 
+/* The cases give lights and vertices in one space, eye coordinates, as
+ * the slides' code sets its lights (at the identity, before any camera):
+ * so the lights are set in the eye frame (camera.h), and a light "at the
+ * vertex" is at the vertex. */
+static sl_scene in_eye(const sl_scene *s)
+{
+    sl_scene e = *s;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        e.lights[i].frame = SL_LIGHT_FRAME_EYE;
+    return e;
+}
+
 /* Mesa's 8-bit colour of the case, through the renderer's state. */
-static void mesa_color(const sl_scene *s, float rx, float ry, const vcase *c,
+static void mesa_color(const sl_scene *scene, float rx, float ry, const vcase *c,
                        const probe_options *opt, uint8_t rgba[4])
 {
+    sl_scene e = in_eye(scene);
+    const sl_scene *s = &e;
     sl_frame f = frame_of(s, rx, ry);
     mesa_probe_pixel(renderer, &f, c, opt, rgba);
 }
 
 /* Largest channel difference (RGB) between Mesa and the reference with
  * the given departures evaluated the driver's way (0: the spec). */
-static int compare_case(const sl_scene *s, float rx, float ry, const vcase *c,
+static int compare_case(const sl_scene *scene, float rx, float ry, const vcase *c,
                         unsigned departures, const char *label)
 {
+    sl_scene e = in_eye(scene);
+    const sl_scene *s = &e;
     uint8_t got[4];
     mesa_color(s, rx, ry, c, NULL, got);
     double mv[16], col[4];
@@ -94,8 +110,11 @@ static int compare_case(const sl_scene *s, float rx, float ry, const vcase *c,
 }
 
 /* The 8-bit reference colour of a case (with departures as above). */
-static void reference_u8(const sl_scene *s, const vcase *c, unsigned departures, uint8_t out[3])
+static void reference_u8(const sl_scene *scene, const vcase *c, unsigned departures,
+                         uint8_t out[3])
 {
+    sl_scene e = in_eye(scene);
+    const sl_scene *s = &e;
     double mv[16], col[4];
     mesa_probe_modelview(s, 0.0, 0.0, mv);
     mesa_probe_reference(s, mv, c, departures, col);
@@ -136,9 +155,11 @@ static int teardown(void **state)
 /* A sweep of normals over the hemisphere facing the viewer and beyond,
  * at one position, under the rotation (rx, ry).  A normal that lands on a
  * discontinuity of the equation (mesa_probe_near_jump) is skipped. */
-static void sweep_as(const sl_scene *s, float rx, float ry, const double pos[3],
+static void sweep_as(const sl_scene *scene, float rx, float ry, const double pos[3],
                      unsigned departures, const char *name)
 {
+    sl_scene e = in_eye(scene);
+    const sl_scene *s = &e;
     int worst = 0, skipped = 0;
     double mv[16];
     mesa_probe_modelview(s, rx, ry, mv);
@@ -795,6 +816,9 @@ static void flat_color_of(GLenum prim, const float normals[3][3], uint8_t rgba[4
     glLoadIdentity();
     glOrtho(-1, 1, -1, 1, -1, 1);
     glMatrixMode(GL_MODELVIEW);
+    /* The lights are placed; the triangle at eye z = 0, where diff_to's
+     * reference has it (the light is directional: only n matters). */
+    glLoadIdentity();
     glShadeModel(GL_FLAT);
     const float v[3][2] = {{-3, -3}, {3, -3}, {0, 3}};
     glBegin(prim);

@@ -80,13 +80,17 @@ static void right_drag_moves_the_light(void **state)
     assert_int_equal(n, 8);
 }
 
-/* The middle button waits for the camera's mouse step: nothing yet. */
-static void middle_drag_sends_nothing_yet(void **state)
+/* The middle button orbits the camera with its keys: right is [, down
+ * is }; without a drag nothing is sent. */
+static void middle_drag_orbits_the_camera(void **state)
 {
     (void)state;
     int keys[64];
-    int p[1][2] = {{300, 300}};
-    assert_int_equal(drag(SL_DRAG_ORBIT, 100, 100, p, 1, keys, 64), 0);
+    int p[1][2] = {{130, 80}};
+    int n = drag(SL_DRAG_ORBIT, 100, 100, p, 1, keys, 64);
+    assert_int_equal(count(keys, n, '['), 3);
+    assert_int_equal(count(keys, n, '{'), 2);
+    assert_int_equal(n, 5);
     sl_mouse m;
     memset(&m, 0, sizeof m);
     assert_int_equal(sl_mouse_move(&m, 500, 500, keys, 64), 0);
@@ -219,7 +223,7 @@ static const struct CMUnitTest mouse_tests[] = {
     cmocka_unit_test(left_drag_is_arrow_keys),
     cmocka_unit_test(shift_drag_is_fine_keys),
     cmocka_unit_test(right_drag_moves_the_light),
-    cmocka_unit_test(middle_drag_sends_nothing_yet),
+    cmocka_unit_test(middle_drag_orbits_the_camera),
     cmocka_unit_test(a_long_jump_is_bounded),
     cmocka_unit_test(wheel_is_plus_and_minus),
     cmocka_unit_test(fine_turn_keys),

@@ -37,8 +37,9 @@ static void plain_unit(double v[3])
 }
 
 /* Spec 2.14.1 for one point of the unit sphere, no color material, front
- * face.  The viewer: (0,0,1), or with a local viewer the direction from
- * the point to the eye at the eye-space origin. */
+ * face, in coordinates centred on the sphere (the world frame with the
+ * camera at home: lights as given).  The viewer: (0,0,1), or with a local
+ * viewer the direction from the point to the eye at (0,0,6). */
 static void plain_color(const sl_scene *s, const double p[3], double out[3])
 {
     const sl_material *m = &s->material;
@@ -73,7 +74,7 @@ static void plain_color(const sl_scene *s, const double p[3], double out[3])
         if (s->local_viewer) {
             v[0] = -p[0];
             v[1] = -p[1];
-            v[2] = -p[2];
+            v[2] = SL_CAMERA_DISTANCE - p[2];
             plain_unit(v);
         }
         double ndl = plain_dot(p, l);

@@ -387,13 +387,14 @@ static void viewport_draws_only_inside(void **state)
 static void view_ortho_follows_the_contract(void **state)
 {
     (void)state;
+    const sl_camera ortho = {SL_PROJ_ORTHO, 0.0f, 0.0f};
     double o[6];
-    sl_view_ortho(400, 200, o);
+    sl_camera_projection(&ortho, 400, 200, o);
     assert_true(o[0] == -3.0 && o[1] == 3.0 && o[2] == -1.5 && o[3] == 1.5);
-    assert_true(o[4] == -10.0 && o[5] == 10.0);
-    sl_view_ortho(200, 400, o);
+    assert_true(o[4] == 1.0 && o[5] == 20.0);
+    sl_camera_projection(&ortho, 200, 400, o);
     assert_true(o[0] == -1.5 && o[1] == 1.5 && o[2] == -3.0 && o[3] == 3.0);
-    sl_view_ortho(100, 0, o); /* a minimized window: no division by zero */
+    sl_camera_projection(&ortho, 100, 0, o); /* a minimized window: no division by zero */
     assert_true(o[1] == 150.0 && o[3] == 1.5);
 }
 

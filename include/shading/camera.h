@@ -69,12 +69,16 @@ void sl_camera_light_matrix(const sl_camera *c, float rot_x, float rot_y, sl_lig
  * 3x3: OpenGL 2.1 section 2.14.1). */
 void sl_camera_light_eye(const sl_camera *c, float rot_x, float rot_y, const sl_light *l,
                          float position[4], float spot_direction[3]);
-/* The light as the renderer draws it while the camera is at home: its
- * position and spot direction after its frame's matrix, relative to the
- * sphere's centre (so a model-frame light is turned by the model's
- * rotation; eye and world lights are as given), in the eye frame.  The
- * gizmo and the overlays' keep-out read this, not the scene's numbers. */
-void sl_light_as_drawn(float rot_x, float rot_y, const sl_light *l, sl_light *out);
+/* The light as the renderer draws it: its position and spot direction
+ * after its frame's matrix, relative to the sphere's centre (which is at
+ * (0,0,-6) in the eye frame whatever the orbit), along the eye frame's
+ * axes.  So a model-frame light is turned by the model's rotation and the
+ * orbit, a world light by the orbit, and an eye light stays where it is
+ * relative to the viewer (6 units further from the sphere than the same
+ * numbers in the world frame).  The gizmo and the overlays' keep-out read
+ * this, not the scene's numbers. */
+void sl_light_as_drawn(const sl_camera *c, float rot_x, float rot_y, const sl_light *l,
+                       sl_light *out);
 /* The camera's position in world coordinates. */
 void sl_camera_eye_world(const sl_camera *c, vec3 out);
 /* True at home: yaw and pitch 0 (either projection). */

@@ -61,8 +61,5 @@ sl_mode sl_frame_compared(const sl_lab *lab);
  * either (tests/test_cull.c). */
 bool sl_frame_culls(const sl_frame *f);
 
-/* The contract's projection for a w x h viewport, as glOrtho's six
- * arguments (l, r, b, t, n, f).  A zero height is taken as 1. */
-void sl_view_ortho(int w, int h, double out[6]);
 
 #endif

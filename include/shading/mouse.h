@@ -12,8 +12,9 @@
  *     SL_MOUSE_LIGHT_PX pixels: in the view plane for a positional light,
  *     around the sphere for a directional one (its direction's x and y);
  *   - the wheel changes the depth: + away from the user, - toward;
- *   - middle-drag will orbit the camera (the camera's keys); until then it
- *     sends nothing.
+ *   - middle-drag orbits the camera: a [ or ] (5 degrees of yaw) per
+ *     SL_MOUSE_TURN_PX pixels across, a { or } (pitch) per as many down,
+ *     so the picture follows the hand as with the left drag;
  * A drag keeps what is left under a step, so a drag of 27 pixels sends 2
  * keys and the next 3 pixels of the same drag the third.  Window
  * coordinates as GLUT gives them: y grows downward.
@@ -35,7 +36,7 @@ typedef enum sl_drag {
     SL_DRAG_TURN,      /* left */
     SL_DRAG_TURN_FINE, /* Shift+left */
     SL_DRAG_LIGHT,     /* right */
-    SL_DRAG_ORBIT,     /* middle: the camera, once it has keys for the mouse */
+    SL_DRAG_ORBIT,     /* middle: the camera's orbit keys */
 } sl_drag;
 
 typedef struct sl_mouse {

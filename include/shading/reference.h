@@ -52,6 +52,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "shading/camera.h"
 #include "shading/image.h"
 #include "shading/scene.h"
 
@@ -59,6 +60,23 @@
  * glRotatef(rot_y, 0,1,0), then glScalef(scale), as a column-major
  * matrix in double. */
 void sl_reference_modelview(double rot_x, double rot_y, const float scale[3], double m[16]);
+
+/* The contract's camera transform (camera.h) in double: world to eye,
+ * glTranslatef(0, 0, -6), glRotatef(pitch, 1,0,0), glRotatef(-yaw, 0,1,0). */
+void sl_reference_view(const sl_camera *c, double v[16]);
+
+/* The whole modelview of a frame: the view, then sl_reference_modelview. */
+void sl_reference_modelview_camera(const sl_camera *c, double rot_x, double rot_y,
+                                   const float scale[3], double m[16]);
+
+/* The scene as GL holds it once the frame's lights are set: each light's
+ * position by the matrix in force where its frame sets it (eye: the
+ * identity, world: the view, model: the view and the rotation, before the
+ * scale) and its spot direction by that matrix's upper 3x3 (spec 2.14.1,
+ * computed in double, stored as GL stores them, in float), every light
+ * then in the eye frame.  The vertex colour functions below take this. */
+void sl_reference_eye_scene(const sl_scene *s, const sl_camera *c, double rot_x, double rot_y,
+                            sl_scene *out);
 
 /* The eye-space normal GL lights with, for an object-space normal n under
  * the modelview m: n times the inverse of m's upper 3x3 (the inverse
@@ -69,7 +87,8 @@ void sl_reference_eye_normal(const sl_scene *s, const double m[16], const float 
                              double out[3]);
 
 /* The colour GL computes for one vertex: eye-space position pos (w = 1)
- * and eye-space normal n as GL holds them (not renormalized here; pass
+ * and eye-space normal n as GL holds them, under a scene whose lights are
+ * in eye coordinates (sl_reference_eye_scene) (not renormalized here; pass
  * the result of sl_reference_eye_normal).  back: the vertex belongs to a
  * back-facing polygon; with two-sided lighting GL then lights it with -n
  * and the back material (the lab sets front and back alike).  The colour
@@ -130,23 +149,31 @@ const char *sl_reference_departure_name(const sl_scene *s);
  * floor(c * 255 + 0.5). */
 uint8_t sl_reference_to_u8(double c);
 
-/* True when the scene has a reference: it shows the whole sphere (not the
- * fan of slides 33-38, not cut open) under a scale with no zero
- * component, every light in the world or eye frame (the reference sets
- * lights under the identity; the model frame is not evaluated yet).  The
- * reference and error views draw other scenes as they are. */
+/* True when the scene has a reference: it shows the sphere (not the fan
+ * of slides 33-38) under a scale with no zero component.  Every light
+ * frame, both projections, an orbit and the cut-open sphere are
+ * evaluated.  The reference and error views draw other scenes as they
+ * are. */
 bool sl_reference_supports(const sl_scene *s);
 
 /* The per-pixel reference image of the scene's sphere (scaled by
  * scene->scale, an ellipsoid when the scale is not uniform) under the
- * contract's view for a w x h image (sl_view_ortho's glOrtho, then the
- * rotations): a ray through each pixel centre, the nearest surface point,
- * its exact normal through sl_reference_eye_normal, lit per pixel by
- * sl_reference_vertex_color - Phong shading (slide 48).  Background black.
- * out is allocated here (top row first, as image.h wants).  coverage, if
- * not NULL, receives w * h bytes, top row first: 1 where the surface
- * covers the pixel centre.  False with a reason for a bad size or a scene
- * that has no sphere (the fan of slides 33-38). */
+ * contract's view for a w x h image and camera c (sl_camera_projection,
+ * then sl_reference_modelview_camera): a ray through each pixel centre
+ * (parallel to the view axis for glOrtho, from the eye for glFrustum),
+ * the nearest surface point the clip plane keeps (the cut-open sphere
+ * shows its inside there, a back face, lit with -n under two-sided
+ * lighting), its exact normal through sl_reference_eye_normal, lit per
+ * pixel by sl_reference_vertex_color under sl_reference_eye_scene -
+ * Phong shading (slide 48).  Background black.  out is allocated here
+ * (top row first, as image.h wants).  coverage, if not NULL, receives
+ * w * h bytes, top row first: 1 where the surface covers the pixel
+ * centre.  False with a reason for a bad size or a scene that has no
+ * sphere (the fan of slides 33-38).  sl_reference_image is the camera at
+ * home, orthographic. */
+bool sl_reference_image_camera(const sl_scene *s, const sl_camera *c, double rot_x, double rot_y,
+                               int w, int h, sl_image *out, uint8_t *coverage, char *err,
+                               size_t errlen);
 bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,
                         sl_image *out, uint8_t *coverage, char *err, size_t errlen);
 

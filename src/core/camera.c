@@ -106,11 +106,11 @@ void sl_camera_light_eye(const sl_camera *c, float rot_x, float rot_y, const sl_
     memcpy(spot_direction, ed, 3 * sizeof(float));
 }
 
-void sl_light_as_drawn(float rot_x, float rot_y, const sl_light *l, sl_light *out)
+void sl_light_as_drawn(const sl_camera *c, float rot_x, float rot_y, const sl_light *l,
+                       sl_light *out)
 {
-    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
     *out = *l;
-    sl_camera_light_eye(&home, rot_x, rot_y, l, out->position, out->spot_direction);
+    sl_camera_light_eye(c, rot_x, rot_y, l, out->position, out->spot_direction);
     /* The view's push back to z = -6 undone: relative to the centre. */
     out->position[2] += (float)SL_CAMERA_DISTANCE * out->position[3];
     out->frame = SL_LIGHT_FRAME_EYE;

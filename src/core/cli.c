@@ -313,11 +313,6 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             if (!sl_projection_parse(val, &out->lab.s.camera.projection))
                 FAIL("--camera '%.40s' is unknown: expected ortho or perspective", val);
-            /* Refused rather than ignored: the renderer draws the camera
-             * at home, orthographic, so far (camera.h holds the rest). */
-            if (out->lab.s.camera.projection != SL_PROJ_ORTHO)
-                FAIL("--camera '%.40s' is not drawn yet: expected ortho (the lecture's view)",
-                     val);
         } else if (is_flag(a, "--orbit")) {
             if (!value_of(argc, argv, &i, "--orbit", &val, err, errlen))
                 return false;
@@ -327,8 +322,6 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                      "within +-1e6", val);
             out->lab.s.camera.yaw = yaw;
             out->lab.s.camera.pitch = pitch;
-            if (!sl_camera_at_home(&out->lab.s.camera))
-                FAIL("--orbit '%.40s' is not drawn yet: expected 0,0 (the camera at home)", val);
         } else if (is_flag(a, "--light-angle")) {
             if (!value_of(argc, argv, &i, "--light-angle", &val, err, errlen) ||
                 !sl_parse_float("--light-angle", val, -1e6, 1e6, &light_angle, err, errlen))
@@ -485,8 +478,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             scene.lights[l].frame = light_frame;
     if (out->error_stats && !sl_reference_supports(&scene))
         FAIL("--error needs the sphere: scene '%.60s' has no reference (expected a scene that "
-             "shows the whole sphere, every scale factor non-zero, lights in the world or eye "
-             "frame)",
+             "shows the sphere, every scale factor non-zero)",
              scene.name);
     sl_lab_set_scene(&out->lab, &scene);
     /* Light 0 where the O key's motion would have it: the scene r returns

@@ -66,23 +66,3 @@ sl_mode sl_frame_compared(const sl_lab *lab)
     return sl_mode_is_geometry(lab->s.compared) ? lab->s.compared : SL_MODE_SUBDIVIDE;
 }
 
-void sl_view_ortho(int w, int h, double out[6])
-{
-    if (h < 1)
-        h = 1;
-    if (w < 1)
-        w = 1;
-    double a = (double)w / (double)h;
-    double sx = 1.5, sy = 1.5;
-    if (w >= h)
-        sx = 1.5 * a;
-    else
-        sy = 1.5 / a;
-    out[0] = -sx;
-    out[1] = sx;
-    out[2] = -sy;
-    out[3] = sy;
-    out[4] = -10.0;
-    out[5] = 10.0;
-}
-

@@ -23,11 +23,10 @@ sl_action sl_key_projection(sl_lab *lab, int key)
     (void)key;
     sl_camera *c = &lab->s.camera;
     c->projection = c->projection == SL_PROJ_ORTHO ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
-    /* The state and its matrices are ready (camera.h); the renderer and
-     * the reference do not draw them yet, so the key says so rather than
-     * look broken. */
+    /* The same +-1.5 in the plane through the centre (camera.h): the
+     * outline grows a little, the near side is seen larger. */
     return redraw(c->projection == SL_PROJ_PERSPECTIVE
-                      ? "perspective set, not drawn yet: the lab draws the lecture's glOrtho"
+                      ? "perspective: glFrustum, the eye 6 units away (fovy 28.07)"
                       : "orthographic: glOrtho, the lecture's view");
 }
 
@@ -42,7 +41,10 @@ sl_action sl_key_orbit(sl_lab *lab, int key)
     }
     if (sl_camera_at_home(c))
         return redraw("the camera is home at (0,0,6)");
-    return redraw("orbit set, not drawn yet: the lab draws the camera at home");
+    /* Lights in the world frame stay in the scene; eye lights follow. */
+    return redraw(key == '[' || key == ']'
+                      ? "the camera orbits about y: world lights stay, eye lights come along"
+                      : "the camera orbits about x: world lights stay, eye lights come along");
 }
 
 sl_action sl_key_light_frame(sl_lab *lab, int key)
@@ -61,9 +63,10 @@ sl_action sl_key_light_frame(sl_lab *lab, int key)
         s->lights[i].frame = f;
     switch (f) {
     case SL_LIGHT_FRAME_EYE:
-        /* With the camera at home (the only one drawn yet) eye and world
-         * are the same matrix. */
-        return redraw("lights in the eye frame: set before the camera; at home the same as world");
+        /* Before glTranslatef(0,0,-6): a positional light's numbers are
+         * relative to the eye, a direction is the same as in the world
+         * frame while the camera is at home. */
+        return redraw("lights in the eye frame: set before the camera, they move with the viewer");
     case SL_LIGHT_FRAME_MODEL:
         return redraw("lights in the model frame: set after glRotatef, they turn with it");
     default:

@@ -267,7 +267,8 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
      * the sphere (camera.h). */
     sl_scene drawn = lab->s.scene;
     for (int l = 0; lab->ov.gizmo && l < SL_MAX_LIGHTS; l++) {
-        sl_light_as_drawn(lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[l], &drawn.lights[l]);
+        sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[l],
+                          &drawn.lights[l]);
         sl_box mk;
         if (sl_layout_marker(&drawn, l, cell, &mk))
             grid_keep_box(g, mk);
@@ -303,7 +304,8 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
     n--;
     for (int i = 0; lab->ov.gizmo && !lab->ov.compare && i < SL_MAX_LIGHTS; i++) {
         sl_light drawn;
-        sl_light_as_drawn(lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i], &drawn);
+        sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i],
+                          &drawn);
         const sl_light *l = &drawn;
         if (!sl_light_outside(l, P))
             continue;

@@ -60,9 +60,14 @@ int sl_mouse_move(sl_mouse *m, int x, int y, int *keys, int max)
         n = steps(&m->acc_y, SL_MOUSE_LIGHT_PX, SL_KEY_SHIFT_DOWN, SL_KEY_SHIFT_UP, keys, n,
                   max);
         break;
+    case SL_DRAG_ORBIT:
+        /* Grab the scene and turn it, as the left drag turns the model:
+         * dragging right swings the camera towards -x ([), down lifts it
+         * above the sphere (}), so the picture moves with the hand. */
+        n = steps(&m->acc_x, SL_MOUSE_TURN_PX, '[', ']', keys, n, max);
+        n = steps(&m->acc_y, SL_MOUSE_TURN_PX, '}', '{', keys, n, max);
+        break;
     default:
-        /* SL_DRAG_ORBIT: the camera's orbit keys go here once the mouse
-         * has a step for them; nothing is sent until then. */
         m->acc_x = m->acc_y = 0;
         break;
     }

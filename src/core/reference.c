@@ -66,6 +66,56 @@ void sl_reference_modelview(double rot_x, double rot_y, const float scale[3], do
     mul4(t, sc, m);
 }
 
+void sl_reference_view(const sl_camera *c, double v[16])
+{
+    double t[16], rx[16], ry[16], tr[16];
+    identity4(t);
+    t[14] = -SL_CAMERA_DISTANCE;
+    rotate_axis(c->pitch, 0, rx);
+    rotate_axis(-(double)c->yaw, 1, ry);
+    mul4(t, rx, tr);
+    mul4(tr, ry, v);
+}
+
+void sl_reference_modelview_camera(const sl_camera *c, double rot_x, double rot_y,
+                                   const float scale[3], double m[16])
+{
+    double v[16], model[16];
+    sl_reference_view(c, v);
+    sl_reference_modelview(rot_x, rot_y, scale, model);
+    mul4(v, model, m);
+}
+
+void sl_reference_eye_scene(const sl_scene *s, const sl_camera *c, double rot_x, double rot_y,
+                            sl_scene *out)
+{
+    static const float one[3] = {1.0f, 1.0f, 1.0f};
+    double view[16], world_model[16], id[16];
+    identity4(id);
+    sl_reference_view(c, view);
+    /* Model-frame lights are set after the rotations, before glScalef. */
+    sl_reference_modelview_camera(c, rot_x, rot_y, one, world_model);
+    *out = *s;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        sl_light *l = &out->lights[i];
+        const double *m = l->frame == SL_LIGHT_FRAME_EYE     ? id
+                          : l->frame == SL_LIGHT_FRAME_MODEL ? world_model
+                                                             : view;
+        double p[4], d[3];
+        for (int r = 0; r < 4; r++)
+            p[r] = m[r] * l->position[0] + m[4 + r] * l->position[1] + m[8 + r] * l->position[2] +
+                   m[12 + r] * l->position[3];
+        for (int r = 0; r < 3; r++)
+            d[r] = m[r] * l->spot_direction[0] + m[4 + r] * l->spot_direction[1] +
+                   m[8 + r] * l->spot_direction[2];
+        for (int k = 0; k < 4; k++)
+            l->position[k] = (float)p[k];
+        for (int k = 0; k < 3; k++)
+            l->spot_direction[k] = (float)d[k];
+        l->frame = SL_LIGHT_FRAME_EYE;
+    }
+}
+
 /* The inverse of the upper 3x3 of a column-major 4x4, column-major 3x3;
  * false when it is singular. */
 static bool inverse3(const double m[16], double inv[9], double *det_out)
@@ -499,18 +549,28 @@ const char *sl_reference_departure_name(const sl_scene *s)
 
 bool sl_reference_supports(const sl_scene *s)
 {
-    /* The reference sets every light under the identity (the eye and world
-     * frames at home); a light that turns with the model (the model frame)
-     * or a cut-open sphere is not evaluated yet. */
-    for (int i = 0; i < SL_MAX_LIGHTS; i++)
-        if (s->lights[i].enabled && s->lights[i].frame == SL_LIGHT_FRAME_MODEL)
-            return false;
-    return s->object == SL_OBJECT_SPHERE && !s->clip && s->scale[0] != 0.0f &&
-           s->scale[1] != 0.0f && s->scale[2] != 0.0f;
+    return s->object == SL_OBJECT_SPHERE && s->scale[0] != 0.0f && s->scale[1] != 0.0f &&
+           s->scale[2] != 0.0f;
+}
+
+/* The cut-open sphere's plane (render.c): GL keeps the points where
+ * -z >= 0 in the coordinates after the rotations and before the scale,
+ * so an object point u is kept when -(scale_z u_z) >= 0. */
+static bool kept_by_clip(const sl_scene *s, const double u[3])
+{
+    return !s->clip || -(s->scale[2] * u[2]) >= 0.0;
 }
 
 bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,
                         sl_image *out, uint8_t *coverage, char *err, size_t errlen)
+{
+    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+    return sl_reference_image_camera(s, &home, rot_x, rot_y, w, h, out, coverage, err, errlen);
+}
+
+bool sl_reference_image_camera(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y,
+                               int w, int h, sl_image *out, uint8_t *coverage, char *err,
+                               size_t errlen)
 {
     memset(out, 0, sizeof *out);
     if (s->object != SL_OBJECT_SPHERE) {
@@ -519,7 +579,7 @@ bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, in
         return false;
     }
     double m[16], inv[9], det;
-    sl_reference_modelview(rot_x, rot_y, s->scale, m);
+    sl_reference_modelview_camera(cam, rot_x, rot_y, s->scale, m);
     if (!inverse3(m, inv, &det)) {
         snprintf(err, errlen, "scale %g,%g,%g is singular: expected no zero component",
                  (double)s->scale[0], (double)s->scale[1], (double)s->scale[2]);
@@ -527,41 +587,69 @@ bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, in
     }
     if (!sl_image_alloc(out, w, h, err, errlen))
         return false;
-    /* The same arithmetic as sl_view_ortho (render.h), kept here so the
-     * reference does not depend on render.c. */
-    double a = (double)w / (double)h, sx = 1.5, sy = 1.5;
-    if (w >= h)
-        sx = 1.5 * a;
-    else
-        sy = 1.5 / a;
-    /* Ray direction (0,0,-1) in eye space, taken to object space. */
-    double dir[3] = {-inv[6], -inv[7], -inv[8]};
+    sl_scene es;
+    sl_reference_eye_scene(s, cam, rot_x, rot_y, &es);
+    /* The viewport's window on the near plane (glFrustum) or the view
+     * volume's sides (glOrtho): camera.h's numbers, which the renderer
+     * hands GL. */
+    double o[6];
+    sl_camera_projection(cam, w, h, o);
+    const bool persp = cam->projection == SL_PROJ_PERSPECTIVE;
+    /* Object space is inv * (eye - t), t the modelview's translation. */
+    const double t[3] = {m[12], m[13], m[14]};
+    double dir[3], o0[3];
+    for (int k = 0; k < 3; k++) {
+        /* Ortho: every ray is (0,0,-1) in eye space; perspective: each
+         * starts at the eye, (0,0,0). */
+        dir[k] = -inv[6 + k];
+        o0[k] = -(inv[k] * t[0] + inv[3 + k] * t[1] + inv[6 + k] * t[2]);
+    }
     /* A mirroring scale makes GL see the outside as back faces. */
-    bool back = det < 0.0;
+    const bool mirrored = det < 0.0;
     for (int row = 0; row < h; row++) {
-        double y = sy - (row + 0.5) * (2.0 * sy) / h;
+        double y = o[3] - (row + 0.5) * (o[3] - o[2]) / h;
         for (int col = 0; col < w; col++) {
-            double x = -sx + (col + 0.5) * (2.0 * sx) / w;
+            double x = o[0] + (col + 0.5) * (o[1] - o[0]) / w;
             size_t at = (size_t)row * (size_t)w + (size_t)col;
-            double o[3];
-            for (int k = 0; k < 3; k++)
-                o[k] = inv[k] * x + inv[3 + k] * y;
-            double qa = dot3(dir, dir), qb = 2.0 * dot3(o, dir), qc = dot3(o, o) - 1.0;
+            double org[3], d[3];
+            for (int k = 0; k < 3; k++) {
+                if (persp) {
+                    /* Through (x, y, -near) on the near plane. */
+                    org[k] = o0[k];
+                    d[k] = inv[k] * x + inv[3 + k] * y - inv[6 + k] * o[4];
+                } else {
+                    org[k] = o0[k] + inv[k] * x + inv[3 + k] * y;
+                    d[k] = dir[k];
+                }
+            }
+            double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
             double disc = qb * qb - 4.0 * qa * qc;
+            double u[3];
+            bool hit = false, inside = false;
+            if (disc > 0.0) {
+                /* The nearer root faces the viewer; where the clip plane
+                 * removes it, the farther one is the inside, seen. */
+                double sq = sqrt(disc);
+                for (int r = 0; r < 2 && !hit; r++) {
+                    double tr = (-qb + (r ? sq : -sq)) / (2.0 * qa);
+                    for (int k = 0; k < 3; k++)
+                        u[k] = org[k] + tr * d[k];
+                    if (kept_by_clip(s, u)) {
+                        hit = true;
+                        inside = r == 1;
+                    }
+                }
+            }
             if (coverage)
-                coverage[at] = disc > 0.0;
-            if (!(disc > 0.0))
+                coverage[at] = hit;
+            if (!hit)
                 continue;
-            /* The nearer root: the side facing the viewer. */
-            double t = (-qb - sqrt(disc)) / (2.0 * qa);
-            double u[3], p[3], n[3], c[4];
+            double p[3], n[3], c[4];
             for (int k = 0; k < 3; k++)
-                u[k] = o[k] + t * dir[k];
-            for (int k = 0; k < 3; k++)
-                p[k] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2];
+                p[k] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2] + m[12 + k];
             /* The sphere's normal is the point itself (mesh.h). */
             eye_normal_d(s, m, u, n);
-            sl_reference_vertex_color(s, p, n, back, c);
+            sl_reference_vertex_color(&es, p, n, mirrored != inside, c);
             uint8_t *px = out->pixels + 3 * at;
             for (int k = 0; k < 3; k++)
                 px[k] = sl_reference_to_u8(c[k]);

@@ -97,6 +97,9 @@ void sl_gizmo_draw(const sl_frame *f)
     const sl_scene *s = f->scene;
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+    /* Around the sphere's centre, (0,0,-6) in the eye frame whatever the
+     * orbit (camera.h): sl_light_as_drawn's positions are relative to it. */
+    glTranslatef(0.0f, 0.0f, -(float)SL_CAMERA_DISTANCE);
     glDisable(GL_LIGHTING);
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_DEPTH_TEST);
@@ -108,7 +111,7 @@ void sl_gizmo_draw(const sl_frame *f)
             continue;
         /* Where GL has the light: its frame's matrix applied (camera.h). */
         sl_light drawn;
-        sl_light_as_drawn(f->rot_x, f->rot_y, l, &drawn);
+        sl_light_as_drawn(&f->camera, f->rot_x, f->rot_y, l, &drawn);
         const float *pos = drawn.position, *dir = drawn.spot_direction;
         if (pos[3] == 0.0f) {
             vec3 d = {pos[0], pos[1], pos[2]};

@@ -79,7 +79,8 @@ static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, i
         return NULL;
     }
     sl_image ref = {0};
-    if (!sl_reference_image(f->scene, f->rot_x, f->rot_y, w, h, &ref, cov, err, errlen)) {
+    if (!sl_reference_image_camera(f->scene, &f->camera, f->rot_x, f->rot_y, w, h, &ref, cov, err,
+                                   errlen)) {
         free(cov);
         return NULL;
     }

@@ -237,17 +237,15 @@ static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t err
 
 /* Slides 3 and 20: GL transforms a light's position (by the modelview)
  * and spot direction (by its upper 3x3) when glLightfv is called, so the
- * lights of each frame are set where that frame's matrix is in force.
- * The camera transform of camera.h is not drawn yet: the eye and world
- * frames are both the identity here (the lecture's own code), the model
- * frame is after the model's rotation. */
-static void place_lights(const sl_scene *s, bool model_frame)
+ * lights of each frame are set where that frame's matrix is in force
+ * (camera.h lists the calls). */
+static void place_lights(const sl_scene *s, sl_light_frame frame)
 {
     if (!s->lighting || s->object == SL_OBJECT_FAN)
         return;
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *l = &s->lights[i];
-        if (!l->enabled || (l->frame == SL_LIGHT_FRAME_MODEL) != model_frame)
+        if (!l->enabled || l->frame != frame)
             continue;
         glLightfv(GL_LIGHT0 + (GLenum)i, GL_POSITION, l->position);
         glLightfv(GL_LIGHT0 + (GLenum)i, GL_SPOT_DIRECTION, l->spot_direction);
@@ -270,10 +268,13 @@ void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
     glDisable(GL_SCISSOR_TEST);
 
     double o[6];
-    sl_view_ortho(w, h, o);
+    sl_camera_projection(&f->camera, w, h, o);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glOrtho(o[0], o[1], o[2], o[3], o[4], o[5]);
+    if (f->camera.projection == SL_PROJ_PERSPECTIVE)
+        glFrustum(o[0], o[1], o[2], o[3], o[4], o[5]);
+    else
+        glOrtho(o[0], o[1], o[2], o[3], o[4], o[5]);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
 
@@ -299,10 +300,15 @@ void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
     else if (s->normalize == SL_NORMALIZE_RESCALE)
         glEnable(GL_RESCALE_NORMAL);
 
-    place_lights(s, false);
+    /* The modelview of camera.h, each frame's lights where its matrix is. */
+    place_lights(s, SL_LIGHT_FRAME_EYE);
+    glTranslatef(0.0f, 0.0f, -(float)SL_CAMERA_DISTANCE);
+    glRotatef(f->camera.pitch, 1.0f, 0.0f, 0.0f);
+    glRotatef(-f->camera.yaw, 0.0f, 1.0f, 0.0f);
+    place_lights(s, SL_LIGHT_FRAME_WORLD);
     glRotatef(f->rot_x, 1.0f, 0.0f, 0.0f);
     glRotatef(f->rot_y, 0.0f, 1.0f, 0.0f);
-    place_lights(s, true);
+    place_lights(s, SL_LIGHT_FRAME_MODEL);
     /* The cut-open sphere: GL keeps the points where the plane's equation
      * is >= 0, in the coordinates in force when it is set (the model's,
      * before the scale), so -z >= 0 removes the half that faces the
