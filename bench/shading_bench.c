@@ -1335,6 +1335,18 @@ static bool measure_facet_build(int depth, bool fresh, int rounds, facet_build *
     return true;
 }
 
+/* The first frame after a depth change (from depth - 1), median and worst
+ * of the repeats, a fresh renderer each; where its time goes; the same
+ * first frame along each draw path. */
+typedef struct first_frames {
+    int depth[2];
+    double ms[2], max[2];
+    double build_ms[2], steady_ms[2]; /* medians of first_split's */
+    int reps;
+    double path_ms[SL_DRAW_COUNT][2];
+    bool ok;
+} first_frames;
+
 typedef struct targets {
     /* The lab's default frame against the slides' immediate recursion
      * (no culling, glBegin every frame), per scene, at d7 and d6. */
@@ -1346,14 +1358,9 @@ typedef struct targets {
     double adapt_tol[N_SCENES];
     uint64_t adapt_tris[N_SCENES], auto_tris[N_SCENES];
     bool adapt_meets[N_SCENES], have_adapt[N_SCENES];
-    /* The first frame after a depth change (from depth - 1), median and
-     * worst of the repeats, a fresh renderer each. */
-    int first_depth[2];
-    double first_ms[2], first_max[2];
-    double first_build_ms[2], first_steady_ms[2]; /* medians of first_split's */
-    int first_reps;
-    /* The same first frame along each draw path, for where the time goes. */
-    double first_path_ms[SL_DRAW_COUNT][2];
+    /* The first frame after a depth change: in a process of its own (the
+     * verdict) and in the bench's process after the grid. */
+    first_frames first_own, first_here;
     /* The faceted copy's build against the smooth one. */
     int facet_depth;
     facet_build facet_fresh, facet_kept;
@@ -1438,10 +1445,14 @@ static const row *adaptive_choice(const rows *rs, const char *scene, int size, b
     return finest;
 }
 
+static bool measure_first_frames(const plan *p, int size, first_frames *t, char *err,
+                                 size_t errlen);
+static void first_frames_progress(const char *where, const first_frames *t);
+
 static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const rows *rs,
                         targets *t, char *err, size_t errlen)
 {
-    static sl_lab labs[4];
+    static sl_lab labs[2];
     const int size = p->path_size;
     for (int sc = 0; sc < N_SCENES; sc++) {
         sl_scene scene;
@@ -1504,22 +1515,30 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
                  scene_names[sc], ch.depth, ms[0], ms[1], ms[0] / ms[1], t->adapt_ms[sc],
                  t->adapt_ms[sc] / ms[1]);
     }
+    if (!measure_first_frames(p, size, &t->first_here, err, errlen))
+        return false;
+    first_frames_progress("the bench's process", &t->first_here);
+    return true;
+}
 
-    /* The first frame after a depth change: a fresh renderer draws depth
-     * d - 1, then d; the second frame is timed (its mesh build, its GL
-     * copy, its drawing), the two depths in turns. */
+/* The first frames, into the current context (size x size): a fresh
+ * renderer draws depth d - 1, then d; the second frame is timed (its mesh
+ * build, its GL copy, its drawing), the two depths in turns. */
+static bool measure_first_frames(const plan *p, int size, first_frames *t, char *err,
+                                 size_t errlen)
+{
+    static sl_lab labs[2];
     sl_scene lecture;
     sl_scene_preset("lecture", &lecture);
     enum { MAX_FIRST = 8 };
     double first[2][MAX_FIRST], fbuild[2][MAX_FIRST], fsteady[2][MAX_FIRST];
-    t->first_depth[0] = 6;
-    t->first_depth[1] = 8;
-    t->first_reps = p->quick ? 2 : 5;
-    for (int k = 0; k < t->first_reps; k++) {
+    t->depth[0] = 6;
+    t->depth[1] = 8;
+    t->reps = p->quick ? 2 : 5;
+    for (int k = 0; k < t->reps; k++) {
         for (int i = 0; i < 2; i++) {
-            sl_frame before = lab_frame(&labs[2], &lecture, SL_MODE_SUBDIVIDE,
-                                        t->first_depth[i] - 1);
-            sl_frame after = lab_frame(&labs[3], &lecture, SL_MODE_SUBDIVIDE, t->first_depth[i]);
+            sl_frame before = lab_frame(&labs[0], &lecture, SL_MODE_SUBDIVIDE, t->depth[i] - 1);
+            sl_frame after = lab_frame(&labs[1], &lecture, SL_MODE_SUBDIVIDE, t->depth[i]);
             first_split sp;
             if (!time_first_frame(&before, &after, size, &first[i][k], &sp, err, errlen))
                 return false;
@@ -1528,16 +1547,12 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
         }
     }
     for (int i = 0; i < 2; i++) {
-        t->first_max[i] = 0.0;
-        for (int k = 0; k < t->first_reps; k++)
-            t->first_max[i] = fmax(t->first_max[i], first[i][k]);
-        t->first_ms[i] = sl_bench_median(first[i], t->first_reps);
-        t->first_build_ms[i] = sl_bench_median(fbuild[i], t->first_reps);
-        t->first_steady_ms[i] = sl_bench_median(fsteady[i], t->first_reps);
-        progress("target first frame at d%d: median %.1f ms, worst %.1f ms of %d (mesh build "
-                 "%.1f ms, the same frame once compiled %.1f ms)",
-                 t->first_depth[i], t->first_ms[i], t->first_max[i], t->first_reps,
-                 t->first_build_ms[i], t->first_steady_ms[i]);
+        t->max[i] = 0.0;
+        for (int k = 0; k < t->reps; k++)
+            t->max[i] = fmax(t->max[i], first[i][k]);
+        t->ms[i] = sl_bench_median(first[i], t->reps);
+        t->build_ms[i] = sl_bench_median(fbuild[i], t->reps);
+        t->steady_ms[i] = sl_bench_median(fsteady[i], t->reps);
     }
     /* Along each path (the lab's frame with the path forced): the mesh
      * build is the same for all, the GL copy is not. */
@@ -1546,20 +1561,83 @@ static bool run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const r
         double pt[2][MAX_FIRST];
         for (int k = 0; k < path_reps; k++) {
             for (int i = 0; i < 2; i++) {
-                sl_frame before = lab_frame(&labs[2], &lecture, SL_MODE_SUBDIVIDE,
-                                            t->first_depth[i] - 1);
-                sl_frame after = lab_frame(&labs[3], &lecture, SL_MODE_SUBDIVIDE,
-                                           t->first_depth[i]);
+                sl_frame before =
+                    lab_frame(&labs[0], &lecture, SL_MODE_SUBDIVIDE, t->depth[i] - 1);
+                sl_frame after = lab_frame(&labs[1], &lecture, SL_MODE_SUBDIVIDE, t->depth[i]);
                 before.path = after.path = (sl_draw_path)pa;
                 if (!time_first_frame(&before, &after, size, &pt[i][k], NULL, err, errlen))
                     return false;
             }
         }
         for (int i = 0; i < 2; i++)
-            t->first_path_ms[pa][i] = sl_bench_median(pt[i], path_reps);
-        progress("first frame along %s: d6 %.1f ms, d8 %.1f ms", sl_draw_name((sl_draw_path)pa),
-                 t->first_path_ms[pa][0], t->first_path_ms[pa][1]);
+            t->path_ms[pa][i] = sl_bench_median(pt[i], path_reps);
     }
+    t->ok = true;
+    return true;
+}
+
+static void first_frames_progress(const char *where, const first_frames *t)
+{
+    for (int i = 0; i < 2; i++)
+        progress("target first frame at d%d, %s: median %.1f ms, worst %.1f ms of %d (mesh "
+                 "build %.1f ms, the same frame once compiled %.1f ms)",
+                 t->depth[i], where, t->ms[i], t->max[i], t->reps, t->build_ms[i],
+                 t->steady_ms[i]);
+    for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+        progress("first frame along %s, %s: d6 %.1f ms, d8 %.1f ms",
+                 sl_draw_name((sl_draw_path)pa), where, t->path_ms[pa][0], t->path_ms[pa][1]);
+}
+
+/* The first frames in a child process of its own, forked before the
+ * parent has any GL context (the child makes its own): a process that has
+ * done nothing else yet, as the lab is soon after it starts.  The same
+ * frames measured in the bench's process after the grid differ from these
+ * by up to 1.6x, either way from run to run (d8, load 2-5: 248 ms here
+ * against 159 there in one run; steady frames of a small test program
+ * 87-115 ms); the cause was not found, so both are reported and the
+ * verdict takes the larger. */
+static bool measure_first_frames_own(const plan *p, first_frames *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    int fd[2];
+    if (pipe(fd) != 0) {
+        snprintf(err, errlen, "pipe: %s", strerror(errno));
+        return false;
+    }
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        snprintf(err, errlen, "fork: %s", strerror(errno));
+        close(fd[0]);
+        close(fd[1]);
+        return false;
+    }
+    if (pid == 0) {
+        close(fd[0]);
+        first_frames ff;
+        memset(&ff, 0, sizeof ff);
+        char cerr[256];
+        sl_headless *ctx = sl_headless_create(p->path_size, p->path_size, cerr, sizeof cerr);
+        if (ctx) {
+            if (!measure_first_frames(p, p->path_size, &ff, cerr, sizeof cerr))
+                ff.ok = false;
+            sl_headless_destroy(ctx);
+        }
+        if (!ff.ok)
+            fprintf(stderr, "shading-bench: first frames: %s\n", cerr);
+        ssize_t w = write(fd[1], &ff, sizeof ff);
+        _exit(w == (ssize_t)sizeof ff ? 0 : 1);
+    }
+    close(fd[1]);
+    ssize_t got = read(fd[0], out, sizeof *out);
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (got != (ssize_t)sizeof *out || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !out->ok) {
+        snprintf(err, errlen, "the first-frame measurement in a process of its own failed");
+        return false;
+    }
+    first_frames_progress("own process", out);
     return true;
 }
 
@@ -1697,16 +1775,20 @@ static void write_targets(FILE *f, const plan *p, const results *res)
                                    : "missed (the bound)");
     }
     const double first_need[2] = {30.0, 150.0};
-    for (int i = 1; i >= 0; i--)
+    for (int i = 1; i >= 0; i--) {
+        const first_frames *o = &t->first_own, *h = &t->first_here;
         fprintf(f,
                 "| first frame after a depth change to d%d (from d%d, a fresh renderer), lecture, "
-                "%d² | median %.1f ms, worst %.1f ms of %d (in it: the mesh build %.1f ms; "
-                "the same frame once compiled %.1f ms; the rest, the GL copy, %.1f ms) | <= "
-                "%.0f ms | %s |\n",
-                t->first_depth[i], t->first_depth[i] - 1, p->path_size, t->first_ms[i],
-                t->first_max[i], t->first_reps, t->first_build_ms[i], t->first_steady_ms[i],
-                t->first_ms[i] - t->first_build_ms[i] - t->first_steady_ms[i], first_need[i],
-                verdict(t->first_ms[i], first_need[i], false, " ms", v, sizeof v));
+                "%d², in a process of its own | median %.1f ms, worst %.1f ms of %d (in it: the "
+                "mesh build %.1f ms; the same frame once compiled %.1f ms; the rest, the GL "
+                "copy, %.1f ms); in the bench's process after the grid: median %.1f ms (build "
+                "%.1f, once compiled %.1f); the verdict takes the larger | <= %.0f ms | %s "
+                "|\n",
+                o->depth[i], o->depth[i] - 1, p->path_size, o->ms[i], o->max[i], o->reps,
+                o->build_ms[i], o->steady_ms[i], o->ms[i] - o->build_ms[i] - o->steady_ms[i],
+                h->ms[i], h->build_ms[i], h->steady_ms[i], first_need[i],
+                verdict(fmax(o->ms[i], h->ms[i]), first_need[i], false, " ms", v, sizeof v));
+    }
     {
         const facet_build *a = &t->facet_fresh, *b = &t->facet_kept;
         double r = a->faceted_ms / a->smooth_ms;
@@ -1739,17 +1821,22 @@ static void write_first_frames(FILE *f, const plan *p, const targets *t)
 {
     fprintf(f,
             "\n## The first frame after a depth change, by draw path (lecture, %d², the lab's "
-            "frame with the path forced; median of %d)\n\n| depth | the lab's default |",
+            "frame with the path forced; median of %d)\n\n| depth, process | the lab's "
+            "default |",
             p->path_size, p->quick ? 1 : 3);
     for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
         fprintf(f, " %s |", sl_draw_name((sl_draw_path)pa));
     fputs("\n|---|---|", f);
     for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
         fputs("---|", f);
-    for (int i = 1; i >= 0; i--) {
-        fprintf(f, "\n| d%d | %.1f ms |", t->first_depth[i], t->first_ms[i]);
-        for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
-            fprintf(f, " %.1f ms |", t->first_path_ms[pa][i]);
+    for (int w = 0; w < 2; w++) {
+        const first_frames *ff = w == 0 ? &t->first_own : &t->first_here;
+        for (int i = 1; i >= 0; i--) {
+            fprintf(f, "\n| d%d, %s | %.1f ms |", ff->depth[i],
+                    w == 0 ? "its own" : "the bench's", ff->ms[i]);
+            for (int pa = 0; pa < SL_DRAW_COUNT; pa++)
+                fprintf(f, " %.1f ms |", ff->path_ms[pa][i]);
+        }
     }
     fputc('\n', f);
 }
@@ -2267,8 +2354,12 @@ int main(int argc, char **argv)
     geometry geo[2][MAX_DEPTH + 1];
     memset(geo, 0, sizeof geo);
     double t_start = sl_now_ms();
-    /* The faceted copy first, before any GL context: the children it forks
-     * then copy no driver threads. */
+    /* The first frames and the faceted copy first, before any GL context:
+     * the children they fork then copy no driver threads. */
+    if (!measure_first_frames_own(&p, &res.t.first_own, err, sizeof err)) {
+        fprintf(stderr, "shading-bench: %s\n", err);
+        return 1;
+    }
     res.t.facet_depth = MAX_DEPTH;
     if (!measure_facet_build(MAX_DEPTH, true, p.quick ? 3 : 7, &res.t.facet_fresh, err,
                              sizeof err) ||
