@@ -301,6 +301,7 @@ static float scale_factor(rng *r)
 typedef struct diff_case {
     sl_scene scene;
     float rot_x, rot_y;
+    sl_camera camera;              /* projection and orbit (camera.h) */
     sl_draw_path path;
     double mv[16];                 /* GL's modelview for the case */
     float obj[3 * TRIANGLES][3];   /* object-space positions handed to GL */
@@ -348,8 +349,17 @@ static sl_frame frame_of(const diff_case *c)
     f.scene = &c->scene;
     f.rot_x = c->rot_x;
     f.rot_y = c->rot_y;
+    f.camera = c->camera;
     f.path = c->path;
     return f;
+}
+
+/* The reference's scene for the case: ref's lights taken to eye space by
+ * the matrices of their frames under the case's camera and rotation, as
+ * the renderer sets them (reference.h). */
+static void eye_reference(const diff_case *c, const sl_scene *ref, sl_scene *out)
+{
+    sl_reference_eye_scene(ref, &c->camera, c->rot_x, c->rot_y, out);
 }
 
 /* The modelview and projection the renderer sets for the case, read
@@ -376,6 +386,16 @@ static void random_case(uint64_t seed, uint64_t index, diff_case *c)
     c->rot_x = chance(&r, 0.2) ? 0.0f : (float)range(&r, 0.0, 360.0);
     c->rot_y = chance(&r, 0.2) ? 0.0f : (float)range(&r, 0.0, 360.0);
     c->path = (sl_draw_path)pick(&r, SL_DRAW_COUNT);
+    /* The camera and the light frames from a stream of their own, so the
+     * scenes above stay the ones measured before the camera was drawn:
+     * either projection, an orbit 7 times in 10, every light in any of
+     * the three frames. */
+    rng cr = rng_for(seed ^ 0xca3e7a5eULL, index);
+    c->camera.projection = chance(&cr, 0.5) ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
+    c->camera.yaw = chance(&cr, 0.3) ? 0.0f : (float)range(&cr, 0.0, 360.0);
+    c->camera.pitch = chance(&cr, 0.3) ? 0.0f : (float)range(&cr, 0.0, 360.0);
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        c->scene.lights[i].frame = (sl_light_frame)pick(&cr, 3);
     sl_draw_path forced;
     const char *name = getenv("SL_DIFF_PATH");
     if (name && *name && sl_draw_parse(name, &forced))
@@ -389,8 +409,8 @@ static void random_case(uint64_t seed, uint64_t index, diff_case *c)
         bool deep = chance(&r, 0.5);
         do {
             /* Inside the view volume with a margin (a clipped triangle
-             * would come back with other vertices): for the contract's
-             * glOrtho, |x|, |y| <= 1.4 and |z| <= 8 or 1.5 in eye space. */
+             * would come back with other vertices), in normalized device
+             * coordinates, so for either projection. */
             for (int k = 0; k < 3; k++) {
                 ndc[k][0] = range(&r, -0.93, 0.93);
                 ndc[k][1] = range(&r, -0.93, 0.93);
@@ -483,6 +503,7 @@ static bool write_scene(const char *path, const sl_scene *s, const char *comment
         fprintf(f, "spot_cutoff = %.9g\n", (double)l->spot_cutoff);
         fprintf(f, "spot_exponent = %.9g\n", (double)l->spot_exponent);
         put3(f, "attenuation", l->attenuation);
+        fprintf(f, "light_frame = %s\n", sl_light_frame_name(l->frame));
     }
     return fclose(f) == 0;
 }
@@ -561,13 +582,14 @@ static void report_failure(uint64_t seed, uint64_t index, const diff_case *c, in
              (unsigned long long)index);
     snprintf(note, sizeof note,
              "; test_mesa_diff: seed %#llx scene %llu\n"
-             "; --rotate %.9g,%.9g draw %s\n"
+             "; --rotate %.9g,%.9g --camera %s --orbit %.9g,%.9g draw %s\n"
              "; vertex %d: eye (%.9g %.9g %.9g) normal (%.9g %.9g %.9g) %s\n"
              "; mesa %.6f %.6f %.6f %.6f\n"
              "; reference (driver's departures) %.6f %.6f %.6f %.6f\n"
              "; reference (specification) %.6f %.6f %.6f %.6f\n",
              (unsigned long long)seed, (unsigned long long)index, (double)c->rot_x,
-             (double)c->rot_y, sl_draw_name(c->path), i, v->pos[0], v->pos[1], v->pos[2],
+             (double)c->rot_y, sl_projection_name(c->camera.projection), (double)c->camera.yaw,
+             (double)c->camera.pitch, sl_draw_name(c->path), i, v->pos[0], v->pos[1], v->pos[2],
              (double)v->normal[0], (double)v->normal[1], (double)v->normal[2],
              v->back ? "back face" : "front face", (double)got[0], (double)got[1], (double)got[2],
              (double)got[3], driver[0], driver[1], driver[2], driver[3], spec[0], spec[1], spec[2],
@@ -586,10 +608,13 @@ static void report_failure(uint64_t seed, uint64_t index, const diff_case *c, in
  * scene, or a changed one for the negative controls); returns how many
  * vertices are more than a level apart.  report: print the first and
  * write the scene file. */
-static long compare_case(uint64_t seed, uint64_t index, const diff_case *c, const sl_scene *ref,
-                         float got[NV][4], bool report, diff_totals *tot)
+static long compare_case(uint64_t seed, uint64_t index, const diff_case *c,
+                         const sl_scene *scene, float got[NV][4], bool report, diff_totals *tot)
 {
     const double *mv = c->mv;
+    sl_scene eye;
+    eye_reference(c, scene, &eye);
+    const sl_scene *ref = &eye;
     unsigned named = sl_reference_departures(&c->scene);
     long bad = 0;
     bool departed = false;
@@ -750,7 +775,8 @@ static bool light_equal(const sl_light *a, const sl_light *b)
            !memcmp(a->position, b->position, sizeof a->position) &&
            !memcmp(a->spot_direction, b->spot_direction, sizeof a->spot_direction) &&
            a->spot_cutoff == b->spot_cutoff && a->spot_exponent == b->spot_exponent &&
-           !memcmp(a->attenuation, b->attenuation, sizeof a->attenuation);
+           !memcmp(a->attenuation, b->attenuation, sizeof a->attenuation) &&
+           a->frame == b->frame;
 }
 
 static bool scene_equal(const sl_scene *a, const sl_scene *b)
@@ -824,29 +850,43 @@ static void two_side_flipped(sl_scene *s)
     s->two_side = !s->two_side;
 }
 
+/* The lab's mistake before the camera was drawn: every light set under
+ * the identity (the eye frame), wherever its frame puts it. */
+static void frames_ignored(sl_scene *s)
+{
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        s->lights[i].frame = SL_LIGHT_FRAME_EYE;
+}
+
 static void comparison_can_fail(void **state)
 {
     (void)state;
     static void (*const mutate[])(sl_scene *) = {move_light, directional_spots_ignored,
-                                                 shininess_plus_one, two_side_flipped};
+                                                 shininess_plus_one, two_side_flipped,
+                                                 frames_ignored};
     static const char *const names[] = {"light 0 moved by 0.35", "directional spots ignored",
-                                        "shininess + 1", "two-sided flipped"};
+                                        "shininess + 1", "two-sided flipped",
+                                        "light frames ignored"};
+    enum { MUTATIONS = sizeof mutate / sizeof mutate[0] };
     static float got[NV][4];
-    long failed[4] = {0}, changed[4] = {0};
+    long failed[MUTATIONS] = {0}, changed[MUTATIONS] = {0};
     for (uint64_t index = 0; index < 40; index++) {
         diff_case *c = new_case(DEFAULT_SEED, index);
         draw_case(DEFAULT_SEED, index, c, got);
-        for (int m = 0; m < 4; m++) {
+        for (int m = 0; m < MUTATIONS; m++) {
             sl_scene wrong = c->scene;
             mutate[m](&wrong);
             /* Scenes where the change moves no vertex by 2 levels (an
              * unlit scene, no directional spot, ...) prove nothing. */
             const double *mv = c->mv;
             bool matters = false;
+            sl_scene eye_right, eye_wrong;
+            eye_reference(c, &c->scene, &eye_right);
+            eye_reference(c, &wrong, &eye_wrong);
             for (int i = 0; i < NV && !matters; i++) {
                 double a[4], b[4];
-                mesa_probe_reference(&c->scene, mv, &c->v[i], SL_DEPARTURE_ALL, a);
-                mesa_probe_reference(&wrong, mv, &c->v[i], SL_DEPARTURE_ALL, b);
+                mesa_probe_reference(&eye_right, mv, &c->v[i], SL_DEPARTURE_ALL, a);
+                mesa_probe_reference(&eye_wrong, mv, &c->v[i], SL_DEPARTURE_ALL, b);
                 for (int k = 0; k < 4; k++)
                     matters = matters || fabs(a[k] - b[k]) * 255.0 > 2.0;
             }
@@ -860,7 +900,7 @@ static void comparison_can_fail(void **state)
         }
         free(c);
     }
-    for (int m = 0; m < 4; m++) {
+    for (int m = 0; m < MUTATIONS; m++) {
         printf("%-26s failed %ld of the %ld scenes it changes\n", names[m], failed[m], changed[m]);
         assert_true(changed[m] >= 3);
         assert_int_equal(failed[m], changed[m]);
@@ -878,21 +918,25 @@ static void renderer_matrices_are_the_references(void **state)
         diff_case *c = new_case(DEFAULT_SEED, index);
         double mv[16], proj[16], want[16], o[6];
         renderer_matrices(c, mv, proj);
-        mesa_probe_modelview(&c->scene, c->rot_x, c->rot_y, want);
+        sl_reference_modelview_camera(&c->camera, c->rot_x, c->rot_y, c->scene.scale, want);
         for (int k = 0; k < 16; k++)
             /* GL keeps float matrices: 1e-6 relative to the scale. */
             if (fabs(mv[k] - want[k]) > 1e-6 * (1.0 + fabs(want[k])))
                 fail_msg("scene %llu: GL's modelview[%d] = %.9g, the reference's %.9g",
                          (unsigned long long)index, k, mv[k], want[k]);
-        const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
-        sl_camera_projection(&home, VIEW, VIEW, o);
-        double ortho[16] = {2.0 / (o[1] - o[0]), 0, 0, 0, 0, 2.0 / (o[3] - o[2]), 0, 0, 0, 0,
-                            -2.0 / (o[5] - o[4]), 0, -(o[1] + o[0]) / (o[1] - o[0]),
-                            -(o[3] + o[2]) / (o[3] - o[2]), -(o[5] + o[4]) / (o[5] - o[4]), 1};
+        sl_camera_projection(&c->camera, VIEW, VIEW, o);
+        const double rl = o[1] - o[0], tb = o[3] - o[2], fn = o[5] - o[4];
+        /* glOrtho's and glFrustum's matrices (OpenGL 2.1 section 2.11.2). */
+        double ortho[16] = {2.0 / rl, 0, 0, 0, 0, 2.0 / tb, 0, 0, 0, 0, -2.0 / fn, 0,
+                            -(o[1] + o[0]) / rl, -(o[3] + o[2]) / tb, -(o[5] + o[4]) / fn, 1};
+        double frustum[16] = {2.0 * o[4] / rl, 0, 0, 0, 0, 2.0 * o[4] / tb, 0, 0,
+                              (o[1] + o[0]) / rl, (o[3] + o[2]) / tb, -(o[5] + o[4]) / fn, -1,
+                              0, 0, -2.0 * o[5] * o[4] / fn, 0};
+        const double *want_p = c->camera.projection == SL_PROJ_PERSPECTIVE ? frustum : ortho;
         for (int k = 0; k < 16; k++)
-            if (fabs(proj[k] - ortho[k]) > 1e-6)
+            if (fabs(proj[k] - want_p[k]) > 1e-6 * (1.0 + fabs(want_p[k])))
                 fail_msg("scene %llu: GL's projection[%d] = %.9g, sl_camera_projection's %.9g",
-                         (unsigned long long)index, k, proj[k], ortho[k]);
+                         (unsigned long long)index, k, proj[k], want_p[k]);
         free(c);
     }
 }

@@ -37,10 +37,13 @@ static void plain_unit(double v[3])
 }
 
 /* Spec 2.14.1 for one point of the unit sphere, no color material, front
- * face, in coordinates centred on the sphere (the world frame with the
- * camera at home: lights as given).  The viewer: (0,0,1), or with a local
- * viewer the direction from the point to the eye at (0,0,6). */
-static void plain_color(const sl_scene *s, const double p[3], double out[3])
+ * face, everything in world coordinates (centred on the sphere): the
+ * lights already in the world (plain_world_lights), the eye at E and
+ * view_back the direction the camera looks from, (0,0,1) at home.  The
+ * viewer: view_back, or with a local viewer the direction from the point
+ * to the eye. */
+static void plain_color(const sl_scene *s, const double p[3], const double E[3],
+                        const double view_back[3], double out[3])
 {
     const sl_material *m = &s->material;
     for (int k = 0; k < 3; k++)
@@ -70,11 +73,10 @@ static void plain_color(const sl_scene *s, const double p[3], double out[3])
                        ? pow(c, L->spot_exponent)
                        : 0.0;
         }
-        double v[3] = {0.0, 0.0, 1.0};
+        double v[3] = {view_back[0], view_back[1], view_back[2]};
         if (s->local_viewer) {
-            v[0] = -p[0];
-            v[1] = -p[1];
-            v[2] = SL_CAMERA_DISTANCE - p[2];
+            for (int k = 0; k < 3; k++)
+                v[k] = E[k] - p[k];
             plain_unit(v);
         }
         double ndl = plain_dot(p, l);
@@ -94,6 +96,71 @@ static void plain_color(const sl_scene *s, const double p[3], double out[3])
         out[k] = out[k] < 0.0 ? 0.0 : out[k] > 1.0 ? 1.0 : out[k];
 }
 
+/* v turned by deg degrees about axis 0 (x) or 1 (y), right-handed, as
+ * glRotatef turns it. */
+static void plain_turn(double v[3], double deg, int axis)
+{
+    double a = deg * 3.14159265358979323846 / 180.0, c = cos(a), sn = sin(a);
+    int i = axis == 0 ? 1 : 2, j = axis == 0 ? 2 : 0;
+    double vi = v[i], vj = v[j];
+    v[i] = c * vi - sn * vj;
+    v[j] = sn * vi + c * vj;
+}
+
+/* The camera's frame in the world, from DESIGN.md's words: home at
+ * (0,0,6) looking at the origin, orbited by yaw about y after pitch
+ * about x (the pitch lifts it), so every camera vector is Ry(yaw)
+ * Rx(-pitch) of its home value. */
+static void plain_camera_vector(const sl_camera *c, const double home[3], double out[3])
+{
+    for (int k = 0; k < 3; k++)
+        out[k] = home[k];
+    plain_turn(out, -(double)c->pitch, 0);
+    plain_turn(out, (double)c->yaw, 1);
+}
+
+/* The scene's lights in world coordinates: a world light as given, a
+ * model light turned by the model's rotation (glRotatef(rx) then
+ * glRotatef(ry): x of y of the vector), an eye light given relative to
+ * the camera (its x, y, z along the camera's right, up and back, from the
+ * eye). */
+static void plain_world_lights(const sl_scene *s, const sl_camera *c, double rx, double ry,
+                               sl_scene *out)
+{
+    *out = *s;
+    const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1}, eo[3] = {0, 0, 6};
+    double right[3], up[3], back[3], eye[3];
+    plain_camera_vector(c, ex, right);
+    plain_camera_vector(c, ey, up);
+    plain_camera_vector(c, ez, back);
+    plain_camera_vector(c, eo, eye);
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        sl_light *l = &out->lights[i];
+        double p[3] = {l->position[0], l->position[1], l->position[2]};
+        double d[3] = {l->spot_direction[0], l->spot_direction[1], l->spot_direction[2]};
+        double w = l->position[3];
+        if (l->frame == SL_LIGHT_FRAME_MODEL) {
+            plain_turn(p, ry, 1);
+            plain_turn(p, rx, 0);
+            plain_turn(d, ry, 1);
+            plain_turn(d, rx, 0);
+        } else if (l->frame == SL_LIGHT_FRAME_EYE) {
+            double pw[3], dw[3];
+            for (int k = 0; k < 3; k++) {
+                pw[k] = p[0] * right[k] + p[1] * up[k] + p[2] * back[k] + w * eye[k];
+                dw[k] = d[0] * right[k] + d[1] * up[k] + d[2] * back[k];
+            }
+            memcpy(p, pw, sizeof p);
+            memcpy(d, dw, sizeof d);
+        }
+        for (int k = 0; k < 3; k++) {
+            l->position[k] = (float)p[k];
+            l->spot_direction[k] = (float)d[k];
+        }
+        l->frame = SL_LIGHT_FRAME_WORLD;
+    }
+}
+
 typedef struct plain_stats {
     double rmse;     /* over covered pixels, 8-bit levels, reference vs exact */
     double max;      /* over all covered pixels */
@@ -101,44 +168,82 @@ typedef struct plain_stats {
     long coverage_mismatch;
 } plain_stats;
 
-/* Compares sl_reference_image with the plain evaluation at every pixel
- * centre of a w x h image. */
-static plain_stats against_plain(const sl_scene *s, double rx, double ry, int w, int h)
+/* Compares sl_reference_image_camera with the plain evaluation at every
+ * pixel centre of a w x h image: rays cast in the world from the camera's
+ * own frame (not from the reference's matrices), hitting the unit sphere
+ * at the origin. */
+static plain_stats against_plain_cameras(const sl_scene *s, const sl_camera *cam,
+                                         const sl_camera *ref_cam, double rx, double ry, int w,
+                                         int h)
 {
     sl_image img;
     char err[256];
     uint8_t *cov = malloc((size_t)w * (size_t)h);
     assert_non_null(cov);
-    assert_true(sl_reference_image(s, rx, ry, w, h, &img, cov, err, sizeof err));
+    assert_true(sl_reference_image_camera(s, ref_cam, rx, ry, w, h, &img, cov, err, sizeof err));
+    sl_scene ws;
+    plain_world_lights(s, cam, rx, ry, &ws);
+    const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1}, eo[3] = {0, 0, 6};
+    double right[3], up[3], back[3], E[3];
+    plain_camera_vector(cam, ex, right);
+    plain_camera_vector(cam, ey, up);
+    plain_camera_vector(cam, ez, back);
+    plain_camera_vector(cam, eo, E);
     plain_stats st = {0};
     double sum = 0.0;
-    /* The contract's glOrtho, written out again. */
+    /* The contract's +-1.5 on the shorter side, in the plane through the
+     * centre (for the perspective camera, the plane 6 units in front). */
     double half_w = w >= h ? 1.5 * w / h : 1.5, half_h = w >= h ? 1.5 : 1.5 * h / w;
     for (int row = 0; row < h; row++)
         for (int col = 0; col < w; col++) {
             double x = -half_w + 2.0 * half_w * (col + 0.5) / w;
             double y = half_h - 2.0 * half_h * (row + 0.5) / h;
-            double r2 = x * x + y * y;
+            double o[3], d[3];
+            for (int k = 0; k < 3; k++) {
+                if (cam->projection == SL_PROJ_PERSPECTIVE) {
+                    o[k] = E[k];
+                    d[k] = (x * right[k] + y * up[k]) / 6.0 - back[k];
+                } else {
+                    o[k] = E[k] + x * right[k] + y * up[k];
+                    d[k] = -back[k];
+                }
+            }
+            double a = plain_dot(d, d), b = 2.0 * plain_dot(o, d), c = plain_dot(o, o) - 1.0;
+            double disc = b * b - 4.0 * a * c;
             size_t at = (size_t)row * w + col;
-            bool in = r2 < 1.0;
+            bool in = disc > 0.0;
             if (in != (cov[at] != 0))
                 st.coverage_mismatch++;
             if (!in)
                 continue;
             st.covered++;
-            double p[3] = {x, y, sqrt(1.0 - r2)}, c[3];
-            plain_color(s, p, c);
+            double t = (-b - sqrt(disc)) / (2.0 * a), p[3], col3[3];
+            for (int k = 0; k < 3; k++)
+                p[k] = o[k] + t * d[k];
+            plain_color(&ws, p, E, back, col3);
             for (int k = 0; k < 3; k++) {
-                double d = fabs(img.pixels[3 * at + k] - 255.0 * c[k]);
-                sum += d * d;
-                if (d > st.max)
-                    st.max = d;
+                double dd = fabs(img.pixels[3 * at + k] - 255.0 * col3[k]);
+                sum += dd * dd;
+                if (dd > st.max)
+                    st.max = dd;
             }
         }
     st.rmse = sqrt(sum / (3.0 * st.covered));
     sl_image_free(&img);
     free(cov);
     return st;
+}
+
+static plain_stats against_plain_camera(const sl_scene *s, const sl_camera *cam, double rx,
+                                        double ry, int w, int h)
+{
+    return against_plain_cameras(s, cam, cam, rx, ry, w, h);
+}
+
+static plain_stats against_plain(const sl_scene *s, double rx, double ry, int w, int h)
+{
+    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+    return against_plain_camera(s, &home, rx, ry, w, h);
 }
 
 static void check_against_plain(const sl_scene *s, const char *name, double rx, double ry)
@@ -246,8 +351,8 @@ static void image_shininess_0_matches_plain(void **state)
     check_against_plain(&s, "shininess 0 directional spot", 0, 0);
 }
 
-/* The local viewer with the eye at the eye-space origin, as the renderer
- * places it (no camera yet: the sphere's centre), and point lights. */
+/* The local viewer with the eye 6 units from the centre (the camera at
+ * home), and point lights. */
 static void image_local_viewer_matches_plain(void **state)
 {
     (void)state;
@@ -262,6 +367,83 @@ static void image_local_viewer_matches_plain(void **state)
 
 /* The plain comparison bites: a light term switched off, or a mis-placed
  * ray, is far outside the bound. */
+/* Both projections, orbits and every light frame, against the plain
+ * evaluation in world coordinates (the spec's bound as above). */
+static void check_camera_against_plain(const sl_scene *s, const char *name, sl_camera cam,
+                                       double rx, double ry)
+{
+    plain_stats st = against_plain_camera(s, &cam, rx, ry, 240, 200);
+    printf("%-28s %-11s orbit %g,%g rot %g,%g: rmse %.3f max %.3f over %ld px, %ld coverage\n",
+           name, sl_projection_name(cam.projection), (double)cam.yaw, (double)cam.pitch, rx, ry,
+           st.rmse, st.max, st.covered, st.coverage_mismatch);
+    assert_true(st.rmse <= 0.35);
+    assert_true(st.max <= 1.0);
+    assert_int_equal(st.coverage_mismatch, 0);
+    assert_true(st.covered > 10000);
+}
+
+static void image_cameras_and_frames_match_plain(void **state)
+{
+    (void)state;
+    const sl_camera cams[] = {{SL_PROJ_PERSPECTIVE, 0.0f, 0.0f},
+                              {SL_PROJ_ORTHO, 40.0f, 25.0f},
+                              {SL_PROJ_PERSPECTIVE, 300.0f, 70.0f}};
+    const char *presets[] = {"highlight", "point", "spot", "two-lights"};
+    const sl_light_frame frames[] = {SL_LIGHT_FRAME_WORLD, SL_LIGHT_FRAME_EYE,
+                                     SL_LIGHT_FRAME_MODEL};
+    for (int p = 0; p < 4; p++)
+        for (int fr = 0; fr < 3; fr++)
+            for (int c = 0; c < 3; c++) {
+                sl_scene s;
+                assert_true(sl_scene_preset(presets[p], &s));
+                for (int i = 0; i < SL_MAX_LIGHTS; i++)
+                    s.lights[i].frame = frames[fr];
+                /* The local viewer too, on every other case. */
+                s.local_viewer = (p + fr + c) % 2 == 1;
+                char name[64];
+                snprintf(name, sizeof name, "%s, %s frame%s", presets[p],
+                         sl_light_frame_name(frames[fr]), s.local_viewer ? ", local" : "");
+                check_camera_against_plain(&s, name, cams[c], 20.0 + 10.0 * p, 30.0 * fr);
+            }
+}
+
+/* The comparison bites under the camera too: the reference drawn with
+ * the camera at home, or with the lights in another frame, against the
+ * plain evaluation of the case is far off (the orbit and the frame
+ * cases alike). */
+static void image_camera_comparison_can_fail(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("highlight", &s));
+    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+    const sl_camera cams[] = {{SL_PROJ_ORTHO, 40.0f, 25.0f}, {SL_PROJ_PERSPECTIVE, 0.0f, 0.0f}};
+    for (int c = 0; c < 2; c++) {
+        plain_stats st = against_plain_cameras(&s, &cams[c], &home, 20, 30, 160, 160);
+        printf("plain %s %g,%g against the reference at home: rmse %.2f, coverage %ld\n",
+               sl_projection_name(cams[c].projection), (double)cams[c].yaw,
+               (double)cams[c].pitch, st.rmse, st.coverage_mismatch);
+        assert_true(st.rmse > 3.0 || st.coverage_mismatch > 100);
+    }
+    /* A model-frame light evaluated as a world one. */
+    sl_scene model = s;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        model.lights[i].frame = SL_LIGHT_FRAME_MODEL;
+    sl_image a, b;
+    char err[256];
+    assert_true(sl_reference_image_camera(&model, &cams[0], 40, 60, 160, 160, &a, NULL, err,
+                                          sizeof err));
+    assert_true(sl_reference_image_camera(&s, &cams[0], 40, 60, 160, 160, &b, NULL, err,
+                                          sizeof err));
+    int diff = 0;
+    for (size_t i = 0; i < (size_t)160 * 160 * 3; i++)
+        if (abs(a.pixels[i] - b.pixels[i]) > 1)
+            diff++;
+    assert_true(diff > 100);
+    sl_image_free(&a);
+    sl_image_free(&b);
+}
+
 static void image_plain_comparison_can_fail(void **state)
 {
     (void)state;
@@ -529,7 +711,8 @@ static void cli_error_figures_match_independent(const char *scene, const char *m
                 continue;
             cr[at] = 1;
             double q[3] = {x, y, sqrt(1.0 - x * x - y * y)}, c[3];
-            plain_color(&s, q, c);
+            const double eye[3] = {0, 0, 6}, back[3] = {0, 0, 1};
+            plain_color(&s, q, eye, back, c);
             for (int k = 0; k < 3; k++)
                 ref.pixels[3 * at + k] = (uint8_t)floor(255.0 * c[k] + 0.5);
         }
@@ -806,6 +989,8 @@ static const struct CMUnitTest reference_tests[] = {
     cmocka_unit_test(image_directional_spot_matches_plain),
     cmocka_unit_test(image_shininess_0_matches_plain),
     cmocka_unit_test(image_local_viewer_matches_plain),
+    cmocka_unit_test(image_cameras_and_frames_match_plain),
+    cmocka_unit_test(image_camera_comparison_can_fail),
     cmocka_unit_test(image_plain_comparison_can_fail),
     cmocka_unit_test(image_aspect_and_coverage),
     cmocka_unit_test(to_u8_rounds_to_nearest),
