@@ -100,6 +100,7 @@ add_library(shading_core STATIC
   src/core/frame.c
   src/core/camera.c
   src/core/mode.c
+  src/core/compare_cells.c
   src/core/reference.c
   src/core/depth_auto.c
   src/core/mesh_adaptive.c

@@ -386,7 +386,7 @@ static void bad_files_are_refused_with_their_line(void **state)
         {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = <nope>\nrmse = 1\nmax = 1\n",
          "x.ini:5: [exercise] key 'answer' = '<nope>'"},
         {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = c\nrmse = 1\nmax = 1\n",
-         "x.ini:5: [exercise] key 'answer': key c (compare all modes) does not change the picture"},
+         "x.ini:5: [exercise] key 'answer': key c (compare view, next set) does not change the picture"},
         {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = .\nrmse = 1\nmax = 1\n",
          "x.ini:5: [exercise] key 'answer': key . (next exercise) does not change the picture"},
         {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = s\nrmse = 1\nmax = 1\n",

@@ -55,10 +55,9 @@ static sl_layout *make(const sl_lab *lab, int w, int h, const sl_hud_figures *fi
     else
         in.fig.picture_ms = 2.5;
     in.code = lab->ov.glcalls ? code_text() : NULL;
-    sl_mode modes[SL_MODE_COUNT];
-    in.ncells = sl_compare_modes(modes, SL_MODE_COUNT);
+    in.ncells = sl_compare_cell_count(lab);
     in.cell = cell_of;
-    in.label = sl_compare_label;
+    in.label = sl_compare_cell_label;
     sl_layout_make(&in, &L);
     return &L;
 }

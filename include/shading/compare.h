@@ -2,10 +2,11 @@
  * compare.h - the compare view's layout and labels (slide 49 as a live
  * demo), shared by both front ends.
  *
- * The compare view tiles the drawable with one viewport per mode, all at
- * the lab's rotation, depth and polygon mode, each labelled.  The modes
- * come from sl_compare_modes, which walks the sl_mode enum, so a mode
- * added to lab.h appears here without more work.  shading-lab draws it
+ * The compare view tiles the drawable with one viewport per cell of the
+ * lab's compare set (compare_cells.h: every mode, the local viewer off
+ * and on, the normalization cases), all at the lab's rotation, depth and
+ * polygon mode, each labelled.  The modes set walks the sl_mode enum, so
+ * a mode added to mode.c appears here without more work.  shading-lab draws it
  * in the window and shading-render --compare into a PNG through the same
  * sl_render_lab (lab_frame.h), so a capture of the window equals the
  * headless sheet.
@@ -16,16 +17,13 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/compare_cells.h"
 #include "shading/lab.h"
 
 /* A rectangle in window pixels, origin bottom-left as glViewport's. */
 typedef struct sl_rect {
     int x, y, w, h;
 } sl_rect;
-
-/* The modes the compare view shows, in order; returns how many were
- * written (at most max). */
-int sl_compare_modes(sl_mode *out, int max);
 
 /* The grid for n cells in a w x h drawable: the column count that makes
  * the smaller side of a cell largest (ties: fewer rows), rows to fit. */
@@ -35,11 +33,8 @@ void sl_compare_grid(int w, int h, int n, int *cols, int *rows);
  * or high when the drawable is smaller than the grid. */
 sl_rect sl_compare_cell(int w, int h, int n, int i);
 
-/* The label of a mode's cell, e.g. "subdivide d3". */
-void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len);
-
 /* Draws every cell's label and the one-pixel lines between cells over a
- * w x h drawable whose cells (modes[0..n-1]) are drawn already. */
-void sl_compare_draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, int h);
+ * w x h drawable whose cells (cells[0..n-1]) are drawn already. */
+void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h);
 
 #endif

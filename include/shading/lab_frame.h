@@ -25,6 +25,14 @@
 bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                     size_t errlen);
 
+/* The cells of the lab's compare set (compare_cells.h) in the rectangle
+ * (x, y, w, h), which is cleared first (a grid may have an empty cell);
+ * labels: each cell's label over it (the drawable must then be the whole
+ * w x h window: the labels are laid out in window pixels).  False with a
+ * reason as sl_render_view. */
+bool sl_render_compare(sl_renderer *r, const sl_lab *lab, int x, int y, int w, int h, bool labels,
+                       char *err, size_t errlen);
+
 /* Draws the lab's picture into the whole w x h drawable: the compare view
  * when the compare overlay is on, else the one frame of the state's mode.  No HUD: what
  * this draws is the image (screenshots, captures, shading-render).  False

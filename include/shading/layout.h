@@ -44,9 +44,9 @@ typedef struct sl_layout_in {
                             NULL: the layout sizes the panel's box by it */
     int ncells;          /* the compare view's cells (lab->ov.compare) */
     sl_cell_fn cell;
-    /* The label of a cell's mode (compare.h's sl_compare_label), drawn at
-     * the cell's top-left; cell i shows mode i (sl_compare_modes). */
-    void (*label)(const sl_lab *lab, sl_mode mode, char *buf, size_t len);
+    /* The label of cell i (compare_cells.h's sl_compare_cell_label),
+     * drawn at the cell's top-left. */
+    void (*label)(const sl_lab *lab, int cell, char *buf, size_t len);
     /* More of the picture the HUD must leave alone, in window pixels: the
      * material plate's spheres and labels (ov.plate, which draws instead
      * of the sphere, so no disc is kept then). */

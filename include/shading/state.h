@@ -58,12 +58,21 @@ typedef struct sl_panel_sel {
     int channel; /* component of a vector: 0..3 */
 } sl_panel_sel;
 
+/* Which cells the compare view shows (compare_cells.h). */
+typedef enum sl_compare_set {
+    SL_COMPARE_MODES = 0, /* every mode */
+    SL_COMPARE_VIEWER,    /* the local viewer off and on */
+    SL_COMPARE_NORMALIZE, /* the seven normalization cases of slides 43-45 */
+    SL_COMPARE_SET_COUNT
+} sl_compare_set;
+
 /* What the window shows over or around the picture.  The compare layout
  * is here too: it arranges the modes of one state, and r keeps it. */
 typedef struct sl_overlays {
     bool hud;       /* the figures in the corner */
     bool help;      /* the key list */
-    bool compare;   /* every mode side by side */
+    bool compare;   /* cells side by side: the compare set's */
+    sl_compare_set compare_set; /* C cycles it */
     bool error_hud; /* the HUD adds the error figures against the reference */
     bool glcalls;   /* the panel of the frame's GL calls */
     bool gizmo;     /* the light gizmo over the picture */

@@ -50,7 +50,8 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
         nkeep += sl_exercise_view_keep(&a->lab, P.x, P.y, P.w, P.h, keep + nkeep,
                                        (int)(sizeof keep / sizeof keep[0]) - nkeep);
     sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL},
-                       code, SL_MODE_COUNT, cell_of, sl_compare_label, keep, nkeep};
+                       code, sl_compare_cell_count(&a->lab), cell_of, sl_compare_cell_label,
+                       keep, nkeep};
     if (fig)
         in.fig = *fig;
     sl_layout_make(&in, &a->layout);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/compare_cells.h"
 #include "shading/draw_path.h"
 #include "shading/lab_lessons.h"
 #include "shading/lab_view.h"
@@ -97,6 +98,8 @@ void sl_cli_usage(FILE *f, sl_front front)
             "  --draw P            immediate, dlist, arrays, vbo, or auto (the default:\n"
             "                      the renderer picks per depth, by measurement)\n"
             "  --compare           every mode side by side (the c key), for slides\n"
+            "  --compare-set S     the compare view's cells (the C key): modes, viewer (the\n"
+            "                      local viewer off and on) or normalize (slides 43-45)\n"
             "  --materials         every material preset as a labelled sphere (the P key)\n"
             "  --camera C          ortho or perspective (default ortho; the v key)\n"
             "  --orbit YAW,PITCH   the camera's orbit about the origin in degrees (default 0,0)\n"
@@ -416,6 +419,13 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             out->frames = (int)v;
         } else if (strcmp(a, "--compare") == 0) {
+            out->lab.ov.compare = true;
+        } else if (is_flag(a, "--compare-set")) {
+            if (!value_of(argc, argv, &i, "--compare-set", &val, err, errlen))
+                return false;
+            if (!sl_compare_set_parse(val, &out->lab.ov.compare_set))
+                FAIL("--compare-set '%.40s' is unknown: expected %s", val,
+                     sl_compare_set_list());
             out->lab.ov.compare = true;
         } else if (strcmp(a, "--materials") == 0) {
             out->lab.ov.plate = true;

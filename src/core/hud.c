@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "shading/compare_cells.h"
 #include "shading/frame.h"
 #include "shading/reference.h"
 
@@ -73,7 +74,11 @@ void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len)
 {
     int d = lab->s.depth;
     if (lab->ov.compare) {
-        snprintf(buf, len, "compare view  depth %d", d);
+        if (lab->ov.compare_set == SL_COMPARE_MODES)
+            snprintf(buf, len, "compare view  depth %d", d);
+        else
+            snprintf(buf, len, "compare %s: %s  depth %d", sl_compare_set_name(lab->ov.compare_set),
+                     sl_mode_name(lab->s.mode), d);
         return;
     }
     shown w = shown_of(lab);
@@ -93,7 +98,11 @@ void sl_hud_title(const sl_lab *lab, char *buf, size_t len)
 {
     int d = lab->s.depth;
     if (lab->ov.compare) {
-        snprintf(buf, len, "shading-lab: compare, depth %d", d);
+        if (lab->ov.compare_set == SL_COMPARE_MODES)
+            snprintf(buf, len, "shading-lab: compare, depth %d", d);
+        else
+            snprintf(buf, len, "shading-lab: compare %s, depth %d",
+                     sl_compare_set_name(lab->ov.compare_set), d);
         return;
     }
     shown w = shown_of(lab);
@@ -130,9 +139,11 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
     char mode[128];
     sl_hud_mode_line(lab, mode, sizeof mode);
     add(h, &n, max, 0, SL_INK_TEXT, "%s", mode);
-    /* In the compare view the counts are the subdivided sphere's: the
-     * other cells are the 20-face icosahedron. */
-    sl_frame f = sl_frame_for(lab, lab->ov.compare ? SL_MODE_SUBDIVIDE : lab->s.mode);
+    /* In the compare view of every mode the counts are the subdivided
+     * sphere's: the other cells are the 20-face icosahedron.  The other
+     * sets draw the lab's mode in every cell. */
+    bool all_modes = lab->ov.compare && lab->ov.compare_set == SL_COMPARE_MODES;
+    sl_frame f = sl_frame_for(lab, all_modes ? SL_MODE_SUBDIVIDE : lab->s.mode);
     sl_frame_counts c = sl_frame_count(&f);
     add(h, &n, max, 5, SL_INK_TEXT, "%llu triangles  %llu vertices",
         (unsigned long long)c.triangles, (unsigned long long)c.vertices);

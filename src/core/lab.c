@@ -117,6 +117,25 @@ static sl_action key_toggle(sl_lab *lab, int key)
     return redraw(NULL);
 }
 
+/* C: the next compare set, the compare view on.  Each set's message says
+ * what its cells show (compare_cells.h). */
+static sl_action key_compare_set(sl_lab *lab, int key)
+{
+    (void)key;
+    sl_overlays *o = &lab->ov;
+    o->compare_set = o->compare ? (sl_compare_set)((o->compare_set + 1) % SL_COMPARE_SET_COUNT)
+                                : SL_COMPARE_MODES;
+    o->compare = true;
+    switch (o->compare_set) {
+    case SL_COMPARE_VIEWER:
+        return redraw("compare: the local viewer off and on, the eye 6 units away (slide 7's v)");
+    case SL_COMPARE_NORMALIZE:
+        return redraw("compare: the seven normalization cases of slides 43-45");
+    default:
+        return redraw("compare: every mode");
+    }
+}
+
 static sl_action key_save(sl_lab *lab, int key)
 {
     (void)lab;
@@ -148,7 +167,9 @@ static const sl_key_info key_table[] = {
     {SL_KEY_CTRL_DOWN, "C-Down", "turn about x by 1 degree", sl_key_turn_fine},
     {'p', "p", "fill / line polygons", key_polygon},
     {'r', "r", "reset the view and scene", key_reset},
-    {'c', "c", "compare all modes", key_toggle},
+    /* One text for the pair: the help and the README list them in one row. */
+    {'c', "c", "compare view, next set", key_toggle},
+    {'C', "C", "compare view, next set", key_compare_set},
     {'e', "e", "error figures in the HUD", key_toggle},
     {'l', "l", "next light type", sl_key_light_setup},
     {'L', "L", "previous light type", sl_key_light_setup},

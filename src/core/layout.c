@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "shading/compare_cells.h"
 #include "shading/help_layout.h"
 #include "shading/keepout.h"
 
@@ -248,7 +249,7 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
         grid_sl_keep_disc(g, cx, cy, r);
     }
     /* The error view's colour scale runs up its right edge (reference.h). */
-    sl_mode shown = index >= 0 ? (sl_mode)index : lab->s.mode;
+    sl_mode shown = sl_compare_cell_mode(lab, index);
     const sl_mode_info *mi = sl_mode_at(shown);
     if (mi && mi->view == SL_VIEW_ERROR && !lab->ov.plate && cell.w >= 4 * SL_HEAT_BAR_PX)
         grid_keep_box(g, sl_box_make(cell.x + cell.w - SL_HEAT_BAR_PX - 2, cell.y,
@@ -259,7 +260,7 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
          * and down, on a panel 3 pixels wider each way, at scale 1. */
         char label[64] = "error of subdivide d8";
         if (in->label)
-            in->label(lab, (sl_mode)index, label, sizeof label);
+            in->label(lab, index, label, sizeof label);
         int tw = (int)strlen(label) * SL_HUD_CHAR_W;
         grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - 26, tw + 14, 26));
     }

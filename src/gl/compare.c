@@ -4,17 +4,7 @@
 #include <GL/gl.h>
 #include <stdio.h>
 
-#include "shading/frame.h"
-#include "shading/reference.h"
 #include "shading/text.h"
-
-int sl_compare_modes(sl_mode *out, int max)
-{
-    int n = 0;
-    for (int m = 0; m < SL_MODE_COUNT && n < max; m++)
-        out[n++] = (sl_mode)m;
-    return n;
-}
 
 void sl_compare_grid(int w, int h, int n, int *cols, int *rows)
 {
@@ -59,24 +49,7 @@ sl_rect sl_compare_cell(int w, int h, int n, int i)
     return r;
 }
 
-void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
-{
-    if (!sl_mode_is_geometry(mode) && !sl_reference_supports(&lab->s.scene)) {
-        /* The cell shows the scene as it is (the fan, a cut-open sphere):
-         * say so instead of naming a heat map that is not there. */
-        snprintf(buf, len, "%s: no reference", sl_mode_name(mode));
-    } else if (mode == SL_MODE_ERROR) {
-        /* Say which mode the heat map measures (sl_frame_for's choice). */
-        char of[48];
-        sl_compare_label(lab, sl_frame_compared(lab), of, sizeof of);
-        snprintf(buf, len, "error of %s", of);
-    } else if (mode == SL_MODE_SUBDIVIDE)
-        snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->s.depth);
-    else
-        snprintf(buf, len, "%s", sl_mode_name(mode));
-}
-
-void sl_compare_draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int w, int h)
+void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h)
 {
     static const float panel[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     static const float white[3] = {1.0f, 1.0f, 1.0f};
@@ -87,8 +60,7 @@ void sl_compare_draw_labels(const sl_lab *lab, const sl_mode *modes, int n, int 
         sl_rect c = sl_compare_cell(w, h, n, i);
         if (c.w < 1 || c.h < 1)
             continue;
-        char label[64];
-        sl_compare_label(lab, modes[i], label, sizeof label);
+        const char *label = cells[i].label;
         /* The scissor keeps a label inside its own cell when the cell is
          * narrower than the text. */
         glScissor(c.x, c.y, c.w, c.h);

@@ -52,24 +52,9 @@ bool sl_exercise_picture(sl_renderer *r, const sl_lab *lab, int x, int y, int w,
         sl_frame f = sl_frame_for(lab, lab->s.mode);
         return sl_render_view(r, &f, x, y, w, h, err, errlen);
     }
-    /* The compare grid inside the rectangle; an empty cell is cleared with it. */
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, y, w, h);
-    glViewport(x, y, w, h);
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
-    sl_mode modes[SL_MODE_COUNT];
-    int n = sl_compare_modes(modes, SL_MODE_COUNT);
-    for (int i = 0; i < n; i++) {
-        sl_rect c = sl_compare_cell(w, h, n, i);
-        if (c.w < 1 || c.h < 1)
-            continue;
-        sl_frame f = sl_frame_for(lab, modes[i]);
-        if (!sl_render_view(r, &f, x + c.x, y + c.y, c.w, c.h, err, errlen))
-            return false;
-    }
-    return true;
+    /* The compare grid inside the rectangle, no labels: the exercise's
+     * own texts go over it. */
+    return sl_render_compare(r, lab, x, y, w, h, false, err, errlen);
 }
 
 /* Text over the pictures, on a backing that keeps it legible: each text

@@ -21,27 +21,37 @@ bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
     return ok;
 }
 
+bool sl_render_compare(sl_renderer *r, const sl_lab *lab, int x, int y, int w, int h, bool labels,
+                       char *err, size_t errlen)
+{
+    if (w < 1 || h < 1)
+        return true;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    glViewport(x, y, w, h);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    sl_compare_item cells[SL_COMPARE_MAX_CELLS];
+    int n = sl_compare_cells(lab, cells, SL_COMPARE_MAX_CELLS);
+    for (int i = 0; i < n; i++) {
+        sl_rect c = sl_compare_cell(w, h, n, i);
+        if (c.w < 1 || c.h < 1)
+            continue;
+        sl_frame f = sl_frame_for(&cells[i].lab, cells[i].mode);
+        if (!sl_render_view(r, &f, x + c.x, y + c.y, c.w, c.h, err, errlen))
+            return false;
+    }
+    if (labels)
+        sl_compare_draw_labels(cells, n, w, h);
+    return true;
+}
+
 bool sl_render_lab(sl_renderer *r, const sl_lab *lab, int w, int h, char *err, size_t errlen)
 {
     if (!lab->ov.compare) {
         sl_frame f = sl_frame_for(lab, lab->s.mode);
         return sl_render_view(r, &f, 0, 0, w, h, err, errlen);
     }
-    /* A grid may have an empty cell, which no frame clears. */
-    glDisable(GL_SCISSOR_TEST);
-    glViewport(0, 0, w, h);
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    sl_mode modes[SL_MODE_COUNT];
-    int n = sl_compare_modes(modes, SL_MODE_COUNT);
-    for (int i = 0; i < n; i++) {
-        sl_rect c = sl_compare_cell(w, h, n, i);
-        if (c.w < 1 || c.h < 1)
-            continue;
-        sl_frame f = sl_frame_for(lab, modes[i]);
-        if (!sl_render_view(r, &f, c.x, c.y, c.w, c.h, err, errlen))
-            return false;
-    }
-    sl_compare_draw_labels(lab, modes, n, w, h);
-    return true;
+    return sl_render_compare(r, lab, 0, 0, w, h, true, err, errlen);
 }

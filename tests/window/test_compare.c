@@ -6,6 +6,7 @@
  * must be the picture shading-render draws for that mode at the cell's size.
  */
 #include <stdlib.h>
+#include <string.h>
 
 #include "shading/compare.h"
 #include "shading/golden.h"
@@ -128,31 +129,36 @@ static void render_into(int w, int h, const sl_lab *lab, sl_image *out)
     sl_headless_destroy(ctx);
 }
 
-/* Each cell equals the single-mode image at the cell's size, except the
- * label's corner and the one-pixel frame; and the label is really drawn. */
-static void each_cell_is_that_modes_image(void **state)
+/* Each cell equals its own state's image at the cell's size, except the
+ * label's corner and the one-pixel frame; and the label is really drawn.
+ * For every compare set: the modes, the local viewer off and on, the
+ * normalization cases. */
+static void check_cells(sl_compare_set set, int w, int h)
 {
-    (void)state;
-    const int w = 480, h = 200;
     sl_lab lab;
     sl_lab_init(&lab);
     lab.s.rot_x = 20.0f;
     lab.s.rot_y = 30.0f;
     lab.s.depth = 3;
     lab.ov.compare = true;
+    lab.ov.compare_set = set;
+    if (set != SL_COMPARE_MODES) {
+        /* A highlight to move and to scale: the viewer and the normals
+         * matter for the specular term. */
+        assert_true(sl_scene_preset("highlight", &lab.s.scene));
+        lab.s.mode = SL_MODE_SUBDIVIDE;
+    }
     sl_image sheet = {0};
     render_into(w, h, &lab, &sheet);
-    sl_mode modes[SL_MODE_COUNT];
-    int n = sl_compare_modes(modes, SL_MODE_COUNT);
+    sl_compare_item cells[SL_COMPARE_MAX_CELLS];
+    int n = sl_compare_cells(&lab, cells, SL_COMPARE_MAX_CELLS);
+    assert_int_equal(n, sl_compare_cell_count(&lab));
     for (int i = 0; i < n; i++) {
         sl_rect c = sl_compare_cell(w, h, n, i);
-        sl_lab one = lab;
-        one.ov.compare = false;
-        one.s.mode = modes[i];
+        assert_false(cells[i].lab.ov.compare);
         sl_image single = {0};
-        render_into(c.w, c.h, &one, &single);
-        char label[64];
-        sl_compare_label(&lab, modes[i], label, sizeof label);
+        render_into(c.w, c.h, &cells[i].lab, &single);
+        const char *label = cells[i].label;
         const int label_w = sl_text_width(label) + 12, label_h = SL_TEXT_LINE_H + 12;
         long differ = 0, label_lit = 0;
         int max_d = 0;
@@ -178,15 +184,16 @@ static void each_cell_is_that_modes_image(void **state)
                 max_d = d > max_d ? d : max_d;
             }
         }
-        printf("cell %d (%s, %dx%d at %d,%d): %ld pixels beyond %d levels, max %d\n", i,
-               sl_mode_name(modes[i]), c.w, c.h, c.x, c.y, differ, SL_CMP_CHANNEL_TOL, max_d);
+        printf("%s cell %d (%s, %dx%d at %d,%d): %ld pixels beyond %d levels, max %d\n",
+               sl_compare_set_name(set), i, label, c.w, c.h, c.x, c.y, differ,
+               SL_CMP_CHANNEL_TOL, max_d);
         /* Not bit identity: llvmpipe interpolates colours from positions in
          * the window, so the same frame at another window offset may differ
          * by a level (measured: at most 1, in the Gouraud cell).  The
          * goldens' rule applies instead. */
         if (differ > SL_CMP_BAD_BUDGET)
-            fail_msg("cell %d (%s): %ld pixels differ from the %dx%d single image", i,
-                     sl_mode_name(modes[i]), differ, c.w, c.h);
+            fail_msg("%s cell %d (%s): %ld pixels differ from the %dx%d single image",
+                     sl_compare_set_name(set), i, label, differ, c.w, c.h);
         if (label_lit < 20)
             fail_msg("cell %d: the label '%s' is not drawn (%ld lit pixels)", i, label, label_lit);
         sl_image_free(&single);
@@ -194,8 +201,72 @@ static void each_cell_is_that_modes_image(void **state)
     sl_image_free(&sheet);
 }
 
+static void each_cell_is_that_modes_image(void **state)
+{
+    (void)state;
+    check_cells(SL_COMPARE_MODES, 480, 200);
+}
+
+static void each_cell_of_every_set_is_its_image(void **state)
+{
+    (void)state;
+    check_cells(SL_COMPARE_VIEWER, 480, 240);
+    check_cells(SL_COMPARE_NORMALIZE, 640, 360);
+}
+
+/* The cells of each set are the states its lesson needs: the viewer pair
+ * differs only in GL_LIGHT_MODEL_LOCAL_VIEWER, the normalization cells in
+ * the scale and the normal mode (slides 43-45's seven cases), and C walks
+ * the sets in order with the compare view on. */
+static void sets_hold_their_cases(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_compare_item cells[SL_COMPARE_MAX_CELLS];
+    lab.ov.compare_set = SL_COMPARE_VIEWER;
+    assert_int_equal(sl_compare_cells(&lab, cells, SL_COMPARE_MAX_CELLS), 2);
+    assert_false(cells[0].lab.s.scene.local_viewer);
+    assert_true(cells[1].lab.s.scene.local_viewer);
+    lab.ov.compare_set = SL_COMPARE_NORMALIZE;
+    int n = sl_compare_cells(&lab, cells, SL_COMPARE_MAX_CELLS);
+    assert_int_equal(n, 7);
+    int off = 0, rescale = 0, on = 0, nonuniform = 0;
+    for (int i = 0; i < n; i++) {
+        const sl_scene *s = &cells[i].lab.s.scene;
+        off += s->normalize == SL_NORMALIZE_OFF;
+        rescale += s->normalize == SL_NORMALIZE_RESCALE;
+        on += s->normalize == SL_NORMALIZE_ON;
+        nonuniform += s->scale[0] != s->scale[1];
+        assert_int_equal(cells[i].mode, lab.s.mode);
+    }
+    assert_true(off == 3 && rescale == 2 && on == 2 && nonuniform == 3);
+    /* Names: every set parses back, the list names each, nothing else parses. */
+    for (int k = 0; k < SL_COMPARE_SET_COUNT; k++) {
+        sl_compare_set back;
+        assert_true(sl_compare_set_parse(sl_compare_set_name((sl_compare_set)k), &back));
+        assert_int_equal(back, k);
+        assert_non_null(strstr(sl_compare_set_list(), sl_compare_set_name((sl_compare_set)k)));
+    }
+    sl_compare_set junk;
+    assert_false(sl_compare_set_parse("mode", &junk));
+    /* C: compare on with every mode first, then the next set each press. */
+    sl_lab_init(&lab);
+    sl_action a = sl_lab_key(&lab, 'C');
+    assert_true(lab.ov.compare && lab.ov.compare_set == SL_COMPARE_MODES);
+    assert_non_null(a.message);
+    (void)sl_lab_key(&lab, 'C');
+    assert_int_equal(lab.ov.compare_set, SL_COMPARE_VIEWER);
+    (void)sl_lab_key(&lab, 'C');
+    assert_int_equal(lab.ov.compare_set, SL_COMPARE_NORMALIZE);
+    (void)sl_lab_key(&lab, 'C');
+    assert_int_equal(lab.ov.compare_set, SL_COMPARE_MODES);
+}
+
 static const struct CMUnitTest compare_tests[] = {
     cmocka_unit_test(modes_are_every_mode_in_order),
+    cmocka_unit_test(sets_hold_their_cases),
+    cmocka_unit_test(each_cell_of_every_set_is_its_image),
     cmocka_unit_test(cells_tile_any_size),
     cmocka_unit_test(wide_sheet_is_one_row),
     cmocka_unit_test(labels_name_mode_and_depth),
