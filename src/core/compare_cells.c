@@ -68,7 +68,7 @@ static int viewer_cells(const sl_lab *lab, sl_compare_item *out, int max)
         char mode[48];
         sl_compare_label(&out[k].lab, lab->s.mode, mode, sizeof mode);
         snprintf(out[k].label, sizeof out[k].label, "%s, %s", mode,
-                 local ? "local viewer (eye 6 away)" : "viewer at infinity");
+                 local ? "local viewer" : "viewer at infinity");
         k++;
     }
     return k;
@@ -83,13 +83,14 @@ static int normalize_cells(const sl_lab *lab, sl_compare_item *out, int max)
         sl_normalize_mode normalize;
         const char *label;
     } cases[] = {
+        /* Short labels: seven cells of a 4 x 2 sheet leave 22 characters. */
         {{1.0f, 1.0f, 1.0f}, SL_NORMALIZE_OFF, "no scale"},
-        {{0.5f, 0.5f, 0.5f}, SL_NORMALIZE_OFF, "scale 0.5: off (wrong)"},
-        {{0.5f, 0.5f, 0.5f}, SL_NORMALIZE_RESCALE, "scale 0.5: RESCALE (right)"},
-        {{0.5f, 0.5f, 0.5f}, SL_NORMALIZE_ON, "scale 0.5: NORMALIZE (right)"},
-        {{1.0f, 0.5f, 1.0f}, SL_NORMALIZE_OFF, "1,0.5,1: off (wrong)"},
-        {{1.0f, 0.5f, 1.0f}, SL_NORMALIZE_RESCALE, "1,0.5,1: RESCALE (wrong)"},
-        {{1.0f, 0.5f, 1.0f}, SL_NORMALIZE_ON, "1,0.5,1: NORMALIZE (right)"},
+        {{0.5f, 0.5f, 0.5f}, SL_NORMALIZE_OFF, ".5, off: wrong"},
+        {{0.5f, 0.5f, 0.5f}, SL_NORMALIZE_RESCALE, ".5, RESCALE: right"},
+        {{0.5f, 0.5f, 0.5f}, SL_NORMALIZE_ON, ".5, NORMALIZE: right"},
+        {{1.0f, 0.5f, 1.0f}, SL_NORMALIZE_OFF, "y .5, off: wrong"},
+        {{1.0f, 0.5f, 1.0f}, SL_NORMALIZE_RESCALE, "y .5, RESCALE: wrong"},
+        {{1.0f, 0.5f, 1.0f}, SL_NORMALIZE_ON, "y .5, NORMALIZE: right"},
     };
     int k = 0;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0] && k < max; i++) {
