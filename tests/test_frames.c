@@ -4,6 +4,7 @@
  * cut-open sphere shows its inside, lit only with two-sided lighting.
  * Rendered headless through the lab's own frame (sl_render_lab).
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -146,6 +147,78 @@ static void orbit_moves_world_lights_not_eye_lights(void **state)
     sl_image_free(&eye);
 }
 
+/* The highlight of an image: its brightest RGB sum and the centroid of
+ * the pixels within 5% of it. */
+typedef struct highlight {
+    int peak;
+    double x, y;
+} highlight;
+
+static highlight highlight_of(const sl_image *img)
+{
+    highlight h = {0, 0.0, 0.0};
+    for (int i = 0; i < img->width * img->height; i++) {
+        const uint8_t *p = img->pixels + 3 * i;
+        int sum = p[0] + p[1] + p[2];
+        if (sum > h.peak)
+            h.peak = sum;
+    }
+    double n = 0.0;
+    for (int i = 0; i < img->width * img->height; i++) {
+        const uint8_t *p = img->pixels + 3 * i;
+        if (p[0] + p[1] + p[2] >= 0.95 * h.peak) {
+            h.x += i % img->width;
+            h.y += i / img->width;
+            n += 1.0;
+        }
+    }
+    h.x /= n;
+    h.y /= n;
+    return h;
+}
+
+/* Slide 7: with GL_LIGHT_MODEL_LOCAL_VIEWER the specular term uses the
+ * true direction to the eye, 6 units from the centre (DESIGN.md's camera).
+ * brass-local-viewer.ini shows its highlight as bright as the distant
+ * viewer's, moved towards the eye's side, in both projections.  (With the
+ * eye at the sphere's centre, as before the camera, n.h <= 0 everywhere
+ * and the highlight vanished: peak RGB sum 402 against 743.) */
+static void local_viewer_moves_the_highlight(void **state)
+{
+    (void)state;
+    char path[512], err[256];
+    snprintf(path, sizeof path, "%s/scenes/brass-local-viewer.ini", SL_SOURCE_DIR);
+    sl_scene local;
+    if (!sl_scene_load_file(path, &local, err, sizeof err))
+        fail_msg("%s", err);
+    assert_true(local.local_viewer);
+    sl_scene distant = local;
+    distant.local_viewer = false;
+    for (int proj = 0; proj < 2; proj++) {
+        sl_lab lab;
+        sl_lab_init(&lab);
+        sl_lab_set_scene(&lab, &distant);
+        lab.s.mode = SL_MODE_SUBDIVIDE;
+        lab.s.depth = 5;
+        lab.s.camera.projection = proj ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
+        sl_image far_img = draw(&lab);
+        lab.s.scene.local_viewer = true;
+        sl_image near_img = draw(&lab);
+        highlight f = highlight_of(&far_img), n = highlight_of(&near_img);
+        double moved = hypot(n.x - f.x, n.y - f.y);
+        printf("%s: peak %d / %d (distant / local), highlight at %.1f,%.1f / %.1f,%.1f: moved "
+               "%.2f px\n",
+               proj ? "perspective" : "ortho", f.peak, n.peak, f.x, f.y, n.x, n.y, moved);
+        assert_true(n.peak >= 0.9 * f.peak);
+        assert_true(moved >= 1.0);
+        /* Towards the image's centre: the eye is in front of it. */
+        assert_true(hypot(n.x - SIZE / 2.0, n.y - SIZE / 2.0) <
+                    hypot(f.x - SIZE / 2.0, f.y - SIZE / 2.0));
+        sl_image_free(&far_img);
+        sl_image_free(&near_img);
+    }
+}
+
 /* W: cut open, the half facing the viewer is gone and the inside shows:
  * dark with one-sided lighting (back faces lit as if facing away), lit
  * with GL_LIGHT_MODEL_TWO_SIDE. */
@@ -186,6 +259,7 @@ static const struct CMUnitTest frames_tests[] = {
     cmocka_unit_test(model_frame_turns_with_the_sphere),
     cmocka_unit_test(eye_frame_is_world_pushed_back_6),
     cmocka_unit_test(orbit_moves_world_lights_not_eye_lights),
+    cmocka_unit_test(local_viewer_moves_the_highlight),
     cmocka_unit_test(cut_open_shows_the_inside),
 };
 
