@@ -24,7 +24,9 @@
  *              rotate = X,Y          degrees (default 0,0)
  *              polygon = fill|line
  *              keys = ...            --keys's syntax, applied after the keys above
- *              compare = true|false  the compare view (default false)
+ *              compare = true|false  the compare view (default false), or the
+ *                                    name of its set: modes, viewer (the local
+ *                                    viewer off and on) or normalize (slides 43-45)
  *
  * Every other state field is the lab's default: a step is a whole picture,
  * not a change to the one before.  ';' and '#' start comments anywhere, so
@@ -77,6 +79,7 @@ typedef struct sl_tour_step {
     char caption[SL_TOUR_CAPTION_MAX + 1];
     sl_state state;      /* after its keys; tour_step 0 */
     bool compare;        /* the compare view */
+    sl_compare_set compare_set; /* its cells (compare = modes|viewer|normalize) */
 } sl_tour_step;
 /* An empty tour named file (for sl_tour_file); NULL out of memory. */
 sl_tour *sl_tour_new(const char *file);

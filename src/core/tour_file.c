@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/compare_cells.h"
 #include "shading/lab.h"
 #include "shading/reference.h"
 
@@ -413,17 +414,15 @@ static void value_rotate(tour_parse *p, const char *v)
     p->d.rot_y = sl_wrap_degrees((float)xy[1]);
 }
 
-static bool value_bool(tour_parse *p, const char *key, const char *v, bool *out)
+static bool value_bool_quiet(const char *v, bool *out)
 {
     static const char *const yes[] = {"true", "on", "yes", "1"};
     static const char *const no[] = {"false", "off", "no", "0"};
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < 4; i++)
         if (strcmp(v, yes[i]) == 0 || strcmp(v, no[i]) == 0) {
             *out = strcmp(v, yes[i]) == 0;
             return true;
         }
-    }
-    FAIL(p, "[step] key '%s' = '%.40s': expected true or false", key, v);
     return false;
 }
 
@@ -477,7 +476,19 @@ static void value_step(tour_parse *p, int k, const char *key, const char *v)
             d->nkeys = c;
         break;
     }
-    default: value_bool(p, key, v, &d->st.compare); break;
+    default: {
+        /* true|false, or the name of a compare set (compare_cells.h):
+         * that set's cells, the compare view on. */
+        sl_compare_set set;
+        if (sl_compare_set_parse(v, &set)) {
+            d->st.compare = true;
+            d->st.compare_set = set;
+        } else if (!value_bool_quiet(v, &d->st.compare)) {
+            FAIL(p, "[step] key '%s' = '%.40s': expected true, false or a compare set (%s)", key,
+                 v, sl_compare_set_list());
+        }
+        break;
+    }
     }
 }
 
