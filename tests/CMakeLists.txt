@@ -194,7 +194,7 @@ add_test(NAME golden.failure_page
 set_tests_properties(golden.failure_page PROPERTIES LABELS "golden")
 
 function(sl_golden_family prefix render out labels)
-  cmake_parse_arguments(ARG "" "RUNNER;ENV" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "RUNNER;ENV" "SKIP" ${ARGN})
   set(runner ${SL_TESTS}/golden.sh)
   if(ARG_RUNNER)
     set(runner ${ARG_RUNNER} ${SL_TESTS}/golden.sh)
@@ -207,6 +207,9 @@ function(sl_golden_family prefix render out labels)
       set(expect --expect-fail ${CMAKE_MATCH_2})
     else()
       set(name ${head})
+    endif()
+    if(name IN_LIST ARG_SKIP)
+      return()
     endif()
     add_test(NAME ${prefix}.${name}
       COMMAND ${runner} $<TARGET_FILE:${render}> $<TARGET_FILE:golden_check>
@@ -222,8 +225,17 @@ endfunction()
 sl_golden_family(golden shading-render ${CMAKE_BINARY_DIR}/golden-out golden)
 if(SL_EGL_RENDER)
   sl_golden_family(golden-egl ${SL_EGL_RENDER} ${CMAKE_BINARY_DIR}/golden-out-egl egl)
+  # Not flat-line-r20_30: in line mode the silhouette edges shared by a
+  # front and a back face are drawn twice at depths equal but for
+  # rounding (each face walks the edge its own way), and which face's flat
+  # colour wins is the rasterizer's.  llvmpipe decides these ties one way
+  # in a framebuffer object and the other in its window-system buffers
+  # (OSMesa, the pbuffer): 34 pixels of one edge, max 130 levels, since
+  # the camera's depth range (near 1, far 20).  Not the depth format: a
+  # DEPTH24_STENCIL8 renderbuffer, the pbuffer's, gave the same 34 pixels.
+  # Every other golden, line mode included, is the same on all three.
   sl_golden_family(golden-egl-fbo ${SL_EGL_RENDER} ${CMAKE_BINARY_DIR}/golden-out-egl-fbo egl
-    ENV "SL_EGL_TARGET=fbo")
+    ENV "SL_EGL_TARGET=fbo" SKIP flat-line-r20_30)
 endif()
 sl_golden_family(golden-determinism shading-render ${CMAKE_BINARY_DIR}/golden-out-determinism
   determinism RUNNER ${SL_TESTS}/golden_determinism.sh)
