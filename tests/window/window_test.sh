@@ -348,6 +348,16 @@ case $case_name in
     mouse_drag 3 120 100 170 70 8
     all+=($(rep 5 shift+Right) $(rep 3 shift+Up)); expect_render point "${all[@]}"
     ;;
+  mouse-orbit)
+    # The middle drag orbits the camera: 60 right and 40 down are 6 [ (the
+    # camera swings towards -x, the picture follows the hand) and 4 }
+    # (it rises), the picture of those keys.
+    start_lab --scene highlight --mode subdivide --depth 3
+    mouse_drag 2 100 100 160 140 10
+    for i in 1 2 3 4 5 6; do all+=("["); done
+    for i in 1 2 3 4; do all+=("}"); done
+    expect_render orbit "${all[@]}"
+    ;;
   mouse-light-directional)
     start_lab --scene directional --mode subdivide --depth 3
     mouse_drag 3 120 100 80 140 8
