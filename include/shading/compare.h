@@ -34,7 +34,9 @@ void sl_compare_grid(int w, int h, int n, int *cols, int *rows);
 sl_rect sl_compare_cell(int w, int h, int n, int i);
 
 /* Draws every cell's label and the one-pixel lines between cells over a
- * w x h drawable whose cells (cells[0..n-1]) are drawn already. */
-void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h);
+ * w x h drawable whose cells (cells[0..n-1]) are drawn already, the
+ * labels at the text scale (hud.h's sl_text_scale: a projector's window
+ * reads them as it reads the HUD). */
+void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h, float scale);
 
 #endif

@@ -257,12 +257,17 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
                              cell.h));
     if (index >= 0) {
         /* compare.c's label at the cell's top-left: its text 6 pixels in
-         * and down, on a panel 3 pixels wider each way, at scale 1. */
-        char label[64] = "error of subdivide d8";
+         * and down, on a panel 3 pixels wider each way, all times the
+         * text scale. */
+        char label[96] = "error of subdivide d8";
         if (in->label)
             in->label(lab, index, label, sizeof label);
+        float s = sl_text_scale(&lab->ov, in->w, in->h);
+        if (s < 1.0f)
+            s = 1.0f;
         int tw = (int)strlen(label) * SL_HUD_CHAR_W;
-        grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - 26, tw + 14, 26));
+        int bh = (int)ceilf(26 * s);
+        grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - bh, (int)ceilf((tw + 14) * s), bh));
     }
     /* Where the gizmo draws each light: a model-frame light turns with
      * the sphere (camera.h). */

@@ -49,7 +49,7 @@ sl_rect sl_compare_cell(int w, int h, int n, int i)
     return r;
 }
 
-void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h)
+void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h, float scale)
 {
     static const float panel[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     static const float white[3] = {1.0f, 1.0f, 1.0f};
@@ -64,10 +64,14 @@ void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h)
         /* The scissor keeps a label inside its own cell when the cell is
          * narrower than the text. */
         glScissor(c.x, c.y, c.w, c.h);
-        int tx = c.x + 6, ty = c.y + c.h - 6 - SL_TEXT_LINE_H + SL_TEXT_DESCENT;
-        sl_text_panel(tx - 3, ty - SL_TEXT_DESCENT - 2, sl_text_width(label) + 6,
-                      SL_TEXT_LINE_H + 4, panel);
-        sl_text_draw(tx, ty, label, white);
+        /* Scale 1 is the 8x13 font 6 pixels in and down, on a panel 3
+         * pixels wider each way; every length grows with the scale. */
+        const float s = scale < 1.0f ? 1.0f : scale;
+        int tx = c.x + (int)(6 * s),
+            ty = c.y + c.h - (int)((6 + SL_TEXT_LINE_H - SL_TEXT_DESCENT) * s);
+        sl_text_panel(tx - (int)(3 * s), ty - (int)((SL_TEXT_DESCENT + 2) * s),
+                      (int)((sl_text_width(label) + 6) * s), (int)((SL_TEXT_LINE_H + 4) * s), panel);
+        sl_text_draw_scaled(tx, ty, label, white, s);
         /* A one-pixel frame on the cell's left and top edges separates it
          * from its neighbours; the sphere never reaches the edges. */
         if (c.x > 0)

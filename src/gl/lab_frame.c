@@ -5,6 +5,7 @@
 
 #include "shading/compare.h"
 #include "shading/gizmo.h"
+#include "shading/hud.h"
 #include "shading/pixel_views.h"
 #include "shading/reference.h"
 
@@ -43,7 +44,7 @@ bool sl_render_compare(sl_renderer *r, const sl_lab *lab, int x, int y, int w, i
             return false;
     }
     if (labels)
-        sl_compare_draw_labels(cells, n, w, h);
+        sl_compare_draw_labels(cells, n, w, h, sl_text_scale(&lab->ov, w, h));
     return true;
 }
 

@@ -263,7 +263,44 @@ static void sets_hold_their_cases(void **state)
     assert_int_equal(lab.ov.compare_set, SL_COMPARE_MODES);
 }
 
+/* The labels follow the text scale as the HUD does: at scale 2 a label
+ * lights four times the pixels of scale 1 (each font pixel a 2x2
+ * square), and its rows reach twice as far down the cell. */
+static void labels_follow_the_text_scale(void **state)
+{
+    (void)state;
+    const int w = 900, h = 400;
+    long lit[2] = {0, 0};
+    int rows[2] = {0, 0};
+    for (int k = 0; k < 2; k++) {
+        sl_lab lab;
+        sl_lab_init(&lab);
+        lab.ov.compare = true;
+        lab.ov.text_scale = k + 1;
+        sl_image sheet = {0};
+        render_into(w, h, &lab, &sheet);
+        /* Cell 0's top-left corner: the label on its black panel, away
+         * from the sphere (which never reaches the corner). */
+        for (int y = 0; y < 60; y++)
+            for (int x = 0; x < 250; x++) {
+                const uint8_t *p = &sheet.pixels[3 * ((size_t)y * w + x)];
+                if (p[0] > 200 && p[1] > 200 && p[2] > 200) {
+                    lit[k]++;
+                    if (y + 1 > rows[k])
+                        rows[k] = y + 1;
+                }
+            }
+        sl_image_free(&sheet);
+    }
+    printf("label: %ld lit pixels over %d rows at scale 1, %ld over %d at scale 2\n", lit[0],
+           rows[0], lit[1], rows[1]);
+    assert_true(lit[0] > 20);
+    assert_true(lit[1] >= 3 * lit[0] && lit[1] <= 5 * lit[0]);
+    assert_true(rows[1] >= 2 * rows[0] - 2);
+}
+
 static const struct CMUnitTest compare_tests[] = {
+    cmocka_unit_test(labels_follow_the_text_scale),
     cmocka_unit_test(modes_are_every_mode_in_order),
     cmocka_unit_test(sets_hold_their_cases),
     cmocka_unit_test(each_cell_of_every_set_is_its_image),
