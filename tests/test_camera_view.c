@@ -36,9 +36,35 @@ typedef struct figures {
     long silhouette_px, covered_px;
 } figures;
 
-/* The image of the frame and the reference under camera ref_cam. */
-static figures measure(sl_headless *ctx, sl_renderer *r, const sl_scene *s, sl_camera cam,
-                       sl_camera ref_cam, float rx, float ry)
+static sl_headless *ctx;
+static sl_renderer *r;
+
+static int setup(void **state)
+{
+    (void)state;
+    char err[256];
+    ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    if (!ctx) {
+        fprintf(stderr, "context: %s\n", err);
+        return -1;
+    }
+    r = sl_renderer_create();
+    return r ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    return 0;
+}
+
+/* The image of scene s under camera cam against the reference of scene
+ * ref (s itself, or a changed one for the negative controls) under
+ * ref_cam. */
+static figures measure_against(const sl_scene *s, const sl_scene *ref, sl_camera cam,
+                               sl_camera ref_cam, float rx, float ry)
 {
     char err[256];
     sl_frame f;
@@ -54,17 +80,23 @@ static figures measure(sl_headless *ctx, sl_renderer *r, const sl_scene *s, sl_c
     uint8_t *cov = malloc(SIZE * SIZE), *rcov = malloc(SIZE * SIZE);
     assert_non_null(cov);
     assert_non_null(rcov);
-    sl_image img = {0}, ref = {0};
+    sl_image img = {0}, ref_img = {0};
     assert_true(sl_bench_capture(ctx, SIZE, SIZE, &img, cov, err, sizeof err));
-    if (!sl_reference_image_camera(s, &ref_cam, rx, ry, SIZE, SIZE, &ref, rcov, err, sizeof err))
+    if (!sl_reference_image_camera(ref, &ref_cam, rx, ry, SIZE, SIZE, &ref_img, rcov, err,
+                                   sizeof err))
         fail_msg("reference: %s", err);
     sl_error_figures fig;
-    assert_true(sl_error_measure(&img, cov, &ref, rcov, &fig, err, sizeof err));
+    assert_true(sl_error_measure(&img, cov, &ref_img, rcov, &fig, err, sizeof err));
     sl_image_free(&img);
-    sl_image_free(&ref);
+    sl_image_free(&ref_img);
     free(cov);
     free(rcov);
     return (figures){fig.interior_rmse, fig.silhouette_px, fig.covered_px};
+}
+
+static figures measure(const sl_scene *s, sl_camera cam, sl_camera ref_cam, float rx, float ry)
+{
+    return measure_against(s, s, cam, ref_cam, rx, ry);
 }
 
 static const sl_camera cameras[] = {
@@ -119,18 +151,12 @@ static int cases_of(view_case *out)
 static void renderer_and_reference_agree_under_every_camera(void **state)
 {
     (void)state;
-    char err[256];
-    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
-    if (!ctx)
-        fail_msg("context: %s", err);
-    sl_renderer *r = sl_renderer_create();
-    assert_non_null(r);
     view_case cases[16];
     int n = cases_of(cases);
     for (int i = 0; i < n; i++)
         for (int c = 0; c < N_CAMERAS; c++) {
             const sl_camera *cam = &cameras[c];
-            figures f = measure(ctx, r, &cases[i].scene, *cam, *cam, cases[i].rx, cases[i].ry);
+            figures f = measure(&cases[i].scene, *cam, *cam, cases[i].rx, cases[i].ry);
             printf("%-26s %-11s orbit %5.0f,%4.0f: interior rmse %.3f, outline %ld of %ld px\n",
                    cases[i].name, sl_projection_name(cam->projection), (double)cam->yaw,
                    (double)cam->pitch, f.interior_rmse, f.silhouette_px, f.covered_px);
@@ -140,8 +166,6 @@ static void renderer_and_reference_agree_under_every_camera(void **state)
                          sl_projection_name(cam->projection), (double)cam->yaw,
                          (double)cam->pitch, f.interior_rmse, f.silhouette_px);
         }
-    sl_renderer_destroy(r, true);
-    sl_headless_destroy(ctx);
 }
 
 /* The comparison can fail: the reference left at home, orthographic,
@@ -149,54 +173,29 @@ static void renderer_and_reference_agree_under_every_camera(void **state)
 static void a_reference_at_home_misses_other_cameras(void **state)
 {
     (void)state;
-    char err[256];
-    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
-    if (!ctx)
-        fail_msg("context: %s", err);
-    sl_renderer *r = sl_renderer_create();
-    assert_non_null(r);
     const sl_camera home = cameras[0];
     sl_scene s = preset("highlight");
     for (int c = 1; c < N_CAMERAS; c++) {
-        figures f = measure(ctx, r, &s, cameras[c], home, 20.0f, 30.0f);
+        figures f = measure(&s, cameras[c], home, 20.0f, 30.0f);
         printf("camera %d against the reference at home: rmse %.3f, outline %ld px\n", c,
                f.interior_rmse, f.silhouette_px);
         assert_true(f.interior_rmse > 3.0 || f.silhouette_px * 100 > 2 * f.covered_px);
     }
-    /* The local viewer's eye at the eye-space origin (where the lab had
-     * it before the camera) puts the highlight elsewhere. */
+    /* The local viewer's eye 6 units away moves the highlight: its image
+     * against the reference of a distant viewer is well off. */
     sl_scene lv = preset("highlight");
     lv.local_viewer = true;
     sl_scene far = lv;
     far.local_viewer = false;
-    sl_frame f;
-    memset(&f, 0, sizeof f);
-    f.scene = &lv;
-    f.depth = DEPTH;
-    f.path = SL_DRAW_DEFAULT;
-    assert_true(sl_render(r, &f, 0, 0, SIZE, SIZE, err, sizeof err));
-    uint8_t *cov = malloc(SIZE * SIZE), *rcov = malloc(SIZE * SIZE);
-    assert_non_null(cov);
-    assert_non_null(rcov);
-    sl_image img = {0}, ref = {0};
-    assert_true(sl_bench_capture(ctx, SIZE, SIZE, &img, cov, err, sizeof err));
-    assert_true(sl_reference_image(&far, 0.0, 0.0, SIZE, SIZE, &ref, rcov, err, sizeof err));
-    sl_error_figures fig;
-    assert_true(sl_error_measure(&img, cov, &ref, rcov, &fig, err, sizeof err));
-    printf("local viewer against a distant one: interior rmse %.3f\n", fig.interior_rmse);
-    /* Six units away the viewer is near enough to move the highlight. */
-    assert_true(fig.interior_rmse > 1.5);
-    sl_image_free(&img);
-    sl_image_free(&ref);
-    free(cov);
-    free(rcov);
-    sl_renderer_destroy(r, true);
-    sl_headless_destroy(ctx);
+    figures f = measure_against(&lv, &far, home, home, 0.0f, 0.0f);
+    printf("local viewer against a distant one: interior rmse %.3f\n", f.interior_rmse);
+    assert_true(f.interior_rmse > 1.5);
 }
 
 static const struct CMUnitTest camera_view_tests[] = {
-    cmocka_unit_test(renderer_and_reference_agree_under_every_camera),
-    cmocka_unit_test(a_reference_at_home_misses_other_cameras),
+    cmocka_unit_test_setup_teardown(renderer_and_reference_agree_under_every_camera, setup,
+                                    teardown),
+    cmocka_unit_test_setup_teardown(a_reference_at_home_misses_other_cameras, setup, teardown),
 };
 
 SL_TEST_MAIN(camera_view_tests)
