@@ -48,4 +48,13 @@ bool sl_ini_header(const char *text, char *name, size_t size, char *why, size_t 
 /* Appends the newline inih needs to end the line. */
 void sl_ini_end_line(char *str);
 
+/* Reads the whole file at path into *text (malloc'd, *len bytes, no
+ * terminator; the caller frees it) when it holds at most max bytes.  False
+ * with one line naming the file (what: "scene file", "tour file", ...) and
+ * what was wrong: it cannot be opened or read, it is over max bytes (the
+ * formats are small text files: a larger one is a wrong path, not a
+ * scene), or there is no memory. */
+bool sl_ini_read_file(const char *path, const char *what, size_t max, char **text, size_t *len,
+                      char *err, size_t errlen);
+
 #endif

@@ -683,28 +683,11 @@ sl_exercises *sl_exercises_load_text(const char *file, const char *text, size_t 
 
 sl_exercises *sl_exercises_load_file(const char *path, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "cannot open exercise file '%.200s': %s", path, strerror(errno));
+    char *buf;
+    size_t n;
+    if (!sl_ini_read_file(path, "exercise file", EXERCISE_MAX_BYTES, &buf, &n, err, errlen))
         return NULL;
-    }
-    char *buf = malloc(EXERCISE_MAX_BYTES + 1);
-    if (!buf) {
-        fclose(f);
-        snprintf(err, errlen, "out of memory reading exercise file '%.200s'", path);
-        return NULL;
-    }
-    size_t n = fread(buf, 1, EXERCISE_MAX_BYTES + 1, f);
-    int rerr = ferror(f) ? errno : 0;
-    fclose(f);
-    sl_exercises *x = NULL;
-    if (rerr)
-        snprintf(err, errlen, "cannot read exercise file '%.200s': %s", path, strerror(rerr));
-    else if (n > EXERCISE_MAX_BYTES)
-        snprintf(err, errlen, "exercise file '%.200s' is over %u bytes: expected a small text "
-                 "file", path, EXERCISE_MAX_BYTES);
-    else
-        x = sl_exercises_load_text(path, buf, n, err, errlen);
+    sl_exercises *x = sl_exercises_load_text(path, buf, n, err, errlen);
     free(buf);
     return x;
 }

@@ -1,7 +1,9 @@
 /* ini_lines.c - the line checks of the lab's INI formats (see ini_lines.h). */
 #include "shading/ini_lines.h"
 
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 sl_ini_step sl_ini_next(sl_ini_text *t, char *str, int num, bool *cut, char *why,
@@ -105,4 +107,38 @@ void sl_ini_end_line(char *str)
     size_t k = strlen(str);
     str[k] = '\n';
     str[k + 1] = '\0';
+}
+
+bool sl_ini_read_file(const char *path, const char *what, size_t max, char **text, size_t *len,
+                      char *err, size_t errlen)
+{
+    *text = NULL;
+    *len = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, errlen, "cannot open %s '%.200s': %s", what, path, strerror(errno));
+        return false;
+    }
+    char *buf = malloc(max + 1);
+    if (!buf) {
+        fclose(f);
+        snprintf(err, errlen, "out of memory reading %s '%.200s'", what, path);
+        return false;
+    }
+    /* One byte more than allowed tells an over-long file from a full one. */
+    size_t n = fread(buf, 1, max + 1, f);
+    int rerr = ferror(f) ? errno : 0;
+    fclose(f);
+    if (rerr)
+        snprintf(err, errlen, "cannot read %s '%.200s': %s", what, path, strerror(rerr));
+    else if (n > max)
+        snprintf(err, errlen, "%s '%.200s' is over %zu bytes: expected a small text file", what,
+                 path, max);
+    if (rerr || n > max) {
+        free(buf);
+        return false;
+    }
+    *text = buf;
+    *len = n;
+    return true;
 }

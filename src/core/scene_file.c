@@ -568,28 +568,11 @@ bool sl_scene_load_file(const char *path, sl_scene *out, char *err, size_t errle
 bool sl_scene_load_file_view(const char *path, sl_scene *out, struct sl_view *view, char *err,
                              size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "cannot open scene file '%.200s': %s", path, strerror(errno));
+    char *buf;
+    size_t n;
+    if (!sl_ini_read_file(path, "scene file", SF_MAX_BYTES, &buf, &n, err, errlen))
         return false;
-    }
-    char *buf = malloc(SF_MAX_BYTES + 1);
-    if (!buf) {
-        fclose(f);
-        snprintf(err, errlen, "out of memory reading scene file '%.200s'", path);
-        return false;
-    }
-    size_t n = fread(buf, 1, SF_MAX_BYTES + 1, f);
-    int rerr = ferror(f) ? errno : 0;
-    fclose(f);
-    bool ok = false;
-    if (rerr)
-        snprintf(err, errlen, "cannot read scene file '%.200s': %s", path, strerror(rerr));
-    else if (n > SF_MAX_BYTES)
-        snprintf(err, errlen, "scene file '%.200s' is over %u bytes: expected a small text file",
-                 path, SF_MAX_BYTES);
-    else
-        ok = sl_scene_load_text_view(path, buf, n, out, view, err, errlen);
+    bool ok = sl_scene_load_text_view(path, buf, n, out, view, err, errlen);
     free(buf);
     return ok;
 }

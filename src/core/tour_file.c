@@ -600,28 +600,11 @@ sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char 
 
 sl_tour *sl_tour_load_file(const char *path, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "cannot open tour file '%.200s': %s", path, strerror(errno));
+    char *buf;
+    size_t n;
+    if (!sl_ini_read_file(path, "tour file", TOUR_MAX_BYTES, &buf, &n, err, errlen))
         return NULL;
-    }
-    char *buf = malloc(TOUR_MAX_BYTES + 1);
-    if (!buf) {
-        fclose(f);
-        snprintf(err, errlen, "out of memory reading tour file '%.200s'", path);
-        return NULL;
-    }
-    size_t n = fread(buf, 1, TOUR_MAX_BYTES + 1, f);
-    int rerr = ferror(f) ? errno : 0;
-    fclose(f);
-    sl_tour *t = NULL;
-    if (rerr)
-        snprintf(err, errlen, "cannot read tour file '%.200s': %s", path, strerror(rerr));
-    else if (n > TOUR_MAX_BYTES)
-        snprintf(err, errlen, "tour file '%.200s' is over %u bytes: expected a small text file",
-                 path, TOUR_MAX_BYTES);
-    else
-        t = sl_tour_load_text(path, buf, n, err, errlen);
+    sl_tour *t = sl_tour_load_text(path, buf, n, err, errlen);
     free(buf);
     return t;
 }
