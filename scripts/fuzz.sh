@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target for a set time:  scripts/fuzz.sh TARGET SECONDS
-#   TARGET: keys, cli, png or scene (fuzz/fuzz_TARGET.c)
+#   TARGET: keys, cli, png, scene, tour or exercise (fuzz/fuzz_TARGET.c)
 # Builds with clang (ASan + UBSan + libFuzzer) into build-fuzz/ (or
 # $FUZZ_BUILD_DIR), starts from the seeds in fuzz/corpus/TARGET/ and keeps
 # what it learns in build-fuzz/corpus/TARGET/ (not committed).  A crash is
@@ -11,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [ $# -ne 2 ] || ! [[ $2 =~ ^[0-9]+$ ]] || [ "$2" -lt 1 ]; then
-  echo "usage: scripts/fuzz.sh keys|cli|png|scene SECONDS" >&2
+  echo "usage: scripts/fuzz.sh keys|cli|png|scene|tour|exercise SECONDS" >&2
   exit 2
 fi
 target=$1 seconds=$2

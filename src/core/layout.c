@@ -221,8 +221,9 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
  * L is left as it was and the answer is false. */
 static bool hud_try(sl_layout *L, const grid *g0, const sl_text_metrics *m, const hud_items *it)
 {
-    static grid g;
-    g = *g0;
+    /* A copy to try on (100 KB: on the stack, where the layout's two
+     * grids come to 0.2 MB of the 8 MiB a thread has; no static state). */
+    grid g = *g0;
     int nlines = L->nlines, nboxes = L->nboxes, next = 0;
     for (int b = 0; b < HUD_BOXES && next < it->n; b++) {
         sl_box r;
@@ -287,7 +288,7 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
     sl_box P = L->picture;
     if (P.w <= 0 || P.h <= 0)
         return;
-    static grid g;
+    grid g;
     grid_init(&g, P);
     if (lab->ov.compare && !lab->ov.plate && in->cell && in->ncells > 0) {
         for (int i = 0; i < in->ncells; i++) {
