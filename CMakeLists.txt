@@ -78,6 +78,7 @@ add_library(shading_core STATIC
   src/core/vec.c
   src/core/mesh.c
   src/core/mesh_cache.c
+  src/core/mesh_variants.c
   src/core/scene.c
   src/core/scene_file.c
   src/core/ini_lines.c

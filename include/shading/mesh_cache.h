@@ -10,12 +10,20 @@
 #include <stdint.h>
 
 #include "shading/mesh.h"
+#include "shading/mesh_variants.h"
 
 typedef enum sl_mesh_kind {
     SL_MESH_SMOOTH = 0, /* shared vertices, sphere normals */
     SL_MESH_FACETED,    /* three vertices per triangle, face normals */
-    SL_MESH_KIND_COUNT
+    SL_MESH_AVERAGE,    /* shared vertices, averaged normals (mesh_variants.h) */
+    /* Then the same three for every other (solid, subdivision) of
+     * mesh_variants.h: sl_mesh_kind_of numbers them. */
+    SL_MESH_KIND_COUNT = 3 * SL_SOLID_COUNT * SL_SUBDIV_COUNT
 } sl_mesh_kind;
+
+/* The kind of a mesh: its base solid, what its midpoints do and its
+ * normals (face, average or sphere; SL_NORMALS_MODE counts as sphere). */
+sl_mesh_kind sl_mesh_kind_of(sl_solid solid, sl_subdivision sub, sl_normals normals);
 
 /* Bytes the cache may hold before it drops the least recently used mesh
  * (never the one just asked for): 2 GiB, room for depth 9 of both kinds. */

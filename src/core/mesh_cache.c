@@ -60,6 +60,15 @@ static void evict(sl_mesh_cache *c, int keep_k, int keep_d)
     }
 }
 
+sl_mesh_kind sl_mesh_kind_of(sl_solid solid, sl_subdivision sub, sl_normals normals)
+{
+    int n = normals == SL_NORMALS_FACE ? SL_MESH_FACETED
+            : normals == SL_NORMALS_AVERAGE ? SL_MESH_AVERAGE
+                                            : SL_MESH_SMOOTH;
+    int shape = (int)solid + SL_SOLID_COUNT * (int)sub;
+    return (sl_mesh_kind)(3 * shape + n);
+}
+
 const sl_mesh *sl_mesh_cache_get(sl_mesh_cache *c, sl_mesh_kind kind, int depth, bool *built_now,
                                  char *err, size_t errlen)
 {
@@ -79,15 +88,25 @@ const sl_mesh *sl_mesh_cache_get(sl_mesh_cache *c, sl_mesh_kind kind, int depth,
 
     double t0 = sl_now_ms();
     sl_mesh *m = &c->meshes[kind][depth];
+    /* Kinds come in threes, smooth, faceted, average (sl_mesh_kind_of). */
+    const int shape = kind / 3, normals = kind % 3;
     if (kind == SL_MESH_SMOOTH) {
         if (!sl_mesh_icosphere(depth, m, err, errlen))
             return NULL;
+    } else if (normals == SL_MESH_SMOOTH) {
+        if (!sl_mesh_variant((sl_solid)(shape % SL_SOLID_COUNT),
+                             (sl_subdivision)(shape / SL_SOLID_COUNT), depth, m, err, errlen))
+            return NULL;
     } else {
-        /* The faceted mesh is derived from the smooth one of its depth,
-         * which is usually wanted too, so it is cached as well. */
+        /* The faceted and averaged meshes are derived from the smooth one
+         * of their shape and depth, which is usually wanted too, so it is
+         * cached as well. */
         bool dummy;
-        const sl_mesh *smooth = sl_mesh_cache_get(c, SL_MESH_SMOOTH, depth, &dummy, err, errlen);
-        if (!smooth || !sl_mesh_faceted(smooth, m, err, errlen))
+        const sl_mesh *smooth =
+            sl_mesh_cache_get(c, (sl_mesh_kind)(3 * shape), depth, &dummy, err, errlen);
+        if (!smooth || !(normals == SL_MESH_FACETED ? sl_mesh_faceted(smooth, m, err, errlen)
+                                                    : sl_mesh_average_normals(smooth, m, err,
+                                                                              errlen)))
             return NULL;
         c->last_use[kind][depth] = ++c->clock;
     }
