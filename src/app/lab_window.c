@@ -34,7 +34,7 @@ static sl_box cell_of(int w, int h, int n, int i)
 void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
 {
     /* The plate's spheres and labels, as the last frame drew them. */
-    static sl_box keep[2 * SL_PLATE_MAX + 8];
+    sl_box keep[2 * SL_PLATE_MAX + 8]; /* read by sl_layout_make only */
     int nkeep = 0;
     const sl_plate_layout *p = &a->plate;
     for (int i = 0; a->lab.ov.plate && i < p->count && i < SL_PLATE_MAX; i++) {

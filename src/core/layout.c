@@ -118,7 +118,7 @@ static long rect_score(int w, int h, const sl_text_metrics *m, int widest, int m
 static bool grid_best(const grid *g, const sl_text_metrics *m, int widest, int min_chars,
                       sl_box *out)
 {
-    static int up[GRID_MAX];
+    int up[GRID_MAX];
     int stack[GRID_MAX + 1];
     long best = 0;
     sl_box found = {0, 0, 0, 0};

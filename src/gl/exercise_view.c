@@ -27,8 +27,7 @@ static void match_of(const sl_image *student, const sl_image *target, const sl_e
 bool sl_exercise_grade(sl_renderer *r, const sl_exercise *e, const sl_lab *student, int w, int h,
                        sl_exercise_match *m, char *err, size_t errlen)
 {
-    /* Two labs of a few kilobytes each: static, not on the stack. */
-    static sl_lab target_lab, student_lab;
+    sl_lab target_lab, student_lab; /* 2.3 KB each */
     sl_exercise_target_lab(e, student, &target_lab);
     sl_exercise_student_lab(e, student, &student_lab);
     sl_image target = {0}, mine = {0};
@@ -166,7 +165,7 @@ bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int 
         snprintf(err, errlen, "no exercise shown: start the lab with --exercise FILE");
         return false;
     }
-    static sl_lab target_lab, student_lab;
+    sl_lab target_lab, student_lab;
     sl_exercise_target_lab(e, lab, &target_lab);
     sl_exercise_student_lab(e, lab, &student_lab);
     const int hw = w / 2;

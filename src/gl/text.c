@@ -173,8 +173,9 @@ void sl_text_draw_scaled(int x, int y, const char *s, const float rgb[3], float 
         sl_text_draw(x, y, s, rgb);
         return;
     }
-    /* One line of RGBA, its pixels the glyphs' set bits in rgb. */
-    static GLubyte buf[SL_HUD_TEXT_MAX * SL_TEXT_CHAR_W * SL_TEXT_LINE_H * 4];
+    /* One line of RGBA, its pixels the glyphs' set bits in rgb (65 KB on
+     * the stack: no state kept between calls). */
+    GLubyte buf[SL_HUD_TEXT_MAX * SL_TEXT_CHAR_W * SL_TEXT_LINE_H * 4];
     int len = (int)strlen(s);
     if (len > SL_HUD_TEXT_MAX)
         len = SL_HUD_TEXT_MAX;
