@@ -237,25 +237,48 @@ static void perspective_is_the_cameras_frustum(void **state)
     lacks(t, "glOrtho");
     free(t);
     t = sl_glcalls_panel(&f, 200, 400);
-    has(t, "glFrustum(-0.25, 0.25, -0.5, 0.5, 1.0, 20.0);\n");
+    has(t, "GLdouble a = 200.0 / 400.0; /* the viewport's w / h */\n");
+    has(t, "glFrustum(-0.25, 0.25, -0.25 / a, 0.25 / a, 1.0, 20.0);\n");
     free(t);
-    /* The same digits as camera.c's doubles, whatever the aspect. */
-    double o[6];
-    sl_camera_projection(&f.camera, 320, 200, o);
-    char d[6][32];
-    for (int i = 0; i < 6; i++)
-        snprintf(d[i], sizeof d[i], "%.17g", o[i]);
-    t = sl_glcalls_panel(&f, 320, 200);
-    const char *p = strstr(t, "glFrustum(");
-    assert_non_null(p);
-    double got[6];
-    assert_int_equal(sscanf(p, "glFrustum(%lf, %lf, %lf, %lf, %lf, %lf);", &got[0], &got[1], &got[2],
-                            &got[3], &got[4], &got[5]),
-                     6);
-    for (int i = 0; i < 6; i++)
-        if (got[i] != o[i])
-            fail_msg("glFrustum argument %d is %.17g, camera.c's %s", i, got[i], d[i]);
-    free(t);
+    /* Evaluated as C evaluates it, the text gives camera.c's doubles, bit
+     * for bit, whatever the aspect. */
+    const int sizes[][2] = {{320, 200}, {724, 960}, {1001, 999}};
+    for (int k = 0; k < 3; k++) {
+        int w = sizes[k][0], h = sizes[k][1];
+        for (int proj = 0; proj < 2; proj++) {
+            f.camera.projection = proj ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
+            double o[6];
+            sl_camera_projection(&f.camera, w, h, o);
+            t = sl_glcalls_panel(&f, w, h);
+            int aw, ah;
+            const char *pa = strstr(t, "GLdouble a = ");
+            assert_non_null(pa);
+            assert_int_equal(sscanf(pa, "GLdouble a = %d.0 / %d.0;", &aw, &ah), 2);
+            assert_true(aw == w && ah == h);
+            const double a = (double)aw / (double)ah;
+            const char *p = strstr(t, proj ? "glFrustum(" : "glOrtho(");
+            assert_non_null(p);
+            double half[4], nf[2];
+            const char *fmt = w > h ? "(-%lf * a, %lf * a, -%lf, %lf, %lf, %lf);"
+                                    : "(-%lf, %lf, -%lf / a, %lf / a, %lf, %lf);";
+            assert_int_equal(sscanf(strchr(p, '('), fmt, &half[0], &half[1], &half[2], &half[3],
+                                    &nf[0], &nf[1]),
+                             6);
+            double got[6] = {-half[0], half[1], -half[2], half[3], nf[0], nf[1]};
+            if (w > h) {
+                got[0] = -half[0] * a;
+                got[1] = half[1] * a;
+            } else {
+                got[2] = -half[2] / a;
+                got[3] = half[3] / a;
+            }
+            for (int i = 0; i < 6; i++)
+                if (got[i] != o[i])
+                    fail_msg("%dx%d %s argument %d is %.17g, camera.c's %.17g", w, h,
+                             proj ? "glFrustum" : "glOrtho", i, got[i], o[i]);
+            free(t);
+        }
+    }
 }
 
 static void smooth_mode_and_wide_projection(void **state)
@@ -264,12 +287,13 @@ static void smooth_mode_and_wide_projection(void **state)
     char *t = panel_for("lecture", false, 320, 200);
     has(t, "glShadeModel(GL_SMOOTH);\n");
     has(t, "glViewport(0, 0, 320, 200);\n");
-    /* 1.5 * (320/200) in double is 2.4000000000000004: the panel shows
-     * the value GL gets. */
-    has(t, "glOrtho(-2.4000000000000004, 2.4000000000000004, -1.5, 1.5, 1.0, 20.0);\n");
+    /* 1.5 * (320/200) in double is 2.4000000000000004: the panel writes
+     * the expression that gives GL that value. */
+    has(t, "GLdouble a = 320.0 / 200.0; /* the viewport's w / h */\nglMatrixMode(GL_PROJECTION);\n");
+    has(t, "glOrtho(-1.5 * a, 1.5 * a, -1.5, 1.5, 1.0, 20.0);\n");
     free(t);
     t = panel_for("lecture", false, 200, 400);
-    has(t, "glOrtho(-1.5, 1.5, -3.0, 3.0, 1.0, 20.0);\n");
+    has(t, "glOrtho(-1.5, 1.5, -1.5 / a, 1.5 / a, 1.0, 20.0);\n");
     free(t);
 }
 

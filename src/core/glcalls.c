@@ -305,16 +305,35 @@ void sl_glcalls_modelview(sl_text_buf *b, const sl_frame *f, const char *in, boo
 
 void sl_glcalls_projection(sl_text_buf *b, const sl_camera *c, int w, int h, const char *in)
 {
+    if (w < 1)
+        w = 1;
+    if (h < 1)
+        h = 1;
+    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+    if (!c)
+        c = &home;
     double o[6];
     sl_camera_projection(c, w, h, o);
-    char t[6][32];
-    for (int i = 0; i < 6; i++)
-        sl_decimal_double(o[i], t[i]);
-    sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w < 1 ? 1 : w, h < 1 ? 1 : h);
+    /* camera.c's numbers written as DESIGN.md writes them: the half size
+     * on the shorter side (1.5, or 0.25 at the frustum's near plane) and
+     * the aspect a = w / h.  C evaluates -1.5 * a and 1.5 / a to the very
+     * doubles camera.c hands GL, and the reader sees 1.5 * a, not
+     * 2.4000000000000004. */
+    char half[32], n[32], f[32], lo[48], hi[48], bo[48], to[48];
+    sl_decimal_double(w >= h ? o[3] : o[1], half);
+    sl_decimal_double(o[4], n);
+    sl_decimal_double(o[5], f);
+    const char *fn = c->projection == SL_PROJ_PERSPECTIVE ? "glFrustum" : "glOrtho";
+    snprintf(lo, sizeof lo, "-%s%s", half, w > h ? " * a" : "");
+    snprintf(hi, sizeof hi, "%s%s", half, w > h ? " * a" : "");
+    snprintf(bo, sizeof bo, "-%s%s", half, w < h ? " / a" : "");
+    snprintf(to, sizeof to, "%s%s", half, w < h ? " / a" : "");
+    sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w, h);
+    if (w != h)
+        sl_text_buf_printf(b, "%sGLdouble a = %d.0 / %d.0; /* the viewport's w / h */\n", in, w,
+                           h);
     sl_text_buf_printf(b, "%sglMatrixMode(GL_PROJECTION);\n%sglLoadIdentity();\n", in, in);
-    sl_text_buf_printf(b, "%s%s(%s, %s, %s, %s, %s, %s);\n", in,
-                       c && c->projection == SL_PROJ_PERSPECTIVE ? "glFrustum" : "glOrtho", t[0],
-                       t[1], t[2], t[3], t[4], t[5]);
+    sl_text_buf_printf(b, "%s%s(%s, %s, %s, %s, %s, %s);\n", in, fn, lo, hi, bo, to, n, f);
     sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n", in);
 }
 
