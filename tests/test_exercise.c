@@ -554,7 +554,59 @@ static void grading_passes_the_target_and_fails_the_start(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* The exercise's texts follow the text scale as the HUD's do: at scale 2
+ * the caption and the labels light four times the pixels (each font
+ * pixel a 2x2 square), and the box the layout keeps for them grows with
+ * them. */
+static void view_text_follows_the_text_scale(void **state)
+{
+    (void)state;
+    enum { VW = 640, VH = 360 };
+    char err[512];
+    sl_headless *ctx = sl_headless_create(VW, VH, err, sizeof err);
+    if (!ctx)
+        fail_msg("%s", err);
+    sl_renderer *r = sl_renderer_create();
+    sl_exercises *x = lecture_set();
+    static sl_lab lab;
+    long lit[2] = {0, 0};
+    int above[2] = {0, 0};
+    for (int k = 0; k < 2; k++) {
+        sl_lab_init(&lab);
+        lab.exercises = x;
+        sl_exercise_apply(x, 1, &lab);
+        lab.ov.text_scale = k + 1;
+        sl_exercise_match m;
+        if (!sl_exercise_view_draw(r, &lab, 0, 0, VW, VH, VW, VH, &m, err, sizeof err))
+            fail_msg("%s", err);
+        sl_box boxes[8];
+        int n = sl_exercise_view_keep(&lab, 0, 0, VW, VH, (float)(k + 1), boxes, 8);
+        assert_int_equal(n, 5);
+        above[k] = boxes[0].h;
+        sl_image img = {0};
+        assert_true(sl_headless_read(ctx, &img, err, sizeof err));
+        /* The caption's band, as tall as the layout is told to keep: the
+         * pixels of the caption's ink exactly (0.95, 0.95, 0.9: glyphs are
+         * drawn unblended), so a highlight under the band does not count. */
+        for (int y = 0; y < above[k] && y < VH; y++)
+            for (int xx = 0; xx < VW; xx++) {
+                const uint8_t *p = &img.pixels[3 * ((size_t)y * VW + xx)];
+                lit[k] += p[0] == 242 && p[1] == 242 && p[2] == 230;
+            }
+        sl_image_free(&img);
+    }
+    printf("caption band: %ld lit pixels at scale 1, %ld at 2; the text above keeps %d / %d px\n",
+           lit[0], lit[1], above[0], above[1]);
+    assert_true(lit[0] > 100);
+    assert_true(lit[1] >= 3 * lit[0] && lit[1] <= 5 * lit[0]);
+    assert_true(above[1] >= 2 * above[0] - 4);
+    sl_exercises_free(x);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
 static const struct CMUnitTest tests[] = {
+    cmocka_unit_test(view_text_follows_the_text_scale),
     cmocka_unit_test(lecture_set_loads_each_tied_to_a_slide),
     cmocka_unit_test(start_is_the_tours_step_and_target_start_plus_answer),
     cmocka_unit_test(keys_walk_the_set_and_show_hints),

@@ -45,9 +45,11 @@ bool sl_exercise_picture(sl_renderer *r, const sl_lab *lab, int x, int y, int w,
 bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int w, int h,
                            int win_w, int win_h, sl_exercise_match *m, char *err, size_t errlen);
 /* What the window's HUD must leave alone in that view (layout.h's keep
- * boxes): the text above and below the pictures, the two spheres' discs
+ * boxes): the text above and below the pictures at the text scale the
+ * view draws it (sl_text_scale of the window), the two spheres' discs
  * and the line between them.  Writes at most max boxes (5 are needed) and
  * returns how many; 0 when the lab shows no exercise. */
-int sl_exercise_view_keep(const sl_lab *lab, int x, int y, int w, int h, sl_box *out, int max);
+int sl_exercise_view_keep(const sl_lab *lab, int x, int y, int w, int h, float scale, sl_box *out,
+                          int max);
 
 #endif

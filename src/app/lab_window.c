@@ -47,7 +47,8 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
      * cell the last layout gave the picture. */
     const sl_box P = a->layout.picture;
     if (sl_exercise_shown(&a->lab) && P.w > 0 && P.h > 0)
-        nkeep += sl_exercise_view_keep(&a->lab, P.x, P.y, P.w, P.h, keep + nkeep,
+        nkeep += sl_exercise_view_keep(&a->lab, P.x, P.y, P.w, P.h,
+                                       sl_text_scale(&a->lab.ov, a->width, a->height), keep + nkeep,
                                        (int)(sizeof keep / sizeof keep[0]) - nkeep);
     sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL},
                        code, sl_compare_cell_count(&a->lab), cell_of, sl_compare_cell_label,

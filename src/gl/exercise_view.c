@@ -3,11 +3,13 @@
 #include "shading/exercise_view.h"
 
 #include <GL/gl.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "shading/compare.h"
 #include "shading/golden.h"
+#include "shading/hud.h"
 #include "shading/keepout.h"
 #include "shading/lab_frame.h"
 #include "shading/readback.h"
@@ -66,10 +68,24 @@ typedef struct text_item {
 
 enum { PAD = 4, MAX_WRAPPED = 32 };
 
-static int wrapped_lines(const text_item *items, int n, int w, size_t *start, size_t *len,
-                         int *item)
+/* The text's metrics at a text scale (hud.h): the 8x13 font and its
+ * padding grown alike, as the HUD's. */
+typedef struct text_size {
+    float scale;
+    int char_w, line_h, descent, pad;
+} text_size;
+
+static text_size size_at(float scale)
 {
-    size_t cols = w > 2 * PAD + SL_TEXT_CHAR_W ? (size_t)((w - 2 * PAD) / SL_TEXT_CHAR_W) : 1;
+    float s = scale < 1.0f ? 1.0f : scale;
+    return (text_size){s, (int)(SL_TEXT_CHAR_W * s), (int)ceilf(SL_TEXT_LINE_H * s),
+                       (int)ceilf(SL_TEXT_DESCENT * s), (int)ceilf(PAD * s)};
+}
+
+static int wrapped_lines(const text_item *items, int n, int w, const text_size *z, size_t *start,
+                         size_t *len, int *item)
+{
+    size_t cols = w > 2 * z->pad + z->char_w ? (size_t)((w - 2 * z->pad) / z->char_w) : 1;
     int lines = 0;
     for (int i = 0; i < n && lines < MAX_WRAPPED; i++) {
         size_t k = sl_tour_wrap(items[i].text, cols, start + lines, len + lines,
@@ -83,28 +99,28 @@ static int wrapped_lines(const text_item *items, int n, int w, size_t *start, si
     return lines;
 }
 
-static void draw_lines(int x, int top, int w, const text_item *items, int n)
+static void draw_lines(int x, int top, int w, const text_item *items, int n, const text_size *z)
 {
     static const float backing[4] = {0.0f, 0.0f, 0.0f, 0.75f};
     size_t start[MAX_WRAPPED], len[MAX_WRAPPED];
     int item[MAX_WRAPPED];
-    int lines = wrapped_lines(items, n, w, start, len, item);
+    int lines = wrapped_lines(items, n, w, z, start, len, item);
     for (int i = 0; i < lines; i++) {
         char line[SL_EXERCISE_LINE_MAX];
         snprintf(line, sizeof line, "%.*s", (int)len[i], items[item[i]].text + start[i]);
-        int row = top - (i + 1) * SL_TEXT_LINE_H;
-        int tw = sl_text_width(line) + 2 * PAD;
-        sl_text_panel(x, row, tw < w ? tw : w, SL_TEXT_LINE_H, backing);
-        sl_text_draw(x + PAD, row + SL_TEXT_DESCENT, line, items[item[i]].ink);
+        int row = top - (i + 1) * z->line_h;
+        int tw = (int)strlen(line) * z->char_w + 2 * z->pad;
+        sl_text_panel(x, row, tw < w ? tw : w, z->line_h, backing);
+        sl_text_draw_scaled(x + z->pad, row + z->descent, line, items[item[i]].ink, z->scale);
     }
 }
 
 /* The height n texts take wrapped to w. */
-static int lines_height(const text_item *items, int n, int w)
+static int lines_height(const text_item *items, int n, int w, const text_size *z)
 {
     size_t start[MAX_WRAPPED], len[MAX_WRAPPED];
     int item[MAX_WRAPPED];
-    return wrapped_lines(items, n, w, start, len, item) * SL_TEXT_LINE_H;
+    return wrapped_lines(items, n, w, z, start, len, item) * z->line_h;
 }
 
 /* The texts over the view: the caption above, the halves' labels, the
@@ -131,20 +147,22 @@ static void view_texts(const sl_lab *lab, const sl_exercise_match *m, view_text 
                                         m->pass ? green : yellow};
 }
 
-int sl_exercise_view_keep(const sl_lab *lab, int x, int y, int w, int h, sl_box *out, int max)
+int sl_exercise_view_keep(const sl_lab *lab, int x, int y, int w, int h, float scale, sl_box *out,
+                          int max)
 {
     if (!sl_exercise_shown(lab) || max < 5 || w < 2 || h < 1)
         return 0;
+    const text_size z = size_at(scale);
     const int hw = w / 2;
     /* The status line at its longest: solved, or the largest figures. */
     view_text t;
     sl_exercise_match solved = {0.0, 0, false, true}, worst = {255.0, 255, false, false};
     view_texts(lab, &solved, &t);
-    int below = lines_height(t.below, t.nbelow, w);
+    int below = lines_height(t.below, t.nbelow, w, &z);
     view_texts(lab, &worst, &t);
-    int b2 = lines_height(t.below, t.nbelow, w);
+    int b2 = lines_height(t.below, t.nbelow, w, &z);
     below = b2 > below ? b2 : below;
-    int above = lines_height(&t.caption, 1, w) + 2 + SL_TEXT_LINE_H;
+    int above = lines_height(&t.caption, 1, w, &z) + 2 + z.line_h;
     int n = 0;
     out[n++] = sl_box_make(x, y + h - above, w, above);
     out[n++] = sl_box_make(x, y, w, below);
@@ -193,13 +211,16 @@ bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int 
     sl_text_panel(x + hw - 1, y, 1, h, rule);
     view_text t;
     view_texts(lab, m, &t);
+    /* The window's text scale, as the HUD's (a projector reads the
+     * exercise as it reads the rest). */
+    const text_size z = size_at(sl_text_scale(&lab->ov, win_w, win_h));
     /* Above: the caption, then "target" and "yours" over their halves. */
     int top = y + h;
-    draw_lines(x, top, w, &t.caption, 1);
-    top -= lines_height(&t.caption, 1, w) + 2;
-    draw_lines(x, top, hw, &t.labels[0], 1);
-    draw_lines(x + hw, top, hw, &t.labels[1], 1);
+    draw_lines(x, top, w, &t.caption, 1, &z);
+    top -= lines_height(&t.caption, 1, w, &z) + 2;
+    draw_lines(x, top, hw, &t.labels[0], 1, &z);
+    draw_lines(x + hw, top, hw, &t.labels[1], 1, &z);
     /* Below: the hints shown, then the status line at the foot. */
-    draw_lines(x, y + lines_height(t.below, t.nbelow, w), w, t.below, t.nbelow);
+    draw_lines(x, y + lines_height(t.below, t.nbelow, w, &z), w, t.below, t.nbelow, &z);
     return true;
 }
