@@ -87,6 +87,7 @@ add_library(shading_core STATIC
   src/core/lab.c
   src/core/lab_lights.c
   src/core/lab_lessons.c
+  src/core/lab_mesh_keys.c
   src/core/keys.c
   src/core/tour.c
   src/core/tour_file.c

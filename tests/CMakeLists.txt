@@ -126,6 +126,7 @@ sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_co
 sl_add_cmocka_test(cull test_cull.c LIBS shading_headless)
 # The per-pixel views' cache: cached equals fresh, every key field counts.
 sl_add_cmocka_test(pixel_views test_pixel_views.c LIBS shading_headless)
+sl_add_cmocka_test(mesh_variants_gl test_mesh_variants_gl.c LIBS shading_headless)
 # Mesa's own vertex colours against the reference.
 sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)
 # Random scenes through the renderer, Mesa against the reference

@@ -108,7 +108,7 @@ awk -v size="$SIZE" '
   /^frame / {
     for (i = 2; i <= NF; i++) { split($i, kv, "="); f[kv[1]] = kv[2] }
     split(f["rotate"], r, ",")
-    if (f["mode"] !~ /^(flat|interpolate|subdivide|reference|error)$/) { print "bad mode: " $0; bad = 1 }
+    if (f["mode"] !~ /^(flat|interpolate|subdivide|reference|error|faceted)$/) { print "bad mode: " $0; bad = 1 }
     if (f["depth"] < 0 || f["depth"] > 8) { print "depth out of range: " $0; bad = 1 }
     if (r[1] < 0 || r[1] >= 360 || r[2] < 0 || r[2] >= 360) { print "rotation out of range: " $0; bad = 1 }
     if (f["size"] != size) { print "size changed: " $0; bad = 1 }

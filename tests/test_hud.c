@@ -120,14 +120,16 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
         if (!inside(b, L->picture))
             fail_msg("%s: a HUD box leaves the picture's cell", where);
         if (lab->ov.compare) {
-            for (int c = 0; c < SL_MODE_COUNT; c++) {
-                sl_box cell = cell_of(L->picture.w, L->picture.h, SL_MODE_COUNT, c);
+            sl_mode modes[SL_MODE_COUNT];
+            int nm = sl_compare_modes(modes, SL_MODE_COUNT);
+            for (int c = 0; c < nm; c++) {
+                sl_box cell = cell_of(L->picture.w, L->picture.h, nm, c);
                 cell.x += L->picture.x;
                 cell.y += L->picture.y;
                 /* Each cell's label: compare.c draws it at the top-left,
                  * on a panel within 24 pixels of the top. */
                 char text[64];
-                sl_compare_label(lab, (sl_mode)c, text, sizeof text);
+                sl_compare_label(lab, modes[c], text, sizeof text);
                 sl_box label = {cell.x, cell.y + cell.h - 24, (int)strlen(text) * 8 + 12, 24};
                 if (meets_disc(b, cell))
                     fail_msg("%s: HUD box %d,%d %dx%d covers cell %d's sphere", where, b.x, b.y,

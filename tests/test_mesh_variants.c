@@ -1,13 +1,18 @@
 /* test_mesh_variants.c - the other solids, bisection alone and averaged
- * normals (mesh_variants.h) and their mesh-cache kinds. */
+ * normals (mesh_variants.h), their mesh-cache kinds, the frame's counts,
+ * the faceted mode, the V M S keys and the [view] keys that save them. */
 #include "sl_test.h"
 
 #include <math.h>
 #include <stdlib.h>
 
+#include "shading/frame.h"
+#include "shading/lab.h"
 #include "shading/mesh.h"
 #include "shading/mesh_cache.h"
 #include "shading/mesh_variants.h"
+#include "shading/scene.h"
+#include "shading/state_file.h"
 #include "shading/vec.h"
 
 static const char *const solid_label[SL_SOLID_COUNT] = {"icosahedron", "octahedron",
@@ -374,6 +379,174 @@ static void cache_kinds_build_the_variants(void **state)
     free(c);
 }
 
+static sl_lab lab_with(sl_mode mode, int depth)
+{
+    sl_lab lab;
+    sl_lab_init(&lab);
+    lab.s.mode = mode;
+    lab.s.depth = depth;
+    return lab;
+}
+
+/* The frames and their counts: faceted mode is flat shading at the
+ * state's depth, the HUD's counts follow the solid, and the normals
+ * override only the normals. */
+static void frames_and_counts(void **state)
+{
+    (void)state;
+    sl_lab lab = lab_with(SL_MODE_FACETED, 3);
+    sl_frame f = sl_frame_for(&lab, SL_MODE_FACETED);
+    assert_true(f.faceted);
+    assert_int_equal(f.depth, 3);
+    assert_int_equal(sl_frame_normals(&f), SL_NORMALS_FACE);
+    assert_int_equal(sl_frame_mesh_kind(&f), SL_MESH_FACETED);
+    sl_frame_counts c = sl_frame_count(&f);
+    assert_int_equal(c.triangles, 1280);
+    assert_int_equal(c.vertices, 642);
+    assert_int_equal(c.gl_vertices, 3 * 1280);
+
+    lab.s.solid = SL_SOLID_OCTAHEDRON;
+    f = sl_frame_for(&lab, SL_MODE_FACETED);
+    c = sl_frame_count(&f);
+    assert_int_equal(c.triangles, 512);
+    assert_int_equal(c.vertices, 258);
+    lab.s.solid = SL_SOLID_TETRAHEDRON;
+    lab.s.mode = SL_MODE_FLAT;
+    f = sl_frame_for(&lab, SL_MODE_FLAT);
+    c = sl_frame_count(&f);
+    assert_int_equal(c.triangles, 4);
+    assert_int_equal(c.vertices, 4);
+
+    /* Averaged normals in interpolate mode: the 20 faces, shared vertices,
+     * GL_SMOOTH; in flat mode GL_FLAT still, with the state's normals. */
+    lab = lab_with(SL_MODE_INTERPOLATE, 3);
+    lab.s.normals = SL_NORMALS_AVERAGE;
+    f = sl_frame_for(&lab, SL_MODE_INTERPOLATE);
+    assert_false(f.faceted);
+    assert_int_equal(f.depth, 0);
+    assert_int_equal(sl_frame_mesh_kind(&f), SL_MESH_AVERAGE);
+    assert_false(sl_frame_is_lecture_mesh(&f));
+    assert_int_equal(sl_frame_count(&f).gl_vertices, 12);
+    lab.s.normals = SL_NORMALS_SPHERE;
+    f = sl_frame_for(&lab, SL_MODE_FLAT);
+    assert_true(f.faceted);
+    assert_int_equal(sl_frame_normals(&f), SL_NORMALS_SPHERE);
+    assert_true(sl_frame_is_lecture_mesh(&f));
+
+    /* The error view measures the compared mode's mesh, variants and all. */
+    lab = lab_with(SL_MODE_ERROR, 2);
+    lab.s.compared = SL_MODE_FACETED;
+    lab.s.subdivision = SL_SUBDIV_BISECT;
+    f = sl_frame_for(&lab, SL_MODE_ERROR);
+    assert_true(f.faceted);
+    assert_int_equal(f.depth, 2);
+    assert_int_equal(f.subdivision, SL_SUBDIV_BISECT);
+}
+
+/* '6' picks the faceted mode; V M S cycle their state and say what they
+ * did, or why nothing shows. */
+static void keys_cycle_and_say_why(void **state)
+{
+    (void)state;
+    sl_lab lab = lab_with(SL_MODE_FLAT, 2);
+    sl_action a = sl_lab_key(&lab, '6');
+    assert_int_equal(lab.s.mode, SL_MODE_FACETED);
+    assert_true(a.flags & SL_ACT_REDRAW);
+    assert_string_equal(sl_mode_name(SL_MODE_FACETED), "faceted");
+
+    static const sl_normals cycle[] = {SL_NORMALS_FACE, SL_NORMALS_AVERAGE, SL_NORMALS_SPHERE,
+                                       SL_NORMALS_MODE};
+    for (int i = 0; i < 4; i++) {
+        a = sl_lab_key(&lab, 'V');
+        assert_int_equal(lab.s.normals, cycle[i]);
+        assert_non_null(a.message);
+        assert_non_null(strstr(a.message, "normals"));
+    }
+    a = sl_lab_key(&lab, 'M');
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_BISECT);
+    assert_non_null(strstr(a.message, "silhouette stays"));
+    a = sl_lab_key(&lab, 'M');
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_PUSH);
+    a = sl_lab_key(&lab, 'S');
+    assert_int_equal(lab.s.solid, SL_SOLID_OCTAHEDRON);
+    assert_non_null(strstr(a.message, "octahedron"));
+    sl_lab_key(&lab, 'S');
+    a = sl_lab_key(&lab, 'S');
+    assert_int_equal(lab.s.solid, SL_SOLID_ICOSAHEDRON);
+
+    /* Where they show nothing, they say why. */
+    lab.s.mode = SL_MODE_INTERPOLATE;
+    a = sl_lab_key(&lab, 'M');
+    assert_non_null(strstr(a.message, "depth 0 has none"));
+    lab.s.mode = SL_MODE_REFERENCE;
+    a = sl_lab_key(&lab, 'V');
+    assert_non_null(strstr(a.message, "exact sphere"));
+    a = sl_lab_key(&lab, 'S');
+    assert_non_null(strstr(a.message, "exact sphere"));
+    a = sl_lab_key(&lab, 'M');
+    assert_non_null(strstr(a.message, "not shown"));
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.scene.object = SL_OBJECT_FAN;
+    a = sl_lab_key(&lab, 'V');
+    assert_non_null(strstr(a.message, "fan"));
+
+    /* r returns them to the lecture's. */
+    sl_lab_key(&lab, 'r');
+    assert_int_equal(lab.s.normals, SL_NORMALS_MODE);
+    assert_int_equal(lab.s.solid, SL_SOLID_ICOSAHEDRON);
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_PUSH);
+}
+
+/* s writes normals, solid and subdivision in [view]; --scene reopens
+ * them; a bad value is refused with its line and what was expected. */
+static void view_keys_round_trip(void **state)
+{
+    (void)state;
+    for (int n = 0; n < SL_NORMALS_COUNT; n++)
+        for (int s = 0; s < SL_SOLID_COUNT; s++)
+            for (int sub = 0; sub < SL_SUBDIV_COUNT; sub++) {
+                sl_lab lab = lab_with(SL_MODE_FACETED, 3);
+                lab.s.normals = (sl_normals)n;
+                lab.s.solid = (sl_solid)s;
+                lab.s.subdivision = (sl_subdivision)sub;
+                char *text = sl_state_text(&lab, 64, 64);
+                assert_non_null(text);
+                char line[64];
+                snprintf(line, sizeof line, "solid = %s\n", sl_solid_name((sl_solid)s));
+                assert_non_null(strstr(text, line));
+                sl_scene scene;
+                sl_view view;
+                char err[512];
+                if (!sl_scene_load_text_view("state.ini", text, strlen(text), &scene, &view, err,
+                                             sizeof err))
+                    fail_msg("%s\n%s", err, text);
+                sl_lab back;
+                sl_lab_init(&back);
+                sl_view_apply(&view, &back);
+                assert_int_equal(back.s.mode, SL_MODE_FACETED);
+                assert_int_equal(back.s.normals, n);
+                assert_int_equal(back.s.solid, s);
+                assert_int_equal(back.s.subdivision, sub);
+                free(text);
+            }
+    static const struct {
+        const char *text, *needle;
+    } bad[] = {
+        {"[view]\nnormals = vertex\n", "state.ini:2: [view] key 'normals' = 'vertex'"},
+        {"[view]\nsolid = cube\n", "expected one of icosahedron, octahedron, tetrahedron"},
+        {"[view]\nsubdivision = extrude\n", "expected one of push, bisect"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        sl_scene scene;
+        sl_view view;
+        char err[512];
+        assert_false(sl_scene_load_text_view("state.ini", bad[i].text, strlen(bad[i].text),
+                                             &scene, &view, err, sizeof err));
+        if (!strstr(err, bad[i].needle))
+            fail_msg("'%s' lacks '%s'", err, bad[i].needle);
+    }
+}
+
 static const struct CMUnitTest mesh_variants_tests[] = {
     cmocka_unit_test(solid_tables_wound_outward),
     cmocka_unit_test(variants_closed_outward_with_their_counts),
@@ -382,6 +555,9 @@ static const struct CMUnitTest mesh_variants_tests[] = {
     cmocka_unit_test(bisection_stays_on_the_faces),
     cmocka_unit_test(other_solids_are_further_at_the_same_count),
     cmocka_unit_test(cache_kinds_build_the_variants),
+    cmocka_unit_test(frames_and_counts),
+    cmocka_unit_test(keys_cycle_and_say_why),
+    cmocka_unit_test(view_keys_round_trip),
 };
 
 SL_TEST_MAIN(mesh_variants_tests)

@@ -4,7 +4,8 @@
  * A compare set is a list of cells, each a whole lab state and a mode with
  * its label, drawn side by side at the lab's rotation, depth, camera and
  * polygon mode:
- *   - modes: every mode of the mode table (slide 49 as a live demo);
+ *   - modes: every mode of the mode table but those it marks
+ *     not_compared (slide 49 as a live demo);
  *   - viewer: the lab's mode with GL_LIGHT_MODEL_LOCAL_VIEWER off and on:
  *     the highlight where a viewer at infinity sees it, and where the eye
  *     6 units away does (slide 7's v, the direction to the viewer);
@@ -50,8 +51,8 @@ void sl_compare_cell_label(const sl_lab *lab, int i, char *buf, size_t len);
 /* The mode cell i draws in (the lab's mode past the last). */
 sl_mode sl_compare_cell_mode(const sl_lab *lab, int i);
 
-/* The modes set's modes, in order: every mode of the table; returns how
- * many were written (at most max). */
+/* The modes set's modes, in order: every mode of the table but the
+ * not_compared ones; returns how many were written (at most max). */
 int sl_compare_modes(sl_mode *out, int max);
 /* The label of a mode's cell in the modes set, e.g. "subdivide d3". */
 void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len);

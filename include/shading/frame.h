@@ -11,6 +11,7 @@
 
 #include "shading/camera.h"
 #include "shading/draw_path.h"
+#include "shading/mesh_cache.h"
 #include "shading/state.h"
 #include "shading/scene.h"
 
@@ -20,8 +21,12 @@ typedef struct sl_frame {
     float rot_x, rot_y;  /* degrees */
     sl_camera camera;    /* projection and orbit; zero is the lecture's view */
     bool line;           /* GL_LINE polygon mode */
-    bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH */
+    bool faceted;        /* face normals + GL_FLAT, else sphere normals + GL_SMOOTH
+                            (unless normals says otherwise: then GL_FLAT alone) */
     int depth;           /* subdivision depth of the geometry */
+    sl_normals normals;  /* zero: as faceted says; else these normals (sl_frame_normals) */
+    sl_solid solid;      /* the solid subdivided; zero: the icosahedron */
+    sl_subdivision subdivision; /* zero: midpoints pushed onto the sphere */
     sl_draw_path path;
     sl_frame_view view;  /* zero (geometry) unless sl_frame_for says otherwise */
     bool no_cull;        /* culling forced off; otherwise sl_frame_culls decides */
@@ -44,6 +49,16 @@ typedef struct sl_frame_counts {
     uint64_t triangles, vertices, gl_vertices;
 } sl_frame_counts;
 sl_frame_counts sl_frame_count(const sl_frame *f);
+
+/* The normals the frame draws with: face, average or sphere (its normals,
+ * or when zero face for a faceted frame and sphere otherwise), and the
+ * mesh cache's kind of its mesh (mesh_cache.h). */
+sl_normals sl_frame_normals(const sl_frame *f);
+sl_mesh_kind sl_frame_mesh_kind(const sl_frame *f);
+/* True when the frame draws the lecture's own mesh: the icosahedron,
+ * pushed, with face or sphere normals (what the immediate path's
+ * recursion and the exported C draw). */
+bool sl_frame_is_lecture_mesh(const sl_frame *f);
 
 /* The geometry mode the error view measures: the state's compared mode,
  * or subdivide when that is not a geometry mode. */

@@ -15,13 +15,16 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* Slide 68's three modes, then the two per-pixel views (slides 47-49). */
+/* Slide 68's three modes, then the two per-pixel views (slides 47-49),
+ * then slide 49's faceted sphere: flat shading at subdivide's depth (last,
+ * so the keys 1-6 follow the order). */
 typedef enum sl_mode {
     SL_MODE_FLAT = 0,     /* the 20 faces, face normals, GL_FLAT */
     SL_MODE_INTERPOLATE,  /* the 20 faces, sphere normals, GL_SMOOTH (Gouraud) */
     SL_MODE_SUBDIVIDE,    /* bisected depth times onto the sphere, GL_SMOOTH */
     SL_MODE_REFERENCE,    /* the exact sphere lit per pixel (Phong, slide 48) */
     SL_MODE_ERROR,        /* |compared mode - reference| as a heat map */
+    SL_MODE_FACETED,      /* subdivided as subdivide, face normals, GL_FLAT (slide 49) */
     SL_MODE_COUNT
 } sl_mode;
 
@@ -39,6 +42,7 @@ typedef struct sl_mode_info {
     sl_frame_view view;
     bool faceted;       /* geometry: face normals and GL_FLAT (slides 54-57) */
     bool subdivided;    /* geometry: bisected to the state's depth (slides 61-63) */
+    bool not_compared;  /* left out of the compare view's modes set (compare_cells.h) */
 } sl_mode_info;
 
 /* The row of a mode (NULL outside [0, SL_MODE_COUNT)). */

@@ -16,6 +16,7 @@
 
 #include "shading/camera.h"
 #include "shading/draw_path.h"
+#include "shading/mesh_variants.h"
 #include "shading/mode.h"
 #include "shading/scene.h"
 
@@ -46,6 +47,9 @@ typedef struct sl_state {
     int light_sel;     /* j: the light the spot, attenuation, w and on/off keys change */
     int tour_step;     /* PgDn / PgUp: the guided tour's step shown (tour.h), 1-based;
                           0 off the tour.  Here, not in the window, so --keys replays it */
+    sl_normals normals;         /* V: the geometry modes' vertex normals; 0 the mode's */
+    sl_solid solid;             /* S: the solid the sphere is made from; 0 the icosahedron */
+    sl_subdivision subdivision; /* M: midpoints pushed onto the sphere (0) or not */
 } sl_state;
 
 /* A number of the GL-call panel (panel.h): which field (kind 0: none

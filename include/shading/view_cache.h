@@ -35,6 +35,7 @@ typedef struct sl_view_key {
     int x, y;
     int depth;
     bool faceted, line, culls;
+    int normals, solid, subdivision; /* the mesh (frame.h) */
 } sl_view_key;
 
 /* Zeroes every byte of k, padding included. */

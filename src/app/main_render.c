@@ -270,6 +270,18 @@ static int run(int argc, char **argv, sl_cli *c)
                     sl_mode_name(c->lab.s.mode), sl_mode_name(c->lab.s.mode));
             return 2;
         }
+        /* The exported program is the slides' recursion on the icosahedron,
+         * with the mode's normals: it has no other solid, no bisection
+         * alone and no averaged normals (mesh_variants.h). */
+        if (sl_frame_mesh_kind(&ef) != (ef.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH)) {
+            fprintf(stderr, "shading-render: --export-c with --normals %s --solid %s "
+                            "--subdivision %s: expected the lecture's mesh (--normals mode, "
+                            "--solid icosahedron, --subdivision push), the one the exported "
+                            "recursion draws\n",
+                    sl_normals_name(c->lab.s.normals), sl_solid_name(c->lab.s.solid),
+                    sl_subdivision_name(c->lab.s.subdivision));
+            return 2;
+        }
         if (!sl_export_c_write(c->export_c, &ef, c->width, c->height, origin, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             return 1;
@@ -296,17 +308,20 @@ static int run(int argc, char **argv, sl_cli *c)
 
     /* Build the mesh before timing frames, so build_ms and render_ms
      * measure one thing each (the immediate path recurses instead). */
-    sl_mesh_kind kind = frame.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
+    sl_mesh_kind kind = sl_frame_mesh_kind(&frame);
     double build_ms = 0.0;
-    if (frame.path != SL_DRAW_IMMEDIATE) {
+    if (frame.path != SL_DRAW_IMMEDIATE || !sl_frame_is_lecture_mesh(&frame)) {
         sl_mesh_cache *mc = sl_renderer_meshes(r);
         if (!sl_mesh_cache_get(mc, kind, frame.depth, NULL, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
             status = 1;
             goto done;
         }
+        /* A faceted or averaged mesh is derived from its smooth one (kinds
+         * come in threes: mesh_cache.h), built in the same call. */
+        int smooth = (int)kind / 3 * 3;
         build_ms = mc->build_ms[kind][frame.depth] +
-                   (kind == SL_MESH_FACETED ? mc->build_ms[SL_MESH_SMOOTH][frame.depth] : 0.0);
+                   ((int)kind != smooth ? mc->build_ms[smooth][frame.depth] : 0.0);
     }
 
     /* --- Render --- */
@@ -362,6 +377,12 @@ static int run(int argc, char **argv, sl_cli *c)
                    "geometry modes only\n",
                    sl_mode_name(c->lab.s.mode));
         printf("object=%s\n", c->lab.s.scene.object == SL_OBJECT_FAN ? "fan" : "sphere");
+        /* The mesh: the state's choices, and the normals drawn (normals=
+         * mode resolves to the mode's face or sphere). */
+        printf("normals=%s\n", sl_normals_name(c->lab.s.normals));
+        printf("normals_drawn=%s\n", sl_normals_name(sl_frame_normals(&frame)));
+        printf("solid=%s\n", sl_solid_name(c->lab.s.solid));
+        printf("subdivision=%s\n", sl_subdivision_name(c->lab.s.subdivision));
         printf("triangles=%llu\n", (unsigned long long)n.triangles);
         printf("vertices=%llu\n", (unsigned long long)n.vertices);
         printf("gl_vertices=%llu\n", (unsigned long long)n.gl_vertices);

@@ -82,13 +82,20 @@ void sl_cli_usage(FILE *f, sl_front front)
             "%s\n\n"
             "state (the same in shading-render and shading-lab):\n"
             "  --mode M            %s (default flat)\n"
-            "  --compared M        the mode error mode measures: flat, interpolate or\n"
-            "                      subdivide (default: the mode left by keys 4/5/m, else subdivide)\n"
+            "  --compared M        the mode error mode measures: flat, interpolate, subdivide\n"
+            "                      or faceted (default: the mode left by keys 4/5/m, else subdivide)\n"
             "  --depth D           subdivision depth 0-%d (default %d; + and - reach %d), or\n"
             "                      auto: the cheapest depth whose silhouette is within half a\n"
             "                      pixel and shading within 1 level RMSE of the reference\n"
             "  --rotate X,Y        degrees about x, then about y (default 0,0)\n"
             "  --polygon P         fill or line (default fill)\n"
+            "  --normals N         the geometry modes' vertex normals: face, average (the\n"
+            "                      normalized sum of the adjacent faces', slides 46-47) or\n"
+            "                      sphere; mode (the default): flat face, the others sphere\n"
+            "  --solid S           icosahedron (default), octahedron or tetrahedron: the\n"
+            "                      solid subdivided (the S key)\n"
+            "  --subdivision S     push (default: midpoints onto the sphere, slides 62-63) or\n"
+            "                      bisect (midpoints left on the solid's faces, slides 60-61)\n"
             "  --scene S           a preset (%s) or a scene file; a saved state's [view]\n"
             "                      applies where --scene stands: later flags override it\n"
             "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
@@ -288,8 +295,8 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             sl_mode cm;
             if (!sl_mode_parse(val, &cm) || !sl_mode_is_geometry(cm))
-                FAIL("--compared '%.40s' is not valid: expected flat, interpolate or subdivide",
-                     val);
+                FAIL("--compared '%.40s' is not valid: expected flat, interpolate, subdivide or "
+                     "faceted", val);
             out->lab.s.compared = cm;
         } else if (front == SL_FRONT_RENDER && strcmp(a, "--error") == 0) {
             out->error_stats = true;
@@ -335,6 +342,22 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!sl_light_frame_parse(val, &light_frame))
                 FAIL("--light-frame '%.40s' is unknown: expected world, eye or model", val);
             light_frame_given = true;
+        } else if (is_flag(a, "--normals")) {
+            if (!value_of(argc, argv, &i, "--normals", &val, err, errlen))
+                return false;
+            if (!sl_normals_parse(val, &out->lab.s.normals))
+                FAIL("--normals '%.40s' is unknown: expected face, average, sphere or mode", val);
+        } else if (is_flag(a, "--solid")) {
+            if (!value_of(argc, argv, &i, "--solid", &val, err, errlen))
+                return false;
+            if (!sl_solid_parse(val, &out->lab.s.solid))
+                FAIL("--solid '%.40s' is unknown: expected icosahedron, octahedron or tetrahedron",
+                     val);
+        } else if (is_flag(a, "--subdivision")) {
+            if (!value_of(argc, argv, &i, "--subdivision", &val, err, errlen))
+                return false;
+            if (!sl_subdivision_parse(val, &out->lab.s.subdivision))
+                FAIL("--subdivision '%.40s' is unknown: expected push or bisect", val);
         } else if (is_flag(a, "--polygon")) {
             if (!value_of(argc, argv, &i, "--polygon", &val, err, errlen))
                 return false;

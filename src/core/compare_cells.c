@@ -11,7 +11,8 @@ int sl_compare_modes(sl_mode *out, int max)
 {
     int n = 0;
     for (int m = 0; m < SL_MODE_COUNT && n < max; m++)
-        out[n++] = (sl_mode)m;
+        if (!sl_mode_at((sl_mode)m)->not_compared)
+            out[n++] = (sl_mode)m;
     return n;
 }
 

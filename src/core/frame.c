@@ -24,6 +24,11 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
     const sl_mode_info *g = f.view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
     f.faceted = g && g->faceted;
     f.depth = g && g->subdivided ? s->depth : 0;
+    /* The state's normals replace the mode's; the solid and what the
+     * midpoints do shape every geometry mode's mesh. */
+    f.normals = s->normals;
+    f.solid = s->solid;
+    f.subdivision = s->subdivision;
     /* The heat map compares pixels: in line mode most of the sphere would
      * be background against the reference's disc (rmse 93 at depth 3), so
      * the per-pixel views measure the filled geometry and say so. */
@@ -43,10 +48,32 @@ sl_frame_counts sl_frame_count(const sl_frame *f)
         c.gl_vertices = 10;
         return c;
     }
-    c.triangles = sl_icosphere_triangles(f->depth);
-    c.vertices = sl_icosphere_vertices(f->depth);
-    c.gl_vertices = f->faceted || f->path == SL_DRAW_IMMEDIATE ? 3 * c.triangles : c.vertices;
+    c.triangles = sl_solid_triangles(f->solid, f->depth);
+    c.vertices = sl_solid_vertices(f->solid, f->depth);
+    c.gl_vertices = sl_frame_normals(f) == SL_NORMALS_FACE || f->path == SL_DRAW_IMMEDIATE
+                        ? 3 * c.triangles
+                        : c.vertices;
     return c;
+}
+
+sl_normals sl_frame_normals(const sl_frame *f)
+{
+    if (f->normals > SL_NORMALS_MODE && f->normals < SL_NORMALS_COUNT)
+        return f->normals;
+    return f->faceted ? SL_NORMALS_FACE : SL_NORMALS_SPHERE;
+}
+
+sl_mesh_kind sl_frame_mesh_kind(const sl_frame *f)
+{
+    sl_solid solid = f->solid >= 0 && f->solid < SL_SOLID_COUNT ? f->solid : SL_SOLID_ICOSAHEDRON;
+    sl_subdivision sub = f->subdivision == SL_SUBDIV_BISECT ? SL_SUBDIV_BISECT : SL_SUBDIV_PUSH;
+    return sl_mesh_kind_of(solid, sub, sl_frame_normals(f));
+}
+
+bool sl_frame_is_lecture_mesh(const sl_frame *f)
+{
+    sl_mesh_kind k = sl_frame_mesh_kind(f);
+    return k == SL_MESH_SMOOTH || k == SL_MESH_FACETED;
 }
 
 bool sl_frame_culls(const sl_frame *f)

@@ -337,6 +337,20 @@ void sl_glcalls_projection(sl_text_buf *b, const sl_camera *c, int w, int h, con
     sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n", in);
 }
 
+/* The mesh drawn when it is not the lecture's icosahedron pushed onto the
+ * sphere (mesh_variants.h), for the glBegin line's comment. */
+static const char *of_solid(const sl_frame *f)
+{
+    return f->solid == SL_SOLID_OCTAHEDRON    ? " of the octahedron"
+           : f->solid == SL_SOLID_TETRAHEDRON ? " of the tetrahedron"
+                                              : "";
+}
+
+static const char *bisected(const sl_frame *f)
+{
+    return f->subdivision == SL_SUBDIV_BISECT && f->depth > 0 ? ", midpoints not pushed" : "";
+}
+
 static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
                    sl_glcalls_spans *spans)
 {
@@ -359,13 +373,13 @@ static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
         snprintf(d, sizeof d, "%d", f->depth);
         sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* depth ");
         num(&b, d, SL_PK_DEPTH, 0, 0);
-        sl_text_buf_printf(&b, ": %llu triangles, %s normals */\n",
-                           (unsigned long long)sl_icosphere_triangles(f->depth),
-                           f->faceted ? "face" : "sphere");
+        sl_text_buf_printf(&b, ": %llu triangles%s%s, %s normals */\n",
+                           (unsigned long long)sl_frame_count(f).triangles, of_solid(f),
+                           bisected(f), sl_normals_name(sl_frame_normals(f)));
     } else
-        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* %llu triangles, %s normals */\n",
-                           (unsigned long long)sl_icosphere_triangles(f->depth),
-                           f->faceted ? "face" : "sphere");
+        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* %llu triangles%s%s, %s normals */\n",
+                           (unsigned long long)sl_frame_count(f).triangles, of_solid(f),
+                           bisected(f), sl_normals_name(sl_frame_normals(f)));
     sl_text_buf_printf(&b, "glEnd();\n");
     if (b.failed || (spans && spans->failed)) {
         sl_text_buf_free(&b);

@@ -149,6 +149,13 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
         (unsigned long long)c.triangles, (unsigned long long)c.vertices);
     add(h, &n, max, 6, SL_INK_TEXT, "polygon %s  scene %s", lab->s.line ? "line" : "fill",
         lab->s.scene.name);
+    /* The mesh when it is not the lecture's (V M S), so a changed picture
+     * names its cause. */
+    if (lab->s.normals != SL_NORMALS_MODE || lab->s.solid != SL_SOLID_ICOSAHEDRON ||
+        lab->s.subdivision != SL_SUBDIV_PUSH)
+        add(h, &n, max, 6, SL_INK_TEXT, "normals %s  %s  midpoints %s",
+            sl_normals_name(sl_frame_normals(&f)), sl_solid_name(lab->s.solid),
+            lab->s.subdivision == SL_SUBDIV_BISECT ? "bisected" : "pushed");
     if (fig && fig->picture_ms >= 0.0)
         /* Measured in this frame, before this HUD was drawn (glFinish), so
          * the figure is the picture shown, not the one before it. */

@@ -8,6 +8,7 @@
 #include "shading/frame.h"
 #include "shading/lab_lessons.h"
 #include "shading/lab_lights.h"
+#include "shading/lab_mesh_keys.h"
 #include "shading/lab_view.h"
 #include "shading/panel.h"
 #include "shading/plate.h"
@@ -157,6 +158,11 @@ static const sl_key_info key_table[] = {
     {'+', "+", "deeper subdivision", key_depth},
     {'=', "=", "deeper subdivision", key_depth},
     {'-', "-", "shallower subdivision", key_depth},
+    /* How the subdivided mesh is made, beside the depth keys; one text for
+     * the three, so the help lists them in one row. */
+    {'V', "V", "normals, midpoints, solid", sl_key_normals},
+    {'M', "M", "normals, midpoints, solid", sl_key_subdivision},
+    {'S', "S", "normals, midpoints, solid", sl_key_solid},
     {SL_KEY_LEFT, "Left", "turn about y", key_turn},
     {SL_KEY_RIGHT, "Right", "turn about y", key_turn},
     {SL_KEY_UP, "Up", "turn about x (a panel number: change it)", key_up_down},
@@ -198,7 +204,7 @@ static const sl_key_info key_table[] = {
     {']', "]", "orbit the camera about y", sl_key_orbit},
     {'{', "{", "orbit the camera about x", sl_key_orbit},
     {'}', "}", "orbit the camera about x", sl_key_orbit},
-    {'f', "f", "lights' frame: world, eye, model", sl_key_light_frame},
+    {'f', "f", "light frame world/eye/model", sl_key_light_frame},
     {'i', "i", "lighting on / off", sl_key_lighting},
     {'j', "j", "select the next light", sl_key_select_light},
     {'J', "J", "selected light on / off", sl_key_toggle_light},
@@ -218,7 +224,7 @@ static const sl_key_info key_table[] = {
     {SL_KEY_SHIFT_TAB, "S-Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
     {'P', "P", "material plate (click picks)", sl_key_plate},
     {'z', "z", "light gizmo", key_toggle},
-    {'>', ">", "text size 1-4, or the window's", sl_key_text_scale},
+    {'>', ">", "text size 1-4, then auto", sl_key_text_scale},
     {'h', "h", "this help", key_toggle},
     {'s', "s", "save a screenshot", key_save},
     {'q', "q", "quit", key_quit},

@@ -11,8 +11,14 @@ static const sl_mode_info modes[SL_MODE_COUNT] = {
     [SL_MODE_SUBDIVIDE] = {"subdivide", '3', "subdivide: depth d", SL_VIEW_GEOMETRY, false, true},
     [SL_MODE_REFERENCE] = {"reference", '4', "reference: per-pixel Phong", SL_VIEW_REFERENCE,
                            false, false},
-    [SL_MODE_ERROR] = {"error", '5', "error: heat map vs reference", SL_VIEW_ERROR, false,
+    [SL_MODE_ERROR] = {"error", '5', "error: heat map vs Phong", SL_VIEW_ERROR, false,
                        false},
+    /* Not a cell of the compare view's modes set: a sixth cell fills the
+     * 2x3 grid, and at 300x300 no room is left for the HUD's first line
+     * (hud.the_hud_shows_at_every_size); its cell is the compare view's
+     * to place. */
+    [SL_MODE_FACETED] = {"faceted", '6', "faceted: flat at depth d", SL_VIEW_GEOMETRY, true,
+                         true, true},
 };
 
 const sl_mode_info *sl_mode_at(sl_mode m)

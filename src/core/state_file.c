@@ -83,6 +83,21 @@ static const char *projection_name(int i)
                                                           : NULL;
 }
 
+static const char *normals_name(int i)
+{
+    return sl_normals_name((sl_normals)i);
+}
+
+static const char *solid_name(int i)
+{
+    return sl_solid_name((sl_solid)i);
+}
+
+static const char *subdivision_name(int i)
+{
+    return sl_subdivision_name((sl_subdivision)i);
+}
+
 static bool read_name(const view_row *r, const char *value, sl_view *v, char *why, size_t whylen);
 static void write_name(const view_row *r, sl_text_buf *b, const sl_view *v);
 static bool read_size(const view_row *r, const char *value, sl_view *v, char *why, size_t whylen);
@@ -101,6 +116,9 @@ static const view_row view_keys[] = {
     {.key = "rotate", .type = VK_ANGLES, STATE(rot_x), .hi = 2,
      .expected = "X Y: degrees about x, then about y"},
     {.key = "polygon", .type = VK_NAMED, STATE(line), .name = polygon_name},
+    {.key = "normals", .type = VK_NAMED, STATE(normals), .name = normals_name},
+    {.key = "solid", .type = VK_NAMED, STATE(solid), .name = solid_name},
+    {.key = "subdivision", .type = VK_NAMED, STATE(subdivision), .name = subdivision_name},
     {.key = "draw", .type = VK_NAMED, STATE(path), .name = draw_name},
     {.key = "camera", .type = VK_NAMED, STATE(camera.projection), .name = projection_name},
     {.key = "orbit", .type = VK_ANGLES, STATE(camera.yaw), .hi = 2,
@@ -126,6 +144,9 @@ _Static_assert(offsetof(sl_camera, pitch) == offsetof(sl_camera, yaw) + sizeof(f
 _Static_assert(sizeof(sl_projection) == sizeof(int), "enums are stored as ints");
 _Static_assert(VIEW_KEYS <= SL_VIEW_MAX_KEYS, "given has a bit per key");
 _Static_assert(sizeof(sl_mode) == sizeof(int) && sizeof(sl_draw_path) == sizeof(int),
+               "enums are stored as ints");
+_Static_assert(sizeof(sl_normals) == sizeof(int) && sizeof(sl_solid) == sizeof(int) &&
+                   sizeof(sl_subdivision) == sizeof(int),
                "enums are stored as ints");
 
 static int row_hi(const view_row *r)

@@ -39,6 +39,9 @@ sl_view_key sl_pixel_view_key(const sl_frame *f, int x, int y, int w, int h)
         k.y = y;
         k.depth = f->depth;
         k.faceted = f->faceted;
+        k.normals = (int)f->normals;
+        k.solid = (int)f->solid;
+        k.subdivision = (int)f->subdivision;
         k.line = f->line;
         k.culls = sl_frame_culls(f);
     }

@@ -209,7 +209,8 @@ sl_draw_path sl_render_path_for(sl_draw_path path, uint64_t triangles)
 sl_draw_path sl_render_path(const sl_frame *f)
 {
     int d = f->depth < 0 ? 0 : f->depth > SL_MESH_MAX_DEPTH ? SL_MESH_MAX_DEPTH : f->depth;
-    return sl_render_path_for(f->path, sl_icosphere_triangles(d));
+    sl_solid solid = f->solid >= 0 && f->solid < SL_SOLID_COUNT ? f->solid : SL_SOLID_ICOSAHEDRON;
+    return sl_render_path_for(f->path, sl_solid_triangles(solid, d));
 }
 
 static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t errlen)
@@ -220,11 +221,14 @@ static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t err
         return false;
     }
     sl_draw_path path = sl_render_path(f);
-    if (path == SL_DRAW_IMMEDIATE) {
-        draw_recursive(f->depth, f->faceted);
+    /* The slides' recursion draws the lecture's mesh; the other solids,
+     * bisection alone and averaged normals (mesh_variants.h) go through
+     * their cached mesh, glBegin and all on the immediate path. */
+    if (path == SL_DRAW_IMMEDIATE && sl_frame_is_lecture_mesh(f)) {
+        draw_recursive(f->depth, sl_frame_normals(f) == SL_NORMALS_FACE);
         return true;
     }
-    sl_mesh_kind kind = f->faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH;
+    sl_mesh_kind kind = sl_frame_mesh_kind(f);
     sl_gl_mesh *g = &r->gl[kind][f->depth];
     if (sl_gl_mesh_draw_compiled(g, path))
         return true;

@@ -23,9 +23,12 @@ static void modes_are_every_mode_in_order(void **state)
     (void)state;
     sl_mode m[SL_MODE_COUNT + 4];
     int n = sl_compare_modes(m, SL_MODE_COUNT + 4);
-    assert_int_equal(n, SL_MODE_COUNT);
-    for (int i = 0; i < n; i++)
-        assert_int_equal(m[i], i);
+    /* Every mode the table does not mark not_compared, in its order. */
+    int want = 0;
+    for (int i = 0; i < SL_MODE_COUNT; i++)
+        if (!sl_mode_at((sl_mode)i)->not_compared)
+            assert_int_equal(m[want++], i);
+    assert_int_equal(n, want);
     assert_int_equal(sl_compare_modes(m, 2), 2);
 }
 
