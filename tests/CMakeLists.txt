@@ -183,6 +183,9 @@ endforeach()
 # The README's key table lists every row of the key and mode tables.
 add_test(NAME readme.lists_every_key
   COMMAND ${SL_TESTS}/check_readme_keys.sh $<TARGET_FILE:shading-render> ${SL_SRC}/README.md)
+# ... and shows --help's options as they are.
+add_test(NAME readme.shows_the_help
+  COMMAND ${SL_TESTS}/check_readme_help.sh $<TARGET_FILE:shading-render> ${SL_SRC}/README.md)
 
 # --- goldens: one ctest test per line of golden_cases.txt (see its header),
 # in four families: the primary renderer, the EGL backend into its pbuffer
