@@ -69,6 +69,7 @@ static void round_trip(const sl_lab *lab, int w, int h, const char *what)
         fail_msg("%s: the reopened state differs in a field the file does not hold:\n%s", what,
                  text);
     assert_int_equal(back.ov.compare, lab->ov.compare);
+    assert_int_equal(back.ov.compare_set, lab->ov.compare_set);
     assert_int_equal(back.ov.gizmo, lab->ov.gizmo);
     assert_int_equal(back.ov.plate, lab->ov.plate);
     assert_int_equal(view.width, w);
@@ -160,6 +161,13 @@ static void every_view_value_reopens(void **state)
         lab.s.light_setup = i;
         lab.ov.plate = i & 1;
         round_trip(&lab, 0, 0, "light_setup, plate, no size");
+    }
+    for (int k = 0; k < SL_COMPARE_SET_COUNT; k++) {
+        sl_lab lab;
+        sl_lab_init(&lab);
+        lab.ov.compare = true;
+        lab.ov.compare_set = (sl_compare_set)k;
+        round_trip(&lab, 320, 200, "compare and its set");
     }
     /* Angles: [0, 360) by the state's rule, the last float below 360
      * included. */

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "shading/camera.h"
+#include "shading/compare_cells.h"
 #include "shading/decimal.h"
 #include "shading/glcalls.h"
 #include "shading/image.h"
@@ -98,6 +99,11 @@ static const char *subdivision_name(int i)
     return sl_subdivision_name((sl_subdivision)i);
 }
 
+static const char *compare_set_name(int i)
+{
+    return i >= 0 && i < SL_COMPARE_SET_COUNT ? sl_compare_set_name((sl_compare_set)i) : NULL;
+}
+
 static bool read_name(const view_row *r, const char *value, sl_view *v, char *why, size_t whylen);
 static void write_name(const view_row *r, sl_text_buf *b, const sl_view *v);
 static bool read_size(const view_row *r, const char *value, sl_view *v, char *why, size_t whylen);
@@ -129,6 +135,7 @@ static const view_row view_keys[] = {
     {.key = "norm_case", .type = VK_INT, STATE(norm_case), .lo = 0, .hi = -1},
     {.key = "light_sel", .type = VK_INT, STATE(light_sel), .lo = 0, .hi = SL_MAX_LIGHTS - 1},
     {.key = "compare", .type = VK_BOOL, OVERLAY(compare)},
+    {.key = "compare_set", .type = VK_NAMED, OVERLAY(compare_set), .name = compare_set_name},
     {.key = "gizmo", .type = VK_BOOL, OVERLAY(gizmo)},
     {.key = "plate", .type = VK_BOOL, OVERLAY(plate)},
     {.key = "size", .type = VK_CUSTOM, .part = VK_VIEW, .read = read_size, .write = write_size,
@@ -141,7 +148,8 @@ _Static_assert(offsetof(sl_state, rot_y) == offsetof(sl_state, rot_x) + sizeof(f
                "rot_x and rot_y are adjacent");
 _Static_assert(offsetof(sl_camera, pitch) == offsetof(sl_camera, yaw) + sizeof(float),
                "yaw and pitch are adjacent");
-_Static_assert(sizeof(sl_projection) == sizeof(int), "enums are stored as ints");
+_Static_assert(sizeof(sl_projection) == sizeof(int) && sizeof(sl_compare_set) == sizeof(int),
+               "enums are stored as ints");
 _Static_assert(VIEW_KEYS <= SL_VIEW_MAX_KEYS, "given has a bit per key");
 _Static_assert(sizeof(sl_mode) == sizeof(int) && sizeof(sl_draw_path) == sizeof(int),
                "enums are stored as ints");
