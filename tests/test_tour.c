@@ -432,7 +432,8 @@ static void bad_tours_are_refused_with_their_line(void **state)
     expect_error(STEP "compare = maybe\n", 4,
                  "[step] key 'compare' = 'maybe': expected true, false or a compare set "
                  "(modes, viewer, normalize)");
-    expect_error(STEP "compared = reference\n", 4, "expected flat, interpolate or subdivide");
+    expect_error(STEP "compared = reference\n", 4,
+                 "expected flat, interpolate, subdivide or faceted (the mode the error view");
     expect_error(STEP "lesson = 0\n", 4, "[step] key 'lesson' = '0'");
     expect_error(STEP "scene = nosuch\n", 4, "[step] key 'scene' = 'nosuch' is unknown");
     expect_error(STEP "scene = /nonexistent/x.ini\n", 4, "cannot open scene file");

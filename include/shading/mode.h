@@ -57,6 +57,9 @@ bool sl_mode_parse(const char *name, sl_mode *out);
  * into buf (SL_MODE_LIST_MAX bytes hold every name) and returned. */
 #define SL_MODE_LIST_MAX 256
 const char *sl_mode_list(char *buf, size_t size);
+/* "flat, interpolate, subdivide or faceted": the geometry modes, the ones
+ * the error view can measure, for messages (SL_MODE_LIST_MAX bytes). */
+const char *sl_mode_geometry_list(char *buf, size_t size);
 /* The mode a key picks; false when no mode has that key. */
 bool sl_mode_for_key(int key, sl_mode *out);
 

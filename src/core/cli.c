@@ -251,10 +251,12 @@ static bool load_exercises(sl_cli *out, const char *step_arg, const char *keys, 
     out->check.exercises = out->exercises;
     out->check_width = view.width > 0 ? view.width : out->width;
     out->check_height = view.width > 0 ? view.height : out->height;
+    char geo[SL_MODE_LIST_MAX];
     if (!sl_mode_is_geometry(out->check.s.mode) && !sl_reference_supports(&out->check.s.scene))
         FAIL("--check '%.200s': mode %s needs the sphere: the state's scene has no per-pixel "
-             "reference (expected flat, interpolate or subdivide)",
-             out->check_arg, sl_mode_name(out->check.s.mode));
+             "reference (expected %s)",
+             out->check_arg, sl_mode_name(out->check.s.mode),
+             sl_mode_geometry_list(geo, sizeof geo));
     return true;
 }
 
@@ -591,11 +593,12 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     /* The reference and error views are per-pixel Phong of the sphere: a
      * scene without one (the fan, a zero scale) has nothing to compare, so
      * asking for them is refused like --error, not drawn as something else. */
+    char geo[SL_MODE_LIST_MAX];
     if (!sl_mode_is_geometry(out->lab.s.mode) && !sl_reference_supports(&out->lab.s.scene))
         FAIL("--mode %s needs the sphere: scene '%.60s' has no per-pixel reference (expected "
-             "flat, interpolate or subdivide, or a scene that shows the whole sphere with its "
-             "lights in the world or eye frame)",
-             sl_mode_name(out->lab.s.mode), out->lab.s.scene.name);
+             "%s, or a scene that shows the sphere)",
+             sl_mode_name(out->lab.s.mode), out->lab.s.scene.name,
+             sl_mode_geometry_list(geo, sizeof geo));
     if (out->lab.s.depth != depth_before_keys) {
         size_t len = strlen(out->depth_reason);
         snprintf(out->depth_reason + len, sizeof out->depth_reason - len, "; keys: d%d",

@@ -410,9 +410,11 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
         }
     }
     if (!sl_mode_is_geometry(lab->s.mode) && !sl_reference_supports(&lab->s.scene)) {
+        char geo[SL_MODE_LIST_MAX];
         fail_at(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's scene "
-                "'%.60s' has no per-pixel reference: expected flat, interpolate or subdivide",
-                sl_mode_name(lab->s.mode), lab->s.scene.name);
+                "'%.60s' has no per-pixel reference: expected %s",
+                sl_mode_name(lab->s.mode), lab->s.scene.name,
+                sl_mode_geometry_list(geo, sizeof geo));
         return false;
     }
     /* Keys that come back to where they started (p p) ask nothing. */

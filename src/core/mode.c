@@ -59,6 +59,24 @@ const char *sl_mode_list(char *buf, size_t size)
     return buf;
 }
 
+const char *sl_mode_geometry_list(char *buf, size_t size)
+{
+    int n = 0, k = 0;
+    for (int i = 0; i < SL_MODE_COUNT; i++)
+        n += sl_mode_is_geometry((sl_mode)i);
+    size_t len = 0;
+    if (size)
+        buf[0] = '\0';
+    for (int i = 0; i < SL_MODE_COUNT && len < size; i++) {
+        if (!sl_mode_is_geometry((sl_mode)i))
+            continue;
+        const char *sep = k == 0 ? "" : k == n - 1 ? " or " : ", ";
+        len += (size_t)snprintf(buf + len, size - len, "%s%s", sep, modes[i].name);
+        k++;
+    }
+    return buf;
+}
+
 bool sl_mode_for_key(int key, sl_mode *out)
 {
     for (int i = 0; i < SL_MODE_COUNT; i++) {

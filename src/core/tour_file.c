@@ -178,9 +178,11 @@ static void draft_end(tour_parse *p)
     }
     if (!sl_mode_is_geometry(lab.s.mode) && !sl_reference_supports(&lab.s.scene)) {
         int line = p->key_line[K_MODE] ? p->key_line[K_MODE] : d->st.line;
+        char geo[SL_MODE_LIST_MAX];
         fail_at(p, line, "[step] mode %s needs the sphere: scene '%.60s' has no per-pixel "
-                "reference: expected flat, interpolate or subdivide, or a scene that shows the "
-                "sphere", sl_mode_name(lab.s.mode), lab.s.scene.name);
+                "reference: expected %s, or a scene that shows the sphere",
+                sl_mode_name(lab.s.mode), lab.s.scene.name,
+                sl_mode_geometry_list(geo, sizeof geo));
         return;
     }
     d->st.state = lab.s;
@@ -448,9 +450,11 @@ static void value_step(tour_parse *p, int k, const char *key, const char *v)
                  sl_mode_list(modes, sizeof modes));
         break;
     case K_COMPARED:
-        if (!sl_mode_parse(v, &d->compared) || !sl_mode_is_geometry(d->compared))
-            FAIL(p, "[step] key 'compared' = '%.40s': expected flat, interpolate or subdivide "
-                 "(the mode the error view measures)", v);
+        if (!sl_mode_parse(v, &d->compared) || !sl_mode_is_geometry(d->compared)) {
+            char geo[SL_MODE_LIST_MAX];
+            FAIL(p, "[step] key 'compared' = '%.40s': expected %s (the mode the error view "
+                 "measures)", v, sl_mode_geometry_list(geo, sizeof geo));
+        }
         break;
     case K_DEPTH:
         if (!whole_long(v, 0, SL_LAB_MAX_DEPTH, &n))
