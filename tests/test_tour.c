@@ -93,7 +93,7 @@ static void apply_sets_the_state_and_keeps_overlays(void **state)
     lab.ov.hud = false;
     lab.ov.gizmo = true;
     lab.ov.compare = true;
-    int compared_steps = 0, normalize_steps = 0;
+    int compared_steps = 0, normalize_steps = 0, shading_steps = 0;
     for (int n = 1; n <= sl_tour_count(t); n++) {
         assert_true(sl_tour_apply(t, n, &lab));
         assert_int_equal(lab.s.tour_step, n);
@@ -107,6 +107,7 @@ static void apply_sets_the_state_and_keeps_overlays(void **state)
             fail_msg("step %d: %s", n, err);
         compared_steps += lab.ov.compare;
         normalize_steps += lab.ov.compare && lab.ov.compare_set == SL_COMPARE_NORMALIZE;
+        shading_steps += lab.ov.compare && lab.ov.compare_set == SL_COMPARE_SHADING;
         /* r after a key comes back to this step. */
         sl_state shown = lab.s;
         sl_lab_key(&lab, '+');
@@ -114,10 +115,12 @@ static void apply_sets_the_state_and_keeps_overlays(void **state)
         sl_lab_key(&lab, 'r');
         assert_memory_equal(&lab.s, &shown, sizeof shown);
     }
-    /* Slide 49's comparison of the modes and slides 43-45's seven
-     * normalization cases are the tour's two compare steps. */
-    assert_int_equal(compared_steps, 2);
+    /* Slide 49's comparison of the modes and of flat, Gouraud and Phong,
+     * and slides 43-45's seven normalization cases, are the tour's three
+     * compare steps. */
+    assert_int_equal(compared_steps, 3);
     assert_int_equal(normalize_steps, 1);
+    assert_int_equal(shading_steps, 1);
     sl_lab before = lab;
     assert_false(sl_tour_apply(t, 0, &lab));
     assert_false(sl_tour_apply(t, sl_tour_count(t) + 1, &lab));
@@ -431,7 +434,7 @@ static void bad_tours_are_refused_with_their_line(void **state)
     expect_error(STEP "polygon = point\n", 4, "expected fill or line");
     expect_error(STEP "compare = maybe\n", 4,
                  "[step] key 'compare' = 'maybe': expected true, false or a compare set "
-                 "(modes, viewer, normalize)");
+                 "(modes, viewer, normalize, shading)");
     expect_error(STEP "compared = reference\n", 4,
                  "expected flat, interpolate, subdivide or faceted (the mode the error view");
     expect_error(STEP "lesson = 0\n", 4, "[step] key 'lesson' = '0'");

@@ -11,7 +11,9 @@
  *     6 units away does (slide 7's v, the direction to the viewer);
  *   - normalize: the seven cases of slides 43-45 (no scale; glScalef
  *     uniform and not, each with normals as they come, GL_RESCALE_NORMAL
- *     and GL_NORMALIZE), on the lab's scene.
+ *     and GL_NORMALIZE), on the lab's scene;
+ *   - shading: slide 49, flat, Gouraud and Phong on the same sphere (the
+ *     faceted mode and subdivide at the lab's depth, the reference).
  * A set is a row of sl_compare_set_info; adding one is a row and its cell
  * function.  The front ends draw the cells (lab_frame.h), the layout keeps
  * their labels clear (layout.h), the HUD names the set.
@@ -38,7 +40,7 @@ typedef struct sl_compare_item {
 /* "modes", "viewer", "normalize"; parse is false for anything else. */
 const char *sl_compare_set_name(sl_compare_set s);
 bool sl_compare_set_parse(const char *name, sl_compare_set *out);
-/* "modes, viewer, normalize" for messages (every set's name). */
+/* "modes, viewer, normalize, shading" for messages (every set's name). */
 const char *sl_compare_set_list(void);
 
 /* The cells of the lab's compare set (lab->ov.compare_set), at most max

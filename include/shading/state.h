@@ -67,6 +67,7 @@ typedef enum sl_compare_set {
     SL_COMPARE_MODES = 0, /* every mode */
     SL_COMPARE_VIEWER,    /* the local viewer off and on */
     SL_COMPARE_NORMALIZE, /* the seven normalization cases of slides 43-45 */
+    SL_COMPARE_SHADING,   /* slide 49: flat, Gouraud and Phong on the same sphere */
     SL_COMPARE_SET_COUNT
 } sl_compare_set;
 

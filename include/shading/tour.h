@@ -26,7 +26,8 @@
  *              keys = ...            --keys's syntax, applied after the keys above
  *              compare = true|false  the compare view (default false), or the
  *                                    name of its set: modes, viewer (the local
- *                                    viewer off and on) or normalize (slides 43-45)
+ *                                    viewer off and on), normalize (slides 43-45)
+ *                                    or shading (slide 49)
  *
  * Every other state field is the lab's default: a step is a whole picture,
  * not a change to the one before.  ';' and '#' start comments anywhere, so

@@ -27,7 +27,8 @@ void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
         char of[48];
         sl_compare_label(lab, sl_frame_compared(lab), of, sizeof of);
         snprintf(buf, len, "error of %s", of);
-    } else if (mode == SL_MODE_SUBDIVIDE)
+    } else if (sl_mode_is_geometry(mode) && sl_mode_at(mode)->subdivided)
+        /* subdivide and faceted draw the state's depth: say which. */
         snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->s.depth);
     else
         snprintf(buf, len, "%s", sl_mode_name(mode));
@@ -105,6 +106,30 @@ static int normalize_cells(const sl_lab *lab, sl_compare_item *out, int max)
     return k;
 }
 
+/* Slide 49: flat, Gouraud and Phong shading of one sphere, the mesh at the
+ * lab's depth for the first two (the faceted mode and subdivide), the
+ * exact sphere for Phong (the reference). */
+static int shading_cells(const sl_lab *lab, sl_compare_item *out, int max)
+{
+    static const struct {
+        sl_mode mode;
+        const char *what;
+    } cases[] = {
+        {SL_MODE_FACETED, "flat"},
+        {SL_MODE_SUBDIVIDE, "Gouraud"},
+        {SL_MODE_REFERENCE, "Phong"},
+    };
+    int k = 0;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0] && k < max; i++) {
+        out[k] = cell_of(lab, cases[i].mode);
+        char mode[48];
+        sl_compare_label(lab, cases[i].mode, mode, sizeof mode);
+        snprintf(out[k].label, sizeof out[k].label, "%s: %s", cases[i].what, mode);
+        k++;
+    }
+    return k;
+}
+
 static const struct {
     const char *name;
     int (*cells)(const sl_lab *lab, sl_compare_item *out, int max);
@@ -112,6 +137,7 @@ static const struct {
     [SL_COMPARE_MODES] = {"modes", modes_cells},
     [SL_COMPARE_VIEWER] = {"viewer", viewer_cells},
     [SL_COMPARE_NORMALIZE] = {"normalize", normalize_cells},
+    [SL_COMPARE_SHADING] = {"shading", shading_cells},
 };
 
 const char *sl_compare_set_name(sl_compare_set s)
@@ -131,7 +157,7 @@ bool sl_compare_set_parse(const char *name, sl_compare_set *out)
 
 const char *sl_compare_set_list(void)
 {
-    return "modes, viewer, normalize";
+    return "modes, viewer, normalize, shading";
 }
 
 int sl_compare_cells(const sl_lab *lab, sl_compare_item *out, int max)

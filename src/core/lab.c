@@ -132,6 +132,8 @@ static sl_action key_compare_set(sl_lab *lab, int key)
         return redraw("compare: the local viewer off and on, the eye 6 units away (slide 7's v)");
     case SL_COMPARE_NORMALIZE:
         return redraw("compare: the seven normalization cases of slides 43-45");
+    case SL_COMPARE_SHADING:
+        return redraw("compare: flat, Gouraud and Phong on the same sphere (slide 49)");
     default:
         return redraw("compare: every mode");
     }

@@ -215,6 +215,7 @@ static void each_cell_of_every_set_is_its_image(void **state)
     (void)state;
     check_cells(SL_COMPARE_VIEWER, 480, 240);
     check_cells(SL_COMPARE_NORMALIZE, 640, 360);
+    check_cells(SL_COMPARE_SHADING, 600, 240);
 }
 
 /* The cells of each set are the states its lesson needs: the viewer pair
@@ -244,6 +245,15 @@ static void sets_hold_their_cases(void **state)
         assert_int_equal(cells[i].mode, lab.s.mode);
     }
     assert_true(off == 3 && rescale == 2 && on == 2 && nonuniform == 3);
+    /* Slide 49: flat, Gouraud and Phong on the one sphere, at its depth. */
+    lab.ov.compare_set = SL_COMPARE_SHADING;
+    lab.s.depth = 3;
+    assert_int_equal(sl_compare_cells(&lab, cells, SL_COMPARE_MAX_CELLS), 3);
+    assert_int_equal(cells[0].mode, SL_MODE_FACETED);
+    assert_int_equal(cells[1].mode, SL_MODE_SUBDIVIDE);
+    assert_int_equal(cells[2].mode, SL_MODE_REFERENCE);
+    assert_string_equal(cells[0].label, "flat: faceted d3");
+    assert_string_equal(cells[1].label, "Gouraud: subdivide d3");
     /* Names: every set parses back, the list names each, nothing else parses. */
     for (int k = 0; k < SL_COMPARE_SET_COUNT; k++) {
         sl_compare_set back;
@@ -262,6 +272,8 @@ static void sets_hold_their_cases(void **state)
     assert_int_equal(lab.ov.compare_set, SL_COMPARE_VIEWER);
     (void)sl_lab_key(&lab, 'C');
     assert_int_equal(lab.ov.compare_set, SL_COMPARE_NORMALIZE);
+    (void)sl_lab_key(&lab, 'C');
+    assert_int_equal(lab.ov.compare_set, SL_COMPARE_SHADING);
     (void)sl_lab_key(&lab, 'C');
     assert_int_equal(lab.ov.compare_set, SL_COMPARE_MODES);
 }
