@@ -361,6 +361,16 @@ static void code_panel_beside_the_picture(void **state)
     L = make(&lab, 300, 900, NULL);
     assert_int_equal(L->side.x, 0);
     assert_true(L->side.y > 0 && L->picture.y == 0 && L->picture.w == 300);
+    /* On a projector the box grows with the text scale, so the panel's
+     * text can grow with the HUD's, up to half the window. */
+    lab.ov.text_scale = 1;
+    L = make(&lab, 1280, 960, NULL);
+    int at1 = L->side.w;
+    lab.ov.text_scale = 2;
+    L = make(&lab, 1280, 960, NULL);
+    print_message("panel box at 1280x960: %d px wide at scale 1, %d at scale 2\n", at1,
+                  L->side.w);
+    assert_true(L->side.w > at1 && L->side.w <= 640);
 }
 
 static bool has_line(const sl_layout *L, const char *needle)

@@ -410,8 +410,12 @@ void sl_layout_make(const sl_layout_in *in, sl_layout *L)
     } else if (lab->ov.glcalls && in->code && !lab->ov.compare) {
         int lines, widest;
         code_measure(in->code, &lines, &widest);
-        int need_w = widest * SL_HUD_CHAR_W + 2 * CODE_PAD;
-        int need_h = (lines + CODE_INFO_LINES) * CODE_CELL_H + 2 * CODE_PAD;
+        /* What the text needs at the text scale: on a projector the panel
+         * takes up to half the window so its text can grow too (the
+         * panel draws at the largest scale its box holds, panel_draw.c). */
+        const float s = m.scale < 1.0f ? 1.0f : m.scale;
+        int need_w = (int)ceilf((widest * SL_HUD_CHAR_W + 2 * CODE_PAD) * s);
+        int need_h = (int)ceilf(((lines + CODE_INFO_LINES) * CODE_CELL_H + 2 * CODE_PAD) * s);
         /* The panel takes what its text needs, at most half the window
          * along the side it takes, so the picture keeps the other half;
          * of the two sides, the one that leaves the larger picture, then
