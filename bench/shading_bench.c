@@ -1293,10 +1293,14 @@ static void measure_facet_child(int depth, bool fresh, int rounds, facet_build *
     out->threads = cpus < 1 ? 1 : cpus > SL_FACETED_MAX_THREADS ? SL_FACETED_MAX_THREADS : (int)cpus;
 }
 
-static bool measure_facet_build(int depth, bool fresh, int rounds, facet_build *out, char *err,
-                                size_t errlen)
+/* Runs fn(arg, result) in a forked child and copies its size-byte result
+ * back through a pipe: a measurement in a process of its own (a fresh heap
+ * and page tables, nothing the parent's earlier work left mapped).  False
+ * with a reason when the child cannot be made or does not answer whole;
+ * whether the measurement itself succeeded is the result's to say. */
+static bool run_in_child(void (*fn)(void *arg, void *result), void *arg, void *result,
+                         size_t size, char *err, size_t errlen)
 {
-    memset(out, 0, sizeof *out);
     int fd[2];
     if (pipe(fd) != 0) {
         snprintf(err, errlen, "pipe: %s", strerror(errno));
@@ -1312,17 +1316,39 @@ static bool measure_facet_build(int depth, bool fresh, int rounds, facet_build *
     }
     if (pid == 0) {
         close(fd[0]);
-        facet_build fb;
-        measure_facet_child(depth, fresh, rounds, &fb);
-        ssize_t w = write(fd[1], &fb, sizeof fb);
-        _exit(w == (ssize_t)sizeof fb ? 0 : 1);
+        fn(arg, result);
+        ssize_t w = write(fd[1], result, size);
+        _exit(w == (ssize_t)size ? 0 : 1);
     }
     close(fd[1]);
-    ssize_t got = read(fd[0], out, sizeof *out);
+    ssize_t got = read(fd[0], result, size);
     close(fd[0]);
     int status = 0;
     waitpid(pid, &status, 0);
-    if (got != (ssize_t)sizeof *out || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !out->ok) {
+    if (got != (ssize_t)size || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        snprintf(err, errlen, "the child process of the measurement did not answer");
+        return false;
+    }
+    return true;
+}
+
+typedef struct facet_args {
+    int depth, rounds;
+    bool fresh;
+} facet_args;
+
+static void facet_child(void *arg, void *result)
+{
+    const facet_args *a = arg;
+    measure_facet_child(a->depth, a->fresh, a->rounds, result);
+}
+
+static bool measure_facet_build(int depth, bool fresh, int rounds, facet_build *out, char *err,
+                                size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    facet_args a = {depth, rounds, fresh};
+    if (!run_in_child(facet_child, &a, out, sizeof *out, err, errlen) || !out->ok) {
         snprintf(err, errlen, "the faceted build measurement (depth %d, %s memory) failed", depth,
                  fresh ? "fresh" : "kept");
         return false;
@@ -1596,44 +1622,26 @@ static void first_frames_progress(const char *where, const first_frames *t)
  * against 159 there in one run; steady frames of a small test program
  * 87-115 ms); the cause was not found, so both are reported and the
  * verdict takes the larger. */
+static void first_frames_child(void *arg, void *result)
+{
+    const plan *p = arg;
+    first_frames *ff = result;
+    memset(ff, 0, sizeof *ff);
+    char cerr[256] = "no headless context";
+    sl_headless *ctx = sl_headless_create(p->path_size, p->path_size, cerr, sizeof cerr);
+    if (ctx) {
+        if (!measure_first_frames(p, p->path_size, ff, cerr, sizeof cerr))
+            ff->ok = false;
+        sl_headless_destroy(ctx);
+    }
+    if (!ff->ok)
+        fprintf(stderr, "shading-bench: first frames: %s\n", cerr);
+}
+
 static bool measure_first_frames_own(const plan *p, first_frames *out, char *err, size_t errlen)
 {
     memset(out, 0, sizeof *out);
-    int fd[2];
-    if (pipe(fd) != 0) {
-        snprintf(err, errlen, "pipe: %s", strerror(errno));
-        return false;
-    }
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid < 0) {
-        snprintf(err, errlen, "fork: %s", strerror(errno));
-        close(fd[0]);
-        close(fd[1]);
-        return false;
-    }
-    if (pid == 0) {
-        close(fd[0]);
-        first_frames ff;
-        memset(&ff, 0, sizeof ff);
-        char cerr[256];
-        sl_headless *ctx = sl_headless_create(p->path_size, p->path_size, cerr, sizeof cerr);
-        if (ctx) {
-            if (!measure_first_frames(p, p->path_size, &ff, cerr, sizeof cerr))
-                ff.ok = false;
-            sl_headless_destroy(ctx);
-        }
-        if (!ff.ok)
-            fprintf(stderr, "shading-bench: first frames: %s\n", cerr);
-        ssize_t w = write(fd[1], &ff, sizeof ff);
-        _exit(w == (ssize_t)sizeof ff ? 0 : 1);
-    }
-    close(fd[1]);
-    ssize_t got = read(fd[0], out, sizeof *out);
-    close(fd[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (got != (ssize_t)sizeof *out || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !out->ok) {
+    if (!run_in_child(first_frames_child, (void *)p, out, sizeof *out, err, errlen) || !out->ok) {
         snprintf(err, errlen, "the first-frame measurement in a process of its own failed");
         return false;
     }
