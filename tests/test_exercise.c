@@ -49,7 +49,7 @@ static void lecture_set_loads_each_tied_to_a_slide(void **state)
     sl_exercises *x = lecture_set();
     assert_true(sl_exercises_count(x) >= 8);
     assert_true(strlen(sl_exercises_title(x)) > 0);
-    /* The six, by id. */
+    /* The six the starter set was asked for (one per lesson it grades), by id. */
     static const char *const asked[] = {"w-directional", "highlight", "spot-soft", "normalize",
                                         "gouraud-depth", "fan-flat"};
     for (size_t i = 0; i < sizeof asked / sizeof asked[0]; i++)

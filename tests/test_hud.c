@@ -233,8 +233,8 @@ static void compare_hud_stays_in_the_empty_cell(void **state)
     assert_int_equal(L->hud_hidden, 0);
 }
 
-/* Issue: "at 1280x960 with the default text scale, the HUD's capital
- * letters are at least 20 px tall". */
+/* A projector's rule: at 1280x960 with the default text scale, the HUD's
+ * capital letters are at least 20 px tall. */
 static void projector_capitals_are_20_px(void **state)
 {
     (void)state;

@@ -287,8 +287,8 @@ static void g_and_z_toggle_and_survive_reset(void **state)
     assert_false(lab.ov.glcalls || lab.ov.gizmo);
 }
 
-/* 20 000 seeded random presses of every issue-4 key: the scene stays
- * valid and every colour in [0,1] after each. */
+/* 20 000 seeded random presses of every light and material key: the
+ * scene stays valid and every colour in [0,1] after each. */
 static void random_presses_stay_valid(void **state)
 {
     (void)state;

@@ -314,8 +314,8 @@ static void hand_numbers(void **state)
     assert_true(fabs(c[0] - 0.02) < 1e-6 && fabs(c[1] - 0.1) < 1e-6 && fabs(c[2] - 0.16) < 1e-6);
 }
 
-/* Scenes written as scene files, the way a student (or the issue) gives
- * them: GL's defaults for everything left out. */
+/* Scenes written as scene files, the way a student gives them: GL's
+ * defaults for everything left out. */
 static sl_scene scene_text(const char *text)
 {
     sl_scene s;
