@@ -156,6 +156,23 @@ static void frame_key_cycles_every_light(void **state)
         for (int l = 0; l < SL_MAX_LIGHTS; l++)
             assert_int_equal(lab.s.scene.lights[l].frame, want[i]);
     }
+    /* Where a frame changes nothing in the picture, the message says what
+     * will show it: the lecture's directional light at home in the eye
+     * frame, any light in the model frame at rotation 0,0. */
+    sl_lab_init(&lab);
+    sl_action a = sl_lab_key(&lab, 'f');
+    assert_non_null(strstr(a.message, "orbit with [ ]"));
+    a = sl_lab_key(&lab, 'f');
+    assert_non_null(strstr(a.message, "the same picture at rotation 0,0"));
+    sl_lab_init(&lab);
+    sl_scene pt;
+    assert_true(sl_scene_preset("point", &pt));
+    sl_lab_set_scene(&lab, &pt);
+    lab.s.rot_x = 40.0f;
+    a = sl_lab_key(&lab, 'f');
+    assert_non_null(strstr(a.message, "they move with the viewer"));
+    a = sl_lab_key(&lab, 'f');
+    assert_non_null(strstr(a.message, "they turn with it"));
 }
 
 /* Cutoff: [0, 90] in steps, 90 <-> 180 (GL rejects anything between),

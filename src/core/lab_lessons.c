@@ -59,15 +59,28 @@ sl_action sl_key_light_frame(sl_lab *lab, int key)
                                           [SL_LIGHT_FRAME_EYE] = SL_LIGHT_FRAME_MODEL,
                                           [SL_LIGHT_FRAME_MODEL] = SL_LIGHT_FRAME_WORLD};
     sl_light_frame f = next[s->lights[0].frame];
-    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+    bool positional = false;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         s->lights[i].frame = f;
+        positional = positional || (s->lights[i].enabled && s->lights[i].position[3] != 0.0f);
+    }
+    const bool home = sl_camera_at_home(&lab->s.camera);
+    const bool turned = lab->s.rot_x != 0.0f || lab->s.rot_y != 0.0f;
     switch (f) {
     case SL_LIGHT_FRAME_EYE:
         /* Before glTranslatef(0,0,-6): a positional light's numbers are
          * relative to the eye, a direction is the same as in the world
-         * frame while the camera is at home. */
+         * frame while the camera is at home, so the picture may not move:
+         * say what will show it. */
+        if (home && !positional)
+            return redraw("lights in the eye frame: a direction looks the same at home; orbit "
+                          "with [ ] to see the light go with the viewer");
         return redraw("lights in the eye frame: set before the camera, they move with the viewer");
     case SL_LIGHT_FRAME_MODEL:
+        /* At rotation 0,0 the model's matrix adds nothing. */
+        if (!turned)
+            return redraw("lights in the model frame: the same picture at rotation 0,0; turn "
+                          "with the arrows and the light turns along");
         return redraw("lights in the model frame: set after glRotatef, they turn with it");
     default:
         return redraw("lights in the world frame: set after the camera, fixed in the scene");
