@@ -106,7 +106,7 @@ static void lecture_panel_reads_like_the_slides(void **state)
     /* The lecture's light is in the world frame: placed after the camera,
      * before the model's rotation; the camera at home writes 0, not -0. */
     has(t, "glLoadIdentity();\nglTranslatef(0.0, 0.0, -6.0);\nglRotatef(0.0, 1.0, 0.0, 0.0);\n"
-           "glRotatef(0.0, 0.0, 1.0, 0.0);\nGLfloat light0_position[]");
+           "glRotatef(0.0, 0.0, -1.0, 0.0);\nGLfloat light0_position[]");
     before(t, "glLightfv(GL_LIGHT0, GL_POSITION", "glRotatef(20.0");
     lacks(t, "-0.0");
     /* The position is not set with the colours, before the camera. */
@@ -148,7 +148,8 @@ static void lights_are_placed_in_their_frames(void **state)
     size_t clear = at(t, "glClear("), ident = at(t, "glLoadIdentity();\nGLfloat light1_position");
     size_t push = at(t, "glTranslatef(0.0, 0.0, -6.0);\n");
     size_t pitch = at(t, "glRotatef(340.0, 1.0, 0.0, 0.0);\n");
-    size_t yaw = at(t, "glRotatef(-30.0, 0.0, 1.0, 0.0);\n");
+    /* The yaw about -y: the number the panel edits is the yaw itself. */
+    size_t yaw = at(t, "glRotatef(30.0, 0.0, -1.0, 0.0);\n");
     size_t rx = at(t, "glRotatef(20.0, 1.0, 0.0, 0.0);\n");
     size_t ry = at(t, "glRotatef(30.0, 0.0, 1.0, 0.0);\n");
     size_t eye = at(t, "glLightfv(GL_LIGHT1, GL_POSITION, light1_position);\n");
@@ -461,7 +462,7 @@ static void export_has_the_camera(void **state)
     has(t, "        glFrustum(-0.25, 0.25, -0.25 / a, 0.25 / a, 1.0, 20.0);\n");
     lacks(t, "glOrtho");
     has(t, "    glLoadIdentity();\n    glTranslatef(0.0, 0.0, -6.0);\n"
-           "    glRotatef(pitch, 1.0, 0.0, 0.0);\n    glRotatef(-yaw, 0.0, 1.0, 0.0);\n"
+           "    glRotatef(pitch, 1.0, 0.0, 0.0);\n    glRotatef(yaw, 0.0, -1.0, 0.0);\n"
            "    glRotatef(rot_x, 1.0, 0.0, 0.0);\n    glRotatef(rot_y, 0.0, 1.0, 0.0);\n"
            "    GLfloat light0_position[]");
     free(t);

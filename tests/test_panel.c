@@ -120,8 +120,11 @@ static void every_number_of_the_brief_is_editable(void **state)
     assert_true(sl_panel_find(&p, sel(SL_PK_ROT_X, 0, 0)) >= 0);
     assert_true(sl_panel_find(&p, sel(SL_PK_ROT_Y, 0, 0)) >= 0);
     assert_true(sl_panel_find(&p, sel(SL_PK_DEPTH, 0, 0)) >= 0);
-    /* 2 lights x 24, 4 x 6 vectors, shininess, 2 angles, depth. */
-    assert_int_equal(p.count, 2 * 24 + 24 + 1 + 2 + 1);
+    assert_true(sl_panel_find(&p, sel(SL_PK_CAM_PITCH, 0, 0)) >= 0);
+    assert_true(sl_panel_find(&p, sel(SL_PK_CAM_YAW, 0, 0)) >= 0);
+    /* 2 lights x 24, 4 x 6 vectors, shininess, 2 angles, depth, the
+     * camera's pitch and yaw. */
+    assert_int_equal(p.count, 2 * 24 + 24 + 1 + 2 + 1 + 2);
     sl_panel_free(&p);
     /* The depth is a number only where the mode subdivides. */
     lab.s.mode = SL_MODE_FLAT;
@@ -382,6 +385,36 @@ static void arrows_edit_only_with_a_selection(void **state)
     assert_true(lab.s.rot_x == 355.0f);
 }
 
+/* The camera's numbers in the panel are the orbit keys' own: Up on the
+ * yaw is ], on the pitch }, and both wrap at 360 as the keys do. */
+static void camera_numbers_edit_the_orbit(void **state)
+{
+    (void)state;
+    sl_lab a, b;
+    lab_with(&a, "highlight", SL_MODE_SUBDIVIDE);
+    b = a;
+    a.ov.glcalls = true;
+    a.ov.panel = sel(SL_PK_CAM_YAW, 0, 0);
+    assert_true(sl_panel_editing(&a));
+    keys(&a, "<up><up>");
+    keys(&b, "]]");
+    assert_true(a.s.camera.yaw == 10.0f && b.s.camera.yaw == 10.0f);
+    a.ov.panel = sel(SL_PK_CAM_PITCH, 0, 0);
+    keys(&a, "<down>");
+    keys(&b, "{");
+    assert_true(a.s.camera.pitch == 355.0f && b.s.camera.pitch == 355.0f);
+    assert_memory_equal(&a.s, &b.s, sizeof a.s);
+    /* The panel shows the yaw itself, turned about -y. */
+    sl_panel p;
+    assert_true(sl_panel_build(&a, 600, 600, &p));
+    int i = sl_panel_find(&p, sel(SL_PK_CAM_YAW, 0, 0));
+    assert_true(i >= 0);
+    char text[32];
+    span_text(&p, i, text, sizeof text);
+    assert_string_equal(text, "10.0");
+    sl_panel_free(&p);
+}
+
 /* --keys "g<tab><tab><up>" is the same edit as the API's. */
 static void keys_replay_equals_the_api(void **state)
 {
@@ -505,6 +538,7 @@ static const struct CMUnitTest panel_tests[] = {
     cmocka_unit_test(values_stay_on_their_step),
     cmocka_unit_test(tab_order_is_reading_order),
     cmocka_unit_test(arrows_edit_only_with_a_selection),
+    cmocka_unit_test(camera_numbers_edit_the_orbit),
     cmocka_unit_test(keys_replay_equals_the_api),
     cmocka_unit_test(hit_test_and_drag),
     cmocka_unit_test(panel_key_flood_stays_valid),

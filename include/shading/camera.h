@@ -12,7 +12,7 @@
  *     glLoadIdentity();                  <- eye-frame lights are set here
  *     glTranslatef(0, 0, -6);
  *     glRotatef(pitch, 1, 0, 0);
- *     glRotatef(-yaw, 0, 1, 0);          <- world-frame lights here
+ *     glRotatef(yaw, 0, -1, 0);          <- world-frame lights here
  *     glRotatef(rot_x, 1, 0, 0);
  *     glRotatef(rot_y, 0, 1, 0);         <- model-frame lights here
  *     glScalef(sx, sy, sz);

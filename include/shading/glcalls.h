@@ -49,6 +49,8 @@ typedef enum sl_panel_kind {
     SL_PK_ROT_X,
     SL_PK_ROT_Y,
     SL_PK_DEPTH,
+    SL_PK_CAM_PITCH,      /* the camera's orbit: glRotatef(pitch, 1,0,0) */
+    SL_PK_CAM_YAW,        /* glRotatef(yaw, 0,-1,0) */
     SL_PK_COUNT
 } sl_panel_kind;
 
@@ -97,7 +99,7 @@ void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *indent);
 
 /* The modelview a frame draws under, in camera.h's order: glLoadIdentity,
  * the eye-frame lights' GL_POSITION (and GL_SPOT_DIRECTION), the camera
- * (glTranslatef(0, 0, -6), glRotatef(pitch) about x, glRotatef(-yaw)
+ * (glTranslatef(0, 0, -6), glRotatef(pitch) about x, glRotatef(yaw)
  * about y), the world-frame lights, glRotatef(rot_x) about x and
  * glRotatef(rot_y) about y (slides 43-45), the model-frame lights, the
  * clip plane of the cut-open sphere, then glScalef when the scale is not

@@ -190,6 +190,8 @@ static const allow_name allow_names[] = {
     {"material.shininess", SL_PK_SHININESS, false, NULL},
     {"rotate.x", SL_PK_ROT_X, false, NULL},
     {"rotate.y", SL_PK_ROT_Y, false, NULL},
+    {"orbit.pitch", SL_PK_CAM_PITCH, false, NULL},
+    {"orbit.yaw", SL_PK_CAM_YAW, false, NULL},
     {"depth", SL_PK_DEPTH, false, NULL},
 };
 #define ALLOW_NAMES ((int)(sizeof allow_names / sizeof allow_names[0]))

@@ -260,35 +260,36 @@ void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
 
 /* An angle for glRotatef: the program's variable by name, or its value
  * (0 for -0, which rotates the same). */
-static void angle(sl_text_buf *b, const char *in, float v, bool negate, const char *var, int kind,
+static void angle(sl_text_buf *b, const char *in, float v, const char *var, int kind,
                   const char *axis)
 {
     sl_text_buf_printf(b, "%sglRotatef(", in);
     if (var)
-        sl_text_buf_printf(b, "%s%s", negate ? "-" : "", var);
-    else {
-        float x = negate ? -v : v;
-        fnum(b, x == 0.0f ? 0.0f : x, kind, 0, 0);
-    }
+        sl_text_buf_printf(b, "%s", var);
+    else
+        fnum(b, v == 0.0f ? 0.0f : v, kind, 0, 0);
     sl_text_buf_printf(b, ", %s);\n", axis);
 }
 
 void sl_glcalls_modelview(sl_text_buf *b, const sl_frame *f, const char *in, bool by_name)
 {
     const sl_scene *s = f->scene;
-    static const char *const x_axis = "1.0, 0.0, 0.0", *const y_axis = "0.0, 1.0, 0.0";
+    static const char *const x_axis = "1.0, 0.0, 0.0", *const y_axis = "0.0, 1.0, 0.0",
+                             *const down_y = "0.0, -1.0, 0.0";
     char d[32];
     sl_text_buf_printf(b, "%sglLoadIdentity();\n", in);
     place_lights(b, f, SL_LIGHT_FRAME_EYE, in);
     /* The camera: the world pushed 6 back and turned, the inverse of the
-     * camera's orbit (camera.h). */
+     * camera's orbit (camera.h).  The yaw is turned about -y, which is
+     * glRotatef(-yaw) about y, so the panel shows (and edits) the yaw
+     * itself. */
     sl_text_buf_printf(b, "%sglTranslatef(0.0, 0.0, %s);\n", in,
                        sl_glcalls_float(-(float)SL_CAMERA_DISTANCE, d));
-    angle(b, in, f->camera.pitch, false, by_name ? "pitch" : NULL, SL_PK_NONE, x_axis);
-    angle(b, in, f->camera.yaw, true, by_name ? "yaw" : NULL, SL_PK_NONE, y_axis);
+    angle(b, in, f->camera.pitch, by_name ? "pitch" : NULL, SL_PK_CAM_PITCH, x_axis);
+    angle(b, in, f->camera.yaw, by_name ? "yaw" : NULL, SL_PK_CAM_YAW, down_y);
     place_lights(b, f, SL_LIGHT_FRAME_WORLD, in);
-    angle(b, in, f->rot_x, false, by_name ? "rot_x" : NULL, SL_PK_ROT_X, x_axis);
-    angle(b, in, f->rot_y, false, by_name ? "rot_y" : NULL, SL_PK_ROT_Y, y_axis);
+    angle(b, in, f->rot_x, by_name ? "rot_x" : NULL, SL_PK_ROT_X, x_axis);
+    angle(b, in, f->rot_y, by_name ? "rot_y" : NULL, SL_PK_ROT_Y, y_axis);
     place_lights(b, f, SL_LIGHT_FRAME_MODEL, in);
     /* The cut-open sphere: the plane is taken in the coordinates in force
      * when it is set, the model's before the scale, as render.c sets it. */

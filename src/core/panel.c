@@ -55,6 +55,8 @@ static const kind_info kinds[SL_PK_COUNT] = {
     [SL_PK_ROT_X] = {"glRotatef's angle about x", NULL, NULL, R_ANGLE, 5.0, 1.0},
     [SL_PK_ROT_Y] = {"glRotatef's angle about y", NULL, NULL, R_ANGLE, 5.0, 1.0},
     [SL_PK_DEPTH] = {"the subdivision depth", NULL, NULL, R_DEPTH, 1.0, 1.0},
+    [SL_PK_CAM_PITCH] = {"the camera's pitch (glRotatef about x)", NULL, NULL, R_ANGLE, 5.0, 1.0},
+    [SL_PK_CAM_YAW] = {"the camera's yaw (glRotatef about -y)", NULL, NULL, R_ANGLE, 5.0, 1.0},
 };
 
 static const char *const attenuation_names[3] = {"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
@@ -92,6 +94,8 @@ static float *float_of(sl_lab *lab, sl_panel_sel f)
     case SL_PK_SHININESS: return &s->material.shininess;
     case SL_PK_ROT_X: return &lab->s.rot_x;
     case SL_PK_ROT_Y: return &lab->s.rot_y;
+    case SL_PK_CAM_PITCH: return &lab->s.camera.pitch;
+    case SL_PK_CAM_YAW: return &lab->s.camera.yaw;
     default: return NULL;
     }
 }

@@ -308,7 +308,7 @@ void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
     place_lights(s, SL_LIGHT_FRAME_EYE);
     glTranslatef(0.0f, 0.0f, -(float)SL_CAMERA_DISTANCE);
     glRotatef(f->camera.pitch, 1.0f, 0.0f, 0.0f);
-    glRotatef(-f->camera.yaw, 0.0f, 1.0f, 0.0f);
+    glRotatef(f->camera.yaw, 0.0f, -1.0f, 0.0f);
     place_lights(s, SL_LIGHT_FRAME_WORLD);
     glRotatef(f->rot_x, 1.0f, 0.0f, 0.0f);
     glRotatef(f->rot_y, 0.0f, 1.0f, 0.0f);

@@ -242,7 +242,7 @@ static void display(void)
     glLoadIdentity();
     glTranslatef(0.0, 0.0, -6.0);
     glRotatef(pitch, 1.0, 0.0, 0.0);
-    glRotatef(-yaw, 0.0, 1.0, 0.0);
+    glRotatef(yaw, 0.0, -1.0, 0.0);
     GLfloat light0_position[] = {0.0, 0.0, 1.0, 0.0};
     glLightfv(GL_LIGHT0, GL_POSITION, light0_position);
     glRotatef(rot_x, 1.0, 0.0, 0.0);
