@@ -62,7 +62,8 @@
 void sl_reference_modelview(double rot_x, double rot_y, const float scale[3], double m[16]);
 
 /* The contract's camera transform (camera.h) in double: world to eye,
- * glTranslatef(0, 0, -6), glRotatef(pitch, 1,0,0), glRotatef(-yaw, 0,1,0). */
+ * glTranslatef(0, 0, -6), glRotatef(pitch, 1,0,0), glRotatef(yaw, 0,-1,0) (that
+ * is, -yaw about +y). */
 void sl_reference_view(const sl_camera *c, double v[16]);
 
 /* The whole modelview of a frame: the view, then sl_reference_modelview. */
