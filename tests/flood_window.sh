@@ -14,27 +14,10 @@
 set -u
 lab=$1 render=$2 wincmp=$3 outdir=$4 count=${5:-200} seed=${6:-7}
 SIZE=160x120
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/shading-flood.XXXXXX")
-xpid="" lpid=""
-cleanup() {
-  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
-  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-trap 'exit 1' INT TERM HUP
-fail() {
-  echo "FAIL flood.window: $*"
-  [ -s "$tmp/lab.out" ] && { echo "--- lab stdout (last lines)"; tail -n 5 "$tmp/lab.out"; }
-  [ -s "$tmp/lab.err" ] && { echo "--- lab stderr"; tail -n 5 "$tmp/lab.err"; }
-  exit 1
-}
-for tool in Xvfb xdotool xwd; do
-  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/packages.txt)"
-done
-
-# A free display of our own, apart from the window tests' :90-:160.
 . "$(dirname "${BASH_SOURCE[0]}")/window/xvfb.sh"
+TRACE_LINES=5
+sl_harness flood.window shading-flood Xvfb xdotool xwd
+# A free display of our own, apart from the window tests' :90-:160.
 sl_start_xvfb 170 230 640x480x24 "$tmp" || fail "no free X display from :170 to :230"
 
 # The keys, from a fixed seed (bash's RANDOM is seeded by assignment): the

@@ -12,25 +12,8 @@
 set -u
 lab=$1 file=$2
 SIZE=480x300
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/shading-exercise-window.XXXXXX")
-xpid="" lpid=""
-cleanup() {
-  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
-  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-trap 'exit 1' INT TERM HUP
-fail() {
-  echo "FAIL window.exercise: $*"
-  [ -s "$tmp/lab.out" ] && { echo "--- lab stdout (last lines)"; tail -n 8 "$tmp/lab.out"; }
-  [ -s "$tmp/lab.err" ] && { echo "--- lab stderr"; tail -n 8 "$tmp/lab.err"; }
-  exit 1
-}
-for tool in Xvfb xdotool; do
-  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup.sh installs it)"
-done
 . "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
+sl_harness window.exercise shading-exercise-window Xvfb xdotool
 sl_start_xvfb 161 200 1024x768x24 "$tmp" ||
   fail "no free X display from :161 to :200 (Xvfb said: $(tail -n 1 "$tmp/xvfb.log"))"
 

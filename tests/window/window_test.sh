@@ -13,31 +13,11 @@ set -u
 case_name=$1 lab=$2 render=$3 wincmp=$4 outdir=$5
 SIZE=${SIZE:-240x200}
 W=${SIZE%x*} H=${SIZE#*x}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/shading-window.XXXXXX")
-xpid="" lpid=""
-
-cleanup() {
-  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
-  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-trap 'exit 1' INT TERM HUP
-
-fail() {
-  echo "FAIL window.$case_name: $*"
-  if [ -s "$tmp/lab.out" ]; then echo "--- lab stdout (last lines)"; grep -v "^hud " "$tmp/lab.out" | tail -n ${TRACE_LINES:-8}; fi
-  if [ -s "$tmp/lab.err" ]; then echo "--- lab stderr"; tail -n 8 "$tmp/lab.err"; fi
-  exit 1
-}
-
-for tool in Xvfb xdotool xwd; do
-  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup.sh installs it from scripts/packages.txt)"
-done
+. "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
+sl_harness "window.$case_name" shading-window Xvfb xdotool xwd
 
 # A free display (tests/window/xvfb.sh); the screen is large enough for
 # the resize test's 1x2000 and 2000x1.
-. "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 start_x() {
   sl_start_xvfb 90 160 2100x2100x24 "$tmp" ||
     fail "no free X display from :90 to :160 (Xvfb said: $(tail -n 1 "$tmp/xvfb.log"))"

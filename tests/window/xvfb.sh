@@ -1,4 +1,5 @@
-# xvfb.sh - sourced by the window tests and tools: one way to get an X server.
+# xvfb.sh - sourced by the window tests and tools: one way to get an X server,
+# and the harness the tests share.
 #
 #   sl_start_xvfb FIRST LAST SCREEN DIR
 #
@@ -29,4 +30,40 @@ sl_start_xvfb() {
     xpid=""
   done
   return 1
+}
+
+# sl_harness NAME TMPNAME TOOL... : what every window test starts with.
+# Makes $tmp, a scratch directory of its own under $TMPDIR; at exit, kills
+# the lab ($lpid) and the X server ($xpid) if they run and removes $tmp;
+# defines fail MESSAGE, which prints "FAIL NAME: MESSAGE" with the lab's
+# last lines (lab.out without its HUD lines, TRACE_LINES of them, and
+# lab.err) and exits 1; and checks every TOOL is installed.
+sl_harness() {
+  SL_HARNESS_NAME=$1
+  tmp=$(mktemp -d "${TMPDIR:-/tmp}/$2.XXXXXX") || { echo "FAIL $1: no scratch directory"; exit 1; }
+  shift 2
+  xpid="" lpid=""
+  trap sl_harness_cleanup EXIT
+  trap 'exit 1' INT TERM HUP
+  local tool
+  for tool in "$@"; do
+    command -v "$tool" >/dev/null ||
+      fail "$tool is not installed (scripts/setup.sh installs it from scripts/packages.txt)"
+  done
+}
+
+sl_harness_cleanup() {
+  [ -n "$lpid" ] && kill "$lpid" 2>/dev/null && wait "$lpid" 2>/dev/null
+  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
+  rm -rf "$tmp"
+}
+
+fail() {
+  echo "FAIL $SL_HARNESS_NAME: $*"
+  if [ -s "$tmp/lab.out" ]; then
+    echo "--- lab stdout (last lines)"
+    grep -v "^hud " "$tmp/lab.out" | tail -n "${TRACE_LINES:-8}"
+  fi
+  if [ -s "$tmp/lab.err" ]; then echo "--- lab stderr"; tail -n 8 "$tmp/lab.err"; fi
+  exit 1
 }
