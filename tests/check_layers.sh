@@ -4,7 +4,8 @@
 # A module's layer is the folder of its .c file; a header include/shading/X.h
 # belongs to the module X (headless.h to the platform's headless_*.c).  Fails,
 # naming file and line, when a file includes a header of a layer above its
-# own, when two modules include each other's headers, or when core code
+# own, when modules include each other's headers (two, or a longer ring),
+# or when core code
 # includes a GL or window-system header, or gl code a context's header.
 set -u
 top=$1
@@ -67,5 +68,11 @@ for key in "${!uses[@]}"; do
     echo "modules $a and $b include each other"; bad=1
   fi
 done
+# Nor in a longer ring (a includes b, b c, ... back to a): tsort names one.
+loop=$(for key in "${!uses[@]}"; do echo "${key%%:*} ${key#*:}"; done | tsort 2>&1 >/dev/null)
+if [ -n "$loop" ]; then
+  echo "modules include each other in a ring: $(echo "$loop" | awk '/contains a loop/ { n++; next } n == 1 { sub(/^tsort: /, ""); printf "%s ", $0 }')"
+  bad=1
+fi
 if [ $bad -ne 0 ]; then exit 1; fi
 echo "layers: ${#layer_of[@]} modules, no include from a layer above, no cycle"

@@ -5,8 +5,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "shading/state_file.h"
-
 static void set4(float *d, float a, float b, float c, float e)
 {
     d[0] = a;
@@ -378,37 +376,3 @@ bool sl_scene_validate(const sl_scene *s, char *err, size_t errlen)
     return true;
 }
 
-bool sl_scene_resolve(const char *name_or_path, sl_scene *out, char *err, size_t errlen)
-{
-    return sl_scene_resolve_view(name_or_path, out, NULL, err, errlen);
-}
-
-bool sl_scene_resolve_view(const char *name_or_path, sl_scene *out, struct sl_view *view,
-                           char *err, size_t errlen)
-{
-    if (sl_scene_preset(name_or_path, out)) {
-        if (view)
-            sl_view_clear(view);
-        return true;
-    }
-    /* A bare word that names no file is a mistyped preset more often
-     * than a missing file: say what the presets are. */
-    if (!strchr(name_or_path, '/') && !strchr(name_or_path, '.')) {
-        FILE *f = fopen(name_or_path, "rb");
-        if (!f) {
-            char names[1024];
-            if (err && errlen)
-                snprintf(err, errlen, "unknown scene '%.60s': expected a scene file or one of %s",
-                         name_or_path, sl_scene_preset_list(names, sizeof names));
-            return false;
-        }
-        fclose(f);
-    }
-    char why[512];
-    if (!sl_scene_load_file_view(name_or_path, out, view, why, sizeof why)) {
-        if (err && errlen)
-            snprintf(err, errlen, "%s", why);
-        return false;
-    }
-    return true;
-}

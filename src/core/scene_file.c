@@ -576,3 +576,40 @@ bool sl_scene_load_file_view(const char *path, sl_scene *out, struct sl_view *vi
     free(buf);
     return ok;
 }
+
+/* Preset or file: the front ends' --scene and a tour's scene = take
+ * either, and the file's [view] comes with it. */
+bool sl_scene_resolve(const char *name_or_path, sl_scene *out, char *err, size_t errlen)
+{
+    return sl_scene_resolve_view(name_or_path, out, NULL, err, errlen);
+}
+
+bool sl_scene_resolve_view(const char *name_or_path, sl_scene *out, struct sl_view *view,
+                           char *err, size_t errlen)
+{
+    if (sl_scene_preset(name_or_path, out)) {
+        if (view)
+            sl_view_clear(view);
+        return true;
+    }
+    /* A bare word that names no file is a mistyped preset more often
+     * than a missing file: say what the presets are. */
+    if (!strchr(name_or_path, '/') && !strchr(name_or_path, '.')) {
+        FILE *f = fopen(name_or_path, "rb");
+        if (!f) {
+            char names[1024];
+            if (err && errlen)
+                snprintf(err, errlen, "unknown scene '%.60s': expected a scene file or one of %s",
+                         name_or_path, sl_scene_preset_list(names, sizeof names));
+            return false;
+        }
+        fclose(f);
+    }
+    char why[512];
+    if (!sl_scene_load_file_view(name_or_path, out, view, why, sizeof why)) {
+        if (err && errlen)
+            snprintf(err, errlen, "%s", why);
+        return false;
+    }
+    return true;
+}
