@@ -192,7 +192,7 @@ case $case_name in
   keys-arrows) start_lab; step 3 Right Right; step Down; step Left Up Up; step 1 Right ;;
   keys-polygon) start_lab; step p; step 3 plus; step p ;;
   keys-lights)
-    # The lights issue's keys, Shift+arrows through glutGetModifiers.
+    # The light and material keys, Shift+arrows through glutGetModifiers.
     start_lab --rotate 20,30; step 3 l; step shift+Right shift+Up; step t a; step L d x n; step shift+Left r ;;
   keys-reset) start_lab; step 3 plus Right Down p; step r ;;
   flat-roundtrip)
