@@ -91,7 +91,9 @@ function(sl_foreach_case callback)
 endfunction()
 
 # --- unit tests: one program per module ----------------------------------
-sl_add_cmocka_test(image test_image.c LIBS shading_core)
+sl_add_cmocka_test(image test_image.c LIBS shading_core SOURCES sl_fixture.c)
+sl_add_cmocka_test(png test_png.c LIBS shading_core SOURCES sl_fixture.c)
+sl_add_cmocka_test(golden_compare test_golden_compare.c LIBS shading_core SOURCES sl_fixture.c)
 sl_add_cmocka_test(file_write test_file_write.c LIBS shading_core)
 sl_add_cmocka_test(vec test_vec.c LIBS shading_core)
 sl_add_cmocka_test(ini_lines test_ini_lines.c LIBS shading_core)

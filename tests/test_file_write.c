@@ -6,6 +6,9 @@
  * nothing outside it (least of all /dev) is touched.  Root passes every
  * permission check, so the failures are forced in ways that bite as root
  * too: an emit callback that gives up, a parent that is a regular file.
+ *
+ * Over 500 lines: every kind of target the writer meets (file, link, FIFO,
+ * directory, '-') and every way a write can fail, each a test.
  */
 #include <dirent.h>
 #include <errno.h>

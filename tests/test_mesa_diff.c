@@ -33,6 +33,9 @@
  * A failing scene prints the seed, its index and the command that reruns
  * it alone, and writes a scene file (include/shading/scene.h's format)
  * with the rotation and the failing vertex in its comments.
+ *
+ * Over 500 lines: the random scene generator and the comparison belong
+ * together (the generator's ranges are what is tested).
  */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>

@@ -16,6 +16,8 @@
  * says what the specification, Mesa and the reference do there.  Where
  * Mesa departs from the specification the test asserts the departure
  * (reference.h's SL_DEPARTURE_*): it fails when Mesa changes.
+ *
+ * Over 500 lines: one case per term and edge of the equation.
  */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>

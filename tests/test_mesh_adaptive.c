@@ -1,7 +1,11 @@
 /* test_mesh_adaptive.c - the adaptive sphere mesh: crack-free and closed,
  * wound outward, on the unit sphere, refined where the error is and
  * nowhere else, fewer triangles than the uniform icosphere of equal error,
- * and bad parameters refused with a reason. */
+ * and bad parameters refused with a reason.
+ *
+ * Over 500 lines: the mesh's invariants, its error estimate against a dense
+ * grid, and each bad parameter, each a test.
+ */
 #include "sl_test.h"
 
 #include <math.h>

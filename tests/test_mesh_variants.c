@@ -1,6 +1,10 @@
 /* test_mesh_variants.c - the other solids, bisection alone and averaged
  * normals (mesh_variants.h), their mesh-cache kinds, the frame's counts,
- * the faceted mode, the V M S keys and the [view] keys that save them. */
+ * the faceted mode, the V M S keys and the [view] keys that save them.
+ *
+ * Over 500 lines: one feature through the modules it touches, each case a
+ * test of its own.
+ */
 #include "sl_test.h"
 
 #include <math.h>

@@ -1,7 +1,11 @@
 /* test_panel.c - the live code panel (panel.h): every editable number is
  * in the text where its span says, changes by its step, stops at its
  * range with a message, stays on its step, and the keys, the API and the
- * mouse's drag make the same edits. */
+ * mouse's drag make the same edits.
+ *
+ * Over 500 lines: one module's cases, each a test of its own so that ctest
+ * names the one that broke.
+ */
 #include "sl_test.h"
 
 #include <math.h>

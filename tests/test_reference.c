@@ -7,6 +7,9 @@
  * sphere changes none of its visible points or normals, and the normal at
  * an eye-space point is the point.  It shares no code with reference.c,
  * so an error in either shows as a difference.
+ *
+ * Over 500 lines: the plain implementation is part of the test, and the
+ * reference's pieces are tested beside it.
  */
 #include <float.h>
 #include <math.h>

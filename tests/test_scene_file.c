@@ -1,6 +1,9 @@
 /* test_scene_file.c - INI scene files: every key read, GL's defaults for
  * keys left out, and one test per kind of bad input (each must
- * name the file, the line, the key and what is allowed). */
+ * name the file, the line, the key and what is allowed).
+ *
+ * Over 500 lines: one format's keys, and one test per kind of bad input.
+ */
 #include "sl_test.h"
 
 #include <dirent.h>

@@ -2,7 +2,10 @@
  * every lesson of the lecture in order, and every step applies and renders
  * headless; PgDn / PgUp and --keys walk it; --step and --all on the command
  * line; and each kind of bad tour file is refused with one line naming the
- * file, the line and what was expected. */
+ * file, the line and what was expected.
+ *
+ * Over 500 lines: one format's keys and checks, and the steps walked.
+ */
 #include "sl_test.h"
 
 #include <GL/gl.h>
