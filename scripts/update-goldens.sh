@@ -6,21 +6,23 @@
 # before committing it, and commit goldens on their own, saying why.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$here/scripts/setup.sh" >/dev/null
-build=${BUILD_DIR:-$here/build}
+# BUILD_DIR: a configured and built tree to use as it is (else setup.sh
+# builds build/); GOLDEN_OUT: where to write (else golden_images/).
+if [ -n "${BUILD_DIR:-}" ]; then build=$BUILD_DIR; else "$here/scripts/setup.sh" >/dev/null; build=$here/build; fi
+out=${GOLDEN_OUT:-$here/golden_images}
 pattern=${1:-.}
+# The case table is parsed by CMake's one parser (tests/CMakeLists.txt,
+# sl_foreach_case), which writes the positive cases to golden_cases.tsv:
+# the name, then each argument, separated by tabs.
+cases="$build/golden_cases.tsv"
+[ -s "$cases" ] || { echo "update-goldens.sh: no $cases: configure the build first" >&2; exit 1; }
 n=0
-while IFS= read -r line; do
-  case "$line" in ''|'#'*|'!'*) continue ;; esac
-  name=$(printf '%s' "${line%%|*}" | xargs)
-  args=${line#*|}
+while IFS=$'\t' read -ra fields; do
+  name=${fields[0]}
   printf '%s' "$name" | grep -Eq -- "$pattern" || continue
-  # Split on blanks only: no shell meaning for <down> and friends.
-  read -ra argv <<< "$args"
-  "$build/shading-render" "${argv[@]}" -o "$here/golden_images/$name.png"
+  "$build/shading-render" "${fields[@]:1}" -o "$out/$name.png"
   echo "golden: $name"
   n=$((n + 1))
-done < "$here/tests/golden_cases.txt"
-"$build/shading-render" --stats | grep -E '^(backend|renderer|gl_version)=' \
-  > "$here/golden_images/PROVENANCE.txt"
-echo "updated $n golden(s); renderer: $(grep renderer= "$here/golden_images/PROVENANCE.txt")"
+done < "$cases"
+"$build/shading-render" --stats | grep -E '^(backend|renderer|gl_version)=' > "$out/PROVENANCE.txt"
+echo "updated $n golden(s); renderer: $(grep renderer= "$out/PROVENANCE.txt")"

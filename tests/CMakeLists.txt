@@ -200,6 +200,11 @@ add_test(NAME golden.failure_page
   COMMAND ${SL_TESTS}/render_cli.sh $<TARGET_FILE:shading-render> golden-page
           $<TARGET_FILE:golden_check>)
 set_tests_properties(golden.failure_page PROPERTIES LABELS "golden")
+# scripts/update-goldens.sh remakes the goldens from the parsed table.
+add_test(NAME golden.update_script_remakes_goldens
+  COMMAND ${SL_TESTS}/check_update_goldens.sh ${SL_SRC} ${CMAKE_BINARY_DIR}
+          $<TARGET_FILE:golden_check>)
+set_tests_properties(golden.update_script_remakes_goldens PROPERTIES LABELS "golden")
 
 function(sl_golden_family prefix render out labels)
   cmake_parse_arguments(ARG "" "RUNNER;ENV" "SKIP" ${ARGN})
@@ -219,6 +224,11 @@ function(sl_golden_family prefix render out labels)
     if(name IN_LIST ARG_SKIP)
       return()
     endif()
+    if(prefix STREQUAL "golden" AND NOT expect)
+      # scripts/update-goldens.sh renders these: the table parsed once, here.
+      list(JOIN args "\t" joined)
+      file(APPEND ${CMAKE_BINARY_DIR}/golden_cases.tsv "${name}\t${joined}\n")
+    endif()
     add_test(NAME ${prefix}.${name}
       COMMAND ${runner} $<TARGET_FILE:${render}> $<TARGET_FILE:golden_check>
               ${SL_SRC}/golden_images ${out} ${name} ${expect} -- ${args})
@@ -227,6 +237,9 @@ function(sl_golden_family prefix render out labels)
       set_tests_properties(${prefix}.${name} PROPERTIES ENVIRONMENT "${ARG_ENV}")
     endif()
   endfunction()
+  if(prefix STREQUAL "golden")
+    file(WRITE ${CMAKE_BINARY_DIR}/golden_cases.tsv "")
+  endif()
   sl_foreach_case(sl__golden_case FILE ${SL_TESTS}/golden_cases.txt MIN 2 MAX 2)
 endfunction()
 

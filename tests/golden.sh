@@ -13,6 +13,11 @@ fi
 mkdir -p "$out_dir"
 actual="$out_dir/$name.png"
 rm -f "$actual"
+# A failure's page and images (golden_check) go when the case is run again,
+# so a page left in OUT_DIR always belongs to the last run's failure.
+[ ${#expect[@]} -eq 0 ] &&
+  rm -f "$out_dir/$name.actual.png" "$out_dir/$name.expected.png" "$out_dir/$name.diff.png" \
+    "$out_dir/$name.html"
 stats="$out_dir/$name.stats"
 if ! "$render" "$@" -o "$actual" --stats >"$stats"; then
   echo "FAIL $name: shading-render $* exited with $?"
