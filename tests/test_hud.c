@@ -416,6 +416,103 @@ static void gizmo_markers_stay_clear(void **state)
     }
 }
 
+/* The HUD's lines as one text, a wrapped line's pieces (the second and
+ * later indented by two) joined again with a blank. */
+static const char *hud_text(const sl_layout *L)
+{
+    static char buf[4096];
+    buf[0] = '\0';
+    for (int i = 0; i < L->nlines; i++) {
+        const char *t = L->lines[i].text;
+        bool more = strncmp(t, "  ", 2) == 0;
+        strncat(buf, i == 0 ? "" : more ? " " : "\n", sizeof buf - strlen(buf) - 1);
+        strncat(buf, more ? t + 2 : t, sizeof buf - strlen(buf) - 1);
+    }
+    return buf;
+}
+
+/* A positional light at x in a 600x600 cell, z towards the viewer. */
+static sl_marker_fit fit_at(sl_projection proj, double x, double z)
+{
+    sl_camera cam = {proj, 0.0f, 0.0f};
+    sl_light l;
+    memset(&l, 0, sizeof l);
+    l.enabled = true;
+    l.position[0] = (float)x;
+    l.position[2] = (float)z;
+    l.position[3] = 1.0f;
+    return sl_marker_fit_of(&cam, &l, sl_box_make(0, 0, 600, 600));
+}
+
+/* The two-lights scene's point light sits at x = 1.5, on the edge of the
+ * ortho view: half its cross was drawn and the HUD said nothing.  A
+ * cross the edge cuts is named like one outside; in perspective (the
+ * glFrustum of camera.h: x scaled by 6 / (6 - z)) the same light is
+ * outside, and was not named either. */
+static void gizmo_marker_on_the_edge_is_named(void **state)
+{
+    (void)state;
+    const sl_projection O = SL_PROJ_ORTHO, P = SL_PROJ_PERSPECTIVE;
+    /* 200 pixels a unit: the cross's 0.1 is 20 pixels. */
+    assert_int_equal(fit_at(O, 1.4, 0.0), SL_MARKER_INSIDE);      /* its end on the edge */
+    assert_int_equal(fit_at(O, 1.395, 0.0), SL_MARKER_INSIDE);    /* a pixel in */
+    assert_int_equal(fit_at(O, 1.405, 0.0), SL_MARKER_CUT);       /* a pixel over */
+    assert_int_equal(fit_at(O, 1.5, 1.5), SL_MARKER_CUT);         /* its centre on the edge */
+    assert_int_equal(fit_at(O, -1.5, 0.0), SL_MARKER_CUT);
+    assert_int_equal(fit_at(O, 1.505, 0.0), SL_MARKER_OUTSIDE);   /* its centre a pixel out */
+    assert_int_equal(fit_at(O, 1.6, 0.0), SL_MARKER_OUTSIDE);     /* its end on the edge */
+    assert_int_equal(fit_at(O, 0.0, 5.5), SL_MARKER_OUTSIDE);     /* nearer than the near plane */
+    /* Perspective at z = 0: the x line as in ortho, the z line's ends at
+     * 1.4 * 6 / 5.9 = 1.42, inside. */
+    assert_int_equal(fit_at(P, 1.4, 0.0), SL_MARKER_INSIDE);
+    assert_int_equal(fit_at(P, 1.405, 0.0), SL_MARKER_CUT);
+    assert_int_equal(fit_at(P, 1.12, 1.5), SL_MARKER_CUT);        /* 1.12 * 6 / 4.5 = 1.49 */
+    assert_int_equal(fit_at(P, 1.5, 1.5), SL_MARKER_OUTSIDE);     /* at 2.0 */
+    assert_int_equal(fit_at(P, 1.0, 1.5), SL_MARKER_INSIDE);      /* x line to 1.1 * 6 / 4.5 */
+    assert_int_equal(fit_at(P, 0.0, 5.5), SL_MARKER_OUTSIDE);
+
+    /* The scene itself, in the window at three sizes and both projections. */
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_scene two;
+    assert_true(sl_scene_preset("two-lights", &two));
+    sl_lab_set_scene(&lab, &two);
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.depth = 3;
+    lab.ov.gizmo = true;
+    static const struct {
+        int w, h;
+        sl_projection proj;
+        const char *line; /* NULL: light 1 is not named */
+        bool may_hide;    /* no room for it, the HUD saying that more is hidden */
+    } cases[] = {
+        {600, 600, SL_PROJ_ORTHO, "light 1 at (1.5, -1, 1.5) is on the edge", false},
+        {300, 300, SL_PROJ_ORTHO, "light 1 at (1.5, -1, 1.5) is on the edge", false},
+        {1200, 420, SL_PROJ_ORTHO, NULL, false}, /* the edge at x = 1.5 * 1200 / 420 = 4.3 */
+        {600, 600, SL_PROJ_PERSPECTIVE, "light 1 at (1.5, -1, 1.5) is outside the view", false},
+        /* 46 characters, two lines in the narrow free corner: no room. */
+        {300, 300, SL_PROJ_PERSPECTIVE, "light 1 at (1.5, -1, 1.5) is outside the view", true},
+        {1200, 420, SL_PROJ_PERSPECTIVE, NULL, false}, /* at 2.0 of 4.3 */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        lab.s.camera.projection = cases[i].proj;
+        const sl_layout *L = make(&lab, cases[i].w, cases[i].h, NULL);
+        check(&lab, L, "two-lights gizmo");
+        const char *text = hud_text(L);
+        bool named = strstr(text, "light 1 at") != NULL;
+        if (cases[i].line && !(cases[i].may_hide && L->hud_hidden > 0) &&
+            !strstr(text, cases[i].line))
+            fail_msg("%dx%d %s: light 1 is not named:\n%s", cases[i].w, cases[i].h,
+                     sl_projection_name(cases[i].proj), text);
+        if (!cases[i].line && named)
+            fail_msg("%dx%d %s: light 1 is named, its cross inside the view:\n%s", cases[i].w,
+                     cases[i].h, sl_projection_name(cases[i].proj), text);
+        /* Light 0 (directional, its arrow inside) is never named. */
+        if (strstr(text, "light 0"))
+            fail_msg("%dx%d: light 0 named:\n%s", cases[i].w, cases[i].h, text);
+    }
+}
+
 /* Item: + outside subdivide changes a depth the HUD did not show. */
 static void mode_line_names_both_depths(void **state)
 {
@@ -589,6 +686,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(help_reflows_into_columns),
     cmocka_unit_test(code_panel_beside_the_picture),
     cmocka_unit_test(gizmo_markers_stay_clear),
+    cmocka_unit_test(gizmo_marker_on_the_edge_is_named),
     cmocka_unit_test(keeps_what_the_caller_lists),
     cmocka_unit_test(mode_line_names_both_depths),
     cmocka_unit_test(error_mode_says_what_it_measures),

@@ -8,7 +8,9 @@
 #define SHADING_KEEPOUT_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
+#include "shading/camera.h"
 #include "shading/scene.h"
 #include "shading/textbox.h"
 
@@ -23,12 +25,29 @@ void sl_layout_disc(sl_box cell, int *cx, int *cy, int *r);
  * seen from 6 units is 1/sqrt(35) / 0.25 = 0.676 of the half view, not
  * 2/3), and SL_HUD_DISC_MARGIN for the outline. */
 void sl_keep_disc(sl_box cell, const sl_scene *s, int *cx, int *cy, int *r);
-/* Where the gizmo marks light i (false when the light is off or has no
- * marker); the box may reach outside the cell when the light is outside
- * the view. */
-bool sl_layout_marker(const sl_scene *s, int i, sl_box cell, sl_box *out);
-/* A positional light whose cross is outside the cell: the gizmo cannot
- * show it, so the HUD says where it is. */
-bool sl_light_outside(const sl_light *l, sl_box cell);
+/* Where the gizmo marks light i of a scene whose lights are as drawn
+ * (sl_light_as_drawn), under the camera's projection: false when the
+ * light is off, has no marker, or is beyond the near or far plane.  The
+ * box may reach outside the cell when the light is outside the view. */
+bool sl_layout_marker(const sl_camera *c, const sl_scene *drawn, int i, sl_box cell, sl_box *out);
+
+/* How a light's marker (as drawn) fits the cell: wholly inside (a line
+ * ending on the edge counts as inside), cut by the edge with the light
+ * itself on or inside it, or outside (the light beyond the edge, or
+ * beyond the near or far plane). */
+typedef enum sl_marker_fit {
+    SL_MARKER_NONE, /* off, or a direction of (0,0,0): nothing drawn */
+    SL_MARKER_INSIDE,
+    SL_MARKER_CUT,
+    SL_MARKER_OUTSIDE,
+} sl_marker_fit;
+sl_marker_fit sl_marker_fit_of(const sl_camera *c, const sl_light *drawn, sl_box cell);
+
+/* The HUD's line for a positional light the gizmo cannot show whole:
+ * "light 1 at (1.5, -1, 1.5) is on the edge" (half its cross is
+ * cut off) or "... is outside the view".  False, buf untouched, when the
+ * cross is wholly inside the cell or the light is directional. */
+bool sl_marker_note(const sl_camera *c, const sl_light *drawn, int i, sl_box cell, char *buf,
+                    size_t len);
 
 #endif

@@ -277,7 +277,7 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
         sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[l],
                           &drawn.lights[l]);
         sl_box mk;
-        if (sl_layout_marker(&drawn, l, cell, &mk))
+        if (sl_layout_marker(&lab->s.camera, &drawn, l, cell, &mk))
             grid_keep_box(g, mk);
     }
 }
@@ -305,25 +305,21 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
 
     sl_hud_item h[SL_HUD_ITEMS_MAX];
     int n = sl_hud_items(lab, &in->fig, h, SL_HUD_ITEMS_MAX - SL_MAX_LIGHTS);
-    /* A positional light the gizmo cannot show is named, before the last
-     * line's hint. */
+    /* A positional light the gizmo cannot show whole (outside the view,
+     * or its cross cut by the edge) is named, before the last line's
+     * hint. */
     sl_hud_item hint = h[n - 1];
     n--;
     for (int i = 0; lab->ov.gizmo && !lab->ov.compare && i < SL_MAX_LIGHTS; i++) {
         sl_light drawn;
         sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i],
                           &drawn);
-        const sl_light *l = &drawn;
-        if (!sl_light_outside(l, P))
+        h[n].line = hint.line;
+        if (!sl_marker_note(&lab->s.camera, &drawn, i, P, h[n].line.text,
+                            sizeof h[n].line.text))
             continue;
         h[n].priority = 3;
-        h[n].line = hint.line;
         h[n].line.ink = SL_INK_MESSAGE;
-        const float w = l->position[3];
-        snprintf(h[n].line.text, sizeof h[n].line.text,
-                 "light %d at (%g, %g, %g) is outside the view", i,
-                 (double)(l->position[0] / w), (double)(l->position[1] / w),
-                 (double)(l->position[2] / w));
         n++;
     }
     h[n++] = hint;
