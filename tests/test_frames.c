@@ -219,6 +219,54 @@ static void local_viewer_moves_the_highlight(void **state)
     }
 }
 
+/* F, the local viewer's key: through sl_lab_key it moves the highlight as
+ * the scene file does, F twice is the start again, and where nothing can
+ * move (no specular, the unlit fan) the message says why. */
+static void local_viewer_key_moves_the_highlight(void **state)
+{
+    (void)state;
+    char path[512], err[256];
+    snprintf(path, sizeof path, "%s/scenes/brass-local-viewer.ini", SL_SOURCE_DIR);
+    sl_scene brass;
+    if (!sl_scene_load_file(path, &brass, err, sizeof err))
+        fail_msg("%s", err);
+    brass.local_viewer = false;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_lab_set_scene(&lab, &brass);
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.depth = 5;
+    sl_image far_img = draw(&lab);
+    sl_action act = sl_lab_key(&lab, 'F');
+    assert_true(lab.s.scene.local_viewer);
+    assert_non_null(act.message);
+    assert_non_null(strstr(act.message, "LOCAL_VIEWER true"));
+    sl_image near_img = draw(&lab);
+    highlight f = highlight_of(&far_img), n = highlight_of(&near_img);
+    printf("F: highlight at %.1f,%.1f -> %.1f,%.1f, %ld pixels differ\n", f.x, f.y, n.x, n.y,
+           differing(&far_img, &near_img));
+    assert_true(hypot(n.x - f.x, n.y - f.y) >= 1.0);
+    act = sl_lab_key(&lab, 'F');
+    assert_false(lab.s.scene.local_viewer);
+    assert_non_null(strstr(act.message, "LOCAL_VIEWER false"));
+    sl_image back = draw(&lab);
+    assert_int_equal(differing(&far_img, &back), 0);
+    sl_image_free(&far_img);
+    sl_image_free(&near_img);
+    sl_image_free(&back);
+
+    /* The lecture's material has no specular: v enters nothing drawn. */
+    lab_with(&lab, "lecture", 0.0f, 0.0f);
+    act = sl_lab_key(&lab, 'F');
+    assert_true(lab.s.scene.local_viewer);
+    assert_non_null(act.message);
+    assert_non_null(strstr(act.message, "no highlight"));
+    lab_with(&lab, "fan", 0.0f, 0.0f);
+    act = sl_lab_key(&lab, 'F');
+    assert_false(lab.s.scene.local_viewer);
+    assert_non_null(strstr(act.message, "unlit"));
+}
+
 /* W: cut open, the half facing the viewer is gone and the inside shows:
  * dark with one-sided lighting (back faces lit as if facing away), lit
  * with GL_LIGHT_MODEL_TWO_SIDE. */
@@ -260,6 +308,7 @@ static const struct CMUnitTest frames_tests[] = {
     cmocka_unit_test(eye_frame_is_world_pushed_back_6),
     cmocka_unit_test(orbit_moves_world_lights_not_eye_lights),
     cmocka_unit_test(local_viewer_moves_the_highlight),
+    cmocka_unit_test(local_viewer_key_moves_the_highlight),
     cmocka_unit_test(cut_open_shows_the_inside),
 };
 

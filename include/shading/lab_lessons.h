@@ -1,10 +1,9 @@
 /*
  * lab_lessons.h - the handlers of the keys for the lecture's switches and
  * the camera (rows of lab.c's key table):
- *   v        orthographic / perspective camera (set in the state; the
- *            renderer draws the lecture's orthographic view at home yet,
- *            and the key says so)
- *   [ ]      orbit the camera about y (yaw), { } about x (pitch): likewise
+ *   v        orthographic / perspective camera (camera.h: glOrtho or
+ *            glFrustum, the eye 6 units from the centre)
+ *   [ ]      orbit the camera about y (yaw), { } about x (pitch)
  *   f        every light's frame: world -> eye -> model (slides 3, 20)
  *   i        GL_LIGHTING on / off (slide 18)
  *   j        select the next light; J switches the selected light on / off

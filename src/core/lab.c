@@ -191,6 +191,7 @@ static const sl_key_info key_table[] = {
     {'X', "X", "light specular down", sl_key_diffuse_specular},
     {'n', "n", "shininess up", sl_key_shininess},
     {'N', "N", "shininess down", sl_key_shininess},
+    {'F', "F", "local viewer on / off", sl_key_local_viewer},
     {SL_KEY_SHIFT_LEFT, "S-Left", "move the light", sl_key_move_light},
     {SL_KEY_SHIFT_RIGHT, "S-Right", "move the light", sl_key_move_light},
     {SL_KEY_SHIFT_UP, "S-Up", "move the light", key_up_down},

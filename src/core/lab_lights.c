@@ -229,6 +229,23 @@ sl_action sl_key_shininess(sl_lab *lab, int key)
     return redraw(specular_hidden(&lab->s.scene));
 }
 
+sl_action sl_key_local_viewer(sl_lab *lab, int key)
+{
+    (void)key;
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
+    bool *lv = &lab->s.scene.local_viewer;
+    *lv = !*lv;
+    /* Only the specular term uses v (slide 7): h = normalize(l + v). */
+    const char *hidden = specular_hidden(&lab->s.scene);
+    if (hidden)
+        return redraw(hidden);
+    return redraw(*lv ? "GL_LIGHT_MODEL_LOCAL_VIEWER true: v runs from each vertex to the eye, "
+                        "so the highlight shifts (slide 7)"
+                      : "GL_LIGHT_MODEL_LOCAL_VIEWER false: v = (0, 0, 1) at every vertex, a "
+                        "viewer infinitely far (GL's default)");
+}
+
 sl_action sl_key_move_light(sl_lab *lab, int key)
 {
     if (is_fan(lab))
