@@ -1,4 +1,4 @@
-/* sl_fixture.c - the image, PNG and golden tests' shared fixture (see
+/* sl_fixture.c - the file-writing, image, PNG and golden tests' fixture (see
  * sl_fixture.h). */
 #include "sl_fixture.h"
 
@@ -19,11 +19,13 @@ int make_tmpdir(void **state)
         free(t);
         return -1;
     }
-    snprintf(t->path, sizeof t->path, "%s", SL_BINARY_DIR "/test-tmp/image-XXXXXX");
+    snprintf(t->path, sizeof t->path, "%s", SL_BINARY_DIR "/test-tmp/t-XXXXXX");
     if (!mkdtemp(t->path)) {
         free(t);
         return -1;
     }
+    t->umask = umask(022);
+    umask(t->umask);
     *state = t;
     return 0;
 }
@@ -58,6 +60,7 @@ static int remove_tree(const char *path)
 int remove_tmpdir(void **state)
 {
     struct tmpdir *t = *state;
+    umask(t->umask);
     int rc = remove_tree(t->path);
     free(t);
     return rc;
@@ -153,4 +156,17 @@ void make_image(sl_image *img, int w, int h, uint32_t seed)
 uint8_t *px(const sl_image *img, int x, int y)
 {
     return img->pixels + ((size_t)y * (size_t)img->width + (size_t)x) * 3;
+}
+
+char *slurp_text(const char *path)
+{
+    size_t n;
+    uint8_t *buf = slurp(path, &n);
+    buf[n] = '\0';
+    return (char *)buf;
+}
+
+void spit_text(const char *path, const char *text)
+{
+    spit(path, text, strlen(text));
 }

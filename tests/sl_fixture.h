@@ -1,5 +1,5 @@
 /*
- * sl_fixture.h - what the image, PNG and golden tests share: one fresh
+ * sl_fixture.h - what the file-writing, image, PNG and golden tests share: one fresh
  * directory per test under the build tree, removed afterwards (the tests
  * run as root, so nothing outside it is touched), whole-file reads and
  * writes, a directory's names, and seeded noise images.
@@ -10,6 +10,7 @@
 #include <limits.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <sys/types.h>
 
 #include "shading/image.h"
 
@@ -19,9 +20,11 @@
 
 struct tmpdir {
     char path[PATH_MAX];
+    mode_t umask; /* the process's at set-up, given back at tear-down */
 };
 
-/* cmocka set-up and tear-down: *state is the struct tmpdir. */
+/* cmocka set-up and tear-down: *state is the struct tmpdir; a test may
+ * change the umask, the tear-down restores it. */
 int make_tmpdir(void **state);
 int remove_tmpdir(void **state);
 /* name inside the test's directory, in buf (asserts it fits). */
@@ -32,6 +35,10 @@ void list_dir(const char *dir, char *out, size_t len);
 /* A whole file, with one spare byte for a terminating NUL; freed by the caller. */
 uint8_t *slurp(const char *path, size_t *size);
 void spit(const char *path, const void *data, size_t size);
+/* The same for text: the file as a NUL-terminated string, and a string
+ * written as the whole file. */
+char *slurp_text(const char *path);
+void spit_text(const char *path, const char *text);
 /* Deterministic noise: incompressible enough to make files of known bulk. */
 void fill_noise(sl_image *img, uint32_t seed);
 void make_image(sl_image *img, int w, int h, uint32_t seed);

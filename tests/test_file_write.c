@@ -2,13 +2,11 @@
  * test_file_write.c - the one atomic writer (src/core/file_write.c).
  *
  * Everything happens inside one fresh directory per test, made with
- * mkdtemp under /tmp and removed afterwards: the tests run as root, so
- * nothing outside it (least of all /dev) is touched.  Root passes every
- * permission check, so the failures are forced in ways that bite as root
- * too: an emit callback that gives up, a parent that is a regular file.
- *
- * Over 500 lines: every kind of target the writer meets (file, link, FIFO,
- * directory, '-') and every way a write can fail, each a test.
+ * mkdtemp under the build tree and removed afterwards (sl_fixture.h): the
+ * tests run as root, so nothing outside it (least of all /dev) is
+ * touched.  Root passes every permission check, so the failures are
+ * forced in ways that bite as root too: an emit callback that gives up, a
+ * parent that is a regular file.
  */
 #include <dirent.h>
 #include <errno.h>
@@ -21,6 +19,7 @@
 #include <unistd.h>
 
 #include "sl_test.h"
+#include "sl_fixture.h"
 
 #include "shading/file_write.h"
 
@@ -31,147 +30,12 @@
 /* A FIFO test that goes wrong would otherwise wait for ever in open(2). */
 #define FIFO_TIMEOUT_S 20
 
-/* ------------------------------------------------------------------ */
-/* Fixture: one fresh directory per test, removed afterwards.          */
-
-struct tmpdir {
-    char path[PATH_MAX];
-    mode_t umask;
-};
-
-static int make_tmpdir(void **state)
-{
-    struct tmpdir *t = calloc(1, sizeof *t);
-    if (!t)
-        return -1;
-    snprintf(t->path, sizeof t->path, "%s", "/tmp/file_write-XXXXXX");
-    if (!mkdtemp(t->path)) {
-        free(t);
-        return -1;
-    }
-    t->umask = umask(022);
-    umask(t->umask);
-    *state = t;
-    return 0;
-}
-
-static int remove_tree(const char *path)
-{
-    struct stat st;
-    if (lstat(path, &st) != 0)
-        return errno == ENOENT ? 0 : -1;
-    if (S_ISDIR(st.st_mode)) {
-        DIR *d;
-        struct dirent *e;
-        chmod(path, 0700);
-        d = opendir(path);
-        if (!d)
-            return -1;
-        while ((e = readdir(d)) != NULL) {
-            char child[PATH_MAX];
-            int n;
-            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-                continue;
-            n = snprintf(child, sizeof child, "%s/%s", path, e->d_name);
-            if (n > 0 && (size_t)n < sizeof child)
-                remove_tree(child);
-        }
-        closedir(d);
-        return rmdir(path);
-    }
-    return unlink(path);
-}
-
-static int remove_tmpdir(void **state)
-{
-    struct tmpdir *t = *state;
-    int rc;
-    umask(t->umask);
-    rc = remove_tree(t->path);
-    free(t);
-    return rc;
-}
-
-static const char *in_dir(void **state, const char *name, char *buf, size_t len)
-{
-    struct tmpdir *t = *state;
-    int n = snprintf(buf, len, "%s/%s", t->path, name);
-    assert_true(n > 0 && (size_t)n < len);
-    return buf;
-}
-
-/* Names in dir (not . and ..), sorted, joined by ','; a leftover temporary
- * file shows up here by name. */
-static void list_dir(const char *dir, char *out, size_t len)
-{
-    char names[16][256];
-    int n = 0, i, j;
-    DIR *d = opendir(dir);
-    struct dirent *e;
-
-    out[0] = '\0';
-    assert_non_null(d);
-    while ((e = readdir(d)) != NULL) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-            continue;
-        assert_true(n < 16);
-        snprintf(names[n++], sizeof names[0], "%s", e->d_name);
-    }
-    closedir(d);
-    for (i = 1; i < n; i++)
-        for (j = i; j > 0 && strcmp(names[j - 1], names[j]) > 0; j--) {
-            char tmp[256];
-            memcpy(tmp, names[j], sizeof tmp);
-            memcpy(names[j], names[j - 1], sizeof tmp);
-            memcpy(names[j - 1], tmp, sizeof tmp);
-        }
-    for (i = 0; i < n; i++) {
-        size_t used = strlen(out);
-        snprintf(out + used, len - used, "%s%s", i ? "," : "", names[i]);
-    }
-}
-
-/* The whole file as a NUL-terminated string (the contents here are text). */
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf;
-    long n;
-
-    if (!f)
-        fail_msg("cannot open %s: %s", path, strerror(errno));
-    assert_int_equal(fseek(f, 0, SEEK_END), 0);
-    n = ftell(f);
-    assert_true(n >= 0);
-    rewind(f);
-    buf = malloc((size_t)n + 1);
-    assert_non_null(buf);
-    assert_int_equal(fread(buf, 1, (size_t)n, f), (size_t)n);
-    buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
-
-static void spit(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    assert_non_null(f);
-    assert_int_equal(fputs(text, f) >= 0, 1);
-    assert_int_equal(fclose(f), 0);
-}
-
 static void assert_file_is(const char *path, const char *want)
 {
-    char *got = slurp(path);
+    char *got = slurp_text(path);
     assert_string_equal(got, want);
     free(got);
 }
-
-#define assert_contains(haystack, needle)                                                     \
-    do {                                                                                      \
-        if (strstr((haystack), (needle)) == NULL)                                             \
-            fail_msg("\"%s\" does not contain \"%s\"", (haystack), (needle));                \
-    } while (0)
 
 static bool write_text(const char *path, const char *text, sl_write_fail *fail, char *err,
                        size_t errlen)
@@ -386,7 +250,7 @@ static void failed_write_keeps_target(void **state)
     sl_write_fail fail = SL_WRITE_OK;
 
     in_dir(state, "keep.png", path, sizeof path);
-    spit(path, "precious old content\n");
+    spit_text(path, "precious old content\n");
 
     assert_false(sl_write_file(path, emit_then_fail, &with_reason, &fail, err, sizeof err));
     assert_int_equal(fail, SL_WRITE_RUNTIME);
@@ -416,7 +280,7 @@ static void parent_is_a_file_fails(void **state)
 
     in_dir(state, "plain", file, sizeof file);
     in_dir(state, "plain/x.png", path, sizeof path);
-    spit(file, "a file, not a directory\n");
+    spit_text(file, "a file, not a directory\n");
     assert_false(write_text(path, "x", &fail, err, sizeof err));
     assert_int_equal(fail, SL_WRITE_RUNTIME);
     assert_contains(err, path);
@@ -455,7 +319,7 @@ static void readonly_file_is_refused(void **state)
     sl_write_fail fail = SL_WRITE_OK;
 
     in_dir(state, "ro.png", path, sizeof path);
-    spit(path, "read-only\n");
+    spit_text(path, "read-only\n");
     assert_int_equal(chmod(path, 0444), 0);
     assert_false(write_text(path, "x", &fail, err, sizeof err));
     assert_int_equal(fail, SL_WRITE_RUNTIME);
@@ -563,7 +427,7 @@ static void in_place_targets(void **state)
     in_dir(state, "missing", missing, sizeof missing);
     assert_int_equal(mkfifo(fifo, 0600), 0);
     assert_int_equal(symlink("pipe", link), 0);
-    spit(file, "x");
+    spit_text(file, "x");
     assert_int_equal(mkdir(dir, 0755), 0);
     assert_true(sl_write_in_place("-"));
     assert_true(sl_write_in_place(fifo));
