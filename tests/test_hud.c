@@ -535,6 +535,34 @@ static void mode_line_names_both_depths(void **state)
     assert_string_equal(line, "mode interpolate  depth 0");
 }
 
+/* The fan (slides 33-38) is drawn as it is at any depth: --stats says
+ * depth_drawn=0, and the HUD said "mode subdivide  depth 5". */
+static void fan_mode_line_names_the_depth_drawn(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_scene fan;
+    assert_true(sl_scene_preset("fan", &fan));
+    sl_lab_set_scene(&lab, &fan);
+    char line[128], title[128];
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.depth = 5;
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode subdivide  depth 5 (drawn: 0, the fan)");
+    sl_hud_title(&lab, title, sizeof title);
+    assert_string_equal(title, "shading-lab: subdivide, depth 5 (drawn: 0)");
+    lab.s.mode = SL_MODE_FACETED;
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode faceted  depth 5 (drawn: 0, the fan)");
+    lab.s.mode = SL_MODE_FLAT;
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode flat  depth 5 (drawn: 0, the fan)");
+    lab.s.depth = 0;
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode flat  depth 0");
+}
+
 /* Item: "1 5" showed "mode error depth 0" and the title
  * "error (subdivide depth 2)". */
 static void error_mode_says_what_it_measures(void **state)
@@ -556,6 +584,65 @@ static void error_mode_says_what_it_measures(void **state)
     assert_string_equal(line, "mode error of flat  depth 2 (drawn: 0, flat mode)");
     sl_hud_title(&lab, title, sizeof title);
     assert_string_equal(title, "shading-lab: error of flat, depth 2 (drawn: 0)");
+}
+
+/* The line of sl_hud_items that starts with prefix. */
+static const char *item_line(const sl_lab *lab, const char *prefix)
+{
+    static sl_hud_item h[SL_HUD_ITEMS_MAX];
+    int n = sl_hud_items(lab, NULL, h, SL_HUD_ITEMS_MAX);
+    for (int i = 0; i < n; i++)
+        if (strncmp(h[i].line.text, prefix, strlen(prefix)) == 0)
+            return h[i].line.text;
+    fail_msg("no HUD line starts with '%s'", prefix);
+    return NULL;
+}
+
+/* In line mode the per-pixel views draw and measure the filled sphere
+ * (sl_frame_for; --stats prints error_polygon=fill): "3 p 5" showed
+ * "error of subdivide d3" and "polygon line" over a filled heat map. */
+static void per_pixel_views_say_they_are_filled(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    char line[128], title[128];
+    for (const char *k = "3p"; *k; k++)
+        sl_lab_key(&lab, *k);
+    lab.s.depth = 3;
+    /* The geometry itself is drawn in lines: nothing to add. */
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode subdivide  depth 3");
+    assert_string_equal(item_line(&lab, "polygon"), "polygon line  scene lecture");
+    sl_lab_key(&lab, '5');
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode error of subdivide d3 (filled)");
+    sl_hud_title(&lab, title, sizeof title);
+    assert_string_equal(title, "shading-lab: error of subdivide d3 (filled)");
+    assert_string_equal(item_line(&lab, "polygon"),
+                        "polygon line (measured filled)  scene lecture");
+    sl_lab_key(&lab, '4');
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode reference (filled)  depth 3 (drawn: the exact sphere)");
+    sl_hud_title(&lab, title, sizeof title);
+    assert_string_equal(title, "shading-lab: reference (filled, depth 3 unused)");
+    assert_string_equal(item_line(&lab, "polygon"), "polygon line (drawn filled)  scene lecture");
+    /* The error of flat, depth 2 kept for subdivide. */
+    sl_lab_init(&lab);
+    for (const char *k = "1p5"; *k; k++)
+        sl_lab_key(&lab, *k);
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode error of flat (filled)  depth 2 (drawn: 0, flat mode)");
+    sl_hud_title(&lab, title, sizeof title);
+    assert_string_equal(title, "shading-lab: error of flat (filled), depth 2 (drawn: 0)");
+    /* Fill again: the words go. */
+    sl_lab_key(&lab, 'p');
+    sl_hud_mode_line(&lab, line, sizeof line);
+    assert_string_equal(line, "mode error of flat  depth 2 (drawn: 0, flat mode)");
+    assert_string_equal(item_line(&lab, "polygon"), "polygon fill  scene lecture");
+    sl_lab_key(&lab, '4');
+    sl_hud_title(&lab, title, sizeof title);
+    assert_string_equal(title, "shading-lab: reference (depth 2 unused)");
 }
 
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
@@ -689,7 +776,9 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(gizmo_marker_on_the_edge_is_named),
     cmocka_unit_test(keeps_what_the_caller_lists),
     cmocka_unit_test(mode_line_names_both_depths),
+    cmocka_unit_test(fan_mode_line_names_the_depth_drawn),
     cmocka_unit_test(error_mode_says_what_it_measures),
+    cmocka_unit_test(per_pixel_views_say_they_are_filled),
     cmocka_unit_test(messages_expire),
     cmocka_unit_test(frame_figure_is_labelled),
     cmocka_unit_test(error_view_names_a_driver_departure),

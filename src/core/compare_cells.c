@@ -23,10 +23,16 @@ void sl_compare_label(const sl_lab *lab, sl_mode mode, char *buf, size_t len)
          * say so instead of naming a heat map that is not there. */
         snprintf(buf, len, "%s: no reference", sl_mode_name(mode));
     } else if (mode == SL_MODE_ERROR) {
-        /* Say which mode the heat map measures (sl_frame_for's choice). */
+        /* Say which mode the heat map measures (sl_frame_for's choice),
+         * and in line mode that it measures the filled geometry: "(fill)",
+         * not the HUD's "(filled)", so that "error of subdivide d3 (fill)"
+         * fits the 240-pixel cells of a 1200x420 sheet (30 characters
+         * and the label's 6-pixel inset pass the cell's edge). */
         char of[48];
         sl_compare_label(lab, sl_frame_compared(lab), of, sizeof of);
-        snprintf(buf, len, "error of %s", of);
+        snprintf(buf, len, "error of %s%s", of, lab->s.line ? " (fill)" : "");
+    } else if (mode == SL_MODE_REFERENCE && lab->s.line) {
+        snprintf(buf, len, "%s (fill)", sl_mode_name(mode));
     } else if (sl_mode_is_geometry(mode) && sl_mode_at(mode)->subdivided)
         /* subdivide and faceted draw the state's depth: say which. */
         snprintf(buf, len, "%s d%d", sl_mode_name(mode), lab->s.depth);

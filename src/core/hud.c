@@ -44,11 +44,21 @@ static void geometry_label(const sl_lab *lab, sl_mode m, char *buf, size_t len)
 /* What the state shows, in words: the mode or "error of <geometry>",
  * whether the depth is the one drawn, and the geometry's mode. */
 typedef struct shown {
-    char what[64];
+    char what[80];
     bool subdivided; /* the geometry drawn is the subdivided sphere */
     bool reference;  /* no geometry: the exact sphere per pixel */
+    bool fan;        /* the fan of slides 33-38: no depth at all */
     const char *geometry;
 } shown;
+
+/* A per-pixel view in line mode: sl_frame_for draws and measures the
+ * filled geometry (against the reference's disc, lines would leave most
+ * of the sphere background: rmse 93 at depth 3), so the words say so. */
+static bool filled_for_line(const sl_lab *lab, sl_mode m)
+{
+    const sl_mode_info *i = sl_mode_at(m);
+    return lab->s.line && i && i->view != SL_VIEW_GEOMETRY;
+}
 
 static shown shown_of(const sl_lab *lab)
 {
@@ -56,16 +66,18 @@ static shown shown_of(const sl_lab *lab)
     memset(&w, 0, sizeof w);
     const sl_mode_info *i = sl_mode_at(lab->s.mode);
     w.reference = i && i->view == SL_VIEW_REFERENCE;
+    w.fan = lab->s.scene.object == SL_OBJECT_FAN;
     sl_mode g = i && i->view == SL_VIEW_ERROR ? sl_frame_compared(lab) : lab->s.mode;
     const sl_mode_info *gi = sl_mode_at(g);
-    w.subdivided = gi && gi->subdivided && !w.reference;
+    w.subdivided = gi && gi->subdivided && !w.reference && !w.fan;
     w.geometry = sl_mode_name(g);
+    const char *filled = filled_for_line(lab, lab->s.mode) ? " (filled)" : "";
     if (i && i->view == SL_VIEW_ERROR) {
         char of[48];
         geometry_label(lab, g, of, sizeof of);
-        snprintf(w.what, sizeof w.what, "error of %s", of);
+        snprintf(w.what, sizeof w.what, "error of %s%s", of, filled);
     } else {
-        snprintf(w.what, sizeof w.what, "%s", sl_mode_name(lab->s.mode));
+        snprintf(w.what, sizeof w.what, "%s%s", sl_mode_name(lab->s.mode), filled);
     }
     return w;
 }
@@ -83,11 +95,15 @@ void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len)
     }
     shown w = shown_of(lab);
     if (w.reference)
-        snprintf(buf, len, "mode reference  depth %d (drawn: the exact sphere)", d);
+        snprintf(buf, len, "mode %s  depth %d (drawn: the exact sphere)", w.what, d);
     else if (w.subdivided && strncmp(w.what, "error", 5) == 0)
         snprintf(buf, len, "mode %s", w.what); /* the depth is in the label */
     else if (w.subdivided || d == 0)
         snprintf(buf, len, "mode %s  depth %d", w.what, d);
+    else if (w.fan)
+        /* The fan is drawn as it is at any depth (sl_frame_count: 8
+         * triangles), which --stats reports as depth_drawn=0. */
+        snprintf(buf, len, "mode %s  depth %d (drawn: 0, the fan)", w.what, d);
     else
         /* The state keeps its depth for subdivide while this mode draws
          * the 20 faces: both are named, so + and - are no mystery. */
@@ -107,7 +123,8 @@ void sl_hud_title(const sl_lab *lab, char *buf, size_t len)
     }
     shown w = shown_of(lab);
     if (w.reference)
-        snprintf(buf, len, "shading-lab: reference (depth %d unused)", d);
+        snprintf(buf, len, "shading-lab: reference (%sdepth %d unused)",
+                 filled_for_line(lab, lab->s.mode) ? "filled, " : "", d);
     else if (w.subdivided && strncmp(w.what, "error", 5) == 0)
         snprintf(buf, len, "shading-lab: %s", w.what);
     else if (w.subdivided || d == 0)
@@ -147,7 +164,13 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
     sl_frame_counts c = sl_frame_count(&f);
     add(h, &n, max, 5, SL_INK_TEXT, "%llu triangles  %llu vertices",
         (unsigned long long)c.triangles, (unsigned long long)c.vertices);
-    add(h, &n, max, 6, SL_INK_TEXT, "polygon %s  scene %s", lab->s.line ? "line" : "fill",
+    /* Line mode with a per-pixel view: what the view shows is filled
+     * (sl_frame_for), the geometry modes draw lines. */
+    add(h, &n, max, 6, SL_INK_TEXT, "polygon %s  scene %s",
+        !lab->s.line                        ? "fill"
+        : f.view == SL_VIEW_ERROR           ? "line (measured filled)"
+        : f.view == SL_VIEW_REFERENCE       ? "line (drawn filled)"
+                                            : "line",
         lab->s.scene.name);
     /* The mesh when it is not the lecture's (V M S), so a changed picture
      * names its cause. */

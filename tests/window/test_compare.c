@@ -103,6 +103,22 @@ static void labels_name_mode_and_depth(void **state)
     lab.s.compared = SL_MODE_SUBDIVIDE;
     sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
     assert_string_equal(buf, "error of subdivide d5");
+    /* Line mode: the heat map and the reference are the filled sphere's
+     * (sl_frame_for), the geometry cells draw lines. */
+    lab.s.line = true;
+    sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
+    assert_string_equal(buf, "error of subdivide d5 (fill)");
+    sl_compare_label(&lab, SL_MODE_REFERENCE, buf, sizeof buf);
+    assert_string_equal(buf, "reference (fill)");
+    sl_compare_label(&lab, SL_MODE_SUBDIVIDE, buf, sizeof buf);
+    assert_string_equal(buf, "subdivide d5");
+    /* The longest of them fits the 240-pixel cells of a 1200x420 sheet:
+     * 6 pixels in, 8 a character. */
+    lab.s.depth = 8;
+    sl_compare_label(&lab, SL_MODE_ERROR, buf, sizeof buf);
+    assert_true(6 + 8 * (int)strlen(buf) <= sl_compare_cell(1200, 420, 5, 0).w);
+    lab.s.line = false;
+    lab.s.depth = 5;
     /* The fan has no reference: its per-pixel cells show it as it is and
      * say so (they were labelled "error of subdivide d2"). */
     sl_scene fan;
