@@ -26,7 +26,20 @@ case $case in
       [ $rc -eq 2 ] || fail "--mode $m on the fan exited $rc, expected 2"
       [ "$(wc -l <<<"$err")" -eq 1 ] || fail "more than one line: $err"
       grep -q "fan" <<<"$err" || fail "the message does not name the scene: $err"
-    done ;;
+    done
+    # The keys 4 and 5 are refused there as in the window (lab.c): the
+    # state is unchanged, as for any key that changes nothing (- at depth
+    # 0, x on the unlit fan), so --keys takes them and draws the fan (it
+    # exited 2, while the window switched to an "error" of the plain fan).
+    plain=$("$render" --scene fan --size 32x32 --stats) || fail "exit $?"
+    for keys in 4 5 3m 45m; do
+      out=$("$render" --scene fan --size 32x32 --stats --keys "$keys") ||
+        fail "--keys $keys on the fan exited $?, expected 0"
+      case $(val mode) in reference|error) fail "--keys $keys: mode=$(val mode)" ;; esac
+    done
+    out=$("$render" --scene fan --size 32x32 --stats --keys 45)
+    [ "$(val hash)" = "$(sed -n 's/^hash=//p' <<<"$plain")" ] || fail "--keys 45 changed the fan"
+    [ "$(val mode)" = flat ] || fail "--keys 45: mode=$(val mode), expected the fan's flat" ;;
   depth-drawn)
     # --depth 5 in flat mode: the state's depth is 5, the mesh drawn depth 0.
     out=$("$render" --depth 5 --size 32x32 --stats) || fail "exit $?"

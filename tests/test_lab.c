@@ -2,6 +2,7 @@
 #include "sl_test.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "shading/lab.h"
 
@@ -49,6 +50,51 @@ static void m_cycles_every_mode(void **state)
     assert_int_equal(lab.s.mode, SL_MODE_FLAT);
     for (int i = 0; i < SL_MODE_COUNT; i++)
         assert_int_equal(seen[i], 1);
+}
+
+/* The reference and error views are per-pixel Phong of the sphere
+ * (reference.h): on the fan 4 and 5 switched the mode and the window
+ * showed "error of flat, depth 2" over a plain fan, while --keys 5
+ * exited 2.  They are refused, the state as it was, with a message that
+ * says why; m passes them by. */
+static void per_pixel_keys_refuse_a_scene_without_a_sphere(void **state)
+{
+    (void)state;
+    sl_lab lab = fresh();
+    sl_scene fan;
+    assert_true(sl_scene_preset("fan", &fan));
+    sl_lab_set_scene(&lab, &fan);
+    sl_lab_key(&lab, '3');
+    sl_lab before;
+    memcpy(&before, &lab, sizeof before);
+    for (const char *k = "45"; *k; k++) {
+        sl_action a = sl_lab_key(&lab, *k);
+        assert_true(a.flags & SL_ACT_REDRAW);
+        assert_non_null(a.message);
+        assert_non_null(strstr(a.message, "the fan is not a sphere"));
+        assert_non_null(strstr(a.message, "reference models the sphere"));
+        assert_memory_equal(&lab, &before, sizeof lab);
+    }
+    /* m: subdivide, faceted, flat, ... never a per-pixel view. */
+    for (int i = 0; i < 2 * SL_MODE_COUNT; i++) {
+        sl_action a = sl_lab_key(&lab, 'm');
+        assert_true(sl_mode_is_geometry(lab.s.mode));
+        if (lab.s.mode == SL_MODE_FACETED)
+            assert_string_equal(a.message, "m skips reference and error: the fan is not a sphere");
+    }
+    assert_int_equal(lab.s.compared, before.s.compared);
+    /* A sphere flattened by a zero scale has no reference either. */
+    lab = fresh();
+    lab.s.scene.scale[1] = 0.0f;
+    sl_action a = sl_lab_key(&lab, '5');
+    assert_int_equal(lab.s.mode, SL_MODE_FLAT);
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "scale of 0"));
+    /* The sphere: 5 switches as ever, without a message. */
+    lab = fresh();
+    a = sl_lab_key(&lab, '5');
+    assert_int_equal(lab.s.mode, SL_MODE_ERROR);
+    assert_null(a.message);
 }
 
 static void depth_clamps_at_both_ends(void **state)
@@ -234,6 +280,7 @@ static const struct CMUnitTest lab_tests[] = {
     cmocka_unit_test(init_state),
     cmocka_unit_test(mode_keys),
     cmocka_unit_test(m_cycles_every_mode),
+    cmocka_unit_test(per_pixel_keys_refuse_a_scene_without_a_sphere),
     cmocka_unit_test(depth_clamps_at_both_ends),
     cmocka_unit_test(arrows_rotate_by_5_degrees),
     cmocka_unit_test(angles_wrap_around),

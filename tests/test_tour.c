@@ -449,7 +449,8 @@ static void bad_tours_are_refused_with_their_line(void **state)
     expect_error(STEP "keys = q\n", 4, "key q (quit)");
     expect_error(STEP "keys = <pgdn>\n", 4, "'<pgdn>' moves the tour");
     expect_error(STEP "mode = reference\nscene = fan\n", 4, "mode reference needs the sphere");
-    expect_error(STEP "keys = 4\nscene = fan\n", 1, "needs the sphere");
+    /* The keys' line: the window refuses 4 on the fan (lab.c). */
+    expect_error(STEP "keys = 4\nscene = fan\n", 4, "key 'keys': mode reference needs the sphere");
     expect_error(STEP "mode = flat\nmode = subdivide\n", 5,
                  "[step] key 'mode' is given twice (first on line 4)");
     expect_error("[step]\nslides = 3\nlesson = 2\n", 1, "[step] lacks key 'caption'");

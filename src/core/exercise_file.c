@@ -401,6 +401,19 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
         bool walks = key == SL_KEY_PAGE_DOWN || key == SL_KEY_PAGE_UP ||
                      key == SL_KEY_EXERCISE_NEXT || key == SL_KEY_EXERCISE_PREV ||
                      key == SL_KEY_EXERCISE_HINT;
+        /* The window refuses a reference or error key on a scene without
+         * a sphere (lab.c): the answer would leave the mode as it was. */
+        sl_mode asked;
+        if (sl_mode_for_key(key, &asked) && !sl_mode_is_geometry(asked) &&
+            !sl_reference_supports(&lab->s.scene)) {
+            char geo[SL_MODE_LIST_MAX];
+            fail_at(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's "
+                    "scene '%.60s' has no per-pixel reference, and the window refuses key %c "
+                    "there: expected %s",
+                    sl_mode_name(asked), lab->s.scene.name, key,
+                    sl_mode_geometry_list(geo, sizeof geo));
+            return false;
+        }
         sl_action a = walks ? (sl_action){0, NULL} : sl_lab_key(lab, key);
         if (walks || (a.flags & (SL_ACT_SAVE | SL_ACT_QUIT)) ||
             memcmp(&before, &lab->ov, sizeof before) != 0) {

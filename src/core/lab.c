@@ -38,11 +38,35 @@ static void set_mode(sl_state *s, sl_mode next)
 
 /* --- the handlers of the view keys ------------------------------------ */
 
+/* Why the reference and error views refuse the scene, or NULL when it
+ * has them: both are per-pixel Phong of the unit sphere (reference.h), so
+ * a scene without one would show as it is under their names. */
+static const char *no_reference_because(const sl_lab *lab)
+{
+    if (sl_reference_supports(&lab->s.scene))
+        return NULL;
+    if (lab->s.scene.object == SL_OBJECT_FAN)
+        return "the fan is not a sphere: the reference models the sphere (mode unchanged)";
+    return "a scale of 0 flattens the sphere the reference models (mode unchanged)";
+}
+
 static sl_action key_next_mode(sl_lab *lab, int key)
 {
     (void)key;
-    set_mode(&lab->s, (sl_mode)((lab->s.mode + 1) % SL_MODE_COUNT));
-    return redraw(NULL);
+    sl_mode next = (sl_mode)((lab->s.mode + 1) % SL_MODE_COUNT);
+    /* Past the per-pixel views where the scene has no reference, as 4
+     * and 5 refuse them. */
+    bool skipped = false;
+    while (!sl_mode_is_geometry(next) && no_reference_because(lab)) {
+        next = (sl_mode)((next + 1) % SL_MODE_COUNT);
+        skipped = true;
+    }
+    set_mode(&lab->s, next);
+    if (!skipped)
+        return redraw(NULL);
+    return redraw(lab->s.scene.object == SL_OBJECT_FAN
+                      ? "m skips reference and error: the fan is not a sphere"
+                      : "m skips reference and error: a scale of 0 flattens the sphere");
 }
 
 static sl_action key_depth(sl_lab *lab, int key)
@@ -268,10 +292,12 @@ sl_action sl_lab_key(sl_lab *lab, int key)
 {
     sl_mode m;
     if (sl_mode_for_key(key, &m)) {
+        /* Refused, the state unchanged, as --mode reference and --error
+         * are on such a scene: the view would show the plain scene under
+         * a heat map's name. */
+        if (!sl_mode_is_geometry(m) && no_reference_because(lab))
+            return redraw(no_reference_because(lab));
         set_mode(&lab->s, m);
-        if (!sl_mode_is_geometry(m) && !sl_reference_supports(&lab->s.scene))
-            return redraw("no per-pixel reference without the sphere: the scene is shown as "
-                          "it is");
         return redraw(NULL);
     }
     size_t count;

@@ -161,6 +161,19 @@ static void draft_end(tour_parse *p)
                     key == SL_KEY_PAGE_DOWN ? "pgdn" : "pgup");
             return;
         }
+        /* The window refuses a reference or error key on a scene without
+         * a sphere (lab.c): the step would show the scene as it is. */
+        sl_mode asked;
+        if (sl_mode_for_key(key, &asked) && !sl_mode_is_geometry(asked) &&
+            !sl_reference_supports(&lab.s.scene)) {
+            char geo[SL_MODE_LIST_MAX];
+            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': mode %s needs the sphere: scene "
+                    "'%.60s' has no per-pixel reference, and the window refuses key %c there: "
+                    "expected %s, or a scene that shows the sphere",
+                    sl_mode_name(asked), lab.s.scene.name, key,
+                    sl_mode_geometry_list(geo, sizeof geo));
+            return;
+        }
         /* memcpy, not assignment: memcmp below compares the padding too. */
         sl_overlays before;
         memcpy(&before, &lab.ov, sizeof before);
