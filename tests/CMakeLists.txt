@@ -108,7 +108,7 @@ sl_add_cmocka_test(state_file test_state_file.c LIBS shading_core)
 sl_add_cmocka_test(panel test_panel.c LIBS shading_core)
 sl_add_cmocka_test(plate test_plate.c LIBS shading_core)
 sl_add_cmocka_test(glcalls test_glcalls.c LIBS shading_core)
-sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_core)
+sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_headless)
 sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
 # Floods: 10 000 random keys through the handler and a mesh cache.
 sl_add_cmocka_test(lab_lessons test_lab_lessons.c LIBS shading_core)

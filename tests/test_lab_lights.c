@@ -4,9 +4,13 @@
 #include "sl_test.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
+#include "shading/golden.h"
+#include "shading/headless.h"
 #include "shading/lab.h"
+#include "shading/lab_frame.h"
 #include "shading/materials.h"
 #include "shading/scene.h"
 
@@ -120,24 +124,49 @@ static void ambient_keys_without_a_light(void **state)
     assert_true(lab.s.scene.model_ambient[1] == 1.0f);
 }
 
+/* The picture sl_render_lab draws of the lab, headless, as its hash. */
+static uint64_t picture_hash(const sl_lab *lab)
+{
+    enum { SIZE = 96 };
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    if (!ctx)
+        fail_msg("context: %s", err);
+    sl_renderer *r = sl_renderer_create();
+    assert_non_null(r);
+    if (!sl_render_lab(r, lab, SIZE, SIZE, err, sizeof err))
+        fail_msg("render: %s", err);
+    sl_image img;
+    if (!sl_headless_read(ctx, &img, err, sizeof err))
+        fail_msg("read: %s", err);
+    uint64_t h = sl_image_hash(&img);
+    sl_image_free(&img);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    return h;
+}
+
 /* The first press of a cycle shows something new: l and t started at the
- * set-up and material already shown, and looked broken. */
+ * set-up and material already shown, and looked broken.  The picture is
+ * compared, not the state: a changed number the picture does not show
+ * would pass a comparison of the state. */
 static void first_l_and_t_change_the_picture(void **state)
 {
     (void)state;
     sl_lab lab;
     sl_lab_init(&lab);
-    sl_scene start = lab.s.scene;
-    (void)sl_lab_key(&lab, 'l');
-    assert_true(memcmp(lab.s.scene.lights, start.lights, sizeof start.lights) != 0 ||
-                memcmp(lab.s.scene.model_ambient, start.model_ambient,
-                       sizeof start.model_ambient) != 0);
-    sl_lab_init(&lab);
-    (void)sl_lab_key(&lab, 't');
-    assert_true(memcmp(&lab.s.scene.material, &start.material, sizeof start.material) != 0);
-    sl_lab_init(&lab);
-    (void)sl_lab_key(&lab, 'T');
-    assert_true(memcmp(&lab.s.scene.material, &start.material, sizeof start.material) != 0);
+    const uint64_t start = picture_hash(&lab);
+    /* The comparison sees a key that changes nothing shown: x raises the
+     * light's specular, which the lecture's specular-0 material hides. */
+    (void)sl_lab_key(&lab, 'x');
+    assert_true(picture_hash(&lab) == start);
+    const int keys[] = {'l', 't', 'T'};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        sl_lab_init(&lab);
+        (void)sl_lab_key(&lab, keys[i]);
+        if (picture_hash(&lab) == start)
+            fail_msg("the first %c draws the start's picture", keys[i]);
+    }
 }
 
 /* Keys that cannot show anything in this scene say why, and what to press. */
