@@ -93,6 +93,7 @@ add_library(shading_core STATIC
   src/core/tour_file.c
   src/core/exercise.c
   src/core/exercise_file.c
+  src/core/exercise_layout.c
   src/core/image.c
   src/core/png.c
   src/core/golden.c

@@ -7,8 +7,11 @@
 # Every DIR/*.ini is a state a student saved (s in shading-lab, or
 # shading-render --save-state).  Each is graded by shading-render
 # --exercise EXERCISES.ini --check STATE.ini: against exercise N when N is
-# given (a number, or an exercise's id), else against every exercise, when
-# passing any one of them is enough.  Prints one row per state -- the
+# given (a number, or an exercise's id); else against the exercise the
+# state names (a state saved during an exercise holds "exercise = ID" in
+# its [view]; an id the file lacks makes a BAD row); else, for a state
+# that names none, against every exercise, when passing any one of them
+# is enough.  Prints one row per state -- the
 # verdict, the exercise it passed (or came closest to) and its figures --
 # then a count.  Exit 0 when every state passes, 1 when one does not (or
 # cannot be graded: a bad state file is a failed row, with its message),
@@ -58,8 +61,9 @@ for s in "${states[@]}"; do
   rc=$?
   name=$(basename "$s")
   if [ $rc -eq 0 ] || [ $rc -eq 1 ]; then
-    # The passing line, else the closest (the smallest RMSE).
-    best=$(grep '^exercise=' <<<"$out" | grep ' pass=yes$' | head -n 1)
+    # The passing line, else the closest (the smallest RMSE); a line may
+    # end in " named_by=state".
+    best=$(grep '^exercise=' <<<"$out" | grep -E ' pass=yes( |$)' | head -n 1)
     [ -n "$best" ] || best=$(grep '^exercise=' <<<"$out" |
                              sort -t= -k3 -g | head -n 1)
     id=$(sed -n 's/^exercise=\([^ ]*\) .*/\1/p' <<<"$best")

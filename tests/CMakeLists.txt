@@ -416,6 +416,12 @@ add_test(NAME window.exercise-solved-by-keys
   COMMAND ${SL_TESTS}/window/exercise_window.sh $<TARGET_FILE:shading-lab>
           ${SL_SRC}/exercises/lecture10.ini)
 set_tests_properties(window.exercise-solved-by-keys PROPERTIES LABELS window TIMEOUT 180)
+# H shows an exercise's hint once; s saves a state that names its exercise
+# and grades (shading-render --check: 1 before solving, 0 after).
+add_test(NAME window.exercise-hint-and-save
+  COMMAND ${SL_TESTS}/window/exercise_hint_save.sh $<TARGET_FILE:shading-lab>
+          $<TARGET_FILE:shading-render> $<TARGET_FILE:wincmp> ${SL_SRC}/exercises/lecture10.ini)
+set_tests_properties(window.exercise-hint-and-save PROPERTIES LABELS window TIMEOUT 180)
 # scripts/lab.sh builds the lab's two programs, not the test suite.
 add_test(NAME scripts.lab-builds-only-the-programs
   COMMAND ${SL_TESTS}/window/lab_script.sh ${SL_SRC})

@@ -11,14 +11,21 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "shading/cli.h"
 #include "shading/exercise.h"
+#include "shading/exercise_layout.h"
 #include "shading/exercise_view.h"
 #include "shading/headless.h"
+#include "shading/hud.h"
+#include "shading/keepout.h"
+#include "shading/layout.h"
 #include "shading/lab.h"
 #include "shading/panel.h"
+#include "shading/panel_draw.h"
 #include "shading/render.h"
+#include "shading/state_file.h"
 #include "shading/tour.h"
 
 #define LECTURE_SET SL_SOURCE_DIR "/exercises/lecture10.ini"
@@ -490,6 +497,61 @@ static void cli_exercise_and_check_flags(void **state)
     assert_non_null(strstr(err, "unknown option '--check'"));
 }
 
+/* A state saved in exercise 2 (--save-state, as `s` saves) names it;
+ * --check then grades exercise 2 (check_named), --step N still wins, a
+ * state naming no exercise names none, and one naming an id the file
+ * lacks is refused: one line with the id and the file's ids (exit 2). */
+static void check_grades_the_exercise_the_state_names(void **state)
+{
+    (void)state;
+    static sl_cli cli;
+    char err[512], dir[] = SL_BINARY_DIR "/test-exercise-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char named[sizeof dir + 16], none[sizeof dir + 16], unknown[sizeof dir + 16];
+    snprintf(named, sizeof named, "%s/named.ini", dir);
+    snprintf(none, sizeof none, "%s/none.ini", dir);
+    snprintf(unknown, sizeof unknown, "%s/unknown.ini", dir);
+    assert_true(parse(SL_FRONT_RENDER, &cli, err, sizeof err, "--exercise", LECTURE_SET, "--step",
+                      "2", NULL, NULL));
+    assert_true(sl_state_save(named, &cli.lab, 64, 48, NULL, err, sizeof err));
+    char *text = sl_state_text(&cli.lab, 64, 48);
+    sl_cli_free(&cli);
+    /* The same state naming an id the lecture's file has not. */
+    char *at = strstr(text, "exercise = highlight");
+    assert_non_null(at);
+    FILE *f = fopen(unknown, "w");
+    assert_non_null(f);
+    fprintf(f, "%.*sexercise = not-in-the-file%s", (int)(at - text), text,
+            at + strlen("exercise = highlight"));
+    fclose(f);
+    free(text);
+    sl_lab plain;
+    sl_lab_init(&plain);
+    assert_true(sl_state_save(none, &plain, 64, 48, NULL, err, sizeof err));
+
+    assert_true(parse(SL_FRONT_RENDER, &cli, err, sizeof err, "--exercise", LECTURE_SET, "--check",
+                      named, NULL, NULL));
+    assert_int_equal(cli.check_named, 2);
+    assert_int_equal(cli.exercise_step, 0);
+    sl_cli_free(&cli);
+    assert_true(parse(SL_FRONT_RENDER, &cli, err, sizeof err, "--exercise", LECTURE_SET, "--check",
+                      none, NULL, NULL));
+    assert_int_equal(cli.check_named, 0);
+    sl_cli_free(&cli);
+    err[0] = '\0';
+    assert_false(parse(SL_FRONT_RENDER, &cli, err, sizeof err, "--exercise", LECTURE_SET,
+                       "--check", unknown, NULL, NULL));
+    printf("%s\n", err);
+    assert_non_null(strstr(err, "[view] exercise = 'not-in-the-file' is not an exercise of"));
+    assert_non_null(strstr(err, "expected one of w-directional, highlight, "));
+    assert_non_null(strstr(err, "light-stays-in-the-world"));
+    assert_null(strchr(err, '\n'));
+    remove(named);
+    remove(none);
+    remove(unknown);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 /* ---- grading: drawn, read back, compared ---- */
 
 enum { W = 160, H = 120 };
@@ -561,7 +623,7 @@ static void grading_passes_the_target_and_fails_the_start(void **state)
 static void view_text_follows_the_text_scale(void **state)
 {
     (void)state;
-    enum { VW = 640, VH = 360 };
+    enum { VW = 640, VH = 600 };
     char err[512];
     sl_headless *ctx = sl_headless_create(VW, VH, err, sizeof err);
     if (!ctx)
@@ -579,10 +641,9 @@ static void view_text_follows_the_text_scale(void **state)
         sl_exercise_match m;
         if (!sl_exercise_view_draw(r, &lab, 0, 0, VW, VH, VW, VH, &m, err, sizeof err))
             fail_msg("%s", err);
-        sl_box boxes[8];
-        int n = sl_exercise_view_keep(&lab, 0, 0, VW, VH, (float)(k + 1), boxes, 8);
-        assert_int_equal(n, 5);
-        above[k] = boxes[0].h;
+        sl_exercise_layout L;
+        sl_exercise_layout_make(&lab, &m, 0, 0, VW, VH, (float)(k + 1), &L);
+        above[k] = L.above.h;
         sl_image img = {0};
         assert_true(sl_headless_read(ctx, &img, err, sizeof err));
         /* The caption's band, as tall as the layout is told to keep: the
@@ -605,6 +666,340 @@ static void view_text_follows_the_text_scale(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* ---- the window's view laid out (exercise_layout.h) ---- */
+
+/* The window's overlays over the view of exercise n with `hints` hints
+ * shown, as lab_window.c lays them out: the view's layout, then the HUD
+ * (layout.h) with the view's keep boxes and a key's message. */
+static void lay_out_window(sl_lab *lab, const sl_exercises *x, int n, int hints, int w, int h,
+                           const char *message, sl_exercise_layout *X, sl_layout *L)
+{
+    sl_lab_init(lab);
+    lab->exercises = x;
+    assert_true(sl_exercise_apply(x, n, lab));
+    lab->ov.exercise_hints = hints;
+    const sl_exercise_match m = {37.5, 204, false, false};
+    sl_exercise_layout_make(lab, &m, 0, 0, w, h, sl_text_scale(&lab->ov, w, h), X);
+    sl_layout_in in;
+    memset(&in, 0, sizeof in);
+    in.lab = lab;
+    in.w = w;
+    in.h = h;
+    in.fig.picture_ms = 12.5;
+    in.fig.message = message;
+    sl_box keep[8];
+    sl_exercise_layout_hud(X, &in, keep, 8);
+    sl_layout_make(&in, L);
+}
+
+/* At four window sizes, for every exercise with no hint and with all of
+ * them: no two of the view's text boxes and the HUD's boxes intersect,
+ * none meets either sphere's disc (keepout.h's, outline margin included)
+ * or the line between the pictures, the HUD lies wholly in the student's
+ * picture and (from 600 pixels wide) shows its mode line, the line stops
+ * at the pictures, the newest hint shows, and from 600 pixels wide the
+ * pictures stay where they were when the hints come. */
+static void view_layout_keeps_every_box_apart(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = {{600, 600}, {900, 600}, {300, 300}, {1500, 400}};
+    sl_exercises *x = lecture_set();
+    static sl_lab lab;
+    static sl_exercise_layout X;
+    static sl_layout L;
+    sl_box first_picture = {0, 0, 0, 0};
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        const int w = sizes[k][0], h = sizes[k][1];
+        for (int n = 1; n <= sl_exercises_count(x); n++) {
+            const sl_exercise *e = sl_exercise_at(x, n);
+            for (int hints = 0; hints <= e->hint_count; hints += e->hint_count ? e->hint_count : 1) {
+                lay_out_window(&lab, x, n, hints, w, h, NULL, &X, &L);
+                char where[96];
+                snprintf(where, sizeof where, "%dx%d %s, %d hints", w, h, e->id, hints);
+                sl_box box[SL_EXERCISE_VIEW_LINES + SL_LAYOUT_MAX_BOXES];
+                bool hud[SL_EXERCISE_VIEW_LINES + SL_LAYOUT_MAX_BOXES];
+                int nb = 0;
+                for (int i = 0; i < X.nlines; i++, nb++) {
+                    box[nb] = X.lines[i].back;
+                    hud[nb] = false;
+                }
+                for (int i = 0; i < L.nboxes; i++)
+                    if (L.box_kind[i] == SL_BOX_HUD) {
+                        box[nb] = L.boxes[i];
+                        hud[nb++] = true;
+                        if (!sl_box_inside(L.boxes[i], X.picture[1]))
+                            fail_msg("%s: HUD box %d,%d %dx%d is not in the student's picture "
+                                     "%d,%d %dx%d",
+                                     where, L.boxes[i].x, L.boxes[i].y, L.boxes[i].w, L.boxes[i].h,
+                                     X.picture[1].x, X.picture[1].y, X.picture[1].w,
+                                     X.picture[1].h);
+                    }
+                bool mode_line = false;
+                for (int i = 0; i < L.nlines; i++)
+                    mode_line = mode_line || (L.lines[i].kind == SL_BOX_HUD &&
+                                              strncmp(L.lines[i].text, "mode ", 5) == 0);
+                /* At 300x300 a half is 150 pixels wide and its sphere leaves
+                 * room for "more: resize" at most. */
+                if (!mode_line && w >= 600)
+                    fail_msg("%s: the HUD shows no mode line (%d lines left out)", where,
+                             L.hud_hidden);
+                for (int i = 0; i < nb; i++) {
+                    if (!sl_box_inside(box[i], X.cell))
+                        fail_msg("%s: box %d is outside the view", where, i);
+                    if (sl_box_overlap(box[i], X.rule))
+                        fail_msg("%s: %s box %d meets the line between the pictures", where,
+                                 hud[i] ? "HUD" : "text", i);
+                    for (int d = 0; d < 2; d++) {
+                        int cx, cy, r;
+                        sl_keep_disc(X.picture[d], d ? &lab.s.scene : &e->target.scene, &cx, &cy,
+                                     &r);
+                        if (sl_box_meets_disc(box[i], cx, cy, r))
+                            fail_msg("%s: %s box %d (%d,%d %dx%d) covers the %s sphere", where,
+                                     hud[i] ? "HUD" : "text", i, box[i].x, box[i].y, box[i].w,
+                                     box[i].h, d ? "student's" : "target's");
+                    }
+                    for (int j = i + 1; j < nb; j++)
+                        if (sl_box_overlap(box[i], box[j]))
+                            fail_msg("%s: %s box %d and %s box %d intersect", where,
+                                     hud[i] ? "HUD" : "text", i, hud[j] ? "HUD" : "text", j);
+                }
+                /* The line runs the pictures' height, between the bands. */
+                assert_int_equal(X.rule.y, X.picture[0].y);
+                assert_int_equal(X.rule.h, X.picture[0].h);
+                assert_true(X.rule.y >= X.below.y + X.below.h);
+                assert_true(X.rule.y + X.rule.h <= X.above.y);
+                /* The newest hint always shows at these sizes. */
+                if (hints > 0 && !sl_exercise_layout_shows(&X, sl_exercise_hint(&lab, hints - 1)))
+                    fail_msg("%s: the newest hint is not shown", where);
+                /* Where there is room the band below is kept for every
+                 * hint: H does not move the pictures (nor the figures). */
+                if (hints == 0)
+                    first_picture = X.picture[1];
+                else if (w >= 600 && memcmp(&first_picture, &X.picture[1], sizeof first_picture))
+                    fail_msg("%s: the pictures moved from %d,%d %dx%d when the hints showed",
+                             where, first_picture.x, first_picture.y, first_picture.w,
+                             first_picture.h);
+            }
+        }
+    }
+    sl_exercises_free(x);
+}
+
+/* H's message is the hint; the view lists it below the pictures, so the
+ * HUD does not say it again.  '.' shows the caption, which the view
+ * shows on top: not in the HUD either.  Another key's message still is. */
+static void hint_shows_once(void **state)
+{
+    (void)state;
+    sl_exercises *x = lecture_set();
+    static sl_lab lab;
+    static sl_exercise_layout X;
+    static sl_layout L;
+    static const int sizes[][2] = {{600, 600}, {900, 600}};
+    for (size_t k = 0; k < 2; k++) {
+        const int w = sizes[k][0], h = sizes[k][1];
+        /* As the window holds it: a copy (sl_note), not the key's pointer. */
+        char note[2 * SL_HUD_TEXT_MAX];
+        sl_lab_init(&lab);
+        lab.exercises = x;
+        sl_exercise_apply(x, 1, &lab);
+        sl_action a = sl_lab_key(&lab, SL_KEY_EXERCISE_HINT);
+        snprintf(note, sizeof note, "%s", a.message);
+        assert_non_null(strstr(note, "hint 1/3"));
+        lay_out_window(&lab, x, 1, 1, w, h, note, &X, &L);
+        int in_view = 0;
+        for (int i = 0; i < X.nlines; i++)
+            in_view += strstr(X.lines[i].text, "hint 1/3") != NULL;
+        assert_int_equal(in_view, 1);
+        for (int i = 0; i < L.nlines; i++)
+            if (L.lines[i].kind == SL_BOX_HUD && strstr(L.lines[i].text, "hint 1/3"))
+                fail_msg("%dx%d: the HUD repeats the hint: '%s'", w, h, L.lines[i].text);
+        /* The caption, from '.'. */
+        snprintf(note, sizeof note, "%s", sl_exercise_caption(&lab));
+        lay_out_window(&lab, x, 1, 0, w, h, note, &X, &L);
+        for (int i = 0; i < L.nlines; i++)
+            if (L.lines[i].kind == SL_BOX_HUD && strstr(L.lines[i].text, "exercise 1/"))
+                fail_msg("%dx%d: the HUD repeats the caption: '%s'", w, h, L.lines[i].text);
+        /* Any other message shows. */
+        lay_out_window(&lab, x, 1, 0, w, h, "w = 0: a directional light", &X, &L);
+        bool said = false;
+        for (int i = 0; i < L.nlines; i++)
+            said = said || (L.lines[i].kind == SL_BOX_HUD &&
+                            strstr(L.lines[i].text, "directional") != NULL);
+        assert_true(said);
+    }
+    sl_exercises_free(x);
+}
+
+/* Drawn headless at 600x600 with a hint shown: the grey line between the
+ * pictures is in the pictures' rows only; the rows of the caption, the
+ * labels, the hint and the match line have none of it in that column
+ * (under their backing it would read 0.25 of its grey). */
+static void view_line_stops_at_the_pictures(void **state)
+{
+    (void)state;
+    enum { VW = 600, VH = 600 };
+    char err[512];
+    sl_headless *ctx = sl_headless_create(VW, VH, err, sizeof err);
+    if (!ctx)
+        fail_msg("%s", err);
+    sl_renderer *r = sl_renderer_create();
+    sl_exercises *x = lecture_set();
+    static sl_lab lab;
+    static sl_exercise_layout X;
+    sl_lab_init(&lab);
+    lab.exercises = x;
+    sl_exercise_apply(x, 1, &lab);
+    sl_lab_key(&lab, SL_KEY_EXERCISE_HINT);
+    sl_exercise_match m;
+    if (!sl_exercise_view_draw(r, &lab, 0, 0, VW, VH, VW, VH, &m, err, sizeof err))
+        fail_msg("%s", err);
+    sl_image img = {0};
+    assert_true(sl_headless_read(ctx, &img, err, sizeof err));
+    sl_exercise_layout_make(&lab, &m, 0, 0, VW, VH, 1.0f, &X);
+    const int col = VW / 2 - 1;
+    int in_pictures = 0, in_bands = 0;
+    for (int y = 0; y < VH; y++) {
+        /* Window rows are bottom-up, the image's top first. */
+        const uint8_t *p = &img.pixels[3 * ((size_t)(VH - 1 - y) * VW + col)];
+        bool grey = p[0] == p[1] && p[1] == p[2] && p[0] >= 24 && p[0] <= 140;
+        bool picture = y >= X.picture[0].y && y < X.picture[0].y + X.picture[0].h;
+        in_pictures += picture && grey;
+        in_bands += !picture && grey;
+    }
+    printf("line column %d: %d grey rows in the pictures (%d tall), %d in the bands\n", col,
+           in_pictures, X.picture[0].h, in_bands);
+    assert_int_equal(in_pictures, X.picture[0].h);
+    assert_int_equal(in_bands, 0);
+    assert_true(X.below.h > 0 && X.above.h > 0);
+    sl_image_free(&img);
+    sl_exercises_free(x);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
+/* c and C in an exercise: the pictures are the exercise's, so the keys
+ * change nothing, say why, and the HUD's first line stays the mode's.
+ * The exercise's own compare view stays on, and the HUD says so. */
+static void compare_keys_refused_in_an_exercise(void **state)
+{
+    (void)state;
+    sl_exercises *x = lecture_set();
+    static sl_lab lab, before;
+    sl_lab_init(&lab);
+    lab.exercises = x;
+    sl_exercise_apply(x, 1, &lab);
+    before = lab;
+    static const int keys[] = {'c', 'C'};
+    for (int k = 0; k < 2; k++) {
+        sl_action a = sl_lab_key(&lab, keys[k]);
+        assert_non_null(a.message);
+        assert_non_null(strstr(a.message, "no compare view in an exercise"));
+        assert_memory_equal(&lab.ov, &before.ov, sizeof lab.ov);
+        char mode[128];
+        sl_hud_mode_line(&lab, mode, sizeof mode);
+        assert_null(strstr(mode, "compare"));
+    }
+    /* An exercise that shows the compare view keeps it. */
+    sl_exercises *y = load("[exercise]\nid = c\nslides = 49\nprompt = p\ncompare = shading\n"
+                           "answer = p\nrmse = 0\nmax = 0\n");
+    sl_lab_init(&lab);
+    lab.exercises = y;
+    lab.ov.compare_set = SL_COMPARE_VIEWER; /* the viewer's, before the exercise */
+    sl_exercise_apply(y, 1, &lab);
+    assert_true(lab.ov.compare);
+    assert_int_equal(lab.ov.compare_set, SL_COMPARE_SHADING); /* the exercise's set */
+    sl_lab_key(&lab, 'c');
+    sl_lab_key(&lab, 'C');
+    assert_true(lab.ov.compare);
+    assert_int_equal(lab.ov.compare_set, SL_COMPARE_SHADING);
+    static sl_lab drawn;
+    lab.ov.compare_set = SL_COMPARE_MODES;
+    sl_exercise_target_lab(sl_exercise_at(y, 1), &lab, &drawn);
+    assert_int_equal(drawn.ov.compare_set, SL_COMPARE_SHADING);
+    sl_exercise_student_lab(sl_exercise_at(y, 1), &lab, &drawn);
+    assert_int_equal(drawn.ov.compare_set, SL_COMPARE_SHADING);
+    char mode[128];
+    sl_hud_mode_line(&lab, mode, sizeof mode);
+    assert_non_null(strstr(mode, "compare"));
+    /* Without an exercise, c is the compare view as ever. */
+    sl_lab_init(&lab);
+    sl_lab_key(&lab, 'c');
+    assert_true(lab.ov.compare);
+    assert_null(sl_exercise_refuses_compare(&lab));
+    sl_exercises_free(y);
+    sl_exercises_free(x);
+}
+
+/* The code panel in an exercise: the numbers it locks are dimmed, the one
+ * it allows is drawn as ever; outside an exercise nothing is dimmed.  The
+ * brightest channel of a number's cells tells: the panel's inks are white
+ * and light blue (255 and 230 in a channel), a locked number's at most a
+ * third of that. */
+static int brightest(const sl_image *img, const sl_panel_layout *l, const sl_panel_span *sp)
+{
+    int row = sp->line - l->first_line, top = l->top - row * l->cell_h, most = 0;
+    for (int y = top - l->cell_h; y < top; y++)
+        for (int x = l->x + sp->col0 * l->cell_w; x < l->x + sp->col1 * l->cell_w; x++) {
+            const uint8_t *p = &img->pixels[3 * ((size_t)(img->height - 1 - y) * img->width + x)];
+            for (int c = 0; c < 3; c++)
+                most = p[c] > most ? p[c] : most;
+        }
+    return most;
+}
+
+static void panel_dims_locked_numbers(void **state)
+{
+    (void)state;
+    enum { PW = 1000, PH = 900 };
+    char err[512];
+    sl_headless *ctx = sl_headless_create(PW, PH, err, sizeof err);
+    if (!ctx)
+        fail_msg("%s", err);
+    sl_exercises *x = lecture_set();
+    static sl_lab lab;
+    sl_lab_init(&lab);
+    lab.exercises = x;
+    sl_exercise_apply(x, 1, &lab); /* w-directional: light 0's w alone may change */
+    lab.ov.glcalls = true;
+    lab.ov.text_scale = 1; /* every line of the panel in the box */
+    int lit[2][2]; /* [exercise shown][allowed] */
+    for (int shown = 1; shown >= 0; shown--) {
+        lab.ov.exercise = shown;
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        sl_panel_layout l;
+        assert_true(sl_panel_draw_lab(&lab, 500, 500, PW, PH, 0, 0, PW, PH, &l));
+        sl_image img = {0};
+        assert_true(sl_headless_read(ctx, &img, err, sizeof err));
+        sl_panel p;
+        assert_true(sl_panel_build(&lab, 500, 500, &p));
+        lab.ov.exercise = 1; /* which numbers the exercise allows */
+        int allowed = -1, locked = -1;
+        for (int i = 0; i < p.count; i++) {
+            int row = p.spans[i].line - l.first_line;
+            if (row < 0 || row >= l.shown)
+                continue;
+            if (sl_exercise_allows(&lab, p.spans[i].field))
+                allowed = allowed < 0 ? i : allowed;
+            else
+                locked = locked < 0 ? i : locked;
+        }
+        lab.ov.exercise = shown;
+        assert_true(allowed >= 0 && locked >= 0);
+        lit[shown][1] = brightest(&img, &l, &p.spans[allowed]);
+        lit[shown][0] = brightest(&img, &l, &p.spans[locked]);
+        sl_panel_free(&p);
+        sl_image_free(&img);
+    }
+    printf("brightest channel: in the exercise locked %d allowed %d; outside it %d and %d\n",
+           lit[1][0], lit[1][1], lit[0][0], lit[0][1]);
+    assert_true(lit[1][1] >= 220 && lit[0][1] >= 220 && lit[0][0] >= 220);
+    assert_true(lit[1][0] <= lit[0][0] / 2);
+    sl_exercises_free(x);
+    sl_headless_destroy(ctx);
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(view_text_follows_the_text_scale),
     cmocka_unit_test(lecture_set_loads_each_tied_to_a_slide),
@@ -614,7 +1009,13 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(figures_lines_and_verdict),
     cmocka_unit_test(bad_files_are_refused_with_their_line),
     cmocka_unit_test(cli_exercise_and_check_flags),
+    cmocka_unit_test(check_grades_the_exercise_the_state_names),
     cmocka_unit_test(grading_passes_the_target_and_fails_the_start),
+    cmocka_unit_test(view_layout_keeps_every_box_apart),
+    cmocka_unit_test(hint_shows_once),
+    cmocka_unit_test(view_line_stops_at_the_pictures),
+    cmocka_unit_test(compare_keys_refused_in_an_exercise),
+    cmocka_unit_test(panel_dims_locked_numbers),
 };
 
 SL_TEST_MAIN(tests)

@@ -6,8 +6,11 @@
 # (--exercise FILE --step N) and its target (the start with --keys ANSWER).
 # Then shading-render --exercise FILE --check STATE --step N must exit 0
 # with "exercise=ID ... pass=yes" for the target, and 1 with pass=no for
-# the default state and for the start; without --step the target passes
-# (0) and the default state passes none (1, a pass=no line per exercise).
+# the default state and for the start.  The start and the target name
+# exercise N ([view] exercise = ID): without --step only N is graded,
+# "... named_by=state", the target passing (0) and the start not (1); the
+# default state names none and passes none (1, a pass=no line per
+# exercise).  A state naming an id the file lacks exits 2 with one line.
 # The states go into a fresh temporary directory, removed when every check
 # passes and kept (its path printed) when one fails.
 set -u
@@ -50,13 +53,51 @@ while IFS=$'\t' read -r n id answer; do
   check "$out/$id-target.ini" "$n" 0 yes "$id"
   check "$out/default.ini" "$n" 1 no "$id"
   check "$out/$id-start.ini" "$n" 1 no "$id"
-  # Without --step: the target passes (its own exercise at least).
+  # The states name their exercise ([view] exercise = ID): without
+  # --step that one alone is graded, and the line says so.
+  grep -qx "exercise = $id" "$out/$id-target.ini" || bad "$id: the saved target names no exercise"
   "$render" --exercise "$file" --check "$out/$id-target.ini" >"$out/$id-all.txt" 2>&1
   rc=$?
   [ "$rc" -eq 0 ] || bad "$id: the target without --step exits $rc, expected 0"
-  grep -qx "exercise=$id rmse=.* max=.* pass=yes" "$out/$id-all.txt" ||
-    bad "$id: the target's own line without --step is not pass=yes"
+  [ "$(grep -c . "$out/$id-all.txt")" -eq 1 ] &&
+    grep -qx "exercise=$id rmse=.* max=.* pass=yes named_by=state" "$out/$id-all.txt" ||
+    bad "$id: the target without --step: expected its own line alone, pass=yes named_by=state: $(cat "$out/$id-all.txt")"
+  "$render" --exercise "$file" --check "$out/$id-start.ini" >"$out/$id-start.txt" 2>&1
+  rc=$?
+  [ "$rc" -eq 1 ] || bad "$id: the start without --step exits $rc, expected 1"
+  [ "$(grep -c . "$out/$id-start.txt")" -eq 1 ] &&
+    grep -qx "exercise=$id rmse=.* max=.* pass=no named_by=state" "$out/$id-start.txt" ||
+    bad "$id: the start without --step: expected its own line alone, pass=no named_by=state: $(cat "$out/$id-start.txt")"
 done <<<"$list"
+
+# A state that answers exercise 2 passes its own exercise only: named, it
+# is not graded against the others (it would pass none of them either way
+# but its own); with --step 1 the named exercise gives way.
+first=$(sed -n '1s/^[0-9]*\t\([^\t]*\)\t.*/\1/p' <<<"$list")
+second=$(sed -n '2s/^[0-9]*\t\([^\t]*\)\t.*/\1/p' <<<"$list")
+if [ -n "$second" ]; then
+  got=$("$render" --exercise "$file" --check "$out/$second-target.ini" --step 1 2>&1)
+  rc=$?
+  [ "$rc" -eq 1 ] && [[ $got == "exercise=$first rmse="*" pass=no" ]] ||
+    bad "--step 1 on $second's target: exit $rc, '$got' (expected exercise $first, pass=no, exit 1)"
+fi
+
+# A state naming an id the file lacks is bad input: exit 2, one line
+# naming the id and the file's ids, nothing on standard output.
+sed 's/^exercise = .*/exercise = no-such-exercise/' "$out/$first-target.ini" >"$out/unknown.ini"
+"$render" --exercise "$file" --check "$out/unknown.ini" >"$out/unknown.out" 2>"$out/unknown.err"
+rc=$?
+[ "$rc" -eq 2 ] || bad "a state naming an unknown exercise exits $rc, expected 2"
+[ ! -s "$out/unknown.out" ] || bad "a state naming an unknown exercise printed: $(cat "$out/unknown.out")"
+[ "$(grep -c . "$out/unknown.err")" -eq 1 ] &&
+  grep -q "exercise = 'no-such-exercise' is not an exercise of '.*': expected one of $first, " "$out/unknown.err" ||
+  bad "the unknown exercise's message: $(cat "$out/unknown.err")"
+# A malformed id is refused as the state file is read, with its line.
+sed 's/^exercise = .*/exercise = Not An Id/' "$out/$first-target.ini" >"$out/malformed.ini"
+"$render" --exercise "$file" --check "$out/malformed.ini" >/dev/null 2>"$out/malformed.err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "malformed.ini:[0-9]*: \[view\] key 'exercise' = 'Not An Id'" "$out/malformed.err" ||
+  bad "a malformed exercise id: exit $rc, $(cat "$out/malformed.err")"
 
 "$render" --exercise "$file" --check "$out/default.ini" >"$out/default-all.txt" 2>&1
 rc=$?

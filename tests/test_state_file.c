@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "shading/exercise.h"
 #include "shading/lab.h"
 #include "shading/lab_lights.h"
 #include "shading/materials.h"
@@ -364,6 +365,73 @@ static void bad_view_values_are_refused_with_their_line(void **state)
                  "[light0] key 'enabled' = 'sometimes': expected true or false");
 }
 
+/* A state saved while an exercise shows names it, in [view]: the key
+ * reads back into the view (and nowhere into the lab: the exercises are
+ * the command line's), the rest of the state reopens bit for bit, and the
+ * same lab with the same exercise writes the same text.  A file without
+ * the key -- every file saved before it, or outside an exercise -- reads
+ * as ever, naming none.  A malformed id is refused with its line. */
+static void saved_state_names_its_exercise(void **state)
+{
+    (void)state;
+    char err[512];
+    sl_exercises *x =
+        sl_exercises_load_file(SL_SOURCE_DIR "/exercises/lecture10.ini", err, sizeof err);
+    if (!x)
+        fail_msg("%s", err);
+    static sl_lab lab, back;
+    sl_lab_init(&lab);
+    lab.exercises = x;
+    assert_true(sl_exercise_apply(x, 2, &lab));
+    apply_keys(&lab, "xx<right>");
+    char *text = sl_state_text(&lab, 320, 240);
+    assert_non_null(text);
+    const char *key = strstr(text, "\nexercise = highlight\n");
+    if (!key || strstr(key + 1, "\nexercise ="))
+        fail_msg("expected one 'exercise = highlight' line:\n%s", text);
+    /* In [view]: before the first section after it. */
+    assert_true(key < strstr(text, "\n[model]"));
+    assert_true(key > strstr(text, "[view]"));
+    sl_view view;
+    reopen(text, &back, &view);
+    assert_string_equal(view.exercise, "highlight");
+    assert_true(sl_view_gives(&view, "exercise"));
+    assert_int_equal(back.ov.exercise, 0);
+    sl_state a = lab.s, b = back.s;
+    clean_name(&a);
+    clean_name(&b);
+    assert_memory_equal(&a, &b, sizeof a);
+    back.exercises = x;
+    back.ov.exercise = 2;
+    char *again = sl_state_text(&back, view.width, view.height);
+    assert_string_equal(text, again);
+    free(again);
+    free(text);
+
+    /* Outside an exercise: no key, and the file reads as one without it. */
+    lab.ov.exercise = 0;
+    text = sl_state_text(&lab, 0, 0);
+    assert_null(strstr(text, "exercise ="));
+    reopen(text, &back, &view);
+    assert_string_equal(view.exercise, "");
+    assert_false(sl_view_gives(&view, "exercise"));
+    free(text);
+    static const char old[] = "[view]\nname = lecture\nmode = subdivide\ndepth = 3\n";
+    reopen(old, &back, &view);
+    assert_string_equal(view.exercise, "");
+    assert_int_equal(back.s.depth, 3);
+
+    expect_error("[view]\nexercise = High Light\n", 2,
+                 "[view] key 'exercise' = 'High Light': expected the id of the exercise the "
+                 "state answers: 1 to 32 of a-z 0-9 - _");
+    expect_error("[view]\nexercise =\n", 2, "[view] key 'exercise'");
+    expect_error("[view]\nexercise = abcdefghijklmnopqrstuvwxyz0123456\n", 2,
+                 "expected the id of the exercise");
+    expect_error("[view]\nexercise = a\nexercise = b\n", 3,
+                 "[view] key 'exercise' is given twice (first on line 2)");
+    sl_exercises_free(x);
+}
+
 /* sl_state_save writes through the atomic writer: the file is there and
  * reads back; a directory is refused as bad input and nothing is made. */
 static void save_writes_atomically(void **state)
@@ -404,6 +472,7 @@ static const struct CMUnitTest state_file_tests[] = {
     cmocka_unit_test(name_key_names_the_scene),
     cmocka_unit_test(bad_view_values_are_refused_with_their_line),
     cmocka_unit_test(save_writes_atomically),
+    cmocka_unit_test(saved_state_names_its_exercise),
 };
 
 SL_TEST_MAIN(state_file_tests)

@@ -55,8 +55,11 @@ typedef struct sl_cli {
     struct sl_exercises *exercises; /* --exercise FILE, loaded (exercise.h); lab.exercises
                                        points at it; freed by sl_cli_free */
     int exercise_step;   /* --step N with --exercise (not --tour): the exercise shown and
-                            graded; 0 without --step (the first is shown, --check grades all) */
+                            graded; 0 without --step (the first is shown, --check grades the
+                            one the state names, else all) */
     const char *check_arg; /* shading-render --check STATE.ini, or NULL */
+    int check_named;     /* the exercise --check's state names ([view] exercise = ID), by
+                            number; 0 when it names none */
     sl_lab check;        /* --check's saved state, loaded as --scene loads it */
     int check_width, check_height; /* its [view] size, else --size's */
 } sl_cli;

@@ -90,6 +90,7 @@ typedef struct sl_exercise {
     int max;         /* and max channel difference <= max */
     sl_state start;  /* the picture given; tour_step 0 */
     bool compare;    /* the compare view, in the start and the target */
+    sl_compare_set compare_set; /* its cells (compare = a set's name) */
     sl_state target; /* start + answer */
 } sl_exercise;
 
@@ -120,6 +121,9 @@ const char *sl_exercises_title(const sl_exercises *x);
 const sl_exercise *sl_exercise_at(const sl_exercises *x, int n);
 /* The number of the exercise with this id, 0 when none has it. */
 int sl_exercise_find(const sl_exercises *x, const char *id);
+/* The ids in order, ", " between them, cut at size: for messages.
+ * Returns buf. */
+const char *sl_exercises_ids(const sl_exercises *x, char *buf, size_t size);
 
 /* Shows exercise n: the picture becomes its start (the lab's draw path
  * stays), r returns to that start, the compare view is the exercise's,
@@ -165,6 +169,13 @@ const char *sl_exercise_hint(const sl_lab *lab, int i);
  * exercise's `allow` names it.  The panel's Tab and Up / Down are to ask
  * this (a locked number is skipped, not changed). */
 bool sl_exercise_allows(const sl_lab *lab, sl_panel_sel field);
+
+/* c and C in an exercise: the two pictures are the exercise's, its
+ * compare view or not (sl_exercise_target_lab), so a compare view of the
+ * student's own would show in neither picture while the HUD named it.
+ * The keys change nothing then and say why: this message, NULL when no
+ * exercise shows. */
+const char *sl_exercise_refuses_compare(const sl_lab *lab);
 
 /* The exercise keys (rows of lab.c's key table): H the next hint, '.'
  * the next exercise, ',' the previous one.  Without exercises, or at

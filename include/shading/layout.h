@@ -52,6 +52,11 @@ typedef struct sl_layout_in {
      * of the sphere, so no disc is kept then). */
     const sl_box *keep;
     int nkeep;
+    /* The picture's cell holds no frame of the lab (the exercise view's
+     * two pictures, exercise_layout.h): only `keep` is kept clear, not
+     * the sphere's disc, the compare cells, the error bar or the gizmo's
+     * markers, and no light is named as outside the view. */
+    bool keep_only;
 } sl_layout_in;
 
 /* Lays everything out (see the opening comment). */

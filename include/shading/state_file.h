@@ -7,7 +7,12 @@
  * false), the material, the [model] section, and a [view] section with
  * the rest of the picture's state: mode, depth, rotation, polygon mode,
  * draw path, the key cycles' positions, the overlays that show in the
- * image and the image's size.  `--scene FILE.ini` reopens it exactly:
+ * image and the image's size.  A state saved while an exercise shows
+ * (exercise.h) names it: `exercise = ID`, the key `shading-render
+ * --exercise FILE --check STATE.ini` grades by; a file without it (one
+ * saved before the key, or outside an exercise) reads as ever and is
+ * graded against every exercise.  The id is not applied to a lab
+ * (sl_view_apply): the exercises are the command line's.  `--scene FILE.ini` reopens it exactly:
  * every float is printed as the shortest decimal that reads back as the
  * same float (decimal.h), so the state read back equals the state saved
  * bit for bit and the image is the same byte for byte.
@@ -24,6 +29,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/exercise.h"
 #include "shading/file_write.h"
 #include "shading/state.h"
 
@@ -34,6 +40,8 @@ typedef struct sl_view {
     sl_overlays ov;                  /* compare, gizmo, plate: they show in the image */
     int width, height;               /* size: the image's pixels */
     char scene_name[SL_SCENE_NAME_MAX]; /* name: the scene's name (the HUD, --stats) */
+    char exercise[SL_EXERCISE_ID_MAX + 1]; /* exercise: the id of the exercise the state
+                                              answers (exercise.h), "" when none */
     unsigned long long given;        /* bit k: row k of the table was given */
 } sl_view;
 

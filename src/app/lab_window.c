@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "shading/compare.h"
+#include "shading/exercise_layout.h"
 #include "shading/exercise_view.h"
 #include "shading/glut_shell.h"
 #include "shading/lab_frame.h"
@@ -43,18 +44,20 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
         keep[nkeep++] = (sl_box){c->lx, c->ly - p->descent,
                                  (int)strlen(c->label) * p->char_w, p->line_h};
     }
-    /* An exercise's texts and its two spheres (exercise_view.h), in the
-     * cell the last layout gave the picture. */
+    /* An exercise's view (exercise_layout.h), in the cell the last layout
+     * gave the picture: the HUD goes into the student's picture alone. */
     const sl_box P = a->layout.picture;
-    if (sl_exercise_shown(&a->lab) && P.w > 0 && P.h > 0)
-        nkeep += sl_exercise_view_keep(&a->lab, P.x, P.y, P.w, P.h,
-                                       sl_text_scale(&a->lab.ov, a->width, a->height), keep + nkeep,
-                                       (int)(sizeof keep / sizeof keep[0]) - nkeep);
+    sl_exercise_layout ex;
+    sl_exercise_layout_make(&a->lab, NULL, P.x, P.y, P.w, P.h,
+                            sl_text_scale(&a->lab.ov, a->width, a->height), &ex);
     sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL},
                        code, sl_compare_cell_count(&a->lab), cell_of, sl_compare_cell_label,
-                       keep, nkeep};
+                       keep, nkeep, false};
     if (fig)
         in.fig = *fig;
+    /* Its keep boxes; a key's message it shows whole (H's hint, . and ,'s
+     * caption) is not said twice. */
+    sl_exercise_layout_hud(&ex, &in, keep, (int)(sizeof keep / sizeof keep[0]));
     sl_layout_make(&in, &a->layout);
 }
 
@@ -124,6 +127,13 @@ void sl_window_trace(sl_window *a, double picture_ms)
         char line[256];
         printf("%s\n", sl_exercise_check_line(sl_exercise_shown(&a->lab), &a->match, line,
                                               sizeof line));
+        /* The view's texts as this frame drew them (the same layout). */
+        sl_exercise_layout ex;
+        const sl_box P = a->layout.picture;
+        sl_exercise_layout_make(&a->lab, &a->match, 0, 0, P.w, P.h,
+                                sl_text_scale(&a->lab.ov, a->width, a->height), &ex);
+        for (int i = 0; i < ex.nlines; i++)
+            printf("view %s\n", ex.lines[i].text);
     }
     for (int i = 0; i < a->layout.nlines; i++)
         if (a->layout.lines[i].kind == SL_BOX_HUD)

@@ -157,14 +157,17 @@ done:
 
 /* --exercise FILE --check STATE.ini: the saved state against each
  * exercise's target at the state's size (exercise_view.h), a line each.
- * 0 when the state passes exercise --step N, or without --step any of
- * them; 1 when it does not (or drawing failed). */
+ * 0 when the state passes exercise --step N, or without --step the one
+ * the state names (its line says "named_by=state"), or any when it names
+ * none; 1 when it does not (or drawing failed). */
 static int grade_exercises(sl_cli *cli)
 {
     const int w = cli->check_width, h = cli->check_height;
     const int count = sl_exercises_count(cli->exercises);
-    const int first = cli->exercise_step ? cli->exercise_step : 1;
-    const int last = cli->exercise_step ? cli->exercise_step : count;
+    const int one = cli->exercise_step ? cli->exercise_step : cli->check_named;
+    const bool named = !cli->exercise_step && cli->check_named;
+    const int first = one ? one : 1;
+    const int last = one ? one : count;
     char err[512], line[256];
     sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
     sl_renderer *r = ctx ? sl_renderer_create() : NULL;
@@ -176,7 +179,8 @@ static int grade_exercises(sl_cli *cli)
         sl_exercise_match m;
         ok = sl_exercise_grade(r, e, &cli->check, w, h, &m, err, sizeof err);
         if (ok)
-            printf("%s\n", sl_exercise_check_line(e, &m, line, sizeof line));
+            printf("%s%s\n", sl_exercise_check_line(e, &m, line, sizeof line),
+                   named ? " named_by=state" : "");
         passed = passed || (ok && m.pass);
     }
     if (!ok)

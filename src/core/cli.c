@@ -246,6 +246,17 @@ static bool load_exercises(sl_cli *out, const char *step_arg, const char *keys, 
     if (!sl_scene_resolve_view(out->check_arg, &scene, &view, err, errlen) ||
         !sl_scene_validate(&scene, err, errlen))
         return false;
+    /* The exercise the state names must be one of the file's: another
+     * file's state graded against this one would fail for no fault of
+     * the student's. */
+    if (view.exercise[0] && !(out->check_named = sl_exercise_find(out->exercises,
+                                                                   view.exercise))) {
+        char ids[400];
+        FAIL("--check '%.200s': [view] exercise = '%s' is not an exercise of '%.200s': expected "
+             "one of %s",
+             out->check_arg, view.exercise, out->exercise_arg,
+             sl_exercises_ids(out->exercises, ids, sizeof ids));
+    }
     sl_lab_init(&out->check);
     sl_lab_set_scene(&out->check, &scene);
     sl_view_apply(&view, &out->check);

@@ -109,6 +109,17 @@ int sl_exercise_find(const sl_exercises *x, const char *id)
     return 0;
 }
 
+const char *sl_exercises_ids(const sl_exercises *x, char *buf, size_t size)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < sl_exercises_count(x) && n < size; i++) {
+        int k = snprintf(buf + n, size - n, "%s%s", i ? ", " : "", x->list[i].e.id);
+        n += k > 0 ? (size_t)k : 0;
+    }
+    return buf;
+}
+
 bool sl_exercise_apply(const sl_exercises *x, int n, sl_lab *lab)
 {
     const sl_exercise *e = sl_exercise_at(x, n);
@@ -119,6 +130,7 @@ bool sl_exercise_apply(const sl_exercises *x, int n, sl_lab *lab)
     lab->s.path = path;
     lab->start = lab->s;
     lab->ov.compare = e->compare;
+    lab->ov.compare_set = e->compare_set;
     lab->ov.exercise = n;
     lab->ov.exercise_hints = 0;
     if (lab->s.depth > lab->max_depth)
@@ -131,6 +143,7 @@ bool sl_exercise_apply(const sl_exercises *x, int n, sl_lab *lab)
 static void picture_overlays(const sl_exercise *e, sl_lab *out)
 {
     out->ov.compare = e->compare;
+    out->ov.compare_set = e->compare_set;
     out->ov.gizmo = false;
     out->ov.plate = false;
 }
@@ -212,6 +225,14 @@ bool sl_exercise_allows(const sl_lab *lab, sl_panel_sel field)
             return true;
     }
     return false;
+}
+
+const char *sl_exercise_refuses_compare(const sl_lab *lab)
+{
+    if (!sl_exercise_shown(lab))
+        return NULL;
+    return "no compare view in an exercise: the halves are the target and yours, drawn as the "
+           "exercise sets them";
 }
 
 sl_action sl_key_exercise(sl_lab *lab, int key)

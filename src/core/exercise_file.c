@@ -367,6 +367,7 @@ static bool read_start(ex_parse *p, sl_lab *lab)
     snprintf(e->slides, sizeof e->slides, "%s", sl_tour_slides(t, 1));
     e->first_slide = sl_tour_first_slide(t, 1);
     e->compare = lab->ov.compare;
+    e->compare_set = lab->ov.compare_set;
     sl_tour_free(t);
     return true;
 }

@@ -133,6 +133,8 @@ static sl_action key_reset(sl_lab *lab, int key)
 static sl_action key_toggle(sl_lab *lab, int key)
 {
     sl_overlays *o = &lab->ov;
+    if (key == 'c' && sl_exercise_refuses_compare(lab))
+        return redraw(sl_exercise_refuses_compare(lab));
     bool *flag = key == 'h' ? &o->help
                  : key == 'c' ? &o->compare
                  : key == 'e' ? &o->error_hud
@@ -147,6 +149,8 @@ static sl_action key_toggle(sl_lab *lab, int key)
 static sl_action key_compare_set(sl_lab *lab, int key)
 {
     (void)key;
+    if (sl_exercise_refuses_compare(lab))
+        return redraw(sl_exercise_refuses_compare(lab));
     sl_overlays *o = &lab->ov;
     o->compare_set = o->compare ? (sl_compare_set)((o->compare_set + 1) % SL_COMPARE_SET_COUNT)
                                 : SL_COMPARE_MODES;

@@ -290,7 +290,9 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
         return;
     grid g;
     grid_init(&g, P);
-    if (lab->ov.compare && !lab->ov.plate && in->cell && in->ncells > 0) {
+    if (in->keep_only) {
+        /* Not the lab's frame: the caller's boxes say what to avoid. */
+    } else if (lab->ov.compare && !lab->ov.plate && in->cell && in->ncells > 0) {
         for (int i = 0; i < in->ncells; i++) {
             sl_box c = in->cell(P.w, P.h, in->ncells, i);
             c.x += P.x;
@@ -310,7 +312,8 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
      * hint. */
     sl_hud_item hint = h[n - 1];
     n--;
-    for (int i = 0; lab->ov.gizmo && !lab->ov.compare && i < SL_MAX_LIGHTS; i++) {
+    for (int i = 0; lab->ov.gizmo && !lab->ov.compare && !in->keep_only && i < SL_MAX_LIGHTS;
+         i++) {
         sl_light drawn;
         sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i],
                           &drawn);

@@ -14,6 +14,7 @@
 #include "shading/camera.h"
 #include "shading/compare_cells.h"
 #include "shading/decimal.h"
+#include "shading/exercise.h"
 #include "shading/glcalls.h"
 #include "shading/image.h"
 #include "shading/lab_lights.h"
@@ -108,6 +109,9 @@ static bool read_name(const view_row *r, const char *value, sl_view *v, char *wh
 static void write_name(const view_row *r, sl_text_buf *b, const sl_view *v);
 static bool read_size(const view_row *r, const char *value, sl_view *v, char *why, size_t whylen);
 static void write_size(const view_row *r, sl_text_buf *b, const sl_view *v);
+static bool read_exercise(const view_row *r, const char *value, sl_view *v, char *why,
+                          size_t whylen);
+static void write_exercise(const view_row *r, sl_text_buf *b, const sl_view *v);
 
 /* One row per key, in the order the writer writes them.  A new piece of
  * picture state is a row here: the parser, the writer, the messages and
@@ -140,6 +144,9 @@ static const view_row view_keys[] = {
     {.key = "plate", .type = VK_BOOL, OVERLAY(plate)},
     {.key = "size", .type = VK_CUSTOM, .part = VK_VIEW, .read = read_size, .write = write_size,
      .expected = "W H: the image's width and height in pixels"},
+    {.key = "exercise", .type = VK_CUSTOM, .part = VK_VIEW, .read = read_exercise,
+     .write = write_exercise,
+     .expected = "the id of the exercise the state answers: 1 to 32 of a-z 0-9 - _"},
 };
 #define VIEW_KEYS ((int)(sizeof view_keys / sizeof view_keys[0]))
 
@@ -269,6 +276,30 @@ static void write_size(const view_row *r, sl_text_buf *b, const sl_view *v)
 {
     if (v->width > 0 && v->height > 0)
         sl_text_buf_printf(b, "%s = %d %d\n", r->key, v->width, v->height);
+}
+
+/* An exercise's id as exercise_file.c takes it (exercise.h). */
+static bool read_exercise(const view_row *r, const char *value, sl_view *v, char *why,
+                          size_t whylen)
+{
+    size_t n = strlen(value);
+    bool ok = n >= 1 && n <= SL_EXERCISE_ID_MAX;
+    for (size_t i = 0; ok && i < n; i++) {
+        char c = value[i];
+        ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+    }
+    if (!ok) {
+        snprintf(why, whylen, "expected %s", r->expected);
+        return false;
+    }
+    snprintf(v->exercise, sizeof v->exercise, "%s", value);
+    return true;
+}
+
+static void write_exercise(const view_row *r, sl_text_buf *b, const sl_view *v)
+{
+    if (v->exercise[0])
+        sl_text_buf_printf(b, "%s = %s\n", r->key, v->exercise);
 }
 
 void sl_view_clear(sl_view *v)
@@ -510,6 +541,9 @@ char *sl_state_text(const sl_lab *lab, int width, int height)
     v.width = width;
     v.height = height;
     snprintf(v.scene_name, sizeof v.scene_name, "%s", lab->s.scene.name);
+    const sl_exercise *e = sl_exercise_shown(lab);
+    if (e)
+        snprintf(v.exercise, sizeof v.exercise, "%s", e->id);
     sl_text_buf b = {0};
     sl_text_buf_printf(&b, "; shading-lab state: shading-render --scene FILE -o x.png draws this\n"
                            "; picture again, shading-lab --scene FILE opens it (scene.h's format)\n"

@@ -1,12 +1,14 @@
 /* panel_draw.c - draws the live code panel (see panel_draw.h): an opaque
  * box, the selected number's highlight and the lines placed by
- * sl_panel_place, in the built-in font. */
+ * sl_panel_place, in the built-in font; in an exercise, its locked
+ * numbers dimmed. */
 #include "shading/panel_draw.h"
 
 #include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "shading/exercise.h"
 #include "shading/hud.h"
 #include "shading/text.h"
 
@@ -61,8 +63,25 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
     if (scale < 1.0f)
         scale = 1.0f;
     int cell_w = (int)(SL_TEXT_CHAR_W * scale + 0.5f), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
-    sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, (int)(6 * scale + 0.5f), v);
+    int pad = (int)(6 * scale + 0.5f);
+    sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, pad, v);
     sl_panel_draw(v, win_w, win_h);
+    /* In an exercise the numbers it does not let the student change are
+     * dimmed: Tab skips them and Up / Down and a drag refuse them, so
+     * they must not look like the ones that can change.  A veil over
+     * their cells leaves 35% of their ink (glyphs only add pixels, so
+     * dimming after drawing needs no second ink per line). */
+    static const float veil[4] = {0.0f, 0.0f, 0.0f, 0.65f};
+    const sl_panel_layout *l = &v->layout;
+    const int cols = cell_w > 0 ? (w - 2 * pad) / cell_w : 0;
+    for (int i = 0; sl_exercise_shown(lab) && i < p.count; i++) {
+        const sl_panel_span *s = &p.spans[i];
+        int row = s->line - l->first_line, c1 = s->col1 < cols ? s->col1 : cols;
+        if (row < 0 || row >= l->shown || s->col0 >= c1 || sl_exercise_allows(lab, s->field))
+            continue;
+        sl_text_panel(l->x + s->col0 * cell_w, l->top - (row + 1) * line_h,
+                      (c1 - s->col0) * cell_w, line_h, veil);
+    }
     if (layout)
         *layout = v->layout;
     free(v);
