@@ -156,7 +156,9 @@ bool sl_scene_resolve(const char *name_or_path, sl_scene *out, char *err, size_t
  *               light_setup and material (the l and t cycles' positions:
  *               a preset name or none), norm_case (o's case), light_sel
  *               (j's light), compare, gizmo, plate (true/false: what
- *               shows in the image), size (W H pixels).  --scene applies
+ *               shows in the image), compare_set (C's cells), exercise
+ *               (the id of the exercise the state answers), size (W H
+ *               pixels).  --scene applies
  *               it where it stands among the flags: flags after it
  *               override the file.
  * ';' and '#' start comments.  Every value is checked as it is read; the

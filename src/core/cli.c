@@ -157,7 +157,8 @@ void sl_cli_usage(FILE *f, sl_front front)
         fprintf(f,
                 "  --check STATE.ini   grade a saved state against each exercise's target:\n"
                 "                      exercise=ID rmse= max= pass= lines; exit 0 when it passes\n"
-                "                      (exercise --step N, else any), 1 when not\n");
+                "                      (exercise --step N, else the one the state names, else\n"
+                "                      any), 1 when not\n");
     fprintf(f,
             "  --help              this text\n"
             "  --version           the version\n\n"
