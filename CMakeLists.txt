@@ -188,7 +188,15 @@ endif()
 add_library(shading_bench_util STATIC bench/bench_util.c)
 target_include_directories(shading_bench_util PUBLIC bench ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_bench_util PUBLIC shading_headless)
-add_executable(shading-bench bench/shading_bench.c)
+add_executable(shading-bench
+  bench/bench_main.c
+  bench/bench_draw.c
+  bench/bench_grid.c
+  bench/bench_paths.c
+  bench/bench_targets.c
+  bench/bench_report.c
+  bench/bench_plot.c
+  bench/bench_measure.c)
 target_link_libraries(shading-bench PRIVATE shading_bench_util)
 
 # --- libFuzzer targets: only in a clang build made by scripts/fuzz.sh,
