@@ -182,6 +182,10 @@ typedef struct targets {
     double adapt_tol[N_SCENES];
     uint64_t adapt_tris[N_SCENES], auto_tris[N_SCENES];
     bool adapt_meets[N_SCENES], have_adapt[N_SCENES];
+    /* The lab's own adaptive frame (--subdivision adaptive: render.h picks
+     * its tolerance per view), timed in turns with the two above. */
+    double lab_adapt_ms[N_SCENES], lab_adapt_tol[N_SCENES], lab_adapt_rmse[N_SCENES];
+    uint64_t lab_adapt_tris[N_SCENES];
     /* The first frame after a depth change: in a process of its own (the
      * verdict) and in the bench's process after the grid. */
     first_frames first_own, first_here;

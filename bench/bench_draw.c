@@ -60,7 +60,7 @@ bool bench_draw_once(drawable *d, char *err, size_t errlen)
              sl_render_mesh(&d->f, &d->ad->mesh, &d->ad->gl, 0, 0, d->size, d->size, err, errlen);
     else if (d->mesh)
         ok = sl_render_mesh(&d->f, d->mesh, d->gl, 0, 0, d->size, d->size, err, errlen);
-    else if (d->f.view != SL_VIEW_GEOMETRY)
+    else if (d->f.view != SL_VIEW_GEOMETRY || d->f.adaptive)
         ok = sl_render_view(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);
     else
         ok = sl_render(d->r, &d->f, 0, 0, d->size, d->size, err, errlen);

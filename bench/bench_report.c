@@ -166,6 +166,17 @@ static void write_targets(FILE *f, const plan *p, const results *res)
                 bench_scene_names[sc], p->path_size, t->auto_depth[sc],
                 (unsigned long long)t->auto_tris[sc], t->auto_ms[sc], t->d0_ms[sc], r,
                 verdict(r, 2.0, false, "x", v, sizeof v));
+        r = t->lab_adapt_ms[sc] / t->d0_ms[sc];
+        bool lab_meets =
+            t->lab_adapt_rmse[sc] >= 0.0 && t->lab_adapt_rmse[sc] <= SL_AUTO_RMSE_LEVELS;
+        fprintf(f,
+                "| the same bound, the lab's frame with --subdivision adaptive, %s, %d² | "
+                "tolerance %g levels picked for the view (%llu triangles, interior RMSE %.3f: %s "
+                "the bound) %.3f ms against %.3f ms: **%.2fx** | <= 2.0x | %s |\n",
+                bench_scene_names[sc], p->path_size, t->lab_adapt_tol[sc],
+                (unsigned long long)t->lab_adapt_tris[sc], t->lab_adapt_rmse[sc],
+                lab_meets ? "meets" : "MISSES", t->lab_adapt_ms[sc], t->d0_ms[sc], r,
+                lab_meets ? verdict(r, 2.0, false, "x", v, sizeof v) : "missed (the bound)");
         if (!t->have_adapt[sc])
             continue;
         r = t->adapt_ms[sc] / t->d0_ms[sc];

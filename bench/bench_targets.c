@@ -198,7 +198,7 @@ static void first_frames_progress(const char *where, const first_frames *t);
 bool bench_run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const rows *rs,
                        targets *t, char *err, size_t errlen)
 {
-    static sl_lab labs[2];
+    static sl_lab labs[3];
     const int size = p->path_size;
     for (int sc = 0; sc < N_SCENES; sc++) {
         sl_scene scene;
@@ -235,8 +235,14 @@ bool bench_run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const ro
                        size, ctx, NULL};
         drawable d0 = {r, lab_frame(&labs[1], &scene, SL_MODE_SUBDIVIDE, 0), NULL, NULL, size,
                        ctx, NULL};
-        drawable set[3] = {da, d0, da};
-        int n = 2;
+        /* The lab's adaptive frame, drawn as the lab draws it (its view's
+         * tolerance picked on the warm-up frame, then kept). */
+        drawable dl = {r, lab_frame(&labs[2], &scene, SL_MODE_SUBDIVIDE, ch.depth), NULL, NULL,
+                       size, ctx, NULL};
+        labs[2].s.subdivision = SL_SUBDIV_ADAPTIVE;
+        dl.f = sl_frame_for(&labs[2], SL_MODE_SUBDIVIDE);
+        drawable set[4] = {da, d0, dl, da};
+        int n = 3;
         adaptive a;
         memset(&a, 0, sizeof a);
         bool meets;
@@ -244,8 +250,8 @@ bool bench_run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const ro
         t->have_adapt[sc] = ar != NULL;
         if (ar) {
             a.tol = ar->tolerance;
-            set[2].ad = &a;
-            n = 3;
+            set[3].ad = &a;
+            n = 4;
             t->adapt_tol[sc] = ar->tolerance;
             t->adapt_meets[sc] = meets;
         }
@@ -257,9 +263,16 @@ bool bench_run_targets(const plan *p, sl_headless *ctx, sl_renderer *r, const ro
             return false;
         t->auto_ms[sc] = ms[0];
         t->d0_ms[sc] = ms[1];
-        t->adapt_ms[sc] = n == 3 ? ms[2] : NAN;
-        bench_progress("target %s: auto d%d %.3f ms, d0 %.3f ms (%.2fx); adaptive %.3f ms (%.2fx)",
-                       bench_scene_names[sc], ch.depth, ms[0], ms[1], ms[0] / ms[1],
+        t->lab_adapt_ms[sc] = ms[2];
+        t->adapt_ms[sc] = n == 4 ? ms[3] : NAN;
+        sl_adaptive_info ai = sl_render_adaptive_info(r);
+        t->lab_adapt_tris[sc] = ai.triangles;
+        t->lab_adapt_tol[sc] = ai.tolerance;
+        t->lab_adapt_rmse[sc] = ai.interior_rmse;
+        bench_progress("target %s: auto d%d %.3f ms, d0 %.3f ms (%.2fx); the lab's adaptive "
+                       "%.3f ms (%.2fx, tolerance %g, %llu triangles); adaptive %.3f ms (%.2fx)",
+                       bench_scene_names[sc], ch.depth, ms[0], ms[1], ms[0] / ms[1], ms[2],
+                       ms[2] / ms[1], ai.tolerance, (unsigned long long)ai.triangles,
                        t->adapt_ms[sc], t->adapt_ms[sc] / ms[1]);
     }
     if (!measure_first_frames(p, size, &t->first_here, err, errlen))

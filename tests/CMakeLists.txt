@@ -126,6 +126,7 @@ sl_add_cmocka_test(reference test_reference.c LIBS shading_core
 sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_code.c)
 # Back-face culling: the rule, and culled images differ only on the outline.
 sl_add_cmocka_test(cull test_cull.c LIBS shading_headless)
+sl_add_cmocka_test(adaptive_frame test_adaptive_frame.c LIBS shading_headless)
 # The per-pixel views' cache: cached equals fresh, every key field counts.
 sl_add_cmocka_test(pixel_views test_pixel_views.c LIBS shading_headless)
 sl_add_cmocka_test(mesh_variants_gl test_mesh_variants_gl.c LIBS shading_headless)
@@ -400,7 +401,7 @@ add_test(NAME bench.quick-csv-columns
 # shading-render's image of the same key sequence. ---
 add_executable(wincmp window/wincmp.c)
 target_link_libraries(wincmp PRIVATE shading_core)
-foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-lights keys-reset
+foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-adaptive keys-lights keys-reset
              keys-shift-arrows keys-normalize keys-fine light-motion mouse-drag mouse-fine mouse-wheel
              mouse-light mouse-light-directional mouse-orbit hud-words depth-auto
              flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help valgrind)

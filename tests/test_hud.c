@@ -171,7 +171,7 @@ static void overlays_never_cover_the_sphere_or_each_other(void **state)
     (void)state;
     sl_error_figures e = {1.25, 12, 40.1, 0.9, 7, 1000, 420, 31000};
     sl_hud_figures busy = {3.5, "depth is at its cap", "depth 7 mesh built once in 966 ms", &e,
-                           "depth 4: silhouette 0.31 px, interior rmse 0.82 (auto)", NULL};
+                           "depth 4: silhouette 0.31 px, interior rmse 0.82 (auto)", NULL, NULL};
     for (int s = 0; s < NSIZES; s++) {
         int w = sizes[s][0], h = sizes[s][1];
         for (int c = 0; c < 16; c++) {
@@ -216,7 +216,7 @@ static void the_hud_shows_at_every_size(void **state)
 static void compare_hud_stays_in_the_empty_cell(void **state)
 {
     (void)state;
-    sl_hud_figures fig = {3.0, NULL, "depth 7 mesh built once in 966 ms", NULL, NULL, NULL};
+    sl_hud_figures fig = {3.0, NULL, "depth 7 mesh built once in 966 ms", NULL, NULL, NULL, NULL};
     sl_lab lab;
     lab_with(&lab, false, false, true);
     const sl_layout *L = make(&lab, 600, 600, &fig);
@@ -672,7 +672,7 @@ static void frame_figure_is_labelled(void **state)
     sl_lab lab;
     sl_lab_init(&lab);
     sl_hud_item items[SL_HUD_ITEMS_MAX];
-    sl_hud_figures fig = {763.8, NULL, NULL, NULL, NULL, NULL};
+    sl_hud_figures fig = {763.8, NULL, NULL, NULL, NULL, NULL, NULL};
     int n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
     bool found = false;
     for (int i = 0; i < n; i++)
@@ -701,7 +701,7 @@ static void error_view_names_a_driver_departure(void **state)
     sl_lab_set_scene(&lab, &s);
     assert_non_null(sl_reference_departure(&lab.s.scene));
     sl_hud_item items[SL_HUD_ITEMS_MAX];
-    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL};
+    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL, NULL};
     lab.s.mode = SL_MODE_ERROR;
     int n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
     bool found = false;

@@ -469,6 +469,19 @@ static void keys_cycle_and_say_why(void **state)
     a = sl_lab_key(&lab, 'M');
     assert_int_equal(lab.s.subdivision, SL_SUBDIV_BISECT);
     assert_non_null(strstr(a.message, "silhouette stays"));
+    /* Adaptive: the faceted mode draws the uniform mesh and says so;
+     * subdivide draws it. */
+    a = sl_lab_key(&lab, 'M');
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_ADAPTIVE);
+    assert_non_null(strstr(a.message, "only subdivide (3)"));
+    assert_false(sl_frame_for(&lab, lab.s.mode).adaptive);
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    assert_true(sl_frame_for(&lab, lab.s.mode).adaptive);
+    lab.s.subdivision = SL_SUBDIV_BISECT;
+    a = sl_lab_key(&lab, 'M');
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_ADAPTIVE);
+    assert_non_null(strstr(a.message, "only where the picture's error is"));
+    lab.s.mode = SL_MODE_FACETED;
     a = sl_lab_key(&lab, 'M');
     assert_int_equal(lab.s.subdivision, SL_SUBDIV_PUSH);
     a = sl_lab_key(&lab, 'S');
@@ -508,7 +521,7 @@ static void view_keys_round_trip(void **state)
     (void)state;
     for (int n = 0; n < SL_NORMALS_COUNT; n++)
         for (int s = 0; s < SL_SOLID_COUNT; s++)
-            for (int sub = 0; sub < SL_SUBDIV_COUNT; sub++) {
+            for (int sub = 0; sub < SL_SUBDIV_ALL; sub++) {
                 sl_lab lab = lab_with(SL_MODE_FACETED, 3);
                 lab.s.normals = (sl_normals)n;
                 lab.s.solid = (sl_solid)s;

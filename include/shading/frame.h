@@ -27,6 +27,8 @@ typedef struct sl_frame {
     sl_normals normals;  /* zero: as faceted says; else these normals (sl_frame_normals) */
     sl_solid solid;      /* the solid subdivided; zero: the icosahedron */
     sl_subdivision subdivision; /* zero: midpoints pushed onto the sphere */
+    bool adaptive;       /* the adaptive mesh for this view (sl_frame_adaptive says
+                            when the state's subdivision gives it) */
     sl_draw_path path;
     sl_frame_view view;  /* zero (geometry) unless sl_frame_for says otherwise */
     bool no_cull;        /* culling forced off; otherwise sl_frame_culls decides */
@@ -59,6 +61,27 @@ sl_mesh_kind sl_frame_mesh_kind(const sl_frame *f);
  * pushed, with face or sphere normals (what the immediate path's
  * recursion and the exported C draw). */
 bool sl_frame_is_lecture_mesh(const sl_frame *f);
+
+/* Whether a frame of the state's subdivision "adaptive" draws the
+ * adaptive mesh (mesh_adaptive.h): in subdivide mode, of the icosahedron
+ * with sphere normals, for the sphere at scale 1 and not cut open (the
+ * generator models the unit sphere seen from outside, and refines the
+ * hidden half least).  Elsewhere the frame draws the pushed icosphere at
+ * the state's depth, as the uniform subdivision does; why_not (may be
+ * NULL) then says why, for the key's message. */
+bool sl_frame_adaptive(const sl_lab *lab, sl_mode mode, const char **why_not);
+
+/* What the renderer drew for the last adaptive frame (render.h): the
+ * adaptive mesh is the view's, so its counts are known once it is built,
+ * not from the depth as sl_frame_count's are. */
+typedef struct sl_adaptive_info {
+    bool drawn;                    /* an adaptive mesh was drawn since creation */
+    uint32_t triangles, vertices;  /* of the last one drawn */
+    int deepest;                   /* its finest level */
+    double tolerance;              /* the tolerance it was built with, levels */
+    double interior_rmse;          /* measured when the tolerance was picked; < 0
+                                      for the default (not picked) */
+} sl_adaptive_info;
 
 /* The geometry mode the error view measures: the state's compared mode,
  * or subdivide when that is not a geometry mode. */

@@ -9,6 +9,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "shading/frame.h"
 #include "shading/lab_view.h"
 #include "shading/reference.h"
 #include "shading/state.h"
@@ -26,6 +27,7 @@ typedef struct sl_hud_figures {
     const sl_error_figures *error; /* e: this frame's figures, or NULL */
     const char *depth_reason;      /* --depth auto: the depth and why, or NULL */
     const char *caption;           /* the tour step's caption (tour.h), or NULL */
+    const sl_adaptive_info *adaptive; /* the adaptive mesh drawn (render.h), or NULL */
 } sl_hud_figures;
 
 /* The text scale for a w x h window when the state leaves it to the

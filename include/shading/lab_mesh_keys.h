@@ -4,8 +4,10 @@
  *   V   the vertex normals: the mode's -> face -> average -> sphere
  *       (slides 46-47: averaging the faces' normals, against the exact
  *       sphere's and the faces' own)
- *   M   the midpoints: pushed onto the sphere <-> left on the faces
- *       (slides 60-61: bisection alone keeps the solid's silhouette)
+ *   M   the midpoints: pushed onto the sphere -> left on the faces
+ *       (slides 60-61: bisection alone keeps the solid's silhouette) ->
+ *       adaptive: pushed, but split only where the picture's error is,
+ *       for the view (mesh_adaptive.h: model only what the scene needs)
  *   S   the solid subdivided: icosahedron -> octahedron -> tetrahedron
  *       (why the lecture starts from the icosahedron)
  * Each says what it did, or why the picture cannot change (the reference

@@ -33,11 +33,17 @@ typedef enum sl_solid {
     SL_SOLID_COUNT
 } sl_solid;
 
-/* What a bisection does with its midpoints.  Zero is the lecture's. */
+/* What a bisection does with its midpoints.  Zero is the lecture's.  The
+ * first SL_SUBDIV_COUNT are uniform (every triangle split depth times:
+ * mesh kinds, sl_mesh_variant); the adaptive one is pushed too, but split
+ * only where the picture's error is, for one view (mesh_adaptive.h), so
+ * the renderer builds it per frame instead of the mesh cache per depth. */
 typedef enum sl_subdivision {
     SL_SUBDIV_PUSH = 0, /* onto the unit sphere (slides 62-63) */
     SL_SUBDIV_BISECT,   /* left where they are, on the base solid's faces */
-    SL_SUBDIV_COUNT
+    SL_SUBDIV_COUNT,
+    SL_SUBDIV_ADAPTIVE = SL_SUBDIV_COUNT, /* pushed, refined where the error is */
+    SL_SUBDIV_ALL
 } sl_subdivision;
 
 /* The vertex normals a geometry mode draws with.  Zero follows the mode
@@ -50,8 +56,8 @@ typedef enum sl_normals {
     SL_NORMALS_COUNT
 } sl_normals;
 
-/* Names for flags, [view] and --stats ("octahedron", "bisect", "average");
- * NULL / false outside the enum. */
+/* Names for flags, [view] and --stats ("octahedron", "bisect", "adaptive",
+ * "average"); NULL / false outside the enum. */
 const char *sl_solid_name(sl_solid s);
 bool sl_solid_parse(const char *name, sl_solid *out);
 const char *sl_subdivision_name(sl_subdivision s);

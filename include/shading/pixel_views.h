@@ -39,6 +39,16 @@ sl_view_key sl_pixel_view_key(const sl_frame *f, int x, int y, int w, int h);
 bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
                         char *err, size_t errlen);
 
+/* For an adaptive frame (frame.h), picks its view's tolerance unless one
+ * is kept for it (render.h): the largest of the ladder whose filled image
+ * has an interior RMSE of at most SL_AUTO_RMSE_LEVELS against the
+ * reference, each candidate drawn into (x, y, w, h) of the current
+ * drawable and read back, so call it before drawing there (sl_render_view
+ * does).  The outline is held to half a pixel by the mesh itself.  True
+ * at once for any other frame; false with a reason. */
+bool sl_render_adaptive_prepare(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                                char *err, size_t errlen);
+
 /* The error figures (reference.h) of what the frame shows against the
  * reference, for a w x h image: the geometry frame is drawn at (0,0) of
  * the current drawable and read back (colour, and coverage from the

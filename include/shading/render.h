@@ -47,6 +47,29 @@ sl_view_cache *sl_renderer_views(sl_renderer *r);
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen);
 
+/* The adaptive mesh (frame.h's f->adaptive, mesh_adaptive.h) is built for
+ * the frame's view, lights and viewport size by the renderer, and rebuilt
+ * when they change.  Its tolerance, the largest shading error a triangle
+ * may show, is the largest of SL_RENDER_ADAPTIVE_TOLS whose image meets
+ * --depth auto's bound as measured against the per-pixel reference
+ * (pixel_views.h's sl_render_adaptive_prepare picks it, per view, as
+ * shading-bench does); the renderer keeps the picks.  A frame drawn
+ * before its view was picked takes SL_RENDER_ADAPTIVE_DEFAULT_TOL. */
+#define SL_RENDER_ADAPTIVE_DEFAULT_TOL 2.0
+#define SL_RENDER_ADAPTIVE_N_TOLS 11
+extern const double sl_render_adaptive_tols[SL_RENDER_ADAPTIVE_N_TOLS]; /* largest first */
+
+sl_adaptive_info sl_render_adaptive_info(const sl_renderer *r);
+/* While tolerance > 0, every adaptive frame is built with it (the pick
+ * trying one); 0 ends that. */
+void sl_render_adaptive_force(sl_renderer *r, double tolerance);
+/* The tolerance picked for f's view in a w x h viewport: false when none
+ * was.  The second keeps one (with the interior RMSE it measured). */
+bool sl_render_adaptive_picked(const sl_renderer *r, const sl_frame *f, int w, int h,
+                               double *tolerance, double *interior_rmse);
+void sl_render_adaptive_keep(sl_renderer *r, const sl_frame *f, int w, int h, double tolerance,
+                             double interior_rmse);
+
 /* The path f's mesh goes to GL along: f->path, or for SL_DRAW_AUTO the
  * one measured best for a mesh of that many triangles (render.c has the
  * figures).  sl_render_mesh resolves its path the same way. */

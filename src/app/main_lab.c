@@ -83,9 +83,11 @@ static void on_draw(void *p)
     glFinish();
     double picture_ms = sl_now_ms() - t0;
     double now = sl_now_ms();
+    sl_adaptive_info ai = sl_render_adaptive_info(a->renderer);
     sl_hud_figures fig = {picture_ms, sl_note_text(&a->note, a->keys, now),
                           sl_note_text(&a->build, a->keys, now), ef_ok ? &ef : NULL,
-                          a->follow.start_on ? a->follow.reason : NULL, sl_tour_caption(&a->lab)};
+                          a->follow.start_on ? a->follow.reason : NULL, sl_tour_caption(&a->lab),
+                          &ai};
     sl_panel_free(&code);
     if (a->lab.ov.glcalls && !sl_panel_build(&a->lab, cell.w, cell.h, &code))
         code.text = NULL;

@@ -277,7 +277,8 @@ static int run(int argc, char **argv, sl_cli *c)
         /* The exported program is the slides' recursion on the icosahedron,
          * with the mode's normals: it has no other solid, no bisection
          * alone and no averaged normals (mesh_variants.h). */
-        if (sl_frame_mesh_kind(&ef) != (ef.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH)) {
+        if (ef.adaptive ||
+            sl_frame_mesh_kind(&ef) != (ef.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH)) {
             fprintf(stderr, "shading-render: --export-c with --normals %s --solid %s "
                             "--subdivision %s: expected the lecture's mesh (--normals mode, "
                             "--solid icosahedron, --subdivision push), the one the exported "
@@ -314,7 +315,7 @@ static int run(int argc, char **argv, sl_cli *c)
      * measure one thing each (the immediate path recurses instead). */
     sl_mesh_kind kind = sl_frame_mesh_kind(&frame);
     double build_ms = 0.0;
-    if (frame.path != SL_DRAW_IMMEDIATE || !sl_frame_is_lecture_mesh(&frame)) {
+    if (!frame.adaptive && (frame.path != SL_DRAW_IMMEDIATE || !sl_frame_is_lecture_mesh(&frame))) {
         sl_mesh_cache *mc = sl_renderer_meshes(r);
         if (!sl_mesh_cache_get(mc, kind, frame.depth, NULL, err, sizeof err)) {
             fprintf(stderr, "shading-render: %s\n", err);
@@ -387,9 +388,21 @@ static int run(int argc, char **argv, sl_cli *c)
         printf("normals_drawn=%s\n", sl_normals_name(sl_frame_normals(&frame)));
         printf("solid=%s\n", sl_solid_name(c->lab.s.solid));
         printf("subdivision=%s\n", sl_subdivision_name(c->lab.s.subdivision));
+        /* The adaptive mesh is the view's: its counts are what was drawn. */
+        sl_adaptive_info ai = sl_render_adaptive_info(r);
+        if (frame.adaptive && ai.drawn) {
+            n.triangles = ai.triangles;
+            n.vertices = ai.vertices;
+            n.gl_vertices = frame.path == SL_DRAW_IMMEDIATE ? 3 * n.triangles : n.vertices;
+        }
         printf("triangles=%llu\n", (unsigned long long)n.triangles);
         printf("vertices=%llu\n", (unsigned long long)n.vertices);
         printf("gl_vertices=%llu\n", (unsigned long long)n.gl_vertices);
+        if (frame.adaptive && ai.drawn) {
+            printf("adaptive_tolerance=%g\n", ai.tolerance);
+            printf("adaptive_interior_rmse=%.4f\n", ai.interior_rmse);
+            printf("adaptive_deepest=%d\n", ai.deepest);
+        }
         printf("polygon=%s\n", c->lab.s.line ? "line" : "fill");
         printf("rotate=%g,%g\n", (double)c->lab.s.rot_x, (double)c->lab.s.rot_y);
         printf("scene=%s\n", c->lab.s.scene.name);

@@ -94,8 +94,10 @@ void sl_cli_usage(FILE *f, sl_front front)
             "                      sphere; mode (the default): flat face, the others sphere\n"
             "  --solid S           icosahedron (default), octahedron or tetrahedron: the\n"
             "                      solid subdivided (the S key)\n"
-            "  --subdivision S     push (default: midpoints onto the sphere, slides 62-63) or\n"
+            "  --subdivision S     push (default: midpoints onto the sphere, slides 62-63),\n"
             "                      bisect (midpoints left on the solid's faces, slides 60-61)\n"
+            "                      or adaptive (pushed, split only where the picture's error\n"
+            "                      is, for the view: subdivide mode)\n"
             "  --scene S           a preset (%s) or a scene file; a saved state's [view]\n"
             "                      applies where --scene stands: later flags override it\n"
             "  --keys SEQ          keys applied in order after the flags, as in the window;\n"
@@ -372,7 +374,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!value_of(argc, argv, &i, "--subdivision", &val, err, errlen))
                 return false;
             if (!sl_subdivision_parse(val, &out->lab.s.subdivision))
-                FAIL("--subdivision '%.40s' is unknown: expected push or bisect", val);
+                FAIL("--subdivision '%.40s' is unknown: expected push, bisect or adaptive", val);
         } else if (is_flag(a, "--polygon")) {
             if (!value_of(argc, argv, &i, "--polygon", &val, err, errlen))
                 return false;

@@ -29,12 +29,40 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
     f.normals = s->normals;
     f.solid = s->solid;
     f.subdivision = s->subdivision;
+    f.adaptive = sl_frame_adaptive(lab, mode, NULL);
     /* The heat map compares pixels: in line mode most of the sphere would
      * be background against the reference's disc (rmse 93 at depth 3), so
      * the per-pixel views measure the filled geometry and say so. */
     if (f.view != SL_VIEW_GEOMETRY)
         f.line = false;
     return f;
+}
+
+bool sl_frame_adaptive(const sl_lab *lab, sl_mode mode, const char **why_not)
+{
+    const sl_state *s = &lab->s;
+    const char *why = NULL;
+    const sl_mode_info *info = sl_mode_at(mode);
+    const sl_mode_info *g =
+        info && info->view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
+    if (s->subdivision != SL_SUBDIV_ADAPTIVE)
+        why = "the subdivision is uniform";
+    else if (s->scene.object != SL_OBJECT_SPHERE)
+        why = "the fan has no mesh to refine";
+    else if (!g || !g->subdivided || g->faceted)
+        why = "only subdivide (3) draws the adaptive mesh";
+    else if (s->solid != SL_SOLID_ICOSAHEDRON)
+        why = "the adaptive mesh refines the icosahedron (S)";
+    else if (s->normals != SL_NORMALS_MODE && s->normals != SL_NORMALS_SPHERE)
+        why = "the adaptive mesh has sphere normals (V)";
+    else if (s->scene.scale[0] != 1.0f || s->scene.scale[1] != 1.0f ||
+             s->scene.scale[2] != 1.0f)
+        why = "the adaptive mesh models the unit sphere: the scene is scaled";
+    else if (s->scene.clip)
+        why = "cut open, the inside shows: the adaptive mesh keeps the hidden half coarse";
+    if (why_not)
+        *why_not = why;
+    return why == NULL;
 }
 
 sl_frame_counts sl_frame_count(const sl_frame *f)

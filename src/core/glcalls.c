@@ -368,6 +368,10 @@ static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
     sl_glcalls_modelview(&b, f, "", false);
     if (f->scene->object == SL_OBJECT_FAN)
         sl_text_buf_printf(&b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
+    else if (f->adaptive)
+        /* Built for this view: its counts are the renderer's (the HUD). */
+        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* the adaptive mesh of this view: split "
+                               "where the error is, sphere normals */\n");
     else if (live && subdivided) {
         /* Slides 61-65: the depth the recursion is called with. */
         char d[16];

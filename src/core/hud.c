@@ -98,6 +98,10 @@ void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len)
         snprintf(buf, len, "mode %s  depth %d (drawn: the exact sphere)", w.what, d);
     else if (w.subdivided && strncmp(w.what, "error", 5) == 0)
         snprintf(buf, len, "mode %s", w.what); /* the depth is in the label */
+    else if (w.subdivided && sl_frame_adaptive(lab, lab->s.mode, NULL))
+        /* The adaptive mesh refines itself: the state's depth waits for
+         * the uniform subdivision (M). */
+        snprintf(buf, len, "mode %s  depth %d (drawn: adaptive)", w.what, d);
     else if (w.subdivided || d == 0)
         snprintf(buf, len, "mode %s  depth %d", w.what, d);
     else if (w.fan)
@@ -162,8 +166,22 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
     bool all_modes = lab->ov.compare && lab->ov.compare_set == SL_COMPARE_MODES;
     sl_frame f = sl_frame_for(lab, all_modes ? SL_MODE_SUBDIVIDE : lab->s.mode);
     sl_frame_counts c = sl_frame_count(&f);
+    /* The adaptive mesh is the view's own: the renderer's counts. */
+    const sl_adaptive_info *ad = fig && f.adaptive && fig->adaptive && fig->adaptive->drawn
+                                     ? fig->adaptive
+                                     : NULL;
+    if (ad) {
+        c.triangles = ad->triangles;
+        c.vertices = ad->vertices;
+    }
     add(h, &n, max, 5, SL_INK_TEXT, "%llu triangles  %llu vertices",
         (unsigned long long)c.triangles, (unsigned long long)c.vertices);
+    if (ad && ad->interior_rmse >= 0.0)
+        add(h, &n, max, 6, SL_INK_TEXT, "adaptive: tolerance %g, interior rmse %.2f, levels 0-%d",
+            ad->tolerance, ad->interior_rmse, ad->deepest);
+    else if (ad)
+        add(h, &n, max, 6, SL_INK_TEXT, "adaptive: tolerance %g, levels 0-%d", ad->tolerance,
+            ad->deepest);
     /* Line mode with a per-pixel view: what the view shows is filled
      * (sl_frame_for), the geometry modes draw lines. */
     add(h, &n, max, 6, SL_INK_TEXT, "polygon %s  scene %s",
@@ -178,7 +196,9 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
         lab->s.subdivision != SL_SUBDIV_PUSH)
         add(h, &n, max, 6, SL_INK_TEXT, "normals %s  %s  midpoints %s",
             sl_normals_name(sl_frame_normals(&f)), sl_solid_name(lab->s.solid),
-            lab->s.subdivision == SL_SUBDIV_BISECT ? "bisected" : "pushed");
+            lab->s.subdivision == SL_SUBDIV_BISECT     ? "bisected"
+            : lab->s.subdivision == SL_SUBDIV_ADAPTIVE ? "adaptive"
+                                                       : "pushed");
     if (fig && fig->picture_ms >= 0.0)
         /* Measured in this frame, before this HUD was drawn (glFinish), so
          * the figure is the picture shown, not the one before it. */

@@ -85,6 +85,9 @@ static sl_action key_depth(sl_lab *lab, int key)
      * say so, or + and - look broken (the HUD shows both depths). */
     if (lab->s.scene.object == SL_OBJECT_FAN)
         return redraw("depth changed for the sphere: the fan has no depth");
+    if (sl_frame_for(lab, lab->s.mode).adaptive)
+        return redraw("depth changed for the uniform mesh: the adaptive one refines itself "
+                      "(M: pushed)");
     if (sl_frame_for(lab, lab->s.mode).depth != *d)
         return redraw("depth changed: subdivide mode draws it, this mode the 20 faces");
     return redraw(NULL);

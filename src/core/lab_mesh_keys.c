@@ -42,8 +42,20 @@ sl_action sl_key_subdivision(sl_lab *lab, int key)
 {
     (void)key;
     sl_state *s = &lab->s;
-    s->subdivision = s->subdivision == SL_SUBDIV_PUSH ? SL_SUBDIV_BISECT : SL_SUBDIV_PUSH;
+    s->subdivision = (sl_subdivision)((s->subdivision + 1) % SL_SUBDIV_ALL);
     const bool bisect = s->subdivision == SL_SUBDIV_BISECT;
+    if (s->subdivision == SL_SUBDIV_ADAPTIVE) {
+        const char *why = NULL;
+        if (no_mesh_shown(lab))
+            return redraw("midpoints adaptive, for the sphere: not shown in this view (press "
+                          "3)");
+        if (!lab->ov.compare && !sl_frame_adaptive(lab, s->mode, &why))
+            return redraw(why && s->mode != SL_MODE_SUBDIVIDE
+                              ? "midpoints adaptive: only subdivide (3) draws the adaptive mesh"
+                              : why);
+        return redraw("midpoints adaptive: split only where the picture's error is, the "
+                      "outline and the highlight, for this view (p: see the triangles)");
+    }
     if (no_mesh_shown(lab))
         return redraw(bisect ? "midpoints left on the faces, for the sphere: not shown in this "
                                "view (press 3 or 6)"

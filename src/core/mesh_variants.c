@@ -28,7 +28,7 @@ static const uint32_t tetra_f[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2
 
 static const char *const solid_names[SL_SOLID_COUNT] = {"icosahedron", "octahedron",
                                                         "tetrahedron"};
-static const char *const sub_names[SL_SUBDIV_COUNT] = {"push", "bisect"};
+static const char *const sub_names[SL_SUBDIV_ALL] = {"push", "bisect", "adaptive"};
 static const char *const normals_names[SL_NORMALS_COUNT] = {"mode", "face", "average", "sphere"};
 
 static bool parse_name(const char *const *names, int n, const char *name, int *out)
@@ -57,13 +57,13 @@ bool sl_solid_parse(const char *name, sl_solid *out)
 
 const char *sl_subdivision_name(sl_subdivision s)
 {
-    return s >= 0 && s < SL_SUBDIV_COUNT ? sub_names[s] : NULL;
+    return s >= 0 && s < SL_SUBDIV_ALL ? sub_names[s] : NULL;
 }
 
 bool sl_subdivision_parse(const char *name, sl_subdivision *out)
 {
     int i;
-    if (!parse_name(sub_names, SL_SUBDIV_COUNT, name, &i))
+    if (!parse_name(sub_names, SL_SUBDIV_ALL, name, &i))
         return false;
     *out = (sl_subdivision)i;
     return true;

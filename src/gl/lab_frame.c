@@ -13,6 +13,11 @@ bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
                     size_t errlen)
 {
     bool geometry = f->view == SL_VIEW_GEOMETRY;
+    /* The adaptive mesh's tolerance is picked by drawing into this
+     * viewport, so before the frame is drawn there; the reference view
+     * draws no mesh. */
+    if (f->view != SL_VIEW_REFERENCE && !sl_render_adaptive_prepare(r, f, x, y, w, h, err, errlen))
+        return false;
     bool ok = geometry ? sl_render(r, f, x, y, w, h, err, errlen)
                        : sl_pixel_view_draw(r, f, x, y, w, h, err, errlen);
     /* A scene without a reference shows its geometry in every view, and

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/depth_auto.h"
 #include "shading/readback.h"
 
 /* The geometry a per-pixel view compares, as a frame of its own.  Without
@@ -189,8 +190,65 @@ bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, 
     return true;
 }
 
+/* The figures of f's geometry drawn at (x, y, w, h) against its reference. */
+static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                       sl_error_figures *out, char *err, size_t errlen);
+
+bool sl_render_adaptive_prepare(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                                char *err, size_t errlen)
+{
+    if (!f->adaptive || w < 1 || h < 1 || sl_render_adaptive_picked(r, f, w, h, NULL, NULL))
+        return true;
+    sl_frame g = geometry_of(f);
+    g.line = false; /* the bound is the filled picture's */
+    /* The interior RMSE falls as the tolerance does (shading-bench's
+     * adaptive curve, both scenes), so the largest tolerance that meets
+     * the bound is found by bisection over the ladder, largest first: 3-4
+     * images instead of 11. */
+    int lo = 0, hi = SL_RENDER_ADAPTIVE_N_TOLS - 1, found = -1;
+    double found_rmse = -1.0, last_rmse = -1.0;
+    bool ok = true;
+    while (ok && lo <= hi) {
+        int mid = (lo + hi) / 2;
+        sl_error_figures e;
+        sl_render_adaptive_force(r, sl_render_adaptive_tols[mid]);
+        ok = figures_at(r, &g, x, y, w, h, &e, err, errlen);
+        if (!ok)
+            break;
+        last_rmse = e.interior_rmse;
+        if (e.interior_rmse <= SL_AUTO_RMSE_LEVELS) {
+            found = mid;
+            found_rmse = e.interior_rmse;
+            hi = mid - 1;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    sl_render_adaptive_force(r, 0.0);
+    if (!ok)
+        return false;
+    /* None meets it (a huge viewport, a scene the generator's model of
+     * directional lights misses): the finest tolerance, as measured. */
+    if (found < 0) {
+        found = SL_RENDER_ADAPTIVE_N_TOLS - 1;
+        found_rmse = last_rmse;
+    }
+    sl_render_adaptive_keep(r, f, w, h, sl_render_adaptive_tols[found], found_rmse);
+    return true;
+}
+
 bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
                              sl_error_figures *out, char *err, size_t errlen)
+{
+    /* An adaptive frame is measured with the tolerance its view picks, as
+     * it is drawn. */
+    if (!sl_render_adaptive_prepare(r, f, 0, 0, w, h, err, errlen))
+        return false;
+    return figures_at(r, f, 0, 0, w, h, out, err, errlen);
+}
+
+static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                       sl_error_figures *out, char *err, size_t errlen)
 {
     size_t n = pixels_of(w, h);
     uint8_t *cov = malloc(2 * n);
@@ -204,7 +262,7 @@ bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
     if (ok && f->view == SL_VIEW_REFERENCE)
         ok = sl_error_measure(&ref, cov, &ref, cov, out, err, errlen);
     else if (ok)
-        ok = draw_and_read(r, f, 0, 0, w, h, &got, cov + n, err, errlen) &&
+        ok = draw_and_read(r, f, x, y, w, h, &got, cov + n, err, errlen) &&
              sl_error_measure(&got, cov + n, &ref, cov, out, err, errlen);
     sl_image_free(&ref);
     sl_image_free(&got);

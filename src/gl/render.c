@@ -13,8 +13,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/depth_auto.h"
 #include "shading/gl_mesh.h"
 #include "shading/mesh.h"
+#include "shading/mesh_adaptive.h"
+
+/* What an adaptive mesh's tolerance is picked for: everything its image
+ * and the reference depend on (the mesh's parameters are made from them),
+ * compared byte for byte, so it is zeroed before it is filled. */
+typedef struct pick_key {
+    sl_scene scene;
+    sl_camera camera;
+    float rot_x, rot_y;
+    int w, h;
+} pick_key;
+
+#define ADAPTIVE_PICKS 8
 
 struct sl_renderer {
     sl_mesh_cache meshes;
@@ -22,7 +36,26 @@ struct sl_renderer {
      * they stay valid when the CPU copy is evicted from the mesh cache. */
     sl_gl_mesh gl[SL_MESH_KIND_COUNT][SL_MESH_MAX_DEPTH + 1];
     sl_view_cache views;
+    /* The adaptive mesh last drawn, its parameters and its GL copy: one
+     * view's, rebuilt when the parameters change (1-3 ms at 512²). */
+    bool adaptive_built;
+    sl_adaptive_params adaptive_params;
+    sl_mesh adaptive_mesh;
+    sl_adaptive_stats adaptive_stats;
+    sl_gl_mesh adaptive_gl;
+    sl_adaptive_info adaptive_info;
+    double adaptive_forced;
+    struct {
+        pick_key key;
+        double tolerance, rmse;
+        uint64_t used;
+    } picks[ADAPTIVE_PICKS];
+    int n_picks;
+    uint64_t pick_clock;
 };
+
+const double sl_render_adaptive_tols[SL_RENDER_ADAPTIVE_N_TOLS] = {
+    64.0, 32.0, 16.0, 12.0, 8.0, 6.0, 4.0, 3.0, 2.0, 1.5, 1.0};
 
 sl_renderer *sl_renderer_create(void)
 {
@@ -38,10 +71,13 @@ void sl_renderer_destroy(sl_renderer *r, bool gl_alive)
 {
     if (!r)
         return;
-    if (gl_alive)
+    if (gl_alive) {
         for (int k = 0; k < SL_MESH_KIND_COUNT; k++)
             for (int d = 0; d <= SL_MESH_MAX_DEPTH; d++)
                 sl_gl_mesh_release(&r->gl[k][d]);
+        sl_gl_mesh_release(&r->adaptive_gl);
+    }
+    sl_mesh_free(&r->adaptive_mesh);
     sl_mesh_cache_free(&r->meshes);
     sl_view_cache_free(&r->views);
     free(r);
@@ -213,8 +249,113 @@ sl_draw_path sl_render_path(const sl_frame *f)
     return sl_render_path_for(f->path, sl_solid_triangles(solid, d));
 }
 
-static bool draw_sphere(sl_renderer *r, const sl_frame *f, char *err, size_t errlen)
+static void pick_key_of(const sl_frame *f, int w, int h, pick_key *k)
 {
+    memset(k, 0, sizeof *k);
+    memcpy(&k->scene, f->scene, sizeof k->scene);
+    k->camera = f->camera;
+    k->rot_x = f->rot_x;
+    k->rot_y = f->rot_y;
+    k->w = w;
+    k->h = h;
+}
+
+bool sl_render_adaptive_picked(const sl_renderer *r, const sl_frame *f, int w, int h,
+                               double *tolerance, double *interior_rmse)
+{
+    pick_key k;
+    pick_key_of(f, w, h, &k);
+    for (int i = 0; i < r->n_picks; i++)
+        if (memcmp(&r->picks[i].key, &k, sizeof k) == 0) {
+            if (tolerance)
+                *tolerance = r->picks[i].tolerance;
+            if (interior_rmse)
+                *interior_rmse = r->picks[i].rmse;
+            return true;
+        }
+    return false;
+}
+
+void sl_render_adaptive_keep(sl_renderer *r, const sl_frame *f, int w, int h, double tolerance,
+                             double interior_rmse)
+{
+    int slot = r->n_picks < ADAPTIVE_PICKS ? r->n_picks++ : 0;
+    for (int i = 0; i < r->n_picks && r->n_picks == ADAPTIVE_PICKS; i++)
+        if (r->picks[i].used < r->picks[slot].used)
+            slot = i; /* the least recently kept */
+    pick_key_of(f, w, h, &r->picks[slot].key);
+    r->picks[slot].tolerance = tolerance;
+    r->picks[slot].rmse = interior_rmse;
+    r->picks[slot].used = ++r->pick_clock;
+}
+
+void sl_render_adaptive_force(sl_renderer *r, double tolerance)
+{
+    r->adaptive_forced = tolerance > 0.0 ? tolerance : 0.0;
+}
+
+sl_adaptive_info sl_render_adaptive_info(const sl_renderer *r)
+{
+    return r->adaptive_info;
+}
+
+static bool adaptive_params_equal(const sl_adaptive_params *a, const sl_adaptive_params *b)
+{
+    if (memcmp(a->view, b->view, sizeof a->view) || memcmp(a->base, b->base, sizeof a->base) ||
+        a->n_lights != b->n_lights || a->radius_px != b->radius_px ||
+        a->silhouette_px != b->silhouette_px || a->tolerance != b->tolerance ||
+        a->margin_px != b->margin_px || a->small_px2 != b->small_px2 ||
+        a->max_depth != b->max_depth || a->max_triangles != b->max_triangles)
+        return false;
+    for (int i = 0; i < a->n_lights; i++)
+        if (memcmp(&a->lights[i], &b->lights[i], sizeof a->lights[i]))
+            return false;
+    return true;
+}
+
+/* The adaptive mesh of f for a w x h viewport: rebuilt (and its GL copy
+ * released) only when its parameters change. */
+static bool draw_adaptive(sl_renderer *r, const sl_frame *f, int w, int h, char *err,
+                          size_t errlen)
+{
+    double tol = r->adaptive_forced, rmse = -1.0;
+    if (!(tol > 0.0) && !sl_render_adaptive_picked(r, f, w, h, &tol, &rmse))
+        tol = SL_RENDER_ADAPTIVE_DEFAULT_TOL;
+    sl_adaptive_params p;
+    if (!sl_auto_adaptive_params(f, w, h, tol, &p, err, errlen))
+        return false;
+    if (!r->adaptive_built || !adaptive_params_equal(&p, &r->adaptive_params)) {
+        sl_mesh m;
+        sl_adaptive_stats st;
+        if (!sl_mesh_adaptive(&p, &m, &st, err, errlen))
+            return false;
+        sl_gl_mesh_release(&r->adaptive_gl);
+        sl_mesh_free(&r->adaptive_mesh);
+        r->adaptive_mesh = m;
+        r->adaptive_stats = st;
+        r->adaptive_params = p;
+        r->adaptive_built = true;
+    }
+    r->adaptive_info.drawn = true;
+    r->adaptive_info.triangles = r->adaptive_stats.triangles;
+    r->adaptive_info.vertices = r->adaptive_stats.vertices;
+    r->adaptive_info.deepest = r->adaptive_stats.deepest;
+    r->adaptive_info.tolerance = tol;
+    r->adaptive_info.interior_rmse = r->adaptive_forced > 0.0 ? -1.0 : rmse;
+    /* Rebuilt with the view, so never a display list (a compile per
+     * rotation); buffer objects as at the depths it competes with. */
+    sl_draw_path path = sl_render_path_for(f->path, r->adaptive_stats.triangles);
+    if (path == SL_DRAW_DLIST)
+        path = SL_DRAW_VBO;
+    sl_gl_mesh_draw(&r->adaptive_gl, &r->adaptive_mesh, path);
+    return true;
+}
+
+static bool draw_sphere(sl_renderer *r, const sl_frame *f, int w, int h, char *err,
+                        size_t errlen)
+{
+    if (f->adaptive)
+        return draw_adaptive(r, f, w, h, err, errlen);
     if (f->depth < 0 || f->depth > SL_MESH_MAX_DEPTH) {
         snprintf(err, errlen, "depth %d is out of range: expected 0 to %d", f->depth,
                  SL_MESH_MAX_DEPTH);
@@ -366,7 +507,7 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
     if (f->scene->object == SL_OBJECT_FAN)
         draw_fan();
     else
-        ok = draw_sphere(r, f, err, errlen);
+        ok = draw_sphere(r, f, w, h, err, errlen);
     sl_render_end();
     return ok;
 }

@@ -191,6 +191,10 @@ case $case_name in
     ;;
   keys-arrows) start_lab; step 3 Right Right; step Down; step Left Up Up; step 1 Right ;;
   keys-polygon) start_lab; step p; step 3 plus; step p ;;
+  keys-adaptive)
+    # M twice: the adaptive mesh, picked for the window's own size, the
+    # same as shading-render's at that size; it follows a turn and line mode.
+    start_lab --scene highlight --rotate 20,30; step 3 plus plus M M; step Right; step p ;;
   keys-lights)
     # The light and material keys, Shift+arrows through glutGetModifiers.
     start_lab --rotate 20,30; step 3 l; step shift+Right shift+Up; step t a; step L d x n; step shift+Left r ;;
