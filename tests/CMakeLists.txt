@@ -377,7 +377,8 @@ if(NOT SHADING_SANITIZE)
     "subdivide-d6|--mode subdivide --depth 6 --rotate 20,30"
     "subdivide-d6-immediate|--mode subdivide --depth 6 --draw immediate"
     "reference|--mode reference --scene highlight"
-    "error|--mode error --scene highlight")
+    "error|--mode error --scene highlight"
+    "adaptive|--mode subdivide --subdivision adaptive --scene highlight --rotate 20,30 --keys <right>")
   # The EGL backend too, into its pbuffer and into its FBO.
   if(SL_EGL_RENDER AND NOT SL_EGL_RENDER STREQUAL "shading-render")
     foreach(_vg_target pbuffer fbo)
