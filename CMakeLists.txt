@@ -107,6 +107,7 @@ add_library(shading_core STATIC
   src/core/reference.c
   src/core/depth_auto.c
   src/core/mesh_adaptive.c
+  src/core/adaptive_picks.c
   src/core/decimal.c
   src/core/glcalls.c
   src/core/textbox.c

@@ -4,7 +4,12 @@
  * the answer pressed; the keys walk the set and show the hints; `allow`
  * locks the panel's other numbers; each kind of bad file is refused with
  * one line naming the file and the line; and grading draws and compares
- * the two pictures headless and side by side. */
+ * the two pictures headless and side by side.
+ *
+ * Over 500 lines: one feature's tests, from the file format and its bad
+ * input through the keys, the locked panel and the view's layout to
+ * grading.
+ */
 #include "sl_test.h"
 
 #include <GL/gl.h>

@@ -3,6 +3,9 @@
  * covers the sphere's disc or another overlay at any of the sizes a
  * student tried, the text is large enough on a projector, the help never
  * cuts a word, and the HUD says what the picture is.
+ *
+ * Over 500 lines: one layout's cases at every window size a student tried,
+ * each a test of its own so that ctest names the one that broke.
  */
 #include "shading/reference.h"
 #include "sl_test.h"

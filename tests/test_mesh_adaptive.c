@@ -13,6 +13,7 @@
 
 #include "shading/depth_auto.h"
 #include "shading/mesh.h"
+#include "shading/adaptive_picks.h"
 #include "shading/mesh_adaptive.h"
 #include "shading/scene.h"
 #include "shading/vec.h"
@@ -770,6 +771,54 @@ static void scene_params_in_the_model_frame(void **state)
     assert_false(sl_auto_adaptive_params(NULL, 512, 512, 1.0, &p, err, sizeof err));
 }
 
+/* The renderer's keeps: a mesh is rebuilt only when its parameters
+ * change (sl_adaptive_params_equal), and a view's tolerance is found again
+ * only for the very view it was picked for (adaptive_picks.h), the least
+ * recently kept going first when all are taken. */
+static void params_and_picks_are_kept_by_value(void **state)
+{
+    (void)state;
+    sl_adaptive_params a, b;
+    sl_adaptive_params_init(&a);
+    a.n_lights = 1;
+    a.lights[0].dir[2] = 1.0;
+    a.lights[0].diffuse[0] = 200.0;
+    b = a;
+    assert_true(sl_adaptive_params_equal(&a, &b));
+    b.lights[1].shininess = 50.0; /* past n_lights: not part of the mesh */
+    assert_true(sl_adaptive_params_equal(&a, &b));
+    b = a;
+    b.radius_px += 1.0;
+    assert_false(sl_adaptive_params_equal(&a, &b));
+    b = a;
+    b.lights[0].diffuse[0] = 201.0;
+    assert_false(sl_adaptive_params_equal(&a, &b));
+
+    sl_scene s;
+    sl_scene_gl_defaults(&s);
+    sl_frame f = {.scene = &s};
+    sl_adaptive_picks p = {0};
+    double tol = 0.0, rmse = 0.0;
+    assert_false(sl_adaptive_picks_find(&p, &f, 512, 512, &tol, &rmse));
+    for (int i = 0; i < SL_ADAPTIVE_PICKS + 1; i++) {
+        f.rot_y = (float)i;
+        sl_adaptive_picks_keep(&p, &f, 512, 512, 1.0 + i, 0.5);
+    }
+    /* The first (rot_y 0) went to make room for the last. */
+    f.rot_y = 0.0f;
+    assert_false(sl_adaptive_picks_find(&p, &f, 512, 512, NULL, NULL));
+    f.rot_y = (float)SL_ADAPTIVE_PICKS;
+    assert_true(sl_adaptive_picks_find(&p, &f, 512, 512, &tol, &rmse));
+    assert_true(tol == 1.0 + SL_ADAPTIVE_PICKS && rmse == 0.5);
+    f.rot_y = 3.0f;
+    assert_true(sl_adaptive_picks_find(&p, &f, 512, 512, &tol, NULL));
+    assert_true(tol == 4.0);
+    /* Another size, another light colour: another view. */
+    assert_false(sl_adaptive_picks_find(&p, &f, 512, 511, NULL, NULL));
+    s.lights[0].diffuse[1] = 0.5f;
+    assert_false(sl_adaptive_picks_find(&p, &f, 512, 512, NULL, NULL));
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(crack_free_closed_orientable),
     cmocka_unit_test(wound_outward_ccw),
@@ -785,6 +834,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(degenerate_inputs_refused_with_reason),
     cmocka_unit_test(coarse_when_nothing_needs_refining),
     cmocka_unit_test(scene_params_in_the_model_frame),
+    cmocka_unit_test(params_and_picks_are_kept_by_value),
 };
 
 SL_TEST_MAIN(tests)

@@ -125,6 +125,10 @@ void sl_adaptive_params_init(sl_adaptive_params *p);
  * a depth outside [0, SL_MESH_MAX_DEPTH], a budget under 20 triangles. */
 bool sl_adaptive_params_check(const sl_adaptive_params *p, char *err, size_t errlen);
 
+/* Whether a and b build the same mesh: every field, the first n_lights
+ * lights (a renderer keeps a mesh until its parameters change). */
+bool sl_adaptive_params_equal(const sl_adaptive_params *a, const sl_adaptive_params *b);
+
 /* Builds the mesh for p into out (positions = normals, CCW from outside,
  * depth -1; free with sl_mesh_free) and, when stats is not NULL, its
  * figures.  Deterministic: the same p gives the same bits.  False with a

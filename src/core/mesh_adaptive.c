@@ -646,6 +646,20 @@ static bool stop(build *B, char *err, size_t errlen)
                 tol, sil, budget);
 }
 
+bool sl_adaptive_params_equal(const sl_adaptive_params *a, const sl_adaptive_params *b)
+{
+    if (memcmp(a->view, b->view, sizeof a->view) || memcmp(a->base, b->base, sizeof a->base) ||
+        a->n_lights != b->n_lights || a->radius_px != b->radius_px ||
+        a->silhouette_px != b->silhouette_px || a->tolerance != b->tolerance ||
+        a->margin_px != b->margin_px || a->small_px2 != b->small_px2 ||
+        a->max_depth != b->max_depth || a->max_triangles != b->max_triangles)
+        return false;
+    for (int i = 0; i < a->n_lights; i++)
+        if (memcmp(&a->lights[i], &b->lights[i], sizeof a->lights[i]))
+            return false;
+    return true;
+}
+
 bool sl_mesh_adaptive(const sl_adaptive_params *p, sl_mesh *out, sl_adaptive_stats *stats,
                       char *err, size_t errlen)
 {

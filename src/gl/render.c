@@ -13,22 +13,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shading/adaptive_picks.h"
 #include "shading/depth_auto.h"
 #include "shading/gl_mesh.h"
 #include "shading/mesh.h"
 #include "shading/mesh_adaptive.h"
 
-/* What an adaptive mesh's tolerance is picked for: everything its image
- * and the reference depend on (the mesh's parameters are made from them),
- * compared byte for byte, so it is zeroed before it is filled. */
-typedef struct pick_key {
-    sl_scene scene;
-    sl_camera camera;
-    float rot_x, rot_y;
-    int w, h;
-} pick_key;
-
-#define ADAPTIVE_PICKS 8
 
 struct sl_renderer {
     sl_mesh_cache meshes;
@@ -45,13 +35,7 @@ struct sl_renderer {
     sl_gl_mesh adaptive_gl;
     sl_adaptive_info adaptive_info;
     double adaptive_forced;
-    struct {
-        pick_key key;
-        double tolerance, rmse;
-        uint64_t used;
-    } picks[ADAPTIVE_PICKS];
-    int n_picks;
-    uint64_t pick_clock;
+    sl_adaptive_picks picks;
 };
 
 const double sl_render_adaptive_tols[SL_RENDER_ADAPTIVE_N_TOLS] = {
@@ -249,44 +233,16 @@ sl_draw_path sl_render_path(const sl_frame *f)
     return sl_render_path_for(f->path, sl_solid_triangles(solid, d));
 }
 
-static void pick_key_of(const sl_frame *f, int w, int h, pick_key *k)
-{
-    memset(k, 0, sizeof *k);
-    memcpy(&k->scene, f->scene, sizeof k->scene);
-    k->camera = f->camera;
-    k->rot_x = f->rot_x;
-    k->rot_y = f->rot_y;
-    k->w = w;
-    k->h = h;
-}
-
 bool sl_render_adaptive_picked(const sl_renderer *r, const sl_frame *f, int w, int h,
                                double *tolerance, double *interior_rmse)
 {
-    pick_key k;
-    pick_key_of(f, w, h, &k);
-    for (int i = 0; i < r->n_picks; i++)
-        if (memcmp(&r->picks[i].key, &k, sizeof k) == 0) {
-            if (tolerance)
-                *tolerance = r->picks[i].tolerance;
-            if (interior_rmse)
-                *interior_rmse = r->picks[i].rmse;
-            return true;
-        }
-    return false;
+    return sl_adaptive_picks_find(&r->picks, f, w, h, tolerance, interior_rmse);
 }
 
 void sl_render_adaptive_keep(sl_renderer *r, const sl_frame *f, int w, int h, double tolerance,
                              double interior_rmse)
 {
-    int slot = r->n_picks < ADAPTIVE_PICKS ? r->n_picks++ : 0;
-    for (int i = 0; i < r->n_picks && r->n_picks == ADAPTIVE_PICKS; i++)
-        if (r->picks[i].used < r->picks[slot].used)
-            slot = i; /* the least recently kept */
-    pick_key_of(f, w, h, &r->picks[slot].key);
-    r->picks[slot].tolerance = tolerance;
-    r->picks[slot].rmse = interior_rmse;
-    r->picks[slot].used = ++r->pick_clock;
+    sl_adaptive_picks_keep(&r->picks, f, w, h, tolerance, interior_rmse);
 }
 
 void sl_render_adaptive_force(sl_renderer *r, double tolerance)
@@ -297,20 +253,6 @@ void sl_render_adaptive_force(sl_renderer *r, double tolerance)
 sl_adaptive_info sl_render_adaptive_info(const sl_renderer *r)
 {
     return r->adaptive_info;
-}
-
-static bool adaptive_params_equal(const sl_adaptive_params *a, const sl_adaptive_params *b)
-{
-    if (memcmp(a->view, b->view, sizeof a->view) || memcmp(a->base, b->base, sizeof a->base) ||
-        a->n_lights != b->n_lights || a->radius_px != b->radius_px ||
-        a->silhouette_px != b->silhouette_px || a->tolerance != b->tolerance ||
-        a->margin_px != b->margin_px || a->small_px2 != b->small_px2 ||
-        a->max_depth != b->max_depth || a->max_triangles != b->max_triangles)
-        return false;
-    for (int i = 0; i < a->n_lights; i++)
-        if (memcmp(&a->lights[i], &b->lights[i], sizeof a->lights[i]))
-            return false;
-    return true;
 }
 
 /* The adaptive mesh of f for a w x h viewport: rebuilt (and its GL copy
@@ -324,7 +266,7 @@ static bool draw_adaptive(sl_renderer *r, const sl_frame *f, int w, int h, char 
     sl_adaptive_params p;
     if (!sl_auto_adaptive_params(f, w, h, tol, &p, err, errlen))
         return false;
-    if (!r->adaptive_built || !adaptive_params_equal(&p, &r->adaptive_params)) {
+    if (!r->adaptive_built || !sl_adaptive_params_equal(&p, &r->adaptive_params)) {
         sl_mesh m;
         sl_adaptive_stats st;
         if (!sl_mesh_adaptive(&p, &m, &st, err, errlen))
