@@ -5,6 +5,36 @@
 
 #include "shading/mesh.h"
 
+/* The geometry mode's row a frame of mode draws: its own, or for a
+ * per-pixel view the compared mode's, which the error view draws and the
+ * reference stands beside. */
+static const sl_mode_info *geometry_mode(const sl_lab *lab, sl_mode mode)
+{
+    const sl_mode_info *info = sl_mode_at(mode);
+    return !info || info->view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
+}
+
+/* Why the state's adaptive subdivision does not apply to a frame drawing
+ * geometry mode g (frame.h, sl_frame_adaptive), or NULL when it does. */
+static const char *adaptive_why(const sl_state *s, const sl_mode_info *g)
+{
+    if (s->subdivision != SL_SUBDIV_ADAPTIVE)
+        return "the subdivision is uniform";
+    if (s->scene.object != SL_OBJECT_SPHERE)
+        return "the fan has no mesh to refine";
+    if (!g || !g->subdivided || g->faceted)
+        return "only subdivide (3) draws the adaptive mesh";
+    if (s->solid != SL_SOLID_ICOSAHEDRON)
+        return "the adaptive mesh refines the icosahedron (S)";
+    if (s->normals != SL_NORMALS_MODE && s->normals != SL_NORMALS_SPHERE)
+        return "the adaptive mesh has sphere normals (V)";
+    if (s->scene.scale[0] != 1.0f || s->scene.scale[1] != 1.0f || s->scene.scale[2] != 1.0f)
+        return "the adaptive mesh models the unit sphere: the scene is scaled";
+    if (s->scene.clip)
+        return "cut open, the inside shows: the adaptive mesh keeps the hidden half coarse";
+    return NULL;
+}
+
 sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
 {
     const sl_state *s = &lab->s;
@@ -19,9 +49,7 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
     f.gizmo = lab->ov.gizmo;
     const sl_mode_info *info = sl_mode_at(mode);
     f.view = info ? info->view : SL_VIEW_GEOMETRY;
-    /* A per-pixel view draws (the error view) or stands beside (the
-     * reference) the compared mode's geometry. */
-    const sl_mode_info *g = f.view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
+    const sl_mode_info *g = geometry_mode(lab, mode);
     f.faceted = g && g->faceted;
     f.depth = g && g->subdivided ? s->depth : 0;
     /* The state's normals replace the mode's; the solid and what the
@@ -29,7 +57,7 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
     f.normals = s->normals;
     f.solid = s->solid;
     f.subdivision = s->subdivision;
-    f.adaptive = sl_frame_adaptive(lab, mode, NULL);
+    f.adaptive = adaptive_why(s, g) == NULL;
     /* The heat map compares pixels: in line mode most of the sphere would
      * be background against the reference's disc (rmse 93 at depth 3), so
      * the per-pixel views measure the filled geometry and say so. */
@@ -40,26 +68,7 @@ sl_frame sl_frame_for(const sl_lab *lab, sl_mode mode)
 
 bool sl_frame_adaptive(const sl_lab *lab, sl_mode mode, const char **why_not)
 {
-    const sl_state *s = &lab->s;
-    const char *why = NULL;
-    const sl_mode_info *info = sl_mode_at(mode);
-    const sl_mode_info *g =
-        info && info->view == SL_VIEW_GEOMETRY ? info : sl_mode_at(sl_frame_compared(lab));
-    if (s->subdivision != SL_SUBDIV_ADAPTIVE)
-        why = "the subdivision is uniform";
-    else if (s->scene.object != SL_OBJECT_SPHERE)
-        why = "the fan has no mesh to refine";
-    else if (!g || !g->subdivided || g->faceted)
-        why = "only subdivide (3) draws the adaptive mesh";
-    else if (s->solid != SL_SOLID_ICOSAHEDRON)
-        why = "the adaptive mesh refines the icosahedron (S)";
-    else if (s->normals != SL_NORMALS_MODE && s->normals != SL_NORMALS_SPHERE)
-        why = "the adaptive mesh has sphere normals (V)";
-    else if (s->scene.scale[0] != 1.0f || s->scene.scale[1] != 1.0f ||
-             s->scene.scale[2] != 1.0f)
-        why = "the adaptive mesh models the unit sphere: the scene is scaled";
-    else if (s->scene.clip)
-        why = "cut open, the inside shows: the adaptive mesh keeps the hidden half coarse";
+    const char *why = adaptive_why(&lab->s, geometry_mode(lab, mode));
     if (why_not)
         *why_not = why;
     return why == NULL;

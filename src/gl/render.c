@@ -19,7 +19,6 @@
 #include "shading/mesh.h"
 #include "shading/mesh_adaptive.h"
 
-
 struct sl_renderer {
     sl_mesh_cache meshes;
     /* GL copies of the cached meshes: pure functions of (kind, depth), so
