@@ -31,7 +31,7 @@ find_package(GLUT REQUIRED)
 pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 find_library(MATH_LIBRARY m)
-# Headless backend (include/shading/headless.h): OSMesa, or EGL's
+# Headless backend (src/platform/headless.h): OSMesa, or EGL's
 # surfaceless platform where OSMesa is gone (Mesa >= 25.1).  Empty picks
 # osmesa when it is installed, else egl.  See docs/reliability.md.
 set(SHADING_HEADLESS "" CACHE STRING "Headless GL backend: osmesa or egl (empty: osmesa if found, else egl)")
@@ -52,20 +52,43 @@ elseif(SHADING_HEADLESS STREQUAL "egl" AND NOT EGL_FOUND)
 endif()
 message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
 
-# The layers, bottom up (README "Layout"; tests/check_layers.sh enforces
-# that no file includes a header of a layer above its own):
-#   src/core      no GL and no window system
+# The layers, bottom up (docs/design.md "Shape"; tests/check_layers.sh
+# checks what the compiler cannot, such as rings of modules):
+#   src/core      no GL and no window system, a folder per concern
 #   src/gl        GL calls only; linked against no GL library of its own:
 #                 each front end brings its GL (libOSMesa or libGL), see
-#                 DESIGN.md on why the two never meet in one process
+#                 docs/design.md on why the two never meet in one process
 #   src/platform  where a GL context comes from: OSMesa, EGL, freeglut
 #   src/app       the mains
+# An include names its folder ("core/geom/mesh.h").  Each layer compiles
+# against an include root of its own that holds only itself and the layers
+# below it (links made here, in the build directory), so a core file that
+# includes "gl/render.h" fails to build instead of passing a review.
+set(SL_LAYERS core gl platform app)
+set(_below "")
+foreach(layer ${SL_LAYERS})
+  list(APPEND _below ${layer})
+  set(SL_INCLUDE_${layer} ${CMAKE_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${SL_INCLUDE_${layer}})
+  foreach(dir ${_below})
+    if(NOT EXISTS ${SL_INCLUDE_${layer}}/${dir})
+      file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${dir} ${SL_INCLUDE_${layer}}/${dir} SYMBOLIC)
+    endif()
+  endforeach()
+endforeach()
+# A layer's sources are the .c files of its folders: a new module is a
+# new file, with nothing to list twice.
+function(sl_layer_sources out layer)
+  file(GLOB_RECURSE files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.c)
+  list(FILTER files EXCLUDE REGEX "/codegen/export/")
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
 
 # --- core ---
 # The C export's program is a real C file (its test compiles it as it
 # is); the build turns it into an array of lines for export_c.c, in the
 # build directory, with CMake alone.
-set(SL_EXPORT_TEMPLATE src/core/export/lab_program.c)
+set(SL_EXPORT_TEMPLATE src/core/codegen/export/lab_program.c)
 set(SL_EXPORT_TEMPLATE_C ${CMAKE_BINARY_DIR}/generated/export_template.c)
 add_custom_command(OUTPUT ${SL_EXPORT_TEMPLATE_C}
   COMMAND ${CMAKE_COMMAND} -DINPUT=${SL_EXPORT_TEMPLATE} -DOUTPUT=${SL_EXPORT_TEMPLATE_C}
@@ -74,83 +97,21 @@ add_custom_command(OUTPUT ${SL_EXPORT_TEMPLATE_C}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   COMMENT "Embedding ${SL_EXPORT_TEMPLATE}"
   VERBATIM)
-add_library(shading_core STATIC
-  src/core/vec.c
-  src/core/mesh.c
-  src/core/mesh_cache.c
-  src/core/mesh_variants.c
-  src/core/scene.c
-  src/core/scene_file.c
-  src/core/ini_lines.c
-  src/core/materials.c
-  src/core/state.c
-  src/core/lab.c
-  src/core/lab_lights.c
-  src/core/lab_lessons.c
-  src/core/lab_mesh_keys.c
-  src/core/keys.c
-  src/core/tour.c
-  src/core/tour_file.c
-  src/core/exercise.c
-  src/core/exercise_file.c
-  src/core/exercise_layout.c
-  src/core/image.c
-  src/core/png.c
-  src/core/golden.c
-  src/core/file_write.c
-  src/core/cli.c
-  src/core/draw_path.c
-  src/core/frame.c
-  src/core/camera.c
-  src/core/mode.c
-  src/core/compare_cells.c
-  src/core/reference.c
-  src/core/depth_auto.c
-  src/core/mesh_adaptive.c
-  src/core/adaptive_picks.c
-  src/core/decimal.c
-  src/core/glcalls.c
-  src/core/textbox.c
-  src/core/hud.c
-  src/core/help_layout.c
-  src/core/keepout.c
-  src/core/layout.c
-  src/core/lab_view.c
-  src/core/mouse.c
-  src/core/shot.c
-  src/core/state_file.c
-  src/core/panel.c
-  src/core/plate.c
-  src/core/export_c.c
-  ${SL_EXPORT_TEMPLATE_C}
-)
-target_include_directories(shading_core PUBLIC include)
+sl_layer_sources(SL_CORE_SOURCES core)
+add_library(shading_core STATIC ${SL_CORE_SOURCES} ${SL_EXPORT_TEMPLATE_C})
+target_include_directories(shading_core PUBLIC ${SL_INCLUDE_core})
 target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})
 
 # --- gl ---
-add_library(shading_gl STATIC
-  src/gl/render.c
-  src/gl/gl_mesh.c
-  src/gl/mesh_draw.c
-  src/gl/gizmo.c
-  src/gl/readback.c
-  src/gl/view_cache.c
-  src/gl/pixel_views.c
-  src/gl/lab_frame.c
-  src/gl/compare.c
-  src/gl/text.c
-  src/gl/glcalls_draw.c
-  src/gl/panel_draw.c
-  src/gl/plate_draw.c
-  src/gl/exercise_view.c
-)
-target_include_directories(shading_gl PUBLIC include ${OPENGL_INCLUDE_DIR})
+sl_layer_sources(SL_GL_SOURCES gl)
+add_library(shading_gl STATIC ${SL_GL_SOURCES})
+target_include_directories(shading_gl PUBLIC ${SL_INCLUDE_gl} ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_gl PUBLIC shading_core)
 
 # --- platform: the headless context, OSMesa or EGL behind headless.h ---
 function(sl_add_headless target backend)
   add_library(${target} STATIC src/platform/headless_${backend}.c)
-  target_include_directories(${target} PUBLIC include)
+  target_include_directories(${target} PUBLIC ${SL_INCLUDE_platform})
   if(backend STREQUAL "osmesa")
     target_link_libraries(${target} PUBLIC shading_gl PkgConfig::OSMESA)
   else()
@@ -161,23 +122,26 @@ sl_add_headless(shading_headless ${SHADING_HEADLESS})
 
 # --- app ---
 add_executable(shading-render src/app/main_render.c)
+target_include_directories(shading-render PRIVATE ${SL_INCLUDE_app})
 target_link_libraries(shading-render PRIVATE shading_headless)
-# shading-lab links freeglut and libGL, never OSMesa (DESIGN.md).
+# shading-lab links freeglut and libGL, never OSMesa (docs/design.md).
 # --- platform: the window, freeglut + libGL ---
 add_library(shading_glut STATIC src/platform/glut_shell.c)
-target_include_directories(shading_glut PUBLIC include)
+target_include_directories(shading_glut PUBLIC ${SL_INCLUDE_platform})
 target_link_libraries(shading_glut PUBLIC shading_gl GLUT::GLUT OpenGL::GL)
 add_executable(shading-lab src/app/main_lab.c src/app/lab_window.c)
+target_include_directories(shading-lab PRIVATE ${SL_INCLUDE_app})
 target_link_libraries(shading-lab PRIVATE shading_glut)
 
 # The EGL backend beside OSMesa: shading-render-egl is the same
 # main_render.c linked with headless_egl.c, libEGL and glvnd's libOpenGL
-# (never with libOSMesa: DESIGN.md); the golden cases run through it too.
+# (never with libOSMesa: docs/design.md); the golden cases run through it too.
 # When EGL is the primary backend, shading-render is that build already.
 set(SL_EGL_RENDER "")
 if(EGL_FOUND AND NOT SHADING_HEADLESS STREQUAL "egl")
   sl_add_headless(shading_headless_egl egl)
   add_executable(shading-render-egl src/app/main_render.c)
+  target_include_directories(shading-render-egl PRIVATE ${SL_INCLUDE_app})
   target_link_libraries(shading-render-egl PRIVATE shading_headless_egl)
   set(SL_EGL_RENDER shading-render-egl)
 elseif(SHADING_HEADLESS STREQUAL "egl")

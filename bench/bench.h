@@ -22,19 +22,19 @@
 #include <stdio.h>
 
 #include "bench_util.h"
-#include "shading/depth_auto.h"
-#include "shading/golden.h"
-#include "shading/headless.h"
-#include "shading/lab_frame.h"
-#include "shading/mesh.h"
-#include "shading/mesh_cache.h"
-#include "shading/mesh_adaptive.h"
-#include "shading/mesh_draw.h"
-#include "shading/readback.h"
-#include "shading/render.h"
-#include "shading/scene.h"
-#include "shading/state.h"
-#include "shading/reference.h"
+#include "core/state/depth_auto.h"
+#include "core/image/golden.h"
+#include "platform/headless.h"
+#include "gl/lab_frame.h"
+#include "core/geom/mesh.h"
+#include "core/geom/mesh_cache.h"
+#include "core/geom/mesh_adaptive.h"
+#include "gl/mesh_draw.h"
+#include "gl/readback.h"
+#include "gl/render.h"
+#include "core/scene/scene.h"
+#include "core/state/state.h"
+#include "core/light/reference.h"
 
 #define MAX_DEPTH 8
 #define MAX_ROT 8

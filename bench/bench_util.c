@@ -1,7 +1,7 @@
 /* bench_util.c - read-back, silhouette error, UV matching (see bench_util.h). */
 #include "bench_util.h"
 
-#include "shading/readback.h"
+#include "gl/readback.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -10,8 +10,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "shading/headless.h"
-#include "shading/image.h"
+#include "platform/headless.h"
+#include "core/image/image.h"
 
 /* glFinish, then the colour buffer into img (allocated here, top row
  * first) and the coverage into cov (w * h bytes, top row first, 1 where

@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/cli.h"
-#include "shading/image.h"
-#include "shading/mesh.h"
+#include "core/formats/cli.h"
+#include "core/image/image.h"
+#include "core/geom/mesh.h"
 
 static void require(int ok, const char *what)
 {

@@ -1,6 +1,6 @@
 /*
  * fuzz_exercise.c - libFuzzer target for the exercise-file parser
- * (sl_exercises_load_text, src/core/exercise_file.c).
+ * (sl_exercises_load_text, src/core/formats/exercise_file.c).
  *
  * The input is the file's text.  A set that loads must have 1 to
  * SL_EXERCISE_MAX exercises, each with a unique id, a printable prompt, at
@@ -15,9 +15,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/exercise.h"
-#include "shading/lab.h"
-#include "shading/reference.h"
+#include "core/lab/exercise.h"
+#include "core/lab/lab.h"
+#include "core/light/reference.h"
+#include "core/formats/exercise_file.h"
 
 static void require(int ok, const char *what)
 {

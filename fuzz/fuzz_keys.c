@@ -12,7 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/lab.h"
+#include "core/lab/lab.h"
+#include "core/lab/keys.h"
 
 static void require(int ok, const char *what)
 {

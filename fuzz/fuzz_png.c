@@ -14,9 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/golden.h"
-#include "shading/image.h"
-#include "shading/png.h"
+#include "core/image/golden.h"
+#include "core/image/image.h"
+#include "core/image/png.h"
 
 static void require(int ok, const char *what)
 {

@@ -1,6 +1,6 @@
 /*
  * fuzz_scene.c - libFuzzer target for the scene-file parser
- * (sl_scene_load_text_view, src/core/scene_file.c), [view] included.
+ * (sl_scene_load_text_view, src/core/formats/scene_file.c), [view] included.
  *
  * The input is the file's text.  A scene that loads must pass
  * sl_scene_validate (nothing GL would reject reaches the renderer), and
@@ -16,11 +16,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/lab_lights.h"
-#include "shading/materials.h"
-#include "shading/mesh.h"
-#include "shading/scene.h"
-#include "shading/state_file.h"
+#include "core/lab/keys/lab_lights.h"
+#include "core/scene/materials.h"
+#include "core/geom/mesh.h"
+#include "core/scene/scene.h"
+#include "core/formats/state_file.h"
+#include "core/formats/scene_file.h"
 
 static void require(int ok, const char *what)
 {

@@ -1,6 +1,6 @@
 /*
  * fuzz_tour.c - libFuzzer target for the tour-file parser
- * (sl_tour_load_text, src/core/tour.c).
+ * (sl_tour_load_text, src/core/lab/tour.c).
  *
  * The input is the file's text.  A tour that loads must have 1 to
  * SL_TOUR_MAX_STEPS steps, each with a one-line printable caption, and
@@ -14,8 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/lab.h"
-#include "shading/tour.h"
+#include "core/lab/lab.h"
+#include "core/lab/tour.h"
+#include "core/formats/tour_file.h"
 
 static void require(int ok, const char *what)
 {

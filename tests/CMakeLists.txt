@@ -91,68 +91,68 @@ function(sl_foreach_case callback)
 endfunction()
 
 # --- unit tests: one program per module ----------------------------------
-sl_add_cmocka_test(image test_image.c LIBS shading_core SOURCES sl_fixture.c)
-sl_add_cmocka_test(png test_png.c LIBS shading_core SOURCES sl_fixture.c)
-sl_add_cmocka_test(golden_compare test_golden_compare.c LIBS shading_core SOURCES sl_fixture.c)
-sl_add_cmocka_test(file_write test_file_write.c LIBS shading_core SOURCES sl_fixture.c)
-sl_add_cmocka_test(vec test_vec.c LIBS shading_core)
-sl_add_cmocka_test(ini_lines test_ini_lines.c LIBS shading_core)
-sl_add_cmocka_test(mesh test_mesh.c LIBS shading_core)
-sl_add_cmocka_test(mesh_variants test_mesh_variants.c LIBS shading_core)
-sl_add_cmocka_test(mesh_adaptive test_mesh_adaptive.c LIBS shading_core)
-sl_add_cmocka_test(lab test_lab.c LIBS shading_core)
-sl_add_cmocka_test(scene test_scene.c LIBS shading_core)
-sl_add_cmocka_test(cli test_cli.c LIBS shading_core)
-sl_add_cmocka_test(scene_file test_scene_file.c LIBS shading_core)
-sl_add_cmocka_test(state_file test_state_file.c LIBS shading_core)
-sl_add_cmocka_test(panel test_panel.c LIBS shading_core)
-sl_add_cmocka_test(plate test_plate.c LIBS shading_core)
-sl_add_cmocka_test(glcalls test_glcalls.c LIBS shading_core)
-sl_add_cmocka_test(lab_lights test_lab_lights.c LIBS shading_headless)
+sl_add_cmocka_test(image core/image/test_image.c LIBS shading_core SOURCES sl_fixture.c)
+sl_add_cmocka_test(png core/image/test_png.c LIBS shading_core SOURCES sl_fixture.c)
+sl_add_cmocka_test(golden_compare core/image/test_golden_compare.c LIBS shading_core SOURCES sl_fixture.c)
+sl_add_cmocka_test(file_write core/image/test_file_write.c LIBS shading_core SOURCES sl_fixture.c)
+sl_add_cmocka_test(vec core/math/test_vec.c LIBS shading_core)
+sl_add_cmocka_test(ini_lines core/formats/test_ini_lines.c LIBS shading_core)
+sl_add_cmocka_test(mesh core/geom/test_mesh.c LIBS shading_core)
+sl_add_cmocka_test(mesh_variants core/geom/test_mesh_variants.c LIBS shading_core)
+sl_add_cmocka_test(mesh_adaptive core/geom/test_mesh_adaptive.c LIBS shading_core)
+sl_add_cmocka_test(lab core/lab/test_lab.c LIBS shading_core)
+sl_add_cmocka_test(scene core/scene/test_scene.c LIBS shading_core)
+sl_add_cmocka_test(cli core/formats/test_cli.c LIBS shading_core)
+sl_add_cmocka_test(scene_file core/formats/test_scene_file.c LIBS shading_core)
+sl_add_cmocka_test(state_file core/formats/test_state_file.c LIBS shading_core)
+sl_add_cmocka_test(panel core/lab/test_panel.c LIBS shading_core)
+sl_add_cmocka_test(plate core/lab/test_plate.c LIBS shading_core)
+sl_add_cmocka_test(glcalls core/codegen/test_glcalls.c LIBS shading_core)
+sl_add_cmocka_test(lab_lights core/lab/keys/test_lab_lights.c LIBS shading_headless)
 sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
 # Floods: 10 000 random keys through the handler and a mesh cache.
-sl_add_cmocka_test(lab_lessons test_lab_lessons.c LIBS shading_core)
-sl_add_cmocka_test(flood test_flood.c LIBS shading_core)
+sl_add_cmocka_test(lab_lessons core/lab/keys/test_lab_lessons.c LIBS shading_core)
+sl_add_cmocka_test(flood core/lab/test_flood.c LIBS shading_core)
 # The numerical hard cases of the geometry: every name contains "hard"
 # (and the depth-cap test "stability"); the depth cap builds 20.9 M
 # triangles, a few seconds and about 0.7 GiB.
-sl_add_cmocka_test(hard_mesh test_hard_mesh.c LIBS shading_core)
+sl_add_cmocka_test(hard_mesh core/geom/test_hard_mesh.c LIBS shading_core)
 # The reference against a plain implementation; shading-render --error
 # against an independent measurement of the PNG it writes.
-sl_add_cmocka_test(reference test_reference.c LIBS shading_core
+sl_add_cmocka_test(reference core/light/test_reference.c LIBS shading_core
   ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
 
 # In-process renders through the headless context.
-sl_add_cmocka_test(render test_render.c LIBS shading_headless SOURCES lecture_code.c)
+sl_add_cmocka_test(render gl/test_render.c LIBS shading_headless SOURCES lecture_code.c)
 # Back-face culling: the rule, and culled images differ only on the outline.
-sl_add_cmocka_test(cull test_cull.c LIBS shading_headless)
-sl_add_cmocka_test(adaptive_frame test_adaptive_frame.c LIBS shading_headless)
+sl_add_cmocka_test(cull gl/test_cull.c LIBS shading_headless)
+sl_add_cmocka_test(adaptive_frame gl/test_adaptive_frame.c LIBS shading_headless)
 # The per-pixel views' cache: cached equals fresh, every key field counts.
-sl_add_cmocka_test(pixel_views test_pixel_views.c LIBS shading_headless)
-sl_add_cmocka_test(mesh_variants_gl test_mesh_variants_gl.c LIBS shading_headless)
+sl_add_cmocka_test(pixel_views gl/test_pixel_views.c LIBS shading_headless)
+sl_add_cmocka_test(mesh_variants_gl gl/test_mesh_variants_gl.c LIBS shading_headless)
 # Mesa's own vertex colours against the reference.
-sl_add_cmocka_test(mesa_vertex test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)
+sl_add_cmocka_test(mesa_vertex gl/test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)
 # Random scenes through the renderer, Mesa against the reference
 # (docs/accuracy.md: SL_DIFF_SCENES=10000 for the long run).
-sl_add_cmocka_test(mesa_diff test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
-sl_add_cmocka_test(glcalls_draw test_glcalls_draw.c LIBS shading_headless)
+sl_add_cmocka_test(mesa_diff gl/test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
+sl_add_cmocka_test(glcalls_draw gl/test_glcalls_draw.c LIBS shading_headless)
 # Light frames and the cut-open sphere, drawn.
-sl_add_cmocka_test(frames test_frames.c LIBS shading_headless)
-sl_add_cmocka_test(panel_draw test_panel_draw.c LIBS shading_headless)
+sl_add_cmocka_test(frames gl/test_frames.c LIBS shading_headless)
+sl_add_cmocka_test(panel_draw gl/test_panel_draw.c LIBS shading_headless)
 # Every preset and scene file against GL's equation at the vertex (0,0,1).
-sl_add_cmocka_test(lights_equation test_lights_equation.c LIBS shading_headless)
+sl_add_cmocka_test(lights_equation core/light/test_lights_equation.c LIBS shading_headless)
 sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)
 # The window's overlays laid out (layout.h, core); the compare grid is compare.c's.
-sl_add_cmocka_test(hud test_hud.c LIBS shading_headless)
+sl_add_cmocka_test(hud core/ui/test_hud.c LIBS shading_headless)
 # The mouse as keys, the window's own keys, --depth auto following the size.
-sl_add_cmocka_test(mouse test_mouse.c LIBS shading_core)
+sl_add_cmocka_test(mouse core/lab/test_mouse.c LIBS shading_core)
 # The guided tour: tours/lecture10.ini covers every lesson, each step loads
 # and renders; shading-render --all writes the figures and their captions.
-sl_add_cmocka_test(tour test_tour.c LIBS shading_headless
+sl_add_cmocka_test(tour core/lab/test_tour.c LIBS shading_headless
   ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
 # Exercises: exercises/lecture10.ini loads, starts and targets, the keys,
 # the locks, bad files, the flags, and grading drawn headless and side by side.
-sl_add_cmocka_test(exercise test_exercise.c LIBS shading_headless)
+sl_add_cmocka_test(exercise core/lab/test_exercise.c LIBS shading_headless)
 # Every exercise of the starter set through shading-render --check: its
 # target passes, the default state and its start fail.
 add_test(NAME exercise.cli_targets_pass_defaults_fail
@@ -163,12 +163,17 @@ set_tests_properties(exercise.cli_targets_pass_defaults_fail PROPERTIES TIMEOUT 
 add_test(NAME exercise.grade_script_grades_a_class
   COMMAND ${SL_TESTS}/test_grade_script.sh $<TARGET_FILE:shading-render> ${SL_SRC})
 # --depth auto's model (core code) against measured errors.
-sl_add_cmocka_test(depth_auto test_depth_auto.c LIBS shading_bench_util)
-sl_add_cmocka_test(camera_view test_camera_view.c LIBS shading_bench_util)
+sl_add_cmocka_test(depth_auto core/state/test_depth_auto.c LIBS shading_bench_util)
+sl_add_cmocka_test(camera_view core/scene/test_camera_view.c LIBS shading_bench_util)
 
-# The layers of src/ (README "Layout"): no file includes from a layer above.
+# The layers of src/ (docs/design.md "Shape"): no file includes from a
+# layer above, no ring of modules, and every export in its own header
+# (read from the objects, so the check runs after the libraries build).
 add_test(NAME layers.no_include_from_above
-  COMMAND ${SL_TESTS}/check_layers.sh ${SL_SRC})
+  COMMAND ${SL_TESTS}/check_layers.sh ${SL_SRC} ${CMAKE_BINARY_DIR})
+# ... and each fault planted in a copy of src/ fails it.
+add_test(NAME layers.catches_planted_faults
+  COMMAND ${SL_TESTS}/check_layers_plants.sh ${SL_SRC} ${CMAKE_BINARY_DIR})
 
 # --- shading-render's command-line contract ------------------------------
 foreach(case counts usage runtime help stdout links)
@@ -315,7 +320,7 @@ sl__export_case(orbit-fan-perspective "--scene fan --mode flat --keys v]]]]]]}}}
 # branch) with -Wpedantic, and its default state drawn.
 foreach(case builds-sphere builds-fan draws-default)
   add_test(NAME export_template.${case}
-    COMMAND ${SL_TESTS}/test_export_template.sh ${SL_SRC}/src/core/export/lab_program.c
+    COMMAND ${SL_TESTS}/test_export_template.sh ${SL_SRC}/src/core/codegen/export/lab_program.c
             $<TARGET_FILE:shading-render> $<TARGET_FILE:export_compare>
             ${CMAKE_BINARY_DIR}/export-template-out ${case})
 endforeach()

@@ -1,67 +1,96 @@
 #!/usr/bin/env bash
-# The layers of src/ (README "Layout"), bottom up: core, gl, platform, app.
-#   check_layers.sh SOURCE_DIR
-# A module's layer is the folder of its .c file; a header include/shading/X.h
-# belongs to the module X (headless.h to the platform's headless_*.c).  Fails,
-# naming file and line, when a file includes a header of a layer above its
-# own, when modules include each other's headers (two, or a longer ring),
-# or when core code
-# includes a GL or window-system header, or gl code a context's header.
+# The layers of src/ (docs/design.md "Shape"), bottom up: core, gl, platform,
+# app.  A module is a path under src/ without its ending: src/core/geom/mesh.c
+# and src/core/geom/mesh.h are the module core/geom/mesh, and its layer is the
+# path's first folder.
+#   check_layers.sh SOURCE_DIR [BUILD_DIR]
+# Fails, naming file and line, when a file includes a header that is no
+# module's, or one of a layer above its own; when modules include each other
+# (two, or a longer ring); when core includes a GL or window-system header,
+# or gl a context's header.  With BUILD_DIR it also reads the compiled
+# objects: every function a .c file exports must be declared in its own
+# header, since a header that two .c files implement hides the second one's
+# includes from the ring check.
 set -u
 top=$1
+build=${2:-}
 cd "$top" || exit 2
-declare -A layer_of rank
-rank=([core]=0 [gl]=1 [platform]=2 [app]=3)
-for dir in core gl platform app; do
-  for c in src/$dir/*.c; do
-    [ -e "$c" ] || continue
-    m=$(basename "$c" .c)
-    layer_of[$m]=$dir
-  done
-done
-layer_of[headless]=platform
+declare -A rank=([core]=0 [gl]=1 [platform]=2 [app]=3)
+declare -A module uses incs
 bad=0
-module_of_header() { basename "$1" .h; }
-check_file() { # file layer
-  local f=$1 own=$2 line n inc m l
+while IFS= read -r f; do
+  m=${f#src/}; m=${m%.*}
+  module[$m]=1
+done < <(find src -name '*.[ch]' -not -path 'src/core/codegen/export/*' | sort)
+check_file() { # file module
+  local f=$1 own=$2 line n inc m ol il
+  ol=${own%%/*}
   n=0
   while IFS= read -r line; do
     n=$((n + 1))
     case $line in
-      '#include "shading/'*)
-        inc=${line#*\"shading/}; inc=${inc%%\"*}
-        m=$(module_of_header "$inc")
-        l=${layer_of[$m]:-}
-        if [ -z "$l" ]; then
-          echo "$f:$n: includes shading/$inc, which belongs to no module under src/"; bad=1
-        elif [ "${rank[$l]}" -gt "${rank[$own]}" ]; then
-          echo "$f:$n: a $own file includes shading/$inc of the $l layer above it"; bad=1
-        fi ;;
+      '#include "'*)
+        inc=${line#*\"}; inc=${inc%%\"*}
+        case $inc in
+          */*) ;;
+          *) echo "$f:$n: #include \"$inc\" does not name its folder"; bad=1; continue ;;
+        esac
+        m=${inc%.h}
+        if [ -z "${module[$m]:-}" ]; then
+          echo "$f:$n: includes $inc, which is no module under src/"; bad=1; continue
+        fi
+        il=${m%%/*}
+        if [ "${rank[$il]}" -gt "${rank[$ol]}" ]; then
+          echo "$f:$n: a $ol file includes $inc of the $il layer above it"; bad=1
+        fi
+        [ "$m" != "$own" ] && uses[$own:$m]=1
+        incs[$f]="${incs[$f]:-} $m" ;;
       '#include <GL/'*|'#include <EGL/'*)
-        if [ "$own" = core ]; then echo "$f:$n: core includes a GL header: $line"; bad=1; fi
+        if [ "$ol" = core ]; then echo "$f:$n: core includes a GL header: $line"; bad=1; fi
         case $line in *osmesa*|*glut*|*EGL/*)
-          if [ "$own" = gl ]; then echo "$f:$n: gl includes a context's header: $line"; bad=1; fi ;;
+          if [ "$ol" = gl ]; then echo "$f:$n: gl includes a context's header: $line"; bad=1; fi ;;
         esac ;;
     esac
   done < "$f"
 }
-for m in "${!layer_of[@]}"; do
-  l=${layer_of[$m]}
-  for f in src/$l/$m.c include/shading/$m.h; do
-    [ -f "$f" ] && check_file "$f" "$l"
+for m in "${!module[@]}"; do
+  for f in src/$m.c src/$m.h; do
+    [ -f "$f" ] && check_file "$f" "$m"
   done
 done
-# No two modules include each other (through their headers or sources).
-declare -A uses
-for m in "${!layer_of[@]}"; do
-  l=${layer_of[$m]}
-  for f in src/$l/$m.c include/shading/$m.h; do
-    [ -f "$f" ] || continue
-    for inc in $(sed -n 's/^#include "shading\/\([a-z_0-9]*\)\.h".*/\1/p' "$f"); do
-      [ "$inc" != "$m" ] && uses[$m:$inc]=1
+# Each exported function is declared in the header of the file that
+# defines it (the mains, which have no header, export only main).
+checked=0
+if [ -n "$build" ]; then
+  while IFS= read -r obj; do
+    rel=${obj#*/src/}; rel=${rel%.c.o}
+    [ -n "${module[$rel]:-}" ] || continue
+    checked=$((checked + 1))
+    h=src/$rel.h
+    for sym in $(nm --defined-only -g "$obj" | awk '$2 ~ /^[TDRB]$/ { print $3 }'); do
+      [ "$sym" = main ] && continue
+      if [ ! -f "$h" ]; then
+        # A backend: one of several files that implement one header
+        # (platform/headless.h's headless_osmesa.c and headless_egl.c),
+        # which its header names.  Its includes are that module's.
+        other=$(grep -lw -- "$sym" $(find src -name '*.h') 2>/dev/null | head -n 1)
+        if [ -n "$other" ] && grep -qw -- "${rel##*/}\.c" "$other"; then
+          om=${other#src/}; om=${om%.h}
+          for inc in ${incs[src/$rel.c]:-}; do [ "$inc" != "$om" ] && uses[$om:$inc]=1; done
+        else
+          echo "src/$rel.c: exports $sym but has no header of its own ($h)"; bad=1
+        fi
+      elif ! grep -qw -- "$sym" "$h"; then
+        other=$(grep -lw -- "$sym" $(find src -name '*.h') 2>/dev/null | head -n 1)
+        echo "src/$rel.c: exports $sym, declared in ${other:-no header}, not in $h"; bad=1
+      fi
     done
-  done
-done
+  done < <(find "$build/CMakeFiles" -path '*/src/*' -name '*.c.o' \
+             \( -path '*shading_core.dir*' -o -path '*shading_gl.dir*' -o -path '*shading_glut.dir*' \
+                -o -path '*shading_headless.dir*' \) | sort)
+  if [ "$checked" -eq 0 ]; then echo "no objects of src/ under $build"; bad=1; fi
+fi
+# No two modules include each other.
 for key in "${!uses[@]}"; do
   a=${key%%:*} b=${key#*:}
   if [ -n "${uses[$b:$a]:-}" ] && [[ $a < $b ]]; then
@@ -75,4 +104,4 @@ if [ -n "$loop" ]; then
   bad=1
 fi
 if [ $bad -ne 0 ]; then exit 1; fi
-echo "layers: ${#layer_of[@]} modules, no include from a layer above, no cycle"
+echo "layers: ${#module[@]} modules, no include from a layer above, no ring${build:+, $checked objects export only what their own header declares}"

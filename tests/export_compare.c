@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/image.h"
-#include "shading/png.h"
+#include "core/image/image.h"
+#include "core/image/png.h"
 
 static bool read_ppm(const char *path, sl_image *img, char *err, size_t errlen)
 {

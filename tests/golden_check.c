@@ -1,5 +1,5 @@
 /*
- * golden_check - compares a rendered PNG with its golden, as DESIGN.md says.
+ * golden_check - compares a rendered PNG with its golden, as docs/design.md says.
  *
  *   golden_check ACTUAL.png GOLDEN.png OUTDIR [--expect-fail]
  *
@@ -16,9 +16,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "shading/golden.h"
-#include "shading/image.h"
-#include "shading/png.h"
+#include "core/image/golden.h"
+#include "core/image/image.h"
+#include "core/image/png.h"
 
 static const char *base_name(const char *path)
 {
@@ -63,7 +63,7 @@ static void write_artifacts(const char *outdir, const char *name, const sl_image
         page.diff_png = artifact(outdir, diff, &d, "diff:");
         sl_image_free(&d);
     }
-    /* One page with the three side by side, for a person (DESIGN.md,
+    /* One page with the three side by side, for a person (docs/design.md,
      * "Golden images"): the PNGs alone need three viewers. */
     snprintf(path, sizeof path, "%s/%s.html", outdir, name);
     if (sl_golden_page_write(path, &page, NULL, err, sizeof err))

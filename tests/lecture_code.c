@@ -116,7 +116,7 @@ static void init(void)
 
 static void reshape(int w, int h)
 {
-    /* DESIGN.md's view contract. */
+    /* docs/design.md's view contract. */
     glViewport(0, 0, w, h);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();

@@ -10,9 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/gl_mesh.h"
-#include "shading/mesh_draw.h"
-#include "shading/reference.h"
+#include "gl/gl_mesh.h"
+#include "gl/mesh_draw.h"
+#include "core/light/reference.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -22,10 +22,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "shading/frame.h"
-#include "shading/mesh.h"
-#include "shading/render.h"
-#include "shading/scene.h"
+#include "core/state/frame.h"
+#include "core/geom/mesh.h"
+#include "gl/render.h"
+#include "core/scene/scene.h"
 
 /* One vertex: eye-space position, the object-space normal given to
  * glNormal, and whether its polygon faces away from the viewer. */

@@ -12,7 +12,7 @@
 #include <stdint.h>
 #include <sys/types.h>
 
-#include "shading/image.h"
+#include "core/image/image.h"
 
 #ifndef PATH_MAX
 #define PATH_MAX 4096

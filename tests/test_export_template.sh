@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# test_export_template.sh - the C export's template (src/core/export/
+# test_export_template.sh - the C export's template (src/core/codegen/export/
 # lab_program.c) is itself a program that builds and draws.
 #   test_export_template.sh TEMPLATE RENDER COMPARE OUTDIR CASE
 # CASE:

@@ -1,25 +1,25 @@
 /* lab_window.c - shading-lab's window: Draw, the screenshot and the mouse
  * on the panel and the plate (see lab_window.h). */
 #define GL_GLEXT_PROTOTYPES 1
-#include "shading/lab_window.h"
+#include "app/lab_window.h"
 
 #include <GL/gl.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "shading/compare.h"
-#include "shading/exercise_layout.h"
-#include "shading/exercise_view.h"
-#include "shading/glut_shell.h"
-#include "shading/lab_frame.h"
-#include "shading/pixel_views.h"
-#include "shading/plate_draw.h"
-#include "shading/png.h"
-#include "shading/readback.h"
-#include "shading/shot.h"
-#include "shading/state_file.h"
-#include "shading/text.h"
-#include "shading/tour.h"
+#include "gl/compare.h"
+#include "core/ui/exercise_layout.h"
+#include "gl/exercise_view.h"
+#include "platform/glut_shell.h"
+#include "gl/lab_frame.h"
+#include "gl/pixel_views.h"
+#include "gl/plate_draw.h"
+#include "core/image/png.h"
+#include "gl/readback.h"
+#include "core/image/shot.h"
+#include "core/formats/state_file.h"
+#include "gl/text.h"
+#include "core/lab/tour.h"
 
 /* A first frame at a depth that takes this long says so (a person
  * notices a pause of a tenth of a second). */

@@ -14,15 +14,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "shading/cli.h"
-#include "shading/exercise_view.h"
-#include "shading/panel_draw.h"
-#include "shading/glut_shell.h"
-#include "shading/lab_lessons.h"
-#include "shading/lab_window.h"
-#include "shading/pixel_views.h"
-#include "shading/text.h"
-#include "shading/tour.h"
+#include "core/formats/cli.h"
+#include "gl/exercise_view.h"
+#include "gl/panel_draw.h"
+#include "platform/glut_shell.h"
+#include "core/lab/keys/lab_lessons.h"
+#include "app/lab_window.h"
+#include "gl/pixel_views.h"
+#include "gl/text.h"
+#include "core/lab/tour.h"
+#include "core/lab/keys.h"
 
 /* --- Draw ------------------------------------------------------------ */
 

@@ -1,10 +1,10 @@
 /* compare.c - the compare view's grid and labels (see compare.h). */
-#include "shading/compare.h"
+#include "gl/compare.h"
 
 #include <GL/gl.h>
 #include <stdio.h>
 
-#include "shading/text.h"
+#include "gl/text.h"
 
 void sl_compare_grid(int w, int h, int n, int *cols, int *rows)
 {

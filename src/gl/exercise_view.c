@@ -1,18 +1,18 @@
 /* exercise_view.c - an exercise's target and the student's picture drawn,
  * read back and compared (see exercise_view.h). */
-#include "shading/exercise_view.h"
+#include "gl/exercise_view.h"
 
 #include <GL/gl.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "shading/compare.h"
-#include "shading/exercise_layout.h"
-#include "shading/golden.h"
-#include "shading/hud.h"
-#include "shading/lab_frame.h"
-#include "shading/readback.h"
-#include "shading/text.h"
+#include "gl/compare.h"
+#include "core/ui/exercise_layout.h"
+#include "core/image/golden.h"
+#include "core/ui/hud.h"
+#include "gl/lab_frame.h"
+#include "gl/readback.h"
+#include "gl/text.h"
 
 static void match_of(const sl_image *student, const sl_image *target, const sl_exercise *e,
                      sl_exercise_match *m)

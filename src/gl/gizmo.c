@@ -1,11 +1,11 @@
 /* gizmo.c - the light gizmo (see gizmo.h). */
-#include "shading/gizmo.h"
+#include "gl/gizmo.h"
 
 #include <GL/gl.h>
 #include <cglm/cglm.h>
 #include <math.h>
 
-#include "shading/vec.h"
+#include "core/math/vec.h"
 
 /* Two unit vectors perpendicular to the unit vector d and each other.  The
  * helper axis is the one d is farthest from, so d x a is never shorter

@@ -1,6 +1,6 @@
 /* gl_mesh.c - a mesh's GL copy along each draw path (see gl_mesh.h). */
 #define GL_GLEXT_PROTOTYPES 1
-#include "shading/gl_mesh.h"
+#include "gl/gl_mesh.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>

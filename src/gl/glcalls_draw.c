@@ -4,8 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/glcalls.h"
-#include "shading/text.h"
+#include "core/codegen/glcalls.h"
+#include "gl/text.h"
+#include "gl/glcalls_draw.h"
 
 void sl_glcalls_draw(const sl_frame *f, int w, int h, int top_margin)
 {

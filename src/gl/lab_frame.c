@@ -1,13 +1,13 @@
 /* lab_frame.c - a frame of any view, and the picture of a lab state (see lab_frame.h). */
-#include "shading/lab_frame.h"
+#include "gl/lab_frame.h"
 
 #include <GL/gl.h>
 
-#include "shading/compare.h"
-#include "shading/gizmo.h"
-#include "shading/hud.h"
-#include "shading/pixel_views.h"
-#include "shading/reference.h"
+#include "gl/compare.h"
+#include "gl/gizmo.h"
+#include "core/ui/hud.h"
+#include "gl/pixel_views.h"
+#include "core/light/reference.h"
 
 bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                     size_t errlen)

@@ -1,9 +1,9 @@
 /* mesh_draw.c - any mesh under the scene frame's state (see mesh_draw.h). */
-#include "shading/mesh_draw.h"
+#include "gl/mesh_draw.h"
 
 #include <stdio.h>
 
-#include "shading/render.h"
+#include "gl/render.h"
 
 bool sl_render_mesh(const sl_frame *f, const sl_mesh *m, sl_gl_mesh *gl, int x, int y, int w,
                     int h, char *err, size_t errlen)

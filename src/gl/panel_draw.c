@@ -2,15 +2,15 @@
  * box, the selected number's highlight and the lines placed by
  * sl_panel_place, in the built-in font; in an exercise, its locked
  * numbers dimmed. */
-#include "shading/panel_draw.h"
+#include "gl/panel_draw.h"
 
 #include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "shading/exercise.h"
-#include "shading/hud.h"
-#include "shading/text.h"
+#include "core/lab/exercise.h"
+#include "core/ui/hud.h"
+#include "gl/text.h"
 
 void sl_panel_draw(const sl_panel_view *v, int win_w, int win_h)
 {

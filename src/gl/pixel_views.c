@@ -3,7 +3,7 @@
  * reference costs one lighting evaluation per pixel on the CPU; unchanged,
  * it costs one glDrawPixels. */
 #define GL_GLEXT_PROTOTYPES 1
-#include "shading/pixel_views.h"
+#include "gl/pixel_views.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/depth_auto.h"
-#include "shading/readback.h"
+#include "core/state/depth_auto.h"
+#include "gl/readback.h"
 
 /* The geometry a per-pixel view compares, as a frame of its own.  Without
  * the gizmo: its lines would enter the measured image as error. */

@@ -4,11 +4,11 @@
 #include <GL/gl.h>
 #include <string.h>
 
-#include "shading/materials.h"
-#include "shading/plate.h"
-#include "shading/plate_draw.h"
-#include "shading/render.h"
-#include "shading/text.h"
+#include "core/scene/materials.h"
+#include "core/lab/plate.h"
+#include "gl/plate_draw.h"
+#include "gl/render.h"
+#include "gl/text.h"
 
 /* The cell of the material the scene has, or -1 (a material changed by
  * hand is none of them). */

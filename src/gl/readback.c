@@ -1,5 +1,5 @@
 /* readback.c - pixels, coverage and strings read from the context (see readback.h). */
-#include "shading/readback.h"
+#include "gl/readback.h"
 
 #include <GL/gl.h>
 #include <stdio.h>

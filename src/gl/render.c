@@ -5,7 +5,7 @@
  * paths of the cached mesh (immediate recursion, display list, client
  * arrays, buffer objects; their GL objects are gl_mesh.h's).
  */
-#include "shading/render.h"
+#include "gl/render.h"
 
 #include <GL/gl.h>
 #include <math.h>
@@ -13,11 +13,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/adaptive_picks.h"
-#include "shading/depth_auto.h"
-#include "shading/gl_mesh.h"
-#include "shading/mesh.h"
-#include "shading/mesh_adaptive.h"
+#include "core/state/adaptive_picks.h"
+#include "core/state/depth_auto.h"
+#include "gl/gl_mesh.h"
+#include "core/geom/mesh.h"
+#include "core/geom/mesh_adaptive.h"
 
 struct sl_renderer {
     sl_mesh_cache meshes;

@@ -1,6 +1,6 @@
 /* text.c - the built-in label font (see text.h). */
 #define GL_GLEXT_PROTOTYPES 1
-#include "shading/text.h"
+#include "gl/text.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>

@@ -1,5 +1,5 @@
 /* view_cache.c - the per-pixel views' images by key (see view_cache.h). */
-#include "shading/view_cache.h"
+#include "gl/view_cache.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -1,14 +1,14 @@
 /* glut_shell.c - the freeglut window (see glut_shell.h). */
 #define GL_GLEXT_PROTOTYPES 1
-#include "shading/glut_shell.h"
+#include "platform/glut_shell.h"
 
 #include <GL/freeglut.h>
 #include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "shading/mouse.h"
-#include "shading/state.h"
+#include "core/lab/mouse.h"
+#include "core/state/state.h"
 
 /* What the callbacks need, reached through freeglut's window data
  * (glutSetWindowData), so there are no file-scope globals. */

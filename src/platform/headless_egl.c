@@ -6,7 +6,7 @@
  * OSMesa drove), binds the desktop GL API and creates a
  * compatibility-profile context - the legacy calls of render.c need one.
  * The process links libEGL and glvnd's libOpenGL for its gl* symbols,
- * never libOSMesa as well (DESIGN.md).
+ * never libOSMesa as well (docs/design.md).
  *
  * What it draws into: a pbuffer surface (RGBA8, 24-bit depth), or else a
  * framebuffer object with RGBA8 colour and DEPTH_COMPONENT24
@@ -21,7 +21,7 @@
  * fallback when no pbuffer config exists.
  */
 #define GL_GLEXT_PROTOTYPES 1
-#include "shading/headless.h"
+#include "platform/headless.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -31,7 +31,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/readback.h"
+#include "gl/readback.h"
 
 struct sl_headless {
     EGLDisplay dpy;

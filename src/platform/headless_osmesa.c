@@ -1,11 +1,11 @@
 /* headless_osmesa.c - the OSMesa backend of headless.h. */
-#include "shading/headless.h"
+#include "platform/headless.h"
 
 #include <GL/osmesa.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "shading/readback.h"
+#include "gl/readback.h"
 
 struct sl_headless {
     OSMesaContext ctx;

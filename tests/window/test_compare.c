@@ -8,14 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/compare.h"
-#include "shading/golden.h"
-#include "shading/headless.h"
-#include "shading/image.h"
-#include "shading/lab.h"
-#include "shading/lab_frame.h"
-#include "shading/render.h"
-#include "shading/text.h"
+#include "gl/compare.h"
+#include "core/image/golden.h"
+#include "platform/headless.h"
+#include "core/image/image.h"
+#include "core/lab/lab.h"
+#include "gl/lab_frame.h"
+#include "gl/render.h"
+#include "gl/text.h"
 #include "sl_test.h"
 
 static void modes_are_every_mode_in_order(void **state)

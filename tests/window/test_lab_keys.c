@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shading/lab.h"
+#include "core/lab/lab.h"
 #include "sl_test.h"
 
 /* Codes past every printable key and GLUT's special keys (SL_KEY_*). */
@@ -65,7 +65,7 @@ static void every_handled_key_is_in_the_table(void **state)
             acts = acts || key_acts(&s[i], key);
         if (acts && !in_table(key))
             fail_msg("key %d ('%c') is handled by sl_lab_key but missing from key_table in "
-                     "src/core/lab.c (or mode.c), so the help would not list it",
+                     "src/core/lab/lab.c (or mode.c), so the help would not list it",
                      key, key > 32 && key < 127 ? key : '?');
     }
 }
@@ -77,7 +77,7 @@ static void every_table_key_acts(void **state)
     states(s);
     size_t n;
     const sl_key_info *t = sl_lab_keys(&n);
-    assert_true(n >= 18); /* DESIGN.md's keys: 1 2 3 m + = - arrows p r h s q Esc, and c */
+    assert_true(n >= 18); /* docs/design.md's keys: 1 2 3 m + = - arrows p r h s q Esc, and c */
     for (size_t i = 0; i < n; i++) {
         bool acts = false;
         for (int k = 0; k < 4; k++)
@@ -106,7 +106,7 @@ static void table_rows_are_complete_and_unique(void **state)
 }
 
 /* The design's keys, spelled out once here as the contract the table must
- * keep (DESIGN.md, "Keys"). */
+ * keep (docs/design.md, "Keys"). */
 static void design_keys_are_listed(void **state)
 {
     (void)state;
@@ -115,7 +115,7 @@ static void design_keys_are_listed(void **state)
                                  'c'};
     for (size_t i = 0; i < sizeof design / sizeof design[0]; i++)
         if (!in_table(design[i]))
-            fail_msg("DESIGN.md's key %d is not in the key table", design[i]);
+            fail_msg("docs/design.md's key %d is not in the key table", design[i]);
 }
 
 /* The help (overlay and --help) is generated from the tables: every key

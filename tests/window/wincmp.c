@@ -23,9 +23,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "shading/golden.h"
-#include "shading/image.h"
-#include "shading/png.h"
+#include "core/image/golden.h"
+#include "core/image/image.h"
+#include "core/image/png.h"
 
 #define TOL 2
 

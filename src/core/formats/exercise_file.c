@@ -1,0 +1,714 @@
+/* exercise_file.c - exercise files, read with libinih (see exercise.h): the
+ * reader's side of the exercise module, as tour_file.c is the tour's.  It
+ * sits above the key handler (it replays the answer with sl_lab_key).
+ *
+ * The start state is a tour step's keys, so tour_file.c reads it: the
+ * exercise's state keys and its slides go into a one-step tour text whose
+ * lines keep their numbers in this file (blank lines between them), and
+ * sl_tour_load_text parses, checks and replays them with the tour's own
+ * defaults and messages ("[step]" becomes "[exercise]").  The rest --
+ * id, prompt, answer, allow, thresholds, hints -- is read here.
+ *
+ * The reading follows tour_file.c: inih splits sections and key = value
+ * pairs, fed line by line by a reader that first checks what inih would
+ * take loosely (text only, line length, headers, "key = value"), because
+ * Debian's inih does not give its handler the line number.  Over 500
+ * lines: one format's keys, checks and messages. */
+#include "core/lab/exercise.h"
+#include "core/formats/ini_lines.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/lab/lab.h"
+#include "core/lab/panel.h"
+#include "core/light/reference.h"
+#include "core/lab/tour.h"
+#include "core/formats/exercise_file.h"
+#include "core/formats/tour_file.h"
+#include "core/lab/keys.h"
+
+/* An exercise file is a few pages of text; a megabyte is a mistake. */
+#define EXERCISE_MAX_BYTES (1u << 20)
+/* Keys an answer may replay: an exercise needs a handful, a depth or a
+ * colour a few dozen. */
+#define EXERCISE_MAX_KEYS 256
+
+enum { SEC_NONE, SEC_TITLE, SEC_EXERCISE };
+
+/* The keys of an [exercise]: the state keys (and slides) go to the tour's
+ * reader, the others are read here. */
+enum { K_ID, K_SLIDES, K_PROMPT, K_ANSWER, K_ALLOW, K_RMSE, K_MAX, K_HINT,
+       K_SCENE, K_MODE, K_COMPARED, K_DEPTH, K_ROTATE, K_POLYGON, K_KEYS, K_COMPARE, K_COUNT };
+static const char *const ex_keys[K_COUNT] = {
+    "id",   "slides", "prompt",   "answer", "allow",  "rmse",    "max",  "hint",
+    "scene", "mode",  "compared", "depth",  "rotate", "polygon", "keys", "compare"};
+#define K_FIRST_STATE K_SCENE
+
+typedef struct ex_parse {
+    const char *file;
+    const char *text;
+    size_t len, pos;
+    int line;
+    int section;
+    int title_line;            /* of [exercises], 0 while none */
+    bool title_seen;
+    unsigned seen;             /* keys of the current exercise given, one bit each */
+    int key_line[K_COUNT];
+    /* The state keys and slides as written, for the tour's reader. */
+    char value[K_COUNT][200];
+    bool cut;                  /* the current line had a comment cut off */
+    bool failed;
+    char *err;
+    size_t errlen;
+    sl_exercises *x;
+    sl_exercise e;
+} ex_parse;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void fail_at(ex_parse *p, int line, const char *fmt, ...)
+{
+    if (p->failed)
+        return;
+    p->failed = true;
+    if (!p->err || !p->errlen)
+        return;
+    int n = snprintf(p->err, p->errlen, "%s:%d: ", p->file, line);
+    if (n < 0 || (size_t)n >= p->errlen)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+#define FAIL(p, ...) fail_at((p), (p)->line, __VA_ARGS__)
+
+/* ---- values read here ---- */
+
+static bool whole_double(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (!*s || *end || errno == ERANGE || !isfinite(v) || v < lo || v > hi)
+        return false;
+    *out = v;
+    return true;
+}
+
+static bool whole_long(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (!*s || *end || errno == ERANGE || v < lo || v > hi)
+        return false;
+    *out = v;
+    return true;
+}
+
+/* Text the built-in font (text.h) draws: printable ASCII, not empty, and
+ * not cut short by a comment character. */
+static bool plain_text(ex_parse *p, const char *key, const char *v, size_t max, char *out)
+{
+    size_t n = strlen(v);
+    if (p->cut) {
+        FAIL(p, "[exercise] key '%s' = '%.40s': the text stops at a ';' or '#', which start a "
+             "comment: expected text without either, and no comment after it on its line", key,
+             v);
+        return false;
+    }
+    if (n == 0) {
+        FAIL(p, "[exercise] key '%s' is empty: expected text", key);
+        return false;
+    }
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)v[i];
+        if (c < 0x20 || c > 0x7e) {
+            FAIL(p, "[exercise] key '%s' = '%.40s': byte 0x%02x: expected printable ASCII (the "
+                 "built-in font draws no other characters)", key, v, c);
+            return false;
+        }
+    }
+    if (n > max) {
+        FAIL(p, "[exercise] key '%s' is %zu characters long: expected at most %zu", key, n, max);
+        return false;
+    }
+    memcpy(out, v, n + 1);
+    return true;
+}
+
+static void value_id(ex_parse *p, const char *v)
+{
+    size_t n = strlen(v);
+    bool ok = n >= 1 && n <= SL_EXERCISE_ID_MAX;
+    for (size_t i = 0; ok && i < n; i++)
+        ok = (v[i] >= 'a' && v[i] <= 'z') || (v[i] >= '0' && v[i] <= '9') || v[i] == '-' ||
+             v[i] == '_';
+    if (!ok) {
+        FAIL(p, "[exercise] key 'id' = '%.40s': expected 1 to %d characters of a-z, 0-9, - and _ "
+             "(a short name: w-directional)", v, SL_EXERCISE_ID_MAX);
+        return;
+    }
+    int other = sl_exercise_find(p->x, v);
+    if (other) {
+        FAIL(p, "[exercise] key 'id' = '%.40s' names exercise %d already (line %d): expected "
+             "each id once", v, other, sl_exercise_at(p->x, other)->line);
+        return;
+    }
+    memcpy(p->e.id, v, n + 1);
+}
+
+/* ---- allow: the panel's numbers by name ---- */
+
+typedef struct allow_name {
+    const char *name;
+    int kind;
+    bool light;           /* "lightN." or "light." before it */
+    const char *channels; /* space-separated names of channels 0.., or NULL */
+} allow_name;
+
+static const allow_name allow_names[] = {
+    {"ambient", SL_PK_LIGHT_AMBIENT, true, "r g b a"},
+    {"diffuse", SL_PK_LIGHT_DIFFUSE, true, "r g b a"},
+    {"specular", SL_PK_LIGHT_SPECULAR, true, "r g b a"},
+    {"position", SL_PK_LIGHT_POSITION, true, "x y z w"},
+    {"spot_direction", SL_PK_SPOT_DIRECTION, true, "x y z"},
+    {"spot_cutoff", SL_PK_SPOT_CUTOFF, true, NULL},
+    {"spot_exponent", SL_PK_SPOT_EXPONENT, true, NULL},
+    {"attenuation", SL_PK_ATTENUATION, true, "constant linear quadratic"},
+    {"model.ambient", SL_PK_MODEL_AMBIENT, false, "r g b a"},
+    {"color", SL_PK_COLOR, false, "r g b a"},
+    {"material.ambient", SL_PK_MAT_AMBIENT, false, "r g b a"},
+    {"material.diffuse", SL_PK_MAT_DIFFUSE, false, "r g b a"},
+    {"material.specular", SL_PK_MAT_SPECULAR, false, "r g b a"},
+    {"material.emission", SL_PK_MAT_EMISSION, false, "r g b a"},
+    {"material.shininess", SL_PK_SHININESS, false, NULL},
+    {"rotate.x", SL_PK_ROT_X, false, NULL},
+    {"rotate.y", SL_PK_ROT_Y, false, NULL},
+    {"orbit.pitch", SL_PK_CAM_PITCH, false, NULL},
+    {"orbit.yaw", SL_PK_CAM_YAW, false, NULL},
+    {"depth", SL_PK_DEPTH, false, NULL},
+};
+#define ALLOW_NAMES ((int)(sizeof allow_names / sizeof allow_names[0]))
+
+/* The channel named c among a space-separated list, or -1. */
+static int channel_of(const char *channels, const char *c)
+{
+    size_t n = strlen(c);
+    int i = 0;
+    for (const char *s = channels; *s; i++) {
+        size_t w = strcspn(s, " ");
+        if (w == n && strncmp(s, c, n) == 0)
+            return i;
+        s += w;
+        while (*s == ' ')
+            s++;
+    }
+    return -1;
+}
+
+/* "light0.position.w", "light.specular", "material.shininess", "depth". */
+static bool allow_one(const char *item, sl_exercise_allow *out)
+{
+    const char *rest = item;
+    int light = -2; /* not given */
+    if (strncmp(rest, "light", 5) == 0 && (rest[5] == '.' || (rest[5] >= '0' && rest[5] <= '7'))) {
+        if (rest[5] == '.') {
+            light = -1;
+            rest += 6;
+        } else if (rest[6] == '.') {
+            light = rest[5] - '0';
+            rest += 7;
+        } else {
+            return false;
+        }
+    }
+    for (int i = 0; i < ALLOW_NAMES; i++) {
+        const allow_name *a = &allow_names[i];
+        size_t n = strlen(a->name);
+        if (strncmp(rest, a->name, n) != 0 || (rest[n] != '\0' && rest[n] != '.'))
+            continue;
+        if (a->light != (light != -2))
+            return false;
+        out->kind = a->kind;
+        out->light = a->light ? light : -1;
+        out->channel = -1;
+        if (rest[n] == '.') {
+            if (!a->channels)
+                return false;
+            out->channel = channel_of(a->channels, rest + n + 1);
+            if (out->channel < 0)
+                return false;
+        }
+        return true;
+    }
+    return false;
+}
+
+static void value_allow(ex_parse *p, const char *v)
+{
+    sl_exercise *e = &p->e;
+    if (strcmp(v, "none") == 0) {
+        e->allow_count = 0;
+        return;
+    }
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", v);
+    char *save = NULL;
+    int count = 0;
+    for (char *tok = strtok_r(buf, ", \t", &save); tok; tok = strtok_r(NULL, ", \t", &save)) {
+        if (count == SL_EXERCISE_MAX_ALLOW) {
+            FAIL(p, "[exercise] key 'allow' names more than %d numbers: expected at most %d "
+                 "(light.specular names every light's)", SL_EXERCISE_MAX_ALLOW,
+                 SL_EXERCISE_MAX_ALLOW);
+            return;
+        }
+        if (!allow_one(tok, &e->allow[count])) {
+            FAIL(p, "[exercise] key 'allow' = '%.40s': '%.40s' is not a panel number: expected "
+                 "none or names such as light0.position.w, light.specular, material.shininess, "
+                 "model.ambient, color, rotate.x, depth (docs/exercises.md lists them)", v, tok);
+            return;
+        }
+        count++;
+    }
+    if (count == 0) {
+        FAIL(p, "[exercise] key 'allow' is empty: expected none or the panel numbers the "
+             "student may change");
+        return;
+    }
+    e->allow_count = count;
+}
+
+/* ---- an exercise: checked, its start read by the tour, its answer replayed ---- */
+
+static void exercise_begin(ex_parse *p)
+{
+    memset(&p->e, 0, sizeof p->e);
+    p->e.line = p->line;
+    p->seen = 0;
+    memset(p->key_line, 0, sizeof p->key_line);
+}
+
+/* The key table's name and text for a code, for a refusal. */
+static void key_words(int key, char *buf, size_t size)
+{
+    size_t n;
+    const sl_key_info *k = sl_lab_keys(&n);
+    for (size_t i = 0; i < n; i++) {
+        if (k[i].key == key) {
+            snprintf(buf, size, "%s (%s)", k[i].name, k[i].what);
+            return;
+        }
+    }
+    snprintf(buf, size, "code %d", key);
+}
+
+/* The start state through the tour's reader: a one-step tour whose lines
+ * are this file's line numbers.  False with the tour's message, its
+ * section named as this file's, in p->err. */
+static bool read_start(ex_parse *p, sl_lab *lab)
+{
+    sl_exercise *e = &p->e;
+    int last = e->line;
+    for (int k = K_SLIDES; k < K_COUNT; k++)
+        if ((k == K_SLIDES || k >= K_FIRST_STATE) && p->key_line[k] > last)
+            last = p->key_line[k];
+    /* A line each, the caption after them all; "key=value" is never
+     * longer than the line it was read from. */
+    size_t cap = (size_t)last * 2 + 64 + (K_COUNT - K_FIRST_STATE + 1) * 220;
+    char *text = malloc(cap);
+    if (!text) {
+        fail_at(p, e->line, "out of memory reading exercise %d", sl_exercises_count(p->x) + 1);
+        return false;
+    }
+    size_t n = 0;
+    for (int line = 1; line <= last; line++) {
+        const char *put = NULL;
+        int key = -1;
+        if (line == e->line)
+            put = "[step]";
+        for (int k = K_SLIDES; !put && k < K_COUNT; k++)
+            if ((k == K_SLIDES || k >= K_FIRST_STATE) && p->key_line[k] == line)
+                key = k, put = p->value[k];
+        if (key >= 0)
+            n += (size_t)snprintf(text + n, cap - n, "%s=%s\n", ex_keys[key], put);
+        else
+            n += (size_t)snprintf(text + n, cap - n, "%s\n", put ? put : "");
+    }
+    n += (size_t)snprintf(text + n, cap - n, "caption=exercise\n");
+    char err[512] = "";
+    sl_tour *t = sl_tour_load_text(p->file, text, n, err, sizeof err);
+    free(text);
+    if (!t) {
+        /* The message is the tour's: it names the line; the section is this file's. */
+        char *at = strstr(err, "[step]");
+        if (!p->failed) {
+            p->failed = true;
+            if (p->err && p->errlen) {
+                if (at)
+                    snprintf(p->err, p->errlen, "%.*s[exercise]%s", (int)(at - err), err,
+                             at + strlen("[step]"));
+                else
+                    snprintf(p->err, p->errlen, "%s", err);
+            }
+        }
+        return false;
+    }
+    sl_lab_init(lab);
+    sl_tour_apply(t, 1, lab);
+    lab->s.tour_step = 0;
+    lab->start = lab->s;
+    e->start = lab->s;
+    snprintf(e->slides, sizeof e->slides, "%s", sl_tour_slides(t, 1));
+    e->first_slide = sl_tour_first_slide(t, 1);
+    e->compare = lab->ov.compare;
+    e->compare_set = lab->ov.compare_set;
+    sl_tour_free(t);
+    return true;
+}
+
+/* The answer's keys on the start state: the target.  As a tour step's
+ * keys, a key must change the picture: an overlay, saving, quitting and
+ * the tour's and exercises' own keys are refused. */
+static bool read_answer(ex_parse *p, sl_lab *lab)
+{
+    sl_exercise *e = &p->e;
+    const int line = p->key_line[K_ANSWER];
+    int keys[EXERCISE_MAX_KEYS];
+    char why[512] = "";
+    int count = sl_keys_parse(e->answer, keys, EXERCISE_MAX_KEYS, why, sizeof why);
+    if (count < 0) {
+        fail_at(p, line, "[exercise] key 'answer' = '%.40s': %s", e->answer,
+                strncmp(why, "--keys: ", 8) == 0 ? why + 8 : why);
+        return false;
+    }
+    if (count == 0) {
+        fail_at(p, line, "[exercise] key 'answer' is empty: expected the keys that solve the "
+                "exercise from its start (--keys syntax)");
+        return false;
+    }
+    sl_state before_all;
+    memcpy(&before_all, &lab->s, sizeof before_all);
+    for (int i = 0; i < count; i++) {
+        int key = keys[i];
+        char what[96];
+        sl_overlays before;
+        memcpy(&before, &lab->ov, sizeof before);
+        bool walks = key == SL_KEY_PAGE_DOWN || key == SL_KEY_PAGE_UP ||
+                     key == SL_KEY_EXERCISE_NEXT || key == SL_KEY_EXERCISE_PREV ||
+                     key == SL_KEY_EXERCISE_HINT;
+        /* The window refuses a reference or error key on a scene without
+         * a sphere (lab.c): the answer would leave the mode as it was. */
+        sl_mode asked;
+        if (sl_mode_for_key(key, &asked) && !sl_mode_is_geometry(asked) &&
+            !sl_reference_supports(&lab->s.scene)) {
+            char geo[SL_MODE_LIST_MAX];
+            fail_at(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's "
+                    "scene '%.60s' has no per-pixel reference, and the window refuses key %c "
+                    "there: expected %s",
+                    sl_mode_name(asked), lab->s.scene.name, key,
+                    sl_mode_geometry_list(geo, sizeof geo));
+            return false;
+        }
+        sl_action a = walks ? (sl_action){0, NULL} : sl_lab_key(lab, key);
+        if (walks || (a.flags & (SL_ACT_SAVE | SL_ACT_QUIT)) ||
+            memcmp(&before, &lab->ov, sizeof before) != 0) {
+            key_words(key, what, sizeof what);
+            fail_at(p, line, "[exercise] key 'answer': key %s does not change the picture: "
+                    "expected keys that do (the overlays, the tour and the exercises are the "
+                    "viewer's)", what);
+            return false;
+        }
+    }
+    if (!sl_mode_is_geometry(lab->s.mode) && !sl_reference_supports(&lab->s.scene)) {
+        char geo[SL_MODE_LIST_MAX];
+        fail_at(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's scene "
+                "'%.60s' has no per-pixel reference: expected %s",
+                sl_mode_name(lab->s.mode), lab->s.scene.name,
+                sl_mode_geometry_list(geo, sizeof geo));
+        return false;
+    }
+    /* Keys that come back to where they started (p p) ask nothing. */
+    if (memcmp(&before_all, &lab->s, sizeof before_all) == 0) {
+        fail_at(p, line, "[exercise] key 'answer' = '%.40s' leaves the start's picture as it "
+                "was: expected keys that change it (the target is the start with the answer "
+                "pressed)", e->answer);
+        return false;
+    }
+    e->target = lab->s;
+    return true;
+}
+
+static void exercise_end(ex_parse *p)
+{
+    if (p->failed || p->section != SEC_EXERCISE)
+        return;
+    sl_exercise *e = &p->e;
+    static const int required[] = {K_ID, K_SLIDES, K_PROMPT, K_ANSWER, K_RMSE, K_MAX};
+    for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
+        int k = required[i];
+        if (!(p->seen & (1u << k))) {
+            fail_at(p, e->line, "[exercise] lacks key '%s': expected every exercise to give "
+                    "its id, slides, prompt, answer, rmse and max", ex_keys[k]);
+            return;
+        }
+    }
+    /* The lab is large: on the heap, not the stack (the fuzzer's threads). */
+    sl_lab *lab = malloc(sizeof *lab);
+    if (!lab) {
+        fail_at(p, e->line, "out of memory reading exercise %d", sl_exercises_count(p->x) + 1);
+        return;
+    }
+    bool ok = read_start(p, lab) && read_answer(p, lab);
+    free(lab);
+    if (!ok)
+        return;
+    int count = sl_exercises_count(p->x);
+    if (count == SL_EXERCISE_MAX)
+        fail_at(p, e->line, "more than %d exercises: expected at most %d (split the file)",
+                SL_EXERCISE_MAX, SL_EXERCISE_MAX);
+    else if (!sl_exercises_add(p->x, e))
+        fail_at(p, e->line, "out of memory for exercise %d", count + 1);
+}
+
+/* ---- lines ---- */
+
+static void header(ex_parse *p, const char *text)
+{
+    char name[256], why[200];
+    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
+        FAIL(p, "%s", why);
+        return;
+    }
+    int sec = strcmp(name, "exercise") == 0    ? SEC_EXERCISE
+              : strcmp(name, "exercises") == 0 ? SEC_TITLE
+                                               : SEC_NONE;
+    if (sec == SEC_NONE) {
+        FAIL(p, "unknown section '[%.40s]': expected [exercises] or [exercise]", name);
+        return;
+    }
+    exercise_end(p);
+    if (p->failed)
+        return;
+    if (sec == SEC_TITLE) {
+        if (p->title_line) {
+            FAIL(p, "section [exercises] appears twice (first on line %d): expected it once",
+                 p->title_line);
+            return;
+        }
+        p->title_line = p->line;
+    } else {
+        exercise_begin(p);
+    }
+    p->section = sec;
+}
+
+/* The reader inih calls for each line (as tour_file.c's): counts and
+ * checks lines, then hands inih one it cannot misread. */
+static char *reader(char *str, int num, void *stream)
+{
+    ex_parse *p = stream;
+    if (p->failed)
+        return NULL;
+    sl_ini_text t = {p->text, p->len, p->pos, p->line};
+    char why[200];
+    sl_ini_step step = sl_ini_next(&t, str, num, &p->cut, why, sizeof why);
+    p->pos = t.pos;
+    p->line = t.line;
+    if (step == SL_INI_END)
+        return NULL;
+    if (step == SL_INI_ERROR) {
+        FAIL(p, "%s", why);
+        return NULL;
+    }
+    if (str[0] == '[')
+        header(p, str);
+    else if (!sl_ini_check_pair(str, why, sizeof why))
+        FAIL(p, "%s", why);
+    else if (str[0] && p->section == SEC_NONE)
+        FAIL(p, "'%.40s' comes before any section: expected [exercises] or [exercise] first",
+             str);
+    if (p->failed)
+        return NULL;
+    if (!sl_ini_check_colon(str, why, sizeof why)) {
+        FAIL(p, "%s", why);
+        return NULL;
+    }
+    sl_ini_end_line(str);
+    return str;
+}
+
+static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
+{
+    sl_exercise *e = &p->e;
+    double d;
+    long n;
+    switch (k) {
+    case K_ID: value_id(p, v); break;
+    case K_PROMPT: plain_text(p, key, v, SL_EXERCISE_TEXT_MAX, e->prompt); break;
+    case K_HINT: plain_text(p, key, v, SL_EXERCISE_TEXT_MAX, e->hints[e->hint_count++]); break;
+    case K_ANSWER:
+        if (strlen(v) > SL_EXERCISE_ANSWER_MAX)
+            FAIL(p, "[exercise] key 'answer' is %zu characters long: expected at most %d",
+                 strlen(v), SL_EXERCISE_ANSWER_MAX);
+        else
+            memcpy(e->answer, v, strlen(v) + 1); /* replayed when the section ends */
+        break;
+    case K_ALLOW: value_allow(p, v); break;
+    case K_RMSE:
+        if (!whole_double(v, 0.0, 255.0, &d))
+            FAIL(p, "[exercise] key 'rmse' = '%.40s': expected a number from 0 to 255 (8-bit "
+                 "levels: pass when the picture's RMSE is at most this)", v);
+        else
+            e->rmse = d;
+        break;
+    case K_MAX:
+        if (!whole_long(v, 0, 255, &n))
+            FAIL(p, "[exercise] key 'max' = '%.40s': expected an integer from 0 to 255 (8-bit "
+                 "levels: pass when no channel differs by more)", v);
+        else
+            e->max = (int)n;
+        break;
+    default:
+        /* slides and the state keys: the tour's reader checks them when
+         * the section ends; the reader cut lines to fit, so they fit here. */
+        snprintf(p->value[k], sizeof p->value[k], "%s", v);
+        break;
+    }
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    (void)section; /* the reader tracked it, with its line */
+    ex_parse *p = user;
+    if (p->failed)
+        return 0;
+    if (p->section == SEC_TITLE) {
+        if (strcmp(name, "title") != 0) {
+            FAIL(p, "[exercises] has no key '%.40s': expected title", name);
+            return 0;
+        }
+        if (p->title_seen) {
+            FAIL(p, "[exercises] key 'title' is given twice: expected it once");
+            return 0;
+        }
+        p->title_seen = true;
+        char title[SL_EXERCISE_TITLE_MAX + 1];
+        if (p->cut || !*value || strlen(value) > SL_EXERCISE_TITLE_MAX) {
+            FAIL(p, "[exercises] key 'title' = '%.40s': expected text of 1 to %d characters, no "
+                 "';' or '#'", value, SL_EXERCISE_TITLE_MAX);
+            return 0;
+        }
+        snprintf(title, sizeof title, "%s", value);
+        for (const char *c = title; *c; c++) {
+            if ((unsigned char)*c < 0x20 || (unsigned char)*c > 0x7e) {
+                FAIL(p, "[exercises] key 'title': byte 0x%02x: expected printable ASCII",
+                     (unsigned char)*c);
+                return 0;
+            }
+        }
+        sl_exercises_set_title(p->x, title);
+        return 1;
+    }
+    int k = 0;
+    while (k < K_COUNT && strcmp(name, ex_keys[k]) != 0)
+        k++;
+    if (k == K_COUNT) {
+        char list[240];
+        size_t n = 0;
+        for (int i = 0; i < K_COUNT; i++)
+            n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", ex_keys[i]);
+        FAIL(p, "[exercise] has no key '%.40s': expected one of %s", name, list);
+        return 0;
+    }
+    if (k == K_HINT) {
+        if (p->e.hint_count == SL_EXERCISE_MAX_HINTS) {
+            FAIL(p, "[exercise] key 'hint' is given a %dth time (first on line %d): expected at "
+                 "most %d hints", SL_EXERCISE_MAX_HINTS + 1, p->key_line[k],
+                 SL_EXERCISE_MAX_HINTS);
+            return 0;
+        }
+        if (!(p->seen & (1u << k)))
+            p->key_line[k] = p->line;
+    } else {
+        if (p->seen & (1u << k)) {
+            FAIL(p, "[exercise] key '%s' is given twice (first on line %d): expected each key "
+                 "once (hint may repeat)", name, p->key_line[k]);
+            return 0;
+        }
+        p->key_line[k] = p->line;
+    }
+    p->seen |= 1u << k;
+    value_exercise(p, k, name, value);
+    return p->failed ? 0 : 1;
+}
+
+/* ---- loading ---- */
+
+sl_exercises *sl_exercises_load_text(const char *file, const char *text, size_t len, char *err,
+                                     size_t errlen)
+{
+    ex_parse *p = calloc(1, sizeof *p);
+    sl_exercises *x = sl_exercises_new(file);
+    if (!p || !x) {
+        free(p);
+        free(x);
+        if (err && errlen)
+            snprintf(err, errlen, "%s: out of memory", file);
+        return NULL;
+    }
+    p->file = file;
+    p->text = text;
+    p->len = len;
+    p->err = err;
+    p->errlen = errlen;
+    p->x = x;
+    /* Text only: a control byte means the wrong file. */
+    for (size_t i = 0; i < len && !p->failed; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n')
+            p->line++;
+        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+            fail_at(p, p->line + 1, "byte 0x%02x: this is not a text file: expected an exercise "
+                    "file of [exercises] and [exercise] sections", c);
+    }
+    p->line = 0;
+    int rc = p->failed ? 0 : ini_parse_stream(reader, p, handler, p);
+    if (!p->failed && rc != 0)
+        fail_at(p, rc, "inih cannot parse this line: expected key = value, a [section] or a "
+                "comment");
+    exercise_end(p);
+    if (!p->failed && sl_exercises_count(x) == 0) {
+        p->failed = true;
+        if (err && errlen)
+            snprintf(err, errlen, "%s: no [exercise] section: expected at least one exercise "
+                     "(the file is empty or holds only comments)", file);
+    }
+    bool failed = p->failed;
+    free(p);
+    if (failed) {
+        sl_exercises_free(x);
+        return NULL;
+    }
+    sl_exercises_finish(x);
+    return x;
+}
+
+sl_exercises *sl_exercises_load_file(const char *path, char *err, size_t errlen)
+{
+    char *buf;
+    size_t n;
+    if (!sl_ini_read_file(path, "exercise file", EXERCISE_MAX_BYTES, &buf, &n, err, errlen))
+        return NULL;
+    sl_exercises *x = sl_exercises_load_text(path, buf, n, err, errlen);
+    free(buf);
+    return x;
+}

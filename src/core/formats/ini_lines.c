@@ -1,0 +1,144 @@
+/* ini_lines.c - the line checks of the lab's INI formats (see ini_lines.h). */
+#include "core/formats/ini_lines.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+sl_ini_step sl_ini_next(sl_ini_text *t, char *str, int num, bool *cut, char *why,
+                        size_t whylen)
+{
+    if (t->pos >= t->len)
+        return SL_INI_END;
+    size_t start = t->pos, end = start;
+    while (end < t->len && t->text[end] != '\n')
+        end++;
+    t->pos = end < t->len ? end + 1 : end;
+    t->line++;
+    size_t n = end - start;
+    if (n && t->text[start + n - 1] == '\r')
+        n--;
+    /* inih needs room for "\r\n\0" in its buffer. */
+    size_t max = num > 3 ? (size_t)num - 3 : 0;
+    if (n > max) {
+        snprintf(why, whylen, "line is %zu characters long: expected at most %zu", n, max);
+        return SL_INI_ERROR;
+    }
+    const char *src = t->text + start;
+    /* A UTF-8 byte order mark, as some editors write one. */
+    if (t->line == 1 && n >= 3 && memcmp(src, "\xef\xbb\xbf", 3) == 0) {
+        src += 3;
+        n -= 3;
+    }
+    /* No leading blanks: inih would continue the previous line. */
+    while (n && (*src == ' ' || *src == '\t')) {
+        src++;
+        n--;
+    }
+    memcpy(str, src, n);
+    str[n] = '\0';
+    /* ';' and '#' start a comment anywhere: no value of the formats
+     * contains either. */
+    size_t c = strcspn(str, ";#");
+    if (cut)
+        *cut = str[c] != '\0';
+    str[c] = '\0';
+    for (size_t k = strlen(str); k && (str[k - 1] == ' ' || str[k - 1] == '\t');)
+        str[--k] = '\0';
+    return SL_INI_LINE;
+}
+
+bool sl_ini_check_pair(const char *str, char *why, size_t whylen)
+{
+    if (str[0] && !strchr(str, '=')) {
+        snprintf(why, whylen,
+                 "'%.40s' is not a key = value line: expected key = value, a [section] or a "
+                 "comment",
+                 str);
+        return false;
+    }
+    if (str[0] == '=') {
+        snprintf(why, whylen, "'%.40s' has no key before '=': expected key = value", str);
+        return false;
+    }
+    return true;
+}
+
+bool sl_ini_check_colon(const char *str, char *why, size_t whylen)
+{
+    const char *eq = strchr(str, '=');
+    if (eq && memchr(str, ':', (size_t)(eq - str))) {
+        snprintf(why, whylen, "key '%.*s' contains ':': expected key = value", (int)(eq - str),
+                 str);
+        return false;
+    }
+    return true;
+}
+
+bool sl_ini_header(const char *text, char *name, size_t size, char *why, size_t whylen)
+{
+    char line[256];
+    snprintf(line, sizeof line, "%s", text);
+    char *close = strchr(line, ']');
+    if (!close) {
+        snprintf(why, whylen, "section header '%.40s' is not closed: expected ']'", line);
+        return false;
+    }
+    for (const char *c = close + 1; *c; c++) {
+        if (*c != ' ' && *c != '\t') {
+            snprintf(why, whylen,
+                     "text '%.30s' after section header: expected nothing or a comment", c);
+            return false;
+        }
+    }
+    *close = '\0';
+    char *n = line + 1;
+    while (*n == ' ' || *n == '\t')
+        n++;
+    for (char *e = close; e > n && (e[-1] == ' ' || e[-1] == '\t');)
+        *--e = '\0';
+    snprintf(name, size, "%s", n);
+    return true;
+}
+
+void sl_ini_end_line(char *str)
+{
+    size_t k = strlen(str);
+    str[k] = '\n';
+    str[k + 1] = '\0';
+}
+
+bool sl_ini_read_file(const char *path, const char *what, size_t max, char **text, size_t *len,
+                      char *err, size_t errlen)
+{
+    *text = NULL;
+    *len = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, errlen, "cannot open %s '%.200s': %s", what, path, strerror(errno));
+        return false;
+    }
+    char *buf = malloc(max + 1);
+    if (!buf) {
+        fclose(f);
+        snprintf(err, errlen, "out of memory reading %s '%.200s'", what, path);
+        return false;
+    }
+    /* One byte more than allowed tells an over-long file from a full one. */
+    size_t n = fread(buf, 1, max + 1, f);
+    int rerr = ferror(f) ? errno : 0;
+    fclose(f);
+    if (rerr)
+        snprintf(err, errlen, "cannot read %s '%.200s': %s", what, path, strerror(rerr));
+    else if (n > max)
+        snprintf(err, errlen, "%s '%.200s' is over %zu bytes: expected a small text file", what,
+                 path, max);
+    if (rerr || n > max) {
+        free(buf);
+        return false;
+    }
+    *text = buf;
+    *len = n;
+    return true;
+}

@@ -1,0 +1,630 @@
+/* tour_file.c - tour files, read with libinih (see tour.h): the reader's
+ * side of the tour module, as scene_file.c is the scene module's.  It sits
+ * above the key handler (it replays each step's keys with sl_lab_key),
+ * while tour.c, which the key table's PgDn / PgUp rows call, sits below
+ * it; so the numbers are parsed here, not with cli.h's parsers, whose
+ * module loads tours.
+ *
+ * The reading follows scene_file.c: inih splits the text into sections and
+ * key = value pairs, and the reader that feeds it line by line checks first
+ * what inih would take loosely (text only, line length, headers, "key =
+ * value"), because Debian's inih does not give its handler the line number.
+ * A step is checked as a whole when its section ends: its keys are replayed
+ * on a lab of its own, so the state PgDn shows is computed once, here.
+ * Over 500 lines: one format's keys, checks and messages. */
+#include "core/lab/tour.h"
+#include "core/formats/ini_lines.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/state/compare_cells.h"
+#include "core/lab/lab.h"
+#include "core/light/reference.h"
+#include "core/formats/state_file.h"
+#include "core/formats/tour_file.h"
+#include "core/lab/keys.h"
+
+/* A tour is a few pages of text; a megabyte is a mistake. */
+#define TOUR_MAX_BYTES (1u << 20)
+/* Keys one step may replay: a lesson needs a handful. */
+#define TOUR_MAX_KEYS 256
+#define TOUR_MAX_SLIDE 999
+#define TOUR_MAX_LESSON 999
+
+enum { SEC_NONE, SEC_TOUR, SEC_STEP };
+enum { K_SLIDES, K_CAPTION, K_LESSON, K_SCENE, K_MODE, K_COMPARED, K_DEPTH, K_ROTATE, K_POLYGON,
+       K_KEYS, K_COMPARE, K_COUNT };
+static const char *const step_keys[K_COUNT] = {"slides", "caption", "lesson",  "scene",
+                                               "mode",   "compared", "depth",  "rotate",
+                                               "polygon", "keys",   "compare"};
+
+/* The step being read: what its keys said, before they are replayed. */
+typedef struct step_draft {
+    sl_tour_step st;
+    sl_scene scene;
+    sl_mode mode, compared;
+    int depth;
+    float rot_x, rot_y;
+    bool line;
+    int keys[TOUR_MAX_KEYS];
+    int nkeys;
+} step_draft;
+
+typedef struct tour_parse {
+    const char *file;
+    char dir[4096];            /* where a relative scene path is looked for */
+    const char *text;
+    size_t len, pos;
+    int line;
+    int section;
+    int tour_line;             /* of [tour], 0 while none */
+    bool title_seen;
+    int title_line;
+    unsigned seen;             /* keys of the current step given, one bit each */
+    int key_line[K_COUNT];
+    bool cut;                  /* the current line had a comment cut off */
+    bool failed;
+    char *err;
+    size_t errlen;
+    sl_tour *t;
+    step_draft d;
+} tour_parse;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void fail_at(tour_parse *p, int line, const char *fmt, ...)
+{
+    if (p->failed)
+        return;
+    p->failed = true;
+    if (!p->err || !p->errlen)
+        return;
+    int n = snprintf(p->err, p->errlen, "%s:%d: ", p->file, line);
+    if (n < 0 || (size_t)n >= p->errlen)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+#define FAIL(p, ...) fail_at((p), (p)->line, __VA_ARGS__)
+
+/* ---- a step: defaults, then checked and replayed when its section ends ---- */
+
+static void draft_begin(tour_parse *p)
+{
+    step_draft *d = &p->d;
+    memset(&d->st, 0, sizeof d->st);
+    d->st.line = p->line;
+    sl_scene_preset("lecture", &d->scene);
+    sl_lab lab;
+    sl_lab_init(&lab);
+    d->mode = lab.s.mode;
+    d->compared = lab.s.compared;
+    d->depth = lab.s.depth;
+    d->rot_x = lab.s.rot_x;
+    d->rot_y = lab.s.rot_y;
+    d->line = lab.s.line;
+    d->nkeys = 0;
+    p->seen = 0;
+    memset(p->key_line, 0, sizeof p->key_line);
+}
+
+/* The key table's name and text for a code, for a refusal. */
+static void key_words(int key, char *buf, size_t size)
+{
+    size_t n;
+    const sl_key_info *k = sl_lab_keys(&n);
+    for (size_t i = 0; i < n; i++) {
+        if (k[i].key == key) {
+            snprintf(buf, size, "%s (%s)", k[i].name, k[i].what);
+            return;
+        }
+    }
+    snprintf(buf, size, "code %d", key);
+}
+
+static void draft_end(tour_parse *p)
+{
+    if (p->failed || p->section != SEC_STEP)
+        return;
+    step_draft *d = &p->d;
+    for (int k = 0; k < 2; k++) {
+        if (!(p->seen & (1u << k))) {
+            fail_at(p, d->st.line, "[step] lacks key '%s': expected every step to give its "
+                    "slides and a caption", step_keys[k]);
+            return;
+        }
+    }
+    /* The step on a lab of its own: the defaults, the step's values, then
+     * its keys, exactly as a viewer would press them from there. */
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_lab_set_scene(&lab, &d->scene);
+    lab.s.mode = d->mode;
+    lab.s.compared = d->compared;
+    lab.s.depth = d->depth;
+    lab.s.rot_x = d->rot_x;
+    lab.s.rot_y = d->rot_y;
+    lab.s.line = d->line;
+    lab.start = lab.s;
+    for (int i = 0; i < d->nkeys; i++) {
+        int key = d->keys[i];
+        char what[96];
+        if (key == SL_KEY_PAGE_DOWN || key == SL_KEY_PAGE_UP) {
+            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': '<%s>' moves the tour: expected "
+                    "keys that change this step's picture",
+                    key == SL_KEY_PAGE_DOWN ? "pgdn" : "pgup");
+            return;
+        }
+        /* The window refuses a reference or error key on a scene without
+         * a sphere (lab.c): the step would show the scene as it is. */
+        sl_mode asked;
+        if (sl_mode_for_key(key, &asked) && !sl_mode_is_geometry(asked) &&
+            !sl_reference_supports(&lab.s.scene)) {
+            char geo[SL_MODE_LIST_MAX];
+            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': mode %s needs the sphere: scene "
+                    "'%.60s' has no per-pixel reference, and the window refuses key %c there: "
+                    "expected %s, or a scene that shows the sphere",
+                    sl_mode_name(asked), lab.s.scene.name, key,
+                    sl_mode_geometry_list(geo, sizeof geo));
+            return;
+        }
+        /* memcpy, not assignment: memcmp below compares the padding too. */
+        sl_overlays before;
+        memcpy(&before, &lab.ov, sizeof before);
+        sl_action a = sl_lab_key(&lab, key);
+        if ((a.flags & (SL_ACT_SAVE | SL_ACT_QUIT)) ||
+            memcmp(&before, &lab.ov, sizeof before) != 0) {
+            key_words(key, what, sizeof what);
+            /* The overlays are the viewer's: a step that toggled one would
+             * flip it back and forth as PgDn and PgUp pass. */
+            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': key %s does not change the "
+                    "picture: expected keys that do (compare = true for the compare view; the "
+                    "viewer's own overlays stay)", what);
+            return;
+        }
+    }
+    if (!sl_mode_is_geometry(lab.s.mode) && !sl_reference_supports(&lab.s.scene)) {
+        int line = p->key_line[K_MODE] ? p->key_line[K_MODE] : d->st.line;
+        char geo[SL_MODE_LIST_MAX];
+        fail_at(p, line, "[step] mode %s needs the sphere: scene '%.60s' has no per-pixel "
+                "reference: expected %s, or a scene that shows the sphere",
+                sl_mode_name(lab.s.mode), lab.s.scene.name,
+                sl_mode_geometry_list(geo, sizeof geo));
+        return;
+    }
+    d->st.state = lab.s;
+    d->st.state.tour_step = 0;
+    int count = sl_tour_count(p->t);
+    if (count == SL_TOUR_MAX_STEPS)
+        fail_at(p, d->st.line, "more than %d steps: expected at most %d (split the tour)",
+                SL_TOUR_MAX_STEPS, SL_TOUR_MAX_STEPS);
+    else if (!sl_tour_add_step(p->t, &d->st))
+        fail_at(p, d->st.line, "out of memory for step %d", count + 1);
+}
+
+/* ---- lines ---- */
+
+static void header(tour_parse *p, const char *text)
+{
+    char name[256], why[200];
+    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
+        FAIL(p, "%s", why);
+        return;
+    }
+    int sec = strcmp(name, "step") == 0   ? SEC_STEP
+              : strcmp(name, "tour") == 0 ? SEC_TOUR
+                                          : SEC_NONE;
+    if (sec == SEC_NONE) {
+        FAIL(p, "unknown section '[%.40s]': expected [tour] or [step]", name);
+        return;
+    }
+    draft_end(p);
+    if (p->failed)
+        return;
+    if (sec == SEC_TOUR) {
+        if (p->tour_line) {
+            FAIL(p, "section [tour] appears twice (first on line %d): expected it once",
+                 p->tour_line);
+            return;
+        }
+        p->tour_line = p->line;
+    } else {
+        draft_begin(p);
+    }
+    p->section = sec;
+}
+
+/* The reader inih calls for each line (as scene_file.c's): counts and
+ * checks lines, then hands inih one it cannot misread. */
+static char *reader(char *str, int num, void *stream)
+{
+    tour_parse *p = stream;
+    if (p->failed)
+        return NULL;
+    sl_ini_text t = {p->text, p->len, p->pos, p->line};
+    char why[200];
+    sl_ini_step step = sl_ini_next(&t, str, num, &p->cut, why, sizeof why);
+    p->pos = t.pos;
+    p->line = t.line;
+    if (step == SL_INI_END)
+        return NULL;
+    if (step == SL_INI_ERROR) {
+        FAIL(p, "%s", why);
+        return NULL;
+    }
+    if (str[0] == '[')
+        header(p, str);
+    else if (!sl_ini_check_pair(str, why, sizeof why))
+        FAIL(p, "%s", why);
+    else if (str[0] && p->section == SEC_NONE)
+        FAIL(p, "'%.40s' comes before any section: expected [tour] or [step] first", str);
+    if (p->failed)
+        return NULL;
+    if (!sl_ini_check_colon(str, why, sizeof why)) {
+        FAIL(p, "%s", why);
+        return NULL;
+    }
+    sl_ini_end_line(str);
+    return str;
+}
+
+/* ---- values ---- */
+
+/* The whole string is the number, within [lo, hi] (cli.h's rules). */
+static bool whole_long(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (!*s || *end || errno == ERANGE || v < lo || v > hi)
+        return false;
+    *out = v;
+    return true;
+}
+
+static bool whole_double(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (!*s || *end || errno == ERANGE || !isfinite(v) || v < lo || v > hi)
+        return false;
+    *out = v;
+    return true;
+}
+
+/* Text the built-in font (text.h) can draw: printable ASCII, not empty. */
+static bool plain_text(tour_parse *p, const char *sec, const char *key, const char *v, size_t max,
+                       char *out)
+{
+    size_t n = strlen(v);
+    if (p->cut) {
+        FAIL(p, "%s key '%s' = '%.40s': the text stops at a ';' or '#', which start a comment: "
+             "expected text without either, and no comment after it on its line", sec, key, v);
+        return false;
+    }
+    if (n == 0) {
+        FAIL(p, "%s key '%s' is empty: expected text (what to look at)", sec, key);
+        return false;
+    }
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)v[i];
+        if (c < 0x20 || c > 0x7e) {
+            FAIL(p, "%s key '%s' = '%.40s': byte 0x%02x: expected printable ASCII (the "
+                 "built-in font draws no other characters)", sec, key, v, c);
+            return false;
+        }
+    }
+    if (n > max) {
+        FAIL(p, "%s key '%s' is %zu characters long: expected at most %zu", sec, key, n, max);
+        return false;
+    }
+    memcpy(out, v, n + 1);
+    return true;
+}
+
+/* "22-23", "3, 20", "10, 13, 23": slide numbers and ranges, written back
+ * with ", " between them. */
+static void value_slides(tour_parse *p, const char *v)
+{
+    sl_tour_step *st = &p->d.st;
+    char buf[200], out[sizeof st->slides];
+    snprintf(buf, sizeof buf, "%s", v);
+    size_t olen = 0;
+    int items = 0;
+    out[0] = '\0';
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        while (*tok == ' ' || *tok == '\t')
+            tok++;
+        for (size_t k = strlen(tok); k && (tok[k - 1] == ' ' || tok[k - 1] == '\t');)
+            tok[--k] = '\0';
+        char *dash = strchr(tok, '-');
+        long a, b;
+        bool ok;
+        if (dash) {
+            *dash = '\0';
+            ok = whole_long(tok, 1, TOUR_MAX_SLIDE, &a) &&
+                 whole_long(dash + 1, 1, TOUR_MAX_SLIDE, &b) && a < b;
+        } else {
+            ok = whole_long(tok, 1, TOUR_MAX_SLIDE, &a);
+            b = a;
+        }
+        if (!ok) {
+            FAIL(p, "[step] key 'slides' = '%.40s': expected slide numbers from 1 to %d, each N "
+                 "or N-M with N < M, separated by commas (22-23 or 3, 20)", v, TOUR_MAX_SLIDE);
+            return;
+        }
+        if (items == 0)
+            st->first_slide = (int)a;
+        const char *sep = items ? ", " : "";
+        int w = a == b ? snprintf(out + olen, sizeof out - olen, "%s%ld", sep, a)
+                       : snprintf(out + olen, sizeof out - olen, "%s%ld-%ld", sep, a, b);
+        if (w < 0 || (size_t)w >= sizeof out - olen) {
+            FAIL(p, "[step] key 'slides' = '%.40s': too many slides: expected a few numbers or "
+                 "ranges", v);
+            return;
+        }
+        olen += (size_t)w;
+        st->several_slides = st->several_slides || items > 0 || a != b;
+        items++;
+    }
+    if (items == 0)
+        FAIL(p, "[step] key 'slides' is empty: expected slide numbers (22-23 or 3, 20)");
+    else
+        memcpy(st->slides, out, olen + 1);
+}
+
+static void value_scene(tour_parse *p, const char *v)
+{
+    char why[512];
+    if (!*v) {
+        FAIL(p, "[step] key 'scene' is empty: expected a preset or a scene file");
+        return;
+    }
+    if (sl_scene_preset(v, &p->d.scene))
+        return;
+    if (!strchr(v, '/') && !strchr(v, '.')) {
+        char names[1024];
+        FAIL(p, "[step] key 'scene' = '%.40s' is unknown: expected a scene file (a path, "
+             "relative to the tour's directory) or a preset: %s", v,
+             sl_scene_preset_list(names, sizeof names));
+        return;
+    }
+    char path[4096];
+    int n = v[0] == '/' ? snprintf(path, sizeof path, "%s", v)
+                        : snprintf(path, sizeof path, "%s/%s", p->dir, v);
+    if (n < 0 || (size_t)n >= sizeof path) {
+        FAIL(p, "[step] key 'scene' = '%.40s': the path is too long", v);
+        return;
+    }
+    if (!sl_scene_resolve(path, &p->d.scene, why, sizeof why))
+        FAIL(p, "[step] key 'scene' = '%.40s': %s", v, why);
+}
+
+static void value_rotate(tour_parse *p, const char *v)
+{
+    char buf[128];
+    snprintf(buf, sizeof buf, "%s", v);
+    double xy[2];
+    int count = 0;
+    bool ok = strlen(v) < sizeof buf;
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, ", \t", &save); ok && tok; tok = strtok_r(NULL, ", \t", &save)) {
+        ok = count < 2 && whole_double(tok, -1e6, 1e6, &xy[count]);
+        count++;
+    }
+    if (!ok || count != 2) {
+        FAIL(p, "[step] key 'rotate' = '%.40s': expected X,Y: two numbers of degrees within +-1e6 "
+             "(about x, then about y)", v);
+        return;
+    }
+    p->d.rot_x = sl_wrap_degrees((float)xy[0]);
+    p->d.rot_y = sl_wrap_degrees((float)xy[1]);
+}
+
+static bool value_bool_quiet(const char *v, bool *out)
+{
+    static const char *const yes[] = {"true", "on", "yes", "1"};
+    static const char *const no[] = {"false", "off", "no", "0"};
+    for (int i = 0; i < 4; i++)
+        if (strcmp(v, yes[i]) == 0 || strcmp(v, no[i]) == 0) {
+            *out = strcmp(v, yes[i]) == 0;
+            return true;
+        }
+    return false;
+}
+
+static void value_step(tour_parse *p, int k, const char *key, const char *v)
+{
+    step_draft *d = &p->d;
+    long n;
+    char modes[SL_MODE_LIST_MAX];
+    switch (k) {
+    case K_SLIDES: value_slides(p, v); break;
+    case K_CAPTION: plain_text(p, "[step]", key, v, SL_TOUR_CAPTION_MAX, d->st.caption); break;
+    case K_LESSON:
+        if (!whole_long(v, 1, TOUR_MAX_LESSON, &n))
+            FAIL(p, "[step] key 'lesson' = '%.40s': expected an integer from 1 to %d (the lesson's "
+                 "number in the lecture's list)", v, TOUR_MAX_LESSON);
+        else
+            d->st.lesson = (int)n;
+        break;
+    case K_SCENE: value_scene(p, v); break;
+    case K_MODE:
+        if (!sl_mode_parse(v, &d->mode))
+            FAIL(p, "[step] key 'mode' = '%.40s': expected one of %s", v,
+                 sl_mode_list(modes, sizeof modes));
+        break;
+    case K_COMPARED:
+        if (!sl_mode_parse(v, &d->compared) || !sl_mode_is_geometry(d->compared)) {
+            char geo[SL_MODE_LIST_MAX];
+            FAIL(p, "[step] key 'compared' = '%.40s': expected %s (the mode the error view "
+                 "measures)", v, sl_mode_geometry_list(geo, sizeof geo));
+        }
+        break;
+    case K_DEPTH:
+        if (!whole_long(v, 0, SL_LAB_MAX_DEPTH, &n))
+            FAIL(p, "[step] key 'depth' = '%.40s': expected an integer from 0 to %d", v,
+                 SL_LAB_MAX_DEPTH);
+        else
+            d->depth = (int)n;
+        break;
+    case K_ROTATE: value_rotate(p, v); break;
+    case K_POLYGON:
+        if (strcmp(v, "fill") == 0 || strcmp(v, "line") == 0)
+            d->line = v[0] == 'l';
+        else
+            FAIL(p, "[step] key 'polygon' = '%.40s': expected fill or line", v);
+        break;
+    case K_KEYS: {
+        char why[512] = "";
+        int c = sl_keys_parse(v, d->keys, TOUR_MAX_KEYS, why, sizeof why);
+        if (c < 0)
+            FAIL(p, "[step] key 'keys' = '%.40s': %s", v,
+                 strncmp(why, "--keys: ", 8) == 0 ? why + 8 : why);
+        else
+            d->nkeys = c;
+        break;
+    }
+    default: {
+        /* true|false, or the name of a compare set (compare_cells.h):
+         * that set's cells, the compare view on. */
+        sl_compare_set set;
+        if (sl_compare_set_parse(v, &set)) {
+            d->st.compare = true;
+            d->st.compare_set = set;
+        } else if (!value_bool_quiet(v, &d->st.compare)) {
+            FAIL(p, "[step] key '%s' = '%.40s': expected true, false or a compare set (%s)", key,
+                 v, sl_compare_set_list());
+        }
+        break;
+    }
+    }
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    (void)section; /* the reader tracked it, with its line */
+    tour_parse *p = user;
+    if (p->failed)
+        return 0;
+    if (p->section == SEC_TOUR) {
+        if (strcmp(name, "title") != 0) {
+            FAIL(p, "[tour] has no key '%.40s': expected title", name);
+            return 0;
+        }
+        if (p->title_seen) {
+            FAIL(p, "[tour] key 'title' is given twice (first on line %d): expected it once",
+                 p->title_line);
+            return 0;
+        }
+        p->title_seen = true;
+        p->title_line = p->line;
+        char title[SL_TOUR_TITLE_MAX + 1];
+        if (plain_text(p, "[tour]", name, value, SL_TOUR_TITLE_MAX, title))
+            sl_tour_set_title(p->t, title);
+        return p->failed ? 0 : 1;
+    }
+    int k = 0;
+    while (k < K_COUNT && strcmp(name, step_keys[k]) != 0)
+        k++;
+    if (k == K_COUNT) {
+        char list[200];
+        size_t n = 0;
+        for (int i = 0; i < K_COUNT; i++)
+            n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", step_keys[i]);
+        FAIL(p, "[step] has no key '%.40s': expected one of %s", name, list);
+        return 0;
+    }
+    if (p->seen & (1u << k)) {
+        FAIL(p, "[step] key '%s' is given twice (first on line %d): expected each key once", name,
+             p->key_line[k]);
+        return 0;
+    }
+    p->seen |= 1u << k;
+    p->key_line[k] = p->line;
+    value_step(p, k, name, value);
+    return p->failed ? 0 : 1;
+}
+
+/* ---- loading ---- */
+
+sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char *err,
+                           size_t errlen)
+{
+    tour_parse *p = calloc(1, sizeof *p);
+    sl_tour *t = sl_tour_new(file);
+    if (!p || !t) {
+        free(p);
+        free(t);
+        if (err && errlen)
+            snprintf(err, errlen, "%s: out of memory", file);
+        return NULL;
+    }
+    p->file = file;
+    p->text = text;
+    p->len = len;
+    p->err = err;
+    p->errlen = errlen;
+    p->t = t;
+    const char *slash = strrchr(file, '/');
+    if (!slash)
+        snprintf(p->dir, sizeof p->dir, ".");
+    else if (slash == file)
+        snprintf(p->dir, sizeof p->dir, "/");
+    else
+        snprintf(p->dir, sizeof p->dir, "%.*s", (int)(slash - file), file);
+
+    /* Text only, as scene files: a control byte means the wrong file. */
+    for (size_t i = 0; i < len && !p->failed; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n')
+            p->line++;
+        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+            fail_at(p, p->line + 1, "byte 0x%02x: this is not a text file: expected a tour file "
+                    "of [tour] and [step] sections", c);
+    }
+    p->line = 0;
+    int rc = p->failed ? 0 : ini_parse_stream(reader, p, handler, p);
+    if (!p->failed && rc != 0) {
+        /* The reader turns away every line inih would reject. */
+        fail_at(p, rc, "inih cannot parse this line: expected key = value, a [section] or a "
+                "comment");
+    }
+    draft_end(p);
+    if (!p->failed && sl_tour_count(t) == 0) {
+        p->failed = true;
+        if (err && errlen)
+            snprintf(err, errlen, "%s: no [step] section: expected at least one step (the file is "
+                     "empty or holds only comments)", file);
+    }
+    bool failed = p->failed;
+    free(p);
+    if (failed) {
+        sl_tour_free(t);
+        return NULL;
+    }
+    sl_tour_finish(t);
+    return t;
+}
+
+sl_tour *sl_tour_load_file(const char *path, char *err, size_t errlen)
+{
+    char *buf;
+    size_t n;
+    if (!sl_ini_read_file(path, "tour file", TOUR_MAX_BYTES, &buf, &n, err, errlen))
+        return NULL;
+    sl_tour *t = sl_tour_load_text(path, buf, n, err, errlen);
+    free(buf);
+    return t;
+}

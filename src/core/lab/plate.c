@@ -1,0 +1,128 @@
+/* plate.c - the material plate's grid, its pick and its key (see
+ * plate.h). */
+#include "core/lab/plate.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "core/lab/keys/lab_lights.h"
+#include "core/scene/materials.h"
+
+/* Pixels between a sphere and its label, and around a label. */
+#define PLATE_GAP 2
+
+static int longest_name(void)
+{
+    int n = 0;
+    for (int i = 0; i < sl_material_count(); i++) {
+        int len = (int)strlen(sl_material_at(i)->name);
+        n = len > n ? len : n;
+    }
+    return n;
+}
+
+void sl_plate_layout_make(int w, int h, int char_w, int line_h, int descent, sl_plate_layout *out)
+{
+    memset(out, 0, sizeof *out);
+    out->w = w;
+    out->h = h;
+    out->char_w = char_w = char_w < 1 ? 1 : char_w;
+    out->line_h = line_h = line_h < 1 ? 1 : line_h;
+    out->descent = descent;
+    int count = sl_material_count();
+    if (count > SL_PLATE_MAX)
+        count = SL_PLATE_MAX;
+    out->count = count;
+    if (w < 1 || h < 1 || count < 1)
+        return;
+    int label_w = longest_name() * char_w + 2 * PLATE_GAP;
+    int band = line_h + 2 * PLATE_GAP;
+    /* The column count with the largest spheres, labels fitting first. */
+    int best = 1, best_size = -1;
+    bool best_fits = false;
+    for (int c = 1; c <= count; c++) {
+        int r = (count + c - 1) / c;
+        int cw = w / c, ch = h / r;
+        int size = ch - band < cw ? ch - band : cw;
+        bool fits = cw >= label_w;
+        if ((fits && !best_fits) || (fits == best_fits && size > best_size)) {
+            best = c;
+            best_size = size;
+            best_fits = fits;
+        }
+    }
+    int cols = best, rows = (count + cols - 1) / cols;
+    int cw = w / cols, ch = h / rows;
+    int x0 = (w - cols * cw) / 2, y0 = (h - rows * ch) / 2;
+    out->cols = cols;
+    out->rows = rows;
+    for (int i = 0; i < count; i++) {
+        sl_plate_cell *c = &out->cells[i];
+        int col = i % cols, row = i / cols;
+        c->x = x0 + col * cw;
+        c->y = y0 + (rows - 1 - row) * ch; /* the first row at the top */
+        c->w = cw;
+        c->h = ch;
+        /* A cell too small for a line of text has no label: a label
+         * never leaves its cell. */
+        bool labelled = ch >= band + 1;
+        int below = labelled ? band : 0;
+        int room = ch - below;
+        c->ss = room < cw ? room : cw;
+        c->sx = c->x + (cw - c->ss) / 2;
+        c->sy = c->y + below + (room - c->ss) / 2;
+        int fit = labelled ? (cw - 2 * PLATE_GAP) / char_w : 0;
+        if (fit < 0)
+            fit = 0;
+        if (fit > SL_PLATE_LABEL_MAX - 1)
+            fit = SL_PLATE_LABEL_MAX - 1;
+        snprintf(c->label, sizeof c->label, "%.*s", fit, sl_material_at(i)->name);
+        int lw = (int)strlen(c->label) * char_w;
+        c->lx = c->x + (cw - lw) / 2;
+        c->ly = c->y + PLATE_GAP + descent;
+    }
+}
+
+bool sl_plate_pick(const sl_plate_layout *l, int x, int y, int *material)
+{
+    for (int i = 0; i < l->count; i++) {
+        const sl_plate_cell *c = &l->cells[i];
+        if (x >= c->x && x < c->x + c->w && y >= c->y && y < c->y + c->h) {
+            *material = i;
+            return true;
+        }
+    }
+    return false;
+}
+
+int sl_plate_choose_keys(const sl_lab *lab, int material)
+{
+    if (!sl_material_at(material))
+        return 0;
+    sl_lab probe = *lab;
+    for (int n = 0; n <= sl_material_count(); n++) {
+        if (n > 0 && probe.s.material == material)
+            return n;
+        (void)sl_key_material(&probe, 't');
+    }
+    return 0;
+}
+
+sl_action sl_plate_choose(sl_lab *lab, int material)
+{
+    sl_action a = {SL_ACT_REDRAW, "no such material"};
+    int n = sl_plate_choose_keys(lab, material);
+    for (int i = 0; i < n; i++)
+        a = sl_key_material(lab, 't');
+    return a;
+}
+
+sl_action sl_key_plate(sl_lab *lab, int key)
+{
+    (void)key;
+    lab->ov.plate = !lab->ov.plate;
+    sl_action a = {SL_ACT_REDRAW,
+                   lab->ov.plate ? "the material plate: a click picks a material, P returns"
+                                 : NULL};
+    return a;
+}

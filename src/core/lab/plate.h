@@ -1,0 +1,57 @@
+/*
+ * plate.h - the material plate: every material preset (materials.h) as a
+ * labelled sphere in a grid, like the Red Book's teapots.c plate, lit by
+ * the lab's current lights (no GL here: the layout and the pick;
+ * plate_draw.h draws it).
+ *
+ * shading-render --materials -o plate.png draws it, P shows it in the
+ * window, and a click on a sphere picks that material.  A pick is the t
+ * key pressed until the material is the one clicked (sl_plate_choose), so
+ * --keys replays it as that many t presses (sl_plate_choose_keys).
+ */
+#ifndef SHADING_PLATE_H
+#define SHADING_PLATE_H
+
+#include <stdbool.h>
+
+#include "core/state/state.h"
+
+#define SL_PLATE_MAX 64
+#define SL_PLATE_LABEL_MAX 32
+
+/* One preset's cell, window pixels with the origin bottom-left. */
+typedef struct sl_plate_cell {
+    int x, y, w, h;    /* the cell */
+    int sx, sy, ss;    /* the sphere's square viewport inside it */
+    int lx, ly;        /* the label's baseline-left */
+    char label[SL_PLATE_LABEL_MAX]; /* the preset's name, cut to the cell's width */
+} sl_plate_cell;
+
+typedef struct sl_plate_layout {
+    int w, h;              /* the drawable */
+    int cols, rows;
+    int char_w, line_h, descent; /* the label font's cell and baseline */
+    int count;             /* = sl_material_count() */
+    sl_plate_cell cells[SL_PLATE_MAX];
+} sl_plate_layout;
+
+/* The grid for a w x h drawable and a label font of char_w x line_h
+ * cells (descent rows below the baseline): the column count that gives
+ * the largest spheres while every label fits its cell, or, when no count
+ * lets them fit, the largest spheres with labels cut to their cells. */
+void sl_plate_layout_make(int w, int h, int char_w, int line_h, int descent,
+                          sl_plate_layout *out);
+/* The preset whose cell holds window pixel (x, y) (origin bottom-left;
+ * from GLUT's mouse y: h - 1 - y).  False between or outside cells. */
+bool sl_plate_pick(const sl_plate_layout *l, int x, int y, int *material);
+
+/* Picks preset i as the t key would: t pressed until the material is i
+ * (at most once round the list).  Returns t's action. */
+sl_action sl_plate_choose(sl_lab *lab, int material);
+/* How many t presses sl_plate_choose(lab, i) makes, for --keys. */
+int sl_plate_choose_keys(const sl_lab *lab, int material);
+
+/* P: shows or hides the plate (sl_overlays.plate). */
+sl_action sl_key_plate(sl_lab *lab, int key);
+
+#endif

@@ -1,0 +1,277 @@
+/* help_layout.c - the help in columns beside the picture (see help_layout.h). */
+#include "core/ui/help_layout.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "core/lab/lab.h"
+
+static int side_of(int w, int h)
+{
+    return w < h ? w : h;
+}
+
+/* --- the help ------------------------------------------------------------ */
+
+#define HELP_MAX_ROWS 96
+#define HELP_KEYS_MAX 8 /* key names wrap beyond this */
+#define HELP_GAP 3       /* characters between columns */
+
+typedef struct help_rows {
+    sl_help_row rows[HELP_MAX_ROWS];
+    int n;
+    int kw, ww_max, ww_min;
+} help_rows;
+
+static void help_collect(help_rows *h)
+{
+    h->n = (int)sl_lab_help(h->rows, HELP_MAX_ROWS);
+    int kmax = 0, kword = 0, wmax = 0, wword = 0;
+    for (int i = 0; i < h->n; i++) {
+        int kl = (int)strlen(h->rows[i].keys), wl = (int)strlen(h->rows[i].what);
+        kmax = kl > kmax ? kl : kmax;
+        wmax = wl > wmax ? wl : wmax;
+        int a = sl_longest_word(h->rows[i].keys), b = sl_longest_word(h->rows[i].what);
+        kword = a > kword ? a : kword;
+        wword = b > wword ? b : wword;
+    }
+    /* Most keys are a character or two: a narrow key column leaves the
+     * room to the descriptions, and the few long lists ("S-Left S-Right
+     * S-Up S-Down") take a line per name. */
+    h->kw = kmax < HELP_KEYS_MAX ? kmax : HELP_KEYS_MAX;
+    if (h->kw > kword)
+        h->kw = kword;
+    h->ww_max = wmax;
+    h->ww_min = wword > 10 ? wword : 10;
+    if (h->ww_min > h->ww_max)
+        h->ww_min = h->ww_max;
+}
+
+static int help_row_height(const help_rows *h, int i, int ww)
+{
+    int a = sl_wrap(h->rows[i].keys, h->kw, 0, NULL, 0);
+    int b = sl_wrap(h->rows[i].what, ww, 1, NULL, 0);
+    return a > b ? a : b;
+}
+
+/* Rows placed greedily into ncols columns of at most max_rows lines each:
+ * how many rows fit (all of them when they do), and the tallest column. */
+static int help_fill(const help_rows *h, int ww, int ncols, int max_rows, int *tallest, int *col_of)
+{
+    int col = 0, used = 0, placed = 0;
+    *tallest = 0;
+    for (int i = 0; i < h->n; i++) {
+        int rh = help_row_height(h, i, ww);
+        if (used + rh > max_rows) {
+            col++;
+            used = 0;
+        }
+        if (col >= ncols || rh > max_rows)
+            break;
+        if (col_of)
+            col_of[i] = col;
+        used += rh;
+        placed++;
+        *tallest = used > *tallest ? used : *tallest;
+    }
+    return placed;
+}
+
+static int help_width_px(const help_rows *h, const sl_text_metrics *m, int ncols, int ww)
+{
+    return 2 * m->pad + (ncols * (h->kw + 1 + ww) + (ncols - 1) * HELP_GAP) * m->cw;
+}
+
+typedef struct help_plan {
+    int ncols, ww, rows; /* lines per column below the title */
+    int placed;          /* help rows shown */
+    int bw, bh;          /* the box */
+    int title;           /* lines of the title */
+    const char *hint;    /* the last line when rows are left out, else NULL */
+} help_plan;
+
+static const char help_title[] = "keys (h closes this)";
+
+static int chars_in(int bw, const sl_text_metrics *m)
+{
+    return (bw - 2 * m->pad) / m->cw;
+}
+
+/* The narrowest arrangement that shows every row within bw_max x bh_max. */
+static bool help_narrowest(const help_rows *h, const sl_text_metrics *m, int bw_max, int bh_max,
+                           help_plan *best)
+{
+    int lines = (bh_max - 2 * m->pad) / m->lh;
+    bool found = false;
+    for (int nc = 1; nc <= 8; nc++) {
+        for (int ww = h->ww_min; ww <= h->ww_max; ww++) {
+            int bw = help_width_px(h, m, nc, ww);
+            if (bw > bw_max || (found && bw >= best->bw))
+                break;
+            int t = sl_wrap(help_title, chars_in(bw, m), 2, NULL, 0), tallest;
+            if (lines - t > 0 && help_fill(h, ww, nc, lines - t, &tallest, NULL) == h->n) {
+                help_plan p = {nc, ww, tallest, h->n, bw, (tallest + t) * m->lh + 2 * m->pad, t,
+                               NULL};
+                *best = p;
+                found = true;
+                break; /* a wider ww is only wider */
+            }
+        }
+    }
+    return found;
+}
+
+/* The lowest arrangement that shows every row within bw_max x bh_max. */
+static bool help_lowest(const help_rows *h, const sl_text_metrics *m, int bw_max, int bh_max,
+                        help_plan *best)
+{
+    int lines = (bh_max - 2 * m->pad) / m->lh;
+    bool found = false;
+    for (int nc = 1; nc <= 8; nc++) {
+        for (int ww = h->ww_max; ww >= h->ww_min; ww--) {
+            int bw = help_width_px(h, m, nc, ww);
+            if (bw > bw_max)
+                continue;
+            int t = sl_wrap(help_title, chars_in(bw, m), 2, NULL, 0), tallest;
+            if (lines - t <= 0 || help_fill(h, ww, nc, lines - t, &tallest, NULL) != h->n)
+                break; /* a narrower ww only adds lines */
+            /* The fewest lines per column that still hold every row. */
+            int lo = 1, hi = tallest;
+            while (lo < hi) {
+                int mid = (lo + hi) / 2, tt;
+                if (help_fill(h, ww, nc, mid, &tt, NULL) == h->n)
+                    hi = mid;
+                else
+                    lo = mid + 1;
+            }
+            help_fill(h, ww, nc, lo, &tallest, NULL);
+            int bh = (tallest + t) * m->lh + 2 * m->pad;
+            if (!found || bh < best->bh || (bh == best->bh && bw < best->bw)) {
+                help_plan p = {nc, ww, tallest, h->n, bw, bh, t, NULL};
+                *best = p;
+                found = true;
+            }
+            break;
+        }
+    }
+    return found;
+}
+
+/* The hint that says how to see the rest: the longest whose words fit a
+ * line of width characters in at most two lines. */
+static const char *help_hint(float scale, int width)
+{
+    const char *hints[3] = {scale > 1.0f ? "more keys: resize, or --text-scale 1 (the > key)"
+                                         : "more keys: a larger window shows them",
+                            "more: resize", "more"};
+    for (int i = 0; i < 3; i++)
+        if (sl_longest_word(hints[i]) <= width && sl_wrap(hints[i], width, 2, NULL, 0) <= 2)
+            return hints[i];
+    return NULL;
+}
+
+/* Whatever shows the most rows in bw_max x bh_max, with the hint. */
+static void help_most(const help_rows *h, const sl_text_metrics *m, int bw_max, int bh_max,
+                      help_plan *best)
+{
+    int width = chars_in(bw_max, m), lines = (bh_max - 2 * m->pad) / m->lh;
+    const char *hint = help_hint(m->scale, width);
+    int t = sl_longest_word(help_title) <= width ? sl_wrap(help_title, width, 2, NULL, 0) : 0;
+    int k = hint ? sl_wrap(hint, width, 2, NULL, 0) : 0;
+    int rows = lines - t - k;
+    help_plan none = {1, h->ww_min, 0, 0, bw_max, bh_max, t, hint};
+    *best = none;
+    for (int nc = 1; nc <= 8 && rows > 0; nc++) {
+        for (int ww = h->ww_max; ww >= h->ww_min; ww--) {
+            if (help_width_px(h, m, nc, ww) > bw_max)
+                continue;
+            int tallest, placed = help_fill(h, ww, nc, rows, &tallest, NULL);
+            if (placed > best->placed) {
+                help_plan p = {nc, ww, rows, placed, bw_max, bh_max, t, hint};
+                *best = p;
+            }
+        }
+    }
+    if (t + k > lines) {
+        /* No room for a row: the hint alone says how to see them. */
+        best->title = 0;
+        if (k > lines)
+            best->hint = NULL;
+    }
+}
+
+static void help_place(sl_layout *L, const help_rows *h, const sl_text_metrics *m,
+                       const help_plan *p,
+                       sl_box area)
+{
+    int col_of[HELP_MAX_ROWS];
+    int tallest, width = chars_in(area.w, m);
+    help_fill(h, p->ww, p->ncols, p->rows, &tallest, col_of);
+    int x0 = area.x + m->pad, top = area.y + area.h - m->pad;
+    char tl[4][SL_HUD_TEXT_MAX];
+    int nt = p->title ? sl_wrap(help_title, width, 2, tl, 4) : 0;
+    for (int r = 0; r < nt && r < 4; r++)
+        sl_layout_add_line(L, m, x0, top - r * m->lh, tl[r], SL_INK_TEXT, SL_BOX_HELP);
+    int col = -1, slot = 0;
+    for (int i = 0; i < p->placed; i++) {
+        if (col_of[i] != col) {
+            col = col_of[i];
+            slot = nt;
+        }
+        int cx = x0 + col * (h->kw + 1 + p->ww + HELP_GAP) * m->cw;
+        char kl[8][SL_HUD_TEXT_MAX], wl[8][SL_HUD_TEXT_MAX];
+        int nk = sl_wrap(h->rows[i].keys, h->kw, 0, kl, 8);
+        int nw = sl_wrap(h->rows[i].what, p->ww, 1, wl, 8);
+        int rows = nk > nw ? nk : nw;
+        for (int r = 0; r < rows && r < 8; r++) {
+            int st = top - (slot + r) * m->lh;
+            if (r < nk)
+                sl_layout_add_line(L, m, cx, st, kl[r], SL_INK_KEY, SL_BOX_HELP);
+            if (r < nw)
+                sl_layout_add_line(L, m, cx + (h->kw + 1) * m->cw, st, wl[r], SL_INK_TEXT,
+                                   SL_BOX_HELP);
+        }
+        slot += rows;
+    }
+    L->help_hidden = h->n - p->placed;
+    if (L->help_hidden > 0 && p->hint) {
+        char lines[2][SL_HUD_TEXT_MAX];
+        int n = sl_wrap(p->hint, width, 2, lines, 2);
+        for (int r = 0; r < n && r < 2; r++)
+            sl_layout_add_line(L, m, x0, top - (nt + p->rows + r) * m->lh, lines[r],
+                               SL_INK_MESSAGE, SL_BOX_HELP);
+    }
+}
+
+bool sl_help_lay_out(sl_layout *L, const sl_text_metrics *m, int min_pic)
+{
+    int W = L->w, H = L->h;
+    help_rows rows;
+    help_rows *hr = &rows;
+    help_collect(hr);
+    help_plan right, top;
+    bool ok_r = help_narrowest(hr, m, W, H, &right);
+    bool ok_t = help_lowest(hr, m, W, H, &top);
+    int side_r = ok_r ? side_of(W - right.bw, H) : -1;
+    int side_t = ok_t ? side_of(W, H - top.bh) : -1;
+    if (side_r >= min_pic && side_r >= side_t) {
+        L->side = sl_box_make(W - right.bw, 0, right.bw, H);
+        L->picture = sl_box_make(0, 0, W - right.bw, H);
+        help_place(L, hr, m, &right, L->side);
+    } else if (side_t >= min_pic) {
+        L->side = sl_box_make(0, H - top.bh, W, top.bh);
+        L->picture = sl_box_make(0, 0, W, H - top.bh);
+        help_place(L, hr, m, &top, L->side);
+    } else {
+        /* Too small for the help beside the picture: the help takes
+         * the window until h closes it. */
+        help_plan most;
+        help_most(hr, m, W, H, &most);
+        L->side = sl_box_make(0, 0, W, H);
+        L->picture = sl_box_make(0, 0, 0, 0);
+        help_place(L, hr, m, &most, L->side);
+    }
+    L->side_kind = SL_BOX_HELP;
+    sl_layout_add_box(L, L->side, SL_BOX_HELP);
+    return L->help_hidden == 0;
+}

@@ -1,0 +1,442 @@
+/* layout.c - the window's overlays laid out (see layout.h). */
+#include "core/ui/layout.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "core/state/compare_cells.h"
+#include "core/ui/help_layout.h"
+#include "core/ui/keepout.h"
+
+static const char *more_hint(float scale)
+{
+    return scale > 1.0f ? "more: resize, or --text-scale 1 (the > key)"
+                        : "more: a larger window shows the rest";
+}
+
+/* --- the code panel ------------------------------------------------------- */
+
+/* The live panel (panel.h) draws its own lines, never wrapped so that a
+ * number stays where a click finds it, in the font's own 8x13 cells with
+ * 6 pixels inside its edges, and one or two lines under the text that say
+ * what the selected number is.  The layout only gives it a box. */
+#define CODE_CELL_H SL_HUD_GLYPH_H
+#define CODE_PAD 6
+#define CODE_INFO_LINES 3
+
+static void code_measure(const char *s, int *lines, int *widest)
+{
+    *lines = *widest = 0;
+    while (s && *s) {
+        const char *nl = strchr(s, '\n');
+        int len = nl ? (int)(nl - s) : (int)strlen(s);
+        *widest = len > *widest ? len : *widest;
+        ++*lines;
+        s = nl ? nl + 1 : s + len;
+    }
+}
+
+/* --- the HUD in the picture's cell ------------------------------------------ */
+
+/* The free space of the picture's cell is a grid of q x q pixel squares,
+ * a square free only when no pixel of it is kept out (the discs with their
+ * margin, the compare labels, the gizmo's markers).  Its largest free
+ * rectangles take the HUD's lines: one box after another, the lines in
+ * their order, until all are placed. */
+#define GRID_MAX 320
+#define HUD_BOXES 4
+#define HUD_MIN_CHARS 16 /* narrower than this, text is not worth reading */
+#define COL_GAP 3        /* characters between two columns of HUD lines */
+
+typedef struct grid {
+    int q, cols, rows;
+    sl_box cell;                      /* the picture's cell */
+    unsigned char busy[GRID_MAX * GRID_MAX];
+} grid;
+
+static void grid_init(grid *g, sl_box cell)
+{
+    int big = cell.w > cell.h ? cell.w : cell.h;
+    g->q = (big + GRID_MAX - 1) / GRID_MAX;
+    if (g->q < 2)
+        g->q = 2;
+    g->cols = cell.w / g->q;
+    g->rows = cell.h / g->q;
+    g->cell = cell;
+    memset(g->busy, 0, sizeof g->busy);
+}
+
+static sl_box grid_square(const grid *g, int c, int r)
+{
+    return sl_box_make(g->cell.x + c * g->q, g->cell.y + r * g->q, g->q, g->q);
+}
+
+static void grid_keep_box(grid *g, sl_box b)
+{
+    int c0 = (b.x - g->cell.x) / g->q - 1, c1 = (b.x + b.w - g->cell.x) / g->q + 1;
+    int r0 = (b.y - g->cell.y) / g->q - 1, r1 = (b.y + b.h - g->cell.y) / g->q + 1;
+    for (int r = r0 < 0 ? 0 : r0; r <= r1 && r < g->rows; r++)
+        for (int c = c0 < 0 ? 0 : c0; c <= c1 && c < g->cols; c++)
+            if (sl_box_overlap(grid_square(g, c, r), b))
+                g->busy[r * GRID_MAX + c] = 1;
+}
+
+static void grid_sl_keep_disc(grid *g, int cx, int cy, int rad)
+{
+    sl_box b = sl_box_make(cx - rad, cy - rad, 2 * rad, 2 * rad);
+    int c0 = (b.x - g->cell.x) / g->q - 1, c1 = (b.x + b.w - g->cell.x) / g->q + 1;
+    int r0 = (b.y - g->cell.y) / g->q - 1, r1 = (b.y + b.h - g->cell.y) / g->q + 1;
+    for (int r = r0 < 0 ? 0 : r0; r <= r1 && r < g->rows; r++)
+        for (int c = c0 < 0 ? 0 : c0; c <= c1 && c < g->cols; c++)
+            if (sl_box_meets_disc(grid_square(g, c, r), cx, cy, rad))
+                g->busy[r * GRID_MAX + c] = 1;
+}
+
+typedef struct hud_items {
+    sl_text_line item[SL_HUD_ITEMS_MAX + 1];
+    int n, widest;
+    int min_chars; /* the narrowest box worth filling */
+} hud_items;
+
+/* How much of the HUD a free rectangle of w x h pixels holds: its lines
+ * times the characters of a line, counting no more width than three
+ * columns of the widest line use. */
+static long rect_score(int w, int h, const sl_text_metrics *m, int widest, int min_chars)
+{
+    int chars = (w - 2 * m->pad) / m->cw, rows = (h - 2 * m->pad) / m->lh;
+    int need = widest < min_chars ? widest : min_chars;
+    if (rows < 1 || chars < need)
+        return 0;
+    int cap = 3 * widest + 2 * COL_GAP;
+    return (long)rows * (chars < cap ? chars : cap);
+}
+
+/* The best free rectangle (maximal ones, from the histogram of free
+ * squares above each square, row by row from the top); ties go to the
+ * one nearer the top-left corner, where a reader looks first. */
+static bool grid_best(const grid *g, const sl_text_metrics *m, int widest, int min_chars,
+                      sl_box *out)
+{
+    int up[GRID_MAX];
+    int stack[GRID_MAX + 1];
+    long best = 0;
+    sl_box found = {0, 0, 0, 0};
+    memset(up, 0, sizeof up);
+    for (int r = g->rows - 1; r >= 0; r--) {
+        /* up[c]: free squares from row r toward the top. */
+        for (int c = 0; c < g->cols; c++)
+            up[c] = g->busy[r * GRID_MAX + c] ? 0 : up[c] + 1;
+        int sp = 0;
+        for (int c = 0; c <= g->cols; c++) {
+            int hgt = c < g->cols ? up[c] : 0;
+            while (sp > 0 && up[stack[sp - 1]] >= hgt) {
+                int top = stack[--sp];
+                int left = sp > 0 ? stack[sp - 1] + 1 : 0;
+                int hh = up[top];
+                if (hh == 0)
+                    continue;
+                sl_box b = sl_box_make(g->cell.x + left * g->q, g->cell.y + r * g->q,
+                                       (c - left) * g->q,
+                               hh * g->q);
+                long s = rect_score(b.w, b.h, m, widest, min_chars);
+                bool better = s > best ||
+                              (s == best && s > 0 &&
+                               (b.y + b.h > found.y + found.h ||
+                                (b.y + b.h == found.y + found.h && b.x < found.x)));
+                if (better) {
+                    best = s;
+                    found = b;
+                }
+            }
+            stack[sp++] = c;
+        }
+    }
+    *out = found;
+    return best > 0;
+}
+
+/* Places items[first..] into the free rectangle r, in columns when it is
+ * wide; returns the index of the first item left over.  The box and its
+ * lines are added to L and the box is kept out of g. */
+static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_items *it,
+                     int first,
+                     sl_box r)
+{
+    int chars = (r.w - 2 * m->pad) / m->cw, rows = (r.h - 2 * m->pad) / m->lh;
+    int width = chars < it->widest ? chars : it->widest;
+    int next = first, col_x = 0, used_w = 0, used_h = 0;
+    typedef struct { int item, col_x, slot, width; } spot;
+    spot spots[SL_HUD_ITEMS_MAX + 1];
+    int ns = 0;
+    while (next < it->n) {
+        int slot = 0, col_w = 0;
+        int start = next;
+        /* A column after the first has what is left of the width. */
+        int cwidth = width < chars - col_x ? width : chars - col_x;
+        while (next < it->n) {
+            int nw = sl_wrap(it->item[next].text, cwidth, 2, NULL, 0);
+            if (slot + nw > rows)
+                break;
+            char w[6][SL_HUD_TEXT_MAX];
+            sl_wrap(it->item[next].text, cwidth, 2, w, 6);
+            for (int k = 0; k < nw && k < 6; k++) {
+                int len = (int)strlen(w[k]);
+                col_w = len > col_w ? len : col_w;
+            }
+            spots[ns++] = (spot){next, col_x, slot, cwidth};
+            slot += nw;
+            next++;
+        }
+        if (next == start)
+            break;
+        used_w = col_x + col_w;
+        used_h = slot > used_h ? slot : used_h;
+        col_x += col_w + COL_GAP;
+        /* Another column only where the next item fits whole. */
+        if (next < it->n && col_x + (int)strlen(it->item[next].text) > chars)
+            break;
+    }
+    if (ns == 0)
+        return next;
+    sl_box b = sl_box_make(r.x, r.y + r.h - (used_h * m->lh + 2 * m->pad),
+                           used_w * m->cw + 2 * m->pad,
+                   used_h * m->lh + 2 * m->pad);
+    sl_layout_add_box(L, b, SL_BOX_HUD);
+    int top = b.y + b.h - m->pad;
+    for (int s = 0; s < ns; s++) {
+        char w[6][SL_HUD_TEXT_MAX];
+        int nw = sl_wrap(it->item[spots[s].item].text, spots[s].width, 2, w, 6);
+        for (int k = 0; k < nw && k < 6; k++)
+            sl_layout_add_line(L, m, b.x + m->pad + spots[s].col_x * m->cw,
+                     top - (spots[s].slot + k) * m->lh, w[k], it->item[spots[s].item].ink,
+                     SL_BOX_HUD);
+    }
+    /* The box and a pad around it are taken. */
+    grid_keep_box(g, sl_box_make(b.x - m->pad, b.y - m->pad, b.w + 2 * m->pad, b.h + 2 * m->pad));
+    return next;
+}
+
+/* Places the items in at most HUD_BOXES boxes; when they do not all fit,
+ * L is left as it was and the answer is false. */
+static bool hud_try(sl_layout *L, const grid *g0, const sl_text_metrics *m, const hud_items *it)
+{
+    /* A copy to try on (100 KB: on the stack, where the layout's two
+     * grids come to 0.2 MB of the 8 MiB a thread has; no static state). */
+    grid g = *g0;
+    int nlines = L->nlines, nboxes = L->nboxes, next = 0;
+    for (int b = 0; b < HUD_BOXES && next < it->n; b++) {
+        sl_box r;
+        if (!grid_best(&g, m, it->widest, it->min_chars, &r))
+            break;
+        int after = fill_rect(L, &g, m, it, next, r);
+        if (after == next)
+            break;
+        next = after;
+    }
+    if (next == it->n)
+        return true;
+    L->nlines = nlines;
+    L->nboxes = nboxes;
+    return false;
+}
+
+static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
+{
+    const sl_lab *lab = in->lab;
+    int cx, cy, r;
+    if (!lab->ov.plate) {
+        sl_keep_disc(cell, &lab->s.scene, &cx, &cy, &r);
+        grid_sl_keep_disc(g, cx, cy, r);
+    }
+    /* The error view's colour scale runs up its right edge (reference.h). */
+    sl_mode shown = sl_compare_cell_mode(lab, index);
+    const sl_mode_info *mi = sl_mode_at(shown);
+    if (mi && mi->view == SL_VIEW_ERROR && !lab->ov.plate && cell.w >= 4 * SL_HEAT_BAR_PX)
+        grid_keep_box(g, sl_box_make(cell.x + cell.w - SL_HEAT_BAR_PX - 2, cell.y,
+                                     SL_HEAT_BAR_PX + 2,
+                             cell.h));
+    if (index >= 0) {
+        /* compare.c's label at the cell's top-left: its text 6 pixels in
+         * and down, on a panel 3 pixels wider each way, all times the
+         * text scale. */
+        char label[96] = "error of subdivide d8";
+        if (in->label)
+            in->label(lab, index, label, sizeof label);
+        float s = sl_text_scale(&lab->ov, in->w, in->h);
+        if (s < 1.0f)
+            s = 1.0f;
+        int tw = (int)strlen(label) * SL_HUD_CHAR_W;
+        int bh = (int)ceilf(26 * s);
+        grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - bh, (int)ceilf((tw + 14) * s), bh));
+    }
+    /* Where the gizmo draws each light: a model-frame light turns with
+     * the sphere (camera.h). */
+    sl_scene drawn = lab->s.scene;
+    for (int l = 0; lab->ov.gizmo && l < SL_MAX_LIGHTS; l++) {
+        sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[l],
+                          &drawn.lights[l]);
+        sl_box mk;
+        if (sl_layout_marker(&lab->s.camera, &drawn, l, cell, &mk))
+            grid_keep_box(g, mk);
+    }
+}
+
+static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metrics *m)
+{
+    const sl_lab *lab = in->lab;
+    sl_box P = L->picture;
+    if (P.w <= 0 || P.h <= 0)
+        return;
+    grid g;
+    grid_init(&g, P);
+    if (in->keep_only) {
+        /* Not the lab's frame: the caller's boxes say what to avoid. */
+    } else if (lab->ov.compare && !lab->ov.plate && in->cell && in->ncells > 0) {
+        for (int i = 0; i < in->ncells; i++) {
+            sl_box c = in->cell(P.w, P.h, in->ncells, i);
+            c.x += P.x;
+            c.y += P.y;
+            keep_cell(&g, c, in, i);
+        }
+    } else {
+        keep_cell(&g, P, in, -1);
+    }
+    for (int i = 0; i < in->nkeep; i++)
+        grid_keep_box(&g, in->keep[i]);
+
+    sl_hud_item h[SL_HUD_ITEMS_MAX];
+    int n = sl_hud_items(lab, &in->fig, h, SL_HUD_ITEMS_MAX - SL_MAX_LIGHTS);
+    /* A positional light the gizmo cannot show whole (outside the view,
+     * or its cross cut by the edge) is named, before the last line's
+     * hint. */
+    sl_hud_item hint = h[n - 1];
+    n--;
+    for (int i = 0; lab->ov.gizmo && !lab->ov.compare && !in->keep_only && i < SL_MAX_LIGHTS;
+         i++) {
+        sl_light drawn;
+        sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i],
+                          &drawn);
+        h[n].line = hint.line;
+        if (!sl_marker_note(&lab->s.camera, &drawn, i, P, h[n].line.text,
+                            sizeof h[n].line.text))
+            continue;
+        h[n].priority = 3;
+        h[n].line.ink = SL_INK_MESSAGE;
+        n++;
+    }
+    h[n++] = hint;
+    bool on[SL_HUD_ITEMS_MAX];
+    for (int i = 0; i < n; i++)
+        on[i] = true;
+    /* The first line's short form (the title's words) for a small window. */
+    char title[SL_HUD_TEXT_MAX], *brief = title;
+    sl_hud_title(lab, title, sizeof title);
+    if (strncmp(title, "shading-lab: ", 13) == 0)
+        brief = title + 13;
+    const char *hints[2] = {more_hint(m->scale), "more: resize"};
+    for (int drop = 0; drop <= n; drop++) {
+        /* Each set of lines as it is, then with the short first line and
+         * the short hint. */
+        for (int terse = 0; terse < 2; terse++) {
+            hud_items it;
+            it.n = it.widest = 0;
+            /* A small window's HUD may take a narrow box, words whole. */
+            it.min_chars = terse ? 8 : HUD_MIN_CHARS;
+            for (int i = 0; i < n; i++)
+                if (on[i]) {
+                    it.item[it.n] = h[i].line;
+                    if (terse && i == 0)
+                        snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", brief);
+                    it.n++;
+                }
+            if (drop > 0) {
+                it.item[it.n] = h[0].line;
+                snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", hints[terse]);
+                it.item[it.n++].ink = SL_INK_DIM;
+            }
+            for (int i = 0; i < it.n; i++) {
+                int len = (int)strlen(it.item[i].text), word = sl_longest_run(it.item[i].text);
+                it.widest = len > it.widest ? len : it.widest;
+                it.min_chars = word > it.min_chars ? word : it.min_chars;
+            }
+            if (it.n > 0 && hud_try(L, &g, m, &it)) {
+                L->hud_hidden = drop;
+                return;
+            }
+        }
+        /* Leave out the least important line and say that something is
+         * missing. */
+        int worst = -1;
+        for (int i = 0; i < n; i++)
+            if (on[i] && (worst < 0 || h[i].priority >= h[worst].priority))
+                worst = i;
+        if (worst < 0)
+            break;
+        on[worst] = false;
+    }
+    /* Not even the hint fits: nothing is drawn over the picture. */
+    L->hud_hidden = n;
+}
+
+/* --- the split ----------------------------------------------------------- */
+
+/* The picture's smallest side when the side panel takes bw columns of
+ * pixels on the right or bh rows at the top. */
+static int pic_side(int w, int h)
+{
+    return w < h ? w : h;
+}
+
+void sl_layout_make(const sl_layout_in *in, sl_layout *L)
+{
+    memset(L, 0, sizeof *L);
+    int W = in->w > 0 ? in->w : 0, H = in->h > 0 ? in->h : 0;
+    L->w = W;
+    L->h = H;
+    const sl_lab *lab = in->lab;
+    sl_text_metrics m = sl_text_metrics_for(sl_text_scale(&lab->ov, W, H));
+    L->scale = m.scale;
+    L->char_w = m.cw;
+    L->line_h = m.lh;
+    L->picture = sl_box_make(0, 0, W, H);
+    /* The picture keeps at least a quarter of the window's smaller side,
+     * and a useful size, or the side panel takes the whole window. */
+    int min_pic = pic_side(W, H) / 4 > 80 ? pic_side(W, H) / 4 : 80;
+
+    if (lab->ov.help) {
+        sl_help_lay_out(L, &m, min_pic);
+    } else if (lab->ov.glcalls && in->code && !lab->ov.compare) {
+        int lines, widest;
+        code_measure(in->code, &lines, &widest);
+        /* What the text needs at the text scale: on a projector the panel
+         * takes up to half the window so its text can grow too (the
+         * panel draws at the largest scale its box holds, panel_draw.c). */
+        const float s = m.scale < 1.0f ? 1.0f : m.scale;
+        int need_w = (int)ceilf((widest * SL_HUD_CHAR_W + 2 * CODE_PAD) * s);
+        int need_h = (int)ceilf(((lines + CODE_INFO_LINES) * CODE_CELL_H + 2 * CODE_PAD) * s);
+        /* The panel takes what its text needs, at most half the window
+         * along the side it takes, so the picture keeps the other half;
+         * of the two sides, the one that leaves the larger picture, then
+         * the one that cuts less of the text. */
+        int bw = need_w < W / 2 ? need_w : W / 2;
+        int bh = need_h < H / 2 ? need_h : H / 2;
+        int side_r = pic_side(W - bw, H), side_t = pic_side(W, H - bh);
+        long cut_r = (long)(need_w - bw) * H + (long)(need_h > H ? need_h - H : 0) * bw;
+        long cut_t = (long)(need_h - bh) * W + (long)(need_w > W ? need_w - W : 0) * bh;
+        if (side_r > side_t || (side_r == side_t && cut_r <= cut_t)) {
+            L->side = sl_box_make(W - bw, 0, bw, H);
+            L->picture = sl_box_make(0, 0, W - bw, H);
+        } else {
+            L->side = sl_box_make(0, H - bh, W, bh);
+            L->picture = sl_box_make(0, 0, W, H - bh);
+        }
+        L->code_hidden = need_h > L->side.h ? (need_h - L->side.h + CODE_CELL_H - 1) / CODE_CELL_H
+                                            : 0;
+        L->side_kind = SL_BOX_CODE;
+        sl_layout_add_box(L, L->side, SL_BOX_CODE);
+    }
+    if (lab->ov.hud)
+        hud_place(L, in, &m);
+}
+

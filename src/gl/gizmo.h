@@ -1,0 +1,23 @@
+/*
+ * gizmo.h - the light gizmo: where each enabled light of a scene is,
+ * drawn in yellow lines over the picture.
+ *
+ * A cross at a positional light, an arrow pointing at the centre for a
+ * directional one, and for a spotlight its cone (eight edges and the rim,
+ * 2 units long).  An overlay, not part of the scene's frame: the frame
+ * draws the sphere, the caller draws this after it (lab_frame.h), and the
+ * per-pixel views never measure it.
+ */
+#ifndef SHADING_GIZMO_H
+#define SHADING_GIZMO_H
+
+#include "core/state/frame.h"
+
+/* Draws the gizmo of the frame's lights with the projection and viewport
+ * in force (the frame's, just drawn): where GL has each light after its
+ * frame's matrix (camera.h; a model-frame light turns with the sphere),
+ * with lighting and the depth test off so a light behind the sphere still
+ * shows.  Leaves filled polygons, lighting and the depth test off. */
+void sl_gizmo_draw(const sl_frame *f);
+
+#endif

@@ -1,0 +1,23 @@
+/*
+ * plate_draw.h - draws the material plate (plate.h's layout) with GL
+ * (src/gl/plate_draw.c, part of the renderer: it needs a current context).
+ */
+#ifndef SHADING_PLATE_DRAW_H
+#define SHADING_PLATE_DRAW_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "core/lab/plate.h"
+#include "gl/render.h"
+
+/* Draws every material preset as a labelled sphere into the whole w x h
+ * drawable, lit by the lab's lights, in its mode (the compared mode's
+ * geometry for the per-pixel views), depth, rotation and polygon mode;
+ * the cell of the material the lab shows has a frame.  *layout (may be
+ * NULL) is the grid drawn, for sl_plate_pick.  False with a reason when a
+ * mesh cannot be built. */
+bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_layout *layout,
+                   char *err, size_t errlen);
+
+#endif

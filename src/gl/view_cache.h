@@ -1,0 +1,85 @@
+/*
+ * view_cache.h - the per-pixel views' images, kept while nothing they
+ * depend on changes (no GL: pixel_views.c computes and draws them).
+ *
+ * The reference costs one double-precision lighting evaluation per pixel,
+ * about 20 ms a frame at 600x600, and the error view that plus a geometry
+ * frame and a read-back; a window redrawn with nothing changed (a HUD
+ * toggle, an expose) should only draw the pixels again.  Each entry is
+ * keyed by an sl_view_key that the caller fills with everything its
+ * pixels depend on and that is compared byte for byte, so a new
+ * dependency is one more field and cannot be forgotten by a hand-written
+ * comparison.  The renderer owns one cache, as it owns its
+ * mesh cache (render.h: sl_renderer_views).
+ */
+#ifndef SHADING_VIEW_CACHE_H
+#define SHADING_VIEW_CACHE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "core/scene/camera.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
+
+/* Everything a per-pixel view's pixels depend on.  Fill it only after
+ * sl_view_key_init: padding bytes take part in the comparison. */
+typedef struct sl_view_key {
+    int view;             /* sl_frame_view: reference or error */
+    int w, h;             /* the viewport's size */
+    float rot_x, rot_y;
+    sl_camera camera;     /* the projection and the orbit */
+    sl_scene scene;       /* by value: every byte of it */
+    /* The geometry the error view compares and where it was read back
+     * (zero for the reference, which does not depend on them). */
+    int x, y;
+    int depth;
+    bool faceted, line, culls;
+    int normals, solid, subdivision; /* the mesh (frame.h) */
+} sl_view_key;
+
+/* Zeroes every byte of k, padding included. */
+void sl_view_key_init(sl_view_key *k);
+
+/* A rectangle of an entry's image, in its own rows. */
+typedef struct sl_view_part {
+    int x, y, w, h;
+} sl_view_part;
+#define SL_VIEW_PARTS 4
+
+typedef struct sl_view_entry {
+    sl_view_key key;
+    sl_image img;   /* rows bottom-up, as glDrawPixels takes them */
+    uint8_t *cov;   /* NULL, or w * h coverage bytes in the same row order */
+    uint64_t used;  /* the cache's clock at the last find or put */
+    /* Rectangles holding every pixel of img that is not black (0,0,0):
+     * over a viewport cleared to black, drawing only these draws the
+     * same image.  The sphere's bounding square (and the heat map's
+     * colour bar) is under half of a square viewport, and on llvmpipe
+     * glDrawPixels costs by the pixel. */
+    sl_view_part parts[SL_VIEW_PARTS];
+    int n_parts;
+} sl_view_entry;
+
+/* Four entries: the compare view shows a reference and an error cell,
+ * and the window's error figures need the full-size reference. */
+#define SL_VIEW_CACHE_SLOTS 4
+
+typedef struct sl_view_cache {
+    sl_view_entry e[SL_VIEW_CACHE_SLOTS];
+    uint64_t clock;
+    long computed[3]; /* entries put, by sl_frame_view: the recomputations
+                         the tests count */
+} sl_view_cache;
+
+void sl_view_cache_init(sl_view_cache *c);
+void sl_view_cache_free(sl_view_cache *c);
+/* The entry stored under key, or NULL. */
+const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key);
+/* Stores img (and cov, may be NULL) under key, taking both over (img is
+ * zeroed, cov belongs to the cache), in place of the entry used longest
+ * ago; returns the new entry. */
+const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
+                                       uint8_t *cov);
+
+#endif

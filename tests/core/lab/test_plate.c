@@ -1,0 +1,157 @@
+/* test_plate.c - the material plate's grid (plate.h): every preset has a
+ * cell, cells do not overlap and stay in the drawable, each label is
+ * inside its cell, a click picks the preset under it, and a pick is the
+ * t key pressed until that material. */
+#include "sl_test.h"
+
+#include <string.h>
+
+#include "core/lab/lab.h"
+#include "core/scene/materials.h"
+#include "core/lab/plate.h"
+
+static bool inside(int x, int y, int w, int h, const sl_plate_cell *c)
+{
+    return x >= c->x && y >= c->y && x + w <= c->x + c->w && y + h <= c->y + c->h;
+}
+
+/* The built-in font: 8x13 cells, 3 rows below the baseline. */
+static void check_layout(int w, int h)
+{
+    sl_plate_layout l;
+    sl_plate_layout_make(w, h, 8, 13, 3, &l);
+    assert_int_equal(l.count, sl_material_count());
+    assert_true(l.cols * l.rows >= l.count);
+    assert_true(l.cols >= 1 && (l.rows - 1) * l.cols < l.count);
+    for (int i = 0; i < l.count; i++) {
+        const sl_plate_cell *c = &l.cells[i];
+        assert_true(c->x >= 0 && c->y >= 0 && c->x + c->w <= w && c->y + c->h <= h);
+        for (int j = 0; j < i; j++) {
+            const sl_plate_cell *d = &l.cells[j];
+            bool apart = c->x >= d->x + d->w || d->x >= c->x + c->w || c->y >= d->y + d->h ||
+                         d->y >= c->y + c->h;
+            if (!apart)
+                fail_msg("%dx%d: cells %d and %d overlap", w, h, i, j);
+        }
+        /* The sphere's square and the label (its glyph cells from the
+         * descent below the baseline to the top) are inside the cell,
+         * the sphere above the label. */
+        assert_true(inside(c->sx, c->sy, c->ss, c->ss, c));
+        int lw = (int)strlen(c->label) * 8;
+        if (lw > 0 && !inside(c->lx, c->ly - 3, lw, 13, c))
+            fail_msg("%dx%d: label '%s' leaves its cell", w, h, c->label);
+        assert_true(lw == 0 || c->sy >= c->ly - 3 + 13 || c->ss == 0);
+        /* A cell with room for a line of text has its label. */
+        if (c->h >= 13 + 4 + 1 && c->w >= 8 + 4)
+            assert_true(lw > 0);
+        /* The label is the preset's name, whole when the cell is wide
+         * enough for it. */
+        const char *name = sl_material_at(i)->name;
+        assert_int_equal(strncmp(c->label, name, strlen(c->label)), 0);
+        if ((int)strlen(name) * 8 + 4 <= c->w)
+            assert_string_equal(c->label, name);
+    }
+}
+
+static void every_preset_has_a_cell_with_its_label_inside(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = {{768, 640}, {512, 512}, {1280, 960}, {640, 480},
+                                   {300, 300}, {200, 900}, {2000, 150}, {64, 64}, {1, 1}};
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
+        check_layout(sizes[i][0], sizes[i][1]);
+}
+
+/* Wide enough, every label is whole: the grid gives up sphere size
+ * before it cuts a name. */
+static void labels_are_whole_when_they_can_be(void **state)
+{
+    (void)state;
+    sl_plate_layout l;
+    sl_plate_layout_make(768, 640, 8, 13, 3, &l);
+    for (int i = 0; i < l.count; i++)
+        assert_string_equal(l.cells[i].label, sl_material_at(i)->name);
+    /* 768 wide, the longest name 15 characters: 6 columns of 128. */
+    assert_int_equal(l.cols, 6);
+    assert_true(l.cells[0].ss > 80);
+    /* In reading order: the first preset at the top left. */
+    assert_true(l.cells[0].y > l.cells[l.count - 1].y);
+    assert_true(l.cells[0].x < l.cells[1].x);
+}
+
+static void a_click_picks_the_preset_under_it(void **state)
+{
+    (void)state;
+    sl_plate_layout l;
+    sl_plate_layout_make(640, 480, 8, 13, 3, &l);
+    for (int i = 0; i < l.count; i++) {
+        const sl_plate_cell *c = &l.cells[i];
+        int m = -1;
+        assert_true(sl_plate_pick(&l, c->sx + c->ss / 2, c->sy + c->ss / 2, &m));
+        assert_int_equal(m, i);
+        assert_true(sl_plate_pick(&l, c->x, c->y, &m));
+        assert_int_equal(m, i);
+        assert_true(sl_plate_pick(&l, c->x + c->w - 1, c->y + c->h - 1, &m));
+        assert_int_equal(m, i);
+    }
+    int m = 99;
+    assert_false(sl_plate_pick(&l, -1, 10, &m));
+    assert_false(sl_plate_pick(&l, 10, 480, &m));
+    /* The last row's empty cells pick nothing. */
+    if (l.cols * l.rows > l.count) {
+        const sl_plate_cell *last = &l.cells[l.count - 1];
+        assert_false(sl_plate_pick(&l, last->x + last->w + 1, last->y + 1, &m));
+    }
+    assert_int_equal(m, 99);
+}
+
+/* A pick is t pressed until the material is the one picked: the same
+ * state, name included, as --keys with that many t. */
+static void a_pick_is_the_t_key(void **state)
+{
+    (void)state;
+    for (int i = 0; i < sl_material_count(); i += 3) {
+        sl_lab a, b;
+        sl_lab_init(&a);
+        (void)sl_lab_key(&a, 't');
+        b = a;
+        int n = sl_plate_choose_keys(&a, i);
+        assert_true(n >= 1 && n <= sl_material_count());
+        sl_action act = sl_plate_choose(&a, i);
+        assert_int_equal(a.s.material, i);
+        assert_string_equal(act.message, sl_material_at(i)->name);
+        for (int k = 0; k < n; k++)
+            (void)sl_lab_key(&b, 't');
+        assert_memory_equal(&a.s, &b.s, sizeof a.s);
+    }
+    sl_lab lab;
+    sl_lab_init(&lab);
+    assert_int_equal(sl_plate_choose_keys(&lab, sl_material_count()), 0);
+}
+
+static void p_shows_and_hides_the_plate(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    assert_false(lab.ov.plate);
+    sl_action a = sl_lab_key(&lab, 'P');
+    assert_true(lab.ov.plate);
+    assert_non_null(a.message);
+    (void)sl_lab_key(&lab, 'P');
+    assert_false(lab.ov.plate);
+    /* An overlay: r keeps it, like the compare view. */
+    (void)sl_lab_key(&lab, 'P');
+    (void)sl_lab_key(&lab, 'r');
+    assert_true(lab.ov.plate);
+}
+
+static const struct CMUnitTest plate_tests[] = {
+    cmocka_unit_test(every_preset_has_a_cell_with_its_label_inside),
+    cmocka_unit_test(labels_are_whole_when_they_can_be),
+    cmocka_unit_test(a_click_picks_the_preset_under_it),
+    cmocka_unit_test(a_pick_is_the_t_key),
+    cmocka_unit_test(p_shows_and_hides_the_plate),
+};
+
+SL_TEST_MAIN(plate_tests)

@@ -1,0 +1,283 @@
+/*
+ * test_pixel_views.c - the reference and error views through the
+ * renderer's view cache: a cached frame is the fresh one, byte for byte;
+ * every field of the key invalidates it and nothing else does; the
+ * compare view's two cells stay cached side by side; the gizmo never
+ * enters the measured geometry; the image is drawn in parts that hold
+ * every pixel that is not black.  Recomputations are counted by the
+ * cache's own counter (view_cache.h: computed[view]).
+ */
+#include "sl_test.h"
+
+#include <stdlib.h>
+
+#include "core/image/golden.h"
+#include "platform/headless.h"
+#include "gl/lab_frame.h"
+#include "gl/pixel_views.h"
+#include "gl/readback.h"
+#include "gl/render.h"
+#include "gl/view_cache.h"
+
+#define SIZE 160
+
+static sl_scene scene;
+
+static int setup(void **state)
+{
+    (void)state;
+    return sl_scene_preset("highlight", &scene) ? 0 : -1;
+}
+
+static sl_frame view_frame(sl_frame_view view)
+{
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &scene;
+    f.rot_x = 20.0f;
+    f.rot_y = 30.0f;
+    f.depth = 3;
+    f.path = SL_DRAW_DLIST;
+    f.view = view;
+    return f;
+}
+
+static long computed(sl_renderer *r, sl_frame_view v)
+{
+    return sl_renderer_views(r)->computed[v];
+}
+
+/* Draws f at (x, y, w, h) and reads that rectangle back. */
+static sl_image draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h)
+{
+    char err[256];
+    sl_image img = {0};
+    if (!sl_render_view(r, f, x, y, w, h, err, sizeof err) ||
+        !sl_read_rgb(x, y, w, h, &img, err, sizeof err))
+        fail_msg("%s", err);
+    return img;
+}
+
+static void cached_frame_equals_a_fresh_one(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    for (int v = SL_VIEW_REFERENCE; v <= SL_VIEW_ERROR; v++) {
+        sl_frame f = view_frame((sl_frame_view)v);
+        sl_renderer *r = sl_renderer_create(), *fresh = sl_renderer_create();
+        sl_image first = draw(r, &f, 0, 0, SIZE, SIZE);
+        long n = computed(r, f.view);
+        sl_image again = draw(r, &f, 0, 0, SIZE, SIZE);
+        assert_int_equal(computed(r, f.view), n); /* drawn from the cache */
+        sl_image other = draw(fresh, &f, 0, 0, SIZE, SIZE);
+        assert_int_equal(sl_image_compare(&again, &first).verdict, SL_CMP_EXACT);
+        assert_int_equal(sl_image_compare(&again, &other).verdict, SL_CMP_EXACT);
+        if (f.view == SL_VIEW_REFERENCE) {
+            /* Drawn in parts over the clear: the reference, every pixel. */
+            sl_image ref = {0};
+            assert_true(sl_reference_image(f.scene, f.rot_x, f.rot_y, SIZE, SIZE, &ref, NULL, err,
+                                           sizeof err));
+            assert_int_equal(sl_image_compare(&again, &ref).verdict, SL_CMP_EXACT);
+            sl_image_free(&ref);
+        }
+        sl_image_free(&first);
+        sl_image_free(&again);
+        sl_image_free(&other);
+        sl_renderer_destroy(r, true);
+        sl_renderer_destroy(fresh, true);
+    }
+    sl_headless_destroy(ctx);
+}
+
+typedef struct change {
+    const char *field;
+    bool error_only;   /* a field of the compared geometry */
+    int x, y, w, h;    /* the viewport */
+    void (*apply)(sl_frame *f, sl_scene *s);
+} change;
+
+static void ch_rot_x(sl_frame *f, sl_scene *s) { (void)s; f->rot_x += 5.0f; }
+static void ch_rot_y(sl_frame *f, sl_scene *s) { (void)s; f->rot_y -= 5.0f; }
+static void ch_camera(sl_frame *f, sl_scene *s) { (void)s; f->camera.yaw = 10.0f; }
+static void ch_scene(sl_frame *f, sl_scene *s) { (void)f; s->lights[0].diffuse[1] *= 0.5f; }
+static void ch_depth(sl_frame *f, sl_scene *s) { (void)s; f->depth = 4; }
+static void ch_faceted(sl_frame *f, sl_scene *s) { (void)s; f->faceted = true; }
+static void ch_line(sl_frame *f, sl_scene *s) { (void)s; f->line = true; }
+static void ch_cull(sl_frame *f, sl_scene *s) { (void)s; f->no_cull = true; }
+static void ch_none(sl_frame *f, sl_scene *s) { (void)f; (void)s; }
+
+/* Every field of sl_view_key, one change each: the view's pixels are
+ * computed again, once.  Then the draw path and the gizmo, which the
+ * pixels do not depend on: nothing is computed. */
+static void each_key_field_invalidates(void **state)
+{
+    (void)state;
+    static const change changes[] = {
+        {"rot_x", false, 0, 0, SIZE, SIZE, ch_rot_x},
+        {"rot_y", false, 0, 0, SIZE, SIZE, ch_rot_y},
+        {"camera", false, 0, 0, SIZE, SIZE, ch_camera},
+        {"scene", false, 0, 0, SIZE, SIZE, ch_scene},
+        {"w", false, 0, 0, SIZE - 20, SIZE, ch_none},
+        {"h", false, 0, 0, SIZE, SIZE - 20, ch_none},
+        {"x", true, 20, 0, SIZE - 20, SIZE - 20, ch_none},
+        {"y", true, 0, 20, SIZE - 20, SIZE - 20, ch_none},
+        {"depth", true, 0, 0, SIZE, SIZE, ch_depth},
+        {"faceted", true, 0, 0, SIZE, SIZE, ch_faceted},
+        {"line", true, 0, 0, SIZE, SIZE, ch_line},
+        {"culls", true, 0, 0, SIZE, SIZE, ch_cull},
+    };
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    const sl_scene keep = scene;
+    for (int v = SL_VIEW_REFERENCE; v <= SL_VIEW_ERROR; v++) {
+        for (size_t i = 0; i < sizeof changes / sizeof changes[0]; i++) {
+            const change *c = &changes[i];
+            /* x and y are the same size as each other's base: compare with
+             * a base frame of that size. */
+            int bw = c->x || c->y ? SIZE - 20 : SIZE, bh = c->x || c->y ? SIZE - 20 : SIZE;
+            sl_renderer *r = sl_renderer_create();
+            scene = keep;
+            sl_frame f = view_frame((sl_frame_view)v);
+            sl_image a = draw(r, &f, 0, 0, bw, bh);
+            long n = computed(r, f.view);
+            assert_int_equal(n, 1);
+            c->apply(&f, &scene);
+            sl_image b = draw(r, &f, c->x, c->y, c->w, c->h);
+            bool expect = v == SL_VIEW_ERROR || !c->error_only;
+            if (computed(r, f.view) != n + (expect ? 1 : 0))
+                fail_msg("%s view, %s changed: computed %ld times, expected %ld",
+                         v == SL_VIEW_ERROR ? "error" : "reference", c->field,
+                         computed(r, f.view), n + (expect ? 1 : 0));
+            sl_image_free(&a);
+            sl_image_free(&b);
+            sl_renderer_destroy(r, true);
+        }
+        sl_renderer *r = sl_renderer_create();
+        scene = keep;
+        sl_frame f = view_frame((sl_frame_view)v);
+        sl_image a = draw(r, &f, 0, 0, SIZE, SIZE);
+        f.path = SL_DRAW_VBO;
+        f.gizmo = true;
+        sl_image b = draw(r, &f, 0, 0, SIZE, SIZE);
+        assert_int_equal(computed(r, f.view), 1);
+        sl_image_free(&a);
+        sl_image_free(&b);
+        sl_renderer_destroy(r, true);
+    }
+    scene = keep;
+    sl_headless_destroy(ctx);
+}
+
+/* The compare view draws a reference and an error cell every frame: both
+ * stay cached, and the error cell uses the reference it shares. */
+static void compare_cells_stay_cached(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(2 * SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    sl_renderer *r = sl_renderer_create();
+    sl_frame ref = view_frame(SL_VIEW_REFERENCE), er = view_frame(SL_VIEW_ERROR);
+    for (int k = 0; k < 3; k++) {
+        sl_image a = draw(r, &ref, 0, 0, SIZE, SIZE);
+        sl_image b = draw(r, &er, SIZE, 0, SIZE, SIZE);
+        sl_image_free(&a);
+        sl_image_free(&b);
+    }
+    assert_int_equal(computed(r, SL_VIEW_REFERENCE), 1);
+    assert_int_equal(computed(r, SL_VIEW_ERROR), 1);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
+/* The error view measures the geometry without the gizmo's lines. */
+static void the_gizmo_is_not_measured(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    sl_scene keep = scene;
+    assert_true(sl_scene_preset("spot", &scene)); /* a cone across the sphere */
+    sl_frame f = view_frame(SL_VIEW_ERROR);
+    sl_renderer *r = sl_renderer_create(), *g = sl_renderer_create();
+    sl_image plain = draw(r, &f, 0, 0, SIZE, SIZE);
+    f.gizmo = true;
+    sl_image with = draw(g, &f, 0, 0, SIZE, SIZE);
+    assert_int_equal(sl_image_compare(&with, &plain).verdict, SL_CMP_EXACT);
+    /* ... while over the geometry it is drawn. */
+    f.view = SL_VIEW_GEOMETRY;
+    sl_image geo_with = draw(g, &f, 0, 0, SIZE, SIZE);
+    f.gizmo = false;
+    sl_image geo = draw(g, &f, 0, 0, SIZE, SIZE);
+    assert_int_not_equal(sl_image_compare(&geo_with, &geo).verdict, SL_CMP_EXACT);
+    sl_image_free(&plain);
+    sl_image_free(&with);
+    sl_image_free(&geo_with);
+    sl_image_free(&geo);
+    sl_renderer_destroy(r, true);
+    sl_renderer_destroy(g, true);
+    scene = keep;
+    sl_headless_destroy(ctx);
+}
+
+/* The parts an entry is drawn in hold every pixel that is not black, and
+ * for a disc and a bar at the right edge (the heat map's layout) they are
+ * two rectangles covering well under the whole image. */
+static void parts_hold_every_lit_pixel(void **state)
+{
+    (void)state;
+    char err[256];
+    const int w = 300, h = 200;
+    sl_image img = {0};
+    assert_true(sl_image_alloc(&img, w, h, err, sizeof err));
+    memset(img.pixels, 0, (size_t)w * h * 3);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            bool disc = (x - 120) * (x - 120) + (y - 90) * (y - 90) < 60 * 60;
+            bool bar = x >= w - 12;
+            if (disc || bar)
+                img.pixels[3 * ((size_t)y * w + x) + (x + y) % 3] = 1;
+        }
+    sl_image keep = {0};
+    assert_true(sl_image_alloc(&keep, w, h, err, sizeof err));
+    memcpy(keep.pixels, img.pixels, (size_t)w * h * 3);
+    sl_view_cache c;
+    sl_view_cache_init(&c);
+    sl_view_key k;
+    sl_view_key_init(&k);
+    const sl_view_entry *e = sl_view_cache_put(&c, &k, &img, NULL);
+    assert_int_equal(e->n_parts, 2);
+    long area = 0;
+    for (int i = 0; i < e->n_parts; i++)
+        area += (long)e->parts[i].w * e->parts[i].h;
+    assert_true(area < (long)w * h / 2);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const uint8_t *p = keep.pixels + 3 * ((size_t)y * w + x);
+            if (!(p[0] | p[1] | p[2]))
+                continue;
+            bool in = false;
+            for (int i = 0; i < e->n_parts; i++) {
+                const sl_view_part *q = &e->parts[i];
+                in |= x >= q->x && x < q->x + q->w && y >= q->y && y < q->y + q->h;
+            }
+            if (!in)
+                fail_msg("pixel (%d,%d) is in no part", x, y);
+        }
+    sl_image_free(&keep);
+    sl_view_cache_free(&c);
+}
+
+static const struct CMUnitTest pixel_views_tests[] = {
+    cmocka_unit_test_setup(cached_frame_equals_a_fresh_one, setup),
+    cmocka_unit_test_setup(each_key_field_invalidates, setup),
+    cmocka_unit_test_setup(compare_cells_stay_cached, setup),
+    cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
+    cmocka_unit_test(parts_hold_every_lit_pixel),
+};
+
+SL_TEST_MAIN(pixel_views_tests)
