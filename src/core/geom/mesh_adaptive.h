@@ -1,63 +1,11 @@
 /*
  * mesh_adaptive.h - a unit-sphere mesh refined only where the picture
  * needs it: along the outline, and where Gouraud shading misses the lit
- * colour (the specular highlight, the terminator); coarse elsewhere, and
- * the hidden half coarsest.  Plain data, no GL: the result is an sl_mesh
- * (mesh.h) with sphere normals, like the icosphere's, drawn the same way.
- *
- * Why: a frame's cost on llvmpipe follows the triangles it sets up, and
- * the uniform icosphere spends them evenly while the error is not even.
- * At the depth --depth auto picks (depth_auto.h), the outline decides the
- * lecture scene and the highlight the specular one; the rest of the sphere
- * meets the bound several levels coarser (docs/bench.md has the figures).
- *
- * How (conforming red-green refinement of the lecture's icosphere):
- *   - start from the icosahedron (slides 52-53); a triangle whose estimated
- *     error exceeds the tolerance is split into the four of slide 63, the
- *     midpoints made by sl_sphere_midpoint, so wherever the mesh is refined
- *     to depth d its triangles and vertices are the depth-d icosphere's,
- *     bit for bit;
- *   - closure: a triangle two of whose edges were split by its neighbours,
- *     or whose neighbour is two levels finer along an edge, is split too;
- *     then a triangle with one split edge is bisected from that edge's
- *     midpoint to the opposite corner (the "green" pair).  Every edge of
- *     the result is shared by exactly two triangles with the same two
- *     vertices: no T-junction, no crack, a closed surface;
- *   - the green pairs and the triangles the closure split are estimated
- *     too, and split again while one exceeds the tolerance.
- *
- * The error estimate of one triangle, for an orthographic view along
- * `view` (docs/design.md's contract) and the unit sphere:
- *   - outline: where the sphere's outline (the great circle view.p = 0)
- *     crosses a triangle, the drawn outline lies inside it by at most the
- *     facet's radial gap along that direction; the largest over the arc,
- *     times radius_px, in pixels (for the whole icosphere this is within 2%
- *     of the hull's own shortfall: 0.76 against 0.75 px at depth 3, 512²);
- *   - shading (front-facing triangles only; a back face is hidden by the
- *     front ones of the closed sphere): at ten points of the triangle (its
- *     edge midpoints, its centroid, three points towards the corners and
- *     three between the centroid and the edge midpoints) and at the pixel
- *     of each highlight (the half vector h = normalize(l + view), where
- *     (n.h)^s peaks, when it falls on this triangle), the colour Gouraud
- *     gives the pixel (the vertex colours, clamped to [0,255] as GL clamps
- *     them, interpolated) against the colour per-pixel lighting gives the
- *     exact sphere point under the same pixel, the largest channel
- *     difference.  This holds both of Gouraud's errors: the interpolation
- *     and the rim (the facet lies inside the sphere, so near the outline
- *     the pixel's sphere point is not the facet point's).  Points within
- *     margin_px of the outline are left to the outline criterion, as the
- *     bound's interior figures leave them (reference.h,
- *     SL_ERROR_INTERIOR_MARGIN); a point beyond the margin is moved onto it
- *     along its direction from the centre, where the rim error of a
- *     triangle across the margin is largest.  On a dense grid the result
- *     stays within 12% of the tolerance (tests/test_mesh_adaptive.c);
- *     with small_px2 set, a triangle smaller than that on screen may err
- *     more, in proportion to 1 / sqrt(its area): for an RMSE bound, where
- *     a thin band of large error costs little.
- * The lit colour is GL's for directional lights and a distant viewer
- * (spec 2.14.1): base + sum over lights of diffuse max(n.l, 0) +
- * specular (n.h)^shininess where n.l > 0, per channel, clamped.
- * depth_auto.h's sl_auto_adaptive_params fills it from a scene.
+ * colour; coarse elsewhere, the hidden half coarsest.  Plain data, no GL:
+ * an sl_mesh (mesh.h) with sphere normals.  Wherever it is refined to depth
+ * d its triangles are the depth-d icosphere's, bit for bit, and it is
+ * closed (no T-junction).  The refinement and its error estimate are
+ * derived in docs/models.md.
  */
 #ifndef SHADING_MESH_ADAPTIVE_H
 #define SHADING_MESH_ADAPTIVE_H

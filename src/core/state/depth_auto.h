@@ -1,54 +1,9 @@
 /*
  * depth_auto.h - --depth auto: the cheapest subdivision depth that is good
  * enough for a viewport and a scene, from an error model.  No GL.
- *
- * "Good enough" is the bound the README states, against the per-pixel reference
- * (reference.h): the silhouette is off by less than half a pixel, and the
- * interior shading (Gouraud, the subdivide mode) is at most one 8-bit
- * level RMSE from per-pixel lighting.  Frame time grows with depth, so the
- * smallest depth meeting both is the cheapest.
- *
- * The model (numbers measured by shading-bench, docs/bench.md):
- *   - radius: the unit sphere spans 2/3 of the viewport's smaller side
- *     (glOrtho +-1.5), r = min(w, h) / 3 pixels, times the largest scale;
- *   - sagitta: the mesh lies inside the sphere by at most
- *     eps(d) = 0.2921 * 4^-d + 6e-8 (radius units): the constant is the
- *     measured sl_mesh_sphere_error's limit (d6: 0.29199 * 4^-6), the
- *     small term the float positions' rounding (about an ulp of 1, which
- *     shows from d7 on); an upper bound at every depth (d0: 0.205 against
- *     0.292, d1 0.066 against 0.073); the silhouette is off by eps * r
- *     pixels;
- *   - shading, two parts, both proportional to eps (measured: the RMSE
- *     falls 4x per depth once above the 8-bit floor):
- *     interpolation: Gouraud interpolates colours linearly across a
- *     triangle whose vertex normals span an arc theta, theta^2 ~ 6 eps
- *     (equilateral, circumradius theta/sqrt 3, sagitta = circumradius^2/2);
- *     linear interpolation misses a function by theta^2/8 times its second
- *     derivative, so e = 0.75 eps K2, K2 the RMS over the disc of the lit
- *     colour's curvature, in levels per radian^2: 255 times, per channel
- *     and summed over lights, 0.7 kd Ld (cos) plus sqrt(0.7 s) ks Ls
- *     ((n.h)^s has curvature s over an area ~1/s around the highlight);
- *     rim: the facet lies up to eps inside the sphere, so the point Gouraud
- *     lights and the sphere point under the same pixel differ in normal by
- *     eps tan(phi) (phi: the angle from the view axis), which grows toward
- *     the silhouette; with the diffuse gradient K1 = 255 kd Ld its mean
- *     square over the interior (to SL_AUTO_INTERIOR_MARGIN pixels from the
- *     outline, u = (1 - margin/r)^2) is (eps K1)^2 L, where
- *     L = -ln(1 - u) - u - u^2/2 (the integral of tan^2 sin^2 over the disc);
- *   - RMSE: sqrt(q^2 + (ci e)^2 + cg (eps K1)^2 L), q the floor that 8-bit
- *     rounding of both images leaves, ci and cg the ratios of mean to peak
- *     over a triangle (the gap is 0 at the vertices).  q, ci and cg are
- *     fitted to measurements (SL_AUTO_* below) and checked by
- *     tests/test_depth_auto.c against rendered images.  The fit is made
- *     near the bound (interior RMSE 0.4-1.1 levels, within 15% there);
- *     deeper, the measured RMSE keeps halving per level (d8: 0.03: once
- *     the error is under a level, a pixel's rounding differs with a
- *     probability about the error) while the model stays at q, which
- *     only makes it conservative where no decision is made.
- * Left out of the model: the diffuse terminator and a spotlight's cone
- * edge, where the lit colour has a kink (first-order error, in a band a
- * triangle wide), and positional lights' varying direction; both make
- * the estimate optimistic for such scenes.
+ * Good enough: the silhouette within half a pixel and the interior at most
+ * one 8-bit level RMSE from the per-pixel reference (reference.h).  The
+ * model and its fitted constants are derived in docs/models.md.
  */
 #ifndef SHADING_DEPTH_AUTO_H
 #define SHADING_DEPTH_AUTO_H
