@@ -333,6 +333,31 @@ add_test(NAME state_file.cli_round_trip
           ${CMAKE_BINARY_DIR}/state-cli-out)
 set_tests_properties(state_file.cli_round_trip PROPERTIES TIMEOUT 300)
 
+# Files saved by an earlier lab (saved/make.sh made them, with the picture
+# each drew) still open and draw the same: one test per line of
+# saved/cases.txt, "name | draw or grade | arguments" (saved/check.sh).
+set(SL_SAVED ${SL_TESTS}/saved)
+function(sl__saved_case name kind args)
+  separate_arguments(args UNIX_COMMAND "${args}")
+  add_test(NAME saved.${name}
+    COMMAND ${SL_SAVED}/check.sh $<TARGET_FILE:shading-render> $<TARGET_FILE:golden_check>
+            ${SL_SAVED}/files ${CMAKE_BINARY_DIR}/saved-out ${name} ${kind} -- ${args})
+  set_tests_properties(saved.${name} PROPERTIES LABELS "saved")
+endfunction()
+sl_foreach_case(sl__saved_case FILE ${SL_SAVED}/cases.txt MIN 3 MAX 3)
+# Negative controls: a state drawn one degree off, and a solved state's
+# grade expected of an unsolved one, must fail the check.
+add_test(NAME saved.catches_a_changed_picture
+  COMMAND ${SL_SAVED}/check.sh $<TARGET_FILE:shading-render> $<TARGET_FILE:golden_check>
+          ${SL_SAVED}/files ${CMAKE_BINARY_DIR}/saved-out-neg state-subdivide-keys draw
+          --expect-fail -- --scene state-subdivide-keys.ini --rotate 1,0)
+add_test(NAME saved.catches_a_changed_grade
+  COMMAND ${SL_SAVED}/check.sh $<TARGET_FILE:shading-render> $<TARGET_FILE:golden_check>
+          ${SL_SAVED}/files ${CMAKE_BINARY_DIR}/saved-out-neg grade-exercise-solved grade
+          --expect-fail -- --exercise exercises.ini --check state-exercise-unsolved.ini)
+set_tests_properties(saved.catches_a_changed_picture saved.catches_a_changed_grade
+  PROPERTIES LABELS "saved")
+
 # Bad scene files through shading-render: exit 2, one line naming the
 # file and line, nothing drawn, an existing output file untouched.
 add_test(NAME scene_file.cli_bad_files_exit_2
