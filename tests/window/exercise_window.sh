@@ -60,7 +60,7 @@ solved=$ex_line
 echo "w:      $solved"
 [[ $solved == "exercise=w-directional rmse="*" max="*" pass=yes" ]] ||
   fail "after w the lab does not say the exercise is solved: $solved"
-grep -q '^key .* name=w .*message=w = 0: a directional light' "$tmp/lab.out" ||
+grep -q '^key .* name=w .*message=light 0 (directional): w = 0: parallel rays' "$tmp/lab.out" ||
   fail "the w key's message is missing from the trace"
 
 # '.': the next exercise, offered and not solved by the last one's state.

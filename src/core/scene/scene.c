@@ -13,6 +13,21 @@ static void set4(float *d, float a, float b, float c, float e)
     d[3] = e;
 }
 
+const char *sl_light_kind(const sl_light *l)
+{
+    if (l->position[3] == 0.0f)
+        return "directional";
+    return l->spot_cutoff == 180.0f ? "point" : "spot";
+}
+
+bool sl_light_is_black(const sl_light *l)
+{
+    for (int k = 0; k < 3; k++)
+        if (l->ambient[k] != 0.0f || l->diffuse[k] != 0.0f || l->specular[k] != 0.0f)
+            return false;
+    return true;
+}
+
 void sl_light_gl_defaults(sl_light *l, int index)
 {
     memset(l, 0, sizeof *l);

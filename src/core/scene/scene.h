@@ -107,6 +107,12 @@ void sl_scene_gl_defaults(sl_scene *s);
 /* GL's initial values of light i (light 0's diffuse and specular are white,
  * the others' black), enabled or not as GL starts: off. */
 void sl_light_gl_defaults(sl_light *l, int index);
+/* What kind of light GL makes of l: "directional" (w = 0, slides 22-23),
+ * "spot" (a cutoff below 180, slide 24) or "point". */
+const char *sl_light_kind(const sl_light *l);
+/* True when every colour of l is zero: GL's lights 1-7 as they start
+ * (slide 17), on or off they add nothing. */
+bool sl_light_is_black(const sl_light *l);
 
 /* Built-in presets, by name.  "lecture" is slides 66-67 exactly. */
 int sl_scene_preset_count(void);

@@ -93,6 +93,10 @@ typedef struct sl_overlays {
 
 struct sl_tour;
 
+/* Room for a composed key message: the HUD's line (SL_HUD_TEXT_MAX, 160)
+ * and a little more, which the HUD wraps. */
+#define SL_LAB_SAID_MAX 192
+
 typedef struct sl_lab {
     sl_state s;        /* the picture */
     sl_state start;    /* what r returns to: the defaults with the flags' scene and path,
@@ -103,6 +107,8 @@ typedef struct sl_lab {
                                    front end (--tour), not owned here; NULL without one */
     const struct sl_exercises *exercises; /* what ',' '.' H walk (exercise.h): --exercise's,
                                              not owned here; NULL without one */
+    char said[SL_LAB_SAID_MAX]; /* a key's message that names its values ("light 2: ..."):
+                                   sl_action.message may point here until the next key */
 } sl_lab;
 
 /* Keys: printable keys are their ASCII code; GLUT's special keys are
@@ -142,7 +148,7 @@ enum sl_action_flags {
 
 typedef struct sl_action {
     unsigned flags;
-    const char *message; /* for the HUD, or NULL; static storage */
+    const char *message; /* for the HUD, or NULL; static storage or the lab's `said` */
 } sl_action;
 
 /* The state the lab starts in and r returns to, with the lecture scene. */

@@ -2,6 +2,8 @@
 #include "core/lab/keys/lab_lessons.h"
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "core/math/vec.h"
@@ -99,24 +101,58 @@ sl_action sl_key_lighting(sl_lab *lab, int key)
                                 "are ignored (slide 18)");
 }
 
-static const char *const selected[SL_MAX_LIGHTS] = {
-    "light 0 selected (j): J, y u b k w change it", "light 1 selected (j): J, y u b k w change it",
-    "light 2 selected (j): J, y u b k w change it", "light 3 selected (j): J, y u b k w change it",
-    "light 4 selected (j): J, y u b k w change it", "light 5 selected (j): J, y u b k w change it",
-    "light 6 selected (j): J, y u b k w change it", "light 7 selected (j): J, y u b k w change it",
-};
+/* --- the selected light's keys: each message names the light -------- */
+
+static int sel_index(const sl_lab *lab)
+{
+    int i = lab->s.light_sel;
+    return i >= 0 && i < SL_MAX_LIGHTS ? i : 0;
+}
+
+static sl_light *sel(sl_lab *lab)
+{
+    return &lab->s.scene.lights[sel_index(lab)];
+}
+
+/* Every message starts "light 2 (point): ", which light a key changed and
+ * what kind it is, so a key that changes a light nobody sees says so (j j
+ * J y in --scene point changed black light 2, and the message named no
+ * light). */
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static sl_action said(sl_lab *lab, const char *fmt, ...)
+{
+    int i = sel_index(lab);
+    int n = snprintf(lab->said, sizeof lab->said, "light %d (%s): ", i, sl_light_kind(sel(lab)));
+    va_list ap;
+    va_start(ap, fmt);
+    if (n > 0 && (size_t)n < sizeof lab->said)
+        vsnprintf(lab->said + n, sizeof lab->said - (size_t)n, fmt, ap);
+    va_end(ap);
+    return redraw(lab->said);
+}
+
+/* Why a change to the selected light cannot show, or NULL. */
+static const char *unseen(const sl_lab *lab, const sl_light *l)
+{
+    if (!lab->s.scene.lighting)
+        return "changed, but lighting is off (i): no light shows until it is on";
+    if (!l->enabled)
+        return "changed, but it is off: J switches it on";
+    if (sl_light_is_black(l))
+        return "changed, but its colours are GL's black: g shows its numbers, Tab and Up "
+               "raise them";
+    return NULL;
+}
 
 sl_action sl_key_select_light(sl_lab *lab, int key)
 {
     (void)key;
     lab->s.light_sel = (lab->s.light_sel + 1) % SL_MAX_LIGHTS;
-    return redraw(selected[lab->s.light_sel]);
-}
-
-static sl_light *sel(sl_lab *lab)
-{
-    int i = lab->s.light_sel;
-    return &lab->s.scene.lights[i >= 0 && i < SL_MAX_LIGHTS ? i : 0];
+    const sl_light *l = sel(lab);
+    return said(lab, "selected (j), %s%s: J y u b k w change it", l->enabled ? "on" : "off",
+                l->enabled && sl_light_is_black(l) ? ", GL's black" : "");
 }
 
 sl_action sl_key_toggle_light(sl_lab *lab, int key)
@@ -125,16 +161,19 @@ sl_action sl_key_toggle_light(sl_lab *lab, int key)
     if (is_fan(lab))
         return redraw(FAN_UNLIT);
     sl_light *l = sel(lab);
+    int i = sel_index(lab);
     l->enabled = !l->enabled;
     if (!lab->s.scene.lighting)
-        return redraw("lighting is off (i): no light shows until it is on");
+        return said(lab, "%s, but lighting is off (i): no light shows until it is on",
+                    l->enabled ? "on" : "off");
     if (!l->enabled)
-        return redraw("glDisable(GL_LIGHTi): the light is off (slide 17)");
+        return said(lab, "glDisable(GL_LIGHT%d): the light is off (slide 17)", i);
     /* A light GL starts with (lights 1-7 black) adds nothing. */
-    const float *d = l->diffuse, *a = l->ambient, *s = l->specular;
-    if (d[0] + d[1] + d[2] + a[0] + a[1] + a[2] + s[0] + s[1] + s[2] == 0.0f)
-        return redraw("glEnable(GL_LIGHTi): on, but its colours are GL's black: d raises light 0's");
-    return redraw("glEnable(GL_LIGHTi): the light is on (slide 17)");
+    if (sl_light_is_black(l))
+        return said(lab, "glEnable(GL_LIGHT%d): on, but its colours are GL's black: g shows "
+                         "its numbers, Tab and Up raise them",
+                    i);
+    return said(lab, "glEnable(GL_LIGHT%d): the light is on (slide 17)", i);
 }
 
 sl_action sl_key_spot_cutoff(sl_lab *lab, int key)
@@ -142,21 +181,36 @@ sl_action sl_key_spot_cutoff(sl_lab *lab, int key)
     if (is_fan(lab))
         return redraw(FAN_UNLIT);
     sl_light *l = sel(lab);
+    const bool directional = l->position[3] == 0.0f;
     float c = l->spot_cutoff;
     /* GL takes [0, 90] or 180 (no cone): past 90 the next step is 180. */
     if (key == 'y')
         c = c >= 90.0f ? 180.0f : fminf(c + SL_LAB_CUTOFF_STEP, 90.0f);
     else
         c = c > 90.0f ? 90.0f : fmaxf(c - SL_LAB_CUTOFF_STEP, 0.0f);
-    if (c == l->spot_cutoff)
-        return redraw(key == 'y' ? "cutoff 180: no cone, a point light (slide 13)"
-                                 : "cutoff 0 is GL's smallest cone: nothing lit");
+    if (c == l->spot_cutoff) {
+        if (key != 'y')
+            return said(lab, "cutoff 0 is GL's smallest cone: nothing lit");
+        return directional ? said(lab, "cutoff 180 already: no cone, parallel rays")
+                           : said(lab, "cutoff 180 already: no cone, a point light (slide 13)");
+    }
     l->spot_cutoff = c;
-    if (!l->enabled)
-        return redraw("the selected light is off: J switches it on");
+    const char *why = unseen(lab, l);
+    if (why)
+        return said(lab, "cutoff %g %s", (double)c, why);
     if (c == 180.0f)
-        return redraw("GL_SPOT_CUTOFF 180: no cone, the spotlight is a point source (slide 13)");
-    return redraw("GL_SPOT_CUTOFF: light outside the cone is cut off (slides 13, 24)");
+        return directional
+                   ? said(lab, "GL_SPOT_CUTOFF 180: no cone, parallel rays as before (slide 22)")
+                   : said(lab, "GL_SPOT_CUTOFF 180: no cone, the spotlight is a point source "
+                               "(slide 13)");
+    /* Spec 2.14.1: w = 0 makes the light's vector the same at every
+     * vertex, so the cone holds all of the sphere or none of it. */
+    if (directional)
+        return said(lab, "GL_SPOT_CUTOFF %g: one direction for every vertex, so the whole "
+                         "sphere is inside the cone or not; w makes it a point",
+                    (double)c);
+    return said(lab, "GL_SPOT_CUTOFF %g: light outside the cone is cut off (slides 13, 24)",
+                (double)c);
 }
 
 sl_action sl_key_spot_exponent(sl_lab *lab, int key)
@@ -169,13 +223,23 @@ sl_action sl_key_spot_exponent(sl_lab *lab, int key)
                           0.0f),
                     128.0f);
     if (e == l->spot_exponent)
-        return redraw(key == 'u' ? "GL_SPOT_EXPONENT is at GL's maximum, 128"
-                                 : "GL_SPOT_EXPONENT is at GL's minimum, 0");
+        return key == 'u' ? said(lab, "GL_SPOT_EXPONENT is at GL's maximum, 128")
+                          : said(lab, "GL_SPOT_EXPONENT is at GL's minimum, 0");
     l->spot_exponent = e;
+    const char *why = unseen(lab, l);
+    if (why)
+        return said(lab, "exponent %g %s", (double)e, why);
     if (l->spot_cutoff == 180.0f)
-        return redraw("no cone (cutoff 180): the exponent acts inside a cone; y narrows it");
-    return redraw("GL_SPOT_EXPONENT: cos^e of the angle off the axis, brighter in the centre "
-                  "(slide 14)");
+        return said(lab, "exponent %g, but no cone (cutoff 180): the exponent acts inside a "
+                         "cone; Y narrows it",
+                    (double)e);
+    if (l->position[3] == 0.0f)
+        return said(lab, "GL_SPOT_EXPONENT %g: directional, one angle for every vertex, so "
+                         "the whole sphere dims or brightens",
+                    (double)e);
+    return said(lab, "GL_SPOT_EXPONENT %g: cos^e of the angle off the axis, brighter in the "
+                     "centre (slide 14)",
+                (double)e);
 }
 
 sl_action sl_key_spot_turn(sl_lab *lab, int key)
@@ -193,9 +257,13 @@ sl_action sl_key_spot_turn(sl_lab *lab, int key)
         l->spot_direction[0] = 0.0f;
     if (fabsf(l->spot_direction[2]) < 1e-6f)
         l->spot_direction[2] = 0.0f;
+    const char *why = unseen(lab, l);
+    if (why)
+        return said(lab, "spot direction %s", why);
     if (l->spot_cutoff == 180.0f)
-        return redraw("no cone (cutoff 180): the direction matters inside a cone; y narrows it");
-    return redraw("GL_SPOT_DIRECTION turned about y (slide 24)");
+        return said(lab, "spot direction turned, but no cone (cutoff 180): the direction "
+                         "matters inside a cone; Y narrows it");
+    return said(lab, "GL_SPOT_DIRECTION turned about y (slide 24)");
 }
 
 /* Slides 8-9's 1/(a + b q + c q^2), a few settings a student can compare. */
@@ -224,9 +292,12 @@ sl_action sl_key_attenuation(sl_lab *lab, int key)
     int next = (at + 1) % ATTENUATIONS;
     memcpy(l->attenuation, attenuations[next].abc, sizeof l->attenuation);
     if (l->position[3] == 0.0f)
-        return redraw("attenuation changed, but the light is directional (w = 0): GL "
-                      "attenuates positional lights only; w makes it a point");
-    return redraw(attenuations[next].message);
+        return said(lab, "attenuation changed, but the light is directional (w = 0): GL "
+                         "attenuates positional lights only; w makes it a point");
+    const char *why = unseen(lab, l);
+    if (why)
+        return said(lab, "attenuation %s", why);
+    return said(lab, "%s", attenuations[next].message);
 }
 
 sl_action sl_key_w(sl_lab *lab, int key)
@@ -243,10 +314,14 @@ sl_action sl_key_w(sl_lab *lab, int key)
         p[3] = 0.0f;
         if (p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f)
             p[2] = 1.0f; /* a point at the origin has no direction: towards the viewer */
-        return redraw("w = 0: a directional light, parallel rays from (x, y, z) (slides 22-23)");
+        const char *why = unseen(lab, l);
+        return why ? said(lab, "w = 0 %s", why)
+                   : said(lab, "w = 0: parallel rays from (x, y, z) (slides 22-23)");
     }
     p[3] = 1.0f;
-    return redraw("w = 1: a point light at (x, y, z), rays spread from it (slides 22-23)");
+    const char *why = unseen(lab, l);
+    return why ? said(lab, "w = 1 %s", why)
+               : said(lab, "w = 1: rays spread from (x, y, z) (slides 22-23)");
 }
 
 sl_action sl_key_emission(sl_lab *lab, int key)
