@@ -190,6 +190,14 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
         : f.view == SL_VIEW_REFERENCE       ? "line (drawn filled)"
                                             : "line",
         lab->s.scene.name);
+    /* The light j selected, which y u b k w J change: their messages name
+     * it, and so does the HUD, or the keys seem to act on nothing. */
+    if (lab->s.scene.object != SL_OBJECT_FAN) {
+        int i = lab->s.light_sel >= 0 && lab->s.light_sel < SL_MAX_LIGHTS ? lab->s.light_sel : 0;
+        const sl_light *l = &lab->s.scene.lights[i];
+        add(h, &n, max, 6, SL_INK_TEXT, "selected light %d (j): %s, %s%s", i, sl_light_kind(l),
+            l->enabled ? "on" : "off", sl_light_is_black(l) ? ", black" : "");
+    }
     /* The mesh when it is not the lecture's (V M S), so a changed picture
      * names its cause. */
     if (lab->s.normals != SL_NORMALS_MODE || lab->s.solid != SL_SOLID_ICOSAHEDRON ||
