@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/math/decimal.h"
+
 static double scene_extent(const sl_scene *s)
 {
     double e = 1.0;
@@ -157,23 +159,23 @@ sl_marker_fit sl_marker_fit_of(const sl_camera *c, const sl_light *l, sl_box cel
     return SL_MARKER_OUTSIDE;
 }
 
-bool sl_marker_note(const sl_camera *c, const sl_light *l, int i, sl_box cell, char *buf,
-                    size_t len)
+bool sl_marker_note(const sl_camera *c, const sl_light *l, const sl_light *set, int i,
+                    sl_box cell, char *buf, size_t len)
 {
     /* A directional light has no place to name, and its arrow's head (1.15
      * along the direction) is always in the view: only its far end can be
      * cut, and the direction still reads. */
-    if (l->position[3] == 0.0f)
+    if (l->position[3] == 0.0f || set->position[3] == 0.0f)
         return false;
     sl_marker_fit f = sl_marker_fit_of(c, l, cell);
     if (f != SL_MARKER_CUT && f != SL_MARKER_OUTSIDE)
         return false;
-    const float *p = l->position;
-    /* "on the edge", not "on the view's edge": the line is 40 characters
-     * for the two-lights scene's light 1, which the HUD fits at 300x300
-     * in two lines (47 did not fit). */
-    snprintf(buf, len, "light %d at (%g, %g, %g) is %s", i, (double)(p[0] / p[3]),
-             (double)(p[1] / p[3]), (double)(p[2] / p[3]),
-             f == SL_MARKER_CUT ? "on the edge" : "outside the view");
+    const float *p = set->position;
+    char x[SL_DECIMAL_MAX], y[SL_DECIMAL_MAX], z[SL_DECIMAL_MAX];
+    /* "light 1 at (1.5, -1.0, 1.5) world: on the edge" is 46 characters,
+     * which the HUD fits at 300x300 in two lines ("(world frame)" did not). */
+    snprintf(buf, len, "light %d at (%s, %s, %s) %s: %s", i, sl_decimal_float(p[0] / p[3], x),
+             sl_decimal_float(p[1] / p[3], y), sl_decimal_float(p[2] / p[3], z),
+             sl_light_frame_name(set->frame), f == SL_MARKER_CUT ? "on the edge" : "outside the view");
     return true;
 }

@@ -44,10 +44,14 @@ typedef enum sl_marker_fit {
 sl_marker_fit sl_marker_fit_of(const sl_camera *c, const sl_light *drawn, sl_box cell);
 
 /* The HUD's line for a positional light the gizmo cannot show whole:
- * "light 1 at (1.5, -1, 1.5) is on the edge" (half its cross is
- * cut off) or "... is outside the view".  False, buf untouched, when the
- * cross is wholly inside the cell or the light is directional. */
-bool sl_marker_note(const sl_camera *c, const sl_light *drawn, int i, sl_box cell, char *buf,
-                    size_t len);
+ * "light 1 at (1.5, -1.0, 1.5) world: on the edge" (half its cross is cut
+ * off) or "...: outside the view".  The fit is the drawn light's; the
+ * numbers are the light as set, in the frame named, rounded as the
+ * GL-call panel prints them (after an orbit the drawn position read
+ * "(-1.36603, 1, 0.366025)" for a light set at (-1, 1, 1)).  False, buf
+ * untouched, when the cross is wholly inside the cell or the light is
+ * directional. */
+bool sl_marker_note(const sl_camera *c, const sl_light *drawn, const sl_light *set, int i,
+                    sl_box cell, char *buf, size_t len);
 
 #endif

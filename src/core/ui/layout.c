@@ -318,8 +318,8 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
         sl_light_as_drawn(&lab->s.camera, lab->s.rot_x, lab->s.rot_y, &lab->s.scene.lights[i],
                           &drawn);
         h[n].line = hint.line;
-        if (!sl_marker_note(&lab->s.camera, &drawn, i, P, h[n].line.text,
-                            sizeof h[n].line.text))
+        if (!sl_marker_note(&lab->s.camera, &drawn, &lab->s.scene.lights[i], i, P,
+                            h[n].line.text, sizeof h[n].line.text))
             continue;
         h[n].priority = 3;
         h[n].line.ink = SL_INK_MESSAGE;

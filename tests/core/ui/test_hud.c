@@ -400,7 +400,7 @@ static void gizmo_markers_stay_clear(void **state)
     l->position[3] = 1.0f;
     const sl_layout *L = make(&lab, 600, 600, NULL);
     check(&lab, L, "light outside");
-    assert_true(has_line(L, "light 0 at (3, 0, 1) is outside the view"));
+    assert_true(has_line(L, "light 0 at (3.0, 0.0, 1.0) world: outside the view"));
     /* Up and left of the sphere, in the HUD's usual corner. */
     for (int s = 0; s < NSIZES; s++) {
         l->position[0] = -1.3f;
@@ -489,12 +489,13 @@ static void gizmo_marker_on_the_edge_is_named(void **state)
         const char *line; /* NULL: light 1 is not named */
         bool may_hide;    /* no room for it, the HUD saying that more is hidden */
     } cases[] = {
-        {600, 600, SL_PROJ_ORTHO, "light 1 at (1.5, -1, 1.5) is on the edge", false},
-        {300, 300, SL_PROJ_ORTHO, "light 1 at (1.5, -1, 1.5) is on the edge", false},
+        {600, 600, SL_PROJ_ORTHO, "light 1 at (1.5, -1.0, 1.5) world: on the edge", false},
+        /* 46 characters with the frame named: no room at 300x300 either. */
+        {300, 300, SL_PROJ_ORTHO, "light 1 at (1.5, -1.0, 1.5) world: on the edge", true},
         {1200, 420, SL_PROJ_ORTHO, NULL, false}, /* the edge at x = 1.5 * 1200 / 420 = 4.3 */
-        {600, 600, SL_PROJ_PERSPECTIVE, "light 1 at (1.5, -1, 1.5) is outside the view", false},
+        {600, 600, SL_PROJ_PERSPECTIVE, "light 1 at (1.5, -1.0, 1.5) world: outside the view", false},
         /* 46 characters, two lines in the narrow free corner: no room. */
-        {300, 300, SL_PROJ_PERSPECTIVE, "light 1 at (1.5, -1, 1.5) is outside the view", true},
+        {300, 300, SL_PROJ_PERSPECTIVE, "light 1 at (1.5, -1.0, 1.5) world: outside the view", true},
         {1200, 420, SL_PROJ_PERSPECTIVE, NULL, false}, /* at 2.0 of 4.3 */
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -511,7 +512,7 @@ static void gizmo_marker_on_the_edge_is_named(void **state)
             fail_msg("%dx%d %s: light 1 is named, its cross inside the view:\n%s", cases[i].w,
                      cases[i].h, sl_projection_name(cases[i].proj), text);
         /* Light 0 (directional, its arrow inside) is never named. */
-        if (strstr(text, "light 0"))
+        if (strstr(text, "light 0 at"))
             fail_msg("%dx%d: light 0 named:\n%s", cases[i].w, cases[i].h, text);
     }
 }
