@@ -541,8 +541,6 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         sl_lab_turn_light(&out->lab, light_angle);
         out->lab.start.scene = out->lab.s.scene;
     }
-    /* r returns the camera to where the flags put it, like the scene. */
-    out->lab.start.camera = out->lab.s.camera;
     if (out->depth_auto) {
         sl_depth_choice dc;
         sl_depth_auto(out->width, out->height, &scene, SL_MESH_MAX_DEPTH, &dc);
@@ -554,6 +552,11 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: %s", out->lab.s.depth,
                  depth_given ? "--depth" : "the default");
     }
+    /* r returns to the state the lab was opened in: every flag and a saved
+     * state's [view] (--mode subdivide --depth 3 --rotate 20,30 reset to
+     * the built-in flat, depth 2, 0,0), not to sl_lab_init's.  A tour step
+     * or an exercise below sets its own. */
+    out->lab.start = out->lab.s;
     /* The tour, loaded once; --step shows a step before --keys, so keys
      * (<pgdn> too) go on from there as in the window. */
     if (!out->tour_arg && ((step_arg && !out->exercise_arg) || out->tour_all))
