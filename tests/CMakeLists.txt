@@ -334,6 +334,10 @@ add_test(NAME state_file.cli_round_trip
   COMMAND ${SL_TESTS}/test_state_cli.sh $<TARGET_FILE:shading-render>
           ${CMAKE_BINARY_DIR}/state-cli-out)
 set_tests_properties(state_file.cli_round_trip PROPERTIES TIMEOUT 300)
+# r returns to the state the lab was opened in (flags, a saved state).
+add_test(NAME reset.returns_to_the_opened_state
+  COMMAND ${SL_TESTS}/test_reset_cli.sh $<TARGET_FILE:shading-render>
+          ${CMAKE_BINARY_DIR}/reset-cli-out)
 
 # Files saved by an earlier lab (saved/make.sh made them, with the picture
 # each drew) still open and draw the same: one test per line of
