@@ -67,7 +67,9 @@ if [ -n "$build" ]; then
     [ -n "${module[$rel]:-}" ] || continue
     checked=$((checked + 1))
     h=src/$rel.h
-    for sym in $(nm --defined-only -g "$obj" | awk '$2 ~ /^[TDRB]$/ { print $3 }'); do
+    # Symbols the compiler adds (ASan's __odr_asan.X, and the like) are not
+    # the module's own.
+    for sym in $(nm --defined-only -g "$obj" | awk '$2 ~ /^[TDRB]$/ && $3 !~ /^__|[.]/ { print $3 }'); do
       [ "$sym" = main ] && continue
       if [ ! -f "$h" ]; then
         # A backend: one of several files that implement one header
