@@ -97,9 +97,33 @@ add_custom_command(OUTPUT ${SL_EXPORT_TEMPLATE_C}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   COMMENT "Embedding ${SL_EXPORT_TEMPLATE}"
   VERBATIM)
+# The two typefaces (core/ui/font.h) are embedded the same way, as byte
+# arrays (cmake/embed_binary.cmake), so no font file is needed at run time
+# and the Windows zip holds none; stb_truetype (header-only) measures and
+# rasterizes them.  Debian: fonts-dejavu-core, libstb-dev.
+set(SL_FONT_DIR /usr/share/fonts/truetype/dejavu CACHE PATH "Where DejaVuSans.ttf and DejaVuSansMono.ttf are")
+find_path(STB_TRUETYPE_DIR stb_truetype.h PATHS /usr/include/stb NO_CMAKE_FIND_ROOT_PATH)
+if(NOT STB_TRUETYPE_DIR)
+  message(FATAL_ERROR "stb_truetype.h is missing: install libstb-dev")
+endif()
+set(SL_FONT_C "")
+foreach(font sans:DejaVuSans.ttf mono:DejaVuSansMono.ttf)
+  string(REPLACE ":" ";" pair ${font})
+  list(GET pair 0 face)
+  list(GET pair 1 file)
+  set(out ${CMAKE_BINARY_DIR}/generated/font_${face}.c)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${SL_FONT_DIR}/${file} -DOUTPUT=${out}
+            -DNAME=sl_font_${face} -P ${CMAKE_SOURCE_DIR}/cmake/embed_binary.cmake
+    DEPENDS ${SL_FONT_DIR}/${file} ${CMAKE_SOURCE_DIR}/cmake/embed_binary.cmake
+    COMMENT "Embedding ${file}"
+    VERBATIM)
+  list(APPEND SL_FONT_C ${out})
+endforeach()
 sl_layer_sources(SL_CORE_SOURCES core)
-add_library(shading_core STATIC ${SL_CORE_SOURCES} ${SL_EXPORT_TEMPLATE_C})
+add_library(shading_core STATIC ${SL_CORE_SOURCES} ${SL_EXPORT_TEMPLATE_C} ${SL_FONT_C})
 target_include_directories(shading_core PUBLIC ${SL_INCLUDE_core})
+target_include_directories(shading_core SYSTEM PRIVATE ${STB_TRUETYPE_DIR})
 target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})
 
 # --- gl ---

@@ -138,6 +138,7 @@ sl_add_cmocka_test(mesa_vertex gl/test_mesa_vertex.c LIBS shading_headless SOURC
 # (docs/accuracy.md: SL_DIFF_SCENES=10000 for the long run).
 sl_add_cmocka_test(mesa_diff gl/test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
 sl_add_cmocka_test(glcalls_draw gl/test_glcalls_draw.c LIBS shading_headless)
+sl_add_cmocka_test(text gl/test_text.c LIBS shading_headless)
 # Light frames and the cut-open sphere, drawn.
 sl_add_cmocka_test(frames gl/test_frames.c LIBS shading_headless)
 sl_add_cmocka_test(panel_draw gl/test_panel_draw.c LIBS shading_headless)
@@ -145,6 +146,7 @@ sl_add_cmocka_test(panel_draw gl/test_panel_draw.c LIBS shading_headless)
 sl_add_cmocka_test(lights_equation core/light/test_lights_equation.c LIBS shading_headless)
 sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)
 # The window's overlays laid out (layout.h, core); the compare grid is compare.c's.
+sl_add_cmocka_test(font core/ui/test_font.c LIBS shading_core)
 sl_add_cmocka_test(hud core/ui/test_hud.c LIBS shading_headless)
 # The mouse as keys, the window's own keys, --depth auto following the size.
 sl_add_cmocka_test(mouse core/lab/test_mouse.c LIBS shading_core)

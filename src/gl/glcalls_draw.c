@@ -34,7 +34,10 @@ void sl_glcalls_draw(const sl_frame *f, int w, int h, int top_margin)
         return;
     }
     int shown = lines <= fit ? lines : fit;
-    int pw = widest * SL_TEXT_CHAR_W + 12;
+    /* The code in the mono face's cells, as the window's panel. */
+    const int cell = sl_code_cell_w(1.0f);
+    const float em = sl_code_em(cell);
+    int pw = widest * cell + 12;
     int x = w - pw > 0 ? w - pw : 0;
     sl_text_begin(w, h);
     sl_text_panel(x, top - shown * SL_TEXT_LINE_H - 8, pw, shown * SL_TEXT_LINE_H + 8, back);
@@ -46,10 +49,10 @@ void sl_glcalls_draw(const sl_frame *f, int w, int h, int top_margin)
         const float *rgb = strncmp(p, "GLfloat", 7) == 0 ? data : p[0] == '/' ? note : call;
         if (row == shown - 1 && shown < lines) {
             static const char more[] = "... (a taller window shows the rest)";
-            sl_text_draw(x + 6, top - (row + 1) * SL_TEXT_LINE_H, more, note);
+            sl_text_draw_cells(em, cell, x + 6, top - (row + 1) * SL_TEXT_LINE_H, more, note);
             break;
         }
-        sl_text_draw(x + 6, top - (row + 1) * SL_TEXT_LINE_H, p, rgb);
+        sl_text_draw_cells(em, cell, x + 6, top - (row + 1) * SL_TEXT_LINE_H, p, rgb);
         p = nl ? nl + 1 : p + strlen(p);
     }
     free(text);

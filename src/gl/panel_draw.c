@@ -1,6 +1,6 @@
 /* panel_draw.c - draws the live code panel (see panel_draw.h): an opaque
  * box, the selected number's highlight and the lines placed by
- * sl_panel_place, in the built-in font; in an exercise, its locked
+ * sl_panel_place, in the mono face; in an exercise, its locked
  * numbers dimmed. */
 #include "gl/panel_draw.h"
 
@@ -23,19 +23,20 @@ void sl_panel_draw(const sl_panel_view *v, int win_w, int win_h)
     };
     if (v->w <= 0 || v->h <= 0)
         return;
-    /* The cells were placed at the text scale (sl_panel_draw_lab): glyphs
-     * drawn at the same scale fill them. */
-    float scale = v->cell_w > 0 ? (float)v->cell_w / (float)SL_TEXT_CHAR_W : 1.0f;
+    /* The cells were placed at the text scale (sl_panel_draw_lab): the
+     * mono face at the em whose advance is the cell fills them. */
+    int cell_w = v->cell_w > 0 ? v->cell_w : sl_code_cell_w(1.0f);
     sl_text_begin(win_w, win_h);
     sl_text_panel(v->x, v->y, v->w, v->h, back);
     if (v->highlight)
         sl_text_panel(v->hx, v->hy, v->hw, v->hh, mark);
-    for (int i = 0; i < v->nlines; i++) {
+    sl_text_run runs[SL_PANEL_VIEW_LINES];
+    int n = 0;
+    for (int i = 0; i < v->nlines && n < SL_PANEL_VIEW_LINES; i++) {
         const sl_panel_line *l = &v->lines[i];
-        char buf[256];
-        snprintf(buf, sizeof buf, "%.*s", l->len, l->text);
-        sl_text_draw_scaled(l->x, l->y, buf, ink[l->ink], scale);
+        runs[n++] = (sl_text_run){l->x, l->y, l->text, l->len, ink[l->ink]};
     }
+    sl_text_draw_runs(SL_FACE_MONO, sl_code_em(cell_w), cell_w, runs, n);
 }
 
 bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int win_h, int x, int y,
@@ -56,13 +57,18 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
      * are whole pixels so the hit test and the drawing agree. */
     float scale = sl_text_scale(&lab->ov, win_w, win_h);
     if (p.widest > 0) {
-        float fit = (float)(w - 12) / (float)(p.widest * SL_TEXT_CHAR_W);
+        float fit = (float)(w - 12) / (float)(p.widest * sl_code_cell_w(1.0f));
         if (scale > fit)
             scale = fit;
     }
     if (scale < 1.0f)
         scale = 1.0f;
-    int cell_w = (int)(SL_TEXT_CHAR_W * scale + 0.5f), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
+    int cell_w = sl_code_cell_w(scale), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
+    /* The cell rounds to whole pixels: never past what the box holds. */
+    if (p.widest > 0 && cell_w * p.widest > w - 12 && cell_w > sl_code_cell_w(1.0f)) {
+        int most = (w - 12) / p.widest;
+        cell_w = most > sl_code_cell_w(1.0f) ? most : sl_code_cell_w(1.0f);
+    }
     int pad = (int)(6 * scale + 0.5f);
     sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, pad, v);
     sl_panel_draw(v, win_w, win_h);

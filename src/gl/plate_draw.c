@@ -27,7 +27,7 @@ bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_lay
     static const float label[3] = {1.0f, 1.0f, 1.0f};
     static const float frame[4] = {1.0f, 0.85f, 0.2f, 1.0f};
     sl_plate_layout l;
-    sl_plate_layout_make(w, h, SL_TEXT_CHAR_W, SL_TEXT_LINE_H, SL_TEXT_DESCENT, &l);
+    sl_plate_layout_make(w, h, SL_HUD_CHAR_W, SL_TEXT_LINE_H, SL_TEXT_DESCENT, &l);
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, w > 0 ? w : 1, h > 0 ? h : 1);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);

@@ -189,7 +189,8 @@ static void check_cells(sl_compare_set set, int w, int h)
                 bool in_label = x < label_w && y < label_h;
                 bool on_frame = (x == 0 && c.x > 0) || (y == 0 && c.y + c.h < h);
                 if (in_label) {
-                    label_lit += a[0] > 200 && a[1] > 200 && a[2] > 200;
+                    /* Anti-aliased glyphs: a pixel at least half inked. */
+                    label_lit += a[0] > 128 && a[1] > 128 && a[2] > 128;
                     continue;
                 }
                 if (on_frame)
@@ -295,8 +296,8 @@ static void sets_hold_their_cases(void **state)
 }
 
 /* The labels follow the text scale as the HUD does: at scale 2 a label
- * lights four times the pixels of scale 1 (each font pixel a 2x2
- * square), and its rows reach twice as far down the cell. */
+ * puts down four times the ink of scale 1 (the glyphs twice as wide and
+ * tall), and its rows reach twice as far down the cell. */
 static void labels_follow_the_text_scale(void **state)
 {
     (void)state;
@@ -315,8 +316,10 @@ static void labels_follow_the_text_scale(void **state)
         for (int y = 0; y < 60; y++)
             for (int x = 0; x < 250; x++) {
                 const uint8_t *p = &sheet.pixels[3 * ((size_t)y * w + x)];
-                if (p[0] > 200 && p[1] > 200 && p[2] > 200) {
-                    lit[k]++;
+                /* The glyphs are anti-aliased: their ink is the sum of
+                 * the white's coverage, in levels, on the black panel. */
+                if (p[0] > 32 && p[0] == p[1] && p[1] == p[2]) {
+                    lit[k] += p[0];
                     if (y + 1 > rows[k])
                         rows[k] = y + 1;
                 }
@@ -325,7 +328,7 @@ static void labels_follow_the_text_scale(void **state)
     }
     printf("label: %ld lit pixels over %d rows at scale 1, %ld over %d at scale 2\n", lit[0],
            rows[0], lit[1], rows[1]);
-    assert_true(lit[0] > 20);
+    assert_true(lit[0] > 20 * 255);
     assert_true(lit[1] >= 3 * lit[0] && lit[1] <= 5 * lit[0]);
     assert_true(rows[1] >= 2 * rows[0] - 2);
 }

@@ -3,6 +3,7 @@
 #include "core/ui/exercise_layout.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -13,28 +14,30 @@
 
 enum { MAX_WRAPPED = SL_EXERCISE_VIEW_LINES };
 
-/* The 8x13 font's cells and the padding grown by the text scale, as the
+/* The prose face's line and the padding grown by the text scale, as the
  * HUD's (textbox.h). */
 static void metrics(sl_exercise_layout *L, float scale)
 {
     float s = scale < 1.0f ? 1.0f : scale;
     L->scale = s;
-    L->char_w = (int)(SL_HUD_CHAR_W * s);
+    L->type = sl_text_metrics_for(s);
+    L->char_w = L->type.cw;
     L->line_h = (int)ceilf(SL_HUD_GLYPH_H * s);
     L->descent = (int)ceilf(SL_HUD_DESCENT * s);
     L->pad = (int)ceilf(SL_HUD_PAD * s);
 }
 
-static size_t columns(const sl_exercise_layout *L, int w)
+/* The pixels a line of text has in a band w wide. */
+static int room(const sl_exercise_layout *L, int w)
 {
-    return w > 2 * L->pad + L->char_w ? (size_t)((w - 2 * L->pad) / L->char_w) : 1;
+    int r = w - 2 * L->pad;
+    return r > 4 * L->type.cw ? r : 4 * L->type.cw;
 }
 
 /* Lines text takes wrapped to w pixels. */
 static int lines_of(const sl_exercise_layout *L, const char *text, int w)
 {
-    size_t start[1], len[1];
-    return text ? (int)sl_tour_wrap(text, columns(L, w), start, len, 0) : 0;
+    return text ? sl_wrap(&L->type, text, room(L, w), 0, NULL, 0) : 0;
 }
 
 /* Adds up to `most` lines of text wrapped to w, stacked down from the
@@ -42,20 +45,24 @@ static int lines_of(const sl_exercise_layout *L, const char *text, int w)
 static int add_text(sl_exercise_layout *L, const char *text, int x, int top, int w, int most,
                     sl_exercise_ink ink)
 {
-    size_t start[MAX_WRAPPED], len[MAX_WRAPPED];
-    size_t k = sl_tour_wrap(text, columns(L, w), start, len, MAX_WRAPPED);
-    int n = k < (size_t)most ? (int)k : most;
+    char (*wrapped)[SL_HUD_TEXT_MAX] = malloc(sizeof *wrapped * MAX_WRAPPED);
+    if (!wrapped)
+        return 0;
+    int k = sl_wrap(&L->type, text, room(L, w), 0, wrapped, MAX_WRAPPED);
+    int n = k < most ? k : most;
+    n = n < MAX_WRAPPED ? n : MAX_WRAPPED;
     int added = 0;
     for (int i = 0; i < n && L->nlines < SL_EXERCISE_VIEW_LINES; i++, added++) {
         sl_exercise_line *l = &L->lines[L->nlines++];
-        snprintf(l->text, sizeof l->text, "%.*s", (int)len[i], text + start[i]);
+        snprintf(l->text, sizeof l->text, "%s", wrapped[i]);
         int row = top - (i + 1) * L->line_h;
-        int tw = (int)strlen(l->text) * L->char_w + 2 * L->pad;
+        int tw = sl_text_px(&L->type, l->text) + 2 * L->pad;
         l->back = sl_box_make(x, row, tw < w ? tw : w, L->line_h);
         l->x = x + L->pad;
         l->y = row + L->descent;
         l->ink = ink;
     }
+    free(wrapped);
     return added;
 }
 
@@ -142,10 +149,11 @@ void sl_exercise_layout_make(const sl_lab *lab, const sl_exercise_match *m, int 
         if (cl < cl_whole && added > 0) {
             /* Cut: its last line says so. */
             sl_exercise_line *l = &L->lines[L->nlines - 1];
-            size_t len = strlen(l->text), cols = columns(L, w);
-            size_t at = len + 3 <= cols ? len : len >= 3 ? len - 3 : 0;
-            snprintf(l->text + at, sizeof l->text - at, "...");
-            int tw = (int)strlen(l->text) * L->char_w + 2 * L->pad;
+            size_t at = strlen(l->text);
+            do {
+                snprintf(l->text + at, sizeof l->text - at, "...");
+            } while (at > 0 && sl_text_px(&L->type, l->text) > room(L, w) && at--);
+            int tw = sl_text_px(&L->type, l->text) + 2 * L->pad;
             l->back.w = tw < w ? tw : w;
         } else {
             L->shows[n++] = caption;

@@ -64,6 +64,7 @@ typedef struct sl_exercise_line {
 typedef struct sl_exercise_layout {
     float scale;            /* the text scale, at least 1 */
     int char_w, line_h, descent, pad;
+    sl_text_metrics type;   /* the face the lines are measured in */
     sl_box cell;            /* the view */
     sl_box above, below;    /* the text bands (full width; 0 high when empty) */
     sl_box picture[2];      /* 0 the target, 1 yours: where each is drawn */

@@ -19,19 +19,21 @@ static int side_of(int w, int h)
 
 typedef struct help_rows {
     sl_help_row rows[HELP_MAX_ROWS];
+    const sl_text_metrics *m; /* the face the widths are measured in */
     int n;
     int kw, ww_max, ww_min;
 } help_rows;
 
-static void help_collect(help_rows *h)
+static void help_collect(help_rows *h, const sl_text_metrics *m)
 {
+    h->m = m;
     h->n = (int)sl_lab_help(h->rows, HELP_MAX_ROWS);
     int kmax = 0, kword = 0, wmax = 0, wword = 0;
     for (int i = 0; i < h->n; i++) {
-        int kl = (int)strlen(h->rows[i].keys), wl = (int)strlen(h->rows[i].what);
+        int kl = sl_text_cells(m, h->rows[i].keys), wl = sl_text_cells(m, h->rows[i].what);
         kmax = kl > kmax ? kl : kmax;
         wmax = wl > wmax ? wl : wmax;
-        int a = sl_longest_word(h->rows[i].keys), b = sl_longest_word(h->rows[i].what);
+        int a = sl_longest_word(m, h->rows[i].keys), b = sl_longest_word(m, h->rows[i].what);
         kword = a > kword ? a : kword;
         wword = b > wword ? b : wword;
     }
@@ -49,8 +51,8 @@ static void help_collect(help_rows *h)
 
 static int help_row_height(const help_rows *h, int i, int ww)
 {
-    int a = sl_wrap(h->rows[i].keys, h->kw, 0, NULL, 0);
-    int b = sl_wrap(h->rows[i].what, ww, 1, NULL, 0);
+    int a = sl_wrap(h->m, h->rows[i].keys, h->kw * h->m->cw, 0, NULL, 0);
+    int b = sl_wrap(h->m, h->rows[i].what, ww * h->m->cw, 1, NULL, 0);
     return a > b ? a : b;
 }
 
@@ -108,7 +110,7 @@ static bool help_narrowest(const help_rows *h, const sl_text_metrics *m, int bw_
             int bw = help_width_px(h, m, nc, ww);
             if (bw > bw_max || (found && bw >= best->bw))
                 break;
-            int t = sl_wrap(help_title, chars_in(bw, m), 2, NULL, 0), tallest;
+            int t = sl_wrap(m, help_title, chars_in(bw, m) * m->cw, 2, NULL, 0), tallest;
             if (lines - t > 0 && help_fill(h, ww, nc, lines - t, &tallest, NULL) == h->n) {
                 help_plan p = {nc, ww, tallest, h->n, bw, (tallest + t) * m->lh + 2 * m->pad, t,
                                NULL};
@@ -132,7 +134,7 @@ static bool help_lowest(const help_rows *h, const sl_text_metrics *m, int bw_max
             int bw = help_width_px(h, m, nc, ww);
             if (bw > bw_max)
                 continue;
-            int t = sl_wrap(help_title, chars_in(bw, m), 2, NULL, 0), tallest;
+            int t = sl_wrap(m, help_title, chars_in(bw, m) * m->cw, 2, NULL, 0), tallest;
             if (lines - t <= 0 || help_fill(h, ww, nc, lines - t, &tallest, NULL) != h->n)
                 break; /* a narrower ww only adds lines */
             /* The fewest lines per column that still hold every row. */
@@ -159,13 +161,15 @@ static bool help_lowest(const help_rows *h, const sl_text_metrics *m, int bw_max
 
 /* The hint that says how to see the rest: the longest whose words fit a
  * line of width characters in at most two lines. */
-static const char *help_hint(float scale, int width)
+static const char *help_hint(const sl_text_metrics *m, int width)
 {
+    float scale = m->scale;
     const char *hints[3] = {scale > 1.0f ? "more keys: resize, or --text-scale 1 (the > key)"
                                          : "more keys: a larger window shows them",
                             "more: resize", "more"};
     for (int i = 0; i < 3; i++)
-        if (sl_longest_word(hints[i]) <= width && sl_wrap(hints[i], width, 2, NULL, 0) <= 2)
+        if (sl_longest_word(m, hints[i]) <= width &&
+            sl_wrap(m, hints[i], width * m->cw, 2, NULL, 0) <= 2)
             return hints[i];
     return NULL;
 }
@@ -175,9 +179,11 @@ static void help_most(const help_rows *h, const sl_text_metrics *m, int bw_max, 
                       help_plan *best)
 {
     int width = chars_in(bw_max, m), lines = (bh_max - 2 * m->pad) / m->lh;
-    const char *hint = help_hint(m->scale, width);
-    int t = sl_longest_word(help_title) <= width ? sl_wrap(help_title, width, 2, NULL, 0) : 0;
-    int k = hint ? sl_wrap(hint, width, 2, NULL, 0) : 0;
+    const char *hint = help_hint(m, width);
+    int t = sl_longest_word(m, help_title) <= width
+                ? sl_wrap(m, help_title, width * m->cw, 2, NULL, 0)
+                : 0;
+    int k = hint ? sl_wrap(m, hint, width * m->cw, 2, NULL, 0) : 0;
     int rows = lines - t - k;
     help_plan none = {1, h->ww_min, 0, 0, bw_max, bh_max, t, hint};
     *best = none;
@@ -209,7 +215,7 @@ static void help_place(sl_layout *L, const help_rows *h, const sl_text_metrics *
     help_fill(h, p->ww, p->ncols, p->rows, &tallest, col_of);
     int x0 = area.x + m->pad, top = area.y + area.h - m->pad;
     char tl[4][SL_HUD_TEXT_MAX];
-    int nt = p->title ? sl_wrap(help_title, width, 2, tl, 4) : 0;
+    int nt = p->title ? sl_wrap(m, help_title, width * m->cw, 2, tl, 4) : 0;
     for (int r = 0; r < nt && r < 4; r++)
         sl_layout_add_line(L, m, x0, top - r * m->lh, tl[r], SL_INK_TEXT, SL_BOX_HELP);
     int col = -1, slot = 0;
@@ -220,8 +226,8 @@ static void help_place(sl_layout *L, const help_rows *h, const sl_text_metrics *
         }
         int cx = x0 + col * (h->kw + 1 + p->ww + HELP_GAP) * m->cw;
         char kl[8][SL_HUD_TEXT_MAX], wl[8][SL_HUD_TEXT_MAX];
-        int nk = sl_wrap(h->rows[i].keys, h->kw, 0, kl, 8);
-        int nw = sl_wrap(h->rows[i].what, p->ww, 1, wl, 8);
+        int nk = sl_wrap(m, h->rows[i].keys, h->kw * m->cw, 0, kl, 8);
+        int nw = sl_wrap(m, h->rows[i].what, p->ww * m->cw, 1, wl, 8);
         int rows = nk > nw ? nk : nw;
         for (int r = 0; r < rows && r < 8; r++) {
             int st = top - (slot + r) * m->lh;
@@ -236,7 +242,7 @@ static void help_place(sl_layout *L, const help_rows *h, const sl_text_metrics *
     L->help_hidden = h->n - p->placed;
     if (L->help_hidden > 0 && p->hint) {
         char lines[2][SL_HUD_TEXT_MAX];
-        int n = sl_wrap(p->hint, width, 2, lines, 2);
+        int n = sl_wrap(m, p->hint, width * m->cw, 2, lines, 2);
         for (int r = 0; r < n && r < 2; r++)
             sl_layout_add_line(L, m, x0, top - (nt + p->rows + r) * m->lh, lines[r],
                                SL_INK_MESSAGE, SL_BOX_HELP);
@@ -248,7 +254,7 @@ bool sl_help_lay_out(sl_layout *L, const sl_text_metrics *m, int min_pic)
     int W = L->w, H = L->h;
     help_rows rows;
     help_rows *hr = &rows;
-    help_collect(hr);
+    help_collect(hr, m);
     help_plan right, top;
     bool ok_r = help_narrowest(hr, m, W, H, &right);
     bool ok_t = help_lowest(hr, m, W, H, &top);

@@ -18,7 +18,7 @@ static const char *more_hint(float scale)
 /* --- the code panel ------------------------------------------------------- */
 
 /* The live panel (panel.h) draws its own lines, never wrapped so that a
- * number stays where a click finds it, in the font's own 8x13 cells with
+ * number stays where a click finds it, in the mono face's cells with
  * 6 pixels inside its edges, and one or two lines under the text that say
  * what the selected number is.  The layout only gives it a box. */
 #define CODE_CELL_H SL_HUD_GLYPH_H
@@ -175,13 +175,13 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
         /* A column after the first has what is left of the width. */
         int cwidth = width < chars - col_x ? width : chars - col_x;
         while (next < it->n) {
-            int nw = sl_wrap(it->item[next].text, cwidth, 2, NULL, 0);
+            int nw = sl_wrap(m, it->item[next].text, cwidth * m->cw, 2, NULL, 0);
             if (slot + nw > rows)
                 break;
             char w[6][SL_HUD_TEXT_MAX];
-            sl_wrap(it->item[next].text, cwidth, 2, w, 6);
+            sl_wrap(m, it->item[next].text, cwidth * m->cw, 2, w, 6);
             for (int k = 0; k < nw && k < 6; k++) {
-                int len = (int)strlen(w[k]);
+                int len = sl_text_cells(m, w[k]);
                 col_w = len > col_w ? len : col_w;
             }
             spots[ns++] = (spot){next, col_x, slot, cwidth};
@@ -194,7 +194,7 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
         used_h = slot > used_h ? slot : used_h;
         col_x += col_w + COL_GAP;
         /* Another column only where the next item fits whole. */
-        if (next < it->n && col_x + (int)strlen(it->item[next].text) > chars)
+        if (next < it->n && col_x + sl_text_cells(m, it->item[next].text) > chars)
             break;
     }
     if (ns == 0)
@@ -206,7 +206,7 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
     int top = b.y + b.h - m->pad;
     for (int s = 0; s < ns; s++) {
         char w[6][SL_HUD_TEXT_MAX];
-        int nw = sl_wrap(it->item[spots[s].item].text, spots[s].width, 2, w, 6);
+        int nw = sl_wrap(m, it->item[spots[s].item].text, spots[s].width * m->cw, 2, w, 6);
         for (int k = 0; k < nw && k < 6; k++)
             sl_layout_add_line(L, m, b.x + m->pad + spots[s].col_x * m->cw,
                      top - (spots[s].slot + k) * m->lh, w[k], it->item[spots[s].item].ink,
@@ -266,7 +266,9 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
         float s = sl_text_scale(&lab->ov, in->w, in->h);
         if (s < 1.0f)
             s = 1.0f;
-        int tw = (int)strlen(label) * SL_HUD_CHAR_W;
+        /* Measured at scale 1 and grown, as compare.c draws it. */
+        sl_text_metrics one = sl_text_metrics_for(1.0f);
+        int tw = sl_text_px(&one, label);
         int bh = (int)ceilf(26 * s);
         grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - bh, (int)ceilf((tw + 14) * s), bh));
     }
@@ -356,7 +358,8 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
                 it.item[it.n++].ink = SL_INK_DIM;
             }
             for (int i = 0; i < it.n; i++) {
-                int len = (int)strlen(it.item[i].text), word = sl_longest_run(it.item[i].text);
+                int len = sl_text_cells(m, it.item[i].text),
+                    word = sl_longest_run(m, it.item[i].text);
                 it.widest = len > it.widest ? len : it.widest;
                 it.min_chars = word > it.min_chars ? word : it.min_chars;
             }
@@ -413,7 +416,7 @@ void sl_layout_make(const sl_layout_in *in, sl_layout *L)
          * takes up to half the window so its text can grow too (the
          * panel draws at the largest scale its box holds, panel_draw.c). */
         const float s = m.scale < 1.0f ? 1.0f : m.scale;
-        int need_w = (int)ceilf((widest * SL_HUD_CHAR_W + 2 * CODE_PAD) * s);
+        int need_w = widest * sl_code_cell_w(s) + (int)ceilf(2 * CODE_PAD * s);
         int need_h = (int)ceilf(((lines + CODE_INFO_LINES) * CODE_CELL_H + 2 * CODE_PAD) * s);
         /* The panel takes what its text needs, at most half the window
          * along the side it takes, so the picture keeps the other half;

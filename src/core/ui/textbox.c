@@ -39,11 +39,67 @@ sl_box sl_box_make(int x, int y, int w, int h)
 
 /* --- words --------------------------------------------------------------- */
 
-int sl_wrap(const char *text, int width, int indent, char (*out)[SL_HUD_TEXT_MAX], int max)
+sl_text_metrics sl_text_metrics_for(float scale)
 {
-    if (width > SL_HUD_TEXT_MAX - 1)
-        width = SL_HUD_TEXT_MAX - 1;
-    if (width < indent + 4)
+    sl_text_metrics m;
+    m.scale = scale;
+    m.font = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX * scale);
+    /* The mean advance of the lower-case letters and the space. */
+    float sum = m.font.advance[0];
+    for (char c = 'a'; c <= 'z'; c++)
+        sum += m.font.advance[c - SL_FONT_FIRST];
+    m.cw = (int)ceilf(sum / 27.0f);
+    if (m.cw < 1)
+        m.cw = 1;
+    m.lh = (int)lroundf(SL_HUD_LINE_H * scale);
+    m.pad = (int)lroundf(SL_HUD_PAD * scale);
+    return m;
+}
+
+int sl_code_cell_w(float scale)
+{
+    sl_font f = sl_font_at(SL_FACE_MONO, SL_FONT_EM_PX * (scale > 0.0f ? scale : 1.0f));
+    int w = (int)lroundf(f.advance['0' - SL_FONT_FIRST]);
+    return w < 1 ? 1 : w;
+}
+
+float sl_code_em(int cell_w)
+{
+    sl_font f = sl_font_at(SL_FACE_MONO, SL_FONT_EM_PX);
+    return SL_FONT_EM_PX * (float)cell_w / f.advance['0' - SL_FONT_FIRST];
+}
+
+int sl_text_px(const sl_text_metrics *m, const char *s)
+{
+    return sl_font_width(&m->font, s);
+}
+
+int sl_text_cells(const sl_text_metrics *m, const char *s)
+{
+    return (sl_text_px(m, s) + m->cw - 1) / m->cw;
+}
+
+/* How many bytes of p fit in avail pixels and cap bytes. */
+static int fit_bytes(const sl_font *f, const char *p, float avail, int cap)
+{
+    float w = 0.0f;
+    int k = 0;
+    while (p[k] && k < cap) {
+        float nw = w + sl_font_width_n(f, p + k, 1);
+        if (nw > avail + 1e-3f)
+            break;
+        w = nw;
+        k++;
+    }
+    return k;
+}
+
+int sl_wrap(const sl_text_metrics *m, const char *text, int width, int indent,
+            char (*out)[SL_HUD_TEXT_MAX], int max)
+{
+    const sl_font *f = &m->font;
+    const float space = f->advance[0];
+    if (width < indent * space + 4 * m->cw || indent > SL_HUD_TEXT_MAX / 2)
         return 1 << 20;
     int n = 0;
     const char *p = text;
@@ -55,14 +111,16 @@ int sl_wrap(const char *text, int width, int indent, char (*out)[SL_HUD_TEXT_MAX
         if (!*p && !first)
             break;
         int lead = first ? 0 : indent;
-        int avail = width - lead;
+        int cap = SL_HUD_TEXT_MAX - 1 - lead;
         int len = (int)strlen(p), take, skip;
-        if (len <= avail) {
+        int k = fit_bytes(f, p, (float)width - lead * space, cap);
+        if (k >= len) {
             take = len;
             skip = len;
         } else {
             take = -1;
-            for (int i = avail; i > 0; i--)
+            /* A space right after what fits ends the line there too. */
+            for (int i = k; i > 0; i--)
                 if (p[i] == ' ') {
                     take = i;
                     break;
@@ -70,11 +128,11 @@ int sl_wrap(const char *text, int width, int indent, char (*out)[SL_HUD_TEXT_MAX
             if (take > 0) {
                 skip = take + 1;
             } else {
-                for (int i = avail - 1; i > 0 && take < 0; i--)
+                for (int i = k - 1; i > 0 && take < 0; i--)
                     if (p[i] == '/')
                         take = i + 1;
                 if (take < 0)
-                    take = avail;
+                    take = k > 0 ? k : 1;
                 skip = take;
             }
         }
@@ -89,39 +147,31 @@ int sl_wrap(const char *text, int width, int indent, char (*out)[SL_HUD_TEXT_MAX
     return n;
 }
 
-int sl_longest_run(const char *s)
+/* The widest run of s between breaks, in units of m->cw: spaces, and
+ * slashes too when slash is set (the slash stays with the part before). */
+static int widest_run(const sl_text_metrics *m, const char *s, bool slash)
 {
-    int best = 0, run = 0;
+    float best = 0.0f, run = 0.0f;
     for (; *s; s++) {
-        run = *s == ' ' ? 0 : run + 1;
+        run = *s == ' ' ? 0.0f : run + sl_font_width_n(&m->font, s, 1);
         best = run > best ? run : best;
-        if (*s == '/')
-            run = 0;
+        if (slash && *s == '/')
+            run = 0.0f;
     }
-    return best;
+    return (int)ceilf(best / (float)m->cw - 1e-4f);
 }
 
-int sl_longest_word(const char *s)
+int sl_longest_run(const sl_text_metrics *m, const char *s)
 {
-    int best = 0, run = 0;
-    for (; *s; s++) {
-        run = *s == ' ' ? 0 : run + 1;
-        best = run > best ? run : best;
-    }
-    return best;
+    return widest_run(m, s, true);
+}
+
+int sl_longest_word(const sl_text_metrics *m, const char *s)
+{
+    return widest_run(m, s, false);
 }
 
 /* --- placing text ---------------------------------------------------------- */
-
-sl_text_metrics sl_text_metrics_for(float scale)
-{
-    sl_text_metrics m;
-    m.scale = scale;
-    m.cw = (int)lroundf(SL_HUD_CHAR_W * scale);
-    m.lh = (int)lroundf(SL_HUD_LINE_H * scale);
-    m.pad = (int)lroundf(SL_HUD_PAD * scale);
-    return m;
-}
 
 void sl_layout_add_line(sl_layout *L, const sl_text_metrics *m, int x, int slot_top,
                         const char *text,

@@ -12,12 +12,17 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* text.h's built-in font at text scale 1 (text.c checks they agree):
- * 8x13 cells, 3 rows below the baseline, capitals 9 rows tall. */
-#define SL_HUD_CHAR_W 8
+#include "core/ui/font.h"
+
+/* The line's rows at text scale 1 (font.h's 12-pixel em: 0.93 em above
+ * the baseline, 0.24 below): a 13-row glyph box, 3 of them under the
+ * baseline, capitals 9 rows tall. */
 #define SL_HUD_GLYPH_H 13
 #define SL_HUD_DESCENT 3
 #define SL_HUD_CAP_H 9
+/* The cell the material plate (plate.h) sizes its grid by at scale 1:
+ * wider than DejaVu Sans's average letter, so its names fit. */
+#define SL_HUD_CHAR_W 8
 /* A line is the glyph and two rows of air. */
 #define SL_HUD_LINE_H 15
 /* Space between a box's edge and its text. */
@@ -84,25 +89,40 @@ typedef struct sl_layout {
     int code_hidden;  /* panel lines the box is too low for (panel.h scrolls) */
 } sl_layout;
 
-/* A text scale's cells: character advance, line, padding, in pixels. */
+/* A text scale's type and cells: the prose face at that size, a unit of
+ * width cw (the face's mean advance, rounded up: what the layout counts
+ * widths in), the line and the padding, in pixels.  Every test of what
+ * fits measures the string itself (sl_wrap, sl_text_cells). */
 typedef struct sl_text_metrics {
     float scale;
     int cw, lh, pad;
+    sl_font font;
 } sl_text_metrics;
 sl_text_metrics sl_text_metrics_for(float scale);
+/* The code panel's cell at a text scale: the mono face's advance in whole
+ * pixels, so a column is where a click finds it (panel.h). */
+int sl_code_cell_w(float scale);
+/* The em of the code panel's face in a cell of cell_w pixels. */
+float sl_code_em(int cell_w);
 
-/* Splits text into lines of at most width characters, at spaces; a word
- * longer than a line breaks after its last '/' that fits (a path), else
- * where the line ends.  Continuation lines start with indent spaces.
+/* Pixels s takes in m's face, and in units of m->cw (rounded up). */
+int sl_text_px(const sl_text_metrics *m, const char *s);
+int sl_text_cells(const sl_text_metrics *m, const char *s);
+
+/* Splits text into lines at most width pixels wide in m's face, at
+ * spaces; a word longer than a line breaks after its last '/' that fits
+ * (a path), else where the line ends.  Continuation lines start with
+ * indent spaces.  No line is longer than SL_HUD_TEXT_MAX - 1 bytes.
  * Writes at most max lines into out (out may be NULL to count) and
  * returns how many the text needs; a width of no use returns a count no
  * room holds (1 << 20). */
-int sl_wrap(const char *text, int width, int indent, char (*out)[SL_HUD_TEXT_MAX], int max);
-/* The longest word (between spaces). */
-int sl_longest_word(const char *s);
-/* The longest run sl_wrap cannot break: a word, or in a path the part
- * between two slashes. */
-int sl_longest_run(const char *s);
+int sl_wrap(const sl_text_metrics *m, const char *text, int width, int indent,
+            char (*out)[SL_HUD_TEXT_MAX], int max);
+/* The longest word (between spaces), in units of m->cw. */
+int sl_longest_word(const sl_text_metrics *m, const char *s);
+/* The longest run sl_wrap cannot break, in units of m->cw: a word, or in
+ * a path the part between two slashes. */
+int sl_longest_run(const sl_text_metrics *m, const char *s);
 
 /* Adds a line whose slot (line_h tall) has its top at slot_top, and a
  * backing box; both stop quietly when the layout is full. */

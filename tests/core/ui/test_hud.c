@@ -92,8 +92,11 @@ static bool inside(sl_box in, sl_box out)
 /* A text line's glyphs as a box. */
 static sl_box glyphs_of(const sl_layout *L, const sl_text_line *t)
 {
-    int len = (int)strlen(t->text);
-    sl_box b = {t->x, t->y - (int)lroundf(SL_HUD_DESCENT * L->scale), len * L->char_w,
+    /* The width the prose face draws it at (font.h), measured apart from
+     * the layout's own sums. */
+    sl_font f = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX * L->scale);
+    int px = (int)ceilf(sl_font_width_n(&f, t->text, strlen(t->text)));
+    sl_box b = {t->x, t->y - (int)lroundf(SL_HUD_DESCENT * L->scale), px,
                 (int)lroundf(SL_HUD_GLYPH_H * L->scale)};
     return b;
 }
@@ -133,7 +136,8 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
                  * on a panel within 24 pixels of the top. */
                 char text[64];
                 sl_compare_label(lab, modes[c], text, sizeof text);
-                sl_box label = {cell.x, cell.y + cell.h - 24, (int)strlen(text) * 8 + 12, 24};
+                sl_font one = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX);
+                sl_box label = {cell.x, cell.y + cell.h - 24, sl_font_width(&one, text) + 12, 24};
                 if (meets_disc(b, cell))
                     fail_msg("%s: HUD box %d,%d %dx%d covers cell %d's sphere", where, b.x, b.y,
                              b.w, b.h, c);
@@ -246,7 +250,9 @@ static void projector_capitals_are_20_px(void **state)
     const sl_layout *L = make(&lab, 1280, 960, NULL);
     assert_true(L->scale * SL_HUD_CAP_H >= 20.0f);
     assert_true(L->nlines >= 3);
-    assert_int_equal(L->char_w, (int)lroundf(SL_HUD_CHAR_W * L->scale));
+    /* The face drawn at that scale: its 'H' is the height that counts. */
+    sl_font f = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX * L->scale);
+    assert_true(f.cap >= 20.0f);
     /* The default window keeps the font's own pixels. */
     L = make(&lab, 600, 600, NULL);
     assert_true(L->scale == 1.0f);
