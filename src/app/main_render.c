@@ -57,7 +57,7 @@ static int render_tour_figures(sl_cli *cli)
     const sl_tour *t = cli->tour;
     const int w = cli->width, h = cli->height, count = sl_tour_count(t);
     char err[512];
-    size_t cols = (size_t)(w > 2 * PAD + SL_TEXT_CHAR_W ? (w - 2 * PAD) / SL_TEXT_CHAR_W : 1);
+    size_t cols = (size_t)(w > 2 * PAD + SL_HUD_CHAR_W ? (w - 2 * PAD) / SL_HUD_CHAR_W : 1);
     size_t starts[MAX_LINES], lens[MAX_LINES], lines = 1;
     for (int n = 1; n <= count; n++) {
         size_t k = sl_tour_wrap(sl_tour_step_caption(t, n), cols, starts, lens, MAX_LINES);

@@ -655,18 +655,21 @@ static void view_text_follows_the_text_scale(void **state)
         sl_image img = {0};
         assert_true(sl_headless_read(ctx, &img, err, sizeof err));
         /* The caption's band, as tall as the layout is told to keep: the
-         * pixels of the caption's ink exactly (0.95, 0.95, 0.9: glyphs are
-         * drawn unblended), so a highlight under the band does not count. */
+         * caption's ink (0.95, 0.95, 0.9) times the anti-aliased glyphs'
+         * coverage on the black backing, summed in levels, so a highlight
+         * under the band (another hue) does not count. */
         for (int y = 0; y < above[k] && y < VH; y++)
             for (int xx = 0; xx < VW; xx++) {
                 const uint8_t *p = &img.pixels[3 * ((size_t)y * VW + xx)];
-                lit[k] += p[0] == 242 && p[1] == 242 && p[2] == 230;
+                int blue = (p[0] * 230 + 121) / 242;
+                if (p[0] > 32 && p[0] == p[1] && abs((int)p[2] - blue) <= 2)
+                    lit[k] += p[0];
             }
         sl_image_free(&img);
     }
     printf("caption band: %ld lit pixels at scale 1, %ld at 2; the text above keeps %d / %d px\n",
            lit[0], lit[1], above[0], above[1]);
-    assert_true(lit[0] > 100);
+    assert_true(lit[0] > 100 * 242);
     assert_true(lit[1] >= 3 * lit[0] && lit[1] <= 5 * lit[0]);
     assert_true(above[1] >= 2 * above[0] - 4);
     sl_exercises_free(x);
