@@ -58,8 +58,14 @@ bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_lay
         sl_text_panel(c->x, c->y, 1, c->h, frame);
         sl_text_panel(c->x + c->w - 1, c->y, 1, c->h, frame);
     }
-    for (int i = 0; i < l.count; i++)
-        sl_text_draw(l.cells[i].lx, l.cells[i].ly, l.cells[i].label, label);
+    /* plate.h places each name in a box of 8-pixel cells, centred under
+     * its sphere; the prose face is narrower, so it is centred in that box
+     * by its own width. */
+    for (int i = 0; i < l.count; i++) {
+        const char *name = l.cells[i].label;
+        int slack = (int)strlen(name) * SL_HUD_CHAR_W - sl_text_width(name);
+        sl_text_draw(l.cells[i].lx + (slack > 0 ? slack / 2 : 0), l.cells[i].ly, name, label);
+    }
     if (layout)
         *layout = l;
     return true;
