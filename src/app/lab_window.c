@@ -52,13 +52,41 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
                             sl_text_scale(&a->lab.ov, a->width, a->height), &ex);
     sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL, NULL},
                        code, sl_compare_cell_count(&a->lab), cell_of, sl_compare_cell_label,
-                       keep, nkeep, false};
+                       keep, nkeep, false, a->help_page};
     if (fig)
         in.fig = *fig;
     /* Its keep boxes; a key's message it shows whole (H's hint, . and ,'s
      * caption) is not said twice. */
     sl_exercise_layout_hud(&ex, &in, keep, (int)(sizeof keep / sizeof keep[0]));
     sl_layout_make(&in, &a->layout);
+}
+
+bool sl_window_help_key(sl_window *a, int key)
+{
+    if (!a->lab.ov.help) {
+        a->help_page = 0;
+        return false;
+    }
+    /* The pages of the help as the last frame laid it out (before the
+     * first frame: one). */
+    int pages = a->layout.help_pages > 0 ? a->layout.help_pages : 1;
+    if (key == 'h' || key == SL_KEY_PAGE_DOWN) {
+        if (a->help_page + 1 < pages) {
+            a->help_page++;
+            return true;
+        }
+        /* After the last page h closes the help (the lab's own h);
+         * PgDn stays on it. */
+        if (key == 'h')
+            a->help_page = 0;
+        return key != 'h';
+    }
+    if (key == SL_KEY_PAGE_UP) {
+        if (a->help_page > 0)
+            a->help_page--;
+        return true;
+    }
+    return false;
 }
 
 void sl_window_title(sl_window *a)

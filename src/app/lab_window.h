@@ -39,6 +39,7 @@ typedef struct sl_window {
     bool drag_fine;
     sl_exercise_match match;     /* this frame's exercise figures (exercise_drawn) */
     bool exercise_drawn;
+    int help_page;               /* the help's page shown (h, PgDn, PgUp) */
 } sl_window;
 
 /* The overlays of this window into a->layout; fig NULL when only the
@@ -52,6 +53,10 @@ bool sl_window_picture(sl_window *a, int w, int h);
 void sl_window_trace(sl_window *a, double picture_ms);
 /* --bench-frames: counts a frame, prints the figures after the last. */
 void sl_window_bench(sl_window *a);
+/* The help's paging keys while it is open (help_layout.h): h and PgDn
+ * show the next page, PgUp the one before; true when the key was taken
+ * (h on the last page is left to the lab, which closes the help). */
+bool sl_window_help_key(sl_window *a, int key);
 /* Updates the title after a key or a resize. */
 void sl_window_title(sl_window *a);
 /* s: the picture at the window's size and the state, as lab-NNNN.png and

@@ -122,6 +122,18 @@ static void on_key(void *p, int key)
     sl_window *a = p;
     if (!a->renderer)
         return;
+    if (sl_window_help_key(a, key)) {
+        /* A page of the help: the window's, not the lab's state. */
+        a->keys++;
+        if (a->trace) {
+            char name[16];
+            const char *n = sl_keys_name(key, name, sizeof name);
+            printf("key %d name=%s flags=0 help_page=%d\n", key, n ? n : "?", a->help_page + 1);
+            fflush(stdout);
+        }
+        sl_shell_redraw();
+        return;
+    }
     sl_action act = sl_lab_key(&a->lab, key);
     a->keys++;
     sl_note_set(&a->note, act.message, a->keys, sl_now_ms());

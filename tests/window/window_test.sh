@@ -454,6 +454,34 @@ case $case_name in
     capture nohelp
     "$wincmp" differ "$tmp/nohelp.png" "$tmp/help.png" >/dev/null || fail "a second h leaves the help on"
     ;;
+  help-pages)
+    # At 600x600 the help is in pages beside the picture: h shows the next
+    # page (the trace names it), PgUp the one before, and h on the last
+    # page closes the help, leaving the window as it was before it (no
+    # HUD, whose frame time changes from frame to frame).
+    SIZE=600x600
+    start_lab --rotate 20,30
+    capture hud
+    type_keys h
+    capture page1
+    "$wincmp" differ "$tmp/page1.png" "$tmp/hud.png" >/dev/null || fail "h does not show the help"
+    type_keys h
+    grep -q "help_page=2" "$tmp/lab.out" || fail "a second h does not show page 2"
+    capture page2
+    "$wincmp" differ "$tmp/page2.png" "$tmp/page1.png" >/dev/null || fail "page 2 is page 1"
+    type_keys Prior
+    capture back1
+    "$wincmp" same "$tmp/back1.png" "$tmp/page1.png" "$outdir" "$case_name" ||
+      fail "PgUp does not return to page 1"
+    # h until the help closes: at most as many pages as the key table has rows.
+    for _ in $(seq 80); do
+      type_keys h
+      capture after
+      "$wincmp" same "$tmp/after.png" "$tmp/hud.png" "$outdir" "$case_name" >/dev/null 2>&1 && break
+    done
+    "$wincmp" same "$tmp/after.png" "$tmp/hud.png" "$outdir" "$case_name" ||
+      fail "h after the last page does not close the help"
+    ;;
   valgrind)
     # Start, draw both views, save, quit: nothing definitely lost and no
     # memory error in our code (tests/valgrind.supp: the driver's own, each

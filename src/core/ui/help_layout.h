@@ -5,11 +5,13 @@
  * HUD, and never cutting a word.
  *
  * Of the arrangements that show every row, the narrowest on the right or
- * the lowest at the top, whichever leaves the picture the larger cell;
- * when neither leaves min_pic pixels, the help takes the whole window
- * (until h closes it) and shows the rows that fit whole, with a last line
- * that says how to see the rest ("more keys: a larger window shows them",
- * "resize, or --text-scale 1").
+ * the lowest at the top, whichever leaves the picture the larger cell,
+ * when the picture keeps two fifths of the window's smaller side.  Else
+ * the rows go on pages beside a picture two fifths of the window wide
+ * (or high), each page titled "keys, page i/n" with the keys that page
+ * on (h or PgDn, PgUp; h after the last closes); a window too small for
+ * that has the pages take it whole, and one too small for a row a page
+ * shows what fits and says how to see the rest.
  */
 #ifndef SHADING_HELP_LAYOUT_H
 #define SHADING_HELP_LAYOUT_H
@@ -19,8 +21,9 @@
 #include "core/ui/textbox.h"
 
 /* Lays the help out in L (L->w x L->h, m's cells): sets L->side,
- * L->picture and L->help_hidden, adds the box and the lines.  True when
- * every row shows. */
-bool sl_help_lay_out(sl_layout *L, const sl_text_metrics *m, int min_pic);
+ * L->picture, L->help_pages, L->help_page and L->help_hidden, adds the
+ * box and the lines of page `page` (from 0; clamped to the pages there
+ * are).  True when every row is on some page. */
+bool sl_help_lay_out(sl_layout *L, const sl_text_metrics *m, int min_pic, int page);
 
 #endif

@@ -408,7 +408,7 @@ void sl_layout_make(const sl_layout_in *in, sl_layout *L)
     int min_pic = pic_side(W, H) / 4 > 80 ? pic_side(W, H) / 4 : 80;
 
     if (lab->ov.help) {
-        sl_help_lay_out(L, &m, min_pic);
+        sl_help_lay_out(L, &m, min_pic, in->help_page);
     } else if (lab->ov.glcalls && in->code && !lab->ov.compare) {
         int lines, widest;
         code_measure(in->code, &lines, &widest);

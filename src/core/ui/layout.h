@@ -57,6 +57,8 @@ typedef struct sl_layout_in {
      * the sphere's disc, the compare cells, the error bar or the gizmo's
      * markers, and no light is named as outside the view. */
     bool keep_only;
+    /* The help's page shown (from 0; the window's, help_layout.h). */
+    int help_page;
 } sl_layout_in;
 
 /* Lays everything out (see the opening comment). */

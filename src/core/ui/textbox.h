@@ -85,7 +85,9 @@ typedef struct sl_layout {
     int nlines;
     sl_text_line lines[SL_LAYOUT_MAX_LINES];
     int hud_hidden;   /* HUD lines left out for want of room */
-    int help_hidden;  /* help rows left out */
+    int help_hidden;  /* help rows on no page (too small a window) */
+    int help_pages;   /* the help's pages, and the one shown (from 0) */
+    int help_page;
     int code_hidden;  /* panel lines the box is too low for (panel.h scrolls) */
 } sl_layout;
 

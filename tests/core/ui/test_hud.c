@@ -45,11 +45,14 @@ static const char *code_text(void)
     return buf;
 }
 
+static int help_page; /* the page make() lays the help out at */
+
 static sl_layout *make(const sl_lab *lab, int w, int h, const sl_hud_figures *fig)
 {
     static sl_layout L;
     sl_layout_in in;
     memset(&in, 0, sizeof in);
+    in.help_page = help_page;
     in.lab = lab;
     in.w = w;
     in.h = h;
@@ -276,8 +279,20 @@ static bool is_word_of_a_row(const sl_help_row *rows, size_t n, const char *word
     return false;
 }
 
-/* Every word the help shows is a whole word of a key's row, and a help
- * that leaves rows out says so. */
+/* Whether word is a word of s. */
+static bool has_word(const char *s, const char *word)
+{
+    static char copy[8192];
+    snprintf(copy, sizeof copy, "%s", s);
+    for (char *save, *w = strtok_r(copy, " ", &save); w; w = strtok_r(NULL, " ", &save))
+        if (strcmp(w, word) == 0)
+            return true;
+    return false;
+}
+
+/* Every page of the help: each says "page i/n", every word it shows is a
+ * whole word of a key's row or of its title, and every key of the table
+ * is on some page; a help that leaves rows out says so. */
 static void check_help(int w, int h, int scale, bool must_fit)
 {
     sl_help_row rows[128];
@@ -285,35 +300,71 @@ static void check_help(int w, int h, int scale, bool must_fit)
     sl_lab lab;
     lab_with(&lab, true, false, false);
     lab.ov.text_scale = scale;
-    const sl_layout *L = make(&lab, w, h, NULL);
-    check(&lab, L, "help");
+    help_page = 0;
+    int pages = make(&lab, w, h, NULL)->help_pages;
+    assert_true(pages >= 1 && pages <= 40);
+    static char seen[4096];
+    seen[0] = '\0';
     bool hint = false;
-    int shown = 0;
-    for (int i = 0; i < L->nlines; i++) {
-        const sl_text_line *t = &L->lines[i];
-        if (t->ink == SL_INK_MESSAGE) {
-            hint = hint || strstr(t->text, "more") != NULL;
-            continue;
+    int hidden = 0;
+    for (int pg = 0; pg < pages; pg++) {
+        help_page = pg;
+        const sl_layout *L = make(&lab, w, h, NULL);
+        char where[64];
+        snprintf(where, sizeof where, "help page %d/%d", pg + 1, pages);
+        check(&lab, L, where);
+        assert_int_equal(L->help_page, pg);
+        hidden = L->help_hidden;
+        char title[64], page_words[SL_HUD_TEXT_MAX * 2] = "";
+        snprintf(title, sizeof title, "page %d/%d", pg + 1, pages);
+        /* The title is the top lines of the side box, before the first key. */
+        int i = 0;
+        for (; i < L->nlines && L->lines[i].ink == SL_INK_TEXT &&
+               inside(glyphs_of(L, &L->lines[i]), L->side);
+             i++) {
+            strncat(page_words, L->lines[i].text, SL_HUD_TEXT_MAX);
+            strcat(page_words, " ");
         }
-        if (t->ink != SL_INK_KEY && t->ink != SL_INK_TEXT)
-            continue;
-        if (strcmp(t->text, "keys (h closes this)") == 0 || !inside(glyphs_of(L, t), L->side))
-            continue; /* the title, or the HUD beside the help */
-        shown += t->ink == SL_INK_KEY;
-        char copy[SL_HUD_TEXT_MAX];
-        snprintf(copy, sizeof copy, "%s", t->text);
-        for (char *save, *word = strtok_r(copy, " ", &save); word;
-             word = strtok_r(NULL, " ", &save))
-            if (!is_word_of_a_row(rows, n, word))
-                fail_msg("%dx%d: the help shows '%s', not a word of any key's row (line '%s')",
-                         w, h, word, t->text);
+        if (!strstr(page_words, title) && L->help_hidden == 0)
+            fail_msg("%dx%d: page %d does not say '%s' (title '%s')", w, h, pg + 1, title,
+                     page_words);
+        for (; i < L->nlines; i++) {
+            const sl_text_line *t = &L->lines[i];
+            if (t->ink == SL_INK_MESSAGE) {
+                hint = hint || strstr(t->text, "more") != NULL;
+                continue;
+            }
+            if ((t->ink != SL_INK_KEY && t->ink != SL_INK_TEXT) ||
+                !inside(glyphs_of(L, t), L->side))
+                continue; /* the HUD beside the help */
+            if (t->ink == SL_INK_KEY && strlen(seen) + strlen(t->text) + 2 < sizeof seen) {
+                strcat(seen, t->text);
+                strcat(seen, " ");
+            }
+            char copy[SL_HUD_TEXT_MAX];
+            snprintf(copy, sizeof copy, "%s", t->text);
+            for (char *save, *word = strtok_r(copy, " ", &save); word;
+                 word = strtok_r(NULL, " ", &save))
+                if (!is_word_of_a_row(rows, n, word))
+                    fail_msg("%dx%d: the help shows '%s', not a word of any key's row "
+                             "(line '%s')",
+                             w, h, word, t->text);
+        }
     }
-    if (shown == 0 && !hint)
-        fail_msg("%dx%d: no key shown, and no word why", w, h);
-    if (L->help_hidden > 0 && !hint)
-        fail_msg("%dx%d: %d rows left out without a word", w, h, L->help_hidden);
-    if (must_fit && L->help_hidden != 0)
-        fail_msg("%dx%d: %d rows left out", w, h, L->help_hidden);
+    if (hidden > 0 && !hint)
+        fail_msg("%dx%d: %d rows left out without a word", w, h, hidden);
+    if (must_fit && (hidden != 0 || pages != 1))
+        fail_msg("%dx%d: %d rows left out, %d pages", w, h, hidden, pages);
+    /* Every key name of the table is on some page. */
+    for (size_t r = 0; hidden == 0 && r < n; r++) {
+        static char copy[8192];
+        snprintf(copy, sizeof copy, "%s", rows[r].keys);
+        for (char *save, *k = strtok_r(copy, " ", &save); k; k = strtok_r(NULL, " ", &save))
+            if (!has_word(seen, k))
+                fail_msg("%dx%d scale %d: key '%s' is on none of %d pages", w, h, scale, k,
+                         pages);
+    }
+    help_page = 0;
 }
 
 static void help_cuts_no_word(void **state)
@@ -322,11 +373,13 @@ static void help_cuts_no_word(void **state)
     check_help(300, 300, 0, false);
     check_help(300, 300, 4, false);
     check_help(240, 200, 0, false);
-    check_help(600, 600, 0, true);
+    check_help(400, 300, 0, false);
+    check_help(600, 600, 0, false);
     check_help(1500, 300, 0, true);
     check_help(300, 900, 0, false);
     check_help(1280, 960, 0, false);
-    check_help(1280, 960, 1, true);
+    check_help(1920, 1080, 0, false);
+    check_help(1280, 960, 1, false);
 }
 
 /* A wide, low window takes the help in several columns beside the picture. */
