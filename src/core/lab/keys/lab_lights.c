@@ -121,9 +121,17 @@ static void rename_scene(sl_lab *lab)
     const char *lights =
         lab->s.light_setup >= 0 ? light_setups[lab->s.light_setup].preset : lab->start.scene.name;
     char *name = lab->s.scene.name;
+    sl_scene preset;
     if (lab->s.material >= 0)
         snprintf(name, SL_SCENE_NAME_MAX, "%.30s, %.30s", lights,
                  sl_material_at(lab->s.material)->name);
+    else if (lab->s.light_setup >= 0 && sl_scene_preset(lights, &preset) &&
+             memcmp(&preset.material, &lab->s.scene.material, sizeof preset.material) != 0)
+        /* The lights are the preset's, the material the scene's: l to the
+         * lecture's light in --scene point said "scene lecture" over the
+         * point scene's material. */
+        snprintf(name, SL_SCENE_NAME_MAX, "light %.20s, material %.20s", lights,
+                 lab->start.scene.name);
     else
         snprintf(name, SL_SCENE_NAME_MAX, "%s", lights);
 }

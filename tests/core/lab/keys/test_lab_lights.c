@@ -44,7 +44,9 @@ static void l_cycles_light_types_and_keeps_material(void **state)
     assert_true(sl_scene_preset("directional", &want));
     assert_memory_equal(lab.s.scene.lights, want.lights, sizeof want.lights);
     assert_memory_equal(&lab.s.scene.material, &before, sizeof before);
-    assert_string_equal(lab.s.scene.name, "directional");
+    /* The directional preset has a material of its own: the name says
+     * the lecture's is kept. */
+    assert_string_equal(lab.s.scene.name, "light directional, material lecture");
     int seen = 0;
     for (int i = 0; i < 40; i++) {
         (void)sl_lab_key(&lab, 'l');
@@ -232,6 +234,38 @@ static void fan_light_keys_say_unlit(void **state)
     assert_string_equal(lab.s.scene.name, "fan");
 }
 
+/* l to the lecture's light in --scene point kept the point scene's
+ * material and the HUD said "scene lecture": the name says both. */
+static void l_names_the_material_it_kept(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_scene point, lecture;
+    assert_true(sl_scene_preset("point", &point));
+    assert_true(sl_scene_preset("lecture", &lecture));
+    sl_lab_set_scene(&lab, &point);
+    int guard = 0;
+    while (lab.s.light_setup != 0 && guard++ < 20)
+        (void)sl_lab_key(&lab, 'l');
+    assert_memory_equal(lab.s.scene.lights, lecture.lights, sizeof lecture.lights);
+    assert_memory_equal(&lab.s.scene.material, &point.material, sizeof point.material);
+    assert_string_equal(lab.s.scene.name, "light lecture, material point");
+    /* Its own material under its own light: the preset's name alone. */
+    sl_lab_set_scene(&lab, &lecture);
+    lab.s.light_setup = -1;
+    press(&lab, 'l', 1);
+    press(&lab, 'L', 1);
+    assert_string_equal(lab.s.scene.name, "lecture");
+    /* A material picked by t is named by t. */
+    sl_lab_set_scene(&lab, &point);
+    lab.s.light_setup = -1;
+    press(&lab, 't', 1);
+    press(&lab, 'L', 1);
+    assert_non_null(strstr(lab.s.scene.name, ", "));
+    assert_null(strstr(lab.s.scene.name, "material"));
+}
+
 static void shininess_keys_clamp_to_0_128(void **state)
 {
     (void)state;
@@ -383,6 +417,7 @@ static void keys_names_for_shift_arrows(void **state)
 
 static const struct CMUnitTest lab_lights_tests[] = {
     cmocka_unit_test(first_l_and_t_change_the_picture),
+    cmocka_unit_test(l_names_the_material_it_kept),
     cmocka_unit_test(keys_that_show_nothing_say_why),
     cmocka_unit_test(intensity_steps_stay_on_the_step),
     cmocka_unit_test(fan_light_keys_say_unlit),
