@@ -3,7 +3,9 @@
  * legacy GL only, and the renderer that keeps what frames reuse.
  *
  * Both front ends draw through it: shading-lab in a freeglut window,
- * shading-render in a headless context.  It needs a current GL context
+ * shading-render in a headless context.  A frame is its call list
+ * (core/state/calls.h), built with the renderer's meshes and then run
+ * (calls_run.h).  It needs a current GL context
  * and knows nothing of which kind.  Every piece of GL state the frame
  * depends on is set each frame, so no state leaks from one mode to the
  * next.  What is drawn over or instead of the frame lives beside it: the
@@ -71,8 +73,8 @@ void sl_render_adaptive_keep(sl_renderer *r, const sl_frame *f, int w, int h, do
                              double interior_rmse);
 
 /* The path f's mesh goes to GL along: f->path, or for SL_DRAW_AUTO the
- * one measured best for a mesh of that many triangles (render.c has the
- * figures).  sl_render_mesh resolves its path the same way. */
+ * one measured best for a mesh of that many triangles (core/state/calls.c
+ * has the figures).  sl_render_mesh resolves its path the same way. */
 sl_draw_path sl_render_path(const sl_frame *f);
 sl_draw_path sl_render_path_for(sl_draw_path path, uint64_t triangles);
 

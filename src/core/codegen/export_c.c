@@ -43,6 +43,7 @@ static void comment_safe(char *dst, size_t size, const char *src)
 
 typedef struct export_job {
     const sl_frame *f;
+    const sl_calls *calls; /* the frame's list: the program makes its calls */
     int w, h;
     const char *origin; /* comment-safe */
     bool fan;           /* the fan of slides 33-38, else the sphere */
@@ -120,20 +121,24 @@ static void write_rotation(sl_text_buf *b, const export_job *j, const char *inde
                        sl_glcalls_float(j->f->camera.pitch, pt));
 }
 
-/* reshape()'s projection, computed from the window's aspect as
- * sl_camera_projection computes it (camera.h): the same half size, scaled
- * by the same a = w / h, so the numbers GL gets are render.c's.  Only
- * `half` differs between the two cameras: +-1.5 in the plane through the
- * origin is +-1.5 * near / 6 at the frustum's near plane. */
+/* reshape()'s projection, for the window's aspect: the list's glOrtho or
+ * glFrustum, whose half size on the shorter side (+-1.5 in the plane
+ * through the origin, +-1.5 * near / 6 at the frustum's near plane) is
+ * scaled by the same a = w / h as sl_camera_projection scales it
+ * (camera.h), so the numbers GL gets are render.c's. */
 static void write_projection(sl_text_buf *b, const export_job *j, const char *in)
 {
-    double o[6];
-    sl_camera_projection(&j->f->camera, 1, 1, o);
+    const sl_call *k = NULL;
+    for (int i = 0; i < j->calls->n && !k; i++)
+        if (j->calls->v[i].op == SL_CALL_ORTHO || j->calls->v[i].op == SL_CALL_FRUSTUM)
+            k = &j->calls->v[i];
+    if (!k)
+        return;
     char half[32], n[32], f[32];
-    sl_decimal_double(o[1], half);
-    sl_decimal_double(o[4], n);
-    sl_decimal_double(o[5], f);
-    const char *call = j->f->camera.projection == SL_PROJ_PERSPECTIVE ? "glFrustum" : "glOrtho";
+    sl_decimal_double(j->w >= j->h ? k->d[3] : k->d[1], half);
+    sl_decimal_double(k->d[4], n);
+    sl_decimal_double(k->d[5], f);
+    const char *call = k->op == SL_CALL_FRUSTUM ? "glFrustum" : "glOrtho";
     sl_text_buf_printf(b, "%sif (w >= h)\n%s    %s(-%s * a, %s * a, -%s, %s, %s, %s);\n", in, in,
                        call, half, half, half, half, n, f);
     sl_text_buf_printf(b, "%selse\n%s    %s(-%s, %s, -%s / a, %s / a, %s, %s);\n", in, in, call,
@@ -144,7 +149,7 @@ static void write_projection(sl_text_buf *b, const export_job *j, const char *in
  * it: they depend on the modelview, which display() sets). */
 static void write_state(sl_text_buf *b, const export_job *j, const char *indent)
 {
-    sl_glcalls_state(b, j->f, indent);
+    sl_glcalls_state(b, j->calls, indent);
 }
 
 /* display()'s modelview, lights in their frames (camera.h), with the
@@ -152,7 +157,7 @@ static void write_state(sl_text_buf *b, const export_job *j, const char *indent)
  * model-frame light turns with the sphere. */
 static void write_modelview(sl_text_buf *b, const export_job *j, const char *indent)
 {
-    sl_glcalls_modelview(b, j->f, indent, true);
+    sl_glcalls_modelview(b, j->calls, indent, true);
 }
 
 static const struct {
@@ -272,9 +277,16 @@ char *sl_export_c(const sl_frame *f, int w, int h, const char *origin_raw)
 {
     char origin[400];
     comment_safe(origin, sizeof origin, origin_raw);
-    export_job j = {f, w, h, origin, f->scene->object == SL_OBJECT_FAN};
+    sl_calls *calls = malloc(sizeof *calls);
+    if (!calls || !sl_glcalls_list(f, w, h, calls)) {
+        free(calls);
+        return NULL;
+    }
+    export_job j = {f, calls, w, h, origin, f->scene->object == SL_OBJECT_FAN};
     sl_text_buf b = {0};
-    if (!fill_template(&b, &j) || b.failed) {
+    bool ok = fill_template(&b, &j) && !b.failed;
+    free(calls);
+    if (!ok) {
         sl_text_buf_free(&b);
         return NULL;
     }

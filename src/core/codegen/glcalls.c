@@ -100,11 +100,6 @@ static void vec_of(sl_text_buf *b, const char *indent, const char *name, const f
     sl_text_buf_printf(b, "};\n");
 }
 
-static bool same(const float *a, const float *b, int n)
-{
-    return memcmp(a, b, (size_t)n * sizeof *a) == 0;
-}
-
 const char *sl_glcalls_cm_name(int color_material)
 {
     static const char *const names[] = {"", "GL_AMBIENT", "GL_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE",
@@ -112,249 +107,338 @@ const char *sl_glcalls_cm_name(int color_material)
     return color_material >= 0 && color_material < 6 ? names[color_material] : "";
 }
 
-/* A light's colours, spot shape and attenuation: GL keeps these as given,
- * whatever the modelview, so they are set with the rest of the state. */
-static void light(sl_text_buf *b, const sl_light *l, int i, const char *in)
+/* The lower-case name of a parameter, for the arrays the lecture names
+ * after the light and the parameter (light0_position). */
+static const char *param_word(unsigned pname)
 {
-    sl_light gl;
-    sl_light_gl_defaults(&gl, i);
-    char name[32];
-    static const struct {
-        const char *suffix, *param;
-        size_t offset;
-        int kind;
-    } colours[] = {
-        {"ambient", "GL_AMBIENT", offsetof(sl_light, ambient), SL_PK_LIGHT_AMBIENT},
-        {"diffuse", "GL_DIFFUSE", offsetof(sl_light, diffuse), SL_PK_LIGHT_DIFFUSE},
-        {"specular", "GL_SPECULAR", offsetof(sl_light, specular), SL_PK_LIGHT_SPECULAR},
-    };
-    /* The live panel writes every parameter, GL's defaults too: a number
-     * that is not there cannot be edited. */
-    const bool every = b->every_call;
-    for (int k = 0; k < 3; k++) {
-        snprintf(name, sizeof name, "light%d_%s", i, colours[k].suffix);
-        vec_of(b, in, name, (const float *)((const char *)l + colours[k].offset), 4,
-               colours[k].kind, i);
-    }
-    for (int k = 0; k < 3; k++)
-        sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, %s, light%d_%s);\n", in, i, colours[k].param, i,
-                           colours[k].suffix);
-    if (every || l->spot_cutoff != gl.spot_cutoff) {
-        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, ", in, i);
-        fnum(b, l->spot_cutoff, SL_PK_SPOT_CUTOFF, i, 0);
-        sl_text_buf_printf(b, ");\n");
-    }
-    if (every || l->spot_exponent != gl.spot_exponent) {
-        sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, ", in, i);
-        fnum(b, l->spot_exponent, SL_PK_SPOT_EXPONENT, i, 0);
-        sl_text_buf_printf(b, ");\n");
-    }
-    static const char *const att[3] = {"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
-                                       "GL_QUADRATIC_ATTENUATION"};
-    for (int k = 0; k < 3; k++) {
-        if (every || l->attenuation[k] != gl.attenuation[k]) {
-            sl_text_buf_printf(b, "%sglLightf(GL_LIGHT%d, %s, ", in, i, att[k]);
-            fnum(b, l->attenuation[k], SL_PK_ATTENUATION, i, k);
-            sl_text_buf_printf(b, ");\n");
-        }
-    }
-    sl_text_buf_printf(b, "%sglEnable(GL_LIGHT%d);\n", in, i);
-}
-
-/* Slides 3 and 20: GL transforms a light's position by the modelview, and
- * its spot direction by the modelview's upper 3x3, when glLightfv is
- * called, so these two calls stand where the light's frame's matrix is in
- * force (camera.h), as render.c's place_lights sets them. */
-static void light_place(sl_text_buf *b, const sl_light *l, int i, const char *in)
-{
-    sl_light gl;
-    sl_light_gl_defaults(&gl, i);
-    char name[32];
-    snprintf(name, sizeof name, "light%d_position", i);
-    vec_of(b, in, name, l->position, 4, SL_PK_LIGHT_POSITION, i);
-    sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_POSITION, %s);\n", in, i, name);
-    /* GL's initial direction (0,0,-1) is in eye coordinates: under any
-     * other matrix the same numbers point elsewhere, so a spot (cutoff not
-     * 180) outside the eye frame gets its direction set even at the
-     * default.  Without a spot the direction changes nothing. */
-    bool spot_moved = l->spot_cutoff != 180.0f && l->frame != SL_LIGHT_FRAME_EYE;
-    if (b->every_call || spot_moved || !same(l->spot_direction, gl.spot_direction, 3)) {
-        snprintf(name, sizeof name, "light%d_spot_direction", i);
-        vec_of(b, in, name, l->spot_direction, 3, SL_PK_SPOT_DIRECTION, i);
-        sl_text_buf_printf(b, "%sglLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, %s);\n", in, i, name);
+    switch (pname) {
+    case SL_GL_AMBIENT:
+        return "ambient";
+    case SL_GL_DIFFUSE:
+        return "diffuse";
+    case SL_GL_SPECULAR:
+        return "specular";
+    case SL_GL_EMISSION:
+        return "emission";
+    case SL_GL_POSITION:
+        return "position";
+    case SL_GL_SPOT_DIRECTION:
+        return "spot_direction";
+    default:
+        return "?";
     }
 }
 
-/* The lights of one frame, placed (render.c: none when lighting is off or
- * for the unlit fan). */
-static void place_lights(sl_text_buf *b, const sl_frame *f, sl_light_frame frame,
-                         const char *in)
+/* The live panel's kind of the number a call's array or value holds. */
+static int kind_of(const sl_call *k)
 {
-    const sl_scene *s = f->scene;
-    if (!s->lighting || s->object == SL_OBJECT_FAN)
-        return;
-    for (int i = 0; i < SL_MAX_LIGHTS; i++)
-        if (s->lights[i].enabled && s->lights[i].frame == frame)
-            light_place(b, &s->lights[i], i, in);
-}
-
-void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *in)
-{
-    const sl_scene *s = f->scene;
-    if (!s->lighting || s->object == SL_OBJECT_FAN) {
-        /* Slide 18: no lighting, the colour is glColor's (the fan sets
-         * its own per vertex). */
-        if (s->object != SL_OBJECT_FAN) {
-            vec_of(b, in, "color", s->color, 4, SL_PK_COLOR, 0);
-            sl_text_buf_printf(b, "%sglColor4fv(color);\n", in);
-        }
-    } else {
-        sl_scene gl;
-        sl_scene_gl_defaults(&gl);
-        vec_of(b, in, "model_ambient", s->model_ambient, 4, SL_PK_MODEL_AMBIENT, 0);
-        sl_text_buf_printf(b, "%sglLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);\n", in);
-        if (s->local_viewer)
-            sl_text_buf_printf(b, "%sglLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);\n", in);
-        if (s->two_side)
-            sl_text_buf_printf(b, "%sglLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);\n", in);
-        for (int i = 0; i < SL_MAX_LIGHTS; i++)
-            if (s->lights[i].enabled)
-                light(b, &s->lights[i], i, in);
-        const sl_material *m = &s->material;
-        vec_of(b, in, "mat_ambient", m->ambient, 4, SL_PK_MAT_AMBIENT, 0);
-        vec_of(b, in, "mat_diffuse", m->diffuse, 4, SL_PK_MAT_DIFFUSE, 0);
-        vec_of(b, in, "mat_specular", m->specular, 4, SL_PK_MAT_SPECULAR, 0);
-        vec_of(b, in, "mat_emission", m->emission, 4, SL_PK_MAT_EMISSION, 0);
-        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, mat_ambient);\n", in);
-        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, mat_diffuse);\n", in);
-        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mat_specular);\n", in);
-        sl_text_buf_printf(b, "%sglMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, mat_emission);\n", in);
-        sl_text_buf_printf(b, "%sglMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, ", in);
-        fnum(b, m->shininess, SL_PK_SHININESS, 0, 0);
-        sl_text_buf_printf(b, ");\n");
-        if (s->color_material != SL_CM_OFF) {
-            /* Slide 28: enabling copies the current colour into the
-             * tracked property at once, so glColor comes after. */
-            sl_text_buf_printf(b, "%sglColorMaterial(GL_FRONT_AND_BACK, %s);\n", in,
-                               sl_glcalls_cm_name(s->color_material));
-            sl_text_buf_printf(b, "%sglEnable(GL_COLOR_MATERIAL);\n", in);
-            vec_of(b, in, "color", s->color, 4, SL_PK_COLOR, 0);
-            sl_text_buf_printf(b, "%sglColor4fv(color);\n", in);
-        }
-        sl_text_buf_printf(b, "%sglEnable(GL_LIGHTING);\n", in);
+    switch ((sl_call_op)k->op) {
+    case SL_CALL_LIGHTFV:
+        return k->e[1] == SL_GL_AMBIENT    ? SL_PK_LIGHT_AMBIENT
+               : k->e[1] == SL_GL_DIFFUSE  ? SL_PK_LIGHT_DIFFUSE
+               : k->e[1] == SL_GL_SPECULAR ? SL_PK_LIGHT_SPECULAR
+               : k->e[1] == SL_GL_POSITION ? SL_PK_LIGHT_POSITION
+                                           : SL_PK_SPOT_DIRECTION;
+    case SL_CALL_LIGHTF:
+        return k->e[1] == SL_GL_SPOT_CUTOFF     ? SL_PK_SPOT_CUTOFF
+               : k->e[1] == SL_GL_SPOT_EXPONENT ? SL_PK_SPOT_EXPONENT
+                                                : SL_PK_ATTENUATION;
+    case SL_CALL_LIGHT_MODELFV:
+        return SL_PK_MODEL_AMBIENT;
+    case SL_CALL_COLOR4FV:
+        return SL_PK_COLOR;
+    case SL_CALL_MATERIALFV:
+        return k->e[1] == SL_GL_AMBIENT    ? SL_PK_MAT_AMBIENT
+               : k->e[1] == SL_GL_DIFFUSE  ? SL_PK_MAT_DIFFUSE
+               : k->e[1] == SL_GL_SPECULAR ? SL_PK_MAT_SPECULAR
+                                           : SL_PK_MAT_EMISSION;
+    case SL_CALL_MATERIALF:
+        return SL_PK_SHININESS;
+    case SL_CALL_ROTATEF:
+        return k->role == SL_ROLE_PITCH   ? SL_PK_CAM_PITCH
+               : k->role == SL_ROLE_YAW   ? SL_PK_CAM_YAW
+               : k->role == SL_ROLE_ROT_X ? SL_PK_ROT_X
+                                          : SL_PK_ROT_Y;
+    default:
+        return SL_PK_NONE;
     }
-    sl_text_buf_printf(b, "%sglShadeModel(%s);\n", in,
-                       SL_SHADE_IS_FLAT(s, f->faceted) ? "GL_FLAT" : "GL_SMOOTH");
-    if (f->line)
-        sl_text_buf_printf(b, "%sglPolygonMode(GL_FRONT_AND_BACK, GL_LINE);\n", in);
-    if (s->normalize == SL_NORMALIZE_ON)
-        sl_text_buf_printf(b, "%sglEnable(GL_NORMALIZE);\n", in);
-    else if (s->normalize == SL_NORMALIZE_RESCALE)
-        sl_text_buf_printf(b, "%sglEnable(GL_RESCALE_NORMAL);\n", in);
-    sl_text_buf_printf(b, "%sglEnable(GL_DEPTH_TEST);\n", in);
-    /* The lab culls the closed sphere's back faces (frame.h's rule);
-     * GL_BACK and counter-clockwise fronts are GL's initial values. */
-    if (sl_frame_culls(f))
-        sl_text_buf_printf(b, "%sglEnable(GL_CULL_FACE);\n", in);
 }
 
-/* An angle for glRotatef: the program's variable by name, or its value
- * (0 for -0, which rotates the same). */
-static void angle(sl_text_buf *b, const char *in, float v, const char *var, int kind,
-                  const char *axis)
+static int light_of(const sl_call *k)
 {
-    sl_text_buf_printf(b, "%sglRotatef(", in);
-    if (var)
-        sl_text_buf_printf(b, "%s", var);
-    else
-        fnum(b, v == 0.0f ? 0.0f : v, kind, 0, 0);
-    sl_text_buf_printf(b, ", %s);\n", axis);
+    return k->op == SL_CALL_LIGHTFV || k->op == SL_CALL_LIGHTF ? (int)(k->e[0] - SL_GL_LIGHT0) : 0;
 }
 
-void sl_glcalls_modelview(sl_text_buf *b, const sl_frame *f, const char *in, bool by_name)
+/* The array a vector call takes, named as the lecture names it. */
+static void array_name(const sl_call *k, char *name, size_t size)
 {
-    const sl_scene *s = f->scene;
-    static const char *const x_axis = "1.0, 0.0, 0.0", *const y_axis = "0.0, 1.0, 0.0",
-                             *const down_y = "0.0, -1.0, 0.0";
-    char d[32];
-    sl_text_buf_printf(b, "%sglLoadIdentity();\n", in);
-    place_lights(b, f, SL_LIGHT_FRAME_EYE, in);
-    /* The camera: the world pushed 6 back and turned, the inverse of the
-     * camera's orbit (camera.h).  The yaw is turned about -y, which is
-     * glRotatef(-yaw) about y, so the panel shows (and edits) the yaw
-     * itself. */
-    sl_text_buf_printf(b, "%sglTranslatef(0.0, 0.0, %s);\n", in,
-                       sl_glcalls_float(-(float)SL_CAMERA_DISTANCE, d));
-    angle(b, in, f->camera.pitch, by_name ? "pitch" : NULL, SL_PK_CAM_PITCH, x_axis);
-    angle(b, in, f->camera.yaw, by_name ? "yaw" : NULL, SL_PK_CAM_YAW, down_y);
-    place_lights(b, f, SL_LIGHT_FRAME_WORLD, in);
-    angle(b, in, f->rot_x, by_name ? "rot_x" : NULL, SL_PK_ROT_X, x_axis);
-    angle(b, in, f->rot_y, by_name ? "rot_y" : NULL, SL_PK_ROT_Y, y_axis);
-    place_lights(b, f, SL_LIGHT_FRAME_MODEL, in);
-    /* The cut-open sphere: the plane is taken in the coordinates in force
-     * when it is set, the model's before the scale, as render.c sets it. */
-    if (s->clip && s->object == SL_OBJECT_SPHERE) {
-        sl_text_buf_printf(b, "%sGLdouble cut[] = {0.0, 0.0, -1.0, 0.0}; /* keeps z <= 0 */\n", in);
-        sl_text_buf_printf(b, "%sglClipPlane(GL_CLIP_PLANE0, cut);\n", in);
-        sl_text_buf_printf(b, "%sglEnable(GL_CLIP_PLANE0);\n", in);
+    switch ((sl_call_op)k->op) {
+    case SL_CALL_LIGHTFV:
+        snprintf(name, size, "light%d_%s", light_of(k), param_word(k->e[1]));
+        break;
+    case SL_CALL_MATERIALFV:
+        snprintf(name, size, "mat_%s", param_word(k->e[1]));
+        break;
+    case SL_CALL_LIGHT_MODELFV:
+        snprintf(name, size, "model_ambient");
+        break;
+    default:
+        snprintf(name, size, "color");
+        break;
     }
-    char x[32], y[32], z[32];
-    if (s->scale[0] != 1.0f || s->scale[1] != 1.0f || s->scale[2] != 1.0f)
-        sl_text_buf_printf(b, "%sglScalef(%s, %s, %s);\n", in, sl_glcalls_float(s->scale[0], x),
-                           sl_glcalls_float(s->scale[1], y), sl_glcalls_float(s->scale[2], z));
 }
 
-void sl_glcalls_projection(sl_text_buf *b, const sl_camera *c, int w, int h, const char *in)
+static bool has_array(const sl_call *k)
 {
-    if (w < 1)
-        w = 1;
-    if (h < 1)
-        h = 1;
-    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
-    if (!c)
-        c = &home;
-    double o[6];
-    sl_camera_projection(c, w, h, o);
-    /* camera.c's numbers written as docs/design.md writes them: the half size
-     * on the shorter side (1.5, or 0.25 at the frustum's near plane) and
-     * the aspect a = w / h.  C evaluates -1.5 * a and 1.5 / a to the very
-     * doubles camera.c hands GL, and the reader sees 1.5 * a, not
-     * 2.4000000000000004. */
+    return k->op == SL_CALL_LIGHTFV || k->op == SL_CALL_MATERIALFV ||
+           k->op == SL_CALL_LIGHT_MODELFV || k->op == SL_CALL_COLOR4FV;
+}
+
+/* How the text writes the list: the live panel's extras, the angles by
+ * name (the export's variables), the viewport last seen (the projection
+ * is written in its aspect a). */
+typedef struct writer {
+    sl_text_buf *b;
+    const char *in;
+    bool by_name;
+    int w, h;
+} writer;
+
+/* glOrtho / glFrustum as docs/design.md writes them: the half size on the
+ * shorter side (1.5, or 0.25 at the frustum's near plane) and the aspect
+ * a = w / h.  C evaluates -1.5 * a and 1.5 / a to the very doubles
+ * camera.c hands GL, and the reader sees 1.5 * a, not 2.4000000000000004. */
+static void projection_call(writer *wr, const sl_call *k)
+{
+    int w = wr->w, h = wr->h;
     char half[32], n[32], f[32], lo[48], hi[48], bo[48], to[48];
-    sl_decimal_double(w >= h ? o[3] : o[1], half);
-    sl_decimal_double(o[4], n);
-    sl_decimal_double(o[5], f);
-    const char *fn = c->projection == SL_PROJ_PERSPECTIVE ? "glFrustum" : "glOrtho";
+    sl_decimal_double(w >= h ? k->d[3] : k->d[1], half);
+    sl_decimal_double(k->d[4], n);
+    sl_decimal_double(k->d[5], f);
     snprintf(lo, sizeof lo, "-%s%s", half, w > h ? " * a" : "");
     snprintf(hi, sizeof hi, "%s%s", half, w > h ? " * a" : "");
     snprintf(bo, sizeof bo, "-%s%s", half, w < h ? " / a" : "");
     snprintf(to, sizeof to, "%s%s", half, w < h ? " / a" : "");
-    sl_text_buf_printf(b, "%sglViewport(0, 0, %d, %d);\n", in, w, h);
-    if (w != h)
-        sl_text_buf_printf(b, "%sGLdouble a = %d.0 / %d.0; /* the viewport's w / h */\n", in, w,
-                           h);
-    sl_text_buf_printf(b, "%sglMatrixMode(GL_PROJECTION);\n%sglLoadIdentity();\n", in, in);
-    sl_text_buf_printf(b, "%s%s(%s, %s, %s, %s, %s, %s);\n", in, fn, lo, hi, bo, to, n, f);
-    sl_text_buf_printf(b, "%sglMatrixMode(GL_MODELVIEW);\n", in);
+    sl_text_buf_printf(wr->b, "%s%s(%s, %s, %s, %s, %s, %s);\n", wr->in,
+                       k->op == SL_CALL_FRUSTUM ? "glFrustum" : "glOrtho", lo, hi, bo, to, n, f);
 }
 
-/* The mesh drawn when it is not the lecture's icosahedron pushed onto the
- * sphere (mesh_variants.h), for the glBegin line's comment. */
-static const char *of_solid(const sl_frame *f)
+/* An angle for glRotatef: the program's variable by name, or its value
+ * (0 for -0, which rotates the same). */
+static void rotate_call(writer *wr, const sl_call *k)
 {
-    return f->solid == SL_SOLID_OCTAHEDRON    ? " of the octahedron"
-           : f->solid == SL_SOLID_TETRAHEDRON ? " of the tetrahedron"
-                                              : "";
+    static const char *const vars[] = {"", "pitch", "yaw", "rot_x", "rot_y"};
+    char x[32], y[32], z[32];
+    sl_text_buf_printf(wr->b, "%sglRotatef(", wr->in);
+    if (wr->by_name && k->role != SL_ROLE_NONE)
+        sl_text_buf_printf(wr->b, "%s", vars[k->role]);
+    else
+        fnum(wr->b, k->f[0] == 0.0f ? 0.0f : k->f[0], kind_of(k), 0, 0);
+    sl_text_buf_printf(wr->b, ", %s, %s, %s);\n", sl_glcalls_float(k->f[1], x),
+                       sl_glcalls_float(k->f[2], y), sl_glcalls_float(k->f[3], z));
 }
 
-static const char *bisected(const sl_frame *f)
+/* One call's statement (its array declared before it, unless a group
+ * declared it already). */
+static void call_text(writer *wr, const sl_call *k)
 {
-    return f->subdivision == SL_SUBDIV_BISECT && f->depth > 0 ? ", midpoints not pushed" : "";
+    sl_text_buf *b = wr->b;
+    const char *in = wr->in;
+    char name[48], x[32], y[32], z[32];
+    if (has_array(k))
+        array_name(k, name, sizeof name);
+    switch ((sl_call_op)k->op) {
+    case SL_CALL_VIEWPORT:
+        wr->w = k->i[2] < 1 ? 1 : k->i[2];
+        wr->h = k->i[3] < 1 ? 1 : k->i[3];
+        sl_text_buf_printf(b, "%sglViewport(%d, %d, %d, %d);\n", in, k->i[0], k->i[1], wr->w, wr->h);
+        if (wr->w != wr->h)
+            sl_text_buf_printf(b, "%sGLdouble a = %d.0 / %d.0; /* the viewport's w / h */\n", in,
+                               wr->w, wr->h);
+        break;
+    case SL_CALL_MATRIX_MODE:
+        sl_text_buf_printf(b, "%sglMatrixMode(%s);\n", in, sl_gl_name(k->e[0]));
+        break;
+    case SL_CALL_LOAD_IDENTITY:
+        sl_text_buf_printf(b, "%sglLoadIdentity();\n", in);
+        break;
+    case SL_CALL_ORTHO:
+    case SL_CALL_FRUSTUM:
+        projection_call(wr, k);
+        break;
+    case SL_CALL_ENABLE:
+    case SL_CALL_DISABLE:
+        sl_text_buf_printf(b, "%s%s(%s);\n", in, k->op == SL_CALL_ENABLE ? "glEnable" : "glDisable",
+                           sl_gl_name(k->e[0]));
+        break;
+    case SL_CALL_DEPTH_FUNC:
+    case SL_CALL_FRONT_FACE:
+    case SL_CALL_CULL_FACE:
+    case SL_CALL_SHADE_MODEL: {
+        static const char *const fn[] = {[SL_CALL_DEPTH_FUNC] = "glDepthFunc",
+                                         [SL_CALL_FRONT_FACE] = "glFrontFace",
+                                         [SL_CALL_CULL_FACE] = "glCullFace",
+                                         [SL_CALL_SHADE_MODEL] = "glShadeModel"};
+        sl_text_buf_printf(b, "%s%s(%s);\n", in, fn[k->op], sl_gl_name(k->e[0]));
+        break;
+    }
+    case SL_CALL_POLYGON_MODE:
+        sl_text_buf_printf(b, "%sglPolygonMode(%s, %s);\n", in, sl_gl_name(k->e[0]),
+                           sl_gl_name(k->e[1]));
+        break;
+    case SL_CALL_LIGHT_MODELFV:
+        sl_text_buf_printf(b, "%sglLightModelfv(%s, %s);\n", in, sl_gl_name(k->e[0]), name);
+        break;
+    case SL_CALL_LIGHT_MODELI:
+        sl_text_buf_printf(b, "%sglLightModeli(%s, %s);\n", in, sl_gl_name(k->e[0]),
+                           k->e[1] ? "GL_TRUE" : "GL_FALSE");
+        break;
+    case SL_CALL_LIGHTFV:
+        sl_text_buf_printf(b, "%sglLightfv(%s, %s, %s);\n", in, sl_gl_name(k->e[0]),
+                           sl_gl_name(k->e[1]), name);
+        break;
+    case SL_CALL_MATERIALFV:
+        sl_text_buf_printf(b, "%sglMaterialfv(%s, %s, %s);\n", in, sl_gl_name(k->e[0]),
+                           sl_gl_name(k->e[1]), name);
+        break;
+    case SL_CALL_LIGHTF:
+    case SL_CALL_MATERIALF: {
+        int channel = k->e[1] == SL_GL_LINEAR_ATTENUATION      ? 1
+                      : k->e[1] == SL_GL_QUADRATIC_ATTENUATION ? 2
+                                                               : 0;
+        sl_text_buf_printf(b, "%s%s(%s, %s, ", in, k->op == SL_CALL_LIGHTF ? "glLightf" : "glMaterialf",
+                           sl_gl_name(k->e[0]), sl_gl_name(k->e[1]));
+        fnum(b, k->f[0], kind_of(k), light_of(k), channel);
+        sl_text_buf_printf(b, ");\n");
+        break;
+    }
+    case SL_CALL_COLOR_MATERIAL:
+        sl_text_buf_printf(b, "%sglColorMaterial(%s, %s);\n", in, sl_gl_name(k->e[0]),
+                           sl_gl_name(k->e[1]));
+        break;
+    case SL_CALL_COLOR4FV:
+        sl_text_buf_printf(b, "%sglColor4fv(%s);\n", in, name);
+        break;
+    case SL_CALL_CLEAR:
+        sl_text_buf_printf(b, "%sglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n", in);
+        break;
+    case SL_CALL_TRANSLATEF:
+    case SL_CALL_SCALEF:
+        sl_text_buf_printf(b, "%s%s(%s, %s, %s);\n", in,
+                           k->op == SL_CALL_TRANSLATEF ? "glTranslatef" : "glScalef",
+                           sl_glcalls_float(k->f[0], x), sl_glcalls_float(k->f[1], y),
+                           sl_glcalls_float(k->f[2], z));
+        break;
+    case SL_CALL_ROTATEF:
+        rotate_call(wr, k);
+        break;
+    case SL_CALL_CLIP_PLANE: {
+        /* The plane is taken in the coordinates in force when it is set,
+         * the model's before the scale. */
+        char p[4][32];
+        for (int i = 0; i < 4; i++)
+            sl_decimal_double(k->d[i], p[i]);
+        sl_text_buf_printf(b, "%sGLdouble cut[] = {%s, %s, %s, %s}; /* keeps z <= 0 */\n", in, p[0],
+                           p[1], p[2], p[3]);
+        sl_text_buf_printf(b, "%sglClipPlane(%s, cut);\n", in, sl_gl_name(k->e[0]));
+        break;
+    }
+    case SL_CALL_SCISSOR:
+    case SL_CALL_CLEAR_COLOR:
+    case SL_CALL_DRAW:
+    case SL_CALL_OP_COUNT:
+        break;
+    }
+}
+
+static bool written(const sl_call *k, bool live)
+{
+    return k->show == SL_SHOW || (live && k->show == SL_SHOW_LIVE);
+}
+
+/* The calls of the given parts that the text writes, in the list's
+ * order; a group of vector calls (with_next) declares its arrays first
+ * and then makes its calls, as slides 66-67 do. */
+static void parts_text(writer *wr, const sl_calls *c, unsigned parts)
+{
+    const bool live = wr->b->every_call;
+    for (int i = 0; i < c->n; i++) {
+        const sl_call *k = &c->v[i];
+        if (!(parts & (1u << k->part)) || !written(k, live))
+            continue;
+        int last = i;
+        while (c->v[last].with_next && last + 1 < c->n)
+            last++;
+        for (int j = i; j <= last; j++) {
+            const sl_call *g = &c->v[j];
+            if (has_array(g) && written(g, live)) {
+                char name[48];
+                array_name(g, name, sizeof name);
+                vec_of(wr->b, wr->in, name, g->f, g->n, kind_of(g), light_of(g));
+            }
+        }
+        for (int j = i; j <= last; j++)
+            if (written(&c->v[j], live))
+                call_text(wr, &c->v[j]);
+        i = last;
+    }
+}
+
+#define PART(p) (1u << (p))
+
+void sl_glcalls_state(sl_text_buf *b, const sl_calls *c, const char *indent)
+{
+    writer wr = {b, indent, false, 1, 1};
+    parts_text(&wr, c, PART(SL_PART_STATE));
+}
+
+void sl_glcalls_modelview(sl_text_buf *b, const sl_calls *c, const char *indent, bool by_name)
+{
+    writer wr = {b, indent, by_name, 1, 1};
+    parts_text(&wr, c, PART(SL_PART_MODELVIEW));
+}
+
+bool sl_glcalls_list(const sl_frame *f, int w, int h, sl_calls *c)
+{
+    char err[8];
+    return sl_calls_build(c, f, 0, 0, w < 1 ? 1 : w, h < 1 ? 1 : h, true, NULL, err, sizeof err);
+}
+
+/* The glBegin line of what the list draws, and its glEnd. */
+static void draw_text(sl_text_buf *b, const sl_call_draw *d, bool live, bool subdivided)
+{
+    const char *solid = d->solid == SL_SOLID_OCTAHEDRON    ? " of the octahedron"
+                        : d->solid == SL_SOLID_TETRAHEDRON ? " of the tetrahedron"
+                                                           : "";
+    const char *bisected = d->bisected ? ", midpoints not pushed" : "";
+    if (d->what == SL_GEOM_FAN)
+        sl_text_buf_printf(b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
+    else if (d->what == SL_GEOM_ADAPTIVE)
+        /* Built for this view: its counts are the renderer's (the HUD). */
+        sl_text_buf_printf(b, "glBegin(GL_TRIANGLES); /* the adaptive mesh of this view: split "
+                              "where the error is, sphere normals */\n");
+    else if (live && subdivided) {
+        /* Slides 61-65: the depth the recursion is called with. */
+        char depth[16];
+        snprintf(depth, sizeof depth, "%d", d->depth);
+        sl_text_buf_printf(b, "glBegin(GL_TRIANGLES); /* depth ");
+        num(b, depth, SL_PK_DEPTH, 0, 0);
+        sl_text_buf_printf(b, ": %llu triangles%s%s, %s normals */\n",
+                           (unsigned long long)d->triangles, solid, bisected,
+                           sl_normals_name(d->normals));
+    } else
+        sl_text_buf_printf(b, "glBegin(GL_TRIANGLES); /* %llu triangles%s%s, %s normals */\n",
+                           (unsigned long long)d->triangles, solid, bisected,
+                           sl_normals_name(d->normals));
+    sl_text_buf_printf(b, "glEnd();\n");
 }
 
 static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
                    sl_glcalls_spans *spans)
 {
+    sl_calls c;
+    if (!sl_glcalls_list(f, w, h, &c))
+        return NULL;
     sl_text_buf b = {0};
     b.spans = spans;
     b.every_call = live;
@@ -362,30 +446,11 @@ static char *panel(const sl_frame *f, int w, int h, bool live, bool subdivided,
         sl_text_buf_printf(&b, "/* this frame's GL calls: Tab picks a number, Up/Down */\n");
     else
         sl_text_buf_printf(&b, "/* the GL calls of this frame (g hides) */\n");
-    sl_glcalls_projection(&b, &f->camera, w, h, "");
-    sl_glcalls_state(&b, f, "");
-    sl_text_buf_printf(&b, "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n");
-    sl_glcalls_modelview(&b, f, "", false);
-    if (f->scene->object == SL_OBJECT_FAN)
-        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
-    else if (f->adaptive)
-        /* Built for this view: its counts are the renderer's (the HUD). */
-        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* the adaptive mesh of this view: split "
-                               "where the error is, sphere normals */\n");
-    else if (live && subdivided) {
-        /* Slides 61-65: the depth the recursion is called with. */
-        char d[16];
-        snprintf(d, sizeof d, "%d", f->depth);
-        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* depth ");
-        num(&b, d, SL_PK_DEPTH, 0, 0);
-        sl_text_buf_printf(&b, ": %llu triangles%s%s, %s normals */\n",
-                           (unsigned long long)sl_frame_count(f).triangles, of_solid(f),
-                           bisected(f), sl_normals_name(sl_frame_normals(f)));
-    } else
-        sl_text_buf_printf(&b, "glBegin(GL_TRIANGLES); /* %llu triangles%s%s, %s normals */\n",
-                           (unsigned long long)sl_frame_count(f).triangles, of_solid(f),
-                           bisected(f), sl_normals_name(sl_frame_normals(f)));
-    sl_text_buf_printf(&b, "glEnd();\n");
+    writer wr = {&b, "", false, 1, 1};
+    parts_text(&wr, &c,
+               PART(SL_PART_PROJECTION) | PART(SL_PART_STATE) | PART(SL_PART_CLEAR) |
+                   PART(SL_PART_MODELVIEW));
+    draw_text(&b, &c.draw, live, subdivided);
     if (b.failed || (spans && spans->failed)) {
         sl_text_buf_free(&b);
         return NULL;

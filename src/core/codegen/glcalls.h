@@ -25,6 +25,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "core/state/calls.h"
 #include "core/state/frame.h"
 
 /* The fields behind the numbers the live panel (panel.h) can edit: the
@@ -89,31 +90,30 @@ void sl_text_buf_free(sl_text_buf *b);
  * returns buf. */
 const char *sl_glcalls_float(float v, char buf[32]);
 
-/* The state a frame sets, one statement per line, each line starting
- * with `indent`: lighting on or off, the light model, each enabled
- * light's colours, spot and attenuation, the material and colour material
- * (or the glColor when lighting is off), shade model, polygon mode,
- * GL_NORMALIZE / GL_RESCALE_NORMAL, the depth test and culling.  No light
- * positions: those belong to the modelview (sl_glcalls_modelview). */
-void sl_glcalls_state(sl_text_buf *b, const sl_frame *f, const char *indent);
+/* The calls the text is written from: the frame's list (calls.h) for a
+ * w x h viewport at the origin, built as the renderer builds it but
+ * fetching no mesh.  False only for a list that overflows. */
+bool sl_glcalls_list(const sl_frame *f, int w, int h, sl_calls *c);
 
-/* The modelview a frame draws under, in camera.h's order: glLoadIdentity,
- * the eye-frame lights' GL_POSITION (and GL_SPOT_DIRECTION), the camera
- * (glTranslatef(0, 0, -6), glRotatef(pitch) about x, glRotatef(yaw)
- * about y), the world-frame lights, glRotatef(rot_x) about x and
- * glRotatef(rot_y) about y (slides 43-45), the model-frame lights, the
- * clip plane of the cut-open sphere, then glScalef when the scale is not
- * 1.  by_name writes the four angles as the exported program's variables
- * rot_x, rot_y, yaw and pitch instead of their values. */
-void sl_glcalls_modelview(sl_text_buf *b, const sl_frame *f, const char *indent, bool by_name);
+/* The state part of a list, one statement per line, each line starting
+ * with `indent`: the light model, each enabled light's colours, spot and
+ * attenuation, the material and colour material (or the glColor when
+ * lighting is off), shade model, polygon mode, GL_NORMALIZE /
+ * GL_RESCALE_NORMAL, the depth test and culling.  The calls the list
+ * marks for no reader (calls.h's sl_call_show) are left out. */
+void sl_glcalls_state(sl_text_buf *b, const sl_calls *c, const char *indent);
 
-/* The projection of docs/design.md's contract for a w x h viewport:
- * glViewport, then glOrtho or glFrustum with sl_camera_projection's
- * numbers (camera.h), ending in glMatrixMode(GL_MODELVIEW). */
-void sl_glcalls_projection(sl_text_buf *b, const sl_camera *c, int w, int h, const char *indent);
+/* The modelview part, in camera.h's order: glLoadIdentity, the eye-frame
+ * lights' GL_POSITION (and GL_SPOT_DIRECTION), the camera, the
+ * world-frame lights, glRotatef(rot_x) about x and glRotatef(rot_y)
+ * about y (slides 43-45), the model-frame lights, the clip plane of the
+ * cut-open sphere, then glScalef when the scale is not 1.  by_name
+ * writes the four angles as the exported program's variables rot_x,
+ * rot_y, yaw and pitch instead of their values. */
+void sl_glcalls_modelview(sl_text_buf *b, const sl_calls *c, const char *indent, bool by_name);
 
-/* The whole panel: viewport and projection, state, modelview and a line
- * naming what is drawn (the sphere's triangles, or the fan).  Returns a
+/* The whole panel: the list's projection, state, clear and modelview,
+ * and a line naming what is drawn (the sphere's triangles, or the fan).  Returns a
  * malloc'd string (free it), or NULL when memory runs out. */
 char *sl_glcalls_panel(const sl_frame *f, int w, int h);
 /* The live panel's text (panel.h): the same calls, but every parameter of

@@ -1,0 +1,27 @@
+/*
+ * calls_run.h - the executor of a frame's call list (core/state/calls.h):
+ * each operation becomes its GL call, and nothing is decided here, so
+ * what runs is what the panel and the export print from the same list.
+ */
+#ifndef SHADING_CALLS_RUN_H
+#define SHADING_CALLS_RUN_H
+
+#include <stdint.h>
+
+#include "core/state/calls.h"
+#include "gl/gl_mesh.h"
+
+/* The GL copies a list's geometry draws with: one per (kind, depth), the
+ * bits of the paths each holds (calls.h's sl_calls_env.compiled, updated
+ * here when a copy is made) and the adaptive mesh's. */
+typedef struct sl_calls_gl {
+    sl_gl_mesh (*meshes)[SL_MESH_MAX_DEPTH + 1];
+    uint8_t (*compiled)[SL_MESH_MAX_DEPTH + 1];
+    sl_gl_mesh *adaptive;
+} sl_calls_gl;
+
+/* Runs c's calls in the current context, in order.  gl may be NULL for a
+ * list that draws nothing. */
+void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl);
+
+#endif
