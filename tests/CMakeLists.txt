@@ -139,6 +139,42 @@ sl_add_cmocka_test(mesa_vertex gl/test_mesa_vertex.c LIBS shading_headless SOURC
 sl_add_cmocka_test(mesa_diff gl/test_mesa_diff.c LIBS shading_headless SOURCES mesa_probe.c)
 sl_add_cmocka_test(glcalls_draw gl/test_glcalls_draw.c LIBS shading_headless)
 sl_add_cmocka_test(text gl/test_text.c LIBS shading_headless)
+# The panel's text against the calls the renderer makes: the link wraps
+# each GL function the executor calls, so the test records them.
+sl_add_cmocka_test(calls_record gl/test_calls_record.c LIBS shading_headless)
+target_link_options(test_calls_record PRIVATE
+  "LINKER:--wrap=glViewport"
+  "LINKER:--wrap=glScissor"
+  "LINKER:--wrap=glClearColor"
+  "LINKER:--wrap=glClear"
+  "LINKER:--wrap=glMatrixMode"
+  "LINKER:--wrap=glLoadIdentity"
+  "LINKER:--wrap=glOrtho"
+  "LINKER:--wrap=glFrustum"
+  "LINKER:--wrap=glEnable"
+  "LINKER:--wrap=glDisable"
+  "LINKER:--wrap=glDepthFunc"
+  "LINKER:--wrap=glFrontFace"
+  "LINKER:--wrap=glCullFace"
+  "LINKER:--wrap=glShadeModel"
+  "LINKER:--wrap=glPolygonMode"
+  "LINKER:--wrap=glLightModelfv"
+  "LINKER:--wrap=glLightModeli"
+  "LINKER:--wrap=glLightfv"
+  "LINKER:--wrap=glLightf"
+  "LINKER:--wrap=glMaterialfv"
+  "LINKER:--wrap=glMaterialf"
+  "LINKER:--wrap=glColorMaterial"
+  "LINKER:--wrap=glColor4fv"
+  "LINKER:--wrap=glTranslatef"
+  "LINKER:--wrap=glRotatef"
+  "LINKER:--wrap=glScalef"
+  "LINKER:--wrap=glClipPlane"
+  "LINKER:--wrap=glBegin"
+  "LINKER:--wrap=glEnd"
+  "LINKER:--wrap=sl_gl_mesh_draw"
+  "LINKER:--wrap=sl_gl_mesh_draw_compiled"
+)
 # Light frames and the cut-open sphere, drawn.
 sl_add_cmocka_test(frames gl/test_frames.c LIBS shading_headless)
 sl_add_cmocka_test(panel_draw gl/test_panel_draw.c LIBS shading_headless)
@@ -178,6 +214,9 @@ add_test(NAME layers.no_include_from_above
 # ... and each fault planted in a copy of src/ fails it.
 add_test(NAME layers.catches_planted_faults
   COMMAND ${SL_TESTS}/check_layers_plants.sh ${SL_SRC} ${CMAKE_BINARY_DIR})
+# Once the frame's call list is built, running it asks core nothing.
+add_test(NAME layers.executor_asks_core_nothing
+  COMMAND ${SL_TESTS}/check_executor.sh ${CMAKE_BINARY_DIR})
 
 # --- shading-render's command-line contract ------------------------------
 foreach(case counts usage runtime help stdout links)
