@@ -92,9 +92,8 @@ static void draw_cone(const vec3 p, vec3 sd, float cutoff_deg)
     glEnd();
 }
 
-void sl_gizmo_draw(const sl_frame *f)
+void sl_gizmo_draw(const sl_gizmo_lights *g)
 {
-    const sl_scene *s = f->scene;
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     /* Around the sphere's centre, (0,0,-6) in the eye frame whatever the
@@ -106,13 +105,10 @@ void sl_gizmo_draw(const sl_frame *f)
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glColor3f(1.0f, 1.0f, 0.0f);
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
-        const sl_light *l = &s->lights[i];
+        const sl_light *l = &g->drawn[i];
         if (!l->enabled)
             continue;
-        /* Where GL has the light: its frame's matrix applied (camera.h). */
-        sl_light drawn;
-        sl_light_as_drawn(&f->camera, f->rot_x, f->rot_y, l, &drawn);
-        const float *pos = drawn.position, *dir = drawn.spot_direction;
+        const float *pos = l->position, *dir = l->spot_direction;
         if (pos[3] == 0.0f) {
             vec3 d = {pos[0], pos[1], pos[2]};
             /* A direction of (0,0,0) is possible in a scene file: no arrow. */

@@ -13,11 +13,18 @@
 
 #include "core/state/frame.h"
 
-/* Draws the gizmo of the frame's lights with the projection and viewport
- * in force (the frame's, just drawn): where GL has each light after its
- * frame's matrix (camera.h; a model-frame light turns with the sphere),
- * with lighting and the depth test off so a light behind the sphere still
- * shows.  Leaves filled polygons, lighting and the depth test off. */
-void sl_gizmo_draw(const sl_frame *f);
+/* Where GL has each of the frame's lights after its frame's matrix
+ * (camera.h; a model-frame light turns with the sphere), as the gizmo
+ * draws them: worked out before the frame is drawn, so drawing asks core
+ * nothing. */
+typedef struct sl_gizmo_lights {
+    sl_light drawn[SL_MAX_LIGHTS];
+} sl_gizmo_lights;
+
+/* Draws the gizmo of those lights with the projection and viewport in
+ * force (the frame's, just drawn), with lighting and the depth test off
+ * so a light behind the sphere still shows.  Leaves filled polygons,
+ * lighting and the depth test off. */
+void sl_gizmo_draw(const sl_gizmo_lights *g);
 
 #endif

@@ -8,11 +8,20 @@
 #include "core/ui/hud.h"
 #include "gl/pixel_views.h"
 #include "core/light/reference.h"
+#include "core/scene/camera.h"
 
 bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                     size_t errlen)
 {
     bool geometry = f->view == SL_VIEW_GEOMETRY;
+    /* Decided before anything is drawn: a scene without a reference shows
+     * its geometry in every view, and the gizmo with it, where GL has the
+     * lights (camera.h). */
+    bool gizmo = f->gizmo && (geometry || !sl_reference_supports(f->scene));
+    sl_gizmo_lights lights;
+    for (int i = 0; gizmo && i < SL_MAX_LIGHTS; i++)
+        sl_light_as_drawn(&f->camera, f->rot_x, f->rot_y, &f->scene->lights[i],
+                          &lights.drawn[i]);
     /* The adaptive mesh's tolerance is picked by drawing into this
      * viewport, so before the frame is drawn there; the reference view
      * draws no mesh. */
@@ -20,10 +29,8 @@ bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
         return false;
     bool ok = geometry ? sl_render(r, f, x, y, w, h, err, errlen)
                        : sl_pixel_view_draw(r, f, x, y, w, h, err, errlen);
-    /* A scene without a reference shows its geometry in every view, and
-     * the gizmo with it. */
-    if (ok && f->gizmo && (geometry || !sl_reference_supports(f->scene)))
-        sl_gizmo_draw(f);
+    if (ok && gizmo)
+        sl_gizmo_draw(&lights);
     return ok;
 }
 
@@ -32,24 +39,31 @@ bool sl_render_compare(sl_renderer *r, const sl_lab *lab, int x, int y, int w, i
 {
     if (w < 1 || h < 1)
         return true;
+    /* Every cell's frame and rectangle first (core's), then the drawing. */
+    sl_compare_item cells[SL_COMPARE_MAX_CELLS];
+    int n = sl_compare_cells(lab, cells, SL_COMPARE_MAX_CELLS);
+    sl_frame frames[SL_COMPARE_MAX_CELLS];
+    sl_rect rects[SL_COMPARE_MAX_CELLS];
+    for (int i = 0; i < n; i++) {
+        rects[i] = sl_compare_cell(w, h, n, i);
+        frames[i] = sl_frame_for(&cells[i].lab, cells[i].mode);
+    }
+    int scale = labels ? sl_text_scale(&lab->ov, w, h) : 0;
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, w, h);
     glViewport(x, y, w, h);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-    sl_compare_item cells[SL_COMPARE_MAX_CELLS];
-    int n = sl_compare_cells(lab, cells, SL_COMPARE_MAX_CELLS);
     for (int i = 0; i < n; i++) {
-        sl_rect c = sl_compare_cell(w, h, n, i);
+        sl_rect c = rects[i];
         if (c.w < 1 || c.h < 1)
             continue;
-        sl_frame f = sl_frame_for(&cells[i].lab, cells[i].mode);
-        if (!sl_render_view(r, &f, x + c.x, y + c.y, c.w, c.h, err, errlen))
+        if (!sl_render_view(r, &frames[i], x + c.x, y + c.y, c.w, c.h, err, errlen))
             return false;
     }
     if (labels)
-        sl_compare_draw_labels(cells, n, w, h, sl_text_scale(&lab->ov, w, h));
+        sl_compare_draw_labels(cells, n, w, h, scale);
     return true;
 }
 
