@@ -55,6 +55,9 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
                        keep, nkeep, false, a->help_page};
     if (fig)
         in.fig = *fig;
+    /* The caption's band is part of the picture's cell from the first
+     * layout of a frame on (the one without figures). */
+    in.fig.caption = sl_tour_caption(&a->lab);
     /* Its keep boxes; a key's message it shows whole (H's hint, . and ,'s
      * caption) is not said twice. */
     sl_exercise_layout_hud(&ex, &in, keep, (int)(sizeof keep / sizeof keep[0]));

@@ -257,11 +257,15 @@ void sl_text_draw_layout(const sl_layout *L)
      * has a side of the window to itself. */
     static const float hud[4] = {0.0f, 0.0f, 0.0f, 0.7f};
     static const float side[4] = {0.06f, 0.06f, 0.08f, 1.0f};
+    static const float rule[4] = {0.35f, 0.35f, 0.35f, 1.0f};
     sl_text_begin(L->w, L->h);
     for (int i = 0; i < L->nboxes; i++) {
         const sl_box *b = &L->boxes[i];
         if (L->box_kind[i] != SL_BOX_CODE)
             sl_text_panel(b->x, b->y, b->w, b->h, L->box_kind[i] == SL_BOX_HUD ? hud : side);
+        /* A rule between the caption's band and the picture below it. */
+        if (L->box_kind[i] == SL_BOX_CAPTION)
+            sl_text_panel(b->x, b->y, b->w, 1, rule);
     }
     /* One upload for every line of the layout. */
     sl_text_run runs[SL_LAYOUT_MAX_LINES];

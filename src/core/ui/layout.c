@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "core/state/compare_cells.h"
@@ -97,6 +98,8 @@ typedef struct hud_items {
     sl_text_line item[SL_HUD_ITEMS_MAX + 1];
     int n, widest;
     int min_chars; /* the narrowest box worth filling */
+    bool wrap_first; /* the first and last lines may wrap too (the short forms of the
+                        mode line and the hint: a small window's last resort) */
 } hud_items;
 
 /* How much of the HUD a free rectangle of w x h pixels holds: its lines
@@ -176,7 +179,12 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
         int cwidth = width < chars - col_x ? width : chars - col_x;
         while (next < it->n) {
             int nw = sl_wrap(m, it->item[next].text, cwidth * m->cw, 2, NULL, 0);
-            if (slot + nw > rows)
+            /* Only a message wraps: any other line shows whole or not
+             * here (seen: "subdivide,/ depth 4/ 5120 triangles" in a
+             * column beside the caption). */
+            bool may_wrap = it->item[next].ink == SL_INK_MESSAGE ||
+                            (it->wrap_first && (next == 0 || next == it->n - 1));
+            if (slot + nw > rows || (nw > 1 && !may_wrap))
                 break;
             char w[6][SL_HUD_TEXT_MAX];
             sl_wrap(m, it->item[next].text, cwidth * m->cw, 2, w, 6);
@@ -343,8 +351,10 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
         for (int terse = 0; terse < 2; terse++) {
             hud_items it;
             it.n = it.widest = 0;
-            /* A small window's HUD may take a narrow box, words whole. */
+            /* A small window's HUD may take a narrow box, words whole;
+             * there the short first line may wrap, as a last resort. */
             it.min_chars = terse ? 8 : HUD_MIN_CHARS;
+            it.wrap_first = terse;
             for (int i = 0; i < n; i++)
                 if (on[i]) {
                     it.item[it.n] = h[i].line;
@@ -357,9 +367,13 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
                 snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", hints[terse]);
                 it.item[it.n++].ink = SL_INK_DIM;
             }
+            /* A box holds every line but the messages whole, and a
+             * message's words. */
             for (int i = 0; i < it.n; i++) {
+                bool wraps = it.item[i].ink == SL_INK_MESSAGE ||
+                             (terse && (i == 0 || i == it.n - 1));
                 int len = sl_text_cells(m, it.item[i].text),
-                    word = sl_longest_run(m, it.item[i].text);
+                    word = wraps ? sl_longest_run(m, it.item[i].text) : len;
                 it.widest = len > it.widest ? len : it.widest;
                 it.min_chars = word > it.min_chars ? word : it.min_chars;
             }
@@ -380,6 +394,40 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
     }
     /* Not even the hint fits: nothing is drawn over the picture. */
     L->hud_hidden = n;
+}
+
+/* --- the tour's caption ------------------------------------------------------ */
+
+/* The caption takes a band of its own across the top of the picture's
+ * cell, wrapped by words in full, and the picture keeps the rest: it is
+ * never cut, said twice or squeezed beside the HUD, which goes into what
+ * is left (seen: at 1280x960 the caption showed in a narrow column beside
+ * the HUD and again, cut, at the foot).  The band may take up to two
+ * thirds of the cell; a caption that needs more is left to the HUD. */
+static bool caption_place(sl_layout *L, const sl_text_metrics *m, const char *caption)
+{
+    sl_box P = L->picture;
+    if (!caption || !*caption || P.w <= 0 || P.h <= 0)
+        return false;
+    int width = P.w - 2 * m->pad;
+    int n = sl_wrap(m, caption, width, 0, NULL, 0);
+    int bh = n * m->lh + 2 * m->pad;
+    if (n >= 1 << 20 || bh > 2 * P.h / 3 || n > SL_LAYOUT_MAX_LINES / 4)
+        return false;
+    char (*lines)[SL_HUD_TEXT_MAX] = malloc(sizeof *lines * (size_t)n);
+    if (!lines)
+        return false;
+    sl_wrap(m, caption, width, 0, lines, n);
+    /* At the top: the picture keeps the window's origin, where the
+     * window draws it (lab_window.h's sl_window_picture). */
+    L->caption = sl_box_make(P.x, P.y + P.h - bh, P.w, bh);
+    L->picture = sl_box_make(P.x, P.y, P.w, P.h - bh);
+    sl_layout_add_box(L, L->caption, SL_BOX_CAPTION);
+    for (int i = 0; i < n; i++)
+        sl_layout_add_line(L, m, P.x + m->pad, P.y + P.h - m->pad - i * m->lh, lines[i],
+                           SL_INK_TEXT, SL_BOX_CAPTION);
+    free(lines);
+    return true;
 }
 
 /* --- the split ----------------------------------------------------------- */
@@ -439,7 +487,15 @@ void sl_layout_make(const sl_layout_in *in, sl_layout *L)
         L->side_kind = SL_BOX_CODE;
         sl_layout_add_box(L, L->side, SL_BOX_CODE);
     }
+    /* The caption before the HUD: the HUD yields.  A key's message that
+     * is the caption (PgDn's) is not said twice. */
+    sl_layout_in hin = *in;
+    if (caption_place(L, &m, in->fig.caption)) {
+        if (hin.fig.message && strcmp(hin.fig.message, in->fig.caption) == 0)
+            hin.fig.message = NULL;
+        hin.fig.caption = NULL;
+    }
     if (lab->ov.hud)
-        hud_place(L, in, &m);
+        hud_place(L, &hin, &m);
 }
 

@@ -55,6 +55,7 @@ typedef enum sl_box_kind {
     SL_BOX_HUD = 0,
     SL_BOX_HELP,
     SL_BOX_CODE,
+    SL_BOX_CAPTION, /* the tour step's caption, in a band of its own */
 } sl_box_kind;
 
 #define SL_HUD_TEXT_MAX 160
@@ -78,6 +79,7 @@ typedef struct sl_layout {
                          compare grid's); at the origin, 0x0 when the help
                          needs the whole window */
     sl_box side;      /* the help or the code panel beside it, else 0x0 */
+    sl_box caption;   /* the tour caption's band over the picture, else 0x0 */
     sl_box_kind side_kind;
     int nboxes;
     sl_box boxes[SL_LAYOUT_MAX_BOXES];

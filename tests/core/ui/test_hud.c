@@ -17,6 +17,8 @@
 #include "gl/compare.h"
 #include "core/ui/layout.h"
 #include "core/lab/lab.h"
+#include "core/lab/tour.h"
+#include "core/formats/tour_file.h"
 #include "core/scene/scene.h"
 
 static const int sizes[][2] = {{300, 300}, {600, 600}, {1280, 960}, {1500, 300}, {300, 900},
@@ -104,6 +106,15 @@ static sl_box glyphs_of(const sl_layout *L, const sl_text_line *t)
     return b;
 }
 
+/* The index of the HUD's first line (the mode line), or -1. */
+static int first_hud_line(const sl_layout *L)
+{
+    for (int i = 0; i < L->nlines; i++)
+        if (L->lines[i].kind == SL_BOX_HUD)
+            return i;
+    return -1;
+}
+
 /* Every rule of hud.h for one layout; what names the case in a failure. */
 static void check(const sl_lab *lab, const sl_layout *L, const char *what)
 {
@@ -129,16 +140,16 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
         if (!inside(b, L->picture))
             fail_msg("%s: a HUD box leaves the picture's cell", where);
         if (lab->ov.compare) {
-            sl_mode modes[SL_MODE_COUNT];
-            int nm = sl_compare_modes(modes, SL_MODE_COUNT);
+            /* The lab's compare set: its cells and their labels. */
+            int nm = sl_compare_cell_count(lab);
             for (int c = 0; c < nm; c++) {
                 sl_box cell = cell_of(L->picture.w, L->picture.h, nm, c);
                 cell.x += L->picture.x;
                 cell.y += L->picture.y;
                 /* Each cell's label: compare.c draws it at the top-left,
                  * on a panel within 24 pixels of the top. */
-                char text[64];
-                sl_compare_label(lab, modes[c], text, sizeof text);
+                char text[96];
+                sl_compare_cell_label(lab, c, text, sizeof text);
                 sl_font one = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX);
                 sl_box label = {cell.x, cell.y + cell.h - 24, sl_font_width(&one, text) + 12, 24};
                 if (meets_disc(b, cell))
@@ -147,13 +158,31 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
                 if (overlap(b, label))
                     fail_msg("%s: HUD box covers cell %d's label", where, c);
                 sl_box bar = {cell.x + cell.w - SL_HEAT_BAR_PX, cell.y, SL_HEAT_BAR_PX, cell.h};
-                if (c == SL_MODE_ERROR && cell.w >= 4 * SL_HEAT_BAR_PX && overlap(b, bar))
+                const sl_mode_info *mi = sl_mode_at(sl_compare_cell_mode(lab, c));
+                if (mi && mi->view == SL_VIEW_ERROR && cell.w >= 4 * SL_HEAT_BAR_PX &&
+                    overlap(b, bar))
                     fail_msg("%s: HUD box covers the error cell's colour bar", where);
             }
         } else if (meets_disc(b, L->picture)) {
             fail_msg("%s: HUD box %d,%d %dx%d covers the sphere", where, b.x, b.y, b.w, b.h);
         }
 
+    }
+    /* The HUD never wraps a line but a message (a continuation starts
+     * with two spaces), and says "more" only when it left a line out. */
+    for (int i = 0; i < L->nlines; i++) {
+        const sl_text_line *t = &L->lines[i];
+        if (t->kind != SL_BOX_HUD)
+            continue;
+        /* A message wraps; so may, in a tiny cell, the short mode line
+         * and the short hint (dim). */
+        if (strncmp(t->text, "  ", 2) == 0 && t->ink != SL_INK_MESSAGE &&
+            t->ink != SL_INK_DIM && i > 0 &&
+            strncmp(L->lines[i - 1].text, "  ", 2) != 0 && L->lines[i - 1].kind == SL_BOX_HUD &&
+            i - 1 != first_hud_line(L))
+            fail_msg("%s: the HUD wraps a line into '%s'", where, t->text);
+        if (strncmp(t->text, "more", 4) == 0 && L->hud_hidden == 0)
+            fail_msg("%s: the HUD says '%s' with nothing left out", where, t->text);
     }
     for (int i = 0; i < L->nlines; i++) {
         sl_box g = glyphs_of(L, &L->lines[i]);
@@ -827,12 +856,64 @@ static void keeps_what_the_caller_lists(void **state)
     assert_true(L.nboxes >= 1);
 }
 
+/* Every caption of the lecture's tour shows in full in a band of its
+ * own over the picture, at 600x600 and 1280x960 with the automatic text
+ * scale (and at 400x300 and 1920x1080): its lines, joined, are the
+ * caption; the HUD neither repeats it nor covers it. */
+static void tour_captions_show_in_full(void **state)
+{
+    (void)state;
+    char err[512];
+    sl_tour *t = sl_tour_load_file(SL_SOURCE_DIR "/tours/lecture10.ini", err, sizeof err);
+    if (!t)
+        fail_msg("%s", err);
+    const int sz[4][2] = {{600, 600}, {1280, 960}, {400, 300}, {1920, 1080}};
+    for (int k = 0; k < 4; k++)
+        for (int n = 1; n <= sl_tour_count(t); n++) {
+            sl_lab lab;
+            sl_lab_init(&lab);
+            lab.tour = t;
+            assert_true(sl_tour_apply(t, n, &lab));
+            const char *cap = sl_tour_caption(&lab);
+            assert_non_null(cap);
+            sl_hud_figures fig = {2.5, cap, NULL, NULL, NULL, cap, NULL};
+            const sl_layout *L = make(&lab, sz[k][0], sz[k][1], &fig);
+            char where[64];
+            snprintf(where, sizeof where, "tour step %d", n);
+            check(&lab, L, where);
+            static char joined[4096];
+            joined[0] = '\0';
+            for (int i = 0; i < L->nlines; i++) {
+                const sl_text_line *l = &L->lines[i];
+                if (l->kind == SL_BOX_CAPTION) {
+                    if (!inside(glyphs_of(L, l), L->caption))
+                        fail_msg("%dx%d step %d: '%s' leaves the caption's band", sz[k][0],
+                                 sz[k][1], n, l->text);
+                    if (joined[0])
+                        strcat(joined, " ");
+                    strcat(joined, l->text);
+                } else if (strstr(l->text, cap) || strstr(cap, l->text) == cap) {
+                    fail_msg("%dx%d step %d: the HUD repeats the caption ('%s')", sz[k][0],
+                             sz[k][1], n, l->text);
+                }
+            }
+            if (strcmp(joined, cap) != 0)
+                fail_msg("%dx%d step %d: the caption shows as '%s', not '%s'", sz[k][0],
+                         sz[k][1], n, joined, cap);
+            if (overlap(L->caption, L->picture))
+                fail_msg("%dx%d step %d: the caption covers the picture's cell", sz[k][0],
+                         sz[k][1], n);
+        }
+    sl_tour_free(t);
+}
+
 static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(overlays_never_cover_the_sphere_or_each_other),
     cmocka_unit_test(the_hud_shows_at_every_size),
     cmocka_unit_test(compare_hud_stays_in_the_empty_cell),
     cmocka_unit_test(projector_capitals_are_20_px),
     cmocka_unit_test(help_cuts_no_word),
+    cmocka_unit_test(tour_captions_show_in_full),
     cmocka_unit_test(help_reflows_into_columns),
     cmocka_unit_test(code_panel_beside_the_picture),
     cmocka_unit_test(gizmo_markers_stay_clear),
