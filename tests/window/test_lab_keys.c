@@ -21,6 +21,10 @@ static bool key_acts(const sl_lab *start, int key)
 {
     sl_lab lab = *start;
     sl_action a = sl_lab_key(&lab, key);
+    /* An unbound key's "no key x" note is remembered (told) and composed
+     * (said): words, not an effect. */
+    memcpy(lab.told, start->told, sizeof lab.told);
+    memcpy(lab.said, start->said, sizeof lab.said);
     return a.flags != SL_ACT_NONE || memcmp(&lab, start, sizeof lab) != 0;
 }
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/state/frame.h"
+#include "core/lab/keys.h"
 #include "core/lab/keys/lab_lessons.h"
 #include "core/lab/keys/lab_lights.h"
 #include "core/lab/keys/lab_mesh_keys.h"
@@ -144,6 +145,17 @@ static sl_action key_toggle(sl_lab *lab, int key)
                  : key == 'g' ? &o->glcalls
                               : &o->gizmo;
     *flag = !*flag;
+    /* The error figures and the GL calls are one picture's: the compare
+     * view shows neither (its error cell is the heat map), so the key
+     * says when they will show instead of doing nothing silently. */
+    if (o->compare && !o->plate && key == 'e')
+        return redraw(o->error_hud ? "error figures on: they are one picture's, shown when c "
+                                     "leaves the compare view (its error cell is the heat map)"
+                                   : "error figures off");
+    if (o->compare && !o->plate && key == 'g')
+        return redraw(o->glcalls ? "GL-call panel on: it lists one picture's calls, shown "
+                                   "when c leaves the compare view"
+                                 : "GL-call panel off");
     return redraw(NULL);
 }
 
@@ -182,6 +194,22 @@ static sl_action key_quit(sl_lab *lab, int key)
     (void)lab;
     (void)key;
     return act(SL_ACT_QUIT, NULL);
+}
+
+/* A key the table lacks: said once per key, then quiet (the student
+ * has read where the keys are); nothing else changes.  Codes without a
+ * name (sl_keys_name) never come from a keyboard and stay silent. */
+static sl_action unbound(sl_lab *lab, int key)
+{
+    char name[16];
+    if (key < 0 || key >= SL_LAB_KEY_CODES || !sl_keys_name(key, name, sizeof name))
+        return act(SL_ACT_NONE, NULL);
+    unsigned char bit = (unsigned char)(1u << (key & 7));
+    if (lab->told[key >> 3] & bit)
+        return act(SL_ACT_NONE, NULL);
+    lab->told[key >> 3] |= bit;
+    snprintf(lab->said, sizeof lab->said, "no key %s: h lists the keys", name);
+    return act(SL_ACT_NONE, lab->said);
 }
 
 /* Every key but the mode keys (mode.h), in the order the help lists
@@ -312,5 +340,5 @@ sl_action sl_lab_key(sl_lab *lab, int key)
     for (size_t i = 0; i < count; i++)
         if (k[i].key == key)
             return k[i].run(lab, key);
-    return act(SL_ACT_NONE, NULL);
+    return unbound(lab, key);
 }

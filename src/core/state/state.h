@@ -96,6 +96,8 @@ struct sl_tour;
 /* Room for a composed key message: the HUD's line (SL_HUD_TEXT_MAX, 160)
  * and a little more, which the HUD wraps. */
 #define SL_LAB_SAID_MAX 192
+/* Key codes: printable ASCII and the special keys below, with room. */
+#define SL_LAB_KEY_CODES 512
 
 typedef struct sl_lab {
     sl_state s;        /* the picture */
@@ -109,6 +111,7 @@ typedef struct sl_lab {
                                              not owned here; NULL without one */
     char said[SL_LAB_SAID_MAX]; /* a key's message that names its values ("light 2: ..."):
                                    sl_action.message may point here until the next key */
+    unsigned char told[SL_LAB_KEY_CODES / 8]; /* the unbound keys already named once */
 } sl_lab;
 
 /* Keys: printable keys are their ASCII code; GLUT's special keys are

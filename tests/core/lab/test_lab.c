@@ -2,6 +2,7 @@
 #include "sl_test.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "core/lab/lab.h"
@@ -217,16 +218,58 @@ static void s_q_esc_ask_the_front_end(void **state)
     assert_memory_equal(&lab, &before, sizeof lab);
 }
 
+/* Unbound keys change nothing in the picture or the overlays; a key a
+ * person can type is named once, "no key `: h lists the keys", then
+ * passes quietly (codes no keyboard sends stay silent). */
 static void unknown_keys_change_nothing(void **state)
 {
     (void)state;
     const int keys[] = {'`', '~', '|', '\\', '^', 0, 1, 300, -5, 1000000};
+    const bool named[] = {true, true, true, true, true, false, false, false, false, false};
     sl_lab lab = fresh(), before = lab;
-    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
-        sl_action a = sl_lab_key(&lab, keys[i]);
-        assert_int_equal(a.flags, SL_ACT_NONE);
-    }
-    assert_memory_equal(&lab, &before, sizeof lab);
+    for (int round = 0; round < 2; round++)
+        for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+            sl_action a = sl_lab_key(&lab, keys[i]);
+            assert_int_equal(a.flags, SL_ACT_NONE);
+            if (round == 0 && named[i]) {
+                char want[64];
+                snprintf(want, sizeof want, "no key %c: h lists the keys", keys[i]);
+                assert_non_null(a.message);
+                assert_string_equal(a.message, want);
+            } else {
+                assert_null(a.message);
+            }
+        }
+    assert_memory_equal(&lab.s, &before.s, sizeof lab.s);
+    assert_memory_equal(&lab.ov, &before.ov, sizeof lab.ov);
+    /* Named keys: <space> as --keys spells it; r keeps what was told. */
+    assert_string_equal(sl_lab_key(&lab, ' ').message, "no key <space>: h lists the keys");
+    (void)sl_lab_key(&lab, 'r');
+    assert_null(sl_lab_key(&lab, ' ').message);
+}
+
+/* The compare view shows neither the error figures nor the GL calls: e
+ * and g did nothing there and said nothing.  They toggle as ever and say
+ * when what they turned on will show. */
+static void compare_view_g_and_e_say_why(void **state)
+{
+    (void)state;
+    sl_lab lab = fresh();
+    assert_null(sl_lab_key(&lab, 'e').message); /* one picture: the figures show */
+    (void)sl_lab_key(&lab, 'e');
+    (void)sl_lab_key(&lab, 'c');
+    assert_true(lab.ov.compare);
+    sl_action a = sl_lab_key(&lab, 'e');
+    assert_true(lab.ov.error_hud);
+    assert_non_null(strstr(a.message, "shown when c leaves the compare view"));
+    a = sl_lab_key(&lab, 'g');
+    assert_true(lab.ov.glcalls);
+    assert_non_null(strstr(a.message, "GL-call panel on"));
+    assert_non_null(strstr(a.message, "shown when c leaves the compare view"));
+    assert_string_equal(sl_lab_key(&lab, 'g').message, "GL-call panel off");
+    assert_string_equal(sl_lab_key(&lab, 'e').message, "error figures off");
+    (void)sl_lab_key(&lab, 'c');
+    assert_null(sl_lab_key(&lab, 'g').message);
 }
 
 static void mode_names_round_trip(void **state)
@@ -290,6 +333,7 @@ static const struct CMUnitTest lab_tests[] = {
     cmocka_unit_test(h_and_c_toggle_overlays),
     cmocka_unit_test(s_q_esc_ask_the_front_end),
     cmocka_unit_test(unknown_keys_change_nothing),
+    cmocka_unit_test(compare_view_g_and_e_say_why),
     cmocka_unit_test(mode_names_round_trip),
     cmocka_unit_test(keys_parse_sequences),
     cmocka_unit_test(keys_parse_rejects_bad_names),
