@@ -352,10 +352,10 @@ case $case_name in
     NOHUD="" SIZE=600x600
     start_lab --depth 5
     # Flat keeps the state's depth for subdivide: both are named.
-    hud_has "mode flat  depth 5 (drawn: 0, flat mode)"
+    hud_has "mode flat  icosahedron, not subdivided (depth 5 is subdivide's)"
     # The error view names what it measures, and so does the title.
     type_keys 1 5
-    hud_has "mode error of flat  depth 5 (drawn: 0, flat mode)"
+    hud_has "mode error of flat  icosahedron, not subdivided (depth 5 is subdivide's)"
     title=$(xdotool getwindowname "$wid")
     [ "$title" = "shading-lab: error of flat, depth 5 (drawn: 0)" ] || fail "title '$title'"
     type_keys 3 5
@@ -372,8 +372,8 @@ case $case_name in
       echo "note: no depth 8 build took 100 ms here, the build message was not shown"
     fi
     # A message is the key's: the next key takes it away (cheap frames:
-    # r is back at the default depth 2).
-    type_keys r minus minus minus
+    # r is back at the opened depth 5, six - reach "already 0").
+    type_keys r minus minus minus minus minus minus
     hud_has "depth is already 0"
     type_keys p
     hud_lacks "depth is already 0"

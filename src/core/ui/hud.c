@@ -110,8 +110,11 @@ void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len)
         snprintf(buf, len, "mode %s  depth %d (drawn: 0, the fan)", w.what, d);
     else
         /* The state keeps its depth for subdivide while this mode draws
-         * the 20 faces: both are named, so + and - are no mystery. */
-        snprintf(buf, len, "mode %s  depth %d (drawn: 0, %s mode)", w.what, d, w.geometry);
+         * the solid's own faces (slides 54-59): said in the lecture's
+         * words, so + and - are no mystery ("depth 2 (drawn: 0, flat
+         * mode)" was the code's). */
+        snprintf(buf, len, "mode %s  %s, not subdivided (depth %d is subdivide's)", w.what,
+                 sl_solid_name(lab->s.solid), d);
 }
 
 void sl_hud_title(const sl_lab *lab, char *buf, size_t len)

@@ -40,8 +40,8 @@ float sl_text_scale(const sl_overlays *ov, int w, int h);
 
 /* The first HUD line: what is drawn and at which depth, with the state's
  * depth named apart from the depth drawn when they differ ("mode flat
- * depth 5 (drawn: 0, flat mode)"), and the mode an error view measures
- * ("mode error of subdivide d2"). */
+ * icosahedron, not subdivided (depth 5 is subdivide's)"), and the mode an
+ * error view measures ("mode error of subdivide d2"). */
 void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len);
 /* The window's title, the same words: "shading-lab: error of flat". */
 void sl_hud_title(const sl_lab *lab, char *buf, size_t len);

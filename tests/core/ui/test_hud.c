@@ -615,7 +615,8 @@ static void mode_line_names_both_depths(void **state)
     lab.s.depth = 5;
     lab.s.mode = SL_MODE_FLAT;
     sl_hud_mode_line(&lab, line, sizeof line);
-    assert_string_equal(line, "mode flat  depth 5 (drawn: 0, flat mode)");
+    assert_string_equal(line, "mode flat  icosahedron, not subdivided (depth 5 is "
+                              "subdivide's)");
     sl_hud_title(&lab, title, sizeof title);
     assert_string_equal(title, "shading-lab: flat, depth 5 (drawn: 0)");
     lab.s.mode = SL_MODE_SUBDIVIDE;
@@ -673,7 +674,8 @@ static void error_mode_says_what_it_measures(void **state)
     sl_lab_key(&lab, '1');
     sl_lab_key(&lab, '5');
     sl_hud_mode_line(&lab, line, sizeof line);
-    assert_string_equal(line, "mode error of flat  depth 2 (drawn: 0, flat mode)");
+    assert_string_equal(line, "mode error of flat  icosahedron, not subdivided (depth 2 is "
+                              "subdivide's)");
     sl_hud_title(&lab, title, sizeof title);
     assert_string_equal(title, "shading-lab: error of flat, depth 2 (drawn: 0)");
 }
@@ -724,13 +726,15 @@ static void per_pixel_views_say_they_are_filled(void **state)
     for (const char *k = "1p5"; *k; k++)
         sl_lab_key(&lab, *k);
     sl_hud_mode_line(&lab, line, sizeof line);
-    assert_string_equal(line, "mode error of flat (filled)  depth 2 (drawn: 0, flat mode)");
+    assert_string_equal(line, "mode error of flat (filled)  icosahedron, not subdivided "
+                              "(depth 2 is subdivide's)");
     sl_hud_title(&lab, title, sizeof title);
     assert_string_equal(title, "shading-lab: error of flat (filled), depth 2 (drawn: 0)");
     /* Fill again: the words go. */
     sl_lab_key(&lab, 'p');
     sl_hud_mode_line(&lab, line, sizeof line);
-    assert_string_equal(line, "mode error of flat  depth 2 (drawn: 0, flat mode)");
+    assert_string_equal(line, "mode error of flat  icosahedron, not subdivided (depth 2 is "
+                              "subdivide's)");
     assert_string_equal(item_line(&lab, "polygon"), "polygon fill  scene lecture");
     sl_lab_key(&lab, '4');
     sl_hud_title(&lab, title, sizeof title);
