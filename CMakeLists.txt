@@ -183,6 +183,7 @@ add_executable(shading-bench
   bench/bench_grid.c
   bench/bench_paths.c
   bench/bench_targets.c
+  bench/bench_pixel.c
   bench/bench_report.c
   bench/bench_plot.c
   bench/bench_measure.c)

@@ -12,6 +12,7 @@
  *   bench_report.c   the Markdown report and the CSV
  *   bench_plot.c     the Pareto plot (gnuplot)
  *   bench_measure.c  --measure: short focused runs
+ *   bench_pixel.c    --measure pixel: the per-pixel views computed every frame
  */
 #ifndef SHADING_BENCH_H
 #define SHADING_BENCH_H
@@ -283,5 +284,9 @@ bool bench_write_plot(const char *dir, const plan *p, const rows *rs, char *err,
 
 /* --measure WHAT: the exit status (2: WHAT is unknown). */
 int bench_run_measure(const char *what);
+/* bench_pixel.c: --measure pixel, Markdown on stdout. */
+bool bench_measure_pixel(char *err, size_t errlen);
+/* --measure reference@WxH or error@WxH: that view alone, for perf. */
+bool bench_measure_pixel_alone(const char *what, char *err, size_t errlen);
 
 #endif

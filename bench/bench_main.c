@@ -59,7 +59,7 @@ static void usage(FILE *f)
             "  --quick     a reduced run (256x256, depths 0-4, short repeats): under a minute\n"
             "  --targets   the targets and the adaptive mesh's curve only (512x512): a few\n"
             "              minutes, no plot\n"
-            "  --measure cull|views|paths\n"
+            "  --measure cull|views|paths|pixel\n"
             "              one short focused run (seconds to a minute), Markdown on stdout\n"
             "  --help      this text\n\n"
             "Progress on stderr; the Markdown report on stdout.  A full run takes about\n"

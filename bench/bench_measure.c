@@ -1,5 +1,6 @@
 /*
- * bench_measure.c - --measure cull|views|paths: short focused runs.
+ * bench_measure.c - --measure cull|views|paths: short focused runs (pixel:
+ * bench_pixel.c).
  */
 #include <GL/gl.h>
 #include <stdio.h>
@@ -195,11 +196,27 @@ int bench_run_measure(const char *what)
 {
     char err[512];
     const bool views = strcmp(what, "views") == 0;
-    if (!views && strcmp(what, "cull") != 0 && strcmp(what, "paths") != 0) {
-        fprintf(stderr, "shading-bench: --measure '%.40s' is unknown: expected cull, views or "
-                        "paths\n",
+    if (strchr(what, '@')) {
+        if (!bench_measure_pixel_alone(what, err, sizeof err)) {
+            fprintf(stderr, "shading-bench: %s\n", err);
+            return 2;
+        }
+        return 0;
+    }
+    if (!views && strcmp(what, "cull") != 0 && strcmp(what, "paths") != 0 &&
+        strcmp(what, "pixel") != 0) {
+        fprintf(stderr, "shading-bench: --measure '%.40s' is unknown: expected cull, views, "
+                        "paths or pixel\n",
                 what);
         return 2;
+    }
+    if (strcmp(what, "pixel") == 0) {
+        /* Contexts of its own, one per size. */
+        if (!bench_measure_pixel(err, sizeof err)) {
+            fprintf(stderr, "shading-bench: %s\n", err);
+            return 1;
+        }
+        return 0;
     }
     /* 600x600 is the window's default size, where the views' target is set. */
     const int size = views ? 600 : 512;

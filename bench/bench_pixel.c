@@ -1,0 +1,180 @@
+/*
+ * bench_pixel.c - --measure pixel: the per-pixel views computed anew in
+ * every frame (a new rotation each time, so the views' cache never holds
+ * one) against the depth-4 Gouraud frame, at the window's 600x600 and a
+ * projector's 1280x960, the three timed in turns (docs/bench.md).
+ */
+#include <GL/gl.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "bench.h"
+
+enum { PIXEL_VIEWS = 3, PIXEL_REPS = 7 };
+#define PIXEL_MIN_MS 300.0
+
+static const char *const pixel_view_names[PIXEL_VIEWS] = {"subdivide d4", "reference", "error"};
+
+/* One frame of view i, at a rotation no frame of the run has had: the
+ * step is a quarter degree and the count never repeats. */
+static bool pixel_frame(sl_renderer *r, sl_frame f, long *turn, int w, int h, char *err,
+                        size_t errlen)
+{
+    f.rot_y += 0.25f * (float)(++*turn % 1400);
+    f.rot_x += 0.25f * (float)(*turn / 1400);
+    bool ok = sl_render_view(r, &f, 0, 0, w, h, err, errlen);
+    glFinish();
+    return ok;
+}
+
+static void load_average(double load[3])
+{
+    load[0] = load[1] = load[2] = 0.0;
+    FILE *f = fopen("/proc/loadavg", "r");
+    if (!f)
+        return;
+    if (fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3)
+        load[0] = load[1] = load[2] = 0.0;
+    fclose(f);
+}
+
+/* The three frames of one scene at w x h: the median over PIXEL_REPS
+ * repeats (each at least PIXEL_MIN_MS, the views in turns) of the mean
+ * frame time, into ms. */
+static bool pixel_row(const char *scene_name, int w, int h, double ms[PIXEL_VIEWS], char *err,
+                      size_t errlen)
+{
+    static sl_lab labs[PIXEL_VIEWS];
+    static const sl_mode modes[PIXEL_VIEWS] = {SL_MODE_SUBDIVIDE, SL_MODE_REFERENCE,
+                                               SL_MODE_ERROR};
+    sl_headless *ctx = sl_headless_create(w, h, err, errlen);
+    sl_renderer *r = ctx ? sl_renderer_create() : NULL;
+    if (!r) {
+        if (ctx)
+            snprintf(err, errlen, "out of memory");
+        sl_headless_destroy(ctx);
+        return false;
+    }
+    sl_scene scene;
+    sl_scene_preset(scene_name, &scene);
+    sl_frame fs[PIXEL_VIEWS];
+    for (int i = 0; i < PIXEL_VIEWS; i++) {
+        sl_lab_init(&labs[i]);
+        sl_lab_set_scene(&labs[i], &scene);
+        labs[i].s.mode = modes[i];
+        labs[i].s.depth = 4;
+        bench_rotation(0, &labs[i].s.rot_x, &labs[i].s.rot_y);
+        fs[i] = sl_frame_for(&labs[i], modes[i]);
+    }
+    double t[PIXEL_VIEWS][PIXEL_REPS];
+    long turn = 0;
+    bool ok = true;
+    for (int i = 0; i < PIXEL_VIEWS && ok; i++) /* warm-up: lists, buffers, the pool */
+        ok = pixel_frame(r, fs[i], &turn, w, h, err, errlen);
+    for (int k = 0; k < PIXEL_REPS && ok; k++)
+        for (int i = 0; i < PIXEL_VIEWS && ok; i++) {
+            double t0 = sl_now_ms(), t1;
+            long frames = 0;
+            do {
+                ok = pixel_frame(r, fs[i], &turn, w, h, err, errlen);
+                frames++;
+                t1 = sl_now_ms();
+            } while (ok && t1 - t0 < PIXEL_MIN_MS);
+            t[i][k] = (t1 - t0) / (double)frames;
+        }
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    for (int i = 0; i < PIXEL_VIEWS && ok; i++)
+        ms[i] = sl_bench_median(t[i], PIXEL_REPS);
+    return ok;
+}
+
+/* One view alone for perf (--measure reference@WxH, error@WxH): frames
+ * at new rotations for about five seconds, the mean printed. */
+static bool pixel_alone(int view, int w, int h, char *err, size_t errlen)
+{
+    static sl_lab lab;
+    static const sl_mode modes[PIXEL_VIEWS] = {SL_MODE_SUBDIVIDE, SL_MODE_REFERENCE,
+                                               SL_MODE_ERROR};
+    sl_headless *ctx = sl_headless_create(w, h, err, errlen);
+    sl_renderer *r = ctx ? sl_renderer_create() : NULL;
+    if (!r) {
+        if (ctx)
+            snprintf(err, errlen, "out of memory");
+        sl_headless_destroy(ctx);
+        return false;
+    }
+    sl_scene scene;
+    sl_scene_preset("lecture", &scene);
+    sl_lab_init(&lab);
+    sl_lab_set_scene(&lab, &scene);
+    lab.s.mode = modes[view];
+    lab.s.depth = 4;
+    bench_rotation(0, &lab.s.rot_x, &lab.s.rot_y);
+    sl_frame f = sl_frame_for(&lab, modes[view]);
+    long turn = 0, frames = 0;
+    bool ok = pixel_frame(r, f, &turn, w, h, err, errlen);
+    struct timespec c0, c1;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+    double t0 = sl_now_ms(), t1 = t0;
+    while (ok && t1 - t0 < 5000.0) {
+        ok = pixel_frame(r, f, &turn, w, h, err, errlen);
+        frames++;
+        t1 = sl_now_ms();
+    }
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+    double cpu = (double)(c1.tv_sec - c0.tv_sec) * 1e3 + (double)(c1.tv_nsec - c0.tv_nsec) / 1e6;
+    /* The process's CPU time (every thread, Mesa's too) says what the
+     * frame costs when the machine is shared; the wall time what it took. */
+    if (ok)
+        printf("%s %dx%d: %.2f ms per frame, %.2f ms of CPU (%ld frames, %s)\n",
+               pixel_view_names[view], w, h, (t1 - t0) / (double)frames, cpu / (double)frames,
+               frames, sl_gl_renderer());
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+    return ok;
+}
+
+bool bench_measure_pixel_alone(const char *what, char *err, size_t errlen)
+{
+    int w = 0, h = 0, view = strncmp(what, "reference@", 10) == 0 ? 1
+                             : strncmp(what, "error@", 6) == 0    ? 2
+                                                                  : 0;
+    const char *at = strchr(what, '@');
+    char end = 0;
+    if (!view || !at || sscanf(at + 1, "%dx%d%c", &w, &h, &end) != 2 || w < 1 || h < 1 ||
+        w > 4096 || h > 4096) {
+        snprintf(err, errlen, "--measure '%.40s': expected reference@WxH or error@WxH, sizes "
+                              "1 to 4096", what);
+        return false;
+    }
+    return pixel_alone(view, w, h, err, errlen);
+}
+
+bool bench_measure_pixel(char *err, size_t errlen)
+{
+    static const int sizes[][2] = {{600, 600}, {1280, 960}};
+    double load[3];
+    load_average(load);
+    printf("## Per-pixel views computed every frame against the depth-4 frame (ms per frame; "
+           "load average %.2f %.2f %.2f at the start; %s)\n\n",
+           load[0], load[1], load[2], sl_gl_renderer());
+    printf("| scene | size | %s | %s | ratio | %s | ratio |\n|---|---|---|---|---|---|---|\n",
+           pixel_view_names[0], pixel_view_names[1], pixel_view_names[2]);
+    for (int sc = 0; sc < N_SCENES; sc++)
+        for (size_t si = 0; si < sizeof sizes / sizeof sizes[0]; si++) {
+            double ms[PIXEL_VIEWS];
+            if (!pixel_row(bench_scene_names[sc], sizes[si][0], sizes[si][1], ms, err, errlen))
+                return false;
+            printf("| %s | %dx%d | %.2f | %.2f | %.2fx | %.2f | %.2fx |\n", bench_scene_names[sc],
+                   sizes[si][0], sizes[si][1], ms[0], ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0]);
+            fflush(stdout);
+        }
+    load_average(load);
+    printf("\nLoad average at the end: %.2f %.2f %.2f.  Each view drawn at a new rotation in "
+           "every frame; the three timed in turns, %d repeats of at least %.0f ms each, the "
+           "median.\n\n",
+           load[0], load[1], load[2], (int)PIXEL_REPS, PIXEL_MIN_MS);
+    return true;
+}
