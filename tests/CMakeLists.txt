@@ -123,6 +123,10 @@ sl_add_cmocka_test(hard_mesh core/geom/test_hard_mesh.c LIBS shading_core)
 # against an independent measurement of the PNG it writes.
 sl_add_cmocka_test(reference core/light/test_reference.c LIBS shading_core
   ENV "SL_RENDER=$<TARGET_FILE:shading-render>")
+# The fast reference image against the plain one, threads and row order;
+# the error figures and heat map from one pass.
+sl_add_cmocka_test(reference_fast core/light/test_reference_fast.c LIBS shading_core)
+sl_add_cmocka_test(error_map core/light/test_error_map.c LIBS shading_core)
 
 # In-process renders through the headless context.
 sl_add_cmocka_test(render gl/test_render.c LIBS shading_headless SOURCES lecture_code.c)

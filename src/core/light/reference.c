@@ -2,8 +2,9 @@
  * image, error figures and the heat map (see reference.h).  Independent of
  * render.c on purpose: it re-derives everything from the spec and from
  * what Mesa was measured to do, so the two can check each other.  Over 500
- * lines: the equation, the image, the error figures and the heat map are
- * measured together and share the spec's edge cases. */
+ * lines: the equation and the image (its fast form and the plain one it is
+ * held to) share the spec's edge cases; the error figures and heat map
+ * are error_map.c. */
 #include "core/light/reference.h"
 
 #include <float.h>
@@ -12,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/light/row_pool.h"
 #include "core/math/vec.h"
 
 #ifndef M_PI
@@ -141,6 +143,25 @@ static bool inverse3(const double m[16], double inv[9], double *det_out)
     return true;
 }
 
+/* GL_NORMALIZE as Mesa does it: DP3, RSQ, MUL in float with denormals
+ * flushed: a square below FLT_MIN counts 0 and a sum above FLT_MAX is
+ * infinite.  So a normal shorter than about 1e-19 is scaled by 1/sqrt(0)
+ * = inf (its zero components become 0 * inf = NaN), and one longer than
+ * about 1e19 by 0.  Measured, and followed here: the lab never hands GL
+ * such normals, the hard cases do. */
+static void normalize_like_mesa(double out[3])
+{
+    double q = 0.0;
+    for (int k = 0; k < 3; k++) {
+        double sq = out[k] * out[k];
+        if (sq >= FLT_MIN)
+            q += sq;
+    }
+    double f = q > FLT_MAX ? 0.0 : q == 0.0 ? INFINITY : 1.0 / sqrt(q);
+    for (int k = 0; k < 3; k++)
+        out[k] *= f;
+}
+
 static void eye_normal_d(const sl_scene *s, const double m[16], const double n[3], double out[3])
 {
     double inv[9];
@@ -161,21 +182,7 @@ static void eye_normal_d(const sl_scene *s, const double m[16], const double n[3
                 out[k] *= f;
         }
     } else if (s->normalize == SL_NORMALIZE_ON) {
-        /* Mesa normalizes with DP3, RSQ, MUL in float with denormals
-         * flushed: a square below FLT_MIN counts 0 and a sum above FLT_MAX
-         * is infinite.  So a normal shorter than about 1e-19 is scaled by
-         * 1/sqrt(0) = inf (its zero components become 0 * inf = NaN), and
-         * one longer than about 1e19 by 0.  Measured, and followed here:
-         * the lab never hands GL such normals, the hard cases do. */
-        double q = 0.0;
-        for (int k = 0; k < 3; k++) {
-            double sq = out[k] * out[k];
-            if (sq >= FLT_MIN)
-                q += sq;
-        }
-        double f = q > FLT_MAX ? 0.0 : q == 0.0 ? INFINITY : 1.0 / sqrt(q);
-        for (int k = 0; k < 3; k++)
-            out[k] *= f;
+        normalize_like_mesa(out);
     }
 }
 
@@ -561,6 +568,438 @@ static bool kept_by_clip(const sl_scene *s, const double u[3])
     return !s->clip || -(s->scale[2] * u[2]) >= 0.0;
 }
 
+
+/* --- the image, fast ----------------------------------------------------
+ * The same arithmetic as the plain image below, operation for operation
+ * (C11 with no FMA contraction evaluates it to the same bits), with what
+ * does not change per pixel done once per frame: the inverse modelview
+ * (eye_normal_d inverts it per call), the material, each light's
+ * position over w, unit direction, spot cosine and, for a directional
+ * light and a distant viewer, its half vector and spot factor.  Rows go
+ * over the disc's span only, and over the row pool's threads.  Two
+ * shortcuts that give the same bytes: x^1 is x and x^0 is 1, so pow is
+ * not called for them; where every specular product is 0 and n.h <= 1,
+ * (n.h)^s is finite and the term is 0 whatever its value, so it is not
+ * computed.  The test holds the two images to the same bytes
+ * (reference.fast_image_is_the_plain_image). */
+
+/* sl_dvec3_normalize's arithmetic, inline: the same bits.  Its fmax of
+ * finite non-negative values is the larger, as here. */
+static inline bool unit3(double v[3])
+{
+    if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) {
+        v[0] = v[1] = v[2] = 0.0;
+        return false;
+    }
+    double a = fabs(v[0]), b = fabs(v[1]), c = fabs(v[2]);
+    double bc = b > c ? b : c, m = a > bc ? a : bc;
+    if (m == 0.0) {
+        v[0] = v[1] = v[2] = 0.0;
+        return false;
+    }
+    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
+    double d = sqrt(x * x + y * y + z * z);
+    v[0] = x / d;
+    v[1] = y / d;
+    v[2] = z / d;
+    return true;
+}
+
+/* fmax(x, 0.0) for the bytes: NaN gives 0; a zero's sign may differ from
+ * fmax's, and never reaches a byte (it is added to, or multiplies, a
+ * colour). */
+static inline double pos0(double x)
+{
+    return x > 0.0 ? x : 0.0;
+}
+
+/* sl_reference_to_u8: clamp01 then floor(c * 255 + 0.5), whose argument
+ * is in [0.5, 255.5], where truncation is floor (and needs no libm call
+ * without SSE4.1's roundsd). */
+static inline uint8_t fast_u8(double c)
+{
+    double x = isnan(c) ? 1.0 : c < 0.0 ? 0.0 : c < 1.0 ? c : 1.0;
+    return (uint8_t)(int)(x * 255.0 + 0.5);
+}
+
+typedef struct fast_light {
+    bool positional, attenuated, spot, spec_zero;
+    double lp[3];        /* position / w */
+    double k0, k1, k2;   /* attenuation */
+    double l[3], att;    /* directional: unit direction, spot factor */
+    double h[3];         /* directional, distant viewer: the unit half vector */
+    double sd[3];        /* unit spot direction */
+    double cos_cut, spot_exp;
+    double amb[3], ld[3], ls[3];
+} fast_light;
+
+typedef struct fast_frame {
+    const sl_scene *s;
+    int w, h;
+    bool bottom_up, persp, mirrored;
+    double m[16], inv[9], o[6], dir[3], o0[3];
+    const double *xs; /* each column's x */
+    double rescale_f;
+    bool rescale;
+    /* lighting */
+    bool lighting, two_side, local_viewer;
+    uint8_t unlit[3];
+    double base[3], md[3], ms[3], shin;
+    bool shin_zero;
+    fast_light lights[SL_MAX_LIGHTS];
+    int n_lights;
+    sl_image *out;
+    uint8_t *cov;
+} fast_frame;
+
+static void fast_light_init(const fast_frame *f, const sl_light *L, const mat_d *m,
+                            fast_light *fl)
+{
+    memset(fl, 0, sizeof *fl);
+    fl->positional = L->position[3] != 0.0f;
+    fl->attenuated =
+        L->attenuation[0] != 1.0f || L->attenuation[1] != 0.0f || L->attenuation[2] != 0.0f;
+    fl->k0 = L->attenuation[0];
+    fl->k1 = L->attenuation[1];
+    fl->k2 = L->attenuation[2];
+    fl->spot = L->spot_cutoff != 180.0f;
+    if (fl->spot) {
+        double sd[3] = {L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]};
+        sl_dvec3_normalize(sd);
+        memcpy(fl->sd, sd, sizeof sd);
+        fl->cos_cut = cos_cutoff_exact(L->spot_cutoff);
+        fl->spot_exp = L->spot_exponent;
+    }
+    fl->spec_zero = true;
+    for (int k = 0; k < 3; k++) {
+        fl->amb[k] = L->ambient[k] * m->ambient[k];
+        fl->ld[k] = L->diffuse[k];
+        fl->ls[k] = L->specular[k];
+        if (L->specular[k] * m->specular[k] != 0.0)
+            fl->spec_zero = false;
+    }
+    if (fl->positional) {
+        double w = L->position[3];
+        for (int k = 0; k < 3; k++)
+            fl->lp[k] = L->position[k] / w;
+        return;
+    }
+    for (int k = 0; k < 3; k++)
+        fl->l[k] = L->position[k];
+    if (!sl_dvec3_normalize(fl->l))
+        fl->l[0] = fl->l[1] = fl->l[2] = 0.0;
+    fl->att = 1.0 * spot_factor(L, fl->l, 0u);
+    if (!f->local_viewer) {
+        fl->h[0] = fl->l[0];
+        fl->h[1] = fl->l[1];
+        fl->h[2] = fl->l[2] + 1.0;
+        sl_dvec3_normalize(fl->h);
+    }
+}
+
+/* spot_factor (departures 0) with the light's unit direction and cosine
+ * taken from the frame. */
+static inline double fast_spot(const fast_light *fl, const double l[3])
+{
+    if (!fl->spot)
+        return 1.0;
+    double cosine = -dot3(l, fl->sd);
+    if (isnan(cosine))
+        return NAN;
+    if (!(cosine >= fl->cos_cut))
+        return 0.0;
+    if (fl->spot_exp == 0.0)
+        return 1.0;
+    return fl->spot_exp == 1.0 ? pos0(cosine) : pow(pos0(cosine), fl->spot_exp);
+}
+
+/* sl_reference_vertex_color (departures 0) at eye point P with normal n. */
+static void fast_color(const fast_frame *f, const double P[3], const double n_in[3], bool back,
+                       uint8_t px[3])
+{
+    double n[3] = {n_in[0], n_in[1], n_in[2]};
+    if (back && f->two_side)
+        for (int k = 0; k < 3; k++)
+            n[k] = -n[k];
+    double c[3] = {f->base[0], f->base[1], f->base[2]};
+    double e[3];
+    if (f->local_viewer) {
+        e[0] = P[0];
+        e[1] = P[1];
+        e[2] = P[2];
+        sl_dvec3_normalize(e);
+    }
+    for (int i = 0; i < f->n_lights; i++) {
+        const fast_light *fl = &f->lights[i];
+        double l[3], att = 1.0, h[3];
+        if (fl->positional) {
+            for (int k = 0; k < 3; k++)
+                l[k] = fl->lp[k] - P[k];
+            double d = sqrt(dot3(l, l));
+            if (d == 0.0) {
+                l[0] = l[1] = l[2] = NAN;
+                if (fl->attenuated)
+                    att = NAN;
+            } else {
+                unit3(l);
+                att = 1.0 / (fl->k0 + fl->k1 * d + fl->k2 * d * d);
+            }
+            att *= fast_spot(fl, l);
+        } else {
+            memcpy(l, fl->l, sizeof l);
+            att = fl->att;
+        }
+        double ndl = dot3(n, l);
+        if (f->local_viewer) {
+            for (int k = 0; k < 3; k++)
+                h[k] = l[k] - e[k];
+            unit3(h);
+        } else if (fl->positional) {
+            h[0] = l[0];
+            h[1] = l[1];
+            h[2] = l[2] + 1.0;
+            unit3(h);
+        } else {
+            memcpy(h, fl->h, sizeof h);
+        }
+        double spec = 0.0;
+        if (ndl > 0.0) {
+            if (f->shin_zero) {
+                spec = 1.0;
+            } else {
+                double x = pos0(dot3(n, h));
+                if (fl->spec_zero && x <= 1.0)
+                    spec = 0.0;
+                else
+                    spec = f->shin == 1.0 ? x : pow(x, f->shin);
+            }
+        }
+        double diff = pos0(ndl);
+        for (int k = 0; k < 3; k++)
+            c[k] += att * (fl->amb[k] + diff * fl->ld[k] * f->md[k] + spec * fl->ls[k] * f->ms[k]);
+    }
+    for (int k = 0; k < 3; k++)
+        px[k] = fast_u8(c[k]);
+}
+
+/* The ray through pixel (col, row)'s centre: origin and direction in
+ * object space, and its discriminant against the unit sphere. */
+static inline double fast_ray(const fast_frame *f, int col, double y, double org[3], double d[3],
+                              double *qa, double *qb)
+{
+    double x = f->xs[col];
+    for (int k = 0; k < 3; k++) {
+        if (f->persp) {
+            org[k] = f->o0[k];
+            d[k] = f->inv[k] * x + f->inv[3 + k] * y - f->inv[6 + k] * f->o[4];
+        } else {
+            org[k] = f->o0[k] + f->inv[k] * x + f->inv[3 + k] * y;
+            d[k] = f->dir[k];
+        }
+    }
+    *qa = dot3(d, d);
+    *qb = 2.0 * dot3(org, d);
+    double qc = dot3(org, org) - 1.0;
+    return *qb * *qb - 4.0 * *qa * qc;
+}
+
+/* The columns [*c0, *c1) of a row that can meet the disc: the roots of
+ * the discriminant, a quadratic in x along the row, two columns wider,
+ * then widened while the pixel's own discriminant is still positive (so
+ * rounding cannot lose a pixel). */
+static void fast_span(const fast_frame *f, double y, int *c0, int *c1)
+{
+    const double *b = f->inv; /* d(origin or direction)/dx */
+    double a[3], p[3];        /* the rest at x = 0 */
+    double A, B, C;
+    if (f->persp) {
+        for (int k = 0; k < 3; k++) {
+            a[k] = f->inv[3 + k] * y - f->inv[6 + k] * f->o[4];
+            p[k] = f->o0[k];
+        }
+        double ob = dot3(p, b), oa = dot3(p, a), qc = dot3(p, p) - 1.0;
+        A = 4.0 * (ob * ob - qc * dot3(b, b));
+        B = 8.0 * (oa * ob - qc * dot3(a, b));
+        C = 4.0 * (oa * oa - qc * dot3(a, a));
+    } else {
+        for (int k = 0; k < 3; k++)
+            a[k] = f->o0[k] + f->inv[3 + k] * y;
+        double qa = dot3(f->dir, f->dir), ad = dot3(a, f->dir), bd = dot3(b, f->dir);
+        A = 4.0 * (bd * bd - qa * dot3(b, b));
+        B = 8.0 * (ad * bd - qa * dot3(a, b));
+        C = 4.0 * (ad * ad - qa * (dot3(a, a) - 1.0));
+    }
+    *c0 = 0;
+    *c1 = f->w;
+    if (!(A < 0.0) || !isfinite(B) || !isfinite(C))
+        return; /* not a bounded span: every column */
+    double D = B * B - 4.0 * A * C, xl, xr;
+    if (D < 0.0) {
+        if (D < -1e-9 * (B * B + fabs(4.0 * A * C))) {
+            *c1 = 0; /* the row passes the sphere by */
+            return;
+        }
+        xl = xr = -B / (2.0 * A);
+    } else {
+        double sq = sqrt(D);
+        xl = (-B + sq) / (2.0 * A);
+        xr = (-B - sq) / (2.0 * A);
+    }
+    double per_col = f->w / (f->o[1] - f->o[0]);
+    double cl = (xl - f->o[0]) * per_col - 0.5, cr = (xr - f->o[0]) * per_col - 0.5;
+    if (cl > cr) {
+        double t = cl;
+        cl = cr;
+        cr = t;
+    }
+    cl = floor(cl) - 2.0;
+    cr = ceil(cr) + 3.0;
+    *c0 = cl < 0.0 ? 0 : cl > f->w ? f->w : (int)cl;
+    *c1 = cr < 0.0 ? 0 : cr > f->w ? f->w : (int)cr;
+    double org[3], d[3], qa, qb;
+    while (*c0 > 0 && fast_ray(f, *c0 - 1, y, org, d, &qa, &qb) > 0.0)
+        (*c0)--;
+    if (*c1 < *c0)
+        *c1 = *c0;
+    while (*c1 < f->w && fast_ray(f, *c1, y, org, d, &qa, &qb) > 0.0)
+        (*c1)++;
+}
+
+static void fast_rows(void *ctx, int row0, int row1)
+{
+    const fast_frame *f = ctx;
+    const sl_scene *s = f->s;
+    for (int row = row0; row < row1; row++) {
+        double y = f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
+        int out_row = f->bottom_up ? f->h - 1 - row : row;
+        uint8_t *pix = f->out->pixels + 3 * (size_t)out_row * (size_t)f->w;
+        uint8_t *cov = f->cov ? f->cov + (size_t)out_row * (size_t)f->w : NULL;
+        int c0, c1;
+        fast_span(f, y, &c0, &c1);
+        for (int col = c0; col < c1; col++) {
+            double org[3], d[3], qa, qb;
+            double disc = fast_ray(f, col, y, org, d, &qa, &qb);
+            if (!(disc > 0.0))
+                continue;
+            double u[3], sq = sqrt(disc);
+            bool hit = false, inside = false;
+            for (int r = 0; r < 2 && !hit; r++) {
+                double tr = (-qb + (r ? sq : -sq)) / (2.0 * qa);
+                for (int k = 0; k < 3; k++)
+                    u[k] = org[k] + tr * d[k];
+                if (kept_by_clip(s, u)) {
+                    hit = true;
+                    inside = r == 1;
+                }
+            }
+            if (!hit)
+                continue;
+            if (cov)
+                cov[col] = 1;
+            uint8_t *px = pix + 3 * (size_t)col;
+            if (!f->lighting) {
+                memcpy(px, f->unlit, 3);
+                continue;
+            }
+            double p[3], n[3];
+            for (int k = 0; k < 3; k++)
+                p[k] = f->m[k] * u[0] + f->m[4 + k] * u[1] + f->m[8 + k] * u[2] + f->m[12 + k];
+            /* eye_normal_d with the frame's inverse. */
+            for (int j = 0; j < 3; j++)
+                n[j] = u[0] * f->inv[j * 3 + 0] + u[1] * f->inv[j * 3 + 1] +
+                       u[2] * f->inv[j * 3 + 2];
+            if (f->rescale) {
+                for (int k = 0; k < 3; k++)
+                    n[k] *= f->rescale_f;
+            } else if (s->normalize == SL_NORMALIZE_ON) {
+                normalize_like_mesa(n);
+            }
+            fast_color(f, p, n, f->mirrored != inside, px);
+        }
+    }
+}
+
+bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y,
+                             int w, int h, sl_row_pool *pool, bool bottom_up, sl_image *out,
+                             uint8_t *coverage, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (s->object != SL_OBJECT_SPHERE) {
+        snprintf(err, errlen, "scene '%s' shows no sphere: the reference needs the sphere",
+                 s->name);
+        return false;
+    }
+    fast_frame *f = calloc(1, sizeof *f);
+    if (!f) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        return false;
+    }
+    double det;
+    sl_reference_modelview_camera(cam, rot_x, rot_y, s->scale, f->m);
+    if (!inverse3(f->m, f->inv, &det)) {
+        snprintf(err, errlen, "scale %g,%g,%g is singular: expected no zero component",
+                 (double)s->scale[0], (double)s->scale[1], (double)s->scale[2]);
+        free(f);
+        return false;
+    }
+    double *xs = NULL;
+    if (!sl_image_alloc(out, w, h, err, errlen) || !(xs = malloc((size_t)w * sizeof *xs))) {
+        if (out->pixels)
+            snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        sl_image_free(out);
+        free(f);
+        return false;
+    }
+    if (coverage)
+        memset(coverage, 0, (size_t)w * (size_t)h);
+    f->s = s;
+    f->w = w;
+    f->h = h;
+    f->bottom_up = bottom_up;
+    f->out = out;
+    f->cov = coverage;
+    sl_camera_projection(cam, w, h, f->o);
+    f->persp = cam->projection == SL_PROJ_PERSPECTIVE;
+    const double t[3] = {f->m[12], f->m[13], f->m[14]};
+    for (int k = 0; k < 3; k++) {
+        f->dir[k] = -f->inv[6 + k];
+        f->o0[k] = -(f->inv[k] * t[0] + f->inv[3 + k] * t[1] + f->inv[6 + k] * t[2]);
+    }
+    f->mirrored = det < 0.0;
+    for (int col = 0; col < w; col++)
+        xs[col] = f->o[0] + (col + 0.5) * (f->o[1] - f->o[0]) / w;
+    f->xs = xs;
+    f->rescale = s->normalize == SL_NORMALIZE_RESCALE;
+    if (f->rescale) {
+        double f2 = f->inv[2] * f->inv[2] + f->inv[5] * f->inv[5] + f->inv[8] * f->inv[8];
+        /* f2 = 0 leaves the normal as it is: a factor of 1. */
+        f->rescale_f = f2 > 0.0 ? 1.0 / sqrt(f2) : 1.0;
+    }
+    sl_scene es;
+    sl_reference_eye_scene(s, cam, rot_x, rot_y, &es);
+    f->lighting = es.lighting;
+    f->two_side = es.two_side;
+    f->local_viewer = es.local_viewer;
+    for (int k = 0; k < 3; k++)
+        f->unlit[k] = fast_u8(es.color[k]);
+    mat_d mat;
+    material_of(&es, &mat);
+    for (int k = 0; k < 3; k++) {
+        f->base[k] = mat.emission[k] + es.model_ambient[k] * mat.ambient[k];
+        f->md[k] = mat.diffuse[k];
+        f->ms[k] = mat.specular[k];
+    }
+    f->shin_zero = mat.shininess == 0.0;
+    f->shin = fmin(mat.shininess, 128.0);
+    for (int i = 0; i < SL_MAX_LIGHTS; i++)
+        if (es.lights[i].enabled)
+            fast_light_init(f, &es.lights[i], &mat, &f->lights[f->n_lights++]);
+    sl_row_pool_run(pool, h, fast_rows, f);
+    free(xs);
+    free(f);
+    return true;
+}
+
 bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,
                         sl_image *out, uint8_t *coverage, char *err, size_t errlen)
 {
@@ -571,6 +1010,17 @@ bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, in
 bool sl_reference_image_camera(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y,
                                int w, int h, sl_image *out, uint8_t *coverage, char *err,
                                size_t errlen)
+{
+    return sl_reference_image_rows(s, cam, rot_x, rot_y, w, h, NULL, false, out, coverage, err,
+                                   errlen);
+}
+
+/* --- the image, plain ---------------------------------------------------
+ * Every pixel on its own through sl_reference_vertex_color: the
+ * definition the fast image above is held to, byte for byte. */
+bool sl_reference_image_plain(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y,
+                              int w, int h, sl_image *out, uint8_t *coverage, char *err,
+                              size_t errlen)
 {
     memset(out, 0, sizeof *out);
     if (s->object != SL_OBJECT_SPHERE) {
@@ -653,127 +1103,6 @@ bool sl_reference_image_camera(const sl_scene *s, const sl_camera *cam, double r
             uint8_t *px = out->pixels + 3 * at;
             for (int k = 0; k < 3; k++)
                 px[k] = sl_reference_to_u8(c[k]);
-        }
-    }
-    return true;
-}
-
-/* True when every pixel within the margin of (x, y) is covered in both
- * masks (outside the image counts as uncovered). */
-static bool interior_at(const uint8_t *ca, const uint8_t *cb, int w, int h, int x, int y)
-{
-    const int r = SL_ERROR_INTERIOR_MARGIN;
-    if (x < r || y < r || x >= w - r || y >= h - r)
-        return false;
-    for (int dy = -r; dy <= r; dy++)
-        for (int dx = -r; dx <= r; dx++) {
-            size_t at = (size_t)(y + dy) * (size_t)w + (size_t)(x + dx);
-            if (!ca[at] || !cb[at])
-                return false;
-        }
-    return true;
-}
-
-bool sl_error_measure(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
-                      const uint8_t *ref_cov, sl_error_figures *out, char *err, size_t errlen)
-{
-    memset(out, 0, sizeof *out);
-    if (img->width != ref->width || img->height != ref->height) {
-        snprintf(err, errlen, "image is %dx%d and the reference %dx%d: expected the same size",
-                 img->width, img->height, ref->width, ref->height);
-        return false;
-    }
-    const int w = img->width, h = img->height;
-    double sum = 0.0, isum = 0.0;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            size_t at = (size_t)y * (size_t)w + (size_t)x;
-            bool inner = interior_at(img_cov, ref_cov, w, h, x, y);
-            if (!img_cov[at] != !ref_cov[at])
-                out->silhouette_px++;
-            if (ref_cov[at])
-                out->covered_px++;
-            if (inner)
-                out->interior_px++;
-            for (int k = 0; k < 3; k++) {
-                int d = abs((int)img->pixels[3 * at + k] - (int)ref->pixels[3 * at + k]);
-                sum += (double)d * d;
-                if (d > out->max)
-                    out->max = d;
-                if (inner) {
-                    isum += (double)d * d;
-                    if (d > out->interior_max)
-                        out->interior_max = d;
-                }
-            }
-        }
-    double n = 3.0 * (double)w * (double)h;
-    out->rmse = n > 0 ? sqrt(sum / n) : 0.0;
-    out->interior_rmse = out->interior_px ? sqrt(isum / (3.0 * (double)out->interior_px)) : 0.0;
-    out->psnr = out->rmse > 0.0 ? 20.0 * log10(255.0 / out->rmse) : INFINITY;
-    return true;
-}
-
-const uint8_t sl_heat_coverage_rgb[3] = {0, 255, 255};
-
-void sl_heat_color(int levels, uint8_t rgb[3])
-{
-    double t = (double)levels / SL_HEAT_SCALE_LEVELS;
-    if (t > 1.0)
-        t = 1.0;
-    if (t < 0.0)
-        t = 0.0;
-    /* "hot": red rises over the first third, green the second, blue the
-     * last, so brightness grows with the error in print and on screen. */
-    double c[3] = {3.0 * t, 3.0 * t - 1.0, 3.0 * t - 2.0};
-    for (int k = 0; k < 3; k++)
-        rgb[k] = sl_reference_to_u8(c[k]);
-}
-
-bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
-                 const uint8_t *ref_cov, sl_image *out, char *err, size_t errlen)
-{
-    memset(out, 0, sizeof *out);
-    if (img->width != ref->width || img->height != ref->height) {
-        snprintf(err, errlen, "image is %dx%d and the reference %dx%d: expected the same size",
-                 img->width, img->height, ref->width, ref->height);
-        return false;
-    }
-    if (!sl_image_alloc(out, img->width, img->height, err, errlen))
-        return false;
-    const int w = img->width, h = img->height;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            size_t at = (size_t)y * (size_t)w + (size_t)x;
-            uint8_t *px = out->pixels + 3 * at;
-            if (!img_cov[at] != !ref_cov[at]) {
-                memcpy(px, sl_heat_coverage_rgb, 3);
-                continue;
-            }
-            if (!ref_cov[at])
-                continue;
-            int d = 0;
-            for (int k = 0; k < 3; k++) {
-                int e = abs((int)img->pixels[3 * at + k] - (int)ref->pixels[3 * at + k]);
-                if (e > d)
-                    d = e;
-            }
-            sl_heat_color(d, px);
-        }
-    /* The scale bar on the right edge, 0 at the bottom. */
-    int bar = w >= 4 * SL_HEAT_BAR_PX ? SL_HEAT_BAR_PX : 0;
-    for (int y = 0; y < h && bar; y++) {
-        double level = (double)(h - 1 - y) / (h > 1 ? h - 1 : 1) * SL_HEAT_SCALE_LEVELS;
-        int li = (int)floor(level + 0.5);
-        int prev = (int)floor((double)(h - y) / (h > 1 ? h - 1 : 1) * SL_HEAT_SCALE_LEVELS + 0.5);
-        bool tick = y > 0 && li / 32 != prev / 32;
-        for (int x = w - bar; x < w; x++) {
-            uint8_t *px = out->pixels + 3 * ((size_t)y * (size_t)w + (size_t)x);
-            if (tick && x < w - bar / 2) {
-                px[0] = px[1] = px[2] = 255;
-                continue;
-            }
-            sl_heat_color(li, px);
         }
     }
     return true;

@@ -1,8 +1,8 @@
 /*
  * reference.h - GL's fixed-function lighting equation in double precision,
  * a per-pixel (Phong-shaded, slide 48) reference image of the exact unit
- * sphere, the error figures of a rendered image against it, and the heat
- * map the error view shows.  No GL in here: render.c draws the results.
+ * sphere (the error figures and the heat map against it: error_map.h,
+ * included here).  No GL in here: pixel_views.c draws the results.
  *
  * The equation is OpenGL 2.1 section 2.14.1, evaluated in double as the
  * specification writes it, and checked against Mesa's own vertex colours
@@ -55,6 +55,8 @@
 #include "core/scene/camera.h"
 #include "core/image/image.h"
 #include "core/scene/scene.h"
+#include "core/light/error_map.h"
+#include "core/light/row_pool.h"
 
 /* The contract's modelview (render.h): glRotatef(rot_x, 1,0,0), then
  * glRotatef(rot_y, 0,1,0), then glScalef(scale), as a column-major
@@ -178,49 +180,20 @@ bool sl_reference_image_camera(const sl_scene *s, const sl_camera *c, double rot
 bool sl_reference_image(const sl_scene *s, double rot_x, double rot_y, int w, int h,
                         sl_image *out, uint8_t *coverage, char *err, size_t errlen);
 
-/* How far an image is from the reference, in 8-bit levels:
- *   rmse, max, psnr   over every pixel and channel of the image;
- *   interior_*        over pixels covered in both images and at least
- *                     SL_ERROR_INTERIOR_MARGIN pixels (Chebyshev) from
- *                     either silhouette: the shading error alone;
- *   silhouette_px     pixels covered in one image and not the other: the
- *                     coverage error (flat facets lie inside the sphere).
- * psnr is 20 log10(255 / rmse), infinite for identical images. */
-#define SL_ERROR_INTERIOR_MARGIN 2
+/* The same image over the rows of pool (NULL: the caller's thread alone;
+ * the bytes do not depend on the threads), rows bottom-up when bottom_up
+ * (glDrawPixels' order, image and coverage alike).  It is computed row by
+ * row over the disc's span, with what does not change per pixel done
+ * once per frame. */
+bool sl_reference_image_rows(const sl_scene *s, const sl_camera *c, double rot_x, double rot_y,
+                             int w, int h, sl_row_pool *pool, bool bottom_up, sl_image *out,
+                             uint8_t *coverage, char *err, size_t errlen);
 
-typedef struct sl_error_figures {
-    double rmse;
-    int max;
-    double psnr;
-    double interior_rmse;
-    int interior_max;
-    long interior_px;
-    long silhouette_px;
-    long covered_px;  /* covered in the reference */
-} sl_error_figures;
-
-/* Pure function of two images of one size and their coverage masks (w * h
- * bytes each, nonzero = covered, same row order as the images).  False
- * with a reason when the sizes differ. */
-bool sl_error_measure(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
-                      const uint8_t *ref_cov, sl_error_figures *out, char *err, size_t errlen);
-
-/* The error view's colour scale: |image - reference|, the largest channel
- * difference of a pixel, mapped black -> red -> yellow -> white ("hot")
- * over 0 to SL_HEAT_SCALE_LEVELS levels; larger errors saturate to white.
- * A fixed scale, so the same colour means the same error in every mode
- * side by side.  Pixels whose coverage differs are drawn in cyan
- * (coverage error, not shading error). */
-#define SL_HEAT_SCALE_LEVELS 128
-void sl_heat_color(int levels, uint8_t rgb[3]);
-extern const uint8_t sl_heat_coverage_rgb[3];
-
-/* Writes the heat map of img against ref into out (allocated here, same
- * size), with the colour-scale bar along the right edge: SL_HEAT_BAR_PX
- * wide, 0 at the bottom to SL_HEAT_SCALE_LEVELS at the top, a white tick
- * every 32 levels.  Masks as for sl_error_measure. */
-#define SL_HEAT_BAR_PX 12
-bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
-                 const uint8_t *ref_cov, sl_image *out, char *err, size_t errlen);
+/* The same image computed the plain way, every pixel on its own through
+ * sl_reference_vertex_color: the definition the fast image is held to,
+ * byte for byte, in the tests.  About ten times slower. */
+bool sl_reference_image_plain(const sl_scene *s, const sl_camera *c, double rot_x, double rot_y,
+                              int w, int h, sl_image *out, uint8_t *coverage, char *err,
+                              size_t errlen);
 
 #endif

@@ -1,0 +1,258 @@
+/*
+ * test_reference_fast.c - the fast reference image (hoisted per frame,
+ * over the disc's span, over a row pool) against the plain one, every
+ * pixel through sl_reference_vertex_color, byte for byte and coverage
+ * alike; the same bytes on any number of threads and in either row
+ * order; the row pool runs every row exactly once.
+ */
+#include <stdatomic.h>
+#include <stdlib.h>
+
+#include "sl_test.h"
+#include "core/light/reference.h"
+#include "core/light/row_pool.h"
+#include "core/scene/scene.h"
+
+/* The variants a scene is tried in: every path of the fast image (clip,
+ * two-sided back faces, a mirroring and a non-uniform scale under each
+ * normalization, local viewer, colour material, lighting off, shininess
+ * 0 and 1, spot exponents 0 and 1, a positional attenuated light in the
+ * model frame). */
+#define VARIANTS 12
+
+static void variant(sl_scene *s, int var)
+{
+    switch (var) {
+    case 1: s->clip = true; s->two_side = true; break;
+    case 2: s->scale[0] = 1.3f; s->scale[1] = 0.7f; s->scale[2] = 0.9f; break;
+    case 3:
+        s->scale[0] = s->scale[1] = s->scale[2] = 0.6f;
+        s->normalize = SL_NORMALIZE_RESCALE;
+        break;
+    case 4:
+        s->scale[0] = 1.2f;
+        s->scale[1] = 0.8f;
+        s->scale[2] = -1.0f;
+        s->normalize = SL_NORMALIZE_ON;
+        s->two_side = true;
+        break;
+    case 5: s->local_viewer = true; break;
+    case 6:
+        s->color_material = SL_CM_AMBIENT_AND_DIFFUSE;
+        s->color[0] = 0.3f;
+        s->color[1] = 0.9f;
+        s->color[2] = 0.2f;
+        break;
+    case 7: s->lighting = false; break;
+    case 8: s->material.shininess = 0.0f; break;
+    case 9:
+        s->material.shininess = 1.0f;
+        s->lights[0].spot_cutoff = 30.0f;
+        s->lights[0].spot_exponent = 1.0f;
+        break;
+    case 10:
+        s->lights[0].spot_cutoff = 60.0f;
+        s->lights[0].spot_exponent = 0.0f;
+        s->local_viewer = true;
+        s->clip = true;
+        break;
+    case 11:
+        s->lights[1] = s->lights[0];
+        s->lights[1].enabled = true;
+        s->lights[1].position[0] = 2.0f;
+        s->lights[1].position[3] = 1.0f;
+        s->lights[1].attenuation[1] = 0.3f;
+        s->lights[1].frame = SL_LIGHT_FRAME_MODEL;
+        break;
+    default: break;
+    }
+}
+
+/* Image and coverage of a w x h picture; fast or plain. */
+typedef struct picture {
+    sl_image img;
+    uint8_t *cov;
+} picture;
+
+static picture fast_picture(const sl_scene *s, const sl_camera *c, double rx, double ry, int w,
+                            int h, sl_row_pool *pool, bool bottom_up)
+{
+    picture p;
+    char err[256];
+    p.cov = malloc((size_t)w * (size_t)h);
+    assert_non_null(p.cov);
+    if (!sl_reference_image_rows(s, c, rx, ry, w, h, pool, bottom_up, &p.img, p.cov, err,
+                                 sizeof err))
+        fail_msg("%s", err);
+    return p;
+}
+
+static picture plain_picture(const sl_scene *s, const sl_camera *c, double rx, double ry, int w,
+                             int h)
+{
+    picture p;
+    char err[256];
+    p.cov = malloc((size_t)w * (size_t)h);
+    assert_non_null(p.cov);
+    if (!sl_reference_image_plain(s, c, rx, ry, w, h, &p.img, p.cov, err, sizeof err))
+        fail_msg("%s", err);
+    return p;
+}
+
+static void picture_free(picture *p)
+{
+    sl_image_free(&p->img);
+    free(p->cov);
+}
+
+/* Pixels (image bytes or coverage) where a and b differ. */
+static long differing(const picture *a, const picture *b)
+{
+    long n = 0;
+    const size_t px = (size_t)a->img.width * (size_t)a->img.height;
+    for (size_t i = 0; i < px; i++)
+        n += memcmp(a->img.pixels + 3 * i, b->img.pixels + 3 * i, 3) != 0 || a->cov[i] != b->cov[i];
+    return n;
+}
+
+/* Reverses the rows of a picture in place. */
+static void flip(picture *p)
+{
+    const int w = p->img.width, h = p->img.height;
+    sl_image_flip_rows(&p->img);
+    for (int top = 0, bottom = h - 1; top < bottom; top++, bottom--)
+        for (int x = 0; x < w; x++) {
+            uint8_t t = p->cov[(size_t)top * w + x];
+            p->cov[(size_t)top * w + x] = p->cov[(size_t)bottom * w + x];
+            p->cov[(size_t)bottom * w + x] = t;
+        }
+}
+
+static void fast_image_is_the_plain_image(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = {{64, 64}, {97, 61}, {48, 130}};
+    long cases = 0, lit = 0;
+    for (int pi = 0; pi < sl_scene_preset_count(); pi++)
+        for (int var = 0; var < VARIANTS; var++)
+            for (int cam = 0; cam < 3; cam++) {
+                sl_scene s;
+                assert_true(sl_scene_preset(sl_scene_preset_name(pi), &s));
+                if (!sl_reference_supports(&s))
+                    continue;
+                variant(&s, var);
+                sl_camera c = {cam == 1 ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO,
+                               cam ? 25.0f : 0.0f, cam ? -40.0f : 0.0f};
+                for (int si = 0; si < 3; si++) {
+                    int w = sizes[si][0], h = sizes[si][1];
+                    double rx = 11.0 + 37.0 * (var + si), ry = 23.0 + 53.0 * (cam + si);
+                    picture a = fast_picture(&s, &c, rx, ry, w, h, NULL, false);
+                    picture b = plain_picture(&s, &c, rx, ry, w, h);
+                    long d = differing(&a, &b);
+                    if (d)
+                        fail_msg("%s variant %d camera %d %dx%d: %ld pixels differ",
+                                 sl_scene_preset_name(pi), var, cam, w, h, d);
+                    for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
+                        lit += b.cov[i] != 0;
+                    cases++;
+                    picture_free(&a);
+                    picture_free(&b);
+                }
+            }
+    /* Every preset with a sphere was tried, and the discs were there. */
+    assert_true(cases > 500);
+    assert_true(lit > cases * 500);
+}
+
+/* The comparison above sees a change of a few levels: a scene
+ * whose light is 3/255 redder differs over much of the disc. */
+static void fast_comparison_can_fail(void **state)
+{
+    (void)state;
+    sl_scene s, t;
+    assert_true(sl_scene_preset("highlight", &s));
+    t = s;
+    t.lights[0].diffuse[0] += 3.0f / 255.0f;
+    const sl_camera home = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+    picture a = fast_picture(&t, &home, 20, 30, 64, 64, NULL, false);
+    picture b = plain_picture(&s, &home, 20, 30, 64, 64);
+    assert_true(differing(&a, &b) > 100);
+    picture_free(&a);
+    picture_free(&b);
+}
+
+static void threads_give_the_same_image(void **state)
+{
+    (void)state;
+    static const char *const scenes[] = {"lecture", "highlight", "spot"};
+    const sl_camera cams[2] = {{SL_PROJ_ORTHO, 0.0f, 0.0f}, {SL_PROJ_PERSPECTIVE, 30.0f, 15.0f}};
+    for (size_t si = 0; si < sizeof scenes / sizeof scenes[0]; si++) {
+        sl_scene s;
+        if (!sl_scene_preset(scenes[si], &s))
+            fail_msg("no preset %s", scenes[si]);
+        for (int ci = 0; ci < 2; ci++) {
+            picture one = fast_picture(&s, &cams[ci], 31, 47, 211, 157, NULL, false);
+            for (int n = 1; n <= 5; n++) {
+                sl_row_pool *pool = sl_row_pool_create(n);
+                assert_non_null(pool);
+                assert_int_equal(sl_row_pool_threads(pool), n);
+                for (int bu = 0; bu < 2; bu++) {
+                    picture many = fast_picture(&s, &cams[ci], 31, 47, 211, 157, pool, bu);
+                    if (bu)
+                        flip(&many);
+                    assert_int_equal(differing(&one, &many), 0);
+                    picture_free(&many);
+                }
+                sl_row_pool_destroy(pool);
+            }
+            picture_free(&one);
+        }
+    }
+}
+
+typedef struct row_count {
+    atomic_int *hits;
+} row_count;
+
+static void count_rows(void *ctx, int row0, int row1)
+{
+    row_count *c = ctx;
+    for (int r = row0; r < row1; r++)
+        atomic_fetch_add(&c->hits[r], 1);
+}
+
+static void pool_runs_every_row_once(void **state)
+{
+    (void)state;
+    static const int rows[] = {0, 1, 7, 8, 9, 63, 64, 65, 1000};
+    atomic_int hits[1000];
+    row_count c = {hits};
+    for (int n = 1; n <= 4; n++) {
+        sl_row_pool *pool = sl_row_pool_create(n);
+        assert_non_null(pool);
+        for (int job = 0; job < 20; job++) /* the same pool, job after job */
+            for (size_t ri = 0; ri < sizeof rows / sizeof rows[0]; ri++) {
+                for (int r = 0; r < 1000; r++)
+                    atomic_init(&hits[r], 0);
+                sl_row_pool_run(pool, rows[ri], count_rows, &c);
+                for (int r = 0; r < 1000; r++)
+                    assert_int_equal(atomic_load(&hits[r]), r < rows[ri] ? 1 : 0);
+            }
+        sl_row_pool_destroy(pool);
+    }
+    /* No pool: the caller's thread, the same rows. */
+    for (int r = 0; r < 1000; r++)
+        atomic_init(&hits[r], 0);
+    sl_row_pool_run(NULL, 37, count_rows, &c);
+    for (int r = 0; r < 1000; r++)
+        assert_int_equal(atomic_load(&hits[r]), r < 37 ? 1 : 0);
+}
+
+static const struct CMUnitTest tests[] = {
+    cmocka_unit_test(fast_image_is_the_plain_image),
+    cmocka_unit_test(fast_comparison_can_fail),
+    cmocka_unit_test(threads_give_the_same_image),
+    cmocka_unit_test(pool_runs_every_row_once),
+};
+
+SL_TEST_MAIN(tests)
