@@ -1,7 +1,9 @@
 /* pixel_views.c - the reference and error views and the error figures (see
- * pixel_views.h).  A teaching view, not a hot path when it changes: the
- * reference costs one lighting evaluation per pixel on the CPU; unchanged,
- * it costs one glDrawPixels. */
+ * pixel_views.h).  Changed, the reference costs one lighting evaluation
+ * per pixel of the disc on the CPU, over the view cache's row pool, and
+ * the error view a geometry frame, a read-back and one pass for its heat
+ * map and figures; unchanged, either costs one glDrawPixels.  Images stay
+ * in GL's row order throughout: nothing is flipped. */
 #define GL_GLEXT_PROTOTYPES 1
 #include "gl/pixel_views.h"
 
@@ -54,19 +56,9 @@ static size_t pixels_of(int w, int h)
     return (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1);
 }
 
-/* Reverses the row order of a w x h coverage mask in place. */
-static void flip_coverage(uint8_t *cov, int w, int h)
-{
-    for (int top = 0, bottom = h - 1; top < bottom; top++, bottom--)
-        for (int x = 0; x < w; x++) {
-            uint8_t t = cov[(size_t)top * w + x];
-            cov[(size_t)top * w + x] = cov[(size_t)bottom * w + x];
-            cov[(size_t)bottom * w + x] = t;
-        }
-}
-
 /* The reference of f's scene at its rotation for a w x h viewport, from
- * the cache or computed into it (rows bottom-up, with its coverage). */
+ * the cache or computed into it over the cache's row pool (rows
+ * bottom-up, with its coverage). */
 static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, int w, int h,
                                             char *err, size_t errlen)
 {
@@ -83,68 +75,49 @@ static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, i
         return NULL;
     }
     sl_image ref = {0};
-    if (!sl_reference_image_camera(f->scene, &f->camera, f->rot_x, f->rot_y, w, h, &ref, cov, err,
-                                   errlen)) {
+    if (!sl_reference_image_rows(f->scene, &f->camera, f->rot_x, f->rot_y, w, h,
+                                 sl_view_cache_pool(c), true, &ref, cov, err, errlen)) {
         free(cov);
         return NULL;
     }
-    sl_image_flip_rows(&ref);
-    flip_coverage(cov, w, h);
-    return sl_view_cache_put(c, &k, &ref, cov);
+    return sl_view_cache_put(c, &k, &ref, cov, NULL);
 }
 
-/* A cached reference top row first, as reference.h's measures want it:
- * img allocated here, cov the caller's w * h bytes. */
-static bool top_first(const sl_view_entry *e, sl_image *img, uint8_t *cov, char *err,
-                      size_t errlen)
-{
-    int w = e->img.width, h = e->img.height;
-    if (!sl_image_alloc(img, w, h, err, errlen))
-        return false;
-    memcpy(img->pixels, e->img.pixels, (size_t)w * (size_t)h * 3);
-    sl_image_flip_rows(img);
-    memcpy(cov, e->cov, (size_t)w * (size_t)h);
-    flip_coverage(cov, w, h);
-    return true;
-}
-
-/* The geometry frame of f drawn at (x, y, w, h) and read back. */
+/* The geometry frame of f drawn at (x, y, w, h) and read back in GL's
+ * row order, as the cached reference keeps its rows. */
 static bool draw_and_read(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
                           sl_image *img, uint8_t *cov, char *err, size_t errlen)
 {
     sl_frame g = geometry_of(f);
-    if (!sl_render(r, &g, x, y, w, h, err, errlen) || !sl_read_rgb(x, y, w, h, img, err, errlen))
+    if (!sl_render(r, &g, x, y, w, h, err, errlen) ||
+        !sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen))
         return false;
-    if (!sl_read_coverage(x, y, w, h, cov, err, errlen)) {
+    if (!sl_read_coverage_gl_rows(x, y, w, h, cov, err, errlen)) {
         sl_image_free(img);
         return false;
     }
     return true;
 }
 
-/* The heat map of f's geometry against the reference, computed into the
- * cache under k. */
+/* The heat map of f's geometry against the reference and its figures,
+ * from one pass, computed into the cache under k. */
 static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x, int y, int w,
                                         int h, const sl_view_key *k, char *err, size_t errlen)
 {
-    size_t n = pixels_of(w, h);
-    uint8_t *cov = malloc(2 * n);
+    uint8_t *cov = malloc(pixels_of(w, h));
     if (!cov) {
         snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
         return NULL;
     }
-    sl_image got = {0}, ref = {0}, heat = {0};
+    sl_image got = {0}, heat = {0};
+    sl_error_figures fig;
     const sl_view_entry *e = NULL;
-    bool ok = draw_and_read(r, f, x, y, w, h, &got, cov + n, err, errlen);
+    bool ok = draw_and_read(r, f, x, y, w, h, &got, cov, err, errlen);
     const sl_view_entry *re = ok ? reference_entry(r, f, w, h, err, errlen) : NULL;
-    ok = re && top_first(re, &ref, cov, err, errlen) &&
-         sl_heat_map(&got, cov + n, &ref, cov, &heat, err, errlen);
-    if (ok) {
-        sl_image_flip_rows(&heat);
-        e = sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL);
-    }
+    ok = re && sl_error_pass(&got, cov, &re->img, re->cov, true, &fig, &heat, err, errlen);
+    if (ok)
+        e = sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL, &fig);
     sl_image_free(&got);
-    sl_image_free(&ref);
     sl_image_free(&heat);
     free(cov);
     return e;
@@ -250,21 +223,31 @@ bool sl_render_error_figures(sl_renderer *r, const sl_frame *f, int w, int h,
 static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
                        sl_error_figures *out, char *err, size_t errlen)
 {
-    size_t n = pixels_of(w, h);
-    uint8_t *cov = malloc(2 * n);
+    if (f->view == SL_VIEW_ERROR && sl_reference_supports(f->scene)) {
+        /* The error view's own pass: its figures come with its heat map,
+         * which the picture then draws from the cache. */
+        sl_view_key k = sl_pixel_view_key(f, x, y, w, h);
+        const sl_view_entry *e = sl_view_cache_find(sl_renderer_views(r), &k);
+        if (!e)
+            e = error_entry(r, f, x, y, w, h, &k, err, errlen);
+        if (!e)
+            return false;
+        *out = e->fig;
+        return true;
+    }
+    const sl_view_entry *re = reference_entry(r, f, w, h, err, errlen);
+    if (!re)
+        return false;
+    if (f->view == SL_VIEW_REFERENCE)
+        return sl_error_pass(&re->img, re->cov, &re->img, re->cov, true, out, NULL, err, errlen);
+    uint8_t *cov = malloc(pixels_of(w, h));
     if (!cov) {
         snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
         return false;
     }
-    sl_image ref = {0}, got = {0};
-    const sl_view_entry *re = reference_entry(r, f, w, h, err, errlen);
-    bool ok = re && top_first(re, &ref, cov, err, errlen);
-    if (ok && f->view == SL_VIEW_REFERENCE)
-        ok = sl_error_measure(&ref, cov, &ref, cov, out, err, errlen);
-    else if (ok)
-        ok = draw_and_read(r, f, x, y, w, h, &got, cov + n, err, errlen) &&
-             sl_error_measure(&got, cov + n, &ref, cov, out, err, errlen);
-    sl_image_free(&ref);
+    sl_image got = {0};
+    bool ok = draw_and_read(r, f, x, y, w, h, &got, cov, err, errlen) &&
+              sl_error_pass(&got, cov, &re->img, re->cov, true, out, NULL, err, errlen);
     sl_image_free(&got);
     free(cov);
     return ok;

@@ -7,6 +7,14 @@
 
 bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
 {
+    if (!sl_read_rgb_gl_rows(x, y, w, h, out, err, errlen))
+        return false;
+    sl_image_flip_rows(out);
+    return true;
+}
+
+bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
+{
     if (!sl_image_alloc(out, w, h, err, errlen))
         return false;
     /* glReadPixels waits for the frame anyway; glFinish first says so,
@@ -14,7 +22,6 @@ bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t er
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
-    sl_image_flip_rows(out);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         snprintf(err, errlen, "GL error 0x%04x while reading the image", (unsigned)e);
@@ -24,7 +31,8 @@ bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t er
     return true;
 }
 
-bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen)
+static bool read_coverage(int x, int y, int w, int h, bool top_first, uint8_t *cov, char *err,
+                          size_t errlen)
 {
     float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
     if (!depth) {
@@ -34,9 +42,11 @@ bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
     /* GL's rows are bottom-up; the image and the reference are top-first. */
-    for (int row = 0; row < h; row++)
+    for (int row = 0; row < h; row++) {
+        const float *src = depth + (size_t)(top_first ? h - 1 - row : row) * w;
         for (int col = 0; col < w; col++)
-            cov[(size_t)row * w + col] = depth[(size_t)(h - 1 - row) * w + col] < 1.0f;
+            cov[(size_t)row * w + col] = src[col] < 1.0f;
+    }
     free(depth);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
@@ -44,6 +54,17 @@ bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_
         return false;
     }
     return true;
+}
+
+bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen)
+{
+    return read_coverage(x, y, w, h, true, cov, err, errlen);
+}
+
+bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
+                              size_t errlen)
+{
+    return read_coverage(x, y, w, h, false, cov, err, errlen);
 }
 
 const char *sl_gl_renderer(void)

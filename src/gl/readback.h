@@ -26,6 +26,12 @@ bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t er
  * sl_read_rgb's image; cov holds w * h bytes.  Robust where the lit colour
  * is black. */
 bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen);
+/* The same two in GL's own row order, bottom row first, as glDrawPixels
+ * takes them back: the per-pixel views keep their images so and flip
+ * nothing. */
+bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen);
+bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
+                              size_t errlen);
 
 /* GL's renderer and version strings of the current context, "unknown"
  * without one: for --stats and the goldens' provenance. */

@@ -2,9 +2,9 @@
  * view_cache.h - the per-pixel views' images, kept while nothing they
  * depend on changes (no GL: pixel_views.c computes and draws them).
  *
- * The reference costs one double-precision lighting evaluation per pixel,
- * about 20 ms a frame at 600x600, and the error view that plus a geometry
- * frame and a read-back; a window redrawn with nothing changed (a HUD
+ * The reference costs one double-precision lighting evaluation per pixel
+ * of the disc, a few ms a frame at 600x600 over the cache's row pool, and
+ * the error view that plus a geometry frame and a read-back; a window redrawn with nothing changed (a HUD
  * toggle, an expose) should only draw the pixels again.  Each entry is
  * keyed by an sl_view_key that the caller fills with everything its
  * pixels depend on and that is compared byte for byte, so a new
@@ -18,6 +18,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "core/light/error_map.h"
+#include "core/light/row_pool.h"
 #include "core/scene/camera.h"
 #include "core/image/image.h"
 #include "core/scene/scene.h"
@@ -51,6 +53,9 @@ typedef struct sl_view_entry {
     sl_view_key key;
     sl_image img;   /* rows bottom-up, as glDrawPixels takes them */
     uint8_t *cov;   /* NULL, or w * h coverage bytes in the same row order */
+    /* An error entry: the figures of the same pass that made its heat
+     * map, so the HUD's e numbers cost no second frame (zero elsewhere). */
+    sl_error_figures fig;
     uint64_t used;  /* the cache's clock at the last find or put */
     /* Rectangles holding every pixel of img that is not black (0,0,0):
      * over a viewport cleared to black, drawing only these draws the
@@ -70,16 +75,22 @@ typedef struct sl_view_cache {
     uint64_t clock;
     long computed[3]; /* entries put, by sl_frame_view: the recomputations
                          the tests count */
+    sl_row_pool *pool; /* the reference's threads, started at its first use */
 } sl_view_cache;
 
 void sl_view_cache_init(sl_view_cache *c);
+/* Frees the entries and stops the pool's threads. */
 void sl_view_cache_free(sl_view_cache *c);
+/* The row pool the reference is computed on, started here at the first
+ * call (sl_row_pool_create(0): the machine's cores, or SL_THREADS); NULL
+ * when it could not be, and the caller's thread does the work. */
+sl_row_pool *sl_view_cache_pool(sl_view_cache *c);
 /* The entry stored under key, or NULL. */
 const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key);
 /* Stores img (and cov, may be NULL) under key, taking both over (img is
- * zeroed, cov belongs to the cache), in place of the entry used longest
- * ago; returns the new entry. */
+ * zeroed, cov belongs to the cache), with the figures fig (NULL: none),
+ * in place of the entry used longest ago; returns the new entry. */
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
-                                       uint8_t *cov);
+                                       uint8_t *cov, const sl_error_figures *fig);
 
 #endif

@@ -91,6 +91,43 @@ static void cached_frame_equals_a_fresh_one(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* The window's frame in the error view with the e figures on: the
+ * figures, then the picture.  Each new rotation computes the reference
+ * once and the heat map once, and the figures are those of the geometry
+ * measured on its own against the reference. */
+static void a_rotation_computes_the_reference_once(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    sl_renderer *r = sl_renderer_create();
+    sl_frame f = view_frame(SL_VIEW_ERROR);
+    for (int k = 1; k <= 5; k++) {
+        f.rot_y += 7.0f;
+        long refs = computed(r, SL_VIEW_REFERENCE), errs = computed(r, SL_VIEW_ERROR);
+        sl_error_figures fig, again;
+        assert_true(sl_render_error_figures(r, &f, SIZE, SIZE, &fig, err, sizeof err));
+        sl_image img = draw(r, &f, 0, 0, SIZE, SIZE);
+        assert_true(sl_render_error_figures(r, &f, SIZE, SIZE, &again, err, sizeof err));
+        assert_int_equal(computed(r, SL_VIEW_REFERENCE), refs + 1);
+        assert_int_equal(computed(r, SL_VIEW_ERROR), errs + 1);
+        assert_memory_equal(&fig, &again, sizeof fig);
+        /* The geometry's own figures, by a renderer of its own. */
+        sl_renderer *fresh = sl_renderer_create();
+        sl_frame g = f;
+        g.view = SL_VIEW_GEOMETRY;
+        sl_error_figures own;
+        assert_true(sl_render_error_figures(fresh, &g, SIZE, SIZE, &own, err, sizeof err));
+        assert_memory_equal(&fig, &own, sizeof fig);
+        assert_true(fig.covered_px > 1000 && fig.rmse > 0.0);
+        sl_renderer_destroy(fresh, true);
+        sl_image_free(&img);
+    }
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
 typedef struct change {
     const char *field;
     bool error_only;   /* a field of the compared geometry */
@@ -249,7 +286,7 @@ static void parts_hold_every_lit_pixel(void **state)
     sl_view_cache_init(&c);
     sl_view_key k;
     sl_view_key_init(&k);
-    const sl_view_entry *e = sl_view_cache_put(&c, &k, &img, NULL);
+    const sl_view_entry *e = sl_view_cache_put(&c, &k, &img, NULL, NULL);
     assert_int_equal(e->n_parts, 2);
     long area = 0;
     for (int i = 0; i < e->n_parts; i++)
@@ -274,6 +311,7 @@ static void parts_hold_every_lit_pixel(void **state)
 
 static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(cached_frame_equals_a_fresh_one, setup),
+    cmocka_unit_test_setup(a_rotation_computes_the_reference_once, setup),
     cmocka_unit_test_setup(each_key_field_invalidates, setup),
     cmocka_unit_test_setup(compare_cells_stay_cached, setup),
     cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
