@@ -513,3 +513,5 @@ add_test(NAME flood.window
   COMMAND ${SL_TESTS}/flood_window.sh $<TARGET_FILE:shading-lab>
           $<TARGET_FILE:shading-render> $<TARGET_FILE:wincmp> ${CMAKE_BINARY_DIR}/flood-out 200 7)
 set_tests_properties(flood.window PROPERTIES LABELS "window;flood" TIMEOUT 300)
+# The browser build (label web; off unless SHADING_WEB_TESTS=ON).
+include(${SL_TESTS}/web/web_tests.cmake)

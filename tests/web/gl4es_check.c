@@ -1,0 +1,198 @@
+/*
+ * gl4es_check.c - the five gl4es bugs of patches/gl4es/, each drawn in
+ * WebGL and read back (scripts/web.sh --check-gl4es; ctest label web).
+ *
+ * One check per patch, each failing without it: a spot light's cutoff, its
+ * unnormalised direction, glDrawPixels drawing black, GL_UNPACK_SKIP_ROWS,
+ * and INVALID_OPERATION from texture 0 after glDrawPixels.
+ * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
+ * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
+ * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
+ */
+#include <GL/gl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "platform/web_gl.h"
+
+enum { SIZE = 64, GRID = 8 };
+
+static int failures;
+
+static void report(const char *name, int ok, const char *why)
+{
+    printf(ok ? "ok %s\n" : "FAIL %s: %s\n", name, why);
+    failures += !ok;
+}
+
+static void pixel(int x, int y, unsigned char rgb[3])
+{
+    unsigned char px[4];
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    rgb[0] = px[0];
+    rgb[1] = px[1];
+    rgb[2] = px[2];
+}
+
+/* The square [-1, 1]^2 at z = 0, facing +z, as a GRID x GRID mesh so that
+ * vertices sit at multiples of 2 / GRID (Gouraud: exact at a vertex). */
+static void lit_square(void)
+{
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    for (int j = 0; j < GRID; j++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 0; i <= GRID; i++) {
+            float x = -1.0f + 2.0f * (float)i / GRID;
+            glVertex3f(x, -1.0f + 2.0f * (float)j / GRID, 0.0f);
+            glVertex3f(x, -1.0f + 2.0f * (float)(j + 1) / GRID, 0.0f);
+        }
+        glEnd();
+    }
+}
+
+/* A white spot light at (0, 0, 1) pointing along dir, on a white diffuse
+ * square; no ambient, no specular. */
+static void spot_frame(const float dir[3], float cutoff, float exponent)
+{
+    const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1}, pos[4] = {0, 0, 1, 1};
+    glViewport(0, 0, SIZE, SIZE);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    /* Shifted half a pixel, so that the vertices at multiples of 2 / GRID
+     * fall on pixel centres. */
+    const double h = 1.0 / SIZE;
+    glOrtho(-1 - h, 1 - h, -1 - h, 1 - h, -2, 2);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, black);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, black);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, exponent);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, black);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, black);
+    lit_square();
+    glDisable(GL_LIGHTING);
+}
+
+/* The window pixel at a vertex (vx, vy) of the square. */
+static void vertex_pixel(double vx, double vy, unsigned char rgb[3])
+{
+    pixel((int)lround((vx + 1.0) * 0.5 * SIZE), (int)lround((vy + 1.0) * 0.5 * SIZE), rgb);
+}
+
+/* The diffuse level at (vx, vy, 0) for the light at (0, 0, 1) with a unit
+ * spot direction (0, 0, -1): n.l times (cos angle)^exponent, 0 outside
+ * the cutoff. */
+static double expected_level(double vx, double vy, double cutoff_deg, double exponent)
+{
+    double d = sqrt(vx * vx + vy * vy + 1.0);
+    double cosang = 1.0 / d; /* -VP . s, s = (0, 0, -1) */
+    double ndotl = 1.0 / d;
+    double spot = cosang < cos(cutoff_deg * 3.14159265358979323846 / 180.0) ? 0.0 : pow(cosang, exponent);
+    double v = ndotl * spot;
+    return 255.0 * (v > 1.0 ? 1.0 : v);
+}
+
+static void check_level(const char *name, double vx, double vy, double want)
+{
+    unsigned char c[3];
+    char why[160];
+    vertex_pixel(vx, vy, c);
+    int ok = fabs(c[0] - want) <= 3.0 && fabs(c[1] - want) <= 3.0 && fabs(c[2] - want) <= 3.0;
+    snprintf(why, sizeof why, "at vertex (%.2f, %.2f) got (%d, %d, %d), expected %.1f +- 3",
+             vx, vy, c[0], c[1], c[2], want);
+    report(name, ok, why);
+}
+
+int main(void)
+{
+    char err[256];
+    if (!sl_web_gl_open(SIZE, SIZE, err, sizeof err)) {
+        printf("FAIL context: %s\n", err);
+        return 1;
+    }
+    /* Cutoff 30 degrees: the vertex at (0.5, 0) is inside (26.6 degrees),
+     * the one at (0.75, 0) outside (36.9), so it must be black. */
+    const float unit[3] = {0, 0, -1}, longer[3] = {0, 0, -2};
+    spot_frame(unit, 30.0f, 0.0f);
+    check_level("spot_cutoff_inside", 0.5, 0.0, expected_level(0.5, 0.0, 30.0, 0.0));
+    check_level("spot_cutoff_outside", 0.75, 0.0, expected_level(0.75, 0.0, 30.0, 0.0));
+    /* GL_TEXTURE_2D was never enabled: no call above was invalid, so the
+     * error flag must be clear after the frame. */
+    glFinish();
+    GLenum e = glGetError();
+    char why[128];
+    snprintf(why, sizeof why, "glGetError() = 0x%04x after an untextured lit frame", (unsigned)e);
+    report("no_error_after_lit_frame", e == GL_NO_ERROR, why);
+
+    /* The same light with the direction (0, 0, -2): GL uses its unit
+     * vector, so the picture equals the unit direction's (exponent 2 makes
+     * the spot factor 0.64 at (0.5, 0); unnormalised it would be 2.56). */
+    spot_frame(longer, 90.0f, 2.0f);
+    check_level("spot_direction_normalised", 0.5, 0.0, expected_level(0.5, 0.0, 90.0, 2.0));
+
+    /* glDrawPixels of an 8x8 red block at (8, 8): red, not black. */
+    glViewport(0, 0, SIZE, SIZE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, SIZE, 0, SIZE, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    unsigned char red[8 * 8 * 3];
+    for (int i = 0; i < 8 * 8; i++) {
+        red[3 * i] = 255;
+        red[3 * i + 1] = red[3 * i + 2] = 0;
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(8, 8);
+    glDrawPixels(8, 8, GL_RGB, GL_UNSIGNED_BYTE, red);
+    unsigned char c[3];
+    pixel(11, 11, c);
+    snprintf(why, sizeof why, "pixel (11, 11) got (%d, %d, %d), expected (255, 0, 0)", c[0], c[1],
+             c[2]);
+    report("drawpixels_not_black", c[0] == 255 && c[1] == 0 && c[2] == 0, why);
+
+    /* GL_UNPACK_SKIP_ROWS 2 of a 4-row image whose rows are 10, 20, 30 and
+     * 40 grey, with GL_UNPACK_SKIP_PIXELS 1 of rows 6 wide: the two rows
+     * drawn are 30 and 40, bottom first. */
+    unsigned char img[4 * 6 * 3];
+    for (int r = 0; r < 4; r++)
+        for (int k = 0; k < 6 * 3; k++)
+            img[r * 18 + k] = (unsigned char)(10 * (r + 1) + (k < 3 ? 5 : 0));
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 6);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 2);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    glRasterPos2i(20, 20);
+    glDrawPixels(4, 2, GL_RGB, GL_UNSIGNED_BYTE, img);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    unsigned char lo[3], hi[3];
+    pixel(20, 20, lo);
+    pixel(23, 21, hi);
+    snprintf(why, sizeof why, "rows got %d and %d, expected 30 and 40", lo[0], hi[0]);
+    report("drawpixels_skip_rows", lo[0] == 30 && hi[0] == 40 && lo[1] == 30 && hi[2] == 40, why);
+
+    /* glDrawPixels draws through gl4es's blit, whose texture update
+     * touched texture 0 (generateMipmap, texParameter): no error either. */
+    glFinish();
+    e = glGetError();
+    snprintf(why, sizeof why, "glGetError() = 0x%04x after the glDrawPixels frames", (unsigned)e);
+    report("no_error_from_texture_0", e == GL_NO_ERROR, why);
+    printf("%d of the checks failed\n", failures);
+    return failures ? 1 : 0;
+}

@@ -1,0 +1,16 @@
+# The browser build's tests (label web), included by tests/CMakeLists.txt.
+# Off unless -DSHADING_WEB_TESTS=ON: they need Emscripten and headless
+# Chromium (scripts/web.sh installs them) and build build-web/ first,
+# which takes minutes; .ci/run decides whether to run them.
+option(SHADING_WEB_TESTS "Build the browser version and test it in headless Chromium (label web)" OFF)
+if(SHADING_WEB_TESTS)
+  set(SL_WEB_OUT ${CMAKE_BINARY_DIR}/web)
+  # The build itself is the fixture: gl4es with our patches, the lab.
+  add_test(NAME web.build COMMAND ${SL_SRC}/scripts/web.sh)
+  set_tests_properties(web.build PROPERTIES LABELS web TIMEOUT 900
+    FIXTURES_SETUP web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
+  # Each patch of patches/gl4es/ has a check that fails without it.
+  add_test(NAME web.gl4es_patches COMMAND ${SL_SRC}/scripts/web.sh --check-gl4es)
+  set_tests_properties(web.gl4es_patches PROPERTIES LABELS web TIMEOUT 180
+    FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
+endif()
