@@ -81,8 +81,21 @@ build_lab() {
     die "lab: cmake failed, see $out/lab-cmake.log"
   cmake --build "$bld" -j"${WEB_JOBS:-2}" >"$out/lab-build.log" 2>&1 ||
     { tail -n 30 "$out/lab-build.log" >&2; die "lab: build failed, see $out/lab-build.log"; }
-  cp "$bld"/shading-render.js "$bld"/shading-render.wasm "$bld"/gl4es-check.js \
-    "$bld"/gl4es-check.wasm "$here"/web/render.html "$out"/
+  local prog
+  for prog in shading-lab shading-render gl4es-check; do
+    cp "$bld/$prog.js" "$bld/$prog.wasm" "$out"/
+  done
+  cp "$here"/web/index.html "$here"/web/render.html "$out"/
+  # The scenes, tours and exercises, one file for the page to fetch: the
+  # lab finds them at the paths it has natively (tours/lecture10.ini).
+  (cd "$here" && node -e '
+    const fs = require("fs"), path = require("path"), out = {};
+    const walk = (d) => { for (const n of fs.readdirSync(d).sort()) {
+      const p = path.join(d, n);
+      if (fs.statSync(p).isDirectory()) walk(p); else if (n.endsWith(".ini")) out[p] = fs.readFileSync(p, "utf8");
+    } };
+    ["scenes", "tours", "exercises"].forEach(walk);
+    fs.writeFileSync(process.argv[1], JSON.stringify(out));' "$out/data.json")
 }
 
 need_build() {
@@ -97,6 +110,12 @@ case ${1:-} in
     [ "${1:-}" = -- ] || die "--run: expected -- ARGS..." 2
     need_build
     exec node "$here/web/run.js" "$@" ;;
+  --serve)
+    port=${2:-8080}
+    [[ $port =~ ^[0-9]+$ ]] && [ "$port" -ge 1 ] && [ "$port" -le 65535 ] ||
+      die "--serve '$port': expected a port number, 1-65535" 2
+    need_build
+    exec node "$here/web/run.js" --serve "$port" ;;
   --check-gl4es)
     [ $# -eq 1 ] || die "--check-gl4es takes no arguments" 2
     need_build

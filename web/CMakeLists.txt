@@ -43,15 +43,37 @@ add_custom_command(OUTPUT ${SL_EXPORT_TEMPLATE_C}
   WORKING_DIRECTORY ${SL_TOP}
   VERBATIM)
 
+# The two typefaces, embedded as the native build embeds them
+# (CMakeLists.txt, core/ui/font.h); stb_truetype from its own folder.
+set(SL_FONT_DIR /usr/share/fonts/truetype/dejavu CACHE PATH "Where DejaVuSans.ttf and DejaVuSansMono.ttf are")
+set(STB_INCLUDE /usr/include/stb CACHE PATH "the folder holding stb_truetype.h")
+if(NOT EXISTS ${CMAKE_BINARY_DIR}/stb)
+  file(CREATE_LINK ${STB_INCLUDE} ${CMAKE_BINARY_DIR}/stb SYMBOLIC)
+endif()
+set(SL_FONT_C "")
+foreach(face sans mono)
+  set(file DejaVuSans.ttf)
+  if(face STREQUAL "mono")
+    set(file DejaVuSansMono.ttf)
+  endif()
+  set(out ${CMAKE_BINARY_DIR}/generated/font_${face}.c)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${SL_FONT_DIR}/${file} -DOUTPUT=${out}
+            -DNAME=sl_font_${face} -P ${SL_TOP}/cmake/embed_binary.cmake
+    DEPENDS ${SL_FONT_DIR}/${file} ${SL_TOP}/cmake/embed_binary.cmake
+    VERBATIM)
+  list(APPEND SL_FONT_C ${out})
+endforeach()
+
 # The layers' .c files, as the native build globs them; png.c needs libpng
 # and zlib, which the browser build has not: web_png.c stands in.
 file(GLOB_RECURSE SL_CORE CONFIGURE_DEPENDS ${SL_TOP}/src/core/*.c)
 list(FILTER SL_CORE EXCLUDE REGEX "/codegen/export/|/core/image/png\\.c$")
 file(GLOB_RECURSE SL_GL CONFIGURE_DEPENDS ${SL_TOP}/src/gl/*.c)
-add_library(sl_web STATIC ${SL_CORE} ${SL_GL} ${SL_EXPORT_TEMPLATE_C}
+add_library(sl_web STATIC ${SL_CORE} ${SL_GL} ${SL_EXPORT_TEMPLATE_C} ${SL_FONT_C}
   ${SL_TOP}/src/platform/web_gl.c ${SL_TOP}/src/platform/web_png.c)
 target_include_directories(sl_web PUBLIC ${SL_TOP}/src ${GL4ES_DIR}/include ${INIH_DIR})
-target_include_directories(sl_web SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/include)
+target_include_directories(sl_web SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/include ${CMAKE_BINARY_DIR}/stb)
 add_library(sl_inih STATIC ${INIH_DIR}/ini.c)
 target_include_directories(sl_inih PUBLIC ${INIH_DIR})
 target_compile_options(sl_inih PRIVATE -w)
@@ -71,6 +93,11 @@ set(SL_WEB_LINK
 add_executable(shading-render ${SL_TOP}/src/app/main_render.c ${SL_TOP}/src/platform/web_headless.c)
 target_link_libraries(shading-render PRIVATE sl_web)
 target_link_options(shading-render PRIVATE ${SL_WEB_LINK} -sEXPORT_NAME=SlProgram)
+
+add_executable(shading-lab ${SL_TOP}/src/app/main_lab.c ${SL_TOP}/src/app/lab_window.c
+  ${SL_TOP}/src/platform/web_shell.c)
+target_link_libraries(shading-lab PRIVATE sl_web)
+target_link_options(shading-lab PRIVATE ${SL_WEB_LINK} -sEXPORT_NAME=SlProgram)
 
 # The check of the gl4es patches (tests/web/gl4es_check.c), run in the
 # browser by scripts/web.sh --check-gl4es.

@@ -2,6 +2,7 @@
 // through the browser build (scripts/web.sh --render and --run).
 //
 //   node web/run.js [--prog NAME] -- ARGS...
+//   node web/run.js --serve PORT      build-web/ on localhost:PORT, until ^C
 //
 // Serves build-web/ on 127.0.0.1 (a free port), opens the page in
 // chromium-headless-shell and waits for it to report.  The page runs
@@ -29,9 +30,10 @@ function fail(msg) {
   process.exit(1);
 }
 
-let argv = process.argv.slice(2), prog = 'shading-render';
+let argv = process.argv.slice(2), prog = 'shading-render', servePort = null;
 while (argv.length && argv[0] !== '--') {
   if (argv[0] === '--prog' && argv.length > 1) { prog = argv[1]; argv = argv.slice(2); }
+  else if (argv[0] === '--serve' && argv.length === 2 && /^\d+$/.test(argv[1])) { servePort = Number(argv[1]); argv = ['--']; }
   else { process.stderr.write(`web: run.js: unknown argument '${argv[0]}': expected --prog NAME or -- ARGS\n`); process.exit(2); }
 }
 const page = 'render.html';
@@ -145,7 +147,11 @@ function finish(status) {
   }
 }
 
-server.listen(0, '127.0.0.1', () => {
+if (servePort !== null) {
+  server.listen(servePort, '127.0.0.1', () => {
+    console.log(`web: serving ${root} at http://127.0.0.1:${servePort}/ (Ctrl+C stops)`);
+  });
+} else server.listen(0, '127.0.0.1', () => {
   const url = `http://127.0.0.1:${server.address().port}/${page}?prog=${prog}`;
   profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sl-chromium-'));
   log = path.join(profile, 'chromium.log');

@@ -1,7 +1,14 @@
-# The browser build's tests (label web), included by tests/CMakeLists.txt.
-# Off unless -DSHADING_WEB_TESTS=ON: they need Emscripten and headless
-# Chromium (scripts/web.sh installs them) and build build-web/ first,
-# which takes minutes; .ci/run decides whether to run them.
+# The browser build's tests, included by tests/CMakeLists.txt.
+#
+# The browser build's PNG writer, natively: a plain unit test, always on.
+# Its symbols are png.h's, so libshading_core's png.o is never pulled in.
+sl_add_cmocka_test(web_png web/test_web_png.c LIBS shading_core PNG::PNG
+  SOURCES sl_fixture.c ${SL_SRC}/src/platform/web_png.c)
+
+# The tests in the browser (label web) are off unless -DSHADING_WEB_TESTS=ON:
+# they need Emscripten and headless Chromium (scripts/web.sh installs them)
+# and build build-web/ first, which takes minutes; .ci/run decides whether
+# to run them.
 option(SHADING_WEB_TESTS "Build the browser version and test it in headless Chromium (label web)" OFF)
 if(SHADING_WEB_TESTS)
   set(SL_WEB_OUT ${CMAKE_BINARY_DIR}/web)

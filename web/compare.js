@@ -1,0 +1,78 @@
+// compare.js - two PNGs of the same size, pixel by pixel, in 8-bit levels:
+//   node web/compare.js A.png B.png
+// prints "rmse=R off2=P max=M px=N": the RMSE over all channels, the share
+// of pixels (in %) with a channel off by more than 2 levels, the largest
+// difference.  Exit 0, or 2 when a file is no 8-bit RGB/RGBA PNG or the
+// sizes differ.  (Node's zlib inflates; the filters are PNG's five.)
+'use strict';
+const fs = require('fs');
+const zlib = require('zlib');
+
+function die(msg) {
+  process.stderr.write(`compare: ${msg}\n`);
+  process.exit(2);
+}
+
+function readPng(file) {
+  const b = fs.readFileSync(file);
+  if (b.length < 8 || b.toString('latin1', 1, 4) !== 'PNG') die(`'${file}' is not a PNG`);
+  let off = 8, w = 0, h = 0, bpp = 0;
+  const idat = [];
+  while (off + 8 <= b.length) {
+    const len = b.readUInt32BE(off), type = b.toString('latin1', off + 4, off + 8);
+    const data = b.subarray(off + 8, off + 8 + len);
+    if (type === 'IHDR') {
+      w = data.readUInt32BE(0); h = data.readUInt32BE(4);
+      const depth = data[8], colour = data[9], interlace = data[12];
+      if (depth !== 8 || (colour !== 2 && colour !== 6) || interlace)
+        die(`'${file}': expected 8-bit RGB or RGBA, not interlaced (depth ${depth}, colour type ${colour})`);
+      bpp = colour === 2 ? 3 : 4;
+    } else if (type === 'IDAT') idat.push(data);
+    else if (type === 'IEND') break;
+    off += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = w * bpp, rgb = Buffer.alloc(w * h * 3), prev = Buffer.alloc(stride), cur = Buffer.alloc(stride);
+  for (let y = 0; y < h; y++) {
+    const f = raw[y * (stride + 1)], row = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= bpp ? cur[i - bpp] : 0, up = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      let p;
+      switch (f) {
+        case 0: p = 0; break;
+        case 1: p = a; break;
+        case 2: p = up; break;
+        case 3: p = (a + up) >> 1; break;
+        case 4: {
+          const pa = Math.abs(up - c), pb = Math.abs(a - c), pc = Math.abs(a + up - 2 * c);
+          p = pa <= pb && pa <= pc ? a : pb <= pc ? up : c;
+          break;
+        }
+        default: die(`'${file}': bad filter ${f} in row ${y}`);
+      }
+      cur[i] = (row[i] + p) & 255;
+    }
+    for (let x = 0; x < w; x++)
+      for (let k = 0; k < 3; k++) rgb[(y * w + x) * 3 + k] = cur[x * bpp + k];
+    cur.copy(prev);
+  }
+  return { w, h, rgb };
+}
+
+const [fa, fb] = process.argv.slice(2);
+if (!fa || !fb) die('usage: node web/compare.js A.png B.png');
+const A = readPng(fa), B = readPng(fb);
+if (A.w !== B.w || A.h !== B.h) die(`sizes differ: ${A.w}x${A.h} and ${B.w}x${B.h}`);
+let sq = 0, off2 = 0, max = 0;
+const n = A.w * A.h;
+for (let i = 0; i < n; i++) {
+  let worst = 0;
+  for (let k = 0; k < 3; k++) {
+    const d = Math.abs(A.rgb[3 * i + k] - B.rgb[3 * i + k]);
+    sq += d * d;
+    if (d > worst) worst = d;
+  }
+  if (worst > 2) off2++;
+  if (worst > max) max = worst;
+}
+console.log(`rmse=${Math.sqrt(sq / (3 * n)).toFixed(3)} off2=${(100 * off2 / n).toFixed(3)} max=${max} px=${off2}`);
