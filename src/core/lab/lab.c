@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "core/state/frame.h"
-#include "core/lab/keys.h"
 #include "core/lab/keys/lab_lessons.h"
 #include "core/lab/keys/lab_lights.h"
 #include "core/lab/keys/lab_mesh_keys.h"
@@ -197,13 +196,19 @@ static sl_action key_quit(sl_lab *lab, int key)
 }
 
 /* A key the table lacks: said once per key, then quiet (the student
- * has read where the keys are); nothing else changes.  Codes without a
- * name (sl_keys_name) never come from a keyboard and stay silent. */
+ * has read where the keys are); nothing else changes.  Every special key
+ * (SL_KEY_*) is bound, so only printable ones are named; other codes
+ * never come from a keyboard and stay silent.  Space is spelt as --keys
+ * spells it (keys.c, which includes this module's header). */
 static sl_action unbound(sl_lab *lab, int key)
 {
     char name[16];
-    if (key < 0 || key >= SL_LAB_KEY_CODES || !sl_keys_name(key, name, sizeof name))
+    if (key < 0x20 || key > 0x7e)
         return act(SL_ACT_NONE, NULL);
+    if (key == ' ')
+        snprintf(name, sizeof name, "<space>");
+    else
+        snprintf(name, sizeof name, "%c", key);
     unsigned char bit = (unsigned char)(1u << (key & 7));
     if (lab->told[key >> 3] & bit)
         return act(SL_ACT_NONE, NULL);
