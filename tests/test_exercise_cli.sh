@@ -5,8 +5,8 @@
 # with shading-render --save-state: the default state, the exercise's start
 # (--exercise FILE --step N) and its target (the start with --keys ANSWER).
 # Then shading-render --exercise FILE --check STATE --step N must exit 0
-# with "exercise=ID ... pass=yes" for the target, and 1 with pass=no for
-# the default state and for the start.  The start and the target name
+# with "exercise=ID ... pass=yes" for the target, and 1 with "pass=no
+# reason=..." for the default state and for the start.  The start and the target name
 # exercise N ([view] exercise = ID): without --step only N is graded,
 # "... named_by=state", the target passing (0) and the start not (1); the
 # default state names none and passes none (1, a pass=no line per
@@ -39,8 +39,11 @@ check() {
   echo "  $(basename "$state") --step $step: exit $rc: $got"
   [ "$rc" -eq "$want" ] || bad "$id: $(basename "$state") exits $rc, expected $want"
   [ "$(grep -c . <<<"$got")" -eq 1 ] || bad "$id: expected one line, got: $got"
-  [[ $got == "exercise=$id rmse="*" max="*" pass=$pass" ]] ||
-    bad "$id: expected 'exercise=$id rmse=... max=... pass=$pass', got '$got'"
+  # A state that does not pass is told why, last on its line.
+  local tail=""
+  [ "$pass" = no ] && tail=" reason=?*"
+  [[ $got == exercise=$id\ rmse=*\ max=*\ pass=$pass$tail ]] ||
+    bad "$id: expected 'exercise=$id rmse=... max=... pass=$pass${tail:+ reason=...}', got '$got'"
 }
 
 while IFS=$'\t' read -r n id answer; do
@@ -66,7 +69,7 @@ while IFS=$'\t' read -r n id answer; do
   rc=$?
   [ "$rc" -eq 1 ] || bad "$id: the start without --step exits $rc, expected 1"
   [ "$(grep -c . "$out/$id-start.txt")" -eq 1 ] &&
-    grep -qx "exercise=$id rmse=.* max=.* pass=no named_by=state" "$out/$id-start.txt" ||
+    grep -qx "exercise=$id rmse=.* max=.* pass=no named_by=state reason=..*" "$out/$id-start.txt" ||
     bad "$id: the start without --step: expected its own line alone, pass=no named_by=state: $(cat "$out/$id-start.txt")"
 done <<<"$list"
 
@@ -78,7 +81,7 @@ second=$(sed -n '2s/^[0-9]*\t\([^\t]*\)\t.*/\1/p' <<<"$list")
 if [ -n "$second" ]; then
   got=$("$render" --exercise "$file" --check "$out/$second-target.ini" --step 1 2>&1)
   rc=$?
-  [ "$rc" -eq 1 ] && [[ $got == "exercise=$first rmse="*" pass=no" ]] ||
+  [ "$rc" -eq 1 ] && [[ $got == "exercise=$first rmse="*" pass=no reason="?* ]] ||
     bad "--step 1 on $second's target: exit $rc, '$got' (expected exercise $first, pass=no, exit 1)"
 fi
 
@@ -102,7 +105,7 @@ rc=$?
 "$render" --exercise "$file" --check "$out/default.ini" >"$out/default-all.txt" 2>&1
 rc=$?
 [ "$rc" -eq 1 ] || bad "the default state without --step exits $rc, expected 1"
-[ "$(grep -c 'pass=no$' "$out/default-all.txt")" -eq "$count" ] ||
+[ "$(grep -c ' pass=no reason=..*$' "$out/default-all.txt")" -eq "$count" ] ||
   bad "the default state without --step: expected $count pass=no lines: $(cat "$out/default-all.txt")"
 if [ $fail -eq 0 ]; then
   rm -rf "$out"

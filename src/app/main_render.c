@@ -157,18 +157,24 @@ done:
 }
 
 /* --exercise FILE --check STATE.ini: the saved state against each
- * exercise's target at the state's size (exercise_view.h), a line each.
- * 0 when the state passes exercise --step N, or without --step the one
- * the state names (its line says "named_by=state"), or any when it names
- * none; 1 when it does not (or drawing failed). */
+ * exercise's target, both drawn at the exercise's size whatever size the
+ * state names (exercise_view.h), a line each ending in the reason when it
+ * does not pass.  0 when the state passes exercise --step N, or without
+ * --step the one the state names (its line says "named_by=state"), or any
+ * when it names none; 1 when it does not (or drawing failed). */
 static int grade_exercises(sl_cli *cli)
 {
-    const int w = cli->check_width, h = cli->check_height;
     const int count = sl_exercises_count(cli->exercises);
     const int one = cli->exercise_step ? cli->exercise_step : cli->check_named;
     const bool named = !cli->exercise_step && cli->check_named;
     const int first = one ? one : 1;
     const int last = one ? one : count;
+    int w = 1, h = 1;
+    for (int n = first; n <= last; n++) {
+        const sl_exercise *e = sl_exercise_at(cli->exercises, n);
+        w = e->width > w ? e->width : w;
+        h = e->height > h ? e->height : h;
+    }
     char err[512], line[256];
     sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
     sl_renderer *r = ctx ? sl_renderer_create() : NULL;
@@ -178,10 +184,10 @@ static int grade_exercises(sl_cli *cli)
     for (int n = first; ok && n <= last; n++) {
         const sl_exercise *e = sl_exercise_at(cli->exercises, n);
         sl_exercise_match m;
-        ok = sl_exercise_grade(r, e, &cli->check, w, h, &m, err, sizeof err);
+        ok = sl_exercise_grade(r, e, &cli->check, e->width, e->height, &m, err, sizeof err);
         if (ok)
-            printf("%s%s\n", sl_exercise_check_line(e, &m, line, sizeof line),
-                   named ? " named_by=state" : "");
+            printf("%s%s%s%s\n", sl_exercise_check_line(e, &m, line, sizeof line),
+                   named ? " named_by=state" : "", m.pass ? "" : " reason=", m.reason);
         passed = passed || (ok && m.pass);
     }
     if (!ok)

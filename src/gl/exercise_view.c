@@ -15,13 +15,13 @@
 #include "gl/text.h"
 
 static void match_of(const sl_image *student, const sl_image *target, const sl_exercise *e,
-                     sl_exercise_match *m)
+                     const sl_state *state, sl_exercise_match *m)
 {
     sl_cmp_result c = sl_image_compare(student, target);
     m->rmse = c.rmse;
     m->max = c.max_diff;
     m->size_mismatch = c.size_mismatch;
-    sl_exercise_judge(e, m);
+    sl_exercise_judge(e, state, m);
 }
 
 bool sl_exercise_grade(sl_renderer *r, const sl_exercise *e, const sl_lab *student, int w, int h,
@@ -36,7 +36,7 @@ bool sl_exercise_grade(sl_renderer *r, const sl_exercise *e, const sl_lab *stude
               sl_render_lab(r, &student_lab, w, h, err, errlen) &&
               sl_read_rgb(0, 0, w, h, &mine, err, errlen);
     if (ok)
-        match_of(&mine, &target, e, m);
+        match_of(&mine, &target, e, &student->s, m);
     sl_image_free(&target);
     sl_image_free(&mine);
     return ok;
@@ -86,7 +86,7 @@ bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int 
                sl_read_rgb(P[0].x, P[0].y, P[0].w, P[0].h, &target, err, errlen) &&
                sl_read_rgb(P[1].x, P[1].y, P[1].w, P[1].h, &mine, err, errlen));
     if (ok && target.pixels)
-        match_of(&mine, &target, e, m);
+        match_of(&mine, &target, e, &lab->s, m);
     sl_image_free(&target);
     sl_image_free(&mine);
     if (!ok)

@@ -52,7 +52,7 @@ fixture() {
   view-twice.ini) printf '[view]\nmode = flat\nmode = flat\n' >"$f" ;;
   light-enabled-bad.ini) printf '[model]\n[light0]\nenabled = sometimes\n' >"$f" ;;
   # Exercise files (exercise.h): one good exercise, and one bad key each.
-  ex-one.ini) printf '[exercise]\nid = a\nslides = 3\nprompt = p\nanswer = 3\nrmse = 0.5\nmax = 8\n' >"$f" ;;
+  ex-one.ini) printf '[exercise]\nid = a\nslides = 3\nprompt = p\nanswer = 3\nallow = mode\nrmse = 0.5\nmax = 8\n' >"$f" ;;
   ex-unknown-key.ini) printf '[exercise]\nid = a\ncolour = red\n' >"$f" ;;
   ex-bad-mode.ini) fixture ex-one.ini; { cat "$T/ex-one.ini"; printf 'mode = gouraud\n'; } >"$f" ;;
   ex-bad-answer.ini) printf '[exercise]\nid = a\nslides = 3\nprompt = p\nanswer = c\nrmse = 0.5\nmax = 8\n' >"$f" ;;

@@ -103,7 +103,7 @@ grep -qx 'exercise = w-directional' "$ini" ||
 out=$("$render" --exercise "$file" --check "$ini" 2>&1)
 rc=$?
 echo "unsolved: exit $rc: $out"
-[ "$rc" -eq 1 ] && [[ $out == "exercise=w-directional rmse="*" pass=no named_by=state" ]] ||
+[ "$rc" -eq 1 ] && [[ $out == "exercise=w-directional rmse="*" pass=no named_by=state reason="?* ]] ||
   fail "the unsolved state: exit $rc, '$out' (expected 1 and w-directional's line, pass=no)"
 
 xdotool key --clearmodifiers w || fail "xdotool could not type w"

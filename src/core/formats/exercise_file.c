@@ -16,6 +16,7 @@
  * lines: one format's keys, checks and messages. */
 #include "core/lab/exercise.h"
 #include "core/formats/ini_lines.h"
+#include "core/lab/exercise_fields.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -43,10 +44,10 @@ enum { SEC_NONE, SEC_TITLE, SEC_EXERCISE };
 
 /* The keys of an [exercise]: the state keys (and slides) go to the tour's
  * reader, the others are read here. */
-enum { K_ID, K_SLIDES, K_PROMPT, K_ANSWER, K_ALLOW, K_RMSE, K_MAX, K_HINT,
+enum { K_ID, K_SLIDES, K_PROMPT, K_ANSWER, K_ALLOW, K_RMSE, K_MAX, K_HINT, K_SIZE,
        K_SCENE, K_MODE, K_COMPARED, K_DEPTH, K_ROTATE, K_POLYGON, K_KEYS, K_COMPARE, K_COUNT };
 static const char *const ex_keys[K_COUNT] = {
-    "id",   "slides", "prompt",   "answer", "allow",  "rmse",    "max",  "hint",
+    "id",   "slides", "prompt",   "answer", "allow",  "rmse",    "max",  "hint", "size",
     "scene", "mode",  "compared", "depth",  "rotate", "polygon", "keys", "compare"};
 #define K_FIRST_STATE K_SCENE
 
@@ -166,91 +167,13 @@ static void value_id(ex_parse *p, const char *v)
     memcpy(p->e.id, v, n + 1);
 }
 
-/* ---- allow: the panel's numbers by name ---- */
+/* ---- allow: the graded fields by name (exercise_fields.h) ---- */
 
-typedef struct allow_name {
-    const char *name;
-    int kind;
-    bool light;           /* "lightN." or "light." before it */
-    const char *channels; /* space-separated names of channels 0.., or NULL */
-} allow_name;
-
-static const allow_name allow_names[] = {
-    {"ambient", SL_PK_LIGHT_AMBIENT, true, "r g b a"},
-    {"diffuse", SL_PK_LIGHT_DIFFUSE, true, "r g b a"},
-    {"specular", SL_PK_LIGHT_SPECULAR, true, "r g b a"},
-    {"position", SL_PK_LIGHT_POSITION, true, "x y z w"},
-    {"spot_direction", SL_PK_SPOT_DIRECTION, true, "x y z"},
-    {"spot_cutoff", SL_PK_SPOT_CUTOFF, true, NULL},
-    {"spot_exponent", SL_PK_SPOT_EXPONENT, true, NULL},
-    {"attenuation", SL_PK_ATTENUATION, true, "constant linear quadratic"},
-    {"model.ambient", SL_PK_MODEL_AMBIENT, false, "r g b a"},
-    {"color", SL_PK_COLOR, false, "r g b a"},
-    {"material.ambient", SL_PK_MAT_AMBIENT, false, "r g b a"},
-    {"material.diffuse", SL_PK_MAT_DIFFUSE, false, "r g b a"},
-    {"material.specular", SL_PK_MAT_SPECULAR, false, "r g b a"},
-    {"material.emission", SL_PK_MAT_EMISSION, false, "r g b a"},
-    {"material.shininess", SL_PK_SHININESS, false, NULL},
-    {"rotate.x", SL_PK_ROT_X, false, NULL},
-    {"rotate.y", SL_PK_ROT_Y, false, NULL},
-    {"orbit.pitch", SL_PK_CAM_PITCH, false, NULL},
-    {"orbit.yaw", SL_PK_CAM_YAW, false, NULL},
-    {"depth", SL_PK_DEPTH, false, NULL},
-};
-#define ALLOW_NAMES ((int)(sizeof allow_names / sizeof allow_names[0]))
-
-/* The channel named c among a space-separated list, or -1. */
-static int channel_of(const char *channels, const char *c)
-{
-    size_t n = strlen(c);
-    int i = 0;
-    for (const char *s = channels; *s; i++) {
-        size_t w = strcspn(s, " ");
-        if (w == n && strncmp(s, c, n) == 0)
-            return i;
-        s += w;
-        while (*s == ' ')
-            s++;
-    }
-    return -1;
-}
-
-/* "light0.position.w", "light.specular", "material.shininess", "depth". */
+/* "light0.position.w", "light.specular", "material.shininess", "depth",
+ * "light0.enabled", "mode". */
 static bool allow_one(const char *item, sl_exercise_allow *out)
 {
-    const char *rest = item;
-    int light = -2; /* not given */
-    if (strncmp(rest, "light", 5) == 0 && (rest[5] == '.' || (rest[5] >= '0' && rest[5] <= '7'))) {
-        if (rest[5] == '.') {
-            light = -1;
-            rest += 6;
-        } else if (rest[6] == '.') {
-            light = rest[5] - '0';
-            rest += 7;
-        } else {
-            return false;
-        }
-    }
-    for (int i = 0; i < ALLOW_NAMES; i++) {
-        const allow_name *a = &allow_names[i];
-        size_t n = strlen(a->name);
-        if (strncmp(rest, a->name, n) != 0 || (rest[n] != '\0' && rest[n] != '.'))
-            continue;
-        if (a->light != (light != -2))
-            return false;
-        out->kind = a->kind;
-        out->light = a->light ? light : -1;
-        out->channel = -1;
-        if (rest[n] == '.') {
-            if (!a->channels)
-                return false;
-            out->channel = channel_of(a->channels, rest + n + 1);
-            if (out->channel < 0)
-                return false;
-        }
-        return true;
-    }
-    return false;
+    return sl_exercise_field_parse(item, &out->kind, &out->light, &out->channel);
 }
 
 static void value_allow(ex_parse *p, const char *v)
@@ -272,9 +195,10 @@ static void value_allow(ex_parse *p, const char *v)
             return;
         }
         if (!allow_one(tok, &e->allow[count])) {
-            FAIL(p, "[exercise] key 'allow' = '%.40s': '%.40s' is not a panel number: expected "
-                 "none or names such as light0.position.w, light.specular, material.shininess, "
-                 "model.ambient, color, rotate.x, depth (docs/exercises.md lists them)", v, tok);
+            FAIL(p, "[exercise] key 'allow' = '%.40s': '%.40s' is not a field of the state: "
+                 "expected none or names such as light0.position.w, light.specular, "
+                 "material.shininess, model.ambient, light0.enabled, lighting, mode, depth "
+                 "(docs/exercises.md lists them)", v, tok);
             return;
         }
         count++;
@@ -287,12 +211,28 @@ static void value_allow(ex_parse *p, const char *v)
     e->allow_count = count;
 }
 
+/* "W H": the size both pictures are graded at, whatever the state names. */
+static void value_size(ex_parse *p, const char *v)
+{
+    char a[32], b[32], extra[2];
+    long w, h;
+    if (sscanf(v, "%31s %31s %1s", a, b, extra) != 2 || !whole_long(a, 16, 2048, &w) ||
+        !whole_long(b, 16, 2048, &h)) {
+        FAIL(p, "[exercise] key 'size' = '%.40s': expected W H, two integers from 16 to 2048 "
+             "(the pixels both pictures are graded at)", v);
+        return;
+    }
+    p->e.width = (int)w;
+    p->e.height = (int)h;
+}
+
 /* ---- an exercise: checked, its start read by the tour, its answer replayed ---- */
 
 static void exercise_begin(ex_parse *p)
 {
     memset(&p->e, 0, sizeof p->e);
     p->e.line = p->line;
+    p->e.width = p->e.height = SL_EXERCISE_DEFAULT_SIZE;
     p->seen = 0;
     memset(p->key_line, 0, sizeof p->key_line);
 }
@@ -443,6 +383,17 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
                 "pressed)", e->answer);
         return false;
     }
+    /* The answer is the contract's example: what it changes, `allow`
+     * must give the student (docs/design.md, "Exercises and grading"). */
+    char locked[SL_EXERCISE_LINE_MAX];
+    if (sl_exercise_locked(e, &lab->s, locked, sizeof locked)) {
+        char where[48] = "an allow line";
+        if (p->key_line[K_ALLOW])
+            snprintf(where, sizeof where, "allow (line %d)", p->key_line[K_ALLOW]);
+        fail_at(p, line, "[exercise] key 'answer' = '%.40s' changes a field its allow does not "
+                "list (%s): expected %s to name it", e->answer, locked, where);
+        return false;
+    }
     e->target = lab->s;
     return true;
 }
@@ -563,6 +514,7 @@ static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
             memcpy(e->answer, v, strlen(v) + 1); /* replayed when the section ends */
         break;
     case K_ALLOW: value_allow(p, v); break;
+    case K_SIZE: value_size(p, v); break;
     case K_RMSE:
         if (!whole_double(v, 0.0, 255.0, &d))
             FAIL(p, "[exercise] key 'rmse' = '%.40s': expected a number from 0 to 255 (8-bit "

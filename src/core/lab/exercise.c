@@ -8,6 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/lab/exercise_fields.h"
+#include "core/lab/keys/lab_lessons.h"
+
 typedef struct exercise_entry {
     sl_exercise e;
     char shown[SL_EXERCISE_LINE_MAX];                      /* "exercise 3/10, slides ...: prompt" */
@@ -133,6 +136,9 @@ bool sl_exercise_apply(const sl_exercises *x, int n, sl_lab *lab)
     lab->ov.compare_set = e->compare_set;
     lab->ov.exercise = n;
     lab->ov.exercise_hints = 0;
+    /* Light 0's motion (O) would move a locked light: it stops. */
+    if (!sl_exercise_fields_allow(e->allow, e->allow_count, SL_PK_LIGHT_POSITION, 0, -1))
+        lab->ov.light_orbit = false;
     if (lab->s.depth > lab->max_depth)
         lab->max_depth = lab->s.depth;
     return true;
@@ -165,9 +171,50 @@ void sl_exercise_student_lab(const sl_exercise *e, const sl_lab *student, sl_lab
     picture_overlays(e, out);
 }
 
-void sl_exercise_judge(const sl_exercise *e, sl_exercise_match *m)
+bool sl_exercise_locked(const sl_exercise *e, const sl_state *s, char *msg, size_t size)
 {
-    m->pass = !m->size_mismatch && m->rmse <= e->rmse && m->max <= e->max;
+    return sl_exercise_fields_locked(e->allow, e->allow_count, &e->start, s, msg, size);
+}
+
+void sl_exercise_judge(const sl_exercise *e, const sl_state *student, sl_exercise_match *m)
+{
+    bool picture = !m->size_mismatch && m->rmse <= e->rmse && m->max <= e->max;
+    m->locked = sl_exercise_locked(e, student, m->reason, sizeof m->reason);
+    m->pass = picture && !m->locked;
+    if (m->pass || m->locked)
+        return;
+    if (m->size_mismatch)
+        snprintf(m->reason, sizeof m->reason, "the pictures differ in size");
+    else if (!sl_exercise_fields_feedback(e->allow, e->allow_count, &e->start, &e->target,
+                                          student, m->reason, sizeof m->reason))
+        snprintf(m->reason, sizeof m->reason, "the picture differs from the target's");
+}
+
+const char *sl_exercise_guard(sl_lab *lab, const sl_lab *before)
+{
+    const sl_exercise *e = sl_exercise_shown(lab);
+    if (!e || lab->ov.exercise != before->ov.exercise)
+        return NULL;
+    char why[sizeof lab->said];
+    bool refused = sl_exercise_locked(e, &lab->s, why, sizeof why);
+    if (!refused && lab->ov.light_orbit && !before->ov.light_orbit) {
+        /* O moves light 0 on the window's timer, after this key: a turn
+         * of it tried now says whether that is locked. */
+        sl_lab *turned = malloc(sizeof *turned);
+        if (turned) {
+            *turned = *lab;
+            sl_lab_turn_light(turned, 10.0);
+            refused = sl_exercise_locked(e, &turned->s, why, sizeof why);
+            free(turned);
+        }
+    }
+    if (!refused)
+        return NULL;
+    lab->s = before->s;
+    lab->start = before->start;
+    lab->ov = before->ov;
+    snprintf(lab->said, sizeof lab->said, "%s", why);
+    return lab->said;
 }
 
 const char *sl_exercise_status(const sl_lab *lab, const sl_exercise_match *m, char *buf,
@@ -216,15 +263,8 @@ const char *sl_exercise_hint(const sl_lab *lab, int i)
 bool sl_exercise_allows(const sl_lab *lab, sl_panel_sel field)
 {
     const sl_exercise *e = sl_exercise_shown(lab);
-    if (!e)
-        return true;
-    for (int i = 0; i < e->allow_count; i++) {
-        const sl_exercise_allow *a = &e->allow[i];
-        if (a->kind == field.kind && (a->light < 0 || a->light == field.light) &&
-            (a->channel < 0 || a->channel == field.channel))
-            return true;
-    }
-    return false;
+    return !e || sl_exercise_fields_allow(e->allow, e->allow_count, field.kind, field.light,
+                                          field.channel);
 }
 
 const char *sl_exercise_refuses_compare(const sl_lab *lab)

@@ -55,6 +55,9 @@
 
 #include "core/state/state.h"
 
+/* The size an exercise is graded at when its file names none. */
+#define SL_EXERCISE_DEFAULT_SIZE 512
+
 /* A lecture's worth: more than this is a mistake. */
 #define SL_EXERCISE_MAX 256
 #define SL_EXERCISE_ID_MAX 32
@@ -67,10 +70,11 @@
 /* The longest line sl_exercise_caption or a hint's message holds. */
 #define SL_EXERCISE_LINE_MAX (SL_EXERCISE_TEXT_MAX + 128)
 
-/* One `allow` entry: a panel number (panel.h's sl_panel_sel), with -1
- * for "any light" and "any channel". */
+/* One `allow` entry: a graded field (exercise_fields.h: a panel number
+ * keeps its sl_panel_kind, a switch or setting follows them), with -1 for
+ * "any light" and "any channel". */
 typedef struct sl_exercise_allow {
-    int kind;    /* panel.h's sl_panel_kind */
+    int kind;    /* exercise_fields.h's row: sl_panel_kind, or SL_XF_... */
     int light;   /* 0-7, or -1: every light */
     int channel; /* 0-3, or -1: every channel */
 } sl_exercise_allow;
@@ -88,6 +92,7 @@ typedef struct sl_exercise {
     int allow_count; /* 0: no panel number may change */
     double rmse;     /* pass: RMSE <= rmse */
     int max;         /* and max channel difference <= max */
+    int width, height; /* the size both pictures are graded at (`size`; 512 x 512) */
     sl_state start;  /* the picture given; tour_step 0 */
     bool compare;    /* the compare view, in the start and the target */
     sl_compare_set compare_set; /* its cells (compare = a set's name) */
@@ -137,14 +142,33 @@ typedef struct sl_exercise_match {
     int max;           /* largest channel difference, 0-255 */
     bool size_mismatch;
     bool pass;
+    bool locked;       /* a field outside `allow` differs from the start */
+    char reason[SL_EXERCISE_LINE_MAX]; /* why it did not pass, "" when it did */
 } sl_exercise_match;
-/* Sets m->pass from the exercise's thresholds. */
-void sl_exercise_judge(const sl_exercise *e, sl_exercise_match *m);
+/* The verdict (docs/design.md, "Exercises and grading"): m->pass when
+ * every field outside `allow` equals the exercise's start and the figures
+ * are within the thresholds.  m->reason names a locked field that differs
+ * ("locked in this exercise: light0.position.x is -1000, the start has
+ * -1"), else, when the picture does not match, the allowed fields that
+ * differ from the target's, without the target's values ("depth: more
+ * than needed"). */
+void sl_exercise_judge(const sl_exercise *e, const sl_state *student, sl_exercise_match *m);
+/* The first locked field in which s differs from e's start: false when
+ * none, else true with the message in msg. */
+bool sl_exercise_locked(const sl_exercise *e, const sl_state *s, char *msg, size_t size);
+/* The window keeps the contract: after a key (or a drag or a panel edit)
+ * changed the lab from `before`, one that changed a locked field of the
+ * exercise shown is undone (the state, r's start and the overlays as
+ * before) and its message returned, composed in lab->said; NULL when
+ * the change stands.  Starting light 0's motion (O) where its position is
+ * locked is refused the same way. */
+const char *sl_exercise_guard(sl_lab *lab, const sl_lab *before);
 /* The figures as the window shows them: "match: RMSE 0.42 (pass <= 0.5),
  * max 3 (<= 8): solved - . for the next exercise". */
 const char *sl_exercise_status(const sl_lab *lab, const sl_exercise_match *m, char *buf,
                                size_t size);
-/* --check's line: "exercise=ID rmse=0.4213 max=3 pass=yes". */
+/* --check's line: "exercise=ID rmse=0.4213 max=3 pass=yes" (without
+ * the reason, which the caller puts last). */
 const char *sl_exercise_check_line(const sl_exercise *e, const sl_exercise_match *m, char *buf,
                                    size_t size);
 
@@ -158,7 +182,7 @@ const char *sl_exercise_caption(const sl_lab *lab);
 const char *sl_exercise_hint(const sl_lab *lab, int i);
 
 /* True when the panel may change field: no exercise shows, or the
- * exercise's `allow` names it.  The panel's Tab and Up / Down are to ask
+ * exercise's `allow` names it (exercise_fields.h).  The panel's Tab and Up / Down are to ask
  * this (a locked number is skipped, not changed). */
 bool sl_exercise_allows(const sl_lab *lab, sl_panel_sel field);
 

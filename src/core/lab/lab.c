@@ -328,7 +328,7 @@ size_t sl_lab_help(sl_help_row *rows, size_t max)
     return n;
 }
 
-sl_action sl_lab_key(sl_lab *lab, int key)
+static sl_action lab_key(sl_lab *lab, int key)
 {
     sl_mode m;
     if (sl_mode_for_key(key, &m)) {
@@ -346,4 +346,19 @@ sl_action sl_lab_key(sl_lab *lab, int key)
         if (k[i].key == key)
             return k[i].run(lab, key);
     return unbound(lab, key);
+}
+
+/* In an exercise a key that changes a locked field is undone and says
+ * which (exercise.h's guard), so the window never reaches a state that
+ * --check refuses (docs/design.md, "Exercises and grading"). */
+sl_action sl_lab_key(sl_lab *lab, int key)
+{
+    if (!sl_exercise_shown(lab))
+        return lab_key(lab, key);
+    sl_lab before = *lab;
+    sl_action a = lab_key(lab, key);
+    const char *refused = sl_exercise_guard(lab, &before);
+    if (refused)
+        a = redraw(refused);
+    return a;
 }

@@ -89,7 +89,7 @@ void sl_exercise_layout_make(const sl_lab *lab, const sl_exercise_match *m, int 
     const int labels = rows >= 1;
     rows -= labels;
     char status[SL_EXERCISE_LINE_MAX];
-    const sl_exercise_match solved = {0.0, 0, false, true}, worst = {255.0, 255, false, false};
+    const sl_exercise_match solved = {.pass = true}, worst = {.rmse = 255.0, .max = 255};
     int sl = lines_of(L, sl_exercise_status(lab, &solved, status, sizeof status), w);
     int sl2 = lines_of(L, sl_exercise_status(lab, &worst, status, sizeof status), w);
     sl = sl2 > sl ? sl2 : sl;
@@ -173,7 +173,7 @@ void sl_exercise_layout_make(const sl_lab *lab, const sl_exercise_match *m, int 
     L->hints_listed = nh - first;
     L->hints_left_out = first;
     /* The match line at the band's foot. */
-    const sl_exercise_match none = {0.0, 0, false, false};
+    const sl_exercise_match none = {.rmse = 0.0};
     const sl_exercise_match *fig = m ? m : &none;
     add_text(L, sl_exercise_status(lab, fig, status, sizeof status), x, y + sl * lh, w, sl,
              fig->pass ? SL_EXERCISE_INK_PASS : SL_EXERCISE_INK_HINT);

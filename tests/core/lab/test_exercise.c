@@ -121,6 +121,7 @@ static void start_is_the_tours_step_and_target_start_plus_answer(void **state)
                  "keys = 3++<left>\n"
                  "compare = true\n"
                  "answer = +p\n"
+                 "allow = depth, polygon\n"
                  "rmse = 0\n"
                  "max = 0\n");
     sl_exercises *x = load(text);
@@ -172,7 +173,7 @@ static void start_is_the_tours_step_and_target_start_plus_answer(void **state)
     assert_int_equal(e->target.depth, 5);
     assert_false(e->start.line);
     assert_true(e->target.line);
-    assert_true(e->rmse == 0.0 && e->max == 0 && e->allow_count == 0 && e->hint_count == 0);
+    assert_true(e->rmse == 0.0 && e->max == 0 && e->allow_count == 2 && e->hint_count == 0);
     sl_exercises_free(x);
 }
 
@@ -265,8 +266,8 @@ static void allow_locks_the_other_panel_numbers(void **state)
     char text[2048];
     snprintf(text, sizeof text, "%.*s\n", (int)(strstr(two_exercises, " ; a comment") - two_exercises),
              two_exercises);
-    strcat(text, "[exercise]\nid = none\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\n"
-                 "allow = none\n");
+    strcat(text, "[exercise]\nid = none\nslides = 1\nprompt = p\nanswer = p\nrmse = 1\nmax = 1\n"
+                 "allow = polygon\n");
     sl_exercises *x = load(text);
     sl_lab lab;
     sl_lab_init(&lab);
@@ -321,8 +322,8 @@ static void figures_lines_and_verdict(void **state)
     lab.exercises = x;
     sl_lab_key(&lab, '.');
     const sl_exercise *e = sl_exercise_shown(&lab);
-    sl_exercise_match m = {e->rmse, e->max, false, false};
-    sl_exercise_judge(e, &m);
+    sl_exercise_match m = {.rmse = e->rmse, .max = e->max};
+    sl_exercise_judge(e, &lab.s, &m);
     assert_true(m.pass); /* the thresholds are inclusive */
     char buf[SL_EXERCISE_LINE_MAX];
     assert_true(strstr(sl_exercise_status(&lab, &m, buf, sizeof buf), "solved") != NULL);
@@ -333,17 +334,17 @@ static void figures_lines_and_verdict(void **state)
     snprintf(want, sizeof want, "exercise=%s rmse=%.4f max=%d pass=yes", e->id, e->rmse, e->max);
     assert_string_equal(line, want);
     m.rmse = e->rmse + 0.01;
-    sl_exercise_judge(e, &m);
+    sl_exercise_judge(e, &lab.s, &m);
     assert_false(m.pass);
     assert_true(strstr(sl_exercise_status(&lab, &m, buf, sizeof buf), "not yet") != NULL);
     assert_true(strstr(sl_exercise_check_line(e, &m, line, sizeof line), "pass=no") != NULL);
     m.rmse = 0.0;
     m.max = e->max + 1;
-    sl_exercise_judge(e, &m);
+    sl_exercise_judge(e, &lab.s, &m);
     assert_false(m.pass);
     m.max = 0;
     m.size_mismatch = true;
-    sl_exercise_judge(e, &m);
+    sl_exercise_judge(e, &lab.s, &m);
     assert_false(m.pass);
     sl_exercises_free(x);
 }
@@ -365,9 +366,9 @@ static void bad_files_are_refused_with_their_line(void **state)
         {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nmax = 1\n",
          "x.ini:1: [exercise] lacks key 'rmse'"},
         {"[exercise]\nid = A b\n", "x.ini:2: [exercise] key 'id' = 'A b': expected 1 to 32"},
-        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\n"
+        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nallow = depth\n"
          "[exercise]\nid = a\n",
-         "x.ini:9: [exercise] key 'id' = 'a' names exercise 1 already (line 1)"},
+         "x.ini:10: [exercise] key 'id' = 'a' names exercise 1 already (line 1)"},
         {"[exercise]\ncolour = red\n", "x.ini:2: [exercise] has no key 'colour': expected one of id"},
         {"[exercise]\nid = a\nid = b\n", "x.ini:3: [exercise] key 'id' is given twice (first on line 2)"},
         {"[exercise]\nrmse = -1\n", "x.ini:2: [exercise] key 'rmse' = '-1': expected a number from 0 to 255"},
@@ -377,26 +378,26 @@ static void bad_files_are_refused_with_their_line(void **state)
         {"[exercise]\nhint = a\nhint = b\nhint = c\nhint = d\n",
          "x.ini:5: [exercise] key 'hint' is given a 4th time (first on line 2): expected at most 3"},
         {"[exercise]\nallow = light9.specular\n", "x.ini:2: [exercise] key 'allow' = 'light9.specular'"},
-        {"[exercise]\nallow = depth.x\n", "'depth.x' is not a panel number"},
-        {"[exercise]\nallow = specular\n", "'specular' is not a panel number"},
-        {"[exercise]\nallow = light0.position.q\n", "'light0.position.q' is not a panel number"},
-        {"[exercise]\nallow = light0.depth\n", "'light0.depth' is not a panel number"},
+        {"[exercise]\nallow = depth.x\n", "'depth.x' is not a field of the state"},
+        {"[exercise]\nallow = specular\n", "'specular' is not a field of the state"},
+        {"[exercise]\nallow = light0.position.q\n", "'light0.position.q' is not a field of the state"},
+        {"[exercise]\nallow = light0.depth\n", "'light0.depth' is not a field of the state"},
         /* The state keys are the tour's: its message, this file's section and line. */
-        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\n\n"
+        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nallow = depth\n\n"
          "mode = gouraud\n",
-         "x.ini:9: [exercise] key 'mode' = 'gouraud': expected one of flat"},
+         "x.ini:10: [exercise] key 'mode' = 'gouraud': expected one of flat"},
         {"[exercise]\nid = a\nslides = 0\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\n",
          "x.ini:3: [exercise] key 'slides' = '0'"},
-        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\ndepth = 9\n",
-         "x.ini:8: [exercise] key 'depth' = '9'"},
-        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nkeys = z\n",
-         "x.ini:8: [exercise] key 'keys': key z (light gizmo) does not change the picture"},
-        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\n"
+        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nallow = depth\ndepth = 9\n",
+         "x.ini:9: [exercise] key 'depth' = '9'"},
+        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nallow = depth\nkeys = z\n",
+         "x.ini:9: [exercise] key 'keys': key z (light gizmo) does not change the picture"},
+        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nallow = depth\n"
          "scene = fan\nmode = reference\n",
-         "x.ini:9: [exercise] mode reference needs the sphere"},
-        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\n"
+         "x.ini:10: [exercise] mode reference needs the sphere"},
+        {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = +\nrmse = 1\nmax = 1\nallow = depth\n"
          "scene = nosuch/file.ini\n",
-         "x.ini:8: [exercise] key 'scene' = 'nosuch/file.ini': cannot open scene file"},
+         "x.ini:9: [exercise] key 'scene' = 'nosuch/file.ini': cannot open scene file"},
         /* The answer. */
         {"[exercise]\nid = a\nslides = 1\nprompt = p\nanswer = <nope>\nrmse = 1\nmax = 1\n",
          "x.ini:5: [exercise] key 'answer' = '<nope>'"},
@@ -689,7 +690,7 @@ static void lay_out_window(sl_lab *lab, const sl_exercises *x, int n, int hints,
     lab->exercises = x;
     assert_true(sl_exercise_apply(x, n, lab));
     lab->ov.exercise_hints = hints;
-    const sl_exercise_match m = {37.5, 204, false, false};
+    const sl_exercise_match m = {.rmse = 37.5, .max = 204};
     sl_exercise_layout_make(lab, &m, 0, 0, w, h, sl_text_scale(&lab->ov, w, h), X);
     sl_layout_in in;
     memset(&in, 0, sizeof in);
@@ -913,7 +914,7 @@ static void compare_keys_refused_in_an_exercise(void **state)
     }
     /* An exercise that shows the compare view keeps it. */
     sl_exercises *y = load("[exercise]\nid = c\nslides = 49\nprompt = p\ncompare = shading\n"
-                           "answer = p\nrmse = 0\nmax = 0\n");
+                           "answer = p\nallow = polygon\nrmse = 0\nmax = 0\n");
     sl_lab_init(&lab);
     lab.exercises = y;
     lab.ov.compare_set = SL_COMPARE_VIEWER; /* the viewer's, before the exercise */
