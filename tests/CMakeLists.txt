@@ -197,12 +197,21 @@ sl_add_cmocka_test(tour core/lab/test_tour.c LIBS shading_headless
 # Exercises: exercises/lecture10.ini loads, starts and targets, the keys,
 # the locks, bad files, the flags, and grading drawn headless and side by side.
 sl_add_cmocka_test(exercise core/lab/test_exercise.c LIBS shading_headless)
+# The contract: every field outside allow locked and named, answers within
+# allow, the window's refusals, feedback, the hints' numbers, and the
+# window's verdict equal to --check's for every exercise of the starter set.
+sl_add_cmocka_test(exercise_contract core/lab/test_exercise_contract.c LIBS shading_headless)
 # Every exercise of the starter set through shading-render --check: its
 # target passes, the default state and its start fail.
 add_test(NAME exercise.cli_targets_pass_defaults_fail
   COMMAND ${SL_TESTS}/test_exercise_cli.sh $<TARGET_FILE:shading-render>
           ${SL_SRC}/exercises/lecture10.ini)
 set_tests_properties(exercise.cli_targets_pass_defaults_fail PROPERTIES TIMEOUT 300)
+# The issue's four tries (2x2, the far point light, the model-frame route,
+# depth 6) fail with their reasons; a wider cutoff and another draw path pass.
+add_test(NAME exercise.tries_fail_with_their_reason
+  COMMAND ${SL_TESTS}/test_exercise_tries.sh $<TARGET_FILE:shading-render>
+          ${SL_SRC}/exercises/lecture10.ini)
 # scripts/grade.sh, the README's CI example: a class's table and exit status.
 add_test(NAME exercise.grade_script_grades_a_class
   COMMAND ${SL_TESTS}/test_grade_script.sh $<TARGET_FILE:shading-render> ${SL_SRC})

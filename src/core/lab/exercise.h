@@ -53,6 +53,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "core/lab/exercise_fields.h"
 #include "core/state/state.h"
 
 /* The size an exercise is graded at when its file names none. */
@@ -70,14 +71,6 @@
 /* The longest line sl_exercise_caption or a hint's message holds. */
 #define SL_EXERCISE_LINE_MAX (SL_EXERCISE_TEXT_MAX + 128)
 
-/* One `allow` entry: a graded field (exercise_fields.h: a panel number
- * keeps its sl_panel_kind, a switch or setting follows them), with -1 for
- * "any light" and "any channel". */
-typedef struct sl_exercise_allow {
-    int kind;    /* exercise_fields.h's row: sl_panel_kind, or SL_XF_... */
-    int light;   /* 0-7, or -1: every light */
-    int channel; /* 0-3, or -1: every channel */
-} sl_exercise_allow;
 
 typedef struct sl_exercise {
     int line; /* of its [exercise] header */

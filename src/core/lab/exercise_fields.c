@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/lab/exercise.h"
 
 typedef enum { T_NUMBER, T_SWITCH, T_CHOICE } field_type;
 

@@ -49,15 +49,21 @@ bool sl_exercise_field_parse(const char *name, int *kind, int *light, int *chann
 /* A row's name for messages: "light0.position.x", "depth". */
 const char *sl_exercise_field_name(int kind, int light, int channel, char *buf, size_t size);
 
-/* The allowed entries of an exercise, as exercise.h keeps them. */
-struct sl_exercise_allow;
-bool sl_exercise_fields_allow(const struct sl_exercise_allow *allow, int count, int kind,
+/* One `allow` entry of an exercise (exercise.h): a row, with -1 for "any
+ * light" and "any channel". */
+typedef struct sl_exercise_allow {
+    int kind;    /* a row: sl_panel_kind, or SL_XF_... */
+    int light;   /* 0-7, or -1: every light */
+    int channel; /* 0-3, or -1: every channel */
+} sl_exercise_allow;
+
+bool sl_exercise_fields_allow(const sl_exercise_allow *allow, int count, int kind,
                               int light, int channel);
 
 /* The first field `allow` does not list in which s differs from start:
  * false when there is none, else true with "locked in this exercise:
  * light0.position.x is -1000, the start has -1" in msg. */
-bool sl_exercise_fields_locked(const struct sl_exercise_allow *allow, int count,
+bool sl_exercise_fields_locked(const sl_exercise_allow *allow, int count,
                                const sl_state *start, const sl_state *s, char *msg, size_t size);
 
 /* The allowed fields in which s differs from target, without the
@@ -67,7 +73,7 @@ bool sl_exercise_fields_locked(const struct sl_exercise_allow *allow, int count,
  * way "the other way"; a field the target keeps at the start's value,
  * or a switch set otherwise, "not as in the target").  Returns how many
  * fields were named; msg is "" when none. */
-int sl_exercise_fields_feedback(const struct sl_exercise_allow *allow, int count,
+int sl_exercise_fields_feedback(const sl_exercise_allow *allow, int count,
                                 const sl_state *start, const sl_state *target, const sl_state *s,
                                 char *msg, size_t size);
 
