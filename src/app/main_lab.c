@@ -61,8 +61,12 @@ static void on_draw(void *p)
         /* e: the figures of what the view shows, measured by drawing its
          * geometry once more and reading it back; the picture draws over. */
         sl_frame ef_frame = sl_frame_for(&a->lab, a->lab.s.mode);
-        ef_ok = sl_render_error_figures(a->renderer, &ef_frame, cell.w, cell.h, &ef, err,
-                                        sizeof err);
+        /* In an exercise, at the size it is graded at (when the window
+         * holds it), so the figure is the one its hints quote. */
+        const sl_exercise *ex = sl_exercise_shown(&a->lab);
+        bool fits = ex && ex->width <= a->width && ex->height <= a->height;
+        ef_ok = sl_render_error_figures(a->renderer, &ef_frame, fits ? ex->width : cell.w,
+                                        fits ? ex->height : cell.h, &ef, err, sizeof err);
     }
     /* An exercise: its target and the student's picture side by side,
      * compared (exercise_view.h); else the picture alone. */
