@@ -312,6 +312,31 @@ case $case_name in
     mouse_drag 1 150 120 120 100 5
     all+=($(rep 3 Left) $(rep 2 Up)); expect_render back "${all[@]}"
     ;;
+  error-drag)
+    # A burst of drag events in the error view at projector size, then a
+    # key at once: the lab draws the newest rotation and drops the stale
+    # ones (GLUT handles every pending event before it draws again), and
+    # the key is answered within one frame after the burst.  50 motion
+    # events of 4 pixels: 20 Right (mouse.h: 5 degrees per 10 pixels).
+    SIZE=1280x960 W=1280 H=960
+    start_lab --mode error --depth 3
+    before=$(frames)
+    # One xdotool for the whole burst: the events come faster than frames.
+    moves=()
+    for i in $(seq 50); do moves+=(mousemove --sync $((300 + 4 * i)) 400); done
+    xdotool mousemove --sync 300 400 mousedown 1 "${moves[@]}" mouseup 1 key --clearmodifiers Up ||
+      fail "xdotool could not drag and type Up"
+    sent=21
+    wait_drawn "$sent"
+    drawn=$(($(frames) - before))
+    # Frames drawn with every drag key handled but not yet the key.
+    between=$(grep '^frame ' "$tmp/lab.out" | grep -c ' keys=20 ')
+    echo "20 drag keys and a key: $drawn frames drawn, $between between the burst and the key"
+    [ "$drawn" -le 10 ] || fail "$drawn frames for 20 drag steps and a key: stale rotations were drawn"
+    [ "$between" -le 1 ] || fail "$between frames drawn after the burst before the key was answered"
+    last_frame | grep -q ' rotate=[^ ]*,[^ ]* ' || fail "no rotation in the trace: $(last_frame)"
+    all+=($(rep 20 Right) Up); expect_render burst "${all[@]}"
+    ;;
   mouse-fine)
     # Shift+drag: 30 right and 20 up are 3 and 2 one-degree turns.
     start_lab --mode subdivide --depth 3
