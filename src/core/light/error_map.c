@@ -35,7 +35,7 @@ void sl_heat_color(int levels, uint8_t rgb[3])
  * (Chebyshev) is covered in both masks, outside the image counting as
  * uncovered: the rows' runs, then the columns' runs of those. */
 static void interior_mask(const uint8_t *ca, const uint8_t *cb, int w, int h, uint8_t *inner,
-                          uint8_t *row_ok)
+                          uint8_t *row_ok, int *col_run)
 {
     const int r = SL_ERROR_INTERIOR_MARGIN, span = 2 * r + 1;
     for (int y = 0; y < h; y++) {
@@ -52,13 +52,19 @@ static void interior_mask(const uint8_t *ca, const uint8_t *cb, int w, int h, ui
         for (int x = w - r > 0 ? w - r : 0; x < w; x++)
             row_ok[o + x] = 0;
     }
+    /* The columns' runs, kept per column while the rows go by in memory
+     * order (a column at a time strides the whole mask: measured slower
+     * than the rest of the pass). */
     memset(inner, 0, (size_t)w * (size_t)h);
-    for (int x = 0; x < w; x++) {
-        int run = 0;
-        for (int y = 0; y < h; y++) {
-            run = row_ok[(size_t)y * (size_t)w + x] ? run + 1 : 0;
-            if (y >= 2 * r && run >= span)
-                inner[(size_t)(y - r) * (size_t)w + x] = 1;
+    for (int x = 0; x < w; x++)
+        col_run[x] = 0;
+    for (int y = 0; y < h; y++) {
+        const uint8_t *ok = row_ok + (size_t)y * (size_t)w;
+        uint8_t *in = y >= 2 * r ? inner + (size_t)(y - r) * (size_t)w : NULL;
+        for (int x = 0; x < w; x++) {
+            col_run[x] = ok[x] ? col_run[x] + 1 : 0;
+            if (in && col_run[x] >= span)
+                in[x] = 1;
         }
     }
 }
@@ -102,16 +108,20 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
     const int w = img->width, h = img->height;
     const size_t n = (size_t)w * (size_t)h;
     uint8_t *inner = fig ? malloc(2 * (n ? n : 1)) : NULL;
-    if (fig && !inner) {
+    int *col_run = fig ? malloc((size_t)(w > 0 ? w : 1) * sizeof *col_run) : NULL;
+    if (fig && (!inner || !col_run)) {
+        free(inner);
+        free(col_run);
         snprintf(err, errlen, "out of memory for the error of a %dx%d image", w, h);
         return false;
     }
     if (heat && !sl_image_alloc(heat, w, h, err, errlen)) {
         free(inner);
+        free(col_run);
         return false;
     }
     if (inner)
-        interior_mask(img_cov, ref_cov, w, h, inner, inner + n);
+        interior_mask(img_cov, ref_cov, w, h, inner, inner + n, col_run);
     /* The heat colour of every 8-bit difference, once per pass. */
     uint8_t hot[256][3];
     for (int d = 0; heat && d < 256; d++)
@@ -161,6 +171,7 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
         *fig = f;
     }
     free(inner);
+    free(col_run);
     return true;
 }
 
