@@ -28,6 +28,15 @@ static bool pixel_frame(sl_renderer *r, sl_frame f, long *turn, int w, int h, ch
     return ok;
 }
 
+/* The threads the renderer's reference runs on (view_cache.h's pool). */
+static int pixel_threads(void)
+{
+    sl_row_pool *p = sl_row_pool_create(0);
+    int n = sl_row_pool_threads(p);
+    sl_row_pool_destroy(p);
+    return n;
+}
+
 static void load_average(double load[3])
 {
     load[0] = load[1] = load[2] = 0.0;
@@ -42,8 +51,8 @@ static void load_average(double load[3])
 /* The three frames of one scene at w x h: the median over PIXEL_REPS
  * repeats (each at least PIXEL_MIN_MS, the views in turns) of the mean
  * frame time, into ms. */
-static bool pixel_row(const char *scene_name, int w, int h, double ms[PIXEL_VIEWS], char *err,
-                      size_t errlen)
+static bool pixel_row(const char *scene_name, int w, int h, double ms[PIXEL_VIEWS],
+                      char *renderer, size_t renderer_len, char *err, size_t errlen)
 {
     static sl_lab labs[PIXEL_VIEWS];
     static const sl_mode modes[PIXEL_VIEWS] = {SL_MODE_SUBDIVIDE, SL_MODE_REFERENCE,
@@ -83,6 +92,7 @@ static bool pixel_row(const char *scene_name, int w, int h, double ms[PIXEL_VIEW
             } while (ok && t1 - t0 < PIXEL_MIN_MS);
             t[i][k] = (t1 - t0) / (double)frames;
         }
+    snprintf(renderer, renderer_len, "%s", sl_gl_renderer());
     sl_renderer_destroy(r, true);
     sl_headless_destroy(ctx);
     for (int i = 0; i < PIXEL_VIEWS && ok; i++)
@@ -155,26 +165,28 @@ bool bench_measure_pixel_alone(const char *what, char *err, size_t errlen)
 bool bench_measure_pixel(char *err, size_t errlen)
 {
     static const int sizes[][2] = {{600, 600}, {1280, 960}};
+    char renderer[128] = "unknown";
     double load[3];
     load_average(load);
     printf("## Per-pixel views computed every frame against the depth-4 frame (ms per frame; "
-           "load average %.2f %.2f %.2f at the start; %s)\n\n",
-           load[0], load[1], load[2], sl_gl_renderer());
+           "load average %.2f %.2f %.2f at the start)\n\n",
+           load[0], load[1], load[2]);
     printf("| scene | size | %s | %s | ratio | %s | ratio |\n|---|---|---|---|---|---|---|\n",
            pixel_view_names[0], pixel_view_names[1], pixel_view_names[2]);
     for (int sc = 0; sc < N_SCENES; sc++)
         for (size_t si = 0; si < sizeof sizes / sizeof sizes[0]; si++) {
             double ms[PIXEL_VIEWS];
-            if (!pixel_row(bench_scene_names[sc], sizes[si][0], sizes[si][1], ms, err, errlen))
+            if (!pixel_row(bench_scene_names[sc], sizes[si][0], sizes[si][1], ms, renderer,
+                           sizeof renderer, err, errlen))
                 return false;
             printf("| %s | %dx%d | %.2f | %.2f | %.2fx | %.2f | %.2fx |\n", bench_scene_names[sc],
                    sizes[si][0], sizes[si][1], ms[0], ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0]);
             fflush(stdout);
         }
     load_average(load);
-    printf("\nLoad average at the end: %.2f %.2f %.2f.  Each view drawn at a new rotation in "
-           "every frame; the three timed in turns, %d repeats of at least %.0f ms each, the "
-           "median.\n\n",
-           load[0], load[1], load[2], (int)PIXEL_REPS, PIXEL_MIN_MS);
+    printf("\nLoad average at the end: %.2f %.2f %.2f; %s; the reference on %d threads.  "
+           "Each view drawn at a new rotation in every frame; the three timed in turns, %d "
+           "repeats of at least %.0f ms each, the median.\n\n",
+           load[0], load[1], load[2], renderer, pixel_threads(), (int)PIXEL_REPS, PIXEL_MIN_MS);
     return true;
 }
