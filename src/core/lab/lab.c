@@ -171,6 +171,13 @@ static sl_action key_compare_set(sl_lab *lab, int key)
     o->compare = true;
     switch (o->compare_set) {
     case SL_COMPARE_VIEWER:
+        /* Only the specular term uses v (slide 7): without a highlight the
+         * two cells are the same picture, so the message says why. */
+        if (sl_no_specular(&lab->s.scene)) {
+            snprintf(lab->said, sizeof lab->said, "compare: the local viewer off and on look "
+                     "alike here: %s", sl_no_specular(&lab->s.scene));
+            return redraw(lab->said);
+        }
         return redraw("compare: the local viewer off and on, the eye 6 units away (slide 7's v)");
     case SL_COMPARE_NORMALIZE:
         return redraw("compare: the seven normalization cases of slides 43-45");

@@ -105,6 +105,24 @@ static const char *specular_hidden(const sl_scene *s)
     return NULL;
 }
 
+const char *sl_no_specular(const sl_scene *s)
+{
+    const float *ks = s->material.specular;
+    bool material = ks[0] != 0.0f || ks[1] != 0.0f || ks[2] != 0.0f, light = false;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const float *ls = s->lights[i].specular;
+        light = light || (s->lights[i].enabled && (ls[0] != 0.0f || ls[1] != 0.0f || ls[2] != 0.0f));
+    }
+    if (!material && !light)
+        return "no specular light or material (slides 66-67): x raises the light's and t picks "
+               "a shiny material, or use the highlight scene";
+    if (!material)
+        return "the material has no specular: t picks a shiny one, or use the highlight scene";
+    if (!light)
+        return "no specular light: press x, or use the highlight scene";
+    return NULL;
+}
+
 /* The fan (slides 33-38) is drawn with lighting off: lights and materials
  * change nothing in it, so their keys say so instead. */
 static bool is_fan(const sl_lab *lab)

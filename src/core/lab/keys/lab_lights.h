@@ -24,6 +24,11 @@ sl_action sl_key_normalization(sl_lab *lab, int key); /* o */
 /* The light set-ups l / L walk, by index (sl_state.light_setup): the
  * preset each one loads, NULL past the last (saved states name them). */
 const char *sl_light_setup_name(int i);
+/* Why the scene can show no highlight, with what would give it one, or
+ * NULL when it can: the specular term is k_s L_s (n.h)^s (slide 19), zero
+ * when the material's specular or every lit light's is.  The lecture's
+ * scene has both at 0 (slides 66-67). */
+const char *sl_no_specular(const sl_scene *s);
 /* How many cases o walks (sl_state.norm_case is 0 to this - 1). */
 int sl_norm_case_count(void);
 
