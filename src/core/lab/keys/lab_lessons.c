@@ -371,6 +371,20 @@ sl_action sl_key_light_orbit(sl_lab *lab, int key)
                   "vertex to vertex, subdivided it glides");
 }
 
+/* True when light 0 is on and it and every other light on shine along
+ * the view axis, (0, 0, z), in the world or eye frame at home. */
+static bool lit_only_on_axis(const sl_scene *s)
+{
+    if (!s->lights[0].enabled)
+        return false;
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const sl_light *l = &s->lights[i];
+        if (l->enabled && (l->position[0] != 0.0f || l->position[1] != 0.0f))
+            return false;
+    }
+    return true;
+}
+
 sl_action sl_key_cut_open(sl_lab *lab, int key)
 {
     (void)key;
@@ -386,6 +400,17 @@ sl_action sl_key_cut_open(sl_lab *lab, int key)
     }
     if (!s->two_side) {
         s->two_side = true;
+        /* Lit from the viewer's axis (the lecture's (0,0,1,0)), the
+         * reversed inner normals face the light as the outer ones do: the
+         * cut sphere reads as a solid egg.  Light 0 moves up and left
+         * (slides 22-23's direction), where the inside shows. */
+        if (lit_only_on_axis(s)) {
+            const float off_axis[4] = {-1.0f, 1.0f, 1.0f, 0.0f};
+            memcpy(s->lights[0].position, off_axis, sizeof off_axis);
+            return redraw("GL_LIGHT_MODEL_TWO_SIDE: the inside is lit by the reversed normal; "
+                          "light 0 moved to (-1, 1, 1, 0): from the viewer it lit the inside "
+                          "as the outside, a solid egg");
+        }
         return redraw("GL_LIGHT_MODEL_TWO_SIDE: back faces use the reversed normal, the inside "
                       "is lit");
     }
