@@ -114,6 +114,8 @@ sl_add_cmocka_test(lab_keys window/test_lab_keys.c LIBS shading_core)
 sl_add_cmocka_test(lab_lessons core/lab/keys/test_lab_lessons.c LIBS shading_core)
 # The selected light's keys name it; the HUD names the selection.
 sl_add_cmocka_test(light_named core/lab/keys/test_light_named.c LIBS shading_core)
+# Keys whose lesson cannot show say why, or pick what shows it.
+sl_add_cmocka_test(lessons_show core/lab/keys/test_lessons_show.c LIBS shading_core)
 sl_add_cmocka_test(flood core/lab/test_flood.c LIBS shading_core)
 # The numerical hard cases of the geometry: every name contains "hard"
 # (and the depth-cap test "stability"); the depth cap builds 20.9 M
