@@ -43,6 +43,7 @@ done
 file=${args[0]} dir=${args[1]} which=${args[2]:-}
 [ -f "$file" ] || { echo "grade.sh: no exercise file '$file'" >&2; exit 2; }
 [ -d "$dir" ] || { echo "grade.sh: no directory '$dir'" >&2; exit 2; }
+while [ "$dir" != / ] && [ "${dir%/}" != "$dir" ]; do dir=${dir%/}; done
 for pair in "csv:grades.csv" "json:results.json"; do
   var=${pair%%:*} def=${pair#*:}
   if [ -z "${!var}" ]; then
