@@ -32,19 +32,13 @@ bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_lay
     glViewport(0, 0, w > 0 ? w : 1, h > 0 ? h : 1);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    /* The lab's sphere: its mode's geometry (the compared mode's for the
-     * per-pixel views, which the plate does not compute 30 times). */
-    sl_mode mode = sl_mode_is_geometry(lab->s.mode) ? lab->s.mode : sl_frame_compared(lab);
+    /* Each cell's sphere, lit so the material reads (plate.h). */
     for (int i = 0; i < l.count; i++) {
         const sl_plate_cell *c = &l.cells[i];
         if (c->ss < 1)
             continue;
-        sl_scene s = lab->s.scene;
-        s.material = sl_material_at(i)->material;
-        sl_frame f = sl_frame_for(lab, mode);
-        f.scene = &s;
-        f.view = SL_VIEW_GEOMETRY;
-        f.gizmo = false;
+        sl_scene s;
+        sl_frame f = sl_plate_frame(lab, i, &s);
         if (!sl_render(r, &f, c->sx, c->sy, c->ss, c->ss, err, errlen))
             return false;
     }

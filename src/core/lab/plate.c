@@ -117,12 +117,52 @@ sl_action sl_plate_choose(sl_lab *lab, int material)
     return a;
 }
 
+bool sl_plate_borrows_light(const sl_lab *lab)
+{
+    return lab->s.scene.object != SL_OBJECT_FAN && !sl_lights_have_specular(&lab->s.scene);
+}
+
+sl_frame sl_plate_frame(const sl_lab *lab, int material, sl_scene *scene)
+{
+    *scene = lab->s.scene;
+    if (sl_plate_borrows_light(lab)) {
+        sl_scene lit;
+        sl_scene_preset("highlight", &lit);
+        memcpy(scene->lights, lit.lights, sizeof scene->lights);
+        memcpy(scene->model_ambient, lit.model_ambient, sizeof scene->model_ambient);
+        scene->local_viewer = lit.local_viewer;
+        scene->lighting = true;
+    }
+    const sl_material_preset *m = sl_material_at(material);
+    if (m)
+        scene->material = m->material;
+    /* The lab's geometry (the compared mode's for the per-pixel views,
+     * which the plate does not compute 30 times), smooth: a mode that
+     * draws the unsubdivided solid draws subdivide instead. */
+    sl_lab probe = *lab;
+    sl_mode mode = sl_mode_is_geometry(lab->s.mode) ? lab->s.mode : sl_frame_compared(lab);
+    const sl_mode_info *info = sl_mode_at(mode);
+    if (!info || !info->subdivided) {
+        mode = SL_MODE_SUBDIVIDE;
+        if (probe.s.depth < SL_PLATE_MIN_DEPTH)
+            probe.s.depth = SL_PLATE_MIN_DEPTH;
+    }
+    sl_frame f = sl_frame_for(&probe, mode);
+    f.scene = scene;
+    f.view = SL_VIEW_GEOMETRY;
+    f.gizmo = false;
+    return f;
+}
+
 sl_action sl_key_plate(sl_lab *lab, int key)
 {
     (void)key;
     lab->ov.plate = !lab->ov.plate;
-    sl_action a = {SL_ACT_REDRAW,
-                   lab->ov.plate ? "the material plate: a click picks a material, P returns"
-                                 : NULL};
+    const char *m = !lab->ov.plate ? NULL
+                    : sl_plate_borrows_light(lab)
+                        ? "the material plate under the highlight scene's light (this one has no "
+                          "specular): a click picks a material, P returns"
+                        : "the material plate: a click picks a material, P returns";
+    sl_action a = {SL_ACT_REDRAW, m};
     return a;
 }

@@ -14,6 +14,7 @@
 
 #include <stdbool.h>
 
+#include "core/state/frame.h"
 #include "core/state/state.h"
 
 #define SL_PLATE_MAX 64
@@ -50,6 +51,17 @@ bool sl_plate_pick(const sl_plate_layout *l, int x, int y, int *material);
 sl_action sl_plate_choose(sl_lab *lab, int material);
 /* How many t presses sl_plate_choose(lab, i) makes, for --keys. */
 int sl_plate_choose_keys(const sl_lab *lab, int material);
+
+/* What cell `material` of the plate draws: the lab's scene with that
+ * material, as a smooth sphere (subdivide, depth at least
+ * SL_PLATE_MIN_DEPTH: flat 20-face icosahedra hid what a material does)
+ * and lit by the highlight scene's light when no light of the scene has a
+ * specular colour (under the lecture's, chrome and silver read as matte
+ * grey).  scene is filled and the frame points at it. */
+#define SL_PLATE_MIN_DEPTH 3
+sl_frame sl_plate_frame(const sl_lab *lab, int material, sl_scene *scene);
+/* True when the plate lights its spheres with the highlight scene's light. */
+bool sl_plate_borrows_light(const sl_lab *lab);
 
 /* P: shows or hides the plate (sl_overlays.plate). */
 sl_action sl_key_plate(sl_lab *lab, int key);

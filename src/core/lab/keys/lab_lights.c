@@ -105,14 +105,21 @@ static const char *specular_hidden(const sl_scene *s)
     return NULL;
 }
 
+bool sl_lights_have_specular(const sl_scene *s)
+{
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const float *ls = s->lights[i].specular;
+        if (s->lights[i].enabled && (ls[0] != 0.0f || ls[1] != 0.0f || ls[2] != 0.0f))
+            return true;
+    }
+    return false;
+}
+
 const char *sl_no_specular(const sl_scene *s)
 {
     const float *ks = s->material.specular;
-    bool material = ks[0] != 0.0f || ks[1] != 0.0f || ks[2] != 0.0f, light = false;
-    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
-        const float *ls = s->lights[i].specular;
-        light = light || (s->lights[i].enabled && (ls[0] != 0.0f || ls[1] != 0.0f || ls[2] != 0.0f));
-    }
+    bool material = ks[0] != 0.0f || ks[1] != 0.0f || ks[2] != 0.0f;
+    bool light = sl_lights_have_specular(s);
     if (!material && !light)
         return "no specular light or material (slides 66-67): x raises the light's and t picks "
                "a shiny material, or use the highlight scene";

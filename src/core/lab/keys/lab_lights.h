@@ -29,6 +29,8 @@ const char *sl_light_setup_name(int i);
  * when the material's specular or every lit light's is.  The lecture's
  * scene has both at 0 (slides 66-67). */
 const char *sl_no_specular(const sl_scene *s);
+/* True when a light that is on has a specular colour (L_s of slide 19). */
+bool sl_lights_have_specular(const sl_scene *s);
 /* How many cases o walks (sl_state.norm_case is 0 to this - 1). */
 int sl_norm_case_count(void);
 
