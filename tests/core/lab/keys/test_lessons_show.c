@@ -5,7 +5,10 @@
  */
 #include <string.h>
 
+#include "core/lab/keys/lab_lights.h"
 #include "core/lab/lab.h"
+#include "core/lab/plate.h"
+#include "core/scene/materials.h"
 #include "sl_test.h"
 
 static sl_lab lab_in(const char *preset)
@@ -79,9 +82,39 @@ static void two_sided_cut_moves_a_light_on_the_view_axis(void **state)
     assert_null(strstr(m, "moved"));
 }
 
+/* The plate under the lecture's light showed chrome and silver as matte
+ * grey, and with default flags drew flat 20-face icosahedra. */
+static void plate_lights_the_metals_on_smooth_spheres(void **state)
+{
+    (void)state;
+    sl_lab lab = lab_in("lecture");
+    int chrome = sl_material_find("chrome");
+    assert_true(chrome >= 0);
+    sl_scene s;
+    sl_frame f = sl_plate_frame(&lab, chrome, &s);
+    assert_ptr_equal(f.scene, &s);
+    assert_true(sl_plate_borrows_light(&lab));
+    assert_true(sl_lights_have_specular(&s));
+    assert_memory_equal(&s.material, &sl_material_at(chrome)->material, sizeof s.material);
+    assert_true(f.depth >= SL_PLATE_MIN_DEPTH);
+    sl_frame_counts c = sl_frame_count(&f);
+    assert_true(c.triangles >= 20u * 64u); /* subdivided, not the 20 faces */
+    assert_non_null(strstr(press(&lab, "P"), "under the highlight scene's light"));
+    /* A scene with a highlight keeps its own light, and a deeper depth. */
+    lab = lab_in("highlight");
+    lab.s.mode = SL_MODE_SUBDIVIDE;
+    lab.s.depth = 5;
+    f = sl_plate_frame(&lab, chrome, &s);
+    assert_false(sl_plate_borrows_light(&lab));
+    assert_memory_equal(s.lights, lab.s.scene.lights, sizeof s.lights);
+    assert_int_equal(f.depth, 5);
+    assert_string_equal(press(&lab, "P"), "the material plate: a click picks a material, P returns");
+}
+
 static const struct CMUnitTest lessons_show_tests[] = {
     cmocka_unit_test(local_viewer_pair_says_when_there_is_no_highlight),
     cmocka_unit_test(two_sided_cut_moves_a_light_on_the_view_axis),
+    cmocka_unit_test(plate_lights_the_metals_on_smooth_spheres),
 };
 
 SL_TEST_MAIN(lessons_show_tests)
