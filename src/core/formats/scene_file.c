@@ -10,6 +10,7 @@
  * checks and messages. */
 #include "core/scene/scene.h"
 #include "core/formats/ini_lines.h"
+#include "core/math/parse.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -52,14 +53,9 @@ static void sf_fail(sf_parse *p, const char *fmt, ...)
     if (p->failed)
         return;
     p->failed = true;
-    if (!p->err || !p->errlen)
-        return;
-    int n = snprintf(p->err, p->errlen, "%s:%d: ", p->file, p->line);
-    if (n < 0 || (size_t)n >= p->errlen)
-        return;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
+    sl_fail_at(p->err, p->errlen, p->file, p->line, fmt, ap);
     va_end(ap);
 }
 
@@ -164,50 +160,12 @@ static char *sf_reader(char *str, int num, void *stream)
 
 /* ---- values ---- */
 
-bool sl_scene_parse_numbers(const char *value, float *out, int n, const char *what, char *why,
-                            size_t whylen)
-{
-    int count = 0;
-    const char *s = value;
-    for (;;) {
-        while (*s == ' ' || *s == '\t' || *s == ',')
-            s++;
-        if (!*s)
-            break;
-        char *end;
-        errno = 0;
-        double v = strtod(s, &end);
-        size_t toklen = strcspn(s, " \t,");
-        if (end == s || (size_t)(end - s) != toklen) {
-            snprintf(why, whylen, "'%.*s' is not a number: expected %d number%s (%s)",
-                     (int)(toklen > 20 ? 20 : toklen), s, n, n == 1 ? "" : "s", what);
-            return false;
-        }
-        if (!isfinite(v) || fabs(v) > 3.4e38) {
-            snprintf(why, whylen, "'%.*s' is not finite (NaN or infinity): expected %d finite "
-                     "number%s (%s)", (int)(toklen > 20 ? 20 : toklen), s, n, n == 1 ? "" : "s",
-                     what);
-            return false;
-        }
-        if (count < n)
-            out[count] = (float)v;
-        count++;
-        s = end;
-    }
-    if (count != n) {
-        snprintf(why, whylen, "%d number%s: expected %d (%s)", count, count == 1 ? "" : "s", n,
-                 what);
-        return false;
-    }
-    return true;
-}
-
 /* Reads exactly n finite numbers separated by blanks or commas. */
 static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *out, int n,
                        const char *what)
 {
     char sec[16], why[200];
-    if (sl_scene_parse_numbers(value, out, n, what, why, sizeof why))
+    if (sl_parse_numbers(value, out, n, what, why, sizeof why))
         return true;
     sf_fail(p, "%s key '%s' = '%.40s': %s", section_name(p->section, sec, sizeof sec), key, value,
             why);
@@ -216,17 +174,8 @@ static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *o
 
 static bool sf_bool(sf_parse *p, const char *key, const char *value, bool *out)
 {
-    static const char *const yes[] = {"true", "on", "yes", "1"}, *const no[] = {"false", "off", "no", "0"};
-    for (int i = 0; i < 4; i++) {
-        if (strcmp(value, yes[i]) == 0) {
-            *out = true;
-            return true;
-        }
-        if (strcmp(value, no[i]) == 0) {
-            *out = false;
-            return true;
-        }
-    }
+    if (sl_parse_bool(value, out))
+        return true;
     char sec[16];
     sf_fail(p, "%s key '%s' = '%.40s': expected true or false", section_name(p->section, sec, sizeof sec),
             key, value);

@@ -66,10 +66,5 @@ typedef struct sl_scene_section {
 bool sl_scene_file_parse(const char *file, const char *text, size_t len,
                          const sl_scene_section *extra, sl_scene *out, char *err, size_t errlen);
 
-/* Reads exactly n finite numbers (within float range) separated by blanks
- * or commas, as every numeric key does; false with a reason that names
- * the bad token and says "expected n numbers (what)". */
-bool sl_scene_parse_numbers(const char *value, float *out, int n, const char *what, char *why,
-                            size_t whylen);
 
 #endif
