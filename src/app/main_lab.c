@@ -15,6 +15,7 @@
 #include <stdlib.h>
 
 #include "core/formats/cli.h"
+#include "core/formats/cli_usage.h"
 #include "gl/exercise_view.h"
 #include "gl/panel_draw.h"
 #include "platform/glut_shell.h"

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "core/formats/cli.h"
+#include "core/formats/cli_usage.h"
 #include "gl/exercise_view.h"
 #include "core/image/file_write.h"
 #include "core/codegen/glcalls.h"

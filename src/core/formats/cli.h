@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "core/formats/flag_values.h"
 #include "core/state/depth_auto.h"
 #include "core/lab/lab.h"
 #include "core/scene/scene.h"
@@ -69,15 +70,5 @@ typedef struct sl_cli {
  * parse loaded (the tour). */
 bool sl_cli_parse(int argc, char **argv, sl_front front, sl_cli *out, char *err, size_t errlen);
 void sl_cli_free(sl_cli *cli);
-void sl_cli_usage(FILE *f, sl_front front);
-
-/* Strict number parsers for flags: the whole string must be the number,
- * finite and within [lo, hi].  The message names the flag and the value. */
-bool sl_parse_int(const char *flag, const char *s, long lo, long hi, long *out, char *err,
-                  size_t errlen);
-bool sl_parse_float(const char *flag, const char *s, double lo, double hi, double *out, char *err,
-                    size_t errlen);
-/* "WxH" within the image limits, checked before anything is allocated. */
-bool sl_parse_size(const char *flag, const char *s, int *w, int *h, char *err, size_t errlen);
 
 #endif

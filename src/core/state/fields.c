@@ -90,8 +90,8 @@ static const sl_field fields[] = {
      STATE(line), .name = polygon_name, .help = "{names} (default fill)"},
     {.key = "normals", .flag = "--normals", .arg = "N", .type = SL_FIELD_NAMED, STATE(normals),
      .name = normals_name,
-     .help = "the geometry modes' vertex normals, {names}: mode (the default) is flat's face "
-             "normals and the others' sphere normals; average is the normalized sum of the "
+     .help = "the geometry modes' vertex normals: {names}; mode (the default) is flat's face "
+             "normals and the others' sphere normals, average the normalized sum of the "
              "adjacent faces' (slides 46-47)"},
     {.key = "solid", .flag = "--solid", .arg = "S", .type = SL_FIELD_NAMED, STATE(solid),
      .name = solid_name, .help = "the solid subdivided (the S key): {names} (default icosahedron)"},
