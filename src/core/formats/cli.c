@@ -1,5 +1,5 @@
-/* cli.c - the shared command line (see cli.h).  Over 500 lines: every
- * flag of both front ends is parsed here, so that they take the same state. */
+/* cli.c - the shared command line (see cli.h): the picture's flags through
+ * the field table (fields.h), and the flags of the front ends' own. */
 #include "core/formats/cli.h"
 
 #include <errno.h>

@@ -2,8 +2,7 @@
  * side of the tour module, as scene_file.c is the scene module's.  It sits
  * above the key handler (it replays each step's keys with sl_lab_key),
  * while tour.c, which the key table's PgDn / PgUp rows call, sits below
- * it; so the numbers are parsed here, not with cli.h's parsers, whose
- * module loads tours.
+ * it.  A step's picture keys are the field table's (fields.h).
  *
  * The reading follows scene_file.c: inih splits the text into sections and
  * key = value pairs, and the reader that feeds it line by line checks first
@@ -29,6 +28,8 @@
 #include "core/formats/state_file.h"
 #include "core/formats/tour_file.h"
 #include "core/lab/keys.h"
+#include "core/math/parse.h"
+#include "core/state/fields.h"
 
 /* A tour is a few pages of text; a megabyte is a mistake. */
 #define TOUR_MAX_BYTES (1u << 20)
@@ -38,20 +39,17 @@
 #define TOUR_MAX_LESSON 999
 
 enum { SEC_NONE, SEC_TOUR, SEC_STEP };
-enum { K_SLIDES, K_CAPTION, K_LESSON, K_SCENE, K_MODE, K_COMPARED, K_DEPTH, K_ROTATE, K_POLYGON,
-       K_KEYS, K_COMPARE, K_COUNT };
-static const char *const step_keys[K_COUNT] = {"slides", "caption", "lesson",  "scene",
-                                               "mode",   "compared", "depth",  "rotate",
-                                               "polygon", "keys",   "compare"};
+/* A step's own keys; the picture's fields with a tour key (fields.h) are
+ * keys K_FIELD + their row. */
+enum { K_SLIDES, K_CAPTION, K_LESSON, K_SCENE, K_KEYS, K_FIELD, K_MAX = K_FIELD + 64 };
+static const char *const step_keys[K_FIELD] = {"slides", "caption", "lesson", "scene", "keys"};
 
 /* The step being read: what its keys said, before they are replayed. */
 typedef struct step_draft {
     sl_tour_step st;
     sl_scene scene;
-    sl_mode mode, compared;
-    int depth;
-    float rot_x, rot_y;
-    bool line;
+    sl_state s;     /* the fields the step gives, over the lab's defaults */
+    sl_overlays ov; /* compare: the step's compare view (sl_tour_step) */
     int keys[TOUR_MAX_KEYS];
     int nkeys;
 } step_draft;
@@ -66,8 +64,8 @@ typedef struct tour_parse {
     int tour_line;             /* of [tour], 0 while none */
     bool title_seen;
     int title_line;
-    unsigned seen;             /* keys of the current step given, one bit each */
-    int key_line[K_COUNT];
+    unsigned long long seen;   /* keys of the current step given, one bit each */
+    int key_line[K_MAX];
     bool cut;                  /* the current line had a comment cut off */
     bool failed;
     char *err;
@@ -84,14 +82,9 @@ static void fail_at(tour_parse *p, int line, const char *fmt, ...)
     if (p->failed)
         return;
     p->failed = true;
-    if (!p->err || !p->errlen)
-        return;
-    int n = snprintf(p->err, p->errlen, "%s:%d: ", p->file, line);
-    if (n < 0 || (size_t)n >= p->errlen)
-        return;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
+    sl_fail_at(p->err, p->errlen, p->file, line, fmt, ap);
     va_end(ap);
 }
 #define FAIL(p, ...) fail_at((p), (p)->line, __VA_ARGS__)
@@ -106,12 +99,8 @@ static void draft_begin(tour_parse *p)
     sl_scene_preset("lecture", &d->scene);
     sl_lab lab;
     sl_lab_init(&lab);
-    d->mode = lab.s.mode;
-    d->compared = lab.s.compared;
-    d->depth = lab.s.depth;
-    d->rot_x = lab.s.rot_x;
-    d->rot_y = lab.s.rot_y;
-    d->line = lab.s.line;
+    d->s = lab.s;
+    d->ov = lab.ov;
     d->nkeys = 0;
     p->seen = 0;
     memset(p->key_line, 0, sizeof p->key_line);
@@ -137,7 +126,7 @@ static void draft_end(tour_parse *p)
         return;
     step_draft *d = &p->d;
     for (int k = 0; k < 2; k++) {
-        if (!(p->seen & (1u << k))) {
+        if (!(p->seen & (1ull << k))) {
             fail_at(p, d->st.line, "[step] lacks key '%s': expected every step to give its "
                     "slides and a caption", step_keys[k]);
             return;
@@ -148,12 +137,13 @@ static void draft_end(tour_parse *p)
     sl_lab lab;
     sl_lab_init(&lab);
     sl_lab_set_scene(&lab, &d->scene);
-    lab.s.mode = d->mode;
-    lab.s.compared = d->compared;
-    lab.s.depth = d->depth;
-    lab.s.rot_x = d->rot_x;
-    lab.s.rot_y = d->rot_y;
-    lab.s.line = d->line;
+    for (int k = 0; k < sl_field_count(); k++) {
+        const sl_field *f = sl_field_at(k);
+        if (f->tour && f->part == SL_FIELD_STATE)
+            sl_field_copy(f, &d->s, &d->ov, &lab.s, &lab.ov);
+    }
+    d->st.compare = d->ov.compare;
+    d->st.compare_set = d->ov.compare_set;
     lab.start = lab.s;
     for (int i = 0; i < d->nkeys; i++) {
         int key = d->keys[i];
@@ -193,7 +183,8 @@ static void draft_end(tour_parse *p)
         }
     }
     if (!sl_mode_is_geometry(lab.s.mode) && !sl_reference_supports(&lab.s.scene)) {
-        int line = p->key_line[K_MODE] ? p->key_line[K_MODE] : d->st.line;
+        int mode_key = K_FIELD + sl_field_index(sl_field_by_key("mode"));
+        int line = p->key_line[mode_key] ? p->key_line[mode_key] : d->st.line;
         char geo[SL_MODE_LIST_MAX];
         fail_at(p, line, "[step] mode %s needs the sphere: scene '%.60s' has no per-pixel "
                 "reference: expected %s, or a scene that shows the sphere",
@@ -279,29 +270,6 @@ static char *reader(char *str, int num, void *stream)
 
 /* ---- values ---- */
 
-/* The whole string is the number, within [lo, hi] (cli.h's rules). */
-static bool whole_long(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (!*s || *end || errno == ERANGE || v < lo || v > hi)
-        return false;
-    *out = v;
-    return true;
-}
-
-static bool whole_double(const char *s, double lo, double hi, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (!*s || *end || errno == ERANGE || !isfinite(v) || v < lo || v > hi)
-        return false;
-    *out = v;
-    return true;
-}
-
 /* Text the built-in font (text.h) can draw: printable ASCII, not empty. */
 static bool plain_text(tour_parse *p, const char *sec, const char *key, const char *v, size_t max,
                        char *out)
@@ -353,10 +321,10 @@ static void value_slides(tour_parse *p, const char *v)
         bool ok;
         if (dash) {
             *dash = '\0';
-            ok = whole_long(tok, 1, TOUR_MAX_SLIDE, &a) &&
-                 whole_long(dash + 1, 1, TOUR_MAX_SLIDE, &b) && a < b;
+            ok = sl_whole_long(tok, 1, TOUR_MAX_SLIDE, &a) &&
+                 sl_whole_long(dash + 1, 1, TOUR_MAX_SLIDE, &b) && a < b;
         } else {
-            ok = whole_long(tok, 1, TOUR_MAX_SLIDE, &a);
+            ok = sl_whole_long(tok, 1, TOUR_MAX_SLIDE, &a);
             b = a;
         }
         if (!ok) {
@@ -411,81 +379,21 @@ static void value_scene(tour_parse *p, const char *v)
         FAIL(p, "[step] key 'scene' = '%.40s': %s", v, why);
 }
 
-static void value_rotate(tour_parse *p, const char *v)
-{
-    char buf[128];
-    snprintf(buf, sizeof buf, "%s", v);
-    double xy[2];
-    int count = 0;
-    bool ok = strlen(v) < sizeof buf;
-    char *save = NULL;
-    for (char *tok = strtok_r(buf, ", \t", &save); ok && tok; tok = strtok_r(NULL, ", \t", &save)) {
-        ok = count < 2 && whole_double(tok, -1e6, 1e6, &xy[count]);
-        count++;
-    }
-    if (!ok || count != 2) {
-        FAIL(p, "[step] key 'rotate' = '%.40s': expected X,Y: two numbers of degrees within +-1e6 "
-             "(about x, then about y)", v);
-        return;
-    }
-    p->d.rot_x = sl_wrap_degrees((float)xy[0]);
-    p->d.rot_y = sl_wrap_degrees((float)xy[1]);
-}
-
-static bool value_bool_quiet(const char *v, bool *out)
-{
-    static const char *const yes[] = {"true", "on", "yes", "1"};
-    static const char *const no[] = {"false", "off", "no", "0"};
-    for (int i = 0; i < 4; i++)
-        if (strcmp(v, yes[i]) == 0 || strcmp(v, no[i]) == 0) {
-            *out = strcmp(v, yes[i]) == 0;
-            return true;
-        }
-    return false;
-}
-
 static void value_step(tour_parse *p, int k, const char *key, const char *v)
 {
     step_draft *d = &p->d;
     long n;
-    char modes[SL_MODE_LIST_MAX];
     switch (k) {
     case K_SLIDES: value_slides(p, v); break;
     case K_CAPTION: plain_text(p, "[step]", key, v, SL_TOUR_CAPTION_MAX, d->st.caption); break;
     case K_LESSON:
-        if (!whole_long(v, 1, TOUR_MAX_LESSON, &n))
+        if (!sl_whole_long(v, 1, TOUR_MAX_LESSON, &n))
             FAIL(p, "[step] key 'lesson' = '%.40s': expected an integer from 1 to %d (the lesson's "
                  "number in the lecture's list)", v, TOUR_MAX_LESSON);
         else
             d->st.lesson = (int)n;
         break;
     case K_SCENE: value_scene(p, v); break;
-    case K_MODE:
-        if (!sl_mode_parse(v, &d->mode))
-            FAIL(p, "[step] key 'mode' = '%.40s': expected one of %s", v,
-                 sl_mode_list(modes, sizeof modes));
-        break;
-    case K_COMPARED:
-        if (!sl_mode_parse(v, &d->compared) || !sl_mode_is_geometry(d->compared)) {
-            char geo[SL_MODE_LIST_MAX];
-            FAIL(p, "[step] key 'compared' = '%.40s': expected %s (the mode the error view "
-                 "measures)", v, sl_mode_geometry_list(geo, sizeof geo));
-        }
-        break;
-    case K_DEPTH:
-        if (!whole_long(v, 0, SL_LAB_MAX_DEPTH, &n))
-            FAIL(p, "[step] key 'depth' = '%.40s': expected an integer from 0 to %d", v,
-                 SL_LAB_MAX_DEPTH);
-        else
-            d->depth = (int)n;
-        break;
-    case K_ROTATE: value_rotate(p, v); break;
-    case K_POLYGON:
-        if (strcmp(v, "fill") == 0 || strcmp(v, "line") == 0)
-            d->line = v[0] == 'l';
-        else
-            FAIL(p, "[step] key 'polygon' = '%.40s': expected fill or line", v);
-        break;
     case K_KEYS: {
         char why[512] = "";
         int c = sl_keys_parse(v, d->keys, TOUR_MAX_KEYS, why, sizeof why);
@@ -496,19 +404,30 @@ static void value_step(tour_parse *p, int k, const char *key, const char *v)
             d->nkeys = c;
         break;
     }
-    default: {
-        /* true|false, or the name of a compare set (compare_cells.h):
-         * that set's cells, the compare view on. */
-        sl_compare_set set;
-        if (sl_compare_set_parse(v, &set)) {
-            d->st.compare = true;
-            d->st.compare_set = set;
-        } else if (!value_bool_quiet(v, &d->st.compare)) {
+    }
+}
+
+/* A field of the picture (fields.h), read by the table.  A step reaches
+ * the depths + reaches, and compare also takes a compare set's name
+ * (compare_cells.h): that set's cells, the compare view on. */
+static void value_field(tour_parse *p, const sl_field *f, const char *key, const char *v)
+{
+    step_draft *d = &p->d;
+    char why[512];
+    long n;
+    sl_compare_set set;
+    if (strcmp(f->key, "depth") == 0 && !sl_whole_long(v, 0, SL_LAB_MAX_DEPTH, &n)) {
+        FAIL(p, "[step] key '%s' = '%.40s': expected an integer from 0 to %d", key, v,
+             SL_LAB_MAX_DEPTH);
+    } else if (strcmp(f->key, "compare") == 0 && sl_compare_set_parse(v, &set)) {
+        d->ov.compare = true;
+        d->ov.compare_set = set;
+    } else if (!sl_field_read(f, v, &d->s, &d->ov, why, sizeof why)) {
+        if (strcmp(f->key, "compare") == 0)
             FAIL(p, "[step] key '%s' = '%.40s': expected true, false or a compare set (%s)", key,
                  v, sl_compare_set_list());
-        }
-        break;
-    }
+        else
+            FAIL(p, "[step] key '%s' = '%.40s': %s", key, v, why);
     }
 }
 
@@ -536,24 +455,36 @@ static int handler(void *user, const char *section, const char *name, const char
         return p->failed ? 0 : 1;
     }
     int k = 0;
-    while (k < K_COUNT && strcmp(name, step_keys[k]) != 0)
+    while (k < K_FIELD && strcmp(name, step_keys[k]) != 0)
         k++;
-    if (k == K_COUNT) {
-        char list[200];
+    const sl_field *f = k == K_FIELD ? sl_field_by_tour(name) : NULL;
+    if (f)
+        k = K_FIELD + sl_field_index(f);
+    else if (k == K_FIELD) {
+        /* The step's own keys, the fields' in the table's order, keys last. */
+        char list[400];
         size_t n = 0;
-        for (int i = 0; i < K_COUNT; i++)
+        for (int i = 0; i < K_KEYS; i++)
             n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", step_keys[i]);
+        for (int i = 0; i < sl_field_count() && n < sizeof list; i++)
+            if (sl_field_at(i)->tour)
+                n += (size_t)snprintf(list + n, sizeof list - n, ", %s", sl_field_at(i)->tour);
+        if (n < sizeof list)
+            snprintf(list + n, sizeof list - n, ", %s", step_keys[K_KEYS]);
         FAIL(p, "[step] has no key '%.40s': expected one of %s", name, list);
         return 0;
     }
-    if (p->seen & (1u << k)) {
+    if (p->seen & (1ull << k)) {
         FAIL(p, "[step] key '%s' is given twice (first on line %d): expected each key once", name,
              p->key_line[k]);
         return 0;
     }
-    p->seen |= 1u << k;
+    p->seen |= 1ull << k;
     p->key_line[k] = p->line;
-    value_step(p, k, name, value);
+    if (f)
+        value_field(p, f, name, value);
+    else
+        value_step(p, k, name, value);
     return p->failed ? 0 : 1;
 }
 

@@ -432,15 +432,15 @@ static void bad_tours_are_refused_with_their_line(void **state)
                  "[step] key 'depth' = '9': expected an integer from 0 to 8");
     expect_error(STEP "depth = -1\n", 4, "key 'depth' = '-1'");
     expect_error(STEP "depth = 2.5\n", 4, "key 'depth' = '2.5'");
-    expect_error(STEP "rotate = 30\n", 4, "[step] key 'rotate' = '30': expected X,Y");
+    expect_error(STEP "rotate = 30\n", 4, "[step] key 'rotate' = '30': 1 number: expected 2");
     expect_error(STEP "rotate = nan,0\n", 4, "key 'rotate' = 'nan,0'");
     expect_error(STEP "rotate = 1,2,3\n", 4, "key 'rotate' = '1,2,3'");
-    expect_error(STEP "polygon = point\n", 4, "expected fill or line");
+    expect_error(STEP "polygon = point\n", 4, "expected one of fill, line");
     expect_error(STEP "compare = maybe\n", 4,
                  "[step] key 'compare' = 'maybe': expected true, false or a compare set "
                  "(modes, viewer, normalize, shading)");
     expect_error(STEP "compared = reference\n", 4,
-                 "expected flat, interpolate, subdivide or faceted (the mode the error view");
+                 "expected one of flat, interpolate, subdivide, faceted");
     expect_error(STEP "lesson = 0\n", 4, "[step] key 'lesson' = '0'");
     expect_error(STEP "scene = nosuch\n", 4, "[step] key 'scene' = 'nosuch' is unknown");
     expect_error(STEP "scene = /nonexistent/x.ini\n", 4, "cannot open scene file");
