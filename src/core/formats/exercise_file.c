@@ -19,7 +19,6 @@
 #include "core/lab/exercise_fields.h"
 
 #include <errno.h>
-#include <ini.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -462,39 +461,25 @@ static void header(ex_parse *p, const char *text)
     p->section = sec;
 }
 
-/* The reader inih calls for each line (as tour_file.c's): counts and
- * checks lines, then hands inih one it cannot misread. */
-static char *reader(char *str, int num, void *stream)
+/* The shared loop's callbacks (ini_lines.h). */
+static void loop_header(void *ctx, const char *text)
 {
-    ex_parse *p = stream;
-    if (p->failed)
-        return NULL;
-    sl_ini_text t = {p->text, p->len, p->pos, p->line};
-    char why[200];
-    sl_ini_step step = sl_ini_next(&t, str, num, &p->cut, why, sizeof why);
-    p->pos = t.pos;
-    p->line = t.line;
-    if (step == SL_INI_END)
-        return NULL;
-    if (step == SL_INI_ERROR) {
-        FAIL(p, "%s", why);
-        return NULL;
-    }
-    if (str[0] == '[')
-        header(p, str);
-    else if (!sl_ini_check_pair(str, why, sizeof why))
-        FAIL(p, "%s", why);
-    else if (str[0] && p->section == SEC_NONE)
-        FAIL(p, "'%.40s' comes before any section: expected [exercises] or [exercise] first",
-             str);
-    if (p->failed)
-        return NULL;
-    if (!sl_ini_check_colon(str, why, sizeof why)) {
-        FAIL(p, "%s", why);
-        return NULL;
-    }
-    sl_ini_end_line(str);
-    return str;
+    header(ctx, text);
+}
+
+static bool loop_in_section(void *ctx)
+{
+    return ((ex_parse *)ctx)->section != SEC_NONE;
+}
+
+static bool loop_failed(void *ctx)
+{
+    return ((ex_parse *)ctx)->failed;
+}
+
+static void loop_fail(void *ctx, int line, const char *msg)
+{
+    fail_at(ctx, line, "%s", msg);
 }
 
 static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
@@ -623,20 +608,14 @@ sl_exercises *sl_exercises_load_text(const char *file, const char *text, size_t 
     p->err = err;
     p->errlen = errlen;
     p->x = x;
-    /* Text only: a control byte means the wrong file. */
-    for (size_t i = 0; i < len && !p->failed; i++) {
-        unsigned char c = (unsigned char)text[i];
-        if (c == '\n')
-            p->line++;
-        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
-            fail_at(p, p->line + 1, "byte 0x%02x: this is not a text file: expected an exercise "
-                    "file of [exercises] and [exercise] sections", c);
-    }
-    p->line = 0;
-    int rc = p->failed ? 0 : ini_parse_stream(reader, p, handler, p);
-    if (!p->failed && rc != 0)
-        fail_at(p, rc, "inih cannot parse this line: expected key = value, a [section] or a "
-                "comment");
+    /* Text only, as scene files: a control byte means the wrong file. */
+    const sl_ini_loop loop = {
+        .text = text, .len = len, .line = &p->line, .cut = &p->cut, .ctx = p,
+        .what = "an exercise file of [exercises] and [exercise] sections", .sections = "[exercises] or [exercise]",
+        .header = loop_header, .in_section = loop_in_section, .failed = loop_failed,
+        .fail = loop_fail, .handler = handler,
+    };
+    (void)sl_ini_run(&loop);
     exercise_end(p);
     if (!p->failed && sl_exercises_count(x) == 0) {
         p->failed = true;

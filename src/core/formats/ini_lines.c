@@ -2,6 +2,7 @@
 #include "core/formats/ini_lines.h"
 
 #include <errno.h>
+#include <ini.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -140,5 +141,77 @@ bool sl_ini_read_file(const char *path, const char *what, size_t max, char **tex
     }
     *text = buf;
     *len = n;
+    return true;
+}
+
+/* The state inih's reader carries: the loop and where it is in the text. */
+typedef struct loop_pos {
+    const sl_ini_loop *l;
+    sl_ini_text t;
+} loop_pos;
+
+/* The reader inih calls for each line: cleans and checks it, then hands
+ * inih a line it cannot misread (no leading blanks, so no multi-line
+ * continuations; comments removed). */
+static char *loop_reader(char *str, int num, void *stream)
+{
+    loop_pos *lp = stream;
+    const sl_ini_loop *l = lp->l;
+    if (l->failed(l->ctx))
+        return NULL;
+    char why[200];
+    sl_ini_step step = sl_ini_next(&lp->t, str, num, l->cut, why, sizeof why);
+    *l->line = lp->t.line;
+    if (step == SL_INI_END)
+        return NULL;
+    if (step == SL_INI_ERROR) {
+        l->fail(l->ctx, *l->line, why);
+        return NULL;
+    }
+    if (str[0] == '[') {
+        l->header(l->ctx, str);
+    } else if (!sl_ini_check_pair(str, why, sizeof why)) {
+        l->fail(l->ctx, *l->line, why);
+    } else if (str[0] && !l->in_section(l->ctx)) {
+        snprintf(why, sizeof why, "'%.40s' comes before any section: expected %s first", str,
+                 l->sections);
+        l->fail(l->ctx, *l->line, why);
+    }
+    if (l->failed(l->ctx))
+        return NULL;
+    if (!sl_ini_check_colon(str, why, sizeof why)) {
+        l->fail(l->ctx, *l->line, why);
+        return NULL;
+    }
+    sl_ini_end_line(str);
+    return str;
+}
+
+bool sl_ini_run(const sl_ini_loop *l)
+{
+    char msg[300];
+    int line = 1;
+    for (size_t i = 0; i < l->len; i++) {
+        unsigned char c = (unsigned char)l->text[i];
+        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+            snprintf(msg, sizeof msg, "byte 0x%02x: this is not a text file: expected %s", c,
+                     l->what);
+            l->fail(l->ctx, line, msg);
+            return false;
+        }
+        line += c == '\n';
+    }
+    loop_pos lp = {l, {l->text, l->len, 0, 0}};
+    *l->line = 0;
+    int rc = ini_parse_stream(loop_reader, &lp, l->handler, l->ctx);
+    if (l->failed(l->ctx))
+        return false;
+    if (rc != 0) {
+        /* The reader turns away every line inih would reject, so this is
+         * a line it let through by mistake. */
+        l->fail(l->ctx, rc, "inih cannot parse this line: expected key = value, a [section] or "
+                            "a comment");
+        return false;
+    }
     return true;
 }

@@ -48,6 +48,31 @@ bool sl_ini_header(const char *text, char *name, size_t size, char *why, size_t 
 /* Appends the newline inih needs to end the line. */
 void sl_ini_end_line(char *str);
 
+/* One format's reading, for the loop every format shares (sl_ini_run).
+ * The format keeps its own state in ctx and says, through the callbacks,
+ * what a header means, whether a section is open and how it words a
+ * failure; the loop reads, cleans and checks the lines, keeps *line (and
+ * *cut) current for the format's messages, and runs libinih over them. */
+typedef struct sl_ini_loop {
+    const char *text;
+    size_t len;
+    int *line;            /* the format's line counter, kept current */
+    bool *cut;            /* the current line had a comment cut off (may be NULL) */
+    const char *what;     /* "an exercise file of [exercises] and [exercise] sections" */
+    const char *sections; /* "[tour] or [step]": what a key = value may not come before */
+    void *ctx;
+    void (*header)(void *ctx, const char *text); /* a "[...]" line */
+    bool (*in_section)(void *ctx);               /* true once a section is open */
+    bool (*failed)(void *ctx);
+    void (*fail)(void *ctx, int line, const char *msg);
+    int (*handler)(void *ctx, const char *section, const char *name, const char *value);
+} sl_ini_loop;
+
+/* Text only (a control byte is the wrong file), then every line through
+ * the checks above and libinih.  False once the format has failed (its
+ * fail callback gave the message). */
+bool sl_ini_run(const sl_ini_loop *l);
+
 /* Reads the whole file at path into *text (malloc'd, *len bytes, no
  * terminator; the caller frees it) when it holds at most max bytes.  False
  * with one line naming the file (what: "scene file", "tour file", ...) and

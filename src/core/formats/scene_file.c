@@ -13,7 +13,6 @@
 #include "core/math/parse.h"
 
 #include <errno.h>
-#include <ini.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -122,40 +121,27 @@ static void sf_header(sf_parse *p, const char *text)
         p->s->lights[sec].enabled = true;
 }
 
-/* The reader inih calls for each line: counts lines and checks them, then
- * hands inih a line it cannot misread (no leading blanks, so no
- * multi-line continuations; comments removed). */
-static char *sf_reader(char *str, int num, void *stream)
+/* The shared loop's callbacks (ini_lines.h). */
+static void sf_loop_header(void *ctx, const char *text)
 {
-    sf_parse *p = stream;
-    if (p->failed)
-        return NULL;
-    sl_ini_text t = {p->text, p->len, p->pos, p->line};
-    char why[200];
-    sl_ini_step step = sl_ini_next(&t, str, num, NULL, why, sizeof why);
-    p->pos = t.pos;
-    p->line = t.line;
-    if (step == SL_INI_END)
-        return NULL;
-    if (step == SL_INI_ERROR) {
-        sf_fail(p, "%s", why);
-        return NULL;
-    }
-    if (str[0] == '[')
-        sf_header(p, str);
-    else if (!sl_ini_check_pair(str, why, sizeof why))
-        sf_fail(p, "%s", why);
-    else if (str[0] && p->section == SEC_NONE)
-        sf_fail(p, "'%.40s' comes before any section: expected [model], [material], [lightN] or "
-                "[view] first", str);
-    if (p->failed)
-        return NULL;
-    if (!sl_ini_check_colon(str, why, sizeof why)) {
-        sf_fail(p, "%s", why);
-        return NULL;
-    }
-    sl_ini_end_line(str);
-    return str;
+    sf_header(ctx, text);
+}
+
+static bool sf_loop_in_section(void *ctx)
+{
+    return ((sf_parse *)ctx)->section != SEC_NONE;
+}
+
+static bool sf_loop_failed(void *ctx)
+{
+    return ((sf_parse *)ctx)->failed;
+}
+
+static void sf_loop_fail(void *ctx, int line, const char *msg)
+{
+    sf_parse *p = ctx;
+    p->line = line;
+    sf_fail(p, "%s", msg);
 }
 
 /* ---- values ---- */
@@ -448,28 +434,15 @@ bool sl_scene_file_parse(const char *file, const char *text, size_t len,
 
     /* Text only: a NUL or a control byte means a binary file (or the
      * wrong file), which inih would read as garbage keys. */
-    for (size_t i = 0; i < len; i++) {
-        unsigned char c = (unsigned char)text[i];
-        if (c == '\n')
-            p.line++;
-        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
-            p.line++;
-            sf_fail(&p, "byte 0x%02x: this is not a text file: expected an INI scene file of "
-                    "[sections] and key = value lines", c);
-            return false;
-        }
-    }
-    p.line = 0;
-    int rc = ini_parse_stream(sf_reader, &p, sf_handler, &p);
-    if (p.failed)
+    const sl_ini_loop loop = {
+        .text = text, .len = len, .line = &p.line, .ctx = &p,
+        .what = "an INI scene file of [sections] and key = value lines",
+        .sections = "[model], [material], [lightN] or [view]",
+        .header = sf_loop_header, .in_section = sf_loop_in_section, .failed = sf_loop_failed,
+        .fail = sf_loop_fail, .handler = sf_handler,
+    };
+    if (!sl_ini_run(&loop))
         return false;
-    if (rc != 0) {
-        /* The reader turns away every line inih would reject, so this is
-         * a line it let through by mistake. */
-        p.line = rc;
-        sf_fail(&p, "inih cannot parse this line: expected key = value, a [section] or a comment");
-        return false;
-    }
     /* A file with no section at all (empty, or comments only) is a
      * mistake - a cut-off copy, a wrong redirect - not a request for GL's
      * defaults, which would draw an unlit-looking sphere without a word

@@ -15,7 +15,6 @@
 #include "core/formats/ini_lines.h"
 
 #include <errno.h>
-#include <ini.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -234,38 +233,25 @@ static void header(tour_parse *p, const char *text)
     p->section = sec;
 }
 
-/* The reader inih calls for each line (as scene_file.c's): counts and
- * checks lines, then hands inih one it cannot misread. */
-static char *reader(char *str, int num, void *stream)
+/* The shared loop's callbacks (ini_lines.h). */
+static void loop_header(void *ctx, const char *text)
 {
-    tour_parse *p = stream;
-    if (p->failed)
-        return NULL;
-    sl_ini_text t = {p->text, p->len, p->pos, p->line};
-    char why[200];
-    sl_ini_step step = sl_ini_next(&t, str, num, &p->cut, why, sizeof why);
-    p->pos = t.pos;
-    p->line = t.line;
-    if (step == SL_INI_END)
-        return NULL;
-    if (step == SL_INI_ERROR) {
-        FAIL(p, "%s", why);
-        return NULL;
-    }
-    if (str[0] == '[')
-        header(p, str);
-    else if (!sl_ini_check_pair(str, why, sizeof why))
-        FAIL(p, "%s", why);
-    else if (str[0] && p->section == SEC_NONE)
-        FAIL(p, "'%.40s' comes before any section: expected [tour] or [step] first", str);
-    if (p->failed)
-        return NULL;
-    if (!sl_ini_check_colon(str, why, sizeof why)) {
-        FAIL(p, "%s", why);
-        return NULL;
-    }
-    sl_ini_end_line(str);
-    return str;
+    header(ctx, text);
+}
+
+static bool loop_in_section(void *ctx)
+{
+    return ((tour_parse *)ctx)->section != SEC_NONE;
+}
+
+static bool loop_failed(void *ctx)
+{
+    return ((tour_parse *)ctx)->failed;
+}
+
+static void loop_fail(void *ctx, int line, const char *msg)
+{
+    fail_at(ctx, line, "%s", msg);
 }
 
 /* ---- values ---- */
@@ -517,21 +503,13 @@ sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char 
         snprintf(p->dir, sizeof p->dir, "%.*s", (int)(slash - file), file);
 
     /* Text only, as scene files: a control byte means the wrong file. */
-    for (size_t i = 0; i < len && !p->failed; i++) {
-        unsigned char c = (unsigned char)text[i];
-        if (c == '\n')
-            p->line++;
-        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
-            fail_at(p, p->line + 1, "byte 0x%02x: this is not a text file: expected a tour file "
-                    "of [tour] and [step] sections", c);
-    }
-    p->line = 0;
-    int rc = p->failed ? 0 : ini_parse_stream(reader, p, handler, p);
-    if (!p->failed && rc != 0) {
-        /* The reader turns away every line inih would reject. */
-        fail_at(p, rc, "inih cannot parse this line: expected key = value, a [section] or a "
-                "comment");
-    }
+    const sl_ini_loop loop = {
+        .text = text, .len = len, .line = &p->line, .cut = &p->cut, .ctx = p,
+        .what = "a tour file of [tour] and [step] sections", .sections = "[tour] or [step]",
+        .header = loop_header, .in_section = loop_in_section, .failed = loop_failed,
+        .fail = loop_fail, .handler = handler,
+    };
+    (void)sl_ini_run(&loop);
     draft_end(p);
     if (!p->failed && sl_tour_count(t) == 0) {
         p->failed = true;
