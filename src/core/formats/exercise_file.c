@@ -17,6 +17,7 @@
 #include "core/lab/exercise.h"
 #include "core/formats/ini_lines.h"
 #include "core/lab/exercise_fields.h"
+#include "core/math/parse.h"
 
 #include <errno.h>
 #include <math.h>
@@ -78,41 +79,14 @@ static void fail_at(ex_parse *p, int line, const char *fmt, ...)
     if (p->failed)
         return;
     p->failed = true;
-    if (!p->err || !p->errlen)
-        return;
-    int n = snprintf(p->err, p->errlen, "%s:%d: ", p->file, line);
-    if (n < 0 || (size_t)n >= p->errlen)
-        return;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
+    sl_fail_at(p->err, p->errlen, p->file, line, fmt, ap);
     va_end(ap);
 }
 #define FAIL(p, ...) fail_at((p), (p)->line, __VA_ARGS__)
 
 /* ---- values read here ---- */
-
-static bool whole_double(const char *s, double lo, double hi, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (!*s || *end || errno == ERANGE || !isfinite(v) || v < lo || v > hi)
-        return false;
-    *out = v;
-    return true;
-}
-
-static bool whole_long(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (!*s || *end || errno == ERANGE || v < lo || v > hi)
-        return false;
-    *out = v;
-    return true;
-}
 
 /* Text the built-in font (text.h) draws: printable ASCII, not empty, and
  * not cut short by a comment character. */
@@ -215,8 +189,8 @@ static void value_size(ex_parse *p, const char *v)
 {
     char a[32], b[32], extra[2];
     long w, h;
-    if (sscanf(v, "%31s %31s %1s", a, b, extra) != 2 || !whole_long(a, 16, 2048, &w) ||
-        !whole_long(b, 16, 2048, &h)) {
+    if (sscanf(v, "%31s %31s %1s", a, b, extra) != 2 || !sl_whole_long(a, 16, 2048, &w) ||
+        !sl_whole_long(b, 16, 2048, &h)) {
         FAIL(p, "[exercise] key 'size' = '%.40s': expected W H, two integers from 16 to 2048 "
              "(the pixels both pictures are graded at)", v);
         return;
@@ -501,14 +475,14 @@ static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
     case K_ALLOW: value_allow(p, v); break;
     case K_SIZE: value_size(p, v); break;
     case K_RMSE:
-        if (!whole_double(v, 0.0, 255.0, &d))
+        if (!sl_whole_double(v, 0.0, 255.0, &d))
             FAIL(p, "[exercise] key 'rmse' = '%.40s': expected a number from 0 to 255 (8-bit "
                  "levels: pass when the picture's RMSE is at most this)", v);
         else
             e->rmse = d;
         break;
     case K_MAX:
-        if (!whole_long(v, 0, 255, &n))
+        if (!sl_whole_long(v, 0, 255, &n))
             FAIL(p, "[exercise] key 'max' = '%.40s': expected an integer from 0 to 255 (8-bit "
                  "levels: pass when no channel differs by more)", v);
         else
