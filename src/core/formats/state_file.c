@@ -1,18 +1,17 @@
 /* state_file.c - the lab's state as a scene file, and back (see
  * state_file.h).  The [view] keys are the picture's fields (fields.h) and
- * three of the file's own; the scene's own sections are written here and
- * read by scene_file.c. */
+ * three of the file's own; the scene's sections are scene_write.c's. */
 #include "core/formats/state_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/math/decimal.h"
 #include "core/lab/exercise.h"
 #include "core/codegen/glcalls.h"
 #include "core/image/image.h"
 #include "core/formats/scene_file.h"
+#include "core/formats/scene_write.h"
 #include "core/formats/ini_lines.h"
 #include "core/math/parse.h"
 #include "core/state/fields.h"
@@ -205,77 +204,6 @@ static void write_key(int k, sl_text_buf *b, const sl_view *v)
         sl_text_buf_printf(b, "%s = %s\n", f->key, value);
 }
 
-/* ---- the scene's sections -------------------------------------------- */
-
-static void vec(sl_text_buf *b, const char *key, const float *v, int n)
-{
-    char f[SL_DECIMAL_MAX];
-    sl_text_buf_printf(b, "%s =", key);
-    for (int i = 0; i < n; i++)
-        sl_text_buf_printf(b, " %s", sl_decimal_float(v[i], f));
-    sl_text_buf_printf(b, "\n");
-}
-
-static void one(sl_text_buf *b, const char *key, float v)
-{
-    vec(b, key, &v, 1);
-}
-
-static void write_scene(sl_text_buf *b, const sl_scene *s)
-{
-    static const char *const cm[] = {"off", "ambient", "diffuse", "ambient_and_diffuse",
-                                     "specular", "emission"};
-    static const char *const objects[] = {"sphere", "fan"};
-    static const char *const norm[] = {"off", "normalize", "rescale"};
-    static const char *const shades[] = {"mode", "flat", "smooth"};
-    /* Every key is written, GL's defaults too: the file says the whole
-     * state, and a reader need not know GL's tables. */
-    sl_text_buf_printf(b, "\n[model]\n");
-    vec(b, "ambient", s->model_ambient, 4);
-    sl_text_buf_printf(b, "local_viewer = %s\n", s->local_viewer ? "true" : "false");
-    sl_text_buf_printf(b, "two_side = %s\n", s->two_side ? "true" : "false");
-    sl_text_buf_printf(b, "color_material = %s\n", cm[s->color_material]);
-    vec(b, "color", s->color, 4);
-    sl_text_buf_printf(b, "lighting = %s\n", s->lighting ? "true" : "false");
-    sl_text_buf_printf(b, "object = %s\n", objects[s->object]);
-    vec(b, "scale", s->scale, 3);
-    sl_text_buf_printf(b, "normalize = %s\n", norm[s->normalize]);
-    sl_text_buf_printf(b, "shade = %s\n", shades[s->shade]);
-    sl_text_buf_printf(b, "clip = %s\n", s->clip ? "true" : "false");
-
-    const sl_material *m = &s->material;
-    sl_text_buf_printf(b, "\n[material]\n");
-    vec(b, "ambient", m->ambient, 4);
-    vec(b, "diffuse", m->diffuse, 4);
-    vec(b, "specular", m->specular, 4);
-    vec(b, "emission", m->emission, 4);
-    one(b, "shininess", m->shininess);
-
-    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
-        const sl_light *l = &s->lights[i];
-        sl_light gl;
-        sl_light_gl_defaults(&gl, i);
-        gl.enabled = l->enabled;
-        /* A section turns its light on; a light that is off is written
-         * only when it holds values of its own (a preset's, kept for when
-         * it is turned on), marked so. */
-        if (!l->enabled && memcmp(&gl, l, sizeof gl) == 0)
-            continue;
-        sl_text_buf_printf(b, "\n[light%d]\n", i);
-        if (!l->enabled)
-            sl_text_buf_printf(b, "enabled = false\n");
-        vec(b, "position", l->position, 4);
-        vec(b, "ambient", l->ambient, 4);
-        vec(b, "diffuse", l->diffuse, 4);
-        vec(b, "specular", l->specular, 4);
-        vec(b, "spot_direction", l->spot_direction, 3);
-        one(b, "spot_cutoff", l->spot_cutoff);
-        one(b, "spot_exponent", l->spot_exponent);
-        vec(b, "attenuation", l->attenuation, 3);
-        sl_text_buf_printf(b, "light_frame = %s\n", sl_light_frame_name(l->frame));
-    }
-}
-
 char *sl_state_text(const sl_lab *lab, int width, int height)
 {
     sl_view v;
@@ -294,7 +222,7 @@ char *sl_state_text(const sl_lab *lab, int width, int height)
                            "[view]\n");
     for (int k = 0; k < sl_view_key_count(); k++)
         write_key(k, &b, &v);
-    write_scene(&b, &lab->s.scene);
+    sl_scene_write(&b, &lab->s.scene);
     if (b.failed) {
         sl_text_buf_free(&b);
         return NULL;

@@ -17,11 +17,12 @@
  * same float (decimal.h), so the state read back equals the state saved
  * bit for bit and the image is the same byte for byte.
  *
- * [view] keys are rows of one table in state_file.c (key, kind, field,
- * range): a new piece of picture state adds a row, and the parser, the
- * writer, the messages and the fuzzer follow.  A [view] value is checked
- * as it is read, with the same "FILE:LINE: [view] key 'k' = v: expected
- * ..." message as any other key (scene_file.c formats it).
+ * [view]'s keys are the picture's fields (fields.h: a new piece of picture
+ * state is a row there, and the parser, the writer and the messages
+ * follow) between three of the file's own: name, size and exercise.  A
+ * [view] value is checked as it is read, with the same "FILE:LINE: [view]
+ * key 'k' = v: expected ..." message as any other key (scene_file.c
+ * formats it).
  */
 #ifndef SHADING_STATE_FILE_H
 #define SHADING_STATE_FILE_H
