@@ -71,11 +71,13 @@ typedef struct ex_parse {
     sl_exercise e;
 } ex_parse;
 
+/* Takes the parse as void *: it is the shared loop's fail too. */
 #if defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
 #endif
-static void fail_at(ex_parse *p, int line, const char *fmt, ...)
+static void fail_at(void *ctx, int line, const char *fmt, ...)
 {
+    ex_parse *p = ctx;
     if (p->failed)
         return;
     p->failed = true;
@@ -405,8 +407,9 @@ static void exercise_end(ex_parse *p)
 
 /* ---- lines ---- */
 
-static void header(ex_parse *p, const char *text)
+static void header(void *ctx, const char *text)
 {
+    ex_parse *p = ctx;
     char name[256], why[200];
     if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
         FAIL(p, "%s", why);
@@ -433,27 +436,6 @@ static void header(ex_parse *p, const char *text)
         exercise_begin(p);
     }
     p->section = sec;
-}
-
-/* The shared loop's callbacks (ini_lines.h). */
-static void loop_header(void *ctx, const char *text)
-{
-    header(ctx, text);
-}
-
-static bool loop_in_section(void *ctx)
-{
-    return ((ex_parse *)ctx)->section != SEC_NONE;
-}
-
-static bool loop_failed(void *ctx)
-{
-    return ((ex_parse *)ctx)->failed;
-}
-
-static void loop_fail(void *ctx, int line, const char *msg)
-{
-    fail_at(ctx, line, "%s", msg);
 }
 
 static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
@@ -586,8 +568,8 @@ sl_exercises *sl_exercises_load_text(const char *file, const char *text, size_t 
     const sl_ini_loop loop = {
         .text = text, .len = len, .line = &p->line, .cut = &p->cut, .ctx = p,
         .what = "an exercise file of [exercises] and [exercise] sections", .sections = "[exercises] or [exercise]",
-        .header = loop_header, .in_section = loop_in_section, .failed = loop_failed,
-        .fail = loop_fail, .handler = handler,
+        .failed = &p->failed, .section = &p->section, .no_section = SEC_NONE,
+        .header = header, .fail = fail_at, .handler = handler,
     };
     (void)sl_ini_run(&loop);
     exercise_end(p);

@@ -157,7 +157,7 @@ static char *loop_reader(char *str, int num, void *stream)
 {
     loop_pos *lp = stream;
     const sl_ini_loop *l = lp->l;
-    if (l->failed(l->ctx))
+    if (*l->failed)
         return NULL;
     char why[200];
     sl_ini_step step = sl_ini_next(&lp->t, str, num, l->cut, why, sizeof why);
@@ -165,22 +165,21 @@ static char *loop_reader(char *str, int num, void *stream)
     if (step == SL_INI_END)
         return NULL;
     if (step == SL_INI_ERROR) {
-        l->fail(l->ctx, *l->line, why);
+        l->fail(l->ctx, *l->line, "%s", why);
         return NULL;
     }
     if (str[0] == '[') {
         l->header(l->ctx, str);
     } else if (!sl_ini_check_pair(str, why, sizeof why)) {
-        l->fail(l->ctx, *l->line, why);
-    } else if (str[0] && !l->in_section(l->ctx)) {
-        snprintf(why, sizeof why, "'%.40s' comes before any section: expected %s first", str,
-                 l->sections);
-        l->fail(l->ctx, *l->line, why);
+        l->fail(l->ctx, *l->line, "%s", why);
+    } else if (str[0] && *l->section == l->no_section) {
+        l->fail(l->ctx, *l->line, "'%.40s' comes before any section: expected %s first", str,
+                l->sections);
     }
-    if (l->failed(l->ctx))
+    if (*l->failed)
         return NULL;
     if (!sl_ini_check_colon(str, why, sizeof why)) {
-        l->fail(l->ctx, *l->line, why);
+        l->fail(l->ctx, *l->line, "%s", why);
         return NULL;
     }
     sl_ini_end_line(str);
@@ -189,14 +188,12 @@ static char *loop_reader(char *str, int num, void *stream)
 
 bool sl_ini_run(const sl_ini_loop *l)
 {
-    char msg[300];
     int line = 1;
     for (size_t i = 0; i < l->len; i++) {
         unsigned char c = (unsigned char)l->text[i];
         if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
-            snprintf(msg, sizeof msg, "byte 0x%02x: this is not a text file: expected %s", c,
-                     l->what);
-            l->fail(l->ctx, line, msg);
+            l->fail(l->ctx, line, "byte 0x%02x: this is not a text file: expected %s", c,
+                    l->what);
             return false;
         }
         line += c == '\n';
@@ -204,7 +201,7 @@ bool sl_ini_run(const sl_ini_loop *l)
     loop_pos lp = {l, {l->text, l->len, 0, 0}};
     *l->line = 0;
     int rc = ini_parse_stream(loop_reader, &lp, l->handler, l->ctx);
-    if (l->failed(l->ctx))
+    if (*l->failed)
         return false;
     if (rc != 0) {
         /* The reader turns away every line inih would reject, so this is

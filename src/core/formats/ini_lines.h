@@ -49,22 +49,22 @@ bool sl_ini_header(const char *text, char *name, size_t size, char *why, size_t 
 void sl_ini_end_line(char *str);
 
 /* One format's reading, for the loop every format shares (sl_ini_run).
- * The format keeps its own state in ctx and says, through the callbacks,
- * what a header means, whether a section is open and how it words a
- * failure; the loop reads, cleans and checks the lines, keeps *line (and
+ * The format keeps its own state in ctx and says what a header means and
+ * how it words a failure (its FILE:LINE: message function); the loop reads, cleans and checks the lines, keeps *line (and
  * *cut) current for the format's messages, and runs libinih over them. */
 typedef struct sl_ini_loop {
     const char *text;
     size_t len;
     int *line;            /* the format's line counter, kept current */
     bool *cut;            /* the current line had a comment cut off (may be NULL) */
+    const bool *failed;   /* the format's: true once it has failed */
+    const int *section;   /* the format's section, no_section before the first */
+    int no_section;
     const char *what;     /* "an exercise file of [exercises] and [exercise] sections" */
     const char *sections; /* "[tour] or [step]": what a key = value may not come before */
     void *ctx;
     void (*header)(void *ctx, const char *text); /* a "[...]" line */
-    bool (*in_section)(void *ctx);               /* true once a section is open */
-    bool (*failed)(void *ctx);
-    void (*fail)(void *ctx, int line, const char *msg);
+    void (*fail)(void *ctx, int line, const char *fmt, ...);
     int (*handler)(void *ctx, const char *section, const char *name, const char *value);
 } sl_ini_loop;
 

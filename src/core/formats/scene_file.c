@@ -44,19 +44,23 @@ typedef struct sf_parse {
     const sl_scene_section *extra; /* [view], read by its owner (state_file.c) */
 } sf_parse;
 
+/* Takes the parse as void *: it is the shared loop's fail too. */
 #if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
+__attribute__((format(printf, 3, 4)))
 #endif
-static void sf_fail(sf_parse *p, const char *fmt, ...)
+static void sf_fail_at(void *ctx, int line, const char *fmt, ...)
 {
+    sf_parse *p = ctx;
     if (p->failed)
         return;
     p->failed = true;
+    p->line = line;
     va_list ap;
     va_start(ap, fmt);
-    sl_fail_at(p->err, p->errlen, p->file, p->line, fmt, ap);
+    sl_fail_at(p->err, p->errlen, p->file, line, fmt, ap);
     va_end(ap);
 }
+#define sf_fail(p, ...) sf_fail_at((p), (p)->line, __VA_ARGS__)
 
 static const char *section_name(int sec, char *buf, size_t size)
 {
@@ -72,8 +76,9 @@ static const char *section_name(int sec, char *buf, size_t size)
 
 /* Section header: "[name]" with nothing after it but a comment.  Works
  * on a copy: inih still has to read the line. */
-static void sf_header(sf_parse *p, const char *text)
+static void sf_header(void *ctx, const char *text)
 {
+    sf_parse *p = ctx;
     char name[256], why[200];
     if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
         sf_fail(p, "%s", why);
@@ -119,29 +124,6 @@ static void sf_header(sf_parse *p, const char *text)
     /* A light section that is present turns that light on, even empty. */
     if (sec < SL_MAX_LIGHTS)
         p->s->lights[sec].enabled = true;
-}
-
-/* The shared loop's callbacks (ini_lines.h). */
-static void sf_loop_header(void *ctx, const char *text)
-{
-    sf_header(ctx, text);
-}
-
-static bool sf_loop_in_section(void *ctx)
-{
-    return ((sf_parse *)ctx)->section != SEC_NONE;
-}
-
-static bool sf_loop_failed(void *ctx)
-{
-    return ((sf_parse *)ctx)->failed;
-}
-
-static void sf_loop_fail(void *ctx, int line, const char *msg)
-{
-    sf_parse *p = ctx;
-    p->line = line;
-    sf_fail(p, "%s", msg);
 }
 
 /* ---- values ---- */
@@ -438,8 +420,8 @@ bool sl_scene_file_parse(const char *file, const char *text, size_t len,
         .text = text, .len = len, .line = &p.line, .ctx = &p,
         .what = "an INI scene file of [sections] and key = value lines",
         .sections = "[model], [material], [lightN] or [view]",
-        .header = sf_loop_header, .in_section = sf_loop_in_section, .failed = sf_loop_failed,
-        .fail = sf_loop_fail, .handler = sf_handler,
+        .failed = &p.failed, .section = &p.section, .no_section = SEC_NONE,
+        .header = sf_header, .fail = sf_fail_at, .handler = sf_handler,
     };
     if (!sl_ini_run(&loop))
         return false;

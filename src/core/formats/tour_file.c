@@ -73,11 +73,13 @@ typedef struct tour_parse {
     step_draft d;
 } tour_parse;
 
+/* Takes the parse as void *: it is the shared loop's fail too. */
 #if defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
 #endif
-static void fail_at(tour_parse *p, int line, const char *fmt, ...)
+static void fail_at(void *ctx, int line, const char *fmt, ...)
 {
+    tour_parse *p = ctx;
     if (p->failed)
         return;
     p->failed = true;
@@ -203,8 +205,9 @@ static void draft_end(tour_parse *p)
 
 /* ---- lines ---- */
 
-static void header(tour_parse *p, const char *text)
+static void header(void *ctx, const char *text)
 {
+    tour_parse *p = ctx;
     char name[256], why[200];
     if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
         FAIL(p, "%s", why);
@@ -231,27 +234,6 @@ static void header(tour_parse *p, const char *text)
         draft_begin(p);
     }
     p->section = sec;
-}
-
-/* The shared loop's callbacks (ini_lines.h). */
-static void loop_header(void *ctx, const char *text)
-{
-    header(ctx, text);
-}
-
-static bool loop_in_section(void *ctx)
-{
-    return ((tour_parse *)ctx)->section != SEC_NONE;
-}
-
-static bool loop_failed(void *ctx)
-{
-    return ((tour_parse *)ctx)->failed;
-}
-
-static void loop_fail(void *ctx, int line, const char *msg)
-{
-    fail_at(ctx, line, "%s", msg);
 }
 
 /* ---- values ---- */
@@ -506,8 +488,8 @@ sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char 
     const sl_ini_loop loop = {
         .text = text, .len = len, .line = &p->line, .cut = &p->cut, .ctx = p,
         .what = "a tour file of [tour] and [step] sections", .sections = "[tour] or [step]",
-        .header = loop_header, .in_section = loop_in_section, .failed = loop_failed,
-        .fail = loop_fail, .handler = handler,
+        .failed = &p->failed, .section = &p->section, .no_section = SEC_NONE,
+        .header = header, .fail = fail_at, .handler = handler,
     };
     (void)sl_ini_run(&loop);
     draft_end(p);
