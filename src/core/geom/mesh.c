@@ -18,6 +18,7 @@
 #include <threads.h>
 #endif
 
+#include "core/math/parse.h"
 #include "core/math/vec.h"
 
 #define X ((float)SL_ICO_X)
@@ -48,20 +49,6 @@ const uint32_t sl_ico_faces[20][3] = {
 
 #undef X
 #undef Z
-
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static bool fail(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (err && errlen) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, errlen, fmt, ap);
-        va_end(ap);
-    }
-    return false;
-}
 
 /* malloc for the builders' big arrays, with the kernel asked for 2 MiB
  * pages (transparent huge pages) over the block's aligned interior.  A
@@ -167,7 +154,7 @@ bool sl_mesh_icosphere(int depth, sl_mesh *out, char *err, size_t errlen)
 {
     memset(out, 0, sizeof *out);
     if (depth < 0 || depth > SL_MESH_MAX_DEPTH)
-        return fail(err, errlen, "depth %d is out of range: expected 0 to %d", depth,
+        return sl_fail(err, errlen, "depth %d is out of range: expected 0 to %d", depth,
                     SL_MESH_MAX_DEPTH);
 
     const size_t nv = (size_t)sl_icosphere_vertices(depth);
@@ -185,7 +172,7 @@ bool sl_mesh_icosphere(int depth, sl_mesh *out, char *err, size_t errlen)
     uint32_t *next_tedge = big_alloc(max_tris_prev * 3 * sizeof *next_tedge);
     if (!pos || !tri || !edges || !next_edges || !tedge || !next_tedge) {
         free(pos); free(tri); free(edges); free(next_edges); free(tedge); free(next_tedge);
-        return fail(err, errlen, "out of memory building the depth %d mesh", depth);
+        return sl_fail(err, errlen, "out of memory building the depth %d mesh", depth);
     }
 
     memcpy(pos, sl_ico_vertices, sizeof sl_ico_vertices);
@@ -371,13 +358,13 @@ bool sl_mesh_faceted_threads(const sl_mesh *src, int threads, sl_mesh *out, char
     memset(out, 0, sizeof *out);
     const size_t nt = src->triangle_count;
     if ((uint64_t)nt * 3 > UINT32_MAX)
-        return fail(err, errlen, "faceted mesh of %u triangles is too large", src->triangle_count);
+        return sl_fail(err, errlen, "faceted mesh of %u triangles is too large", src->triangle_count);
     float *pos = big_alloc(nt * 9 * sizeof *pos);
     float *nrm = big_alloc(nt * 9 * sizeof *nrm);
     uint32_t *idx = big_alloc(nt * 3 * sizeof *idx);
     if (!pos || !nrm || !idx) {
         free(pos); free(nrm); free(idx);
-        return fail(err, errlen, "out of memory building a faceted mesh of %u triangles",
+        return sl_fail(err, errlen, "out of memory building a faceted mesh of %u triangles",
                     src->triangle_count);
     }
     /* Every thread writes a range of its own with the same arithmetic, so
@@ -416,19 +403,19 @@ bool sl_mesh_uv_sphere(int slices, int stacks, sl_mesh *out, char *err, size_t e
 {
     memset(out, 0, sizeof *out);
     if (slices < 3 || slices > 65536)
-        return fail(err, errlen, "slices %d is out of range: expected 3 to 65536", slices);
+        return sl_fail(err, errlen, "slices %d is out of range: expected 3 to 65536", slices);
     if (stacks < 2 || stacks > 65536)
-        return fail(err, errlen, "stacks %d is out of range: expected 2 to 65536", stacks);
+        return sl_fail(err, errlen, "stacks %d is out of range: expected 2 to 65536", stacks);
     const uint64_t nv64 = (uint64_t)slices * (uint64_t)(stacks - 1) + 2;
     const uint64_t nt64 = 2ull * (uint64_t)slices * (uint64_t)(stacks - 1);
     if (nt64 * 3 > UINT32_MAX)
-        return fail(err, errlen, "UV sphere with %d slices is too large", slices);
+        return sl_fail(err, errlen, "UV sphere with %d slices is too large", slices);
     const size_t nv = (size_t)nv64, nt = (size_t)nt64;
     float *pos = big_alloc(nv * 3 * sizeof *pos);
     uint32_t *idx = big_alloc(nt * 3 * sizeof *idx);
     if (!pos || !idx) {
         free(pos); free(idx);
-        return fail(err, errlen, "out of memory building a UV sphere of %d slices", slices);
+        return sl_fail(err, errlen, "out of memory building a UV sphere of %d slices", slices);
     }
     /* Vertex 0 is the +z pole, then rings 1..stacks-1 from +z to -z, each
      * of `slices` vertices at increasing longitude, then the -z pole. */

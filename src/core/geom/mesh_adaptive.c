@@ -10,19 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static bool fail(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (err && errlen) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, errlen, fmt, ap);
-        va_end(ap);
-    }
-    return false;
-}
+#include "core/math/parse.h"
 
 void sl_adaptive_params_init(sl_adaptive_params *p)
 {
@@ -68,61 +56,61 @@ bool sl_adaptive_params_check(const sl_adaptive_params *p, char *err, size_t err
 {
     double u[3];
     if (!p)
-        return fail(err, errlen, "adaptive mesh: no parameters");
+        return sl_fail(err, errlen, "adaptive mesh: no parameters");
     if (!unit(p->view, u))
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: view direction (%g, %g, %g) has no direction: expected a "
                     "nonzero finite vector towards the viewer",
                     p->view[0], p->view[1], p->view[2]);
     if (p->n_lights < 0 || p->n_lights > SL_ADAPTIVE_MAX_LIGHTS)
-        return fail(err, errlen, "adaptive mesh: %d lights: expected 0 to %d", p->n_lights,
+        return sl_fail(err, errlen, "adaptive mesh: %d lights: expected 0 to %d", p->n_lights,
                     SL_ADAPTIVE_MAX_LIGHTS);
     if (!finite3(p->base))
-        return fail(err, errlen, "adaptive mesh: base colour (%g, %g, %g) is not finite",
+        return sl_fail(err, errlen, "adaptive mesh: base colour (%g, %g, %g) is not finite",
                     p->base[0], p->base[1], p->base[2]);
     for (int i = 0; i < p->n_lights; i++) {
         const sl_adaptive_light *l = &p->lights[i];
         if (!unit(l->dir, u))
-            return fail(err, errlen,
+            return sl_fail(err, errlen,
                         "adaptive mesh: light %d direction (%g, %g, %g) has no direction: "
                         "expected a nonzero finite vector towards the light",
                         i, l->dir[0], l->dir[1], l->dir[2]);
         if (!finite3(l->diffuse) || !finite3(l->specular))
-            return fail(err, errlen, "adaptive mesh: light %d colour is not finite", i);
+            return sl_fail(err, errlen, "adaptive mesh: light %d colour is not finite", i);
         if (!(l->shininess >= 0.0 && l->shininess <= 128.0))
-            return fail(err, errlen, "adaptive mesh: light %d shininess %g: expected 0 to 128", i,
+            return sl_fail(err, errlen, "adaptive mesh: light %d shininess %g: expected 0 to 128", i,
                         l->shininess);
     }
     if (!positive_finite(p->radius_px))
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: radius %g px: expected a positive finite number of pixels",
                     p->radius_px);
     if (!positive_finite(p->silhouette_px))
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: silhouette tolerance %g px: expected a positive finite "
                     "number of pixels",
                     p->silhouette_px);
     if (!positive_finite(p->tolerance))
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: tolerance %g levels: expected a positive finite number of "
                     "8-bit levels (0 would refine for ever)",
                     p->tolerance);
     if (p->tolerance > 255.0)
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: tolerance %g levels is above 255, the whole range of an "
                     "8-bit channel: nothing would be refined for shading",
                     p->tolerance);
     if (!(p->small_px2 >= 0.0) || !isfinite(p->small_px2))
-        return fail(err, errlen, "adaptive mesh: small-triangle area %g px²: expected 0 or more",
+        return sl_fail(err, errlen, "adaptive mesh: small-triangle area %g px²: expected 0 or more",
                     p->small_px2);
     if (!(p->margin_px >= 0.0) || !isfinite(p->margin_px))
-        return fail(err, errlen, "adaptive mesh: margin %g px: expected 0 or more pixels",
+        return sl_fail(err, errlen, "adaptive mesh: margin %g px: expected 0 or more pixels",
                     p->margin_px);
     if (p->max_depth < 0 || p->max_depth > SL_MESH_MAX_DEPTH)
-        return fail(err, errlen, "adaptive mesh: max depth %d: expected 0 to %d", p->max_depth,
+        return sl_fail(err, errlen, "adaptive mesh: max depth %d: expected 0 to %d", p->max_depth,
                     SL_MESH_MAX_DEPTH);
     if (p->max_triangles < 20)
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: budget of %u triangles: expected at least the icosahedron's 20",
                     p->max_triangles);
     return true;
@@ -639,8 +627,8 @@ static bool stop(build *B, char *err, size_t errlen)
     double tol = B->c.tol, sil = B->c.sil_px;
     build_free(B);
     if (oom)
-        return fail(err, errlen, "adaptive mesh: out of memory");
-    return fail(err, errlen,
+        return sl_fail(err, errlen, "adaptive mesh: out of memory");
+    return sl_fail(err, errlen,
                 "adaptive mesh: tolerance %g levels and %g px needs more than the budget of %u "
                 "triangles",
                 tol, sil, budget);
@@ -800,11 +788,11 @@ bool sl_mesh_adaptive(const sl_adaptive_params *p, sl_mesh *out, sl_adaptive_sta
         int deepest = B.max_depth;
         build_free(&B);
         if (st.silhouette_px > p->silhouette_px)
-            return fail(err, errlen,
+            return sl_fail(err, errlen,
                         "adaptive mesh: the outline needs triangles finer than depth %d: still "
                         "%.3g px there (radius %g px) against a tolerance of %g px",
                         deepest, st.silhouette_px, p->radius_px, p->silhouette_px);
-        return fail(err, errlen,
+        return sl_fail(err, errlen,
                     "adaptive mesh: the shading needs triangles finer than depth %d: still %.3g "
                     "levels there against a tolerance of %g",
                     deepest, st.shading_levels, p->tolerance);
@@ -837,7 +825,7 @@ bool sl_mesh_adaptive_error(const sl_mesh *m, const sl_adaptive_params *p, doubl
     ctx_init(&c, p);
     double *col = malloc(((size_t)m->vertex_count + 1) * 3 * sizeof *col);
     if (!col)
-        return fail(err, errlen, "adaptive mesh: out of memory for %u vertex colours",
+        return sl_fail(err, errlen, "adaptive mesh: out of memory for %u vertex colours",
                     m->vertex_count);
     for (size_t i = 0; i < m->vertex_count; i++) {
         const float *q = &m->positions[3 * i];
