@@ -23,37 +23,72 @@ if(SHADING_SANITIZE)
 endif()
 # POSIX for mkstemp, rename, clock_gettime, strtok_r.
 add_compile_definitions(_POSIX_C_SOURCE=200809L SHADING_VERSION="${PROJECT_VERSION}")
+if(WIN32)
+  # mingw's own printf family (C99 %zu and %g, as glibc prints them),
+  # not msvcrt's: the traces and file texts must read the same on both.
+  add_compile_definitions(__USE_MINGW_ANSI_STDIO=1)
+  # One shading-lab.exe for a student, with no DLL beside it but the
+  # system's: static libraries only (zlib's import library is found first
+  # otherwise), static libgcc.
+  option(SHADING_STATIC "Link shading-lab.exe statically" ON)
+  if(SHADING_STATIC)
+    set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
+    add_link_options(-static -static-libgcc)
+  endif()
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED)            # headers (and libGL for the window front end)
-find_package(GLUT REQUIRED)
+# freeglut's own CMake config first where FindGLUT cannot see it (on
+# Windows it installs no GL/glut.h), FindGLUT elsewhere.
+if(WIN32)
+  find_package(FreeGLUT CONFIG REQUIRED)
+  set(SL_GLUT_TARGET FreeGLUT::freeglut_static)
+else()
+  find_package(GLUT REQUIRED)
+  set(SL_GLUT_TARGET GLUT::GLUT)
+endif()
 pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 find_library(MATH_LIBRARY m)
 # Headless backend (src/platform/headless.h): OSMesa, or EGL's
 # surfaceless platform where OSMesa is gone (Mesa >= 25.1).  Empty picks
-# osmesa when it is installed, else egl.  See docs/reliability.md.
-set(SHADING_HEADLESS "" CACHE STRING "Headless GL backend: osmesa or egl (empty: osmesa if found, else egl)")
+# osmesa when it is installed, else egl, else none: then only the window
+# program and its libraries are built, and configure says what it left out.
+# See docs/reliability.md.
+set(SHADING_HEADLESS "" CACHE STRING "Headless GL backend: osmesa, egl or none (empty: the first found)")
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL IMPORTED_TARGET egl opengl)
 if(NOT SHADING_HEADLESS)
-  set(SHADING_HEADLESS egl)
+  set(SHADING_HEADLESS none)
   if(OSMESA_FOUND)
     set(SHADING_HEADLESS osmesa)
+  elseif(EGL_FOUND)
+    set(SHADING_HEADLESS egl)
   endif()
 endif()
-if(NOT SHADING_HEADLESS MATCHES "^(osmesa|egl)$")
-  message(FATAL_ERROR "SHADING_HEADLESS='${SHADING_HEADLESS}': expected osmesa or egl")
+if(NOT SHADING_HEADLESS MATCHES "^(osmesa|egl|none)$")
+  message(FATAL_ERROR "SHADING_HEADLESS='${SHADING_HEADLESS}': expected osmesa, egl or none")
 elseif(SHADING_HEADLESS STREQUAL "osmesa" AND NOT OSMESA_FOUND)
   message(FATAL_ERROR "SHADING_HEADLESS=osmesa but osmesa.pc is missing: install libosmesa6-dev or use -DSHADING_HEADLESS=egl")
 elseif(SHADING_HEADLESS STREQUAL "egl" AND NOT EGL_FOUND)
   message(FATAL_ERROR "SHADING_HEADLESS=egl but egl.pc/opengl.pc are missing: install libegl-dev and libegl-mesa0")
 endif()
-message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
+if(SHADING_HEADLESS STREQUAL "none")
+  set(SL_HEADLESS_FOUND OFF)
+  message(WARNING "No headless GL (neither osmesa.pc nor egl.pc): building shading-lab and its "
+                  "libraries only; left out: shading-render, shading-render-egl, shading-bench "
+                  "and the tests that need them (install libosmesa6-dev or libegl-dev for those)")
+else()
+  set(SL_HEADLESS_FOUND ON)
+  message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
+endif()
 
 # The layers, bottom up (docs/design.md "Shape"; tests/check_layers.sh
 # checks what the compiler cannot, such as rings of modules):
+#   src/os        the operating system's calls (files, threads, clock,
+#                 paths): a header each, a POSIX and a Win32 backend
 #   src/core      no GL and no window system, a folder per concern
 #   src/gl        GL calls only; linked against no GL library of its own:
 #                 each front end brings its GL (libOSMesa or libGL), see
@@ -64,7 +99,7 @@ message(STATUS "shading-render headless backend: ${SHADING_HEADLESS}")
 # against an include root of its own that holds only itself and the layers
 # below it (links made here, in the build directory), so a core file that
 # includes "gl/render.h" fails to build instead of passing a review.
-set(SL_LAYERS core gl platform app)
+set(SL_LAYERS os core gl platform app)
 set(_below "")
 foreach(layer ${SL_LAYERS})
   list(APPEND _below ${layer})
@@ -78,11 +113,23 @@ foreach(layer ${SL_LAYERS})
 endforeach()
 # A layer's sources are the .c files of its folders: a new module is a
 # new file, with nothing to list twice.
+# An os header's backends are NAME_posix.c and NAME_win32.c: the build
+# takes the one of the system it builds for.
 function(sl_layer_sources out layer)
   file(GLOB_RECURSE files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.c)
   list(FILTER files EXCLUDE REGEX "/codegen/export/")
+  if(WIN32)
+    list(FILTER files EXCLUDE REGEX "_posix\\.c$")
+  else()
+    list(FILTER files EXCLUDE REGEX "_win32\\.c$")
+  endif()
   set(${out} ${files} PARENT_SCOPE)
 endfunction()
+
+# --- os ---
+sl_layer_sources(SL_OS_SOURCES os)
+add_library(shading_os STATIC ${SL_OS_SOURCES})
+target_include_directories(shading_os PUBLIC ${SL_INCLUDE_os})
 
 # --- core ---
 # The C export's program is a real C file (its test compiles it as it
@@ -124,7 +171,7 @@ sl_layer_sources(SL_CORE_SOURCES core)
 add_library(shading_core STATIC ${SL_CORE_SOURCES} ${SL_EXPORT_TEMPLATE_C} ${SL_FONT_C})
 target_include_directories(shading_core PUBLIC ${SL_INCLUDE_core})
 target_include_directories(shading_core SYSTEM PRIVATE ${STB_TRUETYPE_DIR})
-target_link_libraries(shading_core PUBLIC PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})
+target_link_libraries(shading_core PUBLIC shading_os PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})
 
 # --- gl ---
 sl_layer_sources(SL_GL_SOURCES gl)
@@ -142,17 +189,21 @@ function(sl_add_headless target backend)
     target_link_libraries(${target} PUBLIC shading_gl PkgConfig::EGL)
   endif()
 endfunction()
-sl_add_headless(shading_headless ${SHADING_HEADLESS})
+if(SL_HEADLESS_FOUND)
+  sl_add_headless(shading_headless ${SHADING_HEADLESS})
+endif()
 
 # --- app ---
-add_executable(shading-render src/app/main_render.c)
-target_include_directories(shading-render PRIVATE ${SL_INCLUDE_app})
-target_link_libraries(shading-render PRIVATE shading_headless)
+if(SL_HEADLESS_FOUND)
+  add_executable(shading-render src/app/main_render.c)
+  target_include_directories(shading-render PRIVATE ${SL_INCLUDE_app})
+  target_link_libraries(shading-render PRIVATE shading_headless)
+endif()
 # shading-lab links freeglut and libGL, never OSMesa (docs/design.md).
 # --- platform: the window, freeglut + libGL ---
 add_library(shading_glut STATIC src/platform/glut_shell.c)
 target_include_directories(shading_glut PUBLIC ${SL_INCLUDE_platform})
-target_link_libraries(shading_glut PUBLIC shading_gl GLUT::GLUT OpenGL::GL)
+target_link_libraries(shading_glut PUBLIC shading_gl ${SL_GLUT_TARGET} OpenGL::GL)
 add_executable(shading-lab src/app/main_lab.c src/app/lab_window.c)
 target_include_directories(shading-lab PRIVATE ${SL_INCLUDE_app})
 target_link_libraries(shading-lab PRIVATE shading_glut)
@@ -162,7 +213,7 @@ target_link_libraries(shading-lab PRIVATE shading_glut)
 # (never with libOSMesa: docs/design.md); the golden cases run through it too.
 # When EGL is the primary backend, shading-render is that build already.
 set(SL_EGL_RENDER "")
-if(EGL_FOUND AND NOT SHADING_HEADLESS STREQUAL "egl")
+if(EGL_FOUND AND SHADING_HEADLESS STREQUAL "osmesa")
   sl_add_headless(shading_headless_egl egl)
   add_executable(shading-render-egl src/app/main_render.c)
   target_include_directories(shading-render-egl PRIVATE ${SL_INCLUDE_app})
@@ -174,6 +225,7 @@ endif()
 
 # --- bench: speed against error.  Run by scripts/bench.sh, not by ctest
 # (speed is shown by figures, never by timed tests). ---
+if(SL_HEADLESS_FOUND)
 add_library(shading_bench_util STATIC bench/bench_util.c)
 target_include_directories(shading_bench_util PUBLIC bench ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_bench_util PUBLIC shading_headless)
@@ -188,6 +240,7 @@ add_executable(shading-bench
   bench/bench_plot.c
   bench/bench_measure.c)
 target_link_libraries(shading-bench PRIVATE shading_bench_util)
+endif()
 
 # --- libFuzzer targets: only in a clang build made by scripts/fuzz.sh,
 # which puts -fsanitize=fuzzer-no-link,address,undefined into CMAKE_C_FLAGS
@@ -204,7 +257,9 @@ if(SHADING_FUZZ)
   endforeach()
 endif()
 
-if(SHADING_BUILD_TESTS)
+if(SHADING_BUILD_TESTS AND NOT SL_HEADLESS_FOUND)
+  message(WARNING "Tests left out: most of them draw through shading-render's headless GL")
+elseif(SHADING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# The layers of src/ (docs/design.md "Shape"), bottom up: core, gl, platform,
-# app.  A module is a path under src/ without its ending: src/core/geom/mesh.c
+# The layers of src/ (docs/design.md "Shape"), bottom up: os, core, gl,
+# platform, app.  A module is a path under src/ without its ending: src/core/geom/mesh.c
 # and src/core/geom/mesh.h are the module core/geom/mesh, and its layer is the
 # path's first folder.
 #   check_layers.sh SOURCE_DIR [BUILD_DIR]
 # Fails, naming file and line, when a file includes a header that is no
 # module's, or one of a layer above its own; when modules include each other
 # (two, or a longer ring); when core includes a GL or window-system header,
-# or gl a context's header.  With BUILD_DIR it also reads the compiled
+# or gl a context's header; when core or gl includes an operating system
+# header (unistd.h, sys/*, windows.h...) instead of the os layer's.  With BUILD_DIR it also reads the compiled
 # objects: every function a .c file exports must be declared in its own
 # header, since a header that two .c files implement hides the second one's
 # includes from the ring check.
@@ -15,7 +16,7 @@ set -u
 top=$1
 build=${2:-}
 cd "$top" || exit 2
-declare -A rank=([core]=0 [gl]=1 [platform]=2 [app]=3)
+declare -A rank=([os]=0 [core]=1 [gl]=2 [platform]=3 [app]=4)
 declare -A module uses incs
 bad=0
 while IFS= read -r f; do
@@ -45,8 +46,15 @@ check_file() { # file module
         fi
         [ "$m" != "$own" ] && uses[$own:$m]=1
         incs[$f]="${incs[$f]:-} $m" ;;
+      '#include <unistd.h>'*|'#include <fcntl.h>'*|'#include <sys/'*|'#include <threads.h>'*|\
+      '#include <pthread.h>'*|'#include <windows.h>'*|'#include <io.h>'*|'#include <direct.h>'*)
+        # The operating system is the os layer's (src/os): one place for
+        # POSIX and Win32, so the core builds for both unchanged.
+        if [ "$ol" != os ] && [ "$ol" != platform ] && [ "$ol" != app ]; then
+          echo "$f:$n: $ol includes an operating system header, the os layer's: $line"; bad=1
+        fi ;;
       '#include <GL/'*|'#include <EGL/'*)
-        if [ "$ol" = core ]; then echo "$f:$n: core includes a GL header: $line"; bad=1; fi
+        if [ "$ol" = core ] || [ "$ol" = os ]; then echo "$f:$n: $ol includes a GL header: $line"; bad=1; fi
         case $line in *osmesa*|*glut*|*EGL/*)
           if [ "$ol" = gl ]; then echo "$f:$n: gl includes a context's header: $line"; bad=1; fi ;;
         esac ;;
@@ -73,8 +81,9 @@ if [ -n "$build" ]; then
       [ "$sym" = main ] && continue
       if [ ! -f "$h" ]; then
         # A backend: one of several files that implement one header
-        # (platform/headless.h's headless_osmesa.c and headless_egl.c),
-        # which its header names.  Its includes are that module's.
+        # (platform/headless.h's headless_osmesa.c and headless_egl.c,
+        # os/file.h's file_posix.c and file_win32.c), which its header
+        # names.  Its includes are that module's.
         other=$(grep -lw -- "$sym" $(find src -name '*.h') 2>/dev/null | head -n 1)
         if [ -n "$other" ] && grep -qw -- "${rel##*/}\.c" "$other"; then
           om=${other#src/}; om=${om%.h}
@@ -88,7 +97,7 @@ if [ -n "$build" ]; then
       fi
     done
   done < <(find "$build/CMakeFiles" -path '*/src/*' -name '*.c.o' \
-             \( -path '*shading_core.dir*' -o -path '*shading_gl.dir*' -o -path '*shading_glut.dir*' \
+             \( -path '*shading_os.dir*' -o -path '*shading_core.dir*' -o -path '*shading_gl.dir*' -o -path '*shading_glut.dir*' \
                 -o -path '*shading_headless.dir*' \) | sort)
   if [ "$checked" -eq 0 ]; then echo "no objects of src/ under $build"; bad=1; fi
 fi

@@ -19,6 +19,10 @@ plant() { # name command...: copy, plant, expect a failure naming the fault
 }
 # A core file including the GL layer.
 plant include-from-above sed -i '1i #include "gl/render.h"' src/core/geom/mesh.c
+# The os layer below core: an os file including core.
+plant os-includes-core sed -i '1i #include "core/geom/mesh.h"' src/os/path.c
+# The core calling the system past the os layer.
+plant core-includes-unistd sed -i '1i #include <unistd.h>' src/core/geom/mesh_cache.c
 # An include that does not name its folder.
 plant include-without-folder sed -i '1i #include "mesh.h"' src/core/geom/mesh_cache.c
 # The circle the old check missed: scene_file.c and state_file.c, whose

@@ -2,8 +2,6 @@
  * sphere and geometric error (see mesh.h).  Just over 500 lines: the
  * subdivision, its faceted copy and the error measures share the edge table
  * and the slides' vertex order, and are tested as one. */
-/* madvise and MADV_HUGEPAGE are not POSIX: see big_alloc. */
-#define _DEFAULT_SOURCE
 #include "core/geom/mesh.h"
 
 #include <float.h>
@@ -12,14 +10,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
-#include <unistd.h>
-#if !defined(__STDC_NO_THREADS__)
-#include <threads.h>
-#endif
 
 #include "core/math/parse.h"
 #include "core/math/vec.h"
+#include "os/sys.h"
 
 #define X ((float)SL_ICO_X)
 #define Z ((float)SL_ICO_Z)
@@ -71,15 +65,8 @@ const uint32_t sl_ico_faces[20][3] = {
 static void *big_alloc(size_t n)
 {
     void *p = malloc(n);
-#if defined(MADV_HUGEPAGE)
-    const uintptr_t huge = (uintptr_t)2 << 20;
-    if (p && n >= ((size_t)8 << 20)) {
-        uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1);
-        uintptr_t b = ((uintptr_t)p + n) & ~(huge - 1);
-        if (b > a)
-            (void)madvise((void *)a, (size_t)(b - a), MADV_HUGEPAGE);
-    }
-#endif
+    if (p && n >= ((size_t)8 << 20))
+        sl_os_advise_huge_pages(p, n);
     return p;
 }
 
@@ -331,20 +318,12 @@ static int facet_range(void *arg)
  * starting another. */
 static int facet_threads(size_t nt, int asked)
 {
-#if defined(__STDC_NO_THREADS__)
-    (void)nt;
-    (void)asked;
-    return 1;
-#else
     if (asked > 0)
         return asked < SL_FACETED_MAX_THREADS ? asked : SL_FACETED_MAX_THREADS;
     if (nt < SL_FACETED_THREAD_MIN)
         return 1;
-    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-    if (cpus < 1)
-        return 1;
-    return cpus < SL_FACETED_MAX_THREADS ? (int)cpus : SL_FACETED_MAX_THREADS;
-#endif
+    int cpus = sl_os_cpu_count();
+    return cpus < SL_FACETED_MAX_THREADS ? cpus : SL_FACETED_MAX_THREADS;
 }
 
 bool sl_mesh_faceted(const sl_mesh *src, sl_mesh *out, char *err, size_t errlen)
@@ -375,21 +354,7 @@ bool sl_mesh_faceted_threads(const sl_mesh *src, int threads, sl_mesh *out, char
     for (int i = 0; i < n; i++)
         jobs[i] = (facet_job){src->positions, src->indices, pos, nrm, idx,
                               nt * (size_t)i / (size_t)n, nt * (size_t)(i + 1) / (size_t)n};
-#if !defined(__STDC_NO_THREADS__)
-    thrd_t th[SL_FACETED_MAX_THREADS];
-    bool started[SL_FACETED_MAX_THREADS] = {false};
-    for (int i = 1; i < n; i++)
-        started[i] = thrd_create(&th[i], facet_range, &jobs[i]) == thrd_success;
-    facet_range(&jobs[0]);
-    for (int i = 1; i < n; i++) {
-        if (started[i])
-            thrd_join(th[i], NULL);
-        else
-            facet_range(&jobs[i]);
-    }
-#else
-    facet_range(&jobs[0]);
-#endif
+    sl_os_run_parallel(facet_range, jobs, sizeof jobs[0], n);
     out->positions = pos;
     out->normals = nrm;
     out->indices = idx;

@@ -3,13 +3,12 @@
 
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
+
+#include "os/sys.h"
 
 double sl_now_ms(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+    return sl_os_now_ms();
 }
 
 void sl_mesh_cache_init(sl_mesh_cache *c)

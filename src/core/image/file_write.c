@@ -2,27 +2,19 @@
  * each kind of target (a file, a chain of links, a FIFO or device, "-")
  * has its own path and failure handling under one contract. */
 
-/* realpath(3) is XSI in glibc's headers (POSIX.1-2008 has it in base, the
- * build's _POSIX_C_SOURCE alone does not declare it). */
-#ifndef _XOPEN_SOURCE
-#define _XOPEN_SOURCE 700
-#endif
 #include "core/image/file_write.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
+
+#include "os/file.h"
+#include "os/path.h"
 
 #ifndef NAME_MAX
 #define NAME_MAX 255
-#endif
-#ifndef PATH_MAX
-#define PATH_MAX 4096
 #endif
 
 /* Symlinks followed before giving up with ELOOP: Linux's own limit. */
@@ -102,30 +94,24 @@ static bool fail_with(const struct target *t, sl_write_fail *fail, sl_write_fail
     return false;
 }
 
-/* Splits p at its last '/': the directory ("." when there is none, "/"
- * for a name in the root) into dir (malloc'ed); returns the last part. */
+/* Splits p at its last separator (os/path.h): the directory ("." when
+ * there is none, the root for a name in it) into dir (malloc'ed); returns
+ * the last part. */
 static const char *split_dir(const char *p, char **dir)
 {
-    const char *slash = strrchr(p, '/');
-    size_t n;
-
-    if (!slash) {
-        *dir = strdup(".");
-        return p;
+    size_t cap = strlen(p) + 2;
+    *dir = malloc(cap);
+    if (!*dir) {
+        const char *sep = sl_path_last_sep(p);
+        return sep ? sep + 1 : p;
     }
-    n = slash == p ? 1 : (size_t)(slash - p);
-    *dir = malloc(n + 1);
-    if (*dir) {
-        memcpy(*dir, p, n);
-        (*dir)[n] = '\0';
-    }
-    return slash + 1;
+    return sl_path_split(p, *dir, cap);
 }
 
 static char *join(const char *dir, const char *name)
 {
     size_t dl = strlen(dir), nl = strlen(name);
-    bool slash = dl > 0 && dir[dl - 1] != '/';
+    bool slash = dl > 0 && !sl_path_is_sep(dir[dl - 1]);
     char *s = malloc(dl + slash + nl + 1);
     if (!s)
         return NULL;
@@ -138,40 +124,18 @@ static char *join(const char *dir, const char *name)
 
 /* The target of the symlink at link (malloc'ed), relative targets taken
  * from the link's own directory, as the kernel does. */
-static char *read_link(const char *link, const struct stat *lst)
+static char *read_link(const char *link, const sl_os_info *lst)
 {
-    size_t cap = lst->st_size > 0 ? (size_t)lst->st_size + 1 : 256;
-    for (;;) {
-        char *buf = malloc(cap);
-        ssize_t n;
-        if (!buf)
-            return NULL;
-        n = readlink(link, buf, cap);
-        if (n < 0) {
-            free(buf);
-            return NULL;
-        }
-        if ((size_t)n < cap) {
-            char *dir, *full;
-            buf[n] = '\0';
-            if (buf[0] == '/')
-                return buf;
-            split_dir(link, &dir);
-            full = dir ? join(dir, buf) : NULL;
-            free(dir);
-            free(buf);
-            if (!full)
-                errno = ENOMEM;
-            return full;
-        }
-        /* The link changed size since lstat (or /proc's report 0): retry. */
-        free(buf);
-        if (cap > (size_t)PATH_MAX * 4) {
-            errno = ENAMETOOLONG;
-            return NULL;
-        }
-        cap *= 2;
-    }
+    char *buf = sl_os_readlink(link, lst->size), *dir, *full;
+    if (!buf || sl_path_is_absolute(buf))
+        return buf;
+    split_dir(link, &dir);
+    full = dir ? join(dir, buf) : NULL;
+    free(dir);
+    free(buf);
+    if (!full)
+        errno = ENOMEM;
+    return full;
 }
 
 /* A dangling link: follows the chain from path to the first name that
@@ -186,16 +150,16 @@ static bool follow_dangling(struct target *t, sl_write_fail *fail, char *err, si
     if (!cur)
         return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", strerror(ENOMEM));
     for (hops = 0;; hops++) {
-        struct stat lst;
+        sl_os_info lst;
         char *next;
-        if (lstat(cur, &lst) != 0) {
+        if (sl_os_lstat(cur, &lst) != 0) {
             int e = errno;
             if (e == ENOENT)
                 break;
             free(cur);
             return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", strerror(e));
         }
-        if (!S_ISLNK(lst.st_mode)) {
+        if (lst.kind != SL_OS_LINK) {
             /* It appeared since stat said it did not: the caller's race
              * with another process; say so rather than guess. */
             free(cur);
@@ -230,15 +194,15 @@ static bool follow_dangling(struct target *t, sl_write_fail *fail, char *err, si
     }
     if (!t->via_link) {
         /* A plain new name: keep it as given, the directory must exist. */
-        struct stat st;
-        int e = stat(dir, &st) != 0 ? errno : S_ISDIR(st.st_mode) ? 0 : ENOTDIR;
+        sl_os_info st;
+        int e = sl_os_stat(dir, &st) != 0 ? errno : st.kind == SL_OS_DIRECTORY ? 0 : ENOTDIR;
         free(dir);
         t->real = cur;
         if (e)
             return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", strerror(e));
         return true;
     }
-    real_dir = realpath(dir, NULL);
+    real_dir = sl_os_realpath(dir);
     if (!real_dir) {
         int e = errno;
         free(dir);
@@ -258,7 +222,7 @@ static bool follow_dangling(struct target *t, sl_write_fail *fail, char *err, si
 static bool prepare(struct target *t, const char *path, sl_write_fail *fail, char *err,
                     size_t errlen)
 {
-    struct stat st, lst;
+    sl_os_info st, lst;
     size_t len;
 
     t->path = path ? path : "";
@@ -274,65 +238,41 @@ static bool prepare(struct target *t, const char *path, sl_write_fail *fail, cha
         return true;
     }
     len = strlen(path);
-    if (path[len - 1] == '/')
+    if (sl_path_is_sep(path[len - 1]))
         return fail_with(t, fail, SL_WRITE_BAD_INPUT, err, errlen,
-                         "the name ends in '/', a directory's: expected a file name");
+                         "the name ends in '%c', a directory's: expected a file name",
+                         path[len - 1]);
 
-    if (stat(path, &st) != 0) {
+    if (sl_os_stat(path, &st) != 0) {
         int e = errno;
         if (e != ENOENT)
             return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", strerror(e));
         return follow_dangling(t, fail, err, errlen);
     }
-    if (lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode))
+    if (sl_os_lstat(path, &lst) == 0 && lst.kind == SL_OS_LINK)
         t->via_link = true;
-    if (S_ISDIR(st.st_mode))
+    if (st.kind == SL_OS_DIRECTORY)
         return fail_with(t, fail, SL_WRITE_BAD_INPUT, err, errlen,
                          "%s: expected a file name, not a directory", strerror(EISDIR));
-    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) {
+    if (st.kind == SL_OS_STREAM) {
         /* Opened by the name given: /dev/stdout's chain runs through
          * /proc/self/fd, whose links name no file ("pipe:[123]"). */
         t->kind = TARGET_STREAM;
         t->via_link = false;
         return true;
     }
-    if (!S_ISREG(st.st_mode))
+    if (st.kind != SL_OS_REGULAR)
         return fail_with(t, fail, SL_WRITE_BAD_INPUT, err, errlen,
                          "not a regular file (a block device or another special file): "
                          "expected a file, a FIFO or a character device");
-    if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || access(path, W_OK) != 0)
+    if (!st.write_bits || !sl_os_can_write(path))
         return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "read-only file (%s)",
                          strerror(EACCES));
-    t->real = t->via_link ? realpath(path, NULL) : strdup(path);
+    t->real = t->via_link ? sl_os_realpath(path) : strdup(path);
     if (!t->real)
         return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s",
                          strerror(errno ? errno : ENOMEM));
     return true;
-}
-
-/* mkstemp creates mode 0600; the file should get what open(2) would give
- * it.  umask(2) can only be read by setting it, which races with threads
- * creating files meanwhile, so Linux's /proc/self/status (Umask: field,
- * since 4.7) is asked first. */
-static mode_t current_umask(void)
-{
-    FILE *f = fopen("/proc/self/status", "r");
-    char line[256];
-    mode_t mask;
-
-    if (f) {
-        while (fgets(line, sizeof line, f)) {
-            unsigned int m;
-            if (sscanf(line, "Umask: %o", &m) == 1) {
-                fclose(f);
-                return (mode_t)(m & 0777);
-            }
-        }
-        fclose(f);
-    }
-    mask = umask(022);
-    umask(mask);
-    return mask;
 }
 
 /* Runs emit on f and checks what it left: false with the reason in
@@ -367,7 +307,6 @@ static bool write_in_place(const struct target *t, sl_write_emit emit, void *ctx
 {
     char reason[512];
     FILE *f;
-    int fd;
     bool ok;
 
     if (t->kind == TARGET_STDOUT) {
@@ -375,19 +314,13 @@ static bool write_in_place(const struct target *t, sl_write_emit emit, void *ctx
         if (fflush(stdout) != 0)
             return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen,
                              "standard output: %s", strerror(errno ? errno : EIO));
-        fd = dup(STDOUT_FILENO);
+        f = sl_os_dup_stdout();
     } else {
-        fd = open(t->path, O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        f = sl_os_open_stream(t->path);
     }
-    if (fd < 0)
+    if (!f)
         return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s%s",
                          t->kind == TARGET_STDOUT ? "standard output: " : "", strerror(errno));
-    f = fdopen(fd, "wb");
-    if (!f) {
-        int e = errno;
-        close(fd);
-        return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", strerror(e));
-    }
     ok = run_emit(f, emit, ctx, reason, sizeof reason);
     if (fclose(f) != 0 && ok) {
         ok = false;
@@ -425,15 +358,10 @@ static char *temp_name(const char *real)
 static void sync_dir_of(const char *real)
 {
     char *dir;
-    int fd;
     split_dir(real, &dir);
     if (!dir)
         return;
-    fd = open(dir, O_RDONLY | O_CLOEXEC);
-    if (fd >= 0) {
-        (void)fsync(fd);
-        close(fd);
-    }
+    sl_os_sync_dir(dir);
     free(dir);
 }
 
@@ -443,26 +371,20 @@ static bool write_replace(const struct target *t, sl_write_emit emit, void *ctx,
     char reason[512];
     char *tmp = temp_name(t->real);
     FILE *f;
-    int fd, e;
+    int e;
 
     if (!tmp)
         return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", strerror(ENOMEM));
-    fd = mkstemp(tmp);
-    if (fd < 0) {
+    f = sl_os_create_temp(tmp);
+    if (!f) {
         e = errno;
         free(tmp);
         return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen,
                          "cannot create a temporary file beside it (%s)", strerror(e));
     }
-    if (fchmod(fd, 0666 & ~current_umask()) != 0) {
+    if (sl_os_set_new_mode(f) != 0) {
         snprintf(reason, sizeof reason, "cannot set the file mode (%s)", strerror(errno));
-        close(fd);
-        goto fail_unlink;
-    }
-    f = fdopen(fd, "wb");
-    if (!f) {
-        snprintf(reason, sizeof reason, "%s", strerror(errno));
-        close(fd);
+        fclose(f);
         goto fail_unlink;
     }
     if (!run_emit(f, emit, ctx, reason, sizeof reason)) {
@@ -471,7 +393,7 @@ static bool write_replace(const struct target *t, sl_write_emit emit, void *ctx,
     }
     /* EINVAL: this file system has no fsync (some FUSE ones); the data
      * went as far as it can. */
-    if (fsync(fileno(f)) != 0 && errno != EINVAL) {
+    if (sl_os_sync(f) != 0 && errno != EINVAL) {
         snprintf(reason, sizeof reason, "%s", strerror(errno));
         fclose(f);
         goto fail_unlink;
@@ -480,7 +402,7 @@ static bool write_replace(const struct target *t, sl_write_emit emit, void *ctx,
         snprintf(reason, sizeof reason, "%s", strerror(errno));
         goto fail_unlink;
     }
-    if (rename(tmp, t->real) != 0) {
+    if (sl_os_rename_over(tmp, t->real) != 0) {
         snprintf(reason, sizeof reason, "cannot replace it (%s)", strerror(errno));
         goto fail_unlink;
     }
@@ -489,7 +411,7 @@ static bool write_replace(const struct target *t, sl_write_emit emit, void *ctx,
     return true;
 
 fail_unlink:
-    unlink(tmp);
+    sl_os_remove(tmp);
     free(tmp);
     return fail_with(t, fail, SL_WRITE_RUNTIME, err, errlen, "%s", reason);
 }
@@ -548,13 +470,12 @@ bool sl_write_bytes(const char *path, const void *data, size_t size, sl_write_fa
 
 bool sl_write_in_place(const char *path)
 {
-    struct stat st;
+    sl_os_info st;
     if (!path || !*path)
         return false;
     if (strcmp(path, "-") == 0)
         return true;
-    return stat(path, &st) == 0 &&
-           (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode));
+    return sl_os_stat(path, &st) == 0 && st.kind == SL_OS_STREAM;
 }
 
 int sl_write_exit_status(sl_write_fail fail)
