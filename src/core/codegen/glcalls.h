@@ -27,6 +27,7 @@
 
 #include "core/state/calls.h"
 #include "core/state/frame.h"
+#include "os/printf.h"
 
 /* The fields behind the numbers the live panel (panel.h) can edit: the
  * generator records each with its kind (sl_panel_sel.kind). */
@@ -79,7 +80,7 @@ typedef struct sl_text_buf {
 } sl_text_buf;
 
 #if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
+SL_PRINTF_FORMAT(2, 3)
 #endif
 void sl_text_buf_printf(sl_text_buf *b, const char *fmt, ...);
 void sl_text_buf_free(sl_text_buf *b);

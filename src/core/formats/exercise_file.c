@@ -33,6 +33,7 @@
 #include "core/formats/exercise_file.h"
 #include "core/formats/tour_file.h"
 #include "core/lab/keys.h"
+#include "os/printf.h"
 
 /* An exercise file is a few pages of text; a megabyte is a mistake. */
 #define EXERCISE_MAX_BYTES (1u << 20)
@@ -73,7 +74,7 @@ typedef struct ex_parse {
 
 /* Takes the parse as void *: it is the shared loop's fail too. */
 #if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
+SL_PRINTF_FORMAT(3, 4)
 #endif
 static void fail_at(void *ctx, int line, const char *fmt, ...)
 {

@@ -14,6 +14,7 @@
 #include "core/lab/exercise.h"
 #include "core/state/frame.h"
 #include "core/codegen/glcalls.h"
+#include "os/printf.h"
 
 /* Where a field stops, and why (the messages quote `why`). */
 typedef enum range_kind {
@@ -208,7 +209,7 @@ static void set(sl_lab *lab, sl_panel_sel f, double v)
 static char message[256];
 
 #if defined(__GNUC__)
-__attribute__((format(printf, 1, 2)))
+SL_PRINTF_FORMAT(1, 2)
 #endif
 static const char *say(const char *fmt, ...)
 {

@@ -8,6 +8,7 @@
 #include "core/state/compare_cells.h"
 #include "core/state/frame.h"
 #include "core/light/reference.h"
+#include "os/printf.h"
 
 /* --- text scale ---------------------------------------------------------- */
 
@@ -141,7 +142,7 @@ void sl_hud_title(const sl_lab *lab, char *buf, size_t len)
 }
 
 #if defined(__GNUC__)
-__attribute__((format(printf, 6, 7)))
+SL_PRINTF_FORMAT(6, 7)
 #endif
 static void add(sl_hud_item *h, int *n, int max, int priority, sl_ink ink, const char *fmt, ...)
 {
