@@ -8,6 +8,7 @@
 #include <math.h>
 
 #include "core/geom/mesh.h"
+#include "gl/gl_entry.h" /* GL_RESCALE_NORMAL, which mingw's gl.h lacks */
 
 /* calls.h spells GL's enumerants with GL's values. */
 _Static_assert(SL_GL_LIGHT0 == GL_LIGHT0 && SL_GL_CLIP_PLANE0 == GL_CLIP_PLANE0 &&

@@ -1,11 +1,12 @@
 /* gl_mesh.c - a mesh's GL copy along each draw path (see gl_mesh.h). */
-#define GL_GLEXT_PROTOTYPES 1
 #include "gl/gl_mesh.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <stdint.h>
 #include <string.h>
+
+#include "gl/gl_entry.h"
 
 _Static_assert(sizeof(GLuint) == sizeof(unsigned int), "sl_gl_mesh keeps GLuint as unsigned int");
 _Static_assert(sizeof(GLsizei) == sizeof(int), "sl_gl_mesh keeps GLsizei as int");
@@ -36,23 +37,23 @@ static void draw_arrays(const sl_mesh *m)
 
 static void upload_vbo(sl_gl_mesh *g, const sl_mesh *m)
 {
-    GLsizeiptr vbytes = (GLsizeiptr)m->vertex_count * 3 * (GLsizeiptr)sizeof(float);
-    glGenBuffers(1, &g->vbo[0]);
-    glBindBuffer(GL_ARRAY_BUFFER, g->vbo[0]);
-    glBufferData(GL_ARRAY_BUFFER, vbytes, m->positions, GL_STATIC_DRAW);
+    ptrdiff_t vbytes = (ptrdiff_t)m->vertex_count * 3 * (ptrdiff_t)sizeof(float);
+    sl_gl_gen_buffers(1, &g->vbo[0]);
+    sl_gl_bind_buffer(GL_ARRAY_BUFFER, g->vbo[0]);
+    sl_gl_buffer_data(GL_ARRAY_BUFFER, vbytes, m->positions, GL_STATIC_DRAW);
     /* A smooth sphere's normals are its positions (mesh.h): one buffer. */
     if (m->normals != m->positions) {
-        glGenBuffers(1, &g->vbo[1]);
-        glBindBuffer(GL_ARRAY_BUFFER, g->vbo[1]);
-        glBufferData(GL_ARRAY_BUFFER, vbytes, m->normals, GL_STATIC_DRAW);
+        sl_gl_gen_buffers(1, &g->vbo[1]);
+        sl_gl_bind_buffer(GL_ARRAY_BUFFER, g->vbo[1]);
+        sl_gl_buffer_data(GL_ARRAY_BUFFER, vbytes, m->normals, GL_STATIC_DRAW);
     }
-    glGenBuffers(1, &g->vbo[2]);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 (GLsizeiptr)m->triangle_count * 3 * (GLsizeiptr)sizeof(uint32_t), m->indices,
+    sl_gl_gen_buffers(1, &g->vbo[2]);
+    sl_gl_bind_buffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
+    sl_gl_buffer_data(GL_ELEMENT_ARRAY_BUFFER,
+                 (ptrdiff_t)m->triangle_count * 3 * (ptrdiff_t)sizeof(uint32_t), m->indices,
                  GL_STATIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    sl_gl_bind_buffer(GL_ARRAY_BUFFER, 0);
+    sl_gl_bind_buffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     g->index_count = (GLsizei)(m->triangle_count * 3);
 }
 
@@ -60,15 +61,15 @@ static void draw_vbo(const sl_gl_mesh *g)
 {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    glBindBuffer(GL_ARRAY_BUFFER, g->vbo[0]);
+    sl_gl_bind_buffer(GL_ARRAY_BUFFER, g->vbo[0]);
     glVertexPointer(3, GL_FLOAT, 0, NULL);
     if (g->vbo[1])
-        glBindBuffer(GL_ARRAY_BUFFER, g->vbo[1]);
+        sl_gl_bind_buffer(GL_ARRAY_BUFFER, g->vbo[1]);
     glNormalPointer(GL_FLOAT, 0, NULL);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
+    sl_gl_bind_buffer(GL_ELEMENT_ARRAY_BUFFER, g->vbo[2]);
     glDrawElements(GL_TRIANGLES, g->index_count, GL_UNSIGNED_INT, NULL);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    sl_gl_bind_buffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    sl_gl_bind_buffer(GL_ARRAY_BUFFER, 0);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
 }
@@ -99,6 +100,12 @@ void sl_gl_mesh_draw(sl_gl_mesh *g, const sl_mesh *m, sl_draw_path path)
         glCallList(g->list);
         break;
     case SL_DRAW_VBO:
+        /* A driver without buffer objects (gl_entry.h): the same arrays
+         * from client memory, the same picture. */
+        if (!sl_gl_has_buffers()) {
+            draw_arrays(m);
+            break;
+        }
         if (!g->vbo[0])
             upload_vbo(g, m);
         draw_vbo(g);
@@ -118,6 +125,6 @@ void sl_gl_mesh_release(sl_gl_mesh *g)
         glDeleteLists(g->list, 1);
     for (int i = 0; i < 3; i++)
         if (g->vbo[i])
-            glDeleteBuffers(1, &g->vbo[i]);
+            sl_gl_delete_buffers(1, &g->vbo[i]);
     memset(g, 0, sizeof *g);
 }

@@ -15,6 +15,7 @@
 
 #include "core/state/depth_auto.h"
 #include "gl/readback.h"
+#include "gl/gl_entry.h"
 
 /* The geometry a per-pixel view compares, as a frame of its own.  Without
  * the gizmo: its lines would enter the measured image as error. */
@@ -152,7 +153,7 @@ bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, 
         const sl_view_part *p = &e->parts[i];
         glPixelStorei(GL_UNPACK_SKIP_PIXELS, p->x);
         glPixelStorei(GL_UNPACK_SKIP_ROWS, p->y);
-        glWindowPos2i(x + p->x, y + p->y);
+        sl_gl_window_pos(x + p->x, y + p->y);
         glDrawPixels(p->w, p->h, GL_RGB, GL_UNSIGNED_BYTE, e->img.pixels);
     }
     /* Unpack state is shared with glBitmap and glTexImage: as GL starts. */

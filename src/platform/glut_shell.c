@@ -165,12 +165,17 @@ static void on_timer(int value)
 bool sl_shell_open(const char *argv0, int w, int h, const char *title, const sl_shell_hooks *hk,
                    char *err, size_t errlen)
 {
+#if defined(_WIN32)
+    /* Windows has no DISPLAY: every desktop session can open a window. */
+    const char *display = "the desktop";
+#else
     const char *display = getenv("DISPLAY");
     if (!display || !*display) {
         snprintf(err, errlen, "no display (DISPLAY is unset): expected an X display; "
                               "shading-render draws the same pictures into PNGs without one");
         return false;
     }
+#endif
     static shell sh; /* static for its lifetime, reached only through window data */
     sh.hooks = *hk;
     sh.h = h;
