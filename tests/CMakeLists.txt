@@ -526,3 +526,21 @@ add_test(NAME flood.window
 set_tests_properties(flood.window PROPERTIES LABELS "window;flood" TIMEOUT 300)
 # The browser build (label web; off unless SHADING_WEB_TESTS=ON).
 include(${SL_TESTS}/web/web_tests.cmake)
+
+# --- Wine: shading-lab.exe (scripts/windows.sh builds it and configures a
+# build of its own with these two) against this build's shading-lab, under
+# Xvfb, label wine.  Off unless the exe is given.
+set(SHADING_WINDOWS_EXE "" CACHE FILEPATH "shading-lab.exe for the Wine tests (scripts/windows.sh)")
+set(SHADING_WINE_PREFIX "" CACHE PATH "The Wine prefix the Wine tests run in")
+if(SHADING_WINDOWS_EXE)
+  add_executable(pngeq wine/pngeq.c)
+  target_link_libraries(pngeq PRIVATE shading_core)
+  foreach(case pictures keys-trace paths save exit no-display)
+    add_test(NAME wine.${case}
+      COMMAND ${SL_TESTS}/wine/wine_test.sh ${case} $<TARGET_FILE:shading-lab>
+              ${SHADING_WINDOWS_EXE} $<TARGET_FILE:pngeq> ${SL_SRC})
+    # One at a time: the cases share one wineserver (one prefix).
+    set_tests_properties(wine.${case} PROPERTIES LABELS wine RUN_SERIAL TRUE TIMEOUT 600
+      ENVIRONMENT "WINEPREFIX=${SHADING_WINE_PREFIX}")
+  endforeach()
+endif()
