@@ -95,6 +95,25 @@ sl_add_cmocka_test(image core/image/test_image.c LIBS shading_core SOURCES sl_fi
 sl_add_cmocka_test(png core/image/test_png.c LIBS shading_core SOURCES sl_fixture.c)
 sl_add_cmocka_test(golden_compare core/image/test_golden_compare.c LIBS shading_core SOURCES sl_fixture.c)
 sl_add_cmocka_test(file_write core/image/test_file_write.c LIBS shading_core SOURCES sl_fixture.c)
+# The fsync check bites: the same test built against a writer that ignores
+# fsync's failure must fail (WILL_FAIL), since it renames the file anyway.
+set(SL_NO_FSYNC_C ${CMAKE_BINARY_DIR}/generated/file_write_no_fsync.c)
+add_custom_command(OUTPUT ${SL_NO_FSYNC_C}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${SL_SRC}/src/core/image/file_write.c -DOUTPUT=${SL_NO_FSYNC_C}
+          -P ${SL_TESTS}/core/image/no_fsync_mutant.cmake
+  DEPENDS ${SL_SRC}/src/core/image/file_write.c ${SL_TESTS}/core/image/no_fsync_mutant.cmake
+  VERBATIM)
+add_executable(test_file_write_no_fsync core/image/test_file_write.c sl_fixture.c ${SL_NO_FSYNC_C})
+target_include_directories(test_file_write_no_fsync PRIVATE ${SL_TESTS})
+target_link_libraries(test_file_write_no_fsync PRIVATE PkgConfig::CMOCKA shading_core)
+target_compile_definitions(test_file_write_no_fsync PRIVATE
+  SL_SOURCE_DIR="${SL_SRC}" SL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_test(NAME file_write.a_writer_ignoring_fsync_fails_the_test
+  COMMAND test_file_write_no_fsync fsync_failure_keeps_target)
+set_tests_properties(file_write.a_writer_ignoring_fsync_fails_the_test PROPERTIES WILL_FAIL TRUE)
+# The same four failures through shading-render -o: exit 1, one line.
+add_test(NAME file_write.os_step_failures_exit_1
+  COMMAND ${SL_TESTS}/core/image/write_fail_cli.sh $<TARGET_FILE:shading-render>)
 sl_add_cmocka_test(vec core/math/test_vec.c LIBS shading_core)
 sl_add_cmocka_test(ini_lines core/formats/test_ini_lines.c LIBS shading_core)
 sl_add_cmocka_test(mesh core/geom/test_mesh.c LIBS shading_core)
@@ -535,7 +554,7 @@ set(SHADING_WINE_PREFIX "" CACHE PATH "The Wine prefix the Wine tests run in")
 if(SHADING_WINDOWS_EXE)
   add_executable(pngeq wine/pngeq.c)
   target_link_libraries(pngeq PRIVATE shading_core)
-  foreach(case pictures keys-trace paths save exit no-display)
+  foreach(case pictures keys-trace paths save exit write-fail no-display)
     add_test(NAME wine.${case}
       COMMAND ${SL_TESTS}/wine/wine_test.sh ${case} $<TARGET_FILE:shading-lab>
               ${SHADING_WINDOWS_EXE} $<TARGET_FILE:pngeq> ${SL_SRC})

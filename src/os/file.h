@@ -10,7 +10,7 @@
  *
  * SHADING_OS_FAIL=open|write|fsync|rename in the environment makes that
  * step of writing a new file fail with EIO (write: the stream refuses every
- * byte), on both platforms: the writer's failure tests use it, since no
+ * byte, EBADF), on both platforms: the writer's failure tests use it, since no
  * real disk fails on cue. */
 #ifndef SHADING_OS_FILE_H
 #define SHADING_OS_FILE_H

@@ -232,6 +232,25 @@ case $case_name in
     quit
     echo "q: exit 0"
     ;;
+  write-fail)
+    # The writer's OS steps failing under Windows (SHADING_OS_FAIL, os/file.h):
+    # s says why on one line, and leaves neither the PNG nor a temporary file.
+    for step in open write fsync rename; do
+      d=$tmp/fail-$step
+      export SHADING_OS_FAIL=$step
+      run_lab win "$d" --rotate 20,30
+      unset SHADING_OS_FAIL
+      keys s
+      quit
+      tr -d '\r' <"$d/err" | grep -v '^freeglut\|^This is quite likely' >"$d/err1"
+      [ "$(wc -l <"$d/err1")" -eq 1 ] || fail "$step: expected one line on stderr, got: $(cat "$d/err1")"
+      grep -q "^shading-lab: cannot save a screenshot: cannot write 'lab-0001.png': " "$d/err1" ||
+        fail "$step: unexpected message: $(cat "$d/err1")"
+      left=$(ls "$d" | grep -v '^out$\|^err$\|^err1$' | tr '\n' ' ')
+      [ -z "$left" ] || fail "$step: left behind: $left"
+      echo "$step: $(cat "$d/err1")"
+    done
+    ;;
   no-display)
     # No DISPLAY in the program's Windows environment (cmd's set removes
     # it; Wine's own X driver has it already): the lab must start, draw

@@ -271,6 +271,66 @@ static void failed_write_keeps_target(void **state)
     assert_string_equal(names, "keep.png");
 }
 
+/* Each OS step of writing a file made to fail in turn (SHADING_OS_FAIL,
+ * os/file.h): open (the temporary file), write, fsync, rename.  Each must
+ * give a runtime failure with the one-line message, keep the existing
+ * target byte for byte, and leave nothing else in the directory; a new
+ * name must not appear at all.  A writer that ignored fsync's result
+ * would rename the unsynced file over the target and pass no check here. */
+static void os_step_fails(void **state, const char *step, const char *why)
+{
+    struct tmpdir *t = *state;
+    char path[PATH_MAX], fresh[PATH_MAX], err[512] = "", names[1024];
+    sl_write_fail fail = SL_WRITE_OK;
+
+    in_dir(state, "keep.png", path, sizeof path);
+    in_dir(state, "new.png", fresh, sizeof fresh);
+    spit_text(path, "precious old content\n");
+    assert_int_equal(setenv("SHADING_OS_FAIL", step, 1), 0);
+    bool wrote_old = write_text(path, "the new content\n", &fail, err, sizeof err);
+    sl_write_fail fail_old = fail;
+    char err_old[512];
+    snprintf(err_old, sizeof err_old, "%s", err);
+    bool wrote_new = write_text(fresh, "the new content\n", &fail, err, sizeof err);
+    unsetenv("SHADING_OS_FAIL");
+
+    assert_false(wrote_old);
+    assert_int_equal(fail_old, SL_WRITE_RUNTIME);
+    assert_int_equal(sl_write_exit_status(fail_old), 1);
+    assert_contains(err_old, "cannot write '");
+    assert_contains(err_old, path);
+    assert_contains(err_old, why);
+    assert_null(strchr(err_old, '\n'));
+    assert_file_is(path, "precious old content\n");
+    assert_false(wrote_new);
+    assert_int_equal(fail, SL_WRITE_RUNTIME);
+    list_dir(t->path, names, sizeof names);
+    assert_string_equal(names, "keep.png");
+    /* And without the fault the same calls write. */
+    assert_true(write_text(path, "the new content\n", NULL, err, sizeof err));
+    assert_file_is(path, "the new content\n");
+}
+
+static void open_failure_keeps_target(void **state)
+{
+    os_step_fails(state, "open", "cannot create a temporary file beside it");
+}
+
+static void write_failure_keeps_target(void **state)
+{
+    os_step_fails(state, "write", "'");
+}
+
+static void fsync_failure_keeps_target(void **state)
+{
+    os_step_fails(state, "fsync", strerror(EIO));
+}
+
+static void rename_failure_keeps_target(void **state)
+{
+    os_step_fails(state, "rename", "cannot replace it");
+}
+
 /* A path whose parent is a regular file fails as root too (ENOTDIR). */
 static void parent_is_a_file_fails(void **state)
 {
@@ -456,6 +516,10 @@ static const struct CMUnitTest file_write_tests[] = {
     cmocka_unit_test_setup_teardown(directory_is_refused, make_tmpdir, remove_tmpdir),
     cmocka_unit_test(empty_name_is_refused),
     cmocka_unit_test_setup_teardown(failed_write_keeps_target, make_tmpdir, remove_tmpdir),
+    cmocka_unit_test_setup_teardown(open_failure_keeps_target, make_tmpdir, remove_tmpdir),
+    cmocka_unit_test_setup_teardown(write_failure_keeps_target, make_tmpdir, remove_tmpdir),
+    cmocka_unit_test_setup_teardown(fsync_failure_keeps_target, make_tmpdir, remove_tmpdir),
+    cmocka_unit_test_setup_teardown(rename_failure_keeps_target, make_tmpdir, remove_tmpdir),
     cmocka_unit_test_setup_teardown(parent_is_a_file_fails, make_tmpdir, remove_tmpdir),
     cmocka_unit_test_setup_teardown(missing_directory_fails, make_tmpdir, remove_tmpdir),
     cmocka_unit_test_setup_teardown(readonly_file_is_refused, make_tmpdir, remove_tmpdir),
