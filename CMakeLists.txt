@@ -37,6 +37,11 @@ if(WIN32)
   endif()
 endif()
 
+if(APPLE)
+  # Apple's GL and GLUT still work; they are deprecated since macOS 10.14.
+  add_compile_definitions(GL_SILENCE_DEPRECATION)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED)            # headers (and libGL for the window front end)
@@ -204,6 +209,15 @@ endif()
 add_library(shading_glut STATIC src/platform/glut_shell.c)
 target_include_directories(shading_glut PUBLIC ${SL_INCLUDE_platform})
 target_link_libraries(shading_glut PUBLIC shading_gl ${SL_GLUT_TARGET} OpenGL::GL)
+# The shell against classic GLUT (Apple's framework): compiled in every
+# build with freeglut's extensions hidden (its plain GL/glut.h), so a
+# freeglut-only call that is not guarded fails here, not on a Mac.
+if(NOT WIN32)
+  add_library(shading_glut_classic OBJECT src/platform/glut_shell.c)
+  target_include_directories(shading_glut_classic PRIVATE ${SL_INCLUDE_platform})
+  target_compile_definitions(shading_glut_classic PRIVATE SL_CLASSIC_GLUT)
+  target_link_libraries(shading_glut_classic PRIVATE shading_gl)
+endif()
 add_executable(shading-lab src/app/main_lab.c src/app/lab_window.c)
 target_include_directories(shading-lab PRIVATE ${SL_INCLUDE_app})
 target_link_libraries(shading-lab PRIVATE shading_glut)

@@ -238,7 +238,7 @@ int main(int argc, char **argv)
         return 1;
     }
     sl_shell_hooks hooks = {&app, on_draw, on_key, on_resize, on_press, on_drag, on_release,
-                            on_closing};
+                            on_closing, &app.status};
     char title[160];
     sl_hud_title(&app.lab, title, sizeof title);
     if (!sl_shell_open(argv[0], cli.width, cli.height, title, &hooks, err, sizeof err)) {

@@ -1,11 +1,30 @@
-/* glut_shell.c - the freeglut window (see glut_shell.h). */
+/* glut_shell.c - the freeglut window (see glut_shell.h).  Also builds
+ * against classic GLUT (SL_CLASSIC_GLUT: Apple's framework, or freeglut's
+ * plain GL/glut.h, which the build compiles as a check): without
+ * freeglut's extensions the window data is a file-scope pointer, the main
+ * loop never returns (q exits from sl_shell_quit) and the close button
+ * ends the process without a word to the app. */
 #define GL_GLEXT_PROTOTYPES 1
 #include "platform/glut_shell.h"
 
+#if defined(SL_CLASSIC_GLUT) && defined(__APPLE__)
+#include <GLUT/glut.h>
+#elif defined(SL_CLASSIC_GLUT)
+#include <GL/glut.h>
+#else
 #include <GL/freeglut.h>
+#endif
 #include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
+
+/* freeglut_ext.h's names: glutSetWindowData, glutSetOption,
+ * glutLeaveMainLoop, glutCloseFunc. */
+#if defined(GLUT_ACTION_ON_WINDOW_CLOSE)
+#define SL_FREEGLUT_EXT 1
+#else
+#define SL_FREEGLUT_EXT 0
+#endif
 
 #include "core/lab/mouse.h"
 #include "core/state/state.h"
@@ -19,10 +38,20 @@ typedef struct shell {
     int h;         /* the window's height: GLUT's y is from the top */
 } shell;
 
+#if SL_FREEGLUT_EXT
 static shell *shell_of_window(void)
 {
     return glutGetWindowData();
 }
+#else
+/* Classic GLUT's callbacks carry no pointer of the app's: the one
+ * file-scope variable GLUT forces. */
+static shell *the_shell;
+static shell *shell_of_window(void)
+{
+    return the_shell;
+}
+#endif
 
 static void on_display(void)
 {
@@ -147,12 +176,14 @@ static void on_reshape(int w, int h)
     s->hooks.resize(s->hooks.app, w > 0 ? w : 0, s->h);
 }
 
+#if SL_FREEGLUT_EXT
 static void on_close(void)
 {
     shell *s = shell_of_window();
     if (s && s->hooks.closing)
         s->hooks.closing(s->hooks.app);
 }
+#endif
 
 static void on_timer(int value)
 {
@@ -182,7 +213,9 @@ bool sl_shell_open(const char *argv0, int w, int h, const char *title, const sl_
     int gargc = 1;
     char *gargv[] = {(char *)argv0, NULL};
     glutInit(&gargc, gargv);
+#if SL_FREEGLUT_EXT
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+#endif
     /* GLUT_STENCIL for the depth buffer's sake: GLX sorts configs by
      * larger depth first, so GLUT_DEPTH alone gets llvmpipe's 32-bit depth,
      * while with a stencil it is 24 bits as in the headless context.  Line
@@ -195,14 +228,20 @@ bool sl_shell_open(const char *argv0, int w, int h, const char *title, const sl_
         snprintf(err, errlen, "cannot open a window on display '%.60s'", display);
         return false;
     }
+#if SL_FREEGLUT_EXT
     glutSetWindowData(&sh);
+#else
+    the_shell = &sh;
+#endif
     glutDisplayFunc(on_display);
     glutReshapeFunc(on_reshape);
     glutKeyboardFunc(on_keyboard);
     glutSpecialFunc(on_special);
     glutMouseFunc(on_mouse);
     glutMotionFunc(on_motion);
+#if SL_FREEGLUT_EXT
     glutCloseFunc(on_close);
+#endif
     return true;
 }
 
@@ -213,7 +252,16 @@ void sl_shell_run(void)
 
 void sl_shell_quit(void)
 {
+#if SL_FREEGLUT_EXT
     glutLeaveMainLoop();
+#else
+    /* glutMainLoop never returns: free the GL objects as the close
+     * button would, then end here with the app's status. */
+    shell *s = shell_of_window();
+    if (s && s->hooks.closing)
+        s->hooks.closing(s->hooks.app);
+    exit(s && s->hooks.status ? *s->hooks.status : EXIT_SUCCESS);
+#endif
 }
 
 void sl_shell_redraw(void)

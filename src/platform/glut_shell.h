@@ -29,6 +29,7 @@ typedef struct sl_shell_hooks {
     void (*drag)(void *app, int x, int y);
     void (*release)(void *app);
     void (*closing)(void *app);          /* the close button: the context still exists */
+    const int *status; /* the exit status, for classic GLUT, whose loop never returns */
 } sl_shell_hooks;
 
 /* Opens a w x h window titled title (GLUT sees only argv0, so it cannot
