@@ -49,7 +49,11 @@ find_package(OpenGL REQUIRED)            # headers (and libGL for the window fro
 # Windows it installs no GL/glut.h), FindGLUT elsewhere.
 if(WIN32)
   find_package(FreeGLUT CONFIG REQUIRED)
-  set(SL_GLUT_TARGET FreeGLUT::freeglut_static)
+  if(SHADING_STATIC AND TARGET FreeGLUT::freeglut_static)
+    set(SL_GLUT_TARGET FreeGLUT::freeglut_static)
+  else()
+    set(SL_GLUT_TARGET FreeGLUT::freeglut)
+  endif()
 else()
   find_package(GLUT REQUIRED)
   set(SL_GLUT_TARGET GLUT::GLUT)

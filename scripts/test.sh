@@ -6,6 +6,13 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
 
+# The Windows build: shading-lab.exe cross-built with mingw-w64, zipped,
+# and its Wine tests (ctest -L wine in build-windows/linux); the sysroot is
+# kept between runs.  WINDOWS=0 skips it.
+if [ "${WINDOWS:-1}" != 0 ]; then
+  "$here/scripts/windows.sh"
+fi
+
 # The same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (SHADING_SANITIZE=ON, Debug) in its own directory; SANITIZE=0 skips it.
 # The valgrind tests are left out there: valgrind cannot run ASan binaries.

@@ -75,8 +75,14 @@ build_sysroot() {
 }
 # --- recipe end
 if [ "$(cat "$sysroot/.key" 2>/dev/null)" != "$key" ]; then
-  say "building the sysroot in $sysroot"
-  build_sysroot
+  say "building the sysroot in $sysroot (log: $out/sysroot.log)"
+  mkdir -p "$out"
+  set +e
+  (set -e; build_sysroot) >"$out/sysroot.log" 2>&1
+  st=$?
+  set -e
+  grep '^windows: ' "$out/sysroot.log" || true
+  [ $st -eq 0 ] || { tail -n 20 "$out/sysroot.log" >&2; echo "windows: the sysroot failed to build" >&2; exit 1; }
   echo "$key" > "$sysroot/.key"
 else
   say "sysroot up to date ($key)"
@@ -123,10 +129,16 @@ t3=$(date +%s)
 
 # --- the Wine tests: a Linux shading-lab of this tree to compare with
 if [ $run_tests -eq 1 ]; then
+  # No Mono, no Gecko, no menu entries: the lab needs none of them, and
+  # their installers are most of a new prefix's time.
   export WINEPREFIX=${WINEPREFIX:-$out/wine} WINEDEBUG=-all
+  export WINEDLLOVERRIDES="mscoree,mshtml,winemenubuilder.exe=d"
   if [ ! -f "$WINEPREFIX/system.reg" ]; then
     say "making the Wine prefix $WINEPREFIX"
-    DISPLAY= wineboot -i >/dev/null 2>&1 || true
+    wineboot -i >/dev/null 2>&1 || true
+    # Until every process of the new prefix has settled: one still
+    # starting up once crashed into the first test's stderr.
+    wineserver -w
   fi
   unset PKG_CONFIG_LIBDIR
   lin=$out/linux

@@ -560,6 +560,6 @@ if(SHADING_WINDOWS_EXE)
               ${SHADING_WINDOWS_EXE} $<TARGET_FILE:pngeq> ${SL_SRC})
     # One at a time: the cases share one wineserver (one prefix).
     set_tests_properties(wine.${case} PROPERTIES LABELS wine RUN_SERIAL TRUE TIMEOUT 600
-      ENVIRONMENT "WINEPREFIX=${SHADING_WINE_PREFIX}")
+      ENVIRONMENT "WINEPREFIX=${SHADING_WINE_PREFIX};WINEDLLOVERRIDES=mscoree,mshtml,winemenubuilder.exe=d")
   endforeach()
 endif()

@@ -49,8 +49,9 @@ check_file() { # file module
       '#include <unistd.h>'*|'#include <fcntl.h>'*|'#include <sys/'*|'#include <threads.h>'*|\
       '#include <pthread.h>'*|'#include <windows.h>'*|'#include <io.h>'*|'#include <direct.h>'*)
         # The operating system is the os layer's (src/os): one place for
-        # POSIX and Win32, so the core builds for both unchanged.
-        if [ "$ol" != os ] && [ "$ol" != platform ] && [ "$ol" != app ]; then
+        # POSIX and Win32, so the core builds for both unchanged.  gl may
+        # have windows.h, for wglGetProcAddress (GL's own entry point there).
+        if [ "$ol" = core ] || { [ "$ol" = gl ] && [ "$line" != '#include <windows.h>' ]; }; then
           echo "$f:$n: $ol includes an operating system header, the os layer's: $line"; bad=1
         fi ;;
       '#include <GL/'*|'#include <EGL/'*)

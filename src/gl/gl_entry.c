@@ -5,6 +5,10 @@
 #include <GL/glext.h>
 
 #if defined(_WIN32)
+#include <windows.h>
+#endif
+
+#if defined(_WIN32)
 /* The driver's functions, asked for once: opengl32.dll has one context
  * here (the lab's window), and wglGetProcAddress answers for the current
  * one.  File-scope because GL itself is: the pointers are the driver's. */

@@ -7,9 +7,6 @@
 #ifndef SHADING_GL_ENTRY_H
 #define SHADING_GL_ENTRY_H
 
-#if defined(_WIN32)
-#include <windows.h> /* WINGDIAPI and APIENTRY, which gl.h expects */
-#endif
 #include <GL/gl.h>
 #include <stdbool.h>
 #include <stddef.h>

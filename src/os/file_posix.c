@@ -160,9 +160,9 @@ int sl_os_remove(const char *path)
     return unlink(path);
 }
 
-FILE *sl_os_open_stream(const char *path)
+/* A binary stream on fd (closed when that fails), NULL for fd < 0. */
+static FILE *stream_on(int fd)
 {
-    int fd = open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC);
     FILE *f;
     if (fd < 0)
         return NULL;
@@ -175,19 +175,14 @@ FILE *sl_os_open_stream(const char *path)
     return f;
 }
 
+FILE *sl_os_open_stream(const char *path)
+{
+    return stream_on(open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC));
+}
+
 FILE *sl_os_dup_stdout(void)
 {
-    int fd = dup(STDOUT_FILENO);
-    FILE *f;
-    if (fd < 0)
-        return NULL;
-    f = fdopen(fd, "wb");
-    if (!f) {
-        int e = errno;
-        close(fd);
-        errno = e;
-    }
-    return f;
+    return stream_on(dup(STDOUT_FILENO));
 }
 
 int sl_os_create_new(const char *path)

@@ -26,19 +26,22 @@ winpath() { printf 'Z:%s' "$(printf '%s' "$1" | tr / '\\')"; }
 
 frames() { grep -c '^frame ' "$1" 2>/dev/null || true; }
 
-# run_lab WHO DIR ARGS...: starts the Linux lab (WHO=lin) or the exe under
-# Wine (WHO=win) in DIR, output in DIR/out and DIR/err, and waits for its
-# first frame and window.
+# run_lab WHO DIR ARGS...: starts the Linux lab (WHO=lin), the exe under
+# Wine (WHO=win) or the exe from cmd with DISPLAY removed from its Windows
+# environment (WHO=win-nodisplay: DIR must hold shading-lab.exe) in DIR,
+# output in DIR/out and DIR/err, and waits for its first frame and window.
 run_lab() {
   local who=$1 dir=$2 i
   shift 2
   mkdir -p "$dir"
   out=$dir/out
-  if [ "$who" = lin ]; then
-    (cd "$dir" && exec "$lab" --no-hud --trace --size "$SIZE" "$@") >"$out" 2>"$dir/err" &
-  else
-    (cd "$dir" && exec wine "$exe" --no-hud --trace --size "$SIZE" "$@") >"$out" 2>"$dir/err" &
-  fi
+  case $who in
+    lin) (cd "$dir" && exec "$lab" --no-hud --trace --size "$SIZE" "$@") >"$out" 2>"$dir/err" & ;;
+    win) (cd "$dir" && exec wine "$exe" --no-hud --trace --size "$SIZE" "$@") >"$out" 2>"$dir/err" & ;;
+    win-nodisplay)
+      (cd "$dir" && exec wine cmd /c "set DISPLAY=&& shading-lab.exe --no-hud --trace --size $SIZE $*") \
+        >"$out" 2>"$dir/err" & ;;
+  esac
   lpid=$!
   for i in $(seq $((START_WAIT * 20))); do
     [ "$(frames "$out")" -ge 1 ] && break
@@ -155,11 +158,13 @@ case $case_name in
     echo "flag-keys: traces equal"
     ;;
   paths)
-    # The tour and the exercises copied into a folder with a space, opened
-    # by Windows paths: Z:\...\my course\tours\lecture10.ini, backslashes
-    # all through; step 18's scene is a file beside the tour
-    # (scenes/coloured-light.ini), found from the tour's own folder.
-    course="$tmp/my course"
+    # The tour and the exercises copied into a folder with a space and a
+    # letter past ASCII (a student's user folder), opened by Windows paths:
+    # Z:\...\my course é\tours\lecture10.ini, backslashes all through;
+    # step 18's scene is a file beside the tour (scenes/coloured-light.ini),
+    # found from the tour's own folder.  (The exe's argv and fopen are in
+    # the ANSI code page: é is in every Western one, not every letter is.)
+    course="$tmp/my course é"
     mkdir -p "$course"
     cp -r "$src/tours" "$src/exercises" "$src/scenes" "$course/"
     for step in 18 21; do
@@ -261,20 +266,7 @@ case $case_name in
     (cd "$d" && wine cmd /c 'set DISPLAY=&& set') >"$tmp/env.txt" 2>/dev/null
     grep -qi '^DISPLAY=' "$tmp/env.txt" && fail "cmd's environment still has DISPLAY"
     grep -qi '^PATH=' "$tmp/env.txt" || fail "cmd printed no environment: $(head -c 200 "$tmp/env.txt")"
-    (cd "$d" && exec wine cmd /c "set DISPLAY=&& shading-lab.exe --no-hud --trace --size $SIZE --rotate 20,30") \
-      >"$d/out" 2>"$d/err" &
-    lpid=$!
-    out=$d/out
-    for i in $(seq $((START_WAIT * 20))); do
-      [ "$(frames "$out")" -ge 1 ] && break
-      kill -0 "$lpid" 2>/dev/null || fail "shading-lab exited at start without DISPLAY: $(tr -d '\r' <"$d/err" | tail -n 2)"
-      sleep 0.05
-    done
-    [ "$(frames "$out")" -ge 1 ] || fail "no frame without DISPLAY within $START_WAIT s"
-    wid=$(xdotool search --onlyvisible --name '^shading-lab' | head -n 1)
-    [ -n "$wid" ] || fail "no window without DISPLAY"
-    xdotool windowfocus --sync "$wid" 2>/dev/null || xdotool windowfocus "$wid"
-    sent=0
+    run_lab win-nodisplay "$d" --rotate 20,30
     keys s
     quit
     run_lab lin "$tmp/nd.lin" --rotate 20,30
