@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "core/math/vec.h"
+#include "os/printf.h"
 
 static sl_action redraw(const char *message)
 {
@@ -119,7 +120,7 @@ static sl_light *sel(sl_lab *lab)
  * J y in --scene point changed black light 2, and the message named no
  * light). */
 #if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
+SL_PRINTF_FORMAT(2, 3)
 #endif
 static sl_action said(sl_lab *lab, const char *fmt, ...)
 {
