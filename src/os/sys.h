@@ -19,6 +19,26 @@ int sl_os_cpu_count(void);
  * item runs exactly once whatever the system allows. */
 void sl_os_run_parallel(int (*job)(void *), void *items, size_t size, int n);
 
+/* Threads that live as long as their owner (core/light/row_pool.c), with
+ * a lock and a condition variable to hand them work.  Each handle is
+ * allocated; NULL when the system or the memory refuses (a thread that
+ * cannot start leaves the caller to do its share). */
+typedef struct sl_os_thread sl_os_thread;
+typedef struct sl_os_lock sl_os_lock;
+typedef struct sl_os_cond sl_os_cond;
+
+sl_os_thread *sl_os_thread_start(int (*fn)(void *), void *arg);
+void sl_os_thread_join(sl_os_thread *t); /* waits for fn to return, frees t */
+sl_os_lock *sl_os_lock_new(void);
+void sl_os_lock_free(sl_os_lock *l);
+void sl_os_lock_take(sl_os_lock *l);
+void sl_os_lock_give(sl_os_lock *l);
+sl_os_cond *sl_os_cond_new(void);
+void sl_os_cond_free(sl_os_cond *c);
+void sl_os_cond_wait(sl_os_cond *c, sl_os_lock *l); /* l taken; may wake spuriously */
+void sl_os_cond_signal(sl_os_cond *c);
+void sl_os_cond_broadcast(sl_os_cond *c);
+
 /* Advice that [p, p + n) will be written soon and all of it: transparent
  * huge pages where the kernel has them; nothing elsewhere. */
 void sl_os_advise_huge_pages(void *p, size_t n);

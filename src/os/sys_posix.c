@@ -4,6 +4,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
@@ -49,6 +50,111 @@ void sl_os_run_parallel(int (*job)(void *), void *items, size_t size, int n)
         job(base + (size_t)i * size);
 #endif
 }
+
+#if !defined(__STDC_NO_THREADS__)
+struct sl_os_thread {
+    thrd_t t;
+};
+struct sl_os_lock {
+    mtx_t m;
+};
+struct sl_os_cond {
+    cnd_t c;
+};
+
+sl_os_thread *sl_os_thread_start(int (*fn)(void *), void *arg)
+{
+    sl_os_thread *t = malloc(sizeof *t);
+    if (t && thrd_create(&t->t, fn, arg) != thrd_success) {
+        free(t);
+        t = NULL;
+    }
+    return t;
+}
+
+void sl_os_thread_join(sl_os_thread *t)
+{
+    thrd_join(t->t, NULL);
+    free(t);
+}
+
+sl_os_lock *sl_os_lock_new(void)
+{
+    sl_os_lock *l = malloc(sizeof *l);
+    if (l && mtx_init(&l->m, mtx_plain) != thrd_success) {
+        free(l);
+        l = NULL;
+    }
+    return l;
+}
+
+void sl_os_lock_free(sl_os_lock *l)
+{
+    if (l)
+        mtx_destroy(&l->m);
+    free(l);
+}
+
+void sl_os_lock_take(sl_os_lock *l)
+{
+    mtx_lock(&l->m);
+}
+
+void sl_os_lock_give(sl_os_lock *l)
+{
+    mtx_unlock(&l->m);
+}
+
+sl_os_cond *sl_os_cond_new(void)
+{
+    sl_os_cond *c = malloc(sizeof *c);
+    if (c && cnd_init(&c->c) != thrd_success) {
+        free(c);
+        c = NULL;
+    }
+    return c;
+}
+
+void sl_os_cond_free(sl_os_cond *c)
+{
+    if (c)
+        cnd_destroy(&c->c);
+    free(c);
+}
+
+void sl_os_cond_wait(sl_os_cond *c, sl_os_lock *l)
+{
+    cnd_wait(&c->c, &l->m);
+}
+
+void sl_os_cond_signal(sl_os_cond *c)
+{
+    cnd_signal(&c->c);
+}
+
+void sl_os_cond_broadcast(sl_os_cond *c)
+{
+    cnd_broadcast(&c->c);
+}
+#else
+/* No threads: nothing starts, and the callers work alone. */
+sl_os_thread *sl_os_thread_start(int (*fn)(void *), void *arg)
+{
+    (void)fn;
+    (void)arg;
+    return NULL;
+}
+void sl_os_thread_join(sl_os_thread *t) { (void)t; }
+sl_os_lock *sl_os_lock_new(void) { return NULL; }
+void sl_os_lock_free(sl_os_lock *l) { (void)l; }
+void sl_os_lock_take(sl_os_lock *l) { (void)l; }
+void sl_os_lock_give(sl_os_lock *l) { (void)l; }
+sl_os_cond *sl_os_cond_new(void) { return NULL; }
+void sl_os_cond_free(sl_os_cond *c) { (void)c; }
+void sl_os_cond_wait(sl_os_cond *c, sl_os_lock *l) { (void)c; (void)l; }
+void sl_os_cond_signal(sl_os_cond *c) { (void)c; }
+void sl_os_cond_broadcast(sl_os_cond *c) { (void)c; }
+#endif
 
 void sl_os_advise_huge_pages(void *p, size_t n)
 {

@@ -1,15 +1,13 @@
-/* row_pool.c - the rows of an image over a few C11 threads (see
- * row_pool.h).  The caller works too: a job on n threads wakes n - 1. */
+/* row_pool.c - the rows of an image over a few threads (see row_pool.h;
+ * the threads, lock and condition variables are os/sys.h's).  The caller
+ * works too: a job on n threads wakes n - 1. */
 #include "core/light/row_pool.h"
 
 #include <stdatomic.h>
 #include <stdbool.h>
 #include <stdlib.h>
-#include <unistd.h>
 
-#if !defined(__STDC_NO_THREADS__)
-#include <threads.h>
-#endif
+#include "os/sys.h"
 
 /* Rows per chunk: small enough that the threads finish together (a row
  * of the disc at 1280x960 is some 0.1 ms), large enough that the shared
@@ -18,10 +16,9 @@
 
 struct sl_row_pool {
     int n; /* threads, the caller's included */
-#if !defined(__STDC_NO_THREADS__)
-    thrd_t t[SL_ROW_POOL_MAX];
-    mtx_t mu;
-    cnd_t go, done;
+    sl_os_thread *t[SL_ROW_POOL_MAX];
+    sl_os_lock *mu;
+    sl_os_cond *go, *done;
     unsigned long gen; /* the job's number: a worker runs each once */
     int busy;          /* workers still on the job */
     bool quit;
@@ -29,7 +26,6 @@ struct sl_row_pool {
     void *ctx;
     int rows;
     atomic_int next; /* the first row not yet handed out */
-#endif
 };
 
 static int cores(void)
@@ -42,14 +38,13 @@ static int cores(void)
         if (*end || n < 1)
             n = 1;
     } else {
-        n = sysconf(_SC_NPROCESSORS_ONLN);
+        n = sl_os_cpu_count();
     }
     if (n < 1)
         return 1;
     return n < SL_ROW_POOL_MAX ? (int)n : SL_ROW_POOL_MAX;
 }
 
-#if !defined(__STDC_NO_THREADS__)
 static void work(sl_row_pool *p)
 {
     for (;;) {
@@ -65,23 +60,29 @@ static int worker(void *arg)
 {
     sl_row_pool *p = arg;
     unsigned long seen = 0;
-    mtx_lock(&p->mu);
+    sl_os_lock_take(p->mu);
     for (;;) {
         while (!p->quit && p->gen == seen)
-            cnd_wait(&p->go, &p->mu);
+            sl_os_cond_wait(p->go, p->mu);
         if (p->quit)
             break;
         seen = p->gen;
-        mtx_unlock(&p->mu);
+        sl_os_lock_give(p->mu);
         work(p);
-        mtx_lock(&p->mu);
+        sl_os_lock_take(p->mu);
         if (--p->busy == 0)
-            cnd_signal(&p->done);
+            sl_os_cond_signal(p->done);
     }
-    mtx_unlock(&p->mu);
+    sl_os_lock_give(p->mu);
     return 0;
 }
-#endif
+
+static void free_sync(sl_row_pool *p)
+{
+    sl_os_cond_free(p->done);
+    sl_os_cond_free(p->go);
+    sl_os_lock_free(p->mu);
+}
 
 sl_row_pool *sl_row_pool_create(int n)
 {
@@ -93,29 +94,20 @@ sl_row_pool *sl_row_pool_create(int n)
     if (n > SL_ROW_POOL_MAX)
         n = SL_ROW_POOL_MAX;
     p->n = 1;
-#if !defined(__STDC_NO_THREADS__)
     if (n > 1) {
-        if (mtx_init(&p->mu, mtx_plain) != thrd_success)
-            return p;
-        if (cnd_init(&p->go) != thrd_success) {
-            mtx_destroy(&p->mu);
-            return p;
-        }
-        if (cnd_init(&p->done) != thrd_success) {
-            cnd_destroy(&p->go);
-            mtx_destroy(&p->mu);
+        p->mu = sl_os_lock_new();
+        p->go = sl_os_cond_new();
+        p->done = sl_os_cond_new();
+        if (!p->mu || !p->go || !p->done) {
+            free_sync(p);
             return p;
         }
         atomic_init(&p->next, 0);
-        while (p->n < n && thrd_create(&p->t[p->n - 1], worker, p) == thrd_success)
+        while (p->n < n && (p->t[p->n - 1] = sl_os_thread_start(worker, p)) != NULL)
             p->n++;
-        if (p->n == 1) {
-            cnd_destroy(&p->done);
-            cnd_destroy(&p->go);
-            mtx_destroy(&p->mu);
-        }
+        if (p->n == 1)
+            free_sync(p);
     }
-#endif
     return p;
 }
 
@@ -123,19 +115,15 @@ void sl_row_pool_destroy(sl_row_pool *p)
 {
     if (!p)
         return;
-#if !defined(__STDC_NO_THREADS__)
     if (p->n > 1) {
-        mtx_lock(&p->mu);
+        sl_os_lock_take(p->mu);
         p->quit = true;
-        cnd_broadcast(&p->go);
-        mtx_unlock(&p->mu);
+        sl_os_cond_broadcast(p->go);
+        sl_os_lock_give(p->mu);
         for (int i = 0; i < p->n - 1; i++)
-            thrd_join(p->t[i], NULL);
-        cnd_destroy(&p->done);
-        cnd_destroy(&p->go);
-        mtx_destroy(&p->mu);
+            sl_os_thread_join(p->t[i]);
+        free_sync(p);
     }
-#endif
     free(p);
 }
 
@@ -152,20 +140,18 @@ void sl_row_pool_run(sl_row_pool *p, int rows, sl_row_fn fn, void *ctx)
         fn(ctx, 0, rows);
         return;
     }
-#if !defined(__STDC_NO_THREADS__)
-    mtx_lock(&p->mu);
+    sl_os_lock_take(p->mu);
     p->fn = fn;
     p->ctx = ctx;
     p->rows = rows;
     atomic_store(&p->next, 0);
     p->busy = p->n - 1;
     p->gen++;
-    cnd_broadcast(&p->go);
-    mtx_unlock(&p->mu);
+    sl_os_cond_broadcast(p->go);
+    sl_os_lock_give(p->mu);
     work(p);
-    mtx_lock(&p->mu);
+    sl_os_lock_take(p->mu);
     while (p->busy > 0)
-        cnd_wait(&p->done, &p->mu);
-    mtx_unlock(&p->mu);
-#endif
+        sl_os_cond_wait(p->done, p->mu);
+    sl_os_lock_give(p->mu);
 }
