@@ -79,9 +79,7 @@ typedef struct sl_text_buf {
     bool every_call;         /* write light parameters equal to GL's initial values too */
 } sl_text_buf;
 
-#if defined(__GNUC__)
-SL_PRINTF_FORMAT(2, 3)
-#endif
+SL_PRINTF(2, 3)
 void sl_text_buf_printf(sl_text_buf *b, const char *fmt, ...);
 void sl_text_buf_free(sl_text_buf *b);
 

@@ -73,9 +73,7 @@ typedef struct ex_parse {
 } ex_parse;
 
 /* Takes the parse as void *: it is the shared loop's fail too. */
-#if defined(__GNUC__)
-SL_PRINTF_FORMAT(3, 4)
-#endif
+SL_PRINTF(3, 4)
 static void fail_at(void *ctx, int line, const char *fmt, ...)
 {
     ex_parse *p = ctx;

@@ -21,6 +21,7 @@
 
 #include "core/scene/materials.h"
 #include "core/formats/scene_file.h"
+#include "os/path.h"
 
 
 enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_VIEW, SEC_COUNT };
@@ -45,9 +46,7 @@ typedef struct sf_parse {
 } sf_parse;
 
 /* Takes the parse as void *: it is the shared loop's fail too. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
+SL_PRINTF(3, 4)
 static void sf_fail_at(void *ctx, int line, const char *fmt, ...)
 {
     sf_parse *p = ctx;
@@ -439,7 +438,7 @@ bool sl_scene_file_parse(const char *file, const char *text, size_t len,
         return false;
     }
     /* The scene's name: the file's base name without ".ini". */
-    const char *base = strrchr(file, '/');
+    const char *base = sl_path_last_sep(file);
     base = base ? base + 1 : file;
     size_t bl = strlen(base);
     if (bl > 4 && strcmp(base + bl - 4, ".ini") == 0)

@@ -15,6 +15,7 @@
 #include "core/formats/ini_lines.h"
 #include "core/math/parse.h"
 #include "core/state/fields.h"
+#include "os/path.h"
 
 /* ---- the [view] keys ------------------------------------------------- */
 
@@ -310,7 +311,7 @@ bool sl_scene_resolve_view(const char *name_or_path, sl_scene *out, sl_view *vie
     }
     /* A bare word that names no file is a mistyped preset more often
      * than a missing file: say what the presets are. */
-    if (!strchr(name_or_path, '/') && !strchr(name_or_path, '.')) {
+    if (!sl_path_has_dir(name_or_path) && !strchr(name_or_path, '.')) {
         FILE *f = fopen(name_or_path, "rb");
         if (!f) {
             char names[1024];

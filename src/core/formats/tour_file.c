@@ -29,6 +29,7 @@
 #include "core/lab/keys.h"
 #include "core/math/parse.h"
 #include "core/state/fields.h"
+#include "os/path.h"
 
 /* A tour is a few pages of text; a megabyte is a mistake. */
 #define TOUR_MAX_BYTES (1u << 20)
@@ -74,9 +75,7 @@ typedef struct tour_parse {
 } tour_parse;
 
 /* Takes the parse as void *: it is the shared loop's fail too. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
+SL_PRINTF(3, 4)
 static void fail_at(void *ctx, int line, const char *fmt, ...)
 {
     tour_parse *p = ctx;
@@ -329,7 +328,7 @@ static void value_scene(tour_parse *p, const char *v)
     }
     if (sl_scene_preset(v, &p->d.scene))
         return;
-    if (!strchr(v, '/') && !strchr(v, '.')) {
+    if (!sl_path_has_dir(v) && !strchr(v, '.')) {
         char names[1024];
         FAIL(p, "[step] key 'scene' = '%.40s' is unknown: expected a scene file (a path, "
              "relative to the tour's directory) or a preset: %s", v,
@@ -337,7 +336,7 @@ static void value_scene(tour_parse *p, const char *v)
         return;
     }
     char path[4096];
-    int n = v[0] == '/' ? snprintf(path, sizeof path, "%s", v)
+    int n = sl_path_is_absolute(v) ? snprintf(path, sizeof path, "%s", v)
                         : snprintf(path, sizeof path, "%s/%s", p->dir, v);
     if (n < 0 || (size_t)n >= sizeof path) {
         FAIL(p, "[step] key 'scene' = '%.40s': the path is too long", v);
@@ -476,13 +475,7 @@ sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char 
     p->err = err;
     p->errlen = errlen;
     p->t = t;
-    const char *slash = strrchr(file, '/');
-    if (!slash)
-        snprintf(p->dir, sizeof p->dir, ".");
-    else if (slash == file)
-        snprintf(p->dir, sizeof p->dir, "/");
-    else
-        snprintf(p->dir, sizeof p->dir, "%.*s", (int)(slash - file), file);
+    sl_path_split(file, p->dir, sizeof p->dir);
 
     /* Text only, as scene files: a control byte means the wrong file. */
     const sl_ini_loop loop = {

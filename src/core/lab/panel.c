@@ -208,9 +208,7 @@ static void set(sl_lab *lab, sl_panel_sel f, double v)
 
 static char message[256];
 
-#if defined(__GNUC__)
-SL_PRINTF_FORMAT(1, 2)
-#endif
+SL_PRINTF(1, 2)
 static const char *say(const char *fmt, ...)
 {
     va_list ap;

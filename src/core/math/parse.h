@@ -13,11 +13,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#if defined(__GNUC__)
-#define SL_PRINTF(f, a) __attribute__((format(printf, f, a)))
-#else
-#define SL_PRINTF(f, a)
-#endif
+#include "os/printf.h" /* SL_PRINTF: gnu_printf's checks under mingw too */
 
 /* Writes the message into err (when err and errlen allow) and returns
  * false, so a failing parser ends with `return sl_fail(err, errlen, ...)`. */

@@ -141,9 +141,7 @@ void sl_hud_title(const sl_lab *lab, char *buf, size_t len)
         snprintf(buf, len, "shading-lab: %s, depth %d (drawn: 0)", w.what, d);
 }
 
-#if defined(__GNUC__)
-SL_PRINTF_FORMAT(6, 7)
-#endif
+SL_PRINTF(6, 7)
 static void add(sl_hud_item *h, int *n, int max, int priority, sl_ink ink, const char *fmt, ...)
 {
     if (*n >= max)

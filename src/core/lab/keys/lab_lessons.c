@@ -119,9 +119,7 @@ static sl_light *sel(sl_lab *lab)
  * what kind it is, so a key that changes a light nobody sees says so (j j
  * J y in --scene point changed black light 2, and the message named no
  * light). */
-#if defined(__GNUC__)
-SL_PRINTF_FORMAT(2, 3)
-#endif
+SL_PRINTF(2, 3)
 static sl_action said(sl_lab *lab, const char *fmt, ...)
 {
     int i = sel_index(lab);
