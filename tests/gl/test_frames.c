@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/image/golden.h"
 #include "platform/headless.h"
@@ -295,9 +296,24 @@ static void cut_open_shows_the_inside(void **state)
         sum_two += two.pixels[i];
     }
     assert_true(sum_two > sum_one);
+    /* Closed again: the sphere as before, but under the lecture's
+     * (0, 0, 1, 0) the two-sided step moved light 0 to (-1, 1, 1, 0) and it
+     * stays there (r restores it), so the picture is the closed sphere lit
+     * from there. */
+    const float off_axis[4] = {-1.0f, 1.0f, 1.0f, 0.0f};
+    assert_memory_equal(lab.s.scene.lights[0].position, off_axis, sizeof off_axis);
     (void)sl_lab_key(&lab, 'W');
+    assert_true(!lab.s.scene.clip && !lab.s.scene.two_side);
     sl_image back = draw(&lab);
-    assert_int_equal(differing(&closed, &back), 0);
+    sl_lab moved;
+    lab_with(&moved, "lecture", 20.0f, 30.0f);
+    moved.s.mode = SL_MODE_SUBDIVIDE;
+    moved.s.depth = 3;
+    memcpy(moved.s.scene.lights[0].position, off_axis, sizeof off_axis);
+    sl_image closed_moved = draw(&moved);
+    assert_true(differing(&closed, &back) > 1000);
+    assert_int_equal(differing(&closed_moved, &back), 0);
+    sl_image_free(&closed_moved);
     sl_image_free(&closed);
     sl_image_free(&one);
     sl_image_free(&two);

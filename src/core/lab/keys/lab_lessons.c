@@ -384,6 +384,9 @@ static bool lit_only_on_axis(const sl_scene *s)
     return true;
 }
 
+/* Slides 22-23's light direction, where the cut sphere's inside shows. */
+static const float OFF_AXIS[4] = {-1.0f, 1.0f, 1.0f, 0.0f};
+
 sl_action sl_key_cut_open(sl_lab *lab, int key)
 {
     (void)key;
@@ -404,8 +407,7 @@ sl_action sl_key_cut_open(sl_lab *lab, int key)
          * cut sphere reads as a solid egg.  Light 0 moves up and left
          * (slides 22-23's direction), where the inside shows. */
         if (lit_only_on_axis(s)) {
-            const float off_axis[4] = {-1.0f, 1.0f, 1.0f, 0.0f};
-            memcpy(s->lights[0].position, off_axis, sizeof off_axis);
+            memcpy(s->lights[0].position, OFF_AXIS, sizeof OFF_AXIS);
             return redraw("GL_LIGHT_MODEL_TWO_SIDE: the inside is lit by the reversed normal; "
                           "light 0 moved to (-1, 1, 1, 0): from the viewer it lit the inside "
                           "as the outside, a solid egg");
@@ -415,5 +417,8 @@ sl_action sl_key_cut_open(sl_lab *lab, int key)
     }
     s->clip = false;
     s->two_side = false;
+    if (memcmp(s->lights[0].position, OFF_AXIS, sizeof OFF_AXIS) == 0)
+        return redraw("the closed sphere: one-sided lighting; light 0 stays at (-1, 1, 1, 0), "
+                      "r restores the scene's");
     return redraw("the closed sphere: one-sided lighting");
 }
