@@ -8,9 +8,14 @@ ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
 
 # The Windows build: shading-lab.exe cross-built with mingw-w64, zipped,
 # and its Wine tests (ctest -L wine in build-windows/linux); the sysroot is
-# kept between runs.  WINDOWS=0 skips it.
-if [ "${WINDOWS:-1}" != 0 ]; then
-  "$here/scripts/windows.sh"
+# kept between runs.  WINDOWS=0 skips it; WINDOWS=1 requires it.  It needs
+# the vendored sources (../shared/vendor beside the clone, or SL_VENDOR):
+# without them, and WINDOWS unset, it is skipped with a line saying so.
+vendor=${SL_VENDOR:-$here/../shared/vendor}
+if [ "${WINDOWS:-}" = 1 ] || { [ "${WINDOWS:-}" != 0 ] && [ -d "$vendor/debian-src" ]; }; then
+  SL_VENDOR=$vendor "$here/scripts/windows.sh"
+elif [ "${WINDOWS:-}" != 0 ]; then
+  echo "windows: skipped: no vendored sources in $vendor (set SL_VENDOR, or WINDOWS=1 to require the leg)"
 fi
 
 # The same suite built with AddressSanitizer and UndefinedBehaviorSanitizer

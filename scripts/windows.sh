@@ -18,9 +18,10 @@ host=x86_64-w64-mingw32
 say() { echo "windows: $*"; }
 t0=$(date +%s)
 
-# --- what Debian must have: the cross compiler, Wine, zlib for mingw, Xvfb
+# --- what Debian must have: the cross compiler, Wine (wine64, and wine for
+# its commands: wine, wineboot, wineserver), zlib for mingw, Xvfb, xdotool
 missing=()
-for p in mingw-w64 wine64 libz-mingw-w64-dev xvfb zip cmake pkg-config libcglm-dev; do
+for p in mingw-w64 wine wine64 libz-mingw-w64-dev xvfb xdotool zip cmake pkg-config libcglm-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'ok installed' || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
