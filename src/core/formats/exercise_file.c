@@ -89,35 +89,14 @@ static void fail_at(void *ctx, int line, const char *fmt, ...)
 
 /* ---- values read here ---- */
 
-/* Text the built-in font (text.h) draws: printable ASCII, not empty, and
- * not cut short by a comment character. */
+/* Text the built-in font (text.h) draws (ini_lines.h). */
 static bool plain_text(ex_parse *p, const char *key, const char *v, size_t max, char *out)
 {
-    size_t n = strlen(v);
-    if (p->cut) {
-        FAIL(p, "[exercise] key '%s' = '%.40s': the text stops at a ';' or '#', which start a "
-             "comment: expected text without either, and no comment after it on its line", key,
-             v);
-        return false;
-    }
-    if (n == 0) {
-        FAIL(p, "[exercise] key '%s' is empty: expected text", key);
-        return false;
-    }
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = (unsigned char)v[i];
-        if (c < 0x20 || c > 0x7e) {
-            FAIL(p, "[exercise] key '%s' = '%.40s': byte 0x%02x: expected printable ASCII (the "
-                 "built-in font draws no other characters)", key, v, c);
-            return false;
-        }
-    }
-    if (n > max) {
-        FAIL(p, "[exercise] key '%s' is %zu characters long: expected at most %zu", key, n, max);
-        return false;
-    }
-    memcpy(out, v, n + 1);
-    return true;
+    char why[300];
+    if (sl_ini_plain_text("[exercise]", key, v, p->cut, max, out, why, sizeof why))
+        return true;
+    FAIL(p, "%s", why);
+    return false;
 }
 
 static void value_id(ex_parse *p, const char *v)

@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/math/parse.h"
+
 sl_ini_step sl_ini_next(sl_ini_text *t, char *str, int num, bool *cut, char *why,
                         size_t whylen)
 {
@@ -210,5 +212,29 @@ bool sl_ini_run(const sl_ini_loop *l)
                             "a comment");
         return false;
     }
+    return true;
+}
+
+bool sl_ini_plain_text(const char *sec, const char *key, const char *value, bool cut, size_t max,
+                       char *out, char *why, size_t whylen)
+{
+    size_t n = strlen(value);
+    if (cut)
+        return sl_fail(why, whylen, "%s key '%s' = '%.40s': the text stops at a ';' or '#', which "
+                       "start a comment: expected text without either, and no comment after it "
+                       "on its line", sec, key, value);
+    if (n == 0)
+        return sl_fail(why, whylen, "%s key '%s' is empty: expected text", sec, key);
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)value[i];
+        if (c < 0x20 || c > 0x7e)
+            return sl_fail(why, whylen, "%s key '%s' = '%.40s': byte 0x%02x: expected printable "
+                           "ASCII (the built-in font draws no other characters)", sec, key, value,
+                           c);
+    }
+    if (n > max)
+        return sl_fail(why, whylen, "%s key '%s' is %zu characters long: expected at most %zu",
+                       sec, key, n, max);
+    memcpy(out, value, n + 1);
     return true;
 }

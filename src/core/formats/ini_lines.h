@@ -48,6 +48,13 @@ bool sl_ini_header(const char *text, char *name, size_t size, char *why, size_t 
 /* Appends the newline inih needs to end the line. */
 void sl_ini_end_line(char *str);
 
+/* Prose a format keeps (a caption, a prompt, a hint) as the built-in font
+ * can draw it: printable ASCII, 1 to max characters, not cut short by a
+ * comment character (cut: sl_ini_next's).  Into out (max + 1 bytes); false
+ * with why, "SEC key 'k' ...: expected ...". */
+bool sl_ini_plain_text(const char *sec, const char *key, const char *value, bool cut, size_t max,
+                       char *out, char *why, size_t whylen);
+
 /* One format's reading, for the loop every format shares (sl_ini_run).
  * The format keeps its own state in ctx and says what a header means and
  * how it words a failure (its FILE:LINE: message function); the loop reads, cleans and checks the lines, keeps *line (and

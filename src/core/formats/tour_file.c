@@ -237,34 +237,15 @@ static void header(void *ctx, const char *text)
 
 /* ---- values ---- */
 
-/* Text the built-in font (text.h) can draw: printable ASCII, not empty. */
+/* Text the built-in font (text.h) can draw (ini_lines.h). */
 static bool plain_text(tour_parse *p, const char *sec, const char *key, const char *v, size_t max,
                        char *out)
 {
-    size_t n = strlen(v);
-    if (p->cut) {
-        FAIL(p, "%s key '%s' = '%.40s': the text stops at a ';' or '#', which start a comment: "
-             "expected text without either, and no comment after it on its line", sec, key, v);
-        return false;
-    }
-    if (n == 0) {
-        FAIL(p, "%s key '%s' is empty: expected text (what to look at)", sec, key);
-        return false;
-    }
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = (unsigned char)v[i];
-        if (c < 0x20 || c > 0x7e) {
-            FAIL(p, "%s key '%s' = '%.40s': byte 0x%02x: expected printable ASCII (the "
-                 "built-in font draws no other characters)", sec, key, v, c);
-            return false;
-        }
-    }
-    if (n > max) {
-        FAIL(p, "%s key '%s' is %zu characters long: expected at most %zu", sec, key, n, max);
-        return false;
-    }
-    memcpy(out, v, n + 1);
-    return true;
+    char why[300];
+    if (sl_ini_plain_text(sec, key, v, p->cut, max, out, why, sizeof why))
+        return true;
+    FAIL(p, "%s", why);
+    return false;
 }
 
 /* "22-23", "3, 20", "10, 13, 23": slide numbers and ranges, written back
