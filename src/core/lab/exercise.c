@@ -1,7 +1,8 @@
 /* exercise.c - the exercises: the set built by the reader (exercise_file.c),
  * applied to the lab, walked by the exercise keys, and the verdict on a
- * comparison (see exercise.h).  No file and no key replay here: lab.c's
- * key table calls sl_key_exercise, so this module sits below lab.c. */
+ * comparison under the contract of exercise_fields.h (see exercise.h).
+ * No file and no key replay here: lab.c's key table calls
+ * sl_key_exercise, so this module sits below lab.c. */
 #include "core/lab/exercise.h"
 
 #include <stdio.h>

@@ -30,11 +30,13 @@
  *                answer = www          --keys syntax: the keys that solve it from the
  *                                      start (required, at least one)
  *                allow = light0.position.w, depth
- *                                      the panel numbers the student may change (default
- *                                      none; the names are listed in docs/exercises.md)
+ *                                      the fields the student may change (default none;
+ *                                      exercise_fields.h, docs/exercises.md); the answer
+ *                                      may change no other
  *                rmse = 0.5            pass when RMSE <= this, 0 to 255 (required)
  *                max = 8               and the largest channel difference <= this,
  *                                      0 to 255 (required)
+ *                size = 512 512        the pixels both pictures are graded at
  *                hint = text           up to three, shown one at a time (H)
  *
  * The messages read "FILE:LINE: [exercise] key 'k' = v: expected ...".
