@@ -20,4 +20,18 @@ if(SHADING_WEB_TESTS)
   add_test(NAME web.gl4es_patches COMMAND ${SL_SRC}/scripts/web.sh --check-gl4es)
   set_tests_properties(web.gl4es_patches PROPERTIES LABELS web TIMEOUT 180
     FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
+  # A --keys replay, a tour step and an exercise's verdict: the page's
+  # equal the native program's.
+  add_test(NAME web.parity
+    COMMAND ${SL_TESTS}/web/parity.sh $<TARGET_FILE:shading-render> ${CMAKE_BINARY_DIR}/web-parity)
+  set_tests_properties(web.parity PROPERTIES LABELS web TIMEOUT 300
+    FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
+  # The pictures of tests/web/cases.txt, page against native, within the
+  # bound (RMSE <= 1.5 levels, <= 0.2% of pixels off by more than 2); the
+  # cases marked known to differ are reported, not failed.
+  add_test(NAME web.pictures
+    COMMAND ${SL_TESTS}/web/compare_native.sh ${SL_TESTS}/web/cases.txt
+            $<TARGET_FILE:shading-render> ${CMAKE_BINARY_DIR}/web-pictures)
+  set_tests_properties(web.pictures PROPERTIES LABELS web TIMEOUT 900
+    FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
 endif()
