@@ -1,15 +1,18 @@
 /*
- * gl4es_check.c - the five gl4es bugs of patches/gl4es/, each drawn in
+ * gl4es_check.c - the gl4es bugs of patches/gl4es/, each drawn in
  * WebGL and read back (scripts/web.sh --check-gl4es; ctest label web).
  *
  * One check per patch, each failing without it: a spot light's cutoff, its
  * unnormalised direction, glDrawPixels drawing black, GL_UNPACK_SKIP_ROWS,
- * and INVALID_OPERATION from texture 0 after glDrawPixels.
+ * INVALID_OPERATION from texture 0 after glDrawPixels, and glWindowPos
+ * with a viewport that does not start at the window's corner.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
  */
+#define GL_GLEXT_PROTOTYPES 1 /* glWindowPos2i */
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -186,6 +189,24 @@ int main(void)
     pixel(23, 21, hi);
     snprintf(why, sizeof why, "rows got %d and %d, expected 30 and 40", lo[0], hi[0]);
     report("drawpixels_skip_rows", lo[0] == 30 && hi[0] == 40 && lo[1] == 30 && hi[2] == 40, why);
+
+    /* glWindowPos is in window coordinates whatever the viewport: a green
+     * block at window (40, 8) drawn with the viewport on the right half. */
+    unsigned char green[4 * 4 * 3];
+    for (int i = 0; i < 4 * 4; i++) {
+        green[3 * i + 1] = 255;
+        green[3 * i] = green[3 * i + 2] = 0;
+    }
+    glViewport(0, 0, SIZE, SIZE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glViewport(SIZE / 2, 0, SIZE / 2, SIZE);
+    glWindowPos2i(40, 8);
+    glDrawPixels(4, 4, GL_RGB, GL_UNSIGNED_BYTE, green);
+    glViewport(0, 0, SIZE, SIZE);
+    pixel(41, 9, c);
+    snprintf(why, sizeof why, "pixel (41, 9) got (%d, %d, %d), expected (0, 255, 0)", c[0], c[1],
+             c[2]);
+    report("window_pos_in_window_coordinates", c[0] == 0 && c[1] == 255 && c[2] == 0, why);
 
     /* glDrawPixels draws through gl4es's blit, whose texture update
      * touched texture 0 (generateMipmap, texParameter): no error either. */
