@@ -12,6 +12,8 @@
 // name (-o, --save-state, --export-c) is written back where ARGS say.  The
 // program's standard output and error are passed on, and its exit status
 // is this script's; 1 when the browser fails or does not report in time.
+// WEB_TIMING=1 adds the page's times to standard error: from navigation to
+// the program's start (fetches, wasm compile) and its run.
 'use strict';
 const fs = require('fs');
 const http = require('http');
@@ -86,6 +88,7 @@ const job = {
   args: pageArgs,
   cwd: process.cwd(),
   files: [...inputs.keys()],
+  timing: Boolean(process.env.WEB_TIMING),
   outputs: pageArgs.filter((a) => a.includes('/sl-out/')).map((a) => a.slice(a.indexOf('/sl-out/'))),
 };
 
