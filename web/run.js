@@ -136,15 +136,23 @@ let profile = null, log = null;
 // until then); WEB_KEEP=1 keeps it and its log, for a look.
 function finish(status) {
   server.close();
+  // The browser's helpers (GPU, renderer, network) share its process
+  // group and write to the profile until they end: the group is killed,
+  // and a profile that cannot be removed is reported, never the result.
   const end = () => {
-    if (profile && !process.env.WEB_KEEP) fs.rmSync(profile, { recursive: true, force: true, maxRetries: 5 });
-    else if (profile) process.stderr.write(`web: browser log kept in ${log}\n`);
+    if (profile && !process.env.WEB_KEEP) {
+      try {
+        fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+      } catch (e) {
+        process.stderr.write(`web: could not remove ${profile}: ${e.code || e.message}\n`);
+      }
+    } else if (profile) process.stderr.write(`web: browser log kept in ${log}\n`);
     process.exit(status);
   };
   if (browser && browser.exitCode === null && browser.signalCode === null) {
     browser.removeAllListeners('exit');
-    browser.on('exit', end);
-    browser.kill('SIGKILL');
+    browser.on('exit', () => setTimeout(end, 200));
+    try { process.kill(-browser.pid, 'SIGKILL'); } catch (e) { browser.kill('SIGKILL'); }
   } else {
     end();
   }
@@ -167,7 +175,7 @@ if (servePort !== null) {
     `--user-data-dir=${profile}`, url];
   if (process.getuid && process.getuid() === 0) flags.unshift('--no-sandbox');
   const out = fs.openSync(log, 'w');
-  browser = spawn(chromium, flags, { stdio: ['ignore', out, out] });
+  browser = spawn(chromium, flags, { stdio: ['ignore', out, out], detached: true });
   browser.on('error', (e) => { if (!finished) { finished = true; process.stderr.write(`web: cannot start ${chromium}: ${e.message}\n`); finish(1); } });
   browser.on('exit', (code) => {
     if (finished) return;

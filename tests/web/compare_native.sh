@@ -14,6 +14,9 @@ set -u
 cases=$1 native=$2 out=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
+# The cases name the repository's files by relative paths (tours/...).
+cd "$here" || exit 1
 bad=0
 printf '%-32s %7s %8s %4s  %s\n' case rmse 'off>2 %' max verdict
 while IFS='|' read -r name args; do
