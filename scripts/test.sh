@@ -11,7 +11,7 @@ ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
 # kept between runs.  WINDOWS=0 skips it; WINDOWS=1 requires it.  It needs
 # the vendored sources (../shared/vendor beside the clone, or SL_VENDOR):
 # without them, and WINDOWS unset, it is skipped with a line saying so.
-vendor=${SL_VENDOR:-$here/../shared/vendor}
+. "$here/scripts/vendor.sh"
 if [ "${WINDOWS:-}" = 1 ] || { [ "${WINDOWS:-}" != 0 ] && [ -d "$vendor/debian-src" ]; }; then
   SL_VENDOR=$vendor "$here/scripts/windows.sh"
 elif [ "${WINDOWS:-}" != 0 ]; then

@@ -16,12 +16,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=${WEB_BUILD_DIR:-$here/build-web}
-# The vendored sources sit beside the clone (../shared/vendor); a git
-# worktree finds them beside its main clone.
-vendor=${SHADING_VENDOR:-$here/../shared/vendor}
-if [ ! -d "$vendor" ] && common=$(git -C "$here" rev-parse --path-format=absolute --git-common-dir 2>/dev/null); then
-  vendor=$(dirname "$common")/../shared/vendor
-fi
+. "$here/scripts/vendor.sh" # vendor: the vendored sources (SL_VENDOR)
 gl4es_tar=$vendor/gl4es-17f0894.tar.gz
 inih_dir=$vendor/inih-r55
 # Debian's emscripten finds acorn through NODE_PATH.
@@ -50,7 +45,7 @@ install_missing() {
 build_gl4es() {
   # gl4es writes its library into its source tree (lib/libGL.a).
   local src=$out/gl4es-src bld=$out/gl4es-build lib=$out/gl4es-src/lib/libGL.a p
-  [ -f "$gl4es_tar" ] || die "gl4es tarball '$gl4es_tar' is missing: expected the vendored gl4es-17f0894.tar.gz (set SHADING_VENDOR to its folder)"
+  [ -f "$gl4es_tar" ] || die "gl4es tarball '$gl4es_tar' is missing: expected the vendored gl4es-17f0894.tar.gz (set SL_VENDOR to its folder)"
   if [ -f "$lib" ] && [ -z "$(find "$gl4es_tar" "$here/patches/gl4es" -newer "$lib" -print -quit)" ]; then
     return 0
   fi
@@ -75,7 +70,7 @@ build_gl4es() {
 # The lab's two programs (web/CMakeLists.txt) and the page around them.
 build_lab() {
   local bld=$out/lab-build
-  [ -f "$inih_dir/ini.c" ] || die "inih source '$inih_dir/ini.c' is missing: expected the vendored inih-r55 (set SHADING_VENDOR to its folder)"
+  [ -f "$inih_dir/ini.c" ] || die "inih source '$inih_dir/ini.c' is missing: expected the vendored inih-r55 (set SL_VENDOR to its folder)"
   emcmake cmake -S "$here/web" -B "$bld" -DCMAKE_BUILD_TYPE=Release \
     -DGL4ES_DIR="$out/gl4es-src" -DINIH_DIR="$inih_dir" >"$out/lab-cmake.log" 2>&1 ||
     die "lab: cmake failed, see $out/lab-cmake.log"

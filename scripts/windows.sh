@@ -9,7 +9,8 @@
 # clone, only read); SL_WINDOWS_BUILD: the build folder (build-windows).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-vendor=${SL_VENDOR:-$repo/../shared/vendor}
+here=$repo
+. "$repo/scripts/vendor.sh" # vendor: the vendored sources (SL_VENDOR)
 out=${SL_WINDOWS_BUILD:-$repo/build-windows}
 jobs=${JOBS:-2}
 run_tests=1
