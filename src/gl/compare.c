@@ -4,6 +4,8 @@
 #include <GL/gl.h>
 #include <stdio.h>
 
+#include "core/state/mode.h"
+#include "core/ui/cell_label.h"
 #include "gl/text.h"
 
 void sl_compare_grid(int w, int h, int n, int *cols, int *rows)
@@ -60,18 +62,16 @@ void sl_compare_draw_labels(const sl_compare_item *cells, int n, int w, int h, f
         sl_rect c = sl_compare_cell(w, h, n, i);
         if (c.w < 1 || c.h < 1)
             continue;
-        const char *label = cells[i].label;
         /* The scissor keeps a label inside its own cell when the cell is
          * narrower than the text. */
         glScissor(c.x, c.y, c.w, c.h);
-        /* Scale 1 is the 8x13 font 6 pixels in and down, on a panel 3
-         * pixels wider each way; every length grows with the scale. */
-        const float s = scale < 1.0f ? 1.0f : scale;
-        int tx = c.x + (int)(6 * s),
-            ty = c.y + c.h - (int)((6 + SL_TEXT_LINE_H - SL_TEXT_DESCENT) * s);
-        sl_text_panel(tx - (int)(3 * s), ty - (int)((SL_TEXT_DESCENT + 2) * s),
-                      (int)((sl_text_width(label) + 6) * s), (int)((SL_TEXT_LINE_H + 4) * s), panel);
-        sl_text_draw_scaled(tx, ty, label, white, s);
+        const sl_mode_info *mi = sl_mode_at(cells[i].mode);
+        sl_cell_label cl;
+        sl_cell_label_make(c.x, c.y, c.w, c.h, cells[i].label, mi && mi->view == SL_VIEW_ERROR,
+                           scale, &cl);
+        sl_text_panel(cl.panel.x, cl.panel.y, cl.panel.w, cl.panel.h, panel);
+        for (int k = 0; k < cl.n; k++)
+            sl_text_draw_scaled(cl.x, cl.y[k], cl.line[k], white, cl.scale);
         /* A one-pixel frame on the cell's left and top edges separates it
          * from its neighbours; the sphere never reaches the edges. */
         if (c.x > 0)

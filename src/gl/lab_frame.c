@@ -5,6 +5,7 @@
 
 #include "gl/compare.h"
 #include "gl/gizmo.h"
+#include "gl/heat_labels_draw.h"
 #include "core/ui/hud.h"
 #include "gl/pixel_views.h"
 #include "core/light/reference.h"
@@ -31,6 +32,12 @@ bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
                        : sl_pixel_view_draw(r, f, x, y, w, h, err, errlen);
     if (ok && gizmo)
         sl_gizmo_draw(&lights);
+    if (ok && f->view == SL_VIEW_ERROR) {
+        /* The bar's numbers and word, at the viewport's own text scale. */
+        sl_heat_labels hl;
+        sl_heat_labels_make(x, y, w, h, sl_text_scale_auto(w, h), &hl);
+        sl_heat_labels_draw(&hl, x, y, w, h);
+    }
     return ok;
 }
 
@@ -48,7 +55,7 @@ bool sl_render_compare(sl_renderer *r, const sl_lab *lab, int x, int y, int w, i
         rects[i] = sl_compare_cell(w, h, n, i);
         frames[i] = sl_frame_for(&cells[i].lab, cells[i].mode);
     }
-    int scale = labels ? sl_text_scale(&lab->ov, w, h) : 0;
+    float scale = labels ? sl_text_scale(&lab->ov, w, h) : 0.0f;
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, w, h);
     glViewport(x, y, w, h);

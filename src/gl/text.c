@@ -207,14 +207,19 @@ int sl_text_width(const char *s)
 
 void sl_text_begin(int w, int h)
 {
+    sl_text_begin_in(0, 0, w, h);
+}
+
+void sl_text_begin_in(int x, int y, int w, int h)
+{
     if (w < 1)
         w = 1;
     if (h < 1)
         h = 1;
-    glViewport(0, 0, w, h);
+    glViewport(x, y, w, h);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
+    glOrtho(x, x + w, y, y + h, -1.0, 1.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glDisable(GL_LIGHTING);

@@ -55,6 +55,9 @@ void sl_text_panel(int x, int y, int w, int h, const float rgba[4]);
  * pixels: no lighting, depth test or texture, a pixel projection, filled
  * polygons.  sl_render sets all of it again for the next frame. */
 void sl_text_begin(int w, int h);
+/* The same for the viewport (x, y, w, h) of a larger drawable: window
+ * pixels within it, the rest of the drawable left alone. */
+void sl_text_begin_in(int x, int y, int w, int h);
 
 /* The RGB an ink of textbox.h stands for. */
 const float *sl_text_ink(sl_ink ink);

@@ -15,6 +15,7 @@
 #include "core/lab/lab.h"
 #include "gl/lab_frame.h"
 #include "gl/render.h"
+#include "core/ui/cell_label.h"
 #include "gl/text.h"
 #include "sl_test.h"
 
@@ -178,7 +179,13 @@ static void check_cells(sl_compare_set set, int w, int h)
         sl_image single = {0};
         render_into(c.w, c.h, &cells[i].lab, &single);
         const char *label = cells[i].label;
-        const int label_w = sl_text_width(label) + 12, label_h = SL_TEXT_LINE_H + 12;
+        /* The label's panel as compare.c draws it (cell_label.h), with a
+         * margin; rows counted from the cell's top. */
+        const sl_mode_info *mi = sl_mode_at(cells[i].mode);
+        sl_cell_label cl;
+        sl_cell_label_make(c.x, c.y, c.w, c.h, label, mi && mi->view == SL_VIEW_ERROR, 1.0f, &cl);
+        const int label_w = cl.panel.x - c.x + cl.panel.w + 6,
+                  label_h = c.y + c.h - cl.panel.y + 6;
         long differ = 0, label_lit = 0;
         int max_d = 0;
         for (int y = 0; y < c.h; y++) {

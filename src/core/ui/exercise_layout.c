@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/ui/heat_labels.h"
 #include "core/ui/keepout.h"
 #include "core/state/mode.h"
 #include "core/light/reference.h"
@@ -197,6 +198,11 @@ int sl_exercise_layout_keep(const sl_exercise_layout *L, sl_box *out, int max)
     if (L->heat_bar && n < max)
         out[n++] = sl_box_make(you.x + you.w - SL_HEAT_BAR_PX - 2, you.y, SL_HEAT_BAR_PX + 2,
                                you.h);
+    /* and its numbers (heat_labels.h, at the picture's own scale) */
+    sl_heat_labels hl;
+    sl_heat_labels_make(you.x, you.y, you.w, you.h, sl_text_scale_auto(you.w, you.h), &hl);
+    if (L->heat_bar && n < max && hl.n > 0)
+        out[n++] = hl.box;
     return n;
 }
 

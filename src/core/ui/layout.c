@@ -7,6 +7,8 @@
 #include <string.h>
 
 #include "core/state/compare_cells.h"
+#include "core/ui/cell_label.h"
+#include "core/ui/heat_labels.h"
 #include "core/ui/help_layout.h"
 #include "core/ui/keepout.h"
 
@@ -260,25 +262,27 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
     /* The error view's colour scale runs up its right edge (reference.h). */
     sl_mode shown = sl_compare_cell_mode(lab, index);
     const sl_mode_info *mi = sl_mode_at(shown);
-    if (mi && mi->view == SL_VIEW_ERROR && !lab->ov.plate && cell.w >= 4 * SL_HEAT_BAR_PX)
+    if (mi && mi->view == SL_VIEW_ERROR && !lab->ov.plate && cell.w >= 4 * SL_HEAT_BAR_PX) {
         grid_keep_box(g, sl_box_make(cell.x + cell.w - SL_HEAT_BAR_PX - 2, cell.y,
                                      SL_HEAT_BAR_PX + 2,
                              cell.h));
+        /* and its numbers (lab_frame.c draws them at the cell's scale) */
+        sl_heat_labels hl;
+        sl_heat_labels_make(cell.x, cell.y, cell.w, cell.h, sl_text_scale_auto(cell.w, cell.h),
+                            &hl);
+        grid_keep_box(g, hl.box);
+    }
     if (index >= 0) {
-        /* compare.c's label at the cell's top-left: its text 6 pixels in
-         * and down, on a panel 3 pixels wider each way, all times the
-         * text scale. */
+        /* compare.c's label at the cell's top-left (cell_label.h). */
         char label[96] = "error of subdivide d8";
         if (in->label)
             in->label(lab, index, label, sizeof label);
-        float s = sl_text_scale(&lab->ov, in->w, in->h);
-        if (s < 1.0f)
-            s = 1.0f;
-        /* Measured at scale 1 and grown, as compare.c draws it. */
-        sl_text_metrics one = sl_text_metrics_for(1.0f);
-        int tw = sl_text_px(&one, label);
-        int bh = (int)ceilf(26 * s);
-        grid_keep_box(g, sl_box_make(cell.x, cell.y + cell.h - bh, (int)ceilf((tw + 14) * s), bh));
+        sl_cell_label cl;
+        sl_cell_label_make(cell.x, cell.y, cell.w, cell.h, label,
+                           mi && mi->view == SL_VIEW_ERROR, sl_text_scale(&lab->ov, in->w, in->h),
+                           &cl);
+        grid_keep_box(g, sl_box_make(cl.panel.x - 3, cl.panel.y - 3, cl.panel.w + 6,
+                                     cl.panel.h + 6));
     }
     /* Where the gizmo draws each light: a model-frame light turns with
      * the sphere (camera.h). */

@@ -15,6 +15,8 @@
 #include <string.h>
 
 #include "gl/compare.h"
+#include "core/ui/cell_label.h"
+#include "core/ui/heat_labels.h"
 #include "core/ui/layout.h"
 #include "core/lab/lab.h"
 #include "core/lab/tour.h"
@@ -150,8 +152,11 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
                  * on a panel within 24 pixels of the top. */
                 char text[96];
                 sl_compare_cell_label(lab, c, text, sizeof text);
-                sl_font one = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX);
-                sl_box label = {cell.x, cell.y + cell.h - 24, sl_font_width(&one, text) + 12, 24};
+                const sl_mode_info *cmi = sl_mode_at(sl_compare_cell_mode(lab, c));
+                sl_cell_label cl;
+                sl_cell_label_make(cell.x, cell.y, cell.w, cell.h, text,
+                                   cmi && cmi->view == SL_VIEW_ERROR, L->scale, &cl);
+                sl_box label = cl.panel;
                 if (meets_disc(b, cell))
                     fail_msg("%s: HUD box %d,%d %dx%d covers cell %d's sphere", where, b.x, b.y,
                              b.w, b.h, c);
@@ -911,6 +916,45 @@ static void tour_captions_show_in_full(void **state)
     sl_tour_free(t);
 }
 
+/* The error bar's labels: the word and the levels 0 and 128+ at least,
+ * right-aligned left of the bar, inside the view and their box, none
+ * touching another; a view with no bar has none. */
+static void heat_bar_is_numbered(void **state)
+{
+    (void)state;
+    const int sz[][2] = {{512, 512}, {300, 200}, {160, 100}, {1280, 960}, {600, 150}, {40, 40}};
+    for (size_t k = 0; k < sizeof sz / sizeof sz[0]; k++) {
+        int w = sz[k][0], h = sz[k][1];
+        sl_heat_labels hl;
+        float s = sl_text_scale_auto(w, h);
+        sl_heat_labels_make(10, 20, w, h, s, &hl);
+        if (w < 4 * SL_HEAT_BAR_PX) {
+            assert_int_equal(hl.n, 0);
+            continue;
+        }
+        bool word = false, zero = false, top = false;
+        sl_font f = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX * hl.scale);
+        sl_box view = {10, 20, w, h};
+        for (int i = 0; i < hl.n; i++) {
+            const sl_heat_label *l = &hl.label[i];
+            word = word || strcmp(l->text, "error") == 0;
+            zero = zero || strcmp(l->text, "0") == 0;
+            top = top || strcmp(l->text, "128+") == 0;
+            sl_box g = {l->x, l->y - (int)f.descent, sl_font_width(&f, l->text),
+                        (int)(f.ascent + f.descent)};
+            if (!inside(g, view) || !inside(g, hl.box))
+                fail_msg("%dx%d: '%s' leaves the view or its box", w, h, l->text);
+            if (g.x + g.w > 10 + w - SL_HEAT_BAR_PX)
+                fail_msg("%dx%d: '%s' runs into the bar", w, h, l->text);
+            for (int j = 0; j < i; j++)
+                if (hl.label[j].y - l->y < (int)(f.ascent + f.descent))
+                    fail_msg("%dx%d: '%s' touches '%s'", w, h, l->text, hl.label[j].text);
+        }
+        if (!word || !zero || !top)
+            fail_msg("%dx%d: the bar lacks its word, 0 or 128+ (%d labels)", w, h, hl.n);
+    }
+}
+
 static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(overlays_never_cover_the_sphere_or_each_other),
     cmocka_unit_test(the_hud_shows_at_every_size),
@@ -918,6 +962,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(projector_capitals_are_20_px),
     cmocka_unit_test(help_cuts_no_word),
     cmocka_unit_test(tour_captions_show_in_full),
+    cmocka_unit_test(heat_bar_is_numbered),
     cmocka_unit_test(help_reflows_into_columns),
     cmocka_unit_test(code_panel_beside_the_picture),
     cmocka_unit_test(gizmo_markers_stay_clear),
