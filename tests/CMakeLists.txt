@@ -209,6 +209,7 @@ sl_add_cmocka_test(compare window/test_compare.c LIBS shading_headless)
 # The window's overlays laid out (layout.h, core); the compare grid is compare.c's.
 sl_add_cmocka_test(font core/ui/test_font.c LIBS shading_core)
 sl_add_cmocka_test(hud core/ui/test_hud.c LIBS shading_headless)
+sl_add_cmocka_test(layout_sizes core/ui/test_layout_sizes.c LIBS shading_core)
 # The mouse as keys, the window's own keys, --depth auto following the size.
 sl_add_cmocka_test(mouse core/lab/test_mouse.c LIBS shading_core)
 # The guided tour: tours/lecture10.ini covers every lesson, each step loads

@@ -420,27 +420,35 @@ int sl_panel_find(const sl_panel *p, sl_panel_sel f)
     return -1;
 }
 
-/* Cuts text into at most two lines of cols characters at blanks. */
-static void wrap2(const char *text, int cols, char out[2][SL_PANEL_INFO_MAX])
+/* Breaks text into at most SL_PANEL_INFO_LINES lines of cols characters
+ * at blanks (a word longer than a line where the line ends); returns the
+ * lines it needs, which may be more. */
+static int wrap_info(const char *text, int cols, char out[SL_PANEL_INFO_LINES][SL_PANEL_INFO_MAX])
 {
-    out[0][0] = out[1][0] = '\0';
+    for (int i = 0; i < SL_PANEL_INFO_LINES; i++)
+        out[i][0] = '\0';
     if (cols < 1)
-        return;
-    size_t n = strlen(text), c = (size_t)cols < SL_PANEL_INFO_MAX - 1 ? (size_t)cols : SL_PANEL_INFO_MAX - 1;
-    if (n <= c) {
-        snprintf(out[0], SL_PANEL_INFO_MAX, "%s", text);
-        return;
+        return 0;
+    size_t c = (size_t)cols < SL_PANEL_INFO_MAX - 1 ? (size_t)cols : SL_PANEL_INFO_MAX - 1;
+    int n = 0;
+    while (*text) {
+        while (*text == ' ')
+            text++;
+        if (!*text)
+            break;
+        size_t len = strlen(text), cut = len <= c ? len : c;
+        if (cut < len) {
+            while (cut > 0 && text[cut] != ' ')
+                cut--;
+            if (cut == 0)
+                cut = c;
+        }
+        if (n < SL_PANEL_INFO_LINES)
+            snprintf(out[n], SL_PANEL_INFO_MAX, "%.*s", (int)cut, text);
+        n++;
+        text += cut;
     }
-    size_t cut = c;
-    while (cut > 0 && text[cut] != ' ')
-        cut--;
-    if (cut == 0)
-        cut = c;
-    snprintf(out[0], SL_PANEL_INFO_MAX, "%.*s", (int)cut, text);
-    const char *rest = text + cut;
-    while (*rest == ' ')
-        rest++;
-    snprintf(out[1], SL_PANEL_INFO_MAX, "%.*s", (int)c, rest);
+    return n;
 }
 
 static void add_line(sl_panel_view *v, int x, int y, sl_panel_ink ink, const char *text, int len)
@@ -478,8 +486,13 @@ void sl_panel_place(const sl_panel *p, const sl_lab *lab, int x, int y, int w, i
     else
         snprintf(about, sizeof about, "Tab picks a number, Up/Down change it (Shift: finely); "
                                       "or drag it up and down");
-    wrap2(about, cols, out->info);
-    int info_rows = rows >= 4 ? 1 + (out->info[1][0] != '\0') : rows >= 2 ? 1 : 0;
+    /* The hint whole, in as many rows as it needs, as long as a row of
+     * code keeps its place (it was cut after two: "...or drag it up an"). */
+    int need = wrap_info(about, cols, out->info);
+    int info_rows = need < SL_PANEL_INFO_LINES ? need : SL_PANEL_INFO_LINES;
+    if (info_rows > rows - 1)
+        info_rows = rows - 1 > 0 ? rows - 1 : 0;
+    out->info_cut = need > info_rows;
     int text_rows = rows - info_rows;
     if (p->lines > text_rows)
         text_rows--; /* the last one says which lines show */

@@ -109,6 +109,7 @@ typedef enum sl_panel_ink {
 
 #define SL_PANEL_VIEW_LINES 200
 #define SL_PANEL_INFO_MAX 160
+#define SL_PANEL_INFO_LINES 6 /* the hint under the code wraps into at most this many */
 typedef struct sl_panel_line {
     int x, y;          /* baseline-left, window pixels */
     sl_panel_ink ink;
@@ -124,7 +125,8 @@ typedef struct sl_panel_view {
     sl_panel_line lines[SL_PANEL_VIEW_LINES];
     bool highlight;          /* a selected number is shown: its cell rectangle */
     int hx, hy, hw, hh;
-    char info[2][SL_PANEL_INFO_MAX];
+    char info[SL_PANEL_INFO_LINES][SL_PANEL_INFO_MAX];
+    bool info_cut; /* the box was too low for the whole hint */
     char note[SL_PANEL_INFO_MAX];   /* "lines 12-40 of 52 (Tab scrolls)" when some are hidden */
     int hidden_above, hidden_below; /* text lines scrolled out of the box */
 } sl_panel_view;

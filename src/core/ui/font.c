@@ -54,6 +54,11 @@ sl_font sl_font_at(sl_face face, float em)
     if (stbtt_GetCodepointBox(&info, 'H', &x0, &y0, &x1, &y1))
         f.cap = (float)y1 * s;
     for (int i = 0; i < SL_FONT_GLYPHS; i++) {
+        int gx0, gy0, gx1, gy1;
+        if (stbtt_GetCodepointBox(&info, SL_FONT_FIRST + i, &gx0, &gy0, &gx1, &gy1)) {
+            f.ink_top = (float)gy1 * s > f.ink_top ? (float)gy1 * s : f.ink_top;
+            f.ink_bottom = (float)-gy0 * s > f.ink_bottom ? (float)-gy0 * s : f.ink_bottom;
+        }
         int adv, lsb;
         stbtt_GetCodepointHMetrics(&info, SL_FONT_FIRST + i, &adv, &lsb);
         /* The same product stb_truetype's packer stores as xadvance. */

@@ -31,6 +31,8 @@ typedef struct sl_font {
     float em;                        /* pixels per em */
     float ascent, descent;           /* pixels above and below the baseline */
     float cap;                       /* a capital's height ('H') */
+    float ink_top, ink_bottom;       /* the highest and lowest ink of any glyph,
+                                        above and below the baseline */
     float advance[SL_FONT_GLYPHS];   /* pixels each glyph moves the pen */
 } sl_font;
 

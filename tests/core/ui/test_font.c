@@ -45,6 +45,9 @@ static void widths_are_the_advances(void **state)
     assert_true(sl_font_width_n(&s, "\x01", 1) == s.advance['?' - SL_FONT_FIRST]);
     /* The line's rows (textbox.h): ascender and descender within 15. */
     assert_true(s.ascent + s.descent <= 15.0f && s.ascent > 10.0f && s.cap > 8.0f);
+    /* The ink of printable ASCII lies within the font's line. */
+    assert_true(s.ink_top > s.cap && s.ink_top <= s.ascent);
+    assert_true(s.ink_bottom > 2.0f && s.ink_bottom <= s.descent + 0.5f);
 }
 
 /* The baked atlas has every glyph with ink, anti-aliased: coverage takes
