@@ -2,13 +2,14 @@
 # Makes the README's window screenshots under Xvfb (run on purpose, then
 # look at them before committing):
 #   tests/window/make_screenshots.sh BUILD_DIR OUT_DIR
-# window-hud.png: the window with its HUD; window-help.png: the help
-# beside the picture (h); window-compare.png: the compare view (c) with its
-# HUD in the grid's empty cell; window-panel.png: the code panel beside
-# the picture (g); window-projector.png: 1280x960, the text scale the
-# window's size picks; window-small.png: the help at 300x300, which says
-# how to see the keys it has no room for; window-gizmo.png: a point light
-# outside the view, named in the HUD.
+# At the two sizes a class uses, 600x600 (a laptop) and 1280x960 (a
+# projector, the text scale the window's size picks): window-hud.png: the
+# window with its HUD; window-help.png: page 1 of the help beside the
+# picture (h); window-compare.png: the compare view (c) with its HUD in the
+# grid's empty cell and the error bar's numbers; window-panel.png: the code
+# panel beside the picture (g); window-projector.png: a tour step with its
+# caption at 1280x960; window-small.png: the help at 400x300, in pages;
+# window-gizmo.png: a point light outside the view, named in the HUD.
 set -euo pipefail
 build=$1 out=$2
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -52,9 +53,9 @@ shot() { # NAME SIZE KEYS... -- ARGS...
   lpid=""
 }
 shot window-hud 600x600 -- --mode subdivide --depth 3 --rotate 20,30
-shot window-help 1000x600 h -- --mode interpolate --rotate 20,30
-shot window-compare 1200x420 c -- --depth 3 --rotate 20,30
-shot window-panel 1000x600 g -- --mode subdivide --depth 3 --rotate 20,30 --scene spot
-shot window-projector 1280x960 -- --mode subdivide --depth 4 --rotate 20,30 --scene highlight
-shot window-small 300x300 h -- --mode subdivide --depth 3
+shot window-help 600x600 h -- --mode interpolate --rotate 20,30
+shot window-compare 1280x960 c -- --depth 3 --rotate 20,30
+shot window-panel 1280x960 g -- --mode subdivide --depth 3 --rotate 20,30 --scene spot
+shot window-projector 1280x960 Next -- --tour "$here/../../tours/lecture10.ini"
+shot window-small 400x300 h -- --mode subdivide --depth 3
 shot window-gizmo 600x600 z $(for i in $(seq 12); do printf "shift+Right "; done) -- --mode subdivide --depth 3 --scene point
