@@ -51,24 +51,14 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
         return false;
     }
     /* The panel follows the text scale like the HUD and the help (a
-     * projector at 1280x960 reads 2.5x), but never past the scale at which
-     * its widest line still fits the box: a call cut before its numbers
-     * teaches nothing (seen at 1280x960, 2.5x in a 560-pixel box).  Cells
-     * are whole pixels so the hit test and the drawing agree. */
+     * projector at 1280x960 reads 2.5x); a line wider than the box wraps
+     * onto indented rows (panel.h), so nothing is cut and nothing needs
+     * the type smaller.  Cells are whole pixels so the hit test and the
+     * drawing agree. */
     float scale = sl_text_scale(&lab->ov, win_w, win_h);
-    if (p.widest > 0) {
-        float fit = (float)(w - 12) / (float)(p.widest * sl_code_cell_w(1.0f));
-        if (scale > fit)
-            scale = fit;
-    }
     if (scale < 1.0f)
         scale = 1.0f;
     int cell_w = sl_code_cell_w(scale), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
-    /* The cell rounds to whole pixels: never past what the box holds. */
-    if (p.widest > 0 && cell_w * p.widest > w - 12 && cell_w > sl_code_cell_w(1.0f)) {
-        int most = (w - 12) / p.widest;
-        cell_w = most > sl_code_cell_w(1.0f) ? most : sl_code_cell_w(1.0f);
-    }
     int pad = (int)(6 * scale + 0.5f);
     sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, pad, v);
     sl_panel_draw(v, win_w, win_h);
@@ -79,14 +69,14 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
      * dimming after drawing needs no second ink per line). */
     static const float veil[4] = {0.0f, 0.0f, 0.0f, 0.65f};
     const sl_panel_layout *l = &v->layout;
-    const int cols = cell_w > 0 ? (w - 2 * pad) / cell_w : 0;
     for (int i = 0; sl_exercise_shown(lab) && i < p.count; i++) {
         const sl_panel_span *s = &p.spans[i];
-        int row = s->line - l->first_line, c1 = s->col1 < cols ? s->col1 : cols;
-        if (row < 0 || row >= l->shown || s->col0 >= c1 || sl_exercise_allows(lab, s->field))
+        int vx, vtop, room;
+        if (sl_exercise_allows(lab, s->field) ||
+            !sl_panel_cell_at(l, s->line, s->col0, &vx, &vtop, &room))
             continue;
-        sl_text_panel(l->x + s->col0 * cell_w, l->top - (row + 1) * line_h,
-                      (c1 - s->col0) * cell_w, line_h, veil);
+        int cells = s->col1 - s->col0 < room ? s->col1 - s->col0 : room;
+        sl_text_panel(vx, vtop - line_h, cells * cell_w, line_h, veil);
     }
     if (layout)
         *layout = v->layout;

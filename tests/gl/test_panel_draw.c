@@ -4,6 +4,8 @@
  * outside the panel's box. */
 #include "sl_test.h"
 
+#include "core/ui/textbox.h"
+
 #include <GL/gl.h>
 #include <string.h>
 
@@ -115,12 +117,16 @@ static void panel_follows_the_text_scale(void **state)
         assert_int_equal(sl_panel_hit(&p, &l, x, y), sel);
     }
     assert_int_equal(cells[1], 2 * cells[0]);
-    /* A narrow box holds the widest line at a smaller scale, never cut. */
+    /* A narrow box keeps the text scale and wraps the lines wider than
+     * it: every row it draws lies inside the box. */
     lab.ov.text_scale = 4;
     sl_panel_layout l;
     assert_true(sl_panel_draw_lab(&lab, 600, 600, w, h, 600, 20, 670, 920, &l));
-    assert_true(p.widest * l.cell_w <= 670);
-    assert_true(l.cell_w >= cells[0] / 2);
+    assert_int_equal(l.cell_w, sl_code_cell_w(4.0f));
+    assert_true(p.widest * l.cell_w > 670);
+    assert_true(l.rows > l.shown);
+    for (int r = 0; r < l.rows; r++)
+        assert_true(l.x + (l.row_indent[r] + l.row_len[r]) * l.cell_w <= 600 + 670);
     sl_panel_free(&p);
     sl_headless_destroy(ctx);
 }

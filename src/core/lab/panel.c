@@ -463,6 +463,51 @@ static void add_line(sl_panel_view *v, int x, int y, sl_panel_ink ink, const cha
     l->len = len;
 }
 
+#define WRAP_INDENT 2
+
+/* Where line i of p breaks into rows of cols cells (the rows after the
+ * first indented by ind): after a blank, a comma or a '(' that fits, never
+ * inside a number's span; returns how many rows, the first column of
+ * each in starts (may be NULL). */
+static int chunks_of(const sl_panel *p, int i, int cols, int ind, int *starts)
+{
+    const char *line = p->text;
+    for (int k = 0; k < i && line; k++) {
+        line = strchr(line, '\n');
+        line = line ? line + 1 : NULL;
+    }
+    if (!line)
+        return 0;
+    const char *nl = strchr(line, '\n');
+    int len = nl ? (int)(nl - line) : (int)strlen(line);
+    int n = 0, at = 0;
+    do {
+        if (starts && n < SL_PANEL_VIEW_LINES)
+            starts[n] = at;
+        n++;
+        int room = n == 1 ? cols : cols - ind;
+        if (room < 1)
+            room = 1;
+        if (len - at <= room)
+            break;
+        int end = at + room;
+        /* Back to a blank or a comma, not into a span. */
+        int cut = end;
+        while (cut > at + 1 && line[cut - 1] != ' ' && line[cut - 1] != ',' &&
+               line[cut - 1] != '(')
+            cut--;
+        if (cut <= at + 1)
+            cut = end;
+        for (int k = 0; k < p->count; k++) {
+            const sl_panel_span *s = &p->spans[k];
+            if (s->line == i && s->col0 < cut && s->col1 > cut && s->col0 > at)
+                cut = s->col0;
+        }
+        at = cut;
+    } while (at < len && n < SL_PANEL_VIEW_LINES);
+    return n;
+}
+
 void sl_panel_place(const sl_panel *p, const sl_lab *lab, int x, int y, int w, int h, int cell_w,
                     int line_h, int pad, sl_panel_view *out)
 {
@@ -494,66 +539,104 @@ void sl_panel_place(const sl_panel *p, const sl_lab *lab, int x, int y, int w, i
         info_rows = rows - 1 > 0 ? rows - 1 : 0;
     out->info_cut = need > info_rows;
     int text_rows = rows - info_rows;
-    if (p->lines > text_rows)
+    /* A line wider than the box wraps onto rows indented by WRAP_INDENT
+     * cells, never inside a number (a call cut at the edge teaches
+     * nothing: "light0_position[] = {0.0, 0."); the rows scroll. */
+    const int ind = cols > 2 * WRAP_INDENT + 4 ? WRAP_INDENT : 0;
+    int total = 0;
+    for (int i = 0; i < p->lines; i++)
+        total += chunks_of(p, i, cols, ind, NULL);
+    if (total > text_rows)
         text_rows--; /* the last one says which lines show */
     if (text_rows < 1)
         text_rows = 0;
     int first = 0;
-    if (sel >= 0 && text_rows > 0 && p->spans[sel].line >= text_rows)
-        first = p->spans[sel].line - text_rows / 2;
-    if (first > p->lines - text_rows)
-        first = p->lines - text_rows;
-    if (first < 0)
-        first = 0;
-    int shown = p->lines - first < text_rows ? p->lines - first : text_rows;
+    if (sel >= 0 && text_rows > 0) {
+        /* The selected line whole, about mid-box. */
+        int sl_line = p->spans[sel].line, above = 0;
+        first = sl_line;
+        int own = chunks_of(p, sl_line, cols, ind, NULL);
+        while (first > 0 && above + chunks_of(p, first - 1, cols, ind, NULL) + own <=
+                                (text_rows + own) / 2)
+            above += chunks_of(p, --first, cols, ind, NULL);
+    }
+    /* No room left unused at the foot when the text ends. */
+    for (int used = 0;;) {
+        used = 0;
+        for (int i = first; i < p->lines; i++)
+            used += chunks_of(p, i, cols, ind, NULL);
+        if (first == 0 || used + chunks_of(p, first - 1, cols, ind, NULL) > text_rows)
+            break;
+        first--;
+    }
     out->layout.x = x0;
     out->layout.top = top;
     out->layout.cell_w = cell_w;
     out->layout.cell_h = line_h;
     out->layout.first_line = first;
-    out->layout.shown = shown;
-    out->hidden_above = first;
-    out->hidden_below = p->lines - first - shown;
 
     const char *line = p->text;
     for (int i = 0; i < first && line; i++) {
         line = strchr(line, '\n');
         line = line ? line + 1 : NULL;
     }
-    for (int r = 0; r < shown && line; r++) {
+    int r = 0, shown = 0;
+    for (int li = first; li < p->lines && line; li++) {
+        int starts[SL_PANEL_VIEW_LINES];
+        int nc = chunks_of(p, li, cols, ind, starts);
+        if (r + nc > text_rows || r + nc > SL_PANEL_VIEW_LINES)
+            break;
         const char *nl = strchr(line, '\n');
         int len = nl ? (int)(nl - line) : (int)strlen(line);
-        int cut = len < cols ? len : cols;
         const char *lead = line;
         while (*lead == ' ')
             lead++;
         sl_panel_ink ink = strncmp(lead, "GLfloat", 7) == 0 ? SL_PANEL_INK_DATA
                            : lead[0] == '/'                 ? SL_PANEL_INK_NOTE
                                                             : SL_PANEL_INK_CALL;
-        int base = top - (r + 1) * line_h + descent;
-        const sl_panel_span *s = sel >= 0 && p->spans[sel].line == first + r ? &p->spans[sel] : NULL;
-        if (s && s->col0 < cut) {
-            /* Three pieces: glyphs only add pixels, so the number is drawn
-             * in its own colour rather than over the line's. */
-            int c1 = s->col1 < cut ? s->col1 : cut;
-            add_line(out, x0, base, ink, line, s->col0);
-            add_line(out, x0 + s->col0 * cell_w, base, SL_PANEL_INK_SELECTED, line + s->col0,
-                     c1 - s->col0);
-            add_line(out, x0 + c1 * cell_w, base, ink, line + c1, cut - c1);
-            out->highlight = true;
-            out->hx = x0 + s->col0 * cell_w;
-            out->hy = top - (r + 1) * line_h;
-            out->hw = (c1 - s->col0) * cell_w;
-            out->hh = line_h;
-        } else {
-            add_line(out, x0, base, ink, line, cut);
+        const sl_panel_span *s = sel >= 0 && p->spans[sel].line == li ? &p->spans[sel] : NULL;
+        for (int c = 0; c < nc; c++, r++) {
+            int c0 = starts[c], c1 = c + 1 < nc ? starts[c + 1] : len;
+            int indent = c > 0 ? ind : 0, xs = x0 + indent * cell_w;
+            int base = top - (r + 1) * line_h + descent;
+            out->layout.row_line[r] = li;
+            out->layout.row_col[r] = c0;
+            out->layout.row_len[r] = c1 - c0;
+            out->layout.row_indent[r] = indent;
+            if (s && s->col0 >= c0 && s->col0 < c1) {
+                /* Three pieces: glyphs only add pixels, so the number is
+                 * drawn in its own colour rather than over the line's. */
+                int e = s->col1 < c1 ? s->col1 : c1;
+                add_line(out, xs, base, ink, line + c0, s->col0 - c0);
+                add_line(out, xs + (s->col0 - c0) * cell_w, base, SL_PANEL_INK_SELECTED,
+                         line + s->col0, e - s->col0);
+                add_line(out, xs + (e - c0) * cell_w, base, ink, line + e, c1 - e);
+                out->highlight = true;
+                out->hx = xs + (s->col0 - c0) * cell_w;
+                out->hy = top - (r + 1) * line_h;
+                out->hw = (e - s->col0) * cell_w;
+                out->hh = line_h;
+            } else {
+                add_line(out, xs, base, ink, line + c0, c1 - c0);
+            }
         }
+        shown++;
         line = nl ? nl + 1 : NULL;
     }
-    int row = shown;
+    out->layout.shown = shown;
+    out->layout.rows = r;
+    out->hidden_above = first;
+    out->hidden_below = p->lines - first - shown;
+    int row = r;
     if (out->hidden_above || out->hidden_below) {
-        snprintf(out->note, sizeof out->note, "... lines %d-%d of %d (Tab scrolls)", first + 1,
-                 first + shown, p->lines);
+        /* The longest form that fits the box, so it is never cut. */
+        static const char *forms[3] = {"... lines %d-%d of %d (Tab scrolls)",
+                                       "lines %d-%d of %d (Tab)", "%d-%d/%d"};
+        for (int f = 0; f < 3; f++) {
+            snprintf(out->note, sizeof out->note, forms[f], first + 1, first + shown, p->lines);
+            if ((int)strlen(out->note) <= cols)
+                break;
+        }
         add_line(out, x0, top - (row + 1) * line_h + descent, SL_PANEL_INK_NOTE, out->note,
                  (int)strnlen(out->note, (size_t)cols));
         row++;
@@ -563,14 +646,44 @@ void sl_panel_place(const sl_panel *p, const sl_lab *lab, int x, int y, int w, i
                  out->info[i], (int)strlen(out->info[i]));
 }
 
+bool sl_panel_cell_at(const sl_panel_layout *l, int line, int col, int *x, int *y_top, int *room)
+{
+    if (l->rows == 0) {
+        int row = line - l->first_line;
+        if (row < 0 || row >= l->shown)
+            return false;
+        *x = l->x + col * l->cell_w;
+        *y_top = l->top - row * l->cell_h;
+        *room = 1 << 20;
+        return true;
+    }
+    for (int r = 0; r < l->rows; r++)
+        if (l->row_line[r] == line && col >= l->row_col[r] &&
+            col < l->row_col[r] + l->row_len[r]) {
+            *x = l->x + (l->row_indent[r] + col - l->row_col[r]) * l->cell_w;
+            *y_top = l->top - r * l->cell_h;
+            *room = l->row_col[r] + l->row_len[r] - col;
+            return true;
+        }
+    return false;
+}
+
 int sl_panel_hit(const sl_panel *p, const sl_panel_layout *l, int x, int y)
 {
     if (l->cell_w < 1 || l->cell_h < 1 || x < l->x || y >= l->top)
         return -1;
     int row = (l->top - 1 - y) / l->cell_h;
-    if (row >= l->shown)
+    if (row >= (l->rows > 0 ? l->rows : l->shown))
         return -1;
     int line = l->first_line + row, col = (x - l->x) / l->cell_w;
+    if (l->rows > 0) {
+        /* A wrapped line's row: its piece of the line, after the indent. */
+        line = l->row_line[row];
+        col = col - l->row_indent[row];
+        if (col < 0 || col >= l->row_len[row])
+            return -1;
+        col += l->row_col[row];
+    }
     for (int i = 0; i < p->count; i++) {
         const sl_panel_span *s = &p->spans[i];
         if (s->line == line && col >= s->col0 && col < s->col1)

@@ -88,15 +88,26 @@ sl_action sl_panel_key_change(sl_lab *lab, int key);
  * of the first line shown; each character a cell_w x cell_h cell; the
  * text's line first_line is shown first and `shown` lines in all
  * (glcalls_draw.c scrolls to keep the selection in view). */
+#define SL_PANEL_VIEW_LINES 200
 typedef struct sl_panel_layout {
     int x, top;
     int cell_w, cell_h;
     int first_line, shown;
+    /* The rows drawn when lines wrap (sl_panel_place): each row's line,
+     * first column, length and indent in cells; rows 0 means one row per
+     * line from first_line, unwrapped. */
+    int rows;
+    int row_line[SL_PANEL_VIEW_LINES], row_col[SL_PANEL_VIEW_LINES];
+    int row_len[SL_PANEL_VIEW_LINES], row_indent[SL_PANEL_VIEW_LINES];
 } sl_panel_layout;
+/* Where column col of line `line` is drawn: the cell's left x and top y,
+ * and how many cells of the line its row holds from there; false when
+ * the line is not shown. */
+bool sl_panel_cell_at(const sl_panel_layout *l, int line, int col, int *x, int *y_top, int *room);
 /* The panel placed in a box, ready to draw (glcalls.h's sl_panel_draw)
- * or to hand to another text renderer: lines are never wrapped, so a
- * number stays where its span says (a line wider than the box is cut at
- * its edge); the text scrolls so that the selected number shows; the
+ * or to hand to another text renderer: a line wider than the box wraps
+ * onto indented rows, never inside a number, and the layout's row map
+ * says where each piece is; the text scrolls so that the selected number shows; the
  * selected number gets a highlight behind it; one or two lines under the
  * text say what it is and its range, or how to pick one. */
 typedef enum sl_panel_ink {
@@ -107,7 +118,6 @@ typedef enum sl_panel_ink {
     SL_PANEL_INK_INFO,     /* the line under the text: yellow */
 } sl_panel_ink;
 
-#define SL_PANEL_VIEW_LINES 200
 #define SL_PANEL_INFO_MAX 160
 #define SL_PANEL_INFO_LINES 6 /* the hint under the code wraps into at most this many */
 typedef struct sl_panel_line {

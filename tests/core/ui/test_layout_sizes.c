@@ -197,6 +197,24 @@ static void panel_at_four_sizes(void **state)
                 fail_msg("%dx%d: a panel line leaves its box", sizes[k][0], sizes[k][1]);
         }
         assert_false(v.info_cut);
+        /* No code cut: the rows drawn, joined per line, are the lines. */
+        const sl_panel_layout *pl = &v.layout;
+        assert_true(pl->rows > 0);
+        for (int r = 0; r < pl->rows; r++) {
+            bool starts_line = r == 0 || pl->row_line[r - 1] != pl->row_line[r];
+            int expect = starts_line ? 0 : pl->row_col[r - 1] + pl->row_len[r - 1];
+            if (pl->row_col[r] != expect)
+                fail_msg("%dx%d: line %d's row %d starts at column %d, not %d", sizes[k][0],
+                         sizes[k][1], pl->row_line[r], r, pl->row_col[r], expect);
+            bool ends_line = r + 1 == pl->rows || pl->row_line[r + 1] != pl->row_line[r];
+            const char *src = p.text;
+            for (int i = 0; i < pl->row_line[r]; i++)
+                src = strchr(src, '\n') + 1;
+            int len = (int)(strchr(src, '\n') ? strchr(src, '\n') - src : (long)strlen(src));
+            if (ends_line && pl->row_col[r] + pl->row_len[r] != len)
+                fail_msg("%dx%d: line %d is cut at column %d of %d", sizes[k][0], sizes[k][1],
+                         pl->row_line[r], pl->row_col[r] + pl->row_len[r], len);
+        }
         static char got[1024], want[1024];
         got[0] = want[0] = '\0';
         for (int i = 0; i < SL_PANEL_INFO_LINES; i++)
