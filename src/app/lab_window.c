@@ -169,6 +169,8 @@ void sl_window_trace(sl_window *a, double picture_ms)
     for (int i = 0; i < a->layout.nlines; i++)
         if (a->layout.lines[i].kind == SL_BOX_HUD)
             printf("hud %s\n", a->layout.lines[i].text);
+        else if (a->layout.lines[i].kind == SL_BOX_CAPTION)
+            printf("caption %s\n", a->layout.lines[i].text);
     fflush(stdout);
 }
 

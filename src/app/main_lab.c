@@ -225,7 +225,8 @@ int main(int argc, char **argv)
     /* --tour FILE opens on its first step, its caption shown (it used to
      * open on the plain scene with no word that PgDn starts the tour). */
     if (app.lab.tour && app.lab.s.tour_step == 0 && sl_tour_apply(app.lab.tour, 1, &app.lab))
-        sl_note_set(&app.note, "the tour: PgDn the next step, PgUp the one before", 0, 0.0);
+        sl_note_set(&app.note, "the tour: PgDn the next step, PgUp the one before", 0,
+                    sl_now_ms());
     app.width = cli.width;
     app.height = cli.height;
     app.trace = cli.trace;
