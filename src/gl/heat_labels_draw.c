@@ -11,7 +11,9 @@ void sl_heat_labels_draw(const sl_heat_labels *hl, int x, int y, int w, int h)
     if (hl->n == 0)
         return;
     sl_text_begin_in(x, y, w, h);
-    sl_text_panel(hl->box.x, hl->box.y, hl->box.w, hl->box.h, back);
+    for (int i = 0; i < hl->n; i++)
+        sl_text_panel(hl->label[i].back.x, hl->label[i].back.y, hl->label[i].back.w,
+                      hl->label[i].back.h, back);
     sl_text_run runs[SL_HEAT_LABELS_MAX];
     for (int i = 0; i < hl->n; i++)
         runs[i] = (sl_text_run){hl->label[i].x, hl->label[i].y, hl->label[i].text, -1, ink};

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/light/reference.h"
+#include "core/ui/keepout.h"
 
 void sl_heat_labels_make(int x, int y, int w, int h, float scale, sl_heat_labels *out)
 {
@@ -45,17 +46,34 @@ void sl_heat_labels_make(int x, int y, int w, int h, float scale, sl_heat_labels
                  level == SL_HEAT_SCALE_LEVELS ? "+" : "");
         l->y = base;
     }
+    /* Each on a backing of its own; one that would cover the sphere's
+     * disc is left out (the picture comes first). */
+    int cx, cy, r;
+    sl_layout_disc(sl_box_make(x, y, w, h), &cx, &cy, &r);
+    r += SL_HUD_DISC_MARGIN;
+    int kept = 0;
     for (int i = 0; i < out->n; i++) {
         int tw = sl_text_px(&m, L[i].text);
-        widest = tw > widest ? tw : widest;
         L[i].x = right - tw;
+        L[i].back = sl_box_make(L[i].x - m.pad / 2, L[i].y - desc - m.pad / 2, tw + m.pad,
+                                asc + desc + m.pad);
+        if (sl_box_meets_disc(L[i].back, cx, cy, r))
+            continue;
+        widest = tw > widest ? tw : widest;
+        L[kept++] = L[i];
+    }
+    out->n = kept;
+    /* Numbers without the word say nothing: both or none. */
+    if (kept < 2 || strcmp(L[0].text, "error") != 0) {
+        out->n = 0;
+        return;
     }
     /* Too narrow a view for numbers beside the bar: none. */
     if (right - widest - m.pad < x + w / 2) {
         out->n = 0;
         return;
     }
-    int bottom = L[out->n - 1].y - desc - m.pad / 2;
+    int bottom = L[out->n - 1].back.y;
     out->box = sl_box_make(right - widest - m.pad / 2, bottom, widest + m.pad,
-                           top + m.pad / 2 - bottom);
+                           L[0].back.y + L[0].back.h - bottom);
 }

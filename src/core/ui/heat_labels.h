@@ -12,7 +12,8 @@
 
 #define SL_HEAT_LABELS_MAX 6
 typedef struct sl_heat_label {
-    int x, y; /* baseline-left, window pixels */
+    int x, y;  /* baseline-left, window pixels */
+    sl_box back; /* its backing */
     char text[24];
 } sl_heat_label;
 
@@ -26,7 +27,9 @@ typedef struct sl_heat_labels {
 /* The labels of the bar of an error view drawn in the viewport (x, y, w,
  * h): "error" over the bar's top, the levels 0 to SL_HEAT_SCALE_LEVELS at
  * their ticks, right-aligned left of the bar, as many as fit without
- * touching; none when the view has no bar (narrower than 4 bars). */
+ * touching one another or the sphere's disc (keepout.h: a small view
+ * keeps the ends only); none when the view has no bar (narrower than 4
+ * bars). */
 void sl_heat_labels_make(int x, int y, int w, int h, float scale, sl_heat_labels *out);
 
 #endif

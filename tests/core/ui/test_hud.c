@@ -922,7 +922,7 @@ static void tour_captions_show_in_full(void **state)
 static void heat_bar_is_numbered(void **state)
 {
     (void)state;
-    const int sz[][2] = {{512, 512}, {300, 200}, {160, 100}, {1280, 960}, {600, 150}, {40, 40}};
+    const int sz[][2] = {{512, 512}, {300, 200}, {160, 100}, {1280, 960}, {128, 128}, {40, 40}};
     for (size_t k = 0; k < sizeof sz / sizeof sz[0]; k++) {
         int w = sz[k][0], h = sz[k][1];
         sl_heat_labels hl;
@@ -950,8 +950,19 @@ static void heat_bar_is_numbered(void **state)
                 if (hl.label[j].y - l->y < (int)(f.ascent + f.descent))
                     fail_msg("%dx%d: '%s' touches '%s'", w, h, l->text, hl.label[j].text);
         }
-        if (!word || !zero || !top)
+        /* A small view may have no room beside the sphere: then none at
+         * all (numbers without their word say nothing); from 200 rows up
+         * the word, 0 and 128+. */
+        if (hl.n == 0 && h < 200)
+            continue;
+        if (!word || !zero || (!top && h >= 200))
             fail_msg("%dx%d: the bar lacks its word, 0 or 128+ (%d labels)", w, h, hl.n);
+        /* None covers the sphere. */
+        int cx, cy, r;
+        sl_layout_disc(view, &cx, &cy, &r);
+        for (int i = 0; i < hl.n; i++)
+            if (sl_box_meets_disc(hl.label[i].back, cx, cy, r))
+                fail_msg("%dx%d: '%s' covers the sphere", w, h, hl.label[i].text);
     }
 }
 
