@@ -12,24 +12,7 @@
 #include "core/ui/hud.h"
 #include "core/ui/keepout.h"
 #include "sl_test.h"
-
-static sl_lab lab_in(const char *preset)
-{
-    sl_lab lab;
-    sl_lab_init(&lab);
-    sl_scene s;
-    assert_true(sl_scene_preset(preset, &s));
-    sl_lab_set_scene(&lab, &s);
-    return lab;
-}
-
-static const char *press(sl_lab *lab, const char *keys)
-{
-    const char *m = NULL;
-    for (const char *k = keys; *k; k++)
-        m = sl_lab_key(lab, *k).message;
-    return m;
-}
+#include "lab_keys_helpers.h"
 
 static bool hud_has(const sl_lab *lab, const char *want)
 {
