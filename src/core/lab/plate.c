@@ -37,14 +37,17 @@ void sl_plate_layout_make(int w, int h, int char_w, int line_h, int descent, sl_
         return;
     int label_w = longest_name() * char_w + 2 * PLATE_GAP;
     int band = line_h + 2 * PLATE_GAP;
-    /* The column count with the largest spheres, labels fitting first. */
+    /* The column count with the largest spheres, whole labels first, but
+     * not at any price: at 400x300 whole labels left 3 columns of spheres
+     * 3 pixels across, which show no highlight at all.  A sphere two
+     * label bands across shows one; below that the labels are cut. */
     int best = 1, best_size = -1;
     bool best_fits = false;
     for (int c = 1; c <= count; c++) {
         int r = (count + c - 1) / c;
         int cw = w / c, ch = h / r;
         int size = ch - band < cw ? ch - band : cw;
-        bool fits = cw >= label_w;
+        bool fits = cw >= label_w && size >= 2 * band;
         if ((fits && !best_fits) || (fits == best_fits && size > best_size)) {
             best = c;
             best_size = size;
