@@ -128,7 +128,9 @@ static int render_tour_figures(sl_cli *cli)
             snprintf(err, sizeof err, "out of memory");
             goto done;
         }
-        if (!sl_render_lab(r, &cli->lab, w, h, err, sizeof err) ||
+        /* A step may show the material plate (tour.h's plate = true). */
+        if (!(cli->lab.ov.plate ? sl_plate_draw(r, &cli->lab, w, h, NULL, err, sizeof err)
+                                : sl_render_lab(r, &cli->lab, w, h, err, sizeof err)) ||
             !sl_headless_read(ctx, &img, err, sizeof err))
             goto done;
         sl_renderer_destroy(r, true);

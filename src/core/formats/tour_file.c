@@ -144,6 +144,7 @@ static void draft_end(tour_parse *p)
     }
     d->st.compare = d->ov.compare;
     d->st.compare_set = d->ov.compare_set;
+    d->st.plate = d->ov.plate; /* lesson 10's table of materials (plate.h) */
     lab.start = lab.s;
     for (int i = 0; i < d->nkeys; i++) {
         int key = d->keys[i];

@@ -137,6 +137,7 @@ bool sl_tour_apply(const sl_tour *t, int n, sl_lab *lab)
     lab->start = lab->s;
     lab->ov.compare = st->compare;
     lab->ov.compare_set = st->compare_set;
+    lab->ov.plate = st->plate;
     if (lab->s.depth > lab->max_depth)
         lab->max_depth = lab->s.depth;
     return true;

@@ -28,6 +28,8 @@
  *                                    name of its set: modes, viewer (the local
  *                                    viewer off and on), normalize (slides 43-45)
  *                                    or shading (slide 49)
+ *              plate = true|false    the material plate (P) of every preset
+ *                                    (default false)
  *
  * Every other state field is the lab's default: a step is a whole picture,
  * not a change to the one before.  ';' and '#' start comments anywhere, so
@@ -73,6 +75,7 @@ typedef struct sl_tour_step {
     sl_state state;      /* after its keys; tour_step 0 */
     bool compare;        /* the compare view */
     sl_compare_set compare_set; /* its cells (compare = modes|viewer|normalize) */
+    bool plate;          /* the material plate (plate.h) instead of the picture */
 } sl_tour_step;
 /* An empty tour named file (for sl_tour_file); NULL out of memory. */
 sl_tour *sl_tour_new(const char *file);

@@ -123,7 +123,8 @@ static const sl_field fields[] = {
              "viewer off and on, normalize slides 43-45, shading slide 49's flat, Gouraud and "
              "Phong on one sphere"},
     {.key = "gizmo", .type = SL_FIELD_BOOL, OVERLAY(gizmo)},
-    {.key = "plate", .flag = "--materials", .type = SL_FIELD_BOOL, OVERLAY(plate),
+    {.key = "plate", .flag = "--materials", .tour = "plate", .type = SL_FIELD_BOOL,
+     OVERLAY(plate),
      .help = "every material preset as a labelled sphere (the P key)"},
 };
 #define FIELDS ((int)(sizeof fields / sizeof fields[0]))

@@ -482,6 +482,30 @@ static void bad_tours_are_refused_with_their_line(void **state)
     expect_error(longline, 4, "line is 300 characters long");
 }
 
+/* Lesson 10's table of materials: a step shows the plate (plate = true),
+ * the steps either side do not, and a bad value is refused. */
+static void a_step_shows_the_material_plate(void **state)
+{
+    (void)state;
+    sl_tour *t = lecture_tour();
+    sl_lab lab;
+    sl_lab_init(&lab);
+    int plates = 0, at = 0;
+    for (int n = 1; n <= sl_tour_count(t); n++) {
+        assert_true(sl_tour_apply(t, n, &lab));
+        if (lab.ov.plate) {
+            plates++;
+            at = n;
+        }
+    }
+    assert_int_equal(plates, 1);
+    assert_non_null(strstr(sl_tour_step_caption(t, at), "P returns"));
+    assert_true(sl_tour_apply(t, at, &lab) && lab.ov.plate);
+    assert_true(sl_tour_apply(t, at + 1, &lab) && !lab.ov.plate);
+    sl_tour_free(t);
+    expect_error(STEP "plate = maybe\n", 4, "[step] key 'plate' = 'maybe': expected true or false");
+}
+
 /* SL_TOUR_MAX_STEPS steps load; one more is refused at its header. */
 static void step_count_is_bounded(void **state)
 {
@@ -627,6 +651,7 @@ static void all_writes_every_figure_with_its_caption(void **state)
 
 static const struct CMUnitTest tour_tests[] = {
     cmocka_unit_test(lecture_tour_loads),
+    cmocka_unit_test(a_step_shows_the_material_plate),
     cmocka_unit_test(every_lesson_has_a_step_in_order),
     cmocka_unit_test(apply_sets_the_state_and_keeps_overlays),
     cmocka_unit_test(steps_hold_what_the_file_says),
