@@ -573,6 +573,15 @@ static void unlit(sl_lab *lab)
     lab->s.scene.normalize = SL_NORMALIZE_RESCALE;
 }
 
+static void back_material_of_its_own(sl_lab *lab)
+{
+    cut_open_two_sided(lab);
+    lab->s.scene.back_own = true;
+    lab->s.scene.back = lab->s.scene.material;
+    lab->s.scene.back.diffuse[2] = 0.9f;
+    lab->s.scene.back.shininess = 3.0f;
+}
+
 static void adaptive(sl_lab *lab)
 {
     lab->s.subdivision = SL_SUBDIV_ADAPTIVE;
@@ -599,6 +608,7 @@ static const variant variants[] = {
     {"fan", SL_MODE_FLAT, 0, false, SL_DRAW_DEFAULT, 64, 64, NULL},
     {"spot", SL_MODE_SUBDIVIDE, 2, false, SL_DRAW_DEFAULT, 64, 64, NULL},
     {"highlight", SL_MODE_INTERPOLATE, 0, false, SL_DRAW_DEFAULT, 64, 64, cut_open_two_sided},
+    {"highlight", SL_MODE_SUBDIVIDE, 2, false, SL_DRAW_DEFAULT, 64, 64, back_material_of_its_own},
 };
 
 static sl_lab lab_of(const variant *v)

@@ -6,9 +6,10 @@
  * (1 to 8 lights; directional, point and spot lights, directional spots
  * included; cutoff at and near its edges 0, 0.5, 89.5, 90, and 180;
  * exponent and shininess at 0 and 128 and between; all three attenuation
- * coefficients; local viewer; two-sided lighting; every colour material
- * mode; emission; GL_NORMALIZE and GL_RESCALE_NORMAL under uniform,
- * non-uniform and mirroring scales; lighting off) and draws 32 random
+ * coefficients; local viewer; two-sided lighting, with and without a back
+ * material of its own (GL_BACK); every colour material mode; emission;
+ * GL_NORMALIZE and GL_RESCALE_NORMAL under uniform, non-uniform and
+ * mirroring scales; lighting off) and draws 32 random
  * triangles through the lab's renderer (sl_render_mesh: its own GL state
  * for lights, material and normals), in feedback mode, so every vertex's
  * colour comes back as a float.  The reference evaluates each vertex from
@@ -400,6 +401,25 @@ static void random_case(uint64_t seed, uint64_t index, diff_case *c)
     c->camera.pitch = chance(&cr, 0.3) ? 0.0f : (float)range(&cr, 0.0, 360.0);
     for (int i = 0; i < SL_MAX_LIGHTS; i++)
         c->scene.lights[i].frame = (sl_light_frame)pick(&cr, 3);
+    /* The back faces' own material (GL_BACK) half the time, from a stream
+     * of its own too: under two-sided lighting GL lights back faces with
+     * it, otherwise it must change nothing.  Not beside a front shininess
+     * of 0: Mesa's shininess-0 departure (reference.h) then depends on
+     * both faces' exponents (measured: seed 0x5eed14d1ff scenes 16, 18,
+     * 19), which the reference does not model. */
+    rng br = rng_for(seed ^ 0xbac4fe11ULL, index);
+    if (chance(&br, 0.5) && c->scene.material.shininess != 0.0f) {
+        sl_material *b = &c->scene.back;
+        c->scene.back_own = true;
+        rgba(&br, b->ambient);
+        rgba(&br, b->diffuse);
+        rgba(&br, b->specular);
+        if (chance(&br, 0.5))
+            rgba(&br, b->emission);
+        do
+            b->shininess = exponent(&br);
+        while (b->shininess == 0.0f);
+    }
     sl_draw_path forced;
     const char *name = getenv("SL_DIFF_PATH");
     if (name && *name && sl_draw_parse(name, &forced))
@@ -494,6 +514,14 @@ static bool write_scene(const char *path, const sl_scene *s, const char *comment
     put4(f, "specular", s->material.specular);
     put4(f, "emission", s->material.emission);
     fprintf(f, "shininess = %.9g\n", (double)s->material.shininess);
+    if (s->back_own) {
+        fprintf(f, "\n[back_material]\n");
+        put4(f, "ambient", s->back.ambient);
+        put4(f, "diffuse", s->back.diffuse);
+        put4(f, "specular", s->back.specular);
+        put4(f, "emission", s->back.emission);
+        fprintf(f, "shininess = %.9g\n", (double)s->back.shininess);
+    }
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *l = &s->lights[i];
         if (!l->enabled)

@@ -132,6 +132,9 @@ static const char *param_word(unsigned pname)
 /* The live panel's kind of the number a call's array or value holds. */
 static int kind_of(const sl_call *k)
 {
+    /* The panel's numbers edit the front material; the back's are shown. */
+    if ((k->op == SL_CALL_MATERIALFV || k->op == SL_CALL_MATERIALF) && k->e[0] == SL_GL_BACK)
+        return SL_PK_NONE;
     switch ((sl_call_op)k->op) {
     case SL_CALL_LIGHTFV:
         return k->e[1] == SL_GL_AMBIENT    ? SL_PK_LIGHT_AMBIENT
@@ -177,7 +180,8 @@ static void array_name(const sl_call *k, char *name, size_t size)
         snprintf(name, size, "light%d_%s", light_of(k), param_word(k->e[1]));
         break;
     case SL_CALL_MATERIALFV:
-        snprintf(name, size, "mat_%s", param_word(k->e[1]));
+        snprintf(name, size, "mat_%s%s", k->e[0] == SL_GL_BACK ? "back_" : "",
+                 param_word(k->e[1]));
         break;
     case SL_CALL_LIGHT_MODELFV:
         snprintf(name, size, "model_ambient");

@@ -15,6 +15,7 @@
 #include "core/image/image.h"
 #include "core/geom/mesh.h"
 #include "core/light/reference.h"
+#include "core/scene/materials.h"
 #include "core/lab/tour.h"
 #include "core/lab/exercise.h"
 #include "core/formats/state_file.h"
@@ -130,6 +131,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     bool scene_resolved = false;
     sl_light_frame light_frame = SL_LIGHT_FRAME_WORLD;
     bool light_frame_given = false;
+    const char *back_material = NULL; /* --back-material: a preset, or front */
     double light_angle = 0.0;
     long v;
     char names[1024]; /* every preset name, comma-separated */
@@ -157,6 +159,14 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             if (!sl_light_frame_parse(val, &light_frame))
                 FAIL("--light-frame '%.40s' is unknown: expected world, eye or model", val);
             light_frame_given = true;
+        } else if (sl_flag_is(a, "--back-material")) {
+            if (!sl_flag_value(argc, argv, &i, "--back-material", &val, err, errlen))
+                return false;
+            if (strcmp(val, "front") != 0 && sl_material_find(val) < 0)
+                FAIL("--back-material '%.40s' is unknown: expected front or a material preset "
+                     "(the t key's table: brass, chrome, turquoise, ...; --materials shows them)",
+                     val);
+            back_material = val;
         } else if (sl_flag_is(a, "--size")) {
             if (!sl_flag_value(argc, argv, &i, "--size", &val, err, errlen) ||
                 !sl_parse_size("--size", val, &out->width, &out->height, err, errlen))
@@ -281,6 +291,11 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
     if (light_frame_given)
         for (int l = 0; l < SL_MAX_LIGHTS; l++)
             scene.lights[l].frame = light_frame;
+    if (back_material) {
+        scene.back_own = strcmp(back_material, "front") != 0;
+        if (scene.back_own)
+            scene.back = sl_material_at(sl_material_find(back_material))->material;
+    }
     if (out->error_stats && !sl_reference_supports(&scene))
         FAIL("--error needs the sphere: scene '%.60s' has no reference (expected a scene that "
              "shows the sphere, every scale factor non-zero)",

@@ -65,6 +65,9 @@ void sl_cli_usage(FILE *f, sl_front front)
     option(f, "--light-frame", "F", "where every light is set: world (default), eye or model");
     option(f, "--light-angle", "A", "light 0 turned A degrees about the y axis (the O key's "
            "motion)");
+    option(f, "--back-material", "M", "the back faces' own material (GL_BACK), a preset, seen "
+           "inside the cut-open sphere with two-sided lighting; front (the default): "
+           "GL_FRONT_AND_BACK, the front's (the K key)");
     if (lab)
         fprintf(f,
                 "  --no-hud            start without the overlay (h still shows the keys)\n"

@@ -24,7 +24,7 @@
 #include "os/path.h"
 
 
-enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_VIEW, SEC_COUNT };
+enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_VIEW, SEC_BACK, SEC_COUNT };
 
 /* Most keys a section has: one bit each in `seen`. */
 #define SF_MAX_KEYS 64
@@ -67,6 +67,8 @@ static const char *section_name(int sec, char *buf, size_t size)
         return "[model]";
     if (sec == SEC_MATERIAL)
         return "[material]";
+    if (sec == SEC_BACK)
+        return "[back_material]";
     if (sec == SEC_VIEW)
         return "[view]";
     snprintf(buf, size, "[light%d]", sec);
@@ -89,6 +91,10 @@ static void sf_header(void *ctx, const char *text)
         sec = SEC_MODEL;
     } else if (strcmp(name, "material") == 0) {
         sec = SEC_MATERIAL;
+    } else if (strcmp(name, "back_material") == 0) {
+        /* The back faces' own material (GL_BACK), GL's default to start. */
+        sec = SEC_BACK;
+        p->s->back_own = true;
     } else if (p->extra && strcmp(name, p->extra->name) == 0) {
         sec = SEC_VIEW;
     } else if (strncmp(name, "light", 5) == 0 && name[5] >= '0' && name[5] <= '9') {
@@ -96,8 +102,8 @@ static void sf_header(void *ctx, const char *text)
         errno = 0;
         long i = strtol(name + 5, &end, 10);
         if (*end) {
-            sf_fail(p, "unknown section '[%.40s]': expected [model], [material], [light0] to "
-                    "[light%d] or [view]", name, SL_MAX_LIGHTS - 1);
+            sf_fail(p, "unknown section '[%.40s]': expected [model], [material], [back_material], "
+                    "[light0] to [light%d] or [view]", name, SL_MAX_LIGHTS - 1);
             return;
         }
         if (errno == ERANGE || i >= SL_MAX_LIGHTS) {
@@ -108,8 +114,8 @@ static void sf_header(void *ctx, const char *text)
         sec = (int)i;
     }
     if (sec == SEC_NONE) {
-        sf_fail(p, "unknown section '[%.40s]': expected [model], [material], [light0] to "
-                "[light%d] or [view]", name, SL_MAX_LIGHTS - 1);
+        sf_fail(p, "unknown section '[%.40s]': expected [model], [material], [back_material], "
+                "[light0] to [light%d] or [view]", name, SL_MAX_LIGHTS - 1);
         return;
     }
     char buf[16];
@@ -233,20 +239,23 @@ static void sf_model(sf_parse *p, int k, const char *key, const char *v)
     }
 }
 
+/* [material], or [back_material] with the same keys. */
 static void sf_material(sf_parse *p, int k, const char *key, const char *v)
 {
-    sl_material *m = &p->s->material;
+    const bool back = p->section == SEC_BACK;
+    const char *sec = back ? "[back_material]" : "[material]";
+    sl_material *m = back ? &p->s->back : &p->s->material;
     switch (k) {
     case 0: {
-        if (p->seen[SEC_MATERIAL] & ~1u) {
-            sf_fail(p, "[material] key 'preset' comes after other keys: expected it first, so "
-                    "that the keys after it change the preset");
+        if (p->seen[p->section] & ~1u) {
+            sf_fail(p, "%s key 'preset' comes after other keys: expected it first, so "
+                    "that the keys after it change the preset", sec);
             return;
         }
         int i = sl_material_find(v);
         if (i < 0) {
             char names[1024];
-            sf_fail(p, "[material] key 'preset' = '%.40s' is unknown: expected one of %s", v,
+            sf_fail(p, "%s key 'preset' = '%.40s' is unknown: expected one of %s", sec, v,
                     sl_material_list(names, sizeof names));
             return;
         }
@@ -357,7 +366,7 @@ static int sf_handler(void *user, const char *section, const char *name, const c
     if (p->section == SEC_MODEL) {
         keys = model_keys;
         nkeys = NKEYS(model_keys);
-    } else if (p->section == SEC_MATERIAL) {
+    } else if (p->section == SEC_MATERIAL || p->section == SEC_BACK) {
         keys = material_keys;
         nkeys = NKEYS(material_keys);
     }
@@ -384,7 +393,7 @@ static int sf_handler(void *user, const char *section, const char *name, const c
     p->key_line[p->section][k] = p->line;
     if (p->section == SEC_MODEL)
         sf_model(p, k, name, value);
-    else if (p->section == SEC_MATERIAL)
+    else if (p->section == SEC_MATERIAL || p->section == SEC_BACK)
         sf_material(p, k, name, value);
     else
         sf_light(p, k, name, value);

@@ -41,13 +41,17 @@ void sl_scene_write(sl_text_buf *b, const sl_scene *s)
     sl_text_buf_printf(b, "shade = %s\n", shades[s->shade]);
     sl_text_buf_printf(b, "clip = %s\n", s->clip ? "true" : "false");
 
-    const sl_material *m = &s->material;
-    sl_text_buf_printf(b, "\n[material]\n");
-    vec(b, "ambient", m->ambient, 4);
-    vec(b, "diffuse", m->diffuse, 4);
-    vec(b, "specular", m->specular, 4);
-    vec(b, "emission", m->emission, 4);
-    one(b, "shininess", m->shininess);
+    /* The back's own material only when it has one: a file without
+     * [back_material] lights both faces with [material]. */
+    for (int face = 0; face < (s->back_own ? 2 : 1); face++) {
+        const sl_material *m = face ? &s->back : &s->material;
+        sl_text_buf_printf(b, "\n[%s]\n", face ? "back_material" : "material");
+        vec(b, "ambient", m->ambient, 4);
+        vec(b, "diffuse", m->diffuse, 4);
+        vec(b, "specular", m->specular, 4);
+        vec(b, "emission", m->emission, 4);
+        one(b, "shininess", m->shininess);
+    }
 
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *l = &s->lights[i];

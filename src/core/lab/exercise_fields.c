@@ -71,6 +71,12 @@ static const field_row rows[SL_XF_COUNT] = {
     [SL_XF_NORMALS] = {"normals", false, NULL, T_CHOICE, NULL, normals_choice},
     [SL_XF_SOLID] = {"solid", false, NULL, T_CHOICE, NULL, solid_choice},
     [SL_XF_SUBDIVISION] = {"subdivision", false, NULL, T_CHOICE, NULL, subdivision_choice},
+    [SL_XF_BACK_MATERIAL] = {"back_material", false, NULL, T_SWITCH, NULL, NULL},
+    [SL_XF_BACK_AMBIENT] = {"back_material.ambient", false, "r g b a", T_NUMBER, NULL, NULL},
+    [SL_XF_BACK_DIFFUSE] = {"back_material.diffuse", false, "r g b a", T_NUMBER, NULL, NULL},
+    [SL_XF_BACK_SPECULAR] = {"back_material.specular", false, "r g b a", T_NUMBER, NULL, NULL},
+    [SL_XF_BACK_EMISSION] = {"back_material.emission", false, "r g b a", T_NUMBER, NULL, NULL},
+    [SL_XF_BACK_SHININESS] = {"back_material.shininess", false, NULL, T_NUMBER, NULL, NULL},
 };
 
 static int channel_count(const field_row *r)
@@ -98,7 +104,7 @@ static double value_of(const sl_state *s, int kind, int light, int channel)
 {
     const sl_scene *sc = &s->scene;
     const sl_light *l = &sc->lights[light >= 0 && light < SL_MAX_LIGHTS ? light : 0];
-    const sl_material *m = &sc->material;
+    const sl_material *m = &sc->material, *bk = &sc->back;
     switch (kind) {
     case SL_PK_LIGHT_AMBIENT: return l->ambient[channel];
     case SL_PK_LIGHT_DIFFUSE: return l->diffuse[channel];
@@ -137,6 +143,12 @@ static double value_of(const sl_state *s, int kind, int light, int channel)
     case SL_XF_NORMALS: return s->normals;
     case SL_XF_SOLID: return s->solid;
     case SL_XF_SUBDIVISION: return s->subdivision;
+    case SL_XF_BACK_MATERIAL: return sc->back_own;
+    case SL_XF_BACK_AMBIENT: return bk->ambient[channel];
+    case SL_XF_BACK_DIFFUSE: return bk->diffuse[channel];
+    case SL_XF_BACK_SPECULAR: return bk->specular[channel];
+    case SL_XF_BACK_EMISSION: return bk->emission[channel];
+    case SL_XF_BACK_SHININESS: return bk->shininess;
     default: return 0.0;
     }
 }
@@ -148,8 +160,18 @@ static bool shows_compared(const sl_state *s)
     return !sl_mode_is_geometry(s->mode);
 }
 
+/* The back material's numbers light nothing while neither state has a
+ * back of its own (both faces take the front's): K pressed twice leaves
+ * them turquoise, and that is no change. */
+static bool is_back_number(int kind)
+{
+    return kind >= SL_XF_BACK_AMBIENT && kind <= SL_XF_BACK_SHININESS;
+}
+
 static bool differs(const sl_state *a, const sl_state *b, int kind, int light, int channel)
 {
+    if (is_back_number(kind) && !a->scene.back_own && !b->scene.back_own)
+        return false;
     double x = value_of(a, kind, light, channel), y = value_of(b, kind, light, channel);
     /* Exact: a saved state reads back bit for bit (state_file.h); NaN
      * differs from everything, as it should. */

@@ -5,7 +5,7 @@
  * (docs/design.md, "Exercises and grading"): every field of sl_state the
  * picture depends on is a row here -- each light's numbers and switches,
  * the light frame, the model rotation, mode, depth, camera, orbit,
- * material and model settings.  The code panel's numbers keep their
+ * material, the back faces' own material and model settings.  The code panel's numbers keep their
  * panel kinds (glcalls.h's sl_panel_kind) as row numbers, so `allow`
  * speaks the panel's language; the switches keys change follow them.
  * Presentation is no row: the draw path, the overlays, the scene's name,
@@ -39,6 +39,12 @@ enum {
     SL_XF_NORMALS,
     SL_XF_SOLID,
     SL_XF_SUBDIVISION,
+    SL_XF_BACK_MATERIAL,               /* the back faces' own material (GL_BACK) on or off */
+    SL_XF_BACK_AMBIENT,                /* its numbers: compared where either state has it */
+    SL_XF_BACK_DIFFUSE,
+    SL_XF_BACK_SPECULAR,
+    SL_XF_BACK_EMISSION,
+    SL_XF_BACK_SHININESS,
     SL_XF_COUNT
 };
 

@@ -292,6 +292,7 @@ static const sl_key_info key_table[] = {
     {'w', "w", "w: point / directional", sl_key_w},
     {'E', "E", "emission on / off", sl_key_emission},
     {'W', "W", "cut open, then two-sided", sl_key_cut_open},
+    {'K', "K", "back material (GL_BACK) own / front's", sl_key_back_material},
     {'O', "O", "light 0 in motion", sl_key_light_orbit},
     {'g', "g", "GL calls of the frame", key_toggle},
     {SL_KEY_TAB, "Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},

@@ -218,15 +218,19 @@ typedef struct mat_d {
     double ambient[4], diffuse[4], specular[4], emission[4], shininess;
 } mat_d;
 
-static void material_of(const sl_scene *s, mat_d *m)
+/* The material a face is lit with: GL lights a back face as a back face
+ * (its GL_BACK material, the reversed normal) only with two-sided
+ * lighting. */
+static void material_of(const sl_scene *s, bool back, mat_d *m)
 {
+    const sl_material *f = back && s->two_side && s->back_own ? &s->back : &s->material;
     for (int k = 0; k < 4; k++) {
-        m->ambient[k] = s->material.ambient[k];
-        m->diffuse[k] = s->material.diffuse[k];
-        m->specular[k] = s->material.specular[k];
-        m->emission[k] = s->material.emission[k];
+        m->ambient[k] = f->ambient[k];
+        m->diffuse[k] = f->diffuse[k];
+        m->specular[k] = f->specular[k];
+        m->emission[k] = f->emission[k];
     }
-    m->shininess = s->material.shininess;
+    m->shininess = f->shininess;
     for (int k = 0; k < 4; k++) {
         double c = s->color[k];
         switch (s->color_material) {
@@ -407,7 +411,7 @@ void sl_reference_vertex_color_driver(const sl_scene *s, const double pos[3], co
         return;
     }
     mat_d m;
-    material_of(s, &m);
+    material_of(s, back, &m);
     double n[3] = {n_in[0], n_in[1], n_in[2]};
     if (back && s->two_side)
         for (int k = 0; k < 3; k++)
@@ -983,7 +987,7 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
     for (int k = 0; k < 3; k++)
         f->unlit[k] = fast_u8(es.color[k]);
     mat_d mat;
-    material_of(&es, &mat);
+    material_of(&es, false, &mat);
     for (int k = 0; k < 3; k++) {
         f->base[k] = mat.emission[k] + es.model_ambient[k] * mat.ambient[k];
         f->md[k] = mat.diffuse[k];

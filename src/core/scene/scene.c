@@ -57,6 +57,7 @@ void sl_scene_gl_defaults(sl_scene *s)
     set4(s->material.diffuse, 0.8f, 0.8f, 0.8f, 1.0f);
     set4(s->material.specular, 0, 0, 0, 1);
     set4(s->material.emission, 0, 0, 0, 1);
+    s->back = s->material;
     for (int i = 0; i < SL_MAX_LIGHTS; i++)
         sl_light_gl_defaults(&s->lights[i], i);
     s->object = SL_OBJECT_SPHERE;
@@ -360,6 +361,13 @@ bool sl_scene_validate(const sl_scene *s, char *err, size_t errlen)
           "material colour is not finite: expected finite numbers");
     CHECK(isfinite(m->shininess) && m->shininess >= 0.0f && m->shininess <= 128.0f,
           "material shininess %g is out of range: expected 0 to 128", (double)m->shininess);
+    const sl_material *bk = &s->back;
+    CHECK(!s->back_own || (finite_n(bk->ambient, 4) && finite_n(bk->diffuse, 4) &&
+                           finite_n(bk->specular, 4) && finite_n(bk->emission, 4)),
+          "back material colour is not finite: expected finite numbers");
+    CHECK(!s->back_own ||
+              (isfinite(bk->shininess) && bk->shininess >= 0.0f && bk->shininess <= 128.0f),
+          "back material shininess %g is out of range: expected 0 to 128", (double)bk->shininess);
     CHECK(finite_n(s->scale, 3), "scale is not finite: expected 3 finite numbers");
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *l = &s->lights[i];

@@ -93,7 +93,12 @@ typedef struct sl_scene {
                                     lit with two_side, dark without */
     sl_color_material color_material;
     float color[4];              /* glColor4fv: used when color material is on or lighting off */
-    sl_material material;        /* front (and back: the lab sets GL_FRONT_AND_BACK) */
+    sl_material material;        /* the front's, and the back's too unless back_own */
+    bool back_own;               /* the back faces have a material of their own: back, set
+                                    with GL_BACK (material with GL_FRONT); seen where back
+                                    faces are lit, inside the cut-open sphere under
+                                    two-sided lighting */
+    sl_material back;
     sl_light lights[SL_MAX_LIGHTS];
     sl_object object;
     float scale[3];              /* model scale, for the normalization lesson */

@@ -100,6 +100,20 @@ static void light(sl_calls *c, const sl_light *l, int i)
     add_e(c, SL_CALL_ENABLE, SL_PART_STATE, SL_SHOW, id);
 }
 
+/* One face's material (glMaterialfv's face argument). */
+static void material(sl_calls *c, unsigned face, const sl_material *m)
+{
+    const sl_call_part P = SL_PART_STATE;
+    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_AMBIENT, m->ambient, 4);
+    c->v[c->n - 1].with_next = true;
+    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_DIFFUSE, m->diffuse, 4);
+    c->v[c->n - 1].with_next = true;
+    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_SPECULAR, m->specular, 4);
+    c->v[c->n - 1].with_next = true;
+    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_EMISSION, m->emission, 4);
+    add_fv(c, SL_CALL_MATERIALF, P, SL_SHOW, face, SL_GL_SHININESS, &m->shininess, 1);
+}
+
 /* Lighting, the light model, the lights and the material, or the colour
  * when lighting is off. */
 static void scene_state(sl_calls *c, const sl_scene *s)
@@ -129,16 +143,15 @@ static void scene_state(sl_calls *c, const sl_scene *s)
      * tracked property is overridden, and after it the material keeps the
      * last colour, so a scene without it must set every property again. */
     add_e(c, SL_CALL_DISABLE, P, SL_SHOW_NEVER, SL_GL_COLOR_MATERIAL);
-    const sl_material *m = &s->material;
+    /* One material for both faces is GL_FRONT_AND_BACK; a back of its
+     * own is the lecture's GL_FRONT and then GL_BACK. */
     const unsigned face = SL_GL_FRONT_AND_BACK;
-    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_AMBIENT, m->ambient, 4);
-    c->v[c->n - 1].with_next = true;
-    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_DIFFUSE, m->diffuse, 4);
-    c->v[c->n - 1].with_next = true;
-    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_SPECULAR, m->specular, 4);
-    c->v[c->n - 1].with_next = true;
-    add_fv(c, SL_CALL_MATERIALFV, P, SL_SHOW, face, SL_GL_EMISSION, m->emission, 4);
-    add_fv(c, SL_CALL_MATERIALF, P, SL_SHOW, face, SL_GL_SHININESS, &m->shininess, 1);
+    if (s->back_own) {
+        material(c, SL_GL_FRONT, &s->material);
+        material(c, SL_GL_BACK, &s->back);
+    } else {
+        material(c, face, &s->material);
+    }
     if (s->color_material != SL_CM_OFF) {
         static const unsigned cm[] = {0, SL_GL_AMBIENT, SL_GL_DIFFUSE, SL_GL_AMBIENT_AND_DIFFUSE,
                                       SL_GL_SPECULAR, SL_GL_EMISSION};

@@ -439,6 +439,55 @@ static void export_has_the_lecture_structure(void **state)
     free(t);
 }
 
+/* One material for both faces is GL_FRONT_AND_BACK; a back of its own
+ * is GL_FRONT's calls and then GL_BACK's with its own arrays, in the
+ * panel and in the export alike, and the back's numbers are shown, not
+ * edited (the live panel's numbers are the front's). */
+static void back_material_writes_front_and_back(void **state)
+{
+    (void)state;
+    static sl_scene s;
+    assert_true(sl_scene_preset("highlight", &s));
+    s.clip = s.two_side = true;
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    char *t = sl_glcalls_panel(&f, 256, 256);
+    has(t, "glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, mat_diffuse);");
+    lacks(t, "GL_BACK,");
+    free(t);
+    s.back_own = true;
+    s.back = s.material;
+    s.back.diffuse[0] = 0.125f;
+    s.back.shininess = 7.0f;
+    t = sl_glcalls_panel(&f, 256, 256);
+    lacks(t, "GL_FRONT_AND_BACK, GL_");
+    has(t, "glMaterialfv(GL_FRONT, GL_DIFFUSE, mat_diffuse);");
+    has(t, "GLfloat mat_back_diffuse[] = {0.125, ");
+    has(t, "glMaterialfv(GL_BACK, GL_DIFFUSE, mat_back_diffuse);");
+    has(t, "glMaterialf(GL_BACK, GL_SHININESS, 7.0);");
+    before(t, "glMaterialf(GL_FRONT, GL_SHININESS", "GLfloat mat_back_ambient[]");
+    before(t, "glMaterialf(GL_BACK, GL_SHININESS", "glEnable(GL_LIGHTING);");
+    free(t);
+    sl_glcalls_spans sp = {0};
+    t = sl_glcalls_panel_live(&f, 256, 256, false, &sp);
+    assert_non_null(t);
+    const char *back = strstr(t, "mat_back_ambient[]");
+    assert_non_null(back);
+    size_t from = (size_t)(back - t), to = (size_t)(strstr(t, "glEnable(GL_LIGHTING)") - t);
+    for (size_t i = 0; i < sp.n; i++)
+        if (sp.v[i].start > from && sp.v[i].start < to)
+            fail_msg("the back material's number at %zu is editable as kind %d", sp.v[i].start,
+                     sp.v[i].field.kind);
+    free(sp.v);
+    free(t);
+    t = sl_export_c(&f, 256, 256, "test");
+    assert_non_null(t);
+    has(t, "glMaterialfv(GL_BACK, GL_DIFFUSE, mat_back_diffuse);");
+    has(t, "glMaterialfv(GL_FRONT, GL_DIFFUSE, mat_diffuse);");
+    free(t);
+}
+
 /* The export's camera: its angles are variables the keys change, written
  * into the modelview by name, and its projection is computed in reshape
  * from the window's aspect. */
@@ -492,6 +541,7 @@ static const struct CMUnitTest glcalls_tests[] = {
     cmocka_unit_test(panel_follows_the_state),
     cmocka_unit_test(export_has_the_lecture_structure),
     cmocka_unit_test(export_has_the_camera),
+    cmocka_unit_test(back_material_writes_front_and_back),
 };
 
 SL_TEST_MAIN(glcalls_tests)

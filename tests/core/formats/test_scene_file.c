@@ -152,6 +152,31 @@ static void material_preset_then_keys(void **state)
     assert_true(s.material.shininess == 10.0f);
 }
 
+/* [back_material] gives the back faces their own material (GL_BACK),
+ * with [material]'s keys; without it the back is the front's. */
+static void back_material_section(void **state)
+{
+    (void)state;
+    sl_scene s;
+    char err[512];
+    assert_true(load("[material]\npreset = brass\n[light0]\n", &s, err, sizeof err));
+    assert_false(s.back_own);
+    assert_true(load("[back_material]\npreset = turquoise\nshininess = 3\n[material]\n"
+                     "preset = brass\n[light0]\n",
+                     &s, err, sizeof err));
+    assert_true(s.back_own);
+    const sl_material *t = &sl_material_at(sl_material_find("turquoise"))->material;
+    const sl_material *brass = &sl_material_at(sl_material_find("brass"))->material;
+    assert_memory_equal(s.back.diffuse, t->diffuse, sizeof t->diffuse);
+    assert_true(s.back.shininess == 3.0f);
+    assert_memory_equal(s.material.diffuse, brass->diffuse, sizeof brass->diffuse);
+    expect_error("[back_material]\nshininess = 200\n", 2, "[back_material] key 'shininess' = 200",
+                 "expected 0 to 128");
+    expect_error("[back_material]\nambient = 1 1 1 1\npreset = ruby\n", 3,
+                 "[back_material] key 'preset' comes after", NULL);
+    expect_error("[back_material]\nglow = 1\n", 2, "[back_material] has no key 'glow'", NULL);
+}
+
 /* The edges of GL's ranges are allowed. */
 static void range_edges_are_accepted(void **state)
 {
@@ -515,6 +540,7 @@ static const struct CMUnitTest scene_file_tests[] = {
     cmocka_unit_test(missing_keys_take_gl_defaults),
     cmocka_unit_test(comments_with_semicolon_and_hash),
     cmocka_unit_test(material_preset_then_keys),
+    cmocka_unit_test(back_material_section),
     cmocka_unit_test(range_edges_are_accepted),
     cmocka_unit_test(example_scenes_load),
     cmocka_unit_test(every_preset_validates),

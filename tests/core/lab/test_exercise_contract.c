@@ -130,6 +130,7 @@ static const char *mutate(sl_state *s, int i)
     case 37: s->subdivision = SL_SUBDIV_BISECT; return "subdivision";
     /* In reference mode the compared mode is drawn: part of the mode. */
     case 38: s->mode = SL_MODE_REFERENCE; return "mode";
+    case 39: sc->back_own = true; return "back_material";
     default: return NULL;
     }
 }
@@ -153,7 +154,7 @@ static void every_field_is_locked_presentation_is_not(void **state)
             fail_msg("change %d: '%s', expected it to start '%s'", i, msg, want);
         checked++;
     }
-    assert_int_equal(checked, 39);
+    assert_int_equal(checked, 40);
     /* The compared mode outside reference and error draws nothing. */
     sl_state s = e->start;
     s.compared = SL_MODE_FLAT;
@@ -183,7 +184,8 @@ static void allow_names_parse_and_print_back(void **state)
         "light0.position.w", "light.specular",  "light7.enabled", "light2.frame",
         "model.ambient.a",   "lighting",        "model.two_side", "color_material",
         "scale.y",           "normalize",       "mode",           "orbit.yaw",
-        "material.shininess", "depth",          "camera",         "subdivision"};
+        "material.shininess", "depth",          "camera",         "subdivision",
+        "back_material",     "back_material.diffuse.g", "back_material.shininess"};
     char buf[64];
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
         int k, l, c;
@@ -199,6 +201,44 @@ static void allow_names_parse_and_print_back(void **state)
         if (sl_exercise_field_parse(bad[i], &k, &l, &c))
             fail_msg("'%s' parses", bad[i]);
     }
+}
+
+/* The back faces' own material (K, [back_material]): the switch is
+ * locked, and its numbers where either state has a back of its own;
+ * while neither has, they light nothing (K twice leaves them the
+ * preset's) and are no change. */
+static void back_material_locked_where_it_lights(void **state)
+{
+    (void)state;
+    sl_exercises *x = lecture_set();
+    const sl_exercise *e = by_id(x, "w-directional");
+    static sl_exercise start;
+    start = *e;
+    char msg[SL_EXERCISE_LINE_MAX];
+    sl_state s = e->start;
+    s.scene.back.diffuse[1] += 0.25f;
+    assert_false(sl_exercise_locked(e, &s, msg, sizeof msg));
+    start.start.scene.back_own = true;
+    s = start.start;
+    assert_false(sl_exercise_locked(&start, &s, msg, sizeof msg));
+    s.scene.back.diffuse[1] += 0.25f;
+    assert_true(sl_exercise_locked(&start, &s, msg, sizeof msg));
+    assert_non_null(strstr(msg, "locked in this exercise: back_material.diffuse.g is "));
+    s = start.start;
+    s.scene.back_own = false;
+    assert_true(sl_exercise_locked(&start, &s, msg, sizeof msg));
+    assert_string_equal(msg, "locked in this exercise: back_material is off, the start has on");
+    /* The window undoes K in an exercise that does not allow it. */
+    static sl_lab lab, before;
+    sl_lab_init(&lab);
+    lab.exercises = x;
+    sl_exercise_apply(x, sl_exercise_find(x, "w-directional"), &lab);
+    before = lab;
+    const char *said = press(&lab, "K");
+    assert_non_null(said);
+    assert_string_equal(said, "locked in this exercise: back_material is on, the start has off");
+    assert_memory_equal(&lab.s, &before.s, sizeof lab.s);
+    sl_exercises_free(x);
 }
 
 /* ---- the file: an answer outside allow ---- */
@@ -685,6 +725,7 @@ int main(void)
         cmocka_unit_test(locked_field_named_with_both_values),
         cmocka_unit_test(every_field_is_locked_presentation_is_not),
         cmocka_unit_test(allow_names_parse_and_print_back),
+        cmocka_unit_test(back_material_locked_where_it_lights),
         cmocka_unit_test(answer_outside_allow_refused_with_its_line),
         cmocka_unit_test(window_refuses_locked_keys),
         cmocka_unit_test(feedback_names_allowed_fields_without_values),

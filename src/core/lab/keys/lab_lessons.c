@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "core/math/vec.h"
+#include "core/scene/materials.h"
 #include "os/printf.h"
 
 static sl_action redraw(const char *message)
@@ -368,6 +369,28 @@ sl_action sl_key_light_orbit(sl_lab *lab, int key)
         return redraw("light 0 circles, but it is off: J (with light 0 selected) turns it on");
     return redraw("light 0 circles the sphere: at depth 0-1 Gouraud's highlight jumps from "
                   "vertex to vertex, subdivided it glides");
+}
+
+/* The material the back faces get from K: a contrast to most fronts. */
+#define BACK_PRESET "turquoise"
+
+sl_action sl_key_back_material(sl_lab *lab, int key)
+{
+    (void)key;
+    if (is_fan(lab))
+        return redraw(FAN_UNLIT);
+    sl_scene *s = &lab->s.scene;
+    s->back_own = !s->back_own;
+    if (!s->back_own)
+        return redraw("GL_FRONT_AND_BACK: the back faces have the front's material again");
+    int i = sl_material_find(BACK_PRESET);
+    if (i >= 0)
+        s->back = sl_material_at(i)->material;
+    if (!s->clip || !s->two_side)
+        return redraw("glMaterialfv(GL_BACK, ...): " BACK_PRESET " inside; it shows only with the "
+                      "sphere cut open and two-sided lighting (W, W)");
+    return redraw("glMaterialfv(GL_BACK, ...): the inside is " BACK_PRESET ", lit with the "
+                  "reversed normal; the outside keeps GL_FRONT's material");
 }
 
 /* True when light 0 is on and it and every other light on shine along

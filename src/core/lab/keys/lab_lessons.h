@@ -44,6 +44,7 @@ sl_action sl_key_attenuation(sl_lab *lab, int key);  /* k */
 sl_action sl_key_w(sl_lab *lab, int key);            /* w */
 sl_action sl_key_emission(sl_lab *lab, int key);     /* E */
 sl_action sl_key_cut_open(sl_lab *lab, int key);     /* W */
+sl_action sl_key_back_material(sl_lab *lab, int key); /* K */
 sl_action sl_key_light_orbit(sl_lab *lab, int key);  /* O */
 
 /* Degrees a second light 0 circles while O is on: a turn in 12 s, slow

@@ -5,6 +5,7 @@
  * range with a message.
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "core/scene/camera.h"
@@ -346,6 +347,32 @@ static void light_in_motion_turns_light_0(void **state)
     assert_false(lab.ov.light_orbit);
 }
 
+/* K: the back faces' own material and back; its message says where it
+ * shows; a saved state keeps it ([back_material]) and r returns to none. */
+static void back_material_key(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_action a = sl_lab_key(&lab, 'K');
+    assert_true(lab.s.scene.back_own);
+    assert_non_null(strstr(a.message, "W, W"));
+    assert_memory_not_equal(&lab.s.scene.back, &lab.s.scene.material, sizeof(sl_material));
+    press(&lab, 'W', 2);
+    a = sl_lab_key(&lab, 'K');
+    assert_false(lab.s.scene.back_own);
+    assert_non_null(strstr(a.message, "GL_FRONT_AND_BACK"));
+    a = sl_lab_key(&lab, 'K');
+    assert_true(lab.s.scene.back_own);
+    assert_non_null(strstr(a.message, "the inside is"));
+    char *text = sl_state_text(&lab, 100, 100);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "\n[back_material]\n"));
+    free(text);
+    (void)sl_lab_key(&lab, 'r');
+    assert_false(lab.s.scene.back_own);
+}
+
 static const struct CMUnitTest lab_lessons_tests[] = {
     cmocka_unit_test(light_in_motion_turns_light_0),
     cmocka_unit_test(lights_as_drawn_follow_their_frame),
@@ -359,6 +386,7 @@ static const struct CMUnitTest lab_lessons_tests[] = {
     cmocka_unit_test(spot_keys_stay_in_gl_range),
     cmocka_unit_test(w_and_attenuation_keys),
     cmocka_unit_test(switches_toggle_and_reset),
+    cmocka_unit_test(back_material_key),
 };
 
 SL_TEST_MAIN(lab_lessons_tests)
