@@ -508,19 +508,14 @@ static bool write_scene(const char *path, const sl_scene *s, const char *comment
     put3(f, "scale", s->scale);
     fprintf(f, "normalize = %s\n", norm[s->normalize]);
     fprintf(f, "shade = %s\n", shade[s->shade]);
-    fprintf(f, "\n[material]\n");
-    put4(f, "ambient", s->material.ambient);
-    put4(f, "diffuse", s->material.diffuse);
-    put4(f, "specular", s->material.specular);
-    put4(f, "emission", s->material.emission);
-    fprintf(f, "shininess = %.9g\n", (double)s->material.shininess);
-    if (s->back_own) {
-        fprintf(f, "\n[back_material]\n");
-        put4(f, "ambient", s->back.ambient);
-        put4(f, "diffuse", s->back.diffuse);
-        put4(f, "specular", s->back.specular);
-        put4(f, "emission", s->back.emission);
-        fprintf(f, "shininess = %.9g\n", (double)s->back.shininess);
+    for (int face = 0; face < (s->back_own ? 2 : 1); face++) {
+        const sl_material *m = face ? &s->back : &s->material;
+        fprintf(f, "\n[%s]\n", face ? "back_material" : "material");
+        put4(f, "ambient", m->ambient);
+        put4(f, "diffuse", m->diffuse);
+        put4(f, "specular", m->specular);
+        put4(f, "emission", m->emission);
+        fprintf(f, "shininess = %.9g\n", (double)m->shininess);
     }
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *l = &s->lights[i];
