@@ -933,6 +933,25 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
                  s->name);
         return false;
     }
+    /* The fast form holds one material: a back of its own, lit two-sided,
+     * takes the plain image (rows flipped for bottom_up). */
+    if (s->back_own && s->two_side && s->lighting) {
+        if (!sl_reference_image_plain(s, cam, rot_x, rot_y, w, h, out, coverage, err, errlen))
+            return false;
+        for (int r = 0; bottom_up && r < h / 2; r++)
+            for (size_t k = 0; k < (size_t)w; k++) {
+                uint8_t *a = out->pixels + ((size_t)r * (size_t)w + k) * 3,
+                        *b = out->pixels + ((size_t)(h - 1 - r) * (size_t)w + k) * 3, t;
+                for (int c = 0; c < 3; c++)
+                    t = a[c], a[c] = b[c], b[c] = t;
+                if (coverage) {
+                    uint8_t *ca = coverage + (size_t)r * (size_t)w + k,
+                            *cb = coverage + (size_t)(h - 1 - r) * (size_t)w + k;
+                    t = *ca, *ca = *cb, *cb = t;
+                }
+            }
+        return true;
+    }
     fast_frame *f = calloc(1, sizeof *f);
     if (!f) {
         snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
