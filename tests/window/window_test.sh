@@ -484,14 +484,16 @@ case $case_name in
     # (the trace's caption lines, joined), says that PgDn goes on, and
     # PgDn shows step 2's caption; the HUD repeats neither.
     NOHUD="" SIZE=600x600
-    start_lab --tour "$(dirname "$0")/../../tours/lecture10.ini"
+    tour="$(dirname "$0")/../../tours/lecture10.ini"
+    n=$(grep -c '^\[step\]' "$tour")
+    start_lab --tour "$tour"
     last_caption() { awk '/^frame /{c=""; next} /^caption /{c=c (c ? " " : "") substr($0, 9)} END{print c}' "$tmp/lab.out"; }
-    last_caption | grep -q "^1/45 slides" || fail "no step 1 caption: '$(last_caption)'"
+    last_caption | grep -q "^1/$n slides" || fail "no step 1 caption: '$(last_caption)'"
     hud_has "PgDn the next step"
     type_keys Next
-    last_caption | grep -q "^2/45 slides 4, 22: A light is four vectors" || fail "PgDn: '$(last_caption)'"
+    last_caption | grep -q "^2/$n slides 4, 22: A light is four vectors" || fail "PgDn: '$(last_caption)'"
     last_caption | grep -q "Arrows turn only the sphere.$" || fail "step 2's caption is cut: '$(last_caption)'"
-    hud_lacks "2/45"
+    hud_lacks "2/$n"
     ;;
   help-pages)
     # At 600x600 the help is in pages beside the picture: h shows the next
