@@ -65,12 +65,17 @@ foreach(face sans mono)
   list(APPEND SL_FONT_C ${out})
 endforeach()
 
-# The layers' .c files, as the native build globs them; png.c needs libpng
+# The layers' .c files, as the native build globs them (os, core, gl); png.c needs libpng
 # and zlib, which the browser build has not: web_png.c stands in.
 file(GLOB_RECURSE SL_CORE CONFIGURE_DEPENDS ${SL_TOP}/src/core/*.c)
 list(FILTER SL_CORE EXCLUDE REGEX "/codegen/export/|/core/image/png\\.c$")
 file(GLOB_RECURSE SL_GL CONFIGURE_DEPENDS ${SL_TOP}/src/gl/*.c)
-add_library(sl_web STATIC ${SL_CORE} ${SL_GL} ${SL_EXPORT_TEMPLATE_C} ${SL_FONT_C}
+# The operating system's calls: Emscripten's libc is POSIX's (its files in
+# the page's in-memory file system; without -pthread no thread starts, and
+# sys_posix.c then runs the jobs in turn).
+file(GLOB SL_OS CONFIGURE_DEPENDS ${SL_TOP}/src/os/*.c)
+list(FILTER SL_OS EXCLUDE REGEX "_win32\\.c$")
+add_library(sl_web STATIC ${SL_OS} ${SL_CORE} ${SL_GL} ${SL_EXPORT_TEMPLATE_C} ${SL_FONT_C}
   ${SL_TOP}/src/platform/web_gl.c ${SL_TOP}/src/platform/web_png.c)
 target_include_directories(sl_web PUBLIC ${SL_TOP}/src ${GL4ES_DIR}/include ${INIH_DIR})
 target_include_directories(sl_web SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/include ${CMAKE_BINARY_DIR}/stb)
