@@ -4,14 +4,28 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$here/scripts/setup.sh"
 build=${BUILD_DIR:-$here/build}
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
+# The browser's tests (label web) run in their own leg below.
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -LE web "$@"
+. "$here/scripts/vendor.sh" # vendor: the vendored sources (SL_VENDOR)
+
+# The browser build (build/web, by scripts/web.sh, which installs
+# Emscripten and headless Chromium when missing) and its tests in the page
+# (ctest -L web: the build, the gl4es patches' checks, --keys, tour and
+# exercise parity with the native program, the pictures against native).
+# WEB=0 skips it; WEB=1 requires it.  It needs the vendored gl4es and
+# inih: without them, and WEB unset, it is skipped with a line saying so.
+if [ "${WEB:-}" = 1 ] || { [ "${WEB:-}" != 0 ] && [ -f "$vendor/gl4es-17f0894.tar.gz" ]; }; then
+  cmake -S "$here" -B "$build" -DSHADING_WEB_TESTS=ON >/dev/null
+  SL_VENDOR=$vendor ctest --test-dir "$build" --output-on-failure -L web "$@"
+elif [ "${WEB:-}" != 0 ]; then
+  echo "web: skipped: no vendored gl4es in $vendor (set SL_VENDOR, or WEB=1 to require the leg)"
+fi
 
 # The Windows build: shading-lab.exe cross-built with mingw-w64, zipped,
 # and its Wine tests (ctest -L wine in build-windows/linux); the sysroot is
 # kept between runs.  WINDOWS=0 skips it; WINDOWS=1 requires it.  It needs
 # the vendored sources (../shared/vendor beside the clone, or SL_VENDOR):
 # without them, and WINDOWS unset, it is skipped with a line saying so.
-. "$here/scripts/vendor.sh"
 if [ "${WINDOWS:-}" = 1 ] || { [ "${WINDOWS:-}" != 0 ] && [ -d "$vendor/debian-src" ]; }; then
   SL_VENDOR=$vendor "$here/scripts/windows.sh"
 elif [ "${WINDOWS:-}" != 0 ]; then
