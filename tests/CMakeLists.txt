@@ -517,7 +517,7 @@ target_link_libraries(wincmp PRIVATE shading_core)
 foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-adaptive keys-lights keys-reset
              keys-shift-arrows keys-normalize keys-fine light-motion mouse-drag mouse-fine mouse-wheel
              mouse-light mouse-light-directional mouse-orbit error-drag hud-words depth-auto
-             flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help help-pages tour-opens valgrind)
+             flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help help-pages tour-opens plate-pages valgrind)
   add_test(NAME window.${case}
     COMMAND ${SL_TESTS}/window/window_test.sh ${case}
             $<TARGET_FILE:shading-lab> $<TARGET_FILE:shading-render> $<TARGET_FILE:wincmp>

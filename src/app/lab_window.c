@@ -34,15 +34,15 @@ static sl_box cell_of(int w, int h, int n, int i)
 /* The overlays for this window; figures NULL when only the cells count. */
 void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
 {
-    /* The plate's spheres and labels, as the last frame drew them. */
+    /* The plate's cells, as the last frame drew them: whole cells, so
+     * the HUD takes the rows kept below the grid, not the gaps between
+     * spheres, and no cell's frame runs through its text. */
     sl_box keep[2 * SL_PLATE_MAX + 8]; /* read by sl_layout_make only */
     int nkeep = 0;
     const sl_plate_layout *p = &a->plate;
     for (int i = 0; a->lab.ov.plate && i < p->count && i < SL_PLATE_MAX; i++) {
         const sl_plate_cell *c = &p->cells[i];
-        keep[nkeep++] = (sl_box){c->sx, c->sy, c->ss, c->ss};
-        keep[nkeep++] = (sl_box){c->lx, c->ly - p->descent,
-                                 (int)strlen(c->label) * p->char_w, p->line_h};
+        keep[nkeep++] = (sl_box){c->x, c->y, c->w, c->h};
     }
     /* An exercise's view (exercise_layout.h), in the cell the last layout
      * gave the picture: the HUD goes into the student's picture alone. */
@@ -92,6 +92,54 @@ bool sl_window_help_key(sl_window *a, int key)
     return false;
 }
 
+/* The rows below the plate's grid kept for the HUD (plate.h), none
+ * without one. */
+static int plate_bottom(const sl_window *a)
+{
+    if (!a->lab.ov.hud)
+        return 0;
+    sl_text_metrics m = sl_text_metrics_for(sl_text_scale(&a->lab.ov, a->width, a->height));
+    return SL_PLATE_HUD_LINES * m.lh + 2 * m.pad;
+}
+
+/* The plate's pages at the picture's size now (the last layout's cell,
+ * or the window before the first). */
+static int plate_pages(const sl_window *a)
+{
+    sl_box c = a->layout.picture;
+    int w = c.w > 0 ? c.w : a->width, h = c.h > 0 ? c.h : a->height;
+    sl_plate_layout l;
+    sl_plate_layout_make(w, h, plate_bottom(a), SL_HUD_CHAR_W, SL_TEXT_LINE_H,
+                         SL_TEXT_DESCENT, 0, &l);
+    return l.pages;
+}
+
+const char *sl_window_plate_key(sl_window *a, int key, char *msg, size_t len)
+{
+    if (key != 'P' || !a->lab.ov.plate)
+        return NULL;
+    int pages = plate_pages(a);
+    if (a->plate_page + 1 >= pages) {
+        a->plate_page = 0;
+        return NULL; /* the last page: the lab's P closes the plate */
+    }
+    a->plate_page++;
+    /* Short: the HUD has the gaps between the spheres only. */
+    snprintf(msg, len, "plate page %d/%d, P %s", a->plate_page + 1, pages,
+             a->plate_page + 1 < pages ? "next" : "closes");
+    return msg;
+}
+
+const char *sl_window_plate_opened(sl_window *a, char *msg, size_t len)
+{
+    a->plate_page = 0;
+    int pages = plate_pages(a);
+    if (!a->lab.ov.plate || pages < 2)
+        return NULL;
+    snprintf(msg, len, "plate page 1/%d, P next", pages);
+    return msg;
+}
+
 void sl_window_title(sl_window *a)
 {
     char title[160];
@@ -121,7 +169,8 @@ bool sl_window_picture(sl_window *a, int w, int h)
     unsigned before = mesh_builds(a);
     double t0 = sl_now_ms();
     bool ok = a->lab.ov.plate
-                  ? sl_plate_draw(a->renderer, &a->lab, w, h, &a->plate, err, sizeof err)
+                  ? sl_plate_draw(a->renderer, &a->lab, w, h, plate_bottom(a), a->plate_page,
+                                  &a->plate, err, sizeof err)
                   : sl_render_lab(a->renderer, &a->lab, w, h, err, sizeof err);
     if (!ok) {
         fprintf(stderr, "shading-lab: %s\n", err);

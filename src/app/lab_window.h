@@ -40,6 +40,7 @@ typedef struct sl_window {
     sl_exercise_match match;     /* this frame's exercise figures (exercise_drawn) */
     bool exercise_drawn;
     int help_page;               /* the help's page shown (h, PgDn, PgUp) */
+    int plate_page;              /* the plate's page shown (P), from 0 */
 } sl_window;
 
 /* The overlays of this window into a->layout; fig NULL when only the
@@ -57,6 +58,14 @@ void sl_window_bench(sl_window *a);
  * show the next page, PgUp the one before; true when the key was taken
  * (h on the last page is left to the lab, which closes the help). */
 bool sl_window_help_key(sl_window *a, int key);
+/* P with the plate open on a page that is not its last: the next page,
+ * its message written into msg; NULL when P is the lab's (it opens or
+ * closes the plate).  A plate that opens on pages says how to turn them
+ * (sl_window_plate_opened). */
+const char *sl_window_plate_key(sl_window *a, int key, char *msg, size_t len);
+/* After the lab's P: page 1, and the message of a plate of several pages
+ * at the window's size in msg (NULL when it takes one). */
+const char *sl_window_plate_opened(sl_window *a, char *msg, size_t len);
 /* Updates the title after a key or a resize. */
 void sl_window_title(sl_window *a);
 /* s: the picture at the window's size and the state, as lab-NNNN.png and

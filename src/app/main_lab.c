@@ -139,7 +139,17 @@ static void on_key(void *p, int key)
         sl_shell_redraw();
         return;
     }
-    sl_action act = sl_lab_key(&a->lab, key);
+    char page_msg[160];
+    const char *turned = sl_window_plate_key(a, key, page_msg, sizeof page_msg);
+    sl_action act = {SL_ACT_REDRAW, turned};
+    if (!turned) {
+        act = sl_lab_key(&a->lab, key);
+        /* The plate's pages are the window's, as the help's are. */
+        const char *opened =
+            key == 'P' ? sl_window_plate_opened(a, page_msg, sizeof page_msg) : NULL;
+        if (opened)
+            act.message = opened;
+    }
     a->keys++;
     sl_note_set(&a->note, act.message, a->keys, sl_now_ms());
     sl_depth_follow_update(&a->follow, &a->lab, key, a->width, a->height);

@@ -23,6 +23,7 @@
 #include "core/geom/mesh.h"
 #include "gl/pixel_views.h"
 #include "gl/plate_draw.h"
+#include "core/scene/materials.h"
 #include "core/image/png.h"
 #include "gl/readback.h"
 #include "core/light/reference.h"
@@ -129,7 +130,7 @@ static int render_tour_figures(sl_cli *cli)
             goto done;
         }
         /* A step may show the material plate (tour.h's plate = true). */
-        if (!(cli->lab.ov.plate ? sl_plate_draw(r, &cli->lab, w, h, NULL, err, sizeof err)
+        if (!(cli->lab.ov.plate ? sl_plate_draw(r, &cli->lab, w, h, 0, 0, NULL, err, sizeof err)
                                 : sl_render_lab(r, &cli->lab, w, h, err, sizeof err)) ||
             !sl_headless_read(ctx, &img, err, sizeof err))
             goto done;
@@ -347,11 +348,12 @@ static int run(int argc, char **argv, sl_cli *c)
         goto done;
     }
     double first_ms = 0.0;
+    sl_plate_layout plate = {0};
     for (int i = 0; i < c->frames; i++) {
         double t0 = sl_now_ms();
         /* The lab's picture: one frame, or the compare view (--compare, c),
          * or the material plate (--materials, P). */
-        if (!(c->lab.ov.plate ? sl_plate_draw(r, &c->lab, c->width, c->height, NULL, err,
+        if (!(c->lab.ov.plate ? sl_plate_draw(r, &c->lab, c->width, c->height, 0, 0, &plate, err,
                                                sizeof err)
                                : sl_render_lab(r, &c->lab, c->width, c->height, err, sizeof err))) {
             fprintf(stderr, "shading-render: %s\n", err);
@@ -363,6 +365,13 @@ static int run(int argc, char **argv, sl_cli *c)
         if (i == 0)
             first_ms = times[0];
     }
+    /* The window turns the plate's pages with P; a picture is page 1. */
+    if (plate.pages > 1)
+        fprintf(stderr,
+                "shading-render: note: at %dx%d the plate takes %d pages for whole names; "
+                "this is page 1, %d of the %d materials (a larger --size holds them all)\n",
+                c->width, c->height, plate.pages, plate.count, sl_material_count());
+
     qsort(times, (size_t)c->frames, sizeof *times, cmp_double);
 
     /* --- Output --- */

@@ -21,13 +21,14 @@ static int current(const sl_lab *lab)
     return -1;
 }
 
-bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_layout *layout,
-                   char *err, size_t errlen)
+bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, int bottom, int page,
+                   sl_plate_layout *layout, char *err, size_t errlen)
 {
     static const float label[3] = {1.0f, 1.0f, 1.0f};
     static const float frame[4] = {1.0f, 0.85f, 0.2f, 1.0f};
     sl_plate_layout l;
-    sl_plate_layout_make(w, h, SL_HUD_CHAR_W, SL_TEXT_LINE_H, SL_TEXT_DESCENT, &l);
+    sl_plate_layout_make(w, h, bottom, SL_HUD_CHAR_W, SL_TEXT_LINE_H, SL_TEXT_DESCENT, page,
+                         &l);
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, w > 0 ? w : 1, h > 0 ? h : 1);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -38,14 +39,15 @@ bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, sl_plate_lay
         if (c->ss < 1)
             continue;
         sl_scene s;
-        sl_frame f = sl_plate_frame(lab, i, &s);
+        sl_frame f = sl_plate_frame(lab, c->material, &s);
         if (!sl_render(r, &f, c->sx, c->sy, c->ss, c->ss, err, errlen))
             return false;
     }
     sl_text_begin(w, h);
-    int at = current(lab);
-    if (at >= 0) {
-        /* The material the picture has: a frame round its cell. */
+    int at = current(lab) - (l.count > 0 ? l.cells[0].material : 0);
+    if (at >= 0 && at < l.count) {
+        /* The material the picture has: a frame round its cell, when
+         * this page holds it. */
         const sl_plate_cell *c = &l.cells[at];
         sl_text_panel(c->x, c->y, c->w, 1, frame);
         sl_text_panel(c->x, c->y + c->h - 1, c->w, 1, frame);

@@ -523,6 +523,28 @@ case $case_name in
     "$wincmp" same "$tmp/after.png" "$tmp/hud.png" "$outdir" "$case_name" ||
       fail "h after the last page does not close the help"
     ;;
+  plate-pages)
+    # At 400x300 the plate's 32 names are whole only on pages: P opens page
+    # 1 and its message names the pages, P shows page 2 (another picture),
+    # and P after the last page closes the plate.
+    SIZE=400x300
+    start_lab
+    capture before
+    type_keys P
+    grep -q "message=plate page 1/[2-9]" "$tmp/lab.out" ||
+      fail "P does not name the plate's pages: '$(grep '^key' "$tmp/lab.out" | tail -n 1)'"
+    pages=$(grep -o "message=plate page 1/[0-9]*" "$tmp/lab.out" | tail -n 1 | sed 's|.*/||')
+    capture page1
+    "$wincmp" differ "$tmp/page1.png" "$tmp/before.png" >/dev/null || fail "P does not show the plate"
+    type_keys P
+    grep -q "message=plate page 2/$pages" "$tmp/lab.out" || fail "a second P does not show page 2"
+    capture page2
+    "$wincmp" differ "$tmp/page2.png" "$tmp/page1.png" >/dev/null || fail "page 2 is page 1"
+    for ((i = 2; i <= pages; i++)); do type_keys P; done
+    capture after
+    "$wincmp" same "$tmp/after.png" "$tmp/before.png" "$outdir" "$case_name" ||
+      fail "P after page $pages of $pages does not close the plate"
+    ;;
   valgrind)
     # Start, draw both views, save, quit: nothing definitely lost and no
     # memory error in our code (tests/valgrind.supp: the driver's own, each

@@ -21,46 +21,79 @@ static int longest_name(void)
     return n;
 }
 
-void sl_plate_layout_make(int w, int h, int char_w, int line_h, int descent, sl_plate_layout *out)
+/* A grid of n cells: its columns, rows and sphere size, and whether
+ * every label is whole in it. */
+typedef struct plate_grid {
+    int cols, rows, size;
+    bool fits;
+} plate_grid;
+
+/* The column count with the largest spheres, whole labels first, but not
+ * at any price: at 400x300 whole labels in one grid left spheres 3 pixels
+ * across, which show no highlight at all; a sphere two label bands across
+ * shows one.  Below that a grid "fits" no more and takes another page. */
+static plate_grid best_grid(int w, int h, int n, int label_w, int band)
 {
+    plate_grid best = {1, n, -1, false};
+    for (int c = 1; c <= n; c++) {
+        int r = (n + c - 1) / c;
+        int cw = w / c, ch = h / r;
+        int size = ch - band < cw ? ch - band : cw;
+        bool fits = cw >= label_w && size >= 2 * band;
+        if ((fits && !best.fits) || (fits == best.fits && size > best.size))
+            best = (plate_grid){c, r, size, fits};
+    }
+    return best;
+}
+
+void sl_plate_layout_make(int w, int h, int bottom, int char_w, int line_h, int descent,
+                          int page, sl_plate_layout *out)
+{
+    if (bottom < 0 || bottom >= h)
+        bottom = 0;
     memset(out, 0, sizeof *out);
     out->w = w;
     out->h = h;
     out->char_w = char_w = char_w < 1 ? 1 : char_w;
     out->line_h = line_h = line_h < 1 ? 1 : line_h;
     out->descent = descent;
-    int count = sl_material_count();
-    if (count > SL_PLATE_MAX)
-        count = SL_PLATE_MAX;
-    out->count = count;
-    if (w < 1 || h < 1 || count < 1)
+    out->pages = 1;
+    int total = sl_material_count();
+    if (total > SL_PLATE_MAX)
+        total = SL_PLATE_MAX;
+    if (w < 1 || h < 1 || total < 1)
         return;
     int label_w = longest_name() * char_w + 2 * PLATE_GAP;
     int band = line_h + 2 * PLATE_GAP;
-    /* The column count with the largest spheres, whole labels first, but
-     * not at any price: at 400x300 whole labels left 3 columns of spheres
-     * 3 pixels across, which show no highlight at all.  A sphere two
-     * label bands across shows one; below that the labels are cut. */
-    int best = 1, best_size = -1;
-    bool best_fits = false;
-    for (int c = 1; c <= count; c++) {
-        int r = (count + c - 1) / c;
-        int cw = w / c, ch = h / r;
-        int size = ch - band < cw ? ch - band : cw;
-        bool fits = cw >= label_w && size >= 2 * band;
-        if ((fits && !best_fits) || (fits == best_fits && size > best_size)) {
-            best = c;
-            best_size = size;
-            best_fits = fits;
+    /* The fewest pages whose grid fits; none fits: one page, cut labels. */
+    int per = total;
+    const int gh = h - bottom; /* the grid's rows */
+    plate_grid g = best_grid(w, gh, total, label_w, band);
+    for (int p = 2; !g.fits && p <= total; p++) {
+        int n = (total + p - 1) / p;
+        plate_grid t = best_grid(w, gh, n, label_w, band);
+        if (t.fits) {
+            g = t;
+            per = n;
         }
     }
-    int cols = best, rows = (count + cols - 1) / cols;
-    int cw = w / cols, ch = h / rows;
-    int x0 = (w - cols * cw) / 2, y0 = (h - rows * ch) / 2;
+    if (!g.fits) {
+        per = total;
+        g = best_grid(w, gh, total, label_w, band);
+    }
+    out->pages = (total + per - 1) / per;
+    out->page = page < 0 ? 0 : page >= out->pages ? out->pages - 1 : page;
+    int first = out->page * per;
+    int count = total - first < per ? total - first : per;
+    out->count = count;
+    int cols = g.cols, rows = g.rows;
+    int cw = w / cols, ch = gh / rows;
+    int x0 = (w - cols * cw) / 2, y0 = bottom + (gh - rows * ch) / 2;
     out->cols = cols;
     out->rows = rows;
     for (int i = 0; i < count; i++) {
         sl_plate_cell *c = &out->cells[i];
+        c->material = first + i;
         int col = i % cols, row = i / cols;
         c->x = x0 + col * cw;
         c->y = y0 + (rows - 1 - row) * ch; /* the first row at the top */
@@ -79,7 +112,7 @@ void sl_plate_layout_make(int w, int h, int char_w, int line_h, int descent, sl_
             fit = 0;
         if (fit > SL_PLATE_LABEL_MAX - 1)
             fit = SL_PLATE_LABEL_MAX - 1;
-        snprintf(c->label, sizeof c->label, "%.*s", fit, sl_material_at(i)->name);
+        snprintf(c->label, sizeof c->label, "%.*s", fit, sl_material_at(c->material)->name);
         int lw = (int)strlen(c->label) * char_w;
         c->lx = c->x + (cw - lw) / 2;
         c->ly = c->y + PLATE_GAP + descent;
@@ -91,7 +124,7 @@ bool sl_plate_pick(const sl_plate_layout *l, int x, int y, int *material)
     for (int i = 0; i < l->count; i++) {
         const sl_plate_cell *c = &l->cells[i];
         if (x >= c->x && x < c->x + c->w && y >= c->y && y < c->y + c->h) {
-            *material = i;
+            *material = c->material;
             return true;
         }
     }

@@ -8,6 +8,12 @@
  * window, and a click on a sphere picks that material.  A pick is the t
  * key pressed until the material is the one clicked (sl_plate_choose), so
  * --keys replays it as that many t presses (sl_plate_choose_keys).
+ *
+ * Where the presets' names cannot all be whole in one grid (at 400x300,
+ * 32 names of up to 15 characters), the plate takes pages, as the help
+ * does: P shows the next page, and after the last one closes the plate.
+ * The page is the window's, like the help's (lab_window.h), so --keys
+ * replays P as the lab's toggle; shading-render draws page 1 and says so.
  */
 #ifndef SHADING_PLATE_H
 #define SHADING_PLATE_H
@@ -26,22 +32,32 @@ typedef struct sl_plate_cell {
     int sx, sy, ss;    /* the sphere's square viewport inside it */
     int lx, ly;        /* the label's baseline-left */
     char label[SL_PLATE_LABEL_MAX]; /* the preset's name, cut to the cell's width */
+    int material;      /* the preset it shows (materials.h) */
 } sl_plate_cell;
 
 typedef struct sl_plate_layout {
     int w, h;              /* the drawable */
     int cols, rows;
     int char_w, line_h, descent; /* the label font's cell and baseline */
-    int count;             /* = sl_material_count() */
+    int count;             /* the cells of this page */
+    int page, pages;       /* this page, from 0, and how many the presets take */
     sl_plate_cell cells[SL_PLATE_MAX];
 } sl_plate_layout;
 
-/* The grid for a w x h drawable and a label font of char_w x line_h
- * cells (descent rows below the baseline): the column count that gives
- * the largest spheres while every label fits its cell, or, when no count
- * lets them fit, the largest spheres with labels cut to their cells. */
-void sl_plate_layout_make(int w, int h, int char_w, int line_h, int descent,
-                          sl_plate_layout *out);
+/* Page `page` (from 0, clamped to the last) of the grid for a w x h
+ * drawable, its bottom `bottom` rows left free (the window's HUD: see
+ * SL_PLATE_HUD_LINES), and a label font of char_w x line_h cells (descent
+ * rows below the baseline): the fewest pages on which every label is whole and every
+ * sphere two label bands across, each page the column count with the
+ * largest spheres; when even one preset a page cannot have that (a tiny
+ * drawable), one page of the largest spheres with labels cut to their
+ * cells. */
+void sl_plate_layout_make(int w, int h, int bottom, int char_w, int line_h, int descent,
+                          int page, sl_plate_layout *out);
+/* The HUD lines the window keeps below the plate's grid (the mode line,
+ * the frame time and a key's message): at 400x300 they had only the gaps
+ * between the spheres, and wrapped there a word a line. */
+#define SL_PLATE_HUD_LINES 3
 /* The preset whose cell holds window pixel (x, y) (origin bottom-left;
  * from GLUT's mouse y: h - 1 - y).  False between or outside cells. */
 bool sl_plate_pick(const sl_plate_layout *l, int x, int y, int *material);

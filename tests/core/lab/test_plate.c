@@ -15,42 +15,82 @@ static bool inside(int x, int y, int w, int h, const sl_plate_cell *c)
     return x >= c->x && y >= c->y && x + w <= c->x + c->w && y + h <= c->y + c->h;
 }
 
-/* The built-in font: 8x13 cells, 3 rows below the baseline. */
+/* The built-in font: 8x13 cells, 3 rows below the baseline.  Every
+ * page's cells; every preset on exactly one page, in order. */
 static void check_layout(int w, int h)
 {
     sl_plate_layout l;
-    sl_plate_layout_make(w, h, 8, 13, 3, &l);
-    assert_int_equal(l.count, sl_material_count());
-    assert_true(l.cols * l.rows >= l.count);
-    assert_true(l.cols >= 1 && (l.rows - 1) * l.cols < l.count);
-    for (int i = 0; i < l.count; i++) {
-        const sl_plate_cell *c = &l.cells[i];
-        assert_true(c->x >= 0 && c->y >= 0 && c->x + c->w <= w && c->y + c->h <= h);
-        for (int j = 0; j < i; j++) {
-            const sl_plate_cell *d = &l.cells[j];
-            bool apart = c->x >= d->x + d->w || d->x >= c->x + c->w || c->y >= d->y + d->h ||
-                         d->y >= c->y + c->h;
-            if (!apart)
-                fail_msg("%dx%d: cells %d and %d overlap", w, h, i, j);
+    sl_plate_layout_make(w, h, 0, 8, 13, 3, 0, &l);
+    const int pages = l.pages;
+    assert_true(pages >= 1);
+    int next = 0; /* the preset the next cell must show */
+    for (int p = 0; p < pages; p++) {
+        sl_plate_layout_make(w, h, 0, 8, 13, 3, p, &l);
+        assert_int_equal(l.page, p);
+        assert_int_equal(l.pages, pages);
+        assert_true(l.count >= 1 && l.cols * l.rows >= l.count);
+        for (int i = 0; i < l.count; i++) {
+            const sl_plate_cell *c = &l.cells[i];
+            assert_int_equal(c->material, next++);
+            assert_true(c->x >= 0 && c->y >= 0 && c->x + c->w <= w && c->y + c->h <= h);
+            for (int j = 0; j < i; j++) {
+                const sl_plate_cell *d = &l.cells[j];
+                bool apart = c->x >= d->x + d->w || d->x >= c->x + c->w ||
+                             c->y >= d->y + d->h || d->y >= c->y + c->h;
+                if (!apart)
+                    fail_msg("%dx%d page %d: cells %d and %d overlap", w, h, p, i, j);
+            }
+            /* The sphere's square and the label (its glyph cells from the
+             * descent below the baseline to the top) are inside the cell,
+             * the sphere above the label. */
+            assert_true(inside(c->sx, c->sy, c->ss, c->ss, c));
+            int lw = (int)strlen(c->label) * 8;
+            if (lw > 0 && !inside(c->lx, c->ly - 3, lw, 13, c))
+                fail_msg("%dx%d: label '%s' leaves its cell", w, h, c->label);
+            assert_true(lw == 0 || c->sy >= c->ly - 3 + 13 || c->ss == 0);
+            /* A cell with room for a line of text has its label. */
+            if (c->h >= 13 + 4 + 1 && c->w >= 8 + 4)
+                assert_true(lw > 0);
+            /* The label is the preset's name, whole when the cell is wide
+             * enough for it, and whole on every page of a plate of pages. */
+            const char *name = sl_material_at(c->material)->name;
+            assert_int_equal(strncmp(c->label, name, strlen(c->label)), 0);
+            if ((int)strlen(name) * 8 + 4 <= c->w || pages > 1)
+                assert_string_equal(c->label, name);
         }
-        /* The sphere's square and the label (its glyph cells from the
-         * descent below the baseline to the top) are inside the cell,
-         * the sphere above the label. */
-        assert_true(inside(c->sx, c->sy, c->ss, c->ss, c));
-        int lw = (int)strlen(c->label) * 8;
-        if (lw > 0 && !inside(c->lx, c->ly - 3, lw, 13, c))
-            fail_msg("%dx%d: label '%s' leaves its cell", w, h, c->label);
-        assert_true(lw == 0 || c->sy >= c->ly - 3 + 13 || c->ss == 0);
-        /* A cell with room for a line of text has its label. */
-        if (c->h >= 13 + 4 + 1 && c->w >= 8 + 4)
-            assert_true(lw > 0);
-        /* The label is the preset's name, whole when the cell is wide
-         * enough for it. */
-        const char *name = sl_material_at(i)->name;
-        assert_int_equal(strncmp(c->label, name, strlen(c->label)), 0);
-        if ((int)strlen(name) * 8 + 4 <= c->w)
-            assert_string_equal(c->label, name);
     }
+    assert_int_equal(next, sl_material_count());
+    /* Past the last page: the last page. */
+    sl_plate_layout_make(w, h, 0, 8, 13, 3, pages + 5, &l);
+    assert_int_equal(l.page, pages - 1);
+}
+
+/* At 400x300 whole names in one grid would leave spheres a few pixels
+ * across: the plate takes pages, each sphere at least two label bands
+ * (2 x 17 pixels) across and every name whole; at 1280x960 one page. */
+static void a_small_plate_takes_pages_of_whole_names(void **state)
+{
+    (void)state;
+    sl_plate_layout l;
+    sl_plate_layout_make(400, 262, 0, 8, 13, 3, 0, &l);
+    assert_true(l.pages > 1);
+    for (int i = 0; i < l.count; i++) {
+        assert_true(l.cells[i].ss >= 2 * 17);
+        assert_string_equal(l.cells[i].label, sl_material_at(l.cells[i].material)->name);
+    }
+    /* The window keeps its HUD's rows below the grid: no cell there. */
+    for (int p = 0; p < l.pages; p++) {
+        sl_plate_layout k;
+        sl_plate_layout_make(400, 262, 53, 8, 13, 3, p, &k);
+        assert_true(k.pages >= l.pages);
+        for (int i = 0; i < k.count; i++) {
+            assert_true(k.cells[i].y >= 53);
+            assert_true(k.cells[i].ss >= 2 * 17);
+        }
+    }
+    sl_plate_layout_make(1280, 830, 70, 8, 13, 3, 0, &l);
+    assert_int_equal(l.pages, 1);
+    assert_int_equal(l.count, sl_material_count());
 }
 
 static void every_preset_has_a_cell_with_its_label_inside(void **state)
@@ -68,7 +108,7 @@ static void labels_are_whole_when_they_can_be(void **state)
 {
     (void)state;
     sl_plate_layout l;
-    sl_plate_layout_make(768, 640, 8, 13, 3, &l);
+    sl_plate_layout_make(768, 640, 0, 8, 13, 3, 0, &l);
     for (int i = 0; i < l.count; i++)
         assert_string_equal(l.cells[i].label, sl_material_at(i)->name);
     /* 768 wide, the longest name 15 characters: 6 columns of 128. */
@@ -83,7 +123,7 @@ static void a_click_picks_the_preset_under_it(void **state)
 {
     (void)state;
     sl_plate_layout l;
-    sl_plate_layout_make(640, 480, 8, 13, 3, &l);
+    sl_plate_layout_make(640, 480, 0, 8, 13, 3, 0, &l);
     for (int i = 0; i < l.count; i++) {
         const sl_plate_cell *c = &l.cells[i];
         int m = -1;
@@ -148,6 +188,7 @@ static void p_shows_and_hides_the_plate(void **state)
 
 static const struct CMUnitTest plate_tests[] = {
     cmocka_unit_test(every_preset_has_a_cell_with_its_label_inside),
+    cmocka_unit_test(a_small_plate_takes_pages_of_whole_names),
     cmocka_unit_test(labels_are_whole_when_they_can_be),
     cmocka_unit_test(a_click_picks_the_preset_under_it),
     cmocka_unit_test(a_pick_is_the_t_key),

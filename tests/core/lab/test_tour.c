@@ -499,7 +499,7 @@ static void a_step_shows_the_material_plate(void **state)
         }
     }
     assert_int_equal(plates, 1);
-    assert_non_null(strstr(sl_tour_step_caption(t, at), "P returns"));
+    assert_non_null(strstr(sl_tour_step_caption(t, at), "P turns the page or returns"));
     assert_true(sl_tour_apply(t, at, &lab) && lab.ov.plate);
     assert_true(sl_tour_apply(t, at + 1, &lab) && !lab.ov.plate);
     sl_tour_free(t);

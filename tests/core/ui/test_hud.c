@@ -52,22 +52,24 @@ static const char *code_text(void)
 
 static int help_page; /* the page make() lays the help out at */
 
-/* The material plate's spheres and labels, as lab_window.c keeps them:
- * plate.h's layout for the picture's cell (drawn at the window's origin),
- * set by make() when lab->ov.plate and read by check(). */
-static sl_box plate_keep[2 * SL_PLATE_MAX];
+/* The material plate's cells, as lab_window.c keeps them: plate.h's
+ * layout for the picture's cell (drawn at the window's origin, its HUD's
+ * rows kept below the grid), set by make() when lab->ov.plate and read by
+ * check(). */
+static sl_box plate_keep[SL_PLATE_MAX];
 static int plate_nkeep;
 
-static void keep_the_plate(int w, int h)
+static void keep_the_plate(const sl_lab *lab, int win_w, int win_h, int w, int h)
 {
+    sl_text_metrics m = sl_text_metrics_for(sl_text_scale(&lab->ov, win_w, win_h));
     sl_plate_layout p;
-    sl_plate_layout_make(w, h, SL_HUD_CHAR_W, SL_HUD_GLYPH_H, SL_HUD_DESCENT, &p);
+    sl_plate_layout_make(w, h, lab->ov.hud ? SL_PLATE_HUD_LINES * m.lh + 2 * m.pad : 0,
+                         SL_HUD_CHAR_W,
+                         SL_HUD_GLYPH_H, SL_HUD_DESCENT, 0, &p);
     plate_nkeep = 0;
     for (int i = 0; i < p.count && i < SL_PLATE_MAX; i++) {
         const sl_plate_cell *c = &p.cells[i];
-        plate_keep[plate_nkeep++] = (sl_box){c->sx, c->sy, c->ss, c->ss};
-        plate_keep[plate_nkeep++] = (sl_box){c->lx, c->ly - p.descent,
-                                             (int)strlen(c->label) * p.char_w, p.line_h};
+        plate_keep[plate_nkeep++] = (sl_box){c->x, c->y, c->w, c->h};
     }
 }
 
@@ -81,7 +83,7 @@ static sl_layout *make(const sl_lab *lab, int w, int h, const sl_hud_figures *fi
         sl_lab bare = *lab;
         bare.ov.plate = false;
         sl_layout *first = make(&bare, w, h, fig);
-        keep_the_plate(first->picture.w, first->picture.h);
+        keep_the_plate(lab, w, h, first->picture.w, first->picture.h);
     }
     sl_layout_in in;
     memset(&in, 0, sizeof in);
@@ -200,12 +202,12 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
                     fail_msg("%s: HUD box covers the error cell's colour bar", where);
             }
         } else if (lab->ov.plate) {
-            /* The plate draws instead of the sphere: its spheres and
-             * names are what the HUD must leave alone. */
+            /* The plate draws instead of the sphere: its cells are
+             * what the HUD must leave alone. */
             for (int k = 0; k < plate_nkeep; k++)
                 if (overlap(b, plate_keep[k]))
-                    fail_msg("%s: HUD box %d,%d %dx%d covers the plate's %s %d", where, b.x,
-                             b.y, b.w, b.h, k % 2 ? "label" : "sphere", k / 2);
+                    fail_msg("%s: HUD box %d,%d %dx%d covers the plate's cell %d", where,
+                             b.x, b.y, b.w, b.h, k);
         } else if (meets_disc(b, L->picture)) {
             fail_msg("%s: HUD box %d,%d %dx%d covers the sphere", where, b.x, b.y, b.w, b.h);
         }
