@@ -13,6 +13,9 @@ for sym in $(nm -u "$obj" | awk '{ print $2 }'); do
   n=$((n + 1))
   case $sym in
     gl[A-Z]*|sl_gl_*|sin|cos|sincos) ;;
+    # The sanitizers' instrumentation (the SHADING_SANITIZE build), which
+    # the compiler adds to every function: no call of ours.
+    __asan_*|__ubsan_*|__sanitizer_*) ;;
     *) case $allowed in
          *" $sym "*) ;;
          *) echo "calls_run.c calls $sym, outside GL and the mesh's arithmetic"; bad=1 ;;
