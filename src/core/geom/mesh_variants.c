@@ -28,7 +28,8 @@ static const uint32_t tetra_f[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2
 
 static const char *const solid_names[SL_SOLID_COUNT] = {"icosahedron", "octahedron",
                                                         "tetrahedron"};
-static const char *const sub_names[SL_SUBDIV_ALL] = {"push", "bisect", "adaptive"};
+static const char *const sub_names[SL_SUBDIV_ALL] = {"push", "bisect", "centre", "angles",
+                                                     "adaptive"};
 static const char *const normals_names[SL_NORMALS_COUNT] = {"mode", "face", "average", "sphere"};
 
 static bool parse_name(const char *const *names, int n, const char *name, int *out)
@@ -125,6 +126,72 @@ uint64_t sl_solid_vertices(sl_solid s, int depth)
     return sl_solid_triangles(s, depth) / 2 + 2;
 }
 
+sl_subdivision sl_subdivision_uniform(sl_subdivision sub)
+{
+    return sub >= 0 && sub < SL_SUBDIV_COUNT ? sub : SL_SUBDIV_PUSH;
+}
+
+int sl_subdivision_fanout(sl_subdivision sub)
+{
+    sub = sl_subdivision_uniform(sub);
+    return sub == SL_SUBDIV_CENTRE ? 3 : sub == SL_SUBDIV_ANGLES ? 6 : 4;
+}
+
+uint64_t sl_subdiv_triangles(sl_solid s, sl_subdivision sub, int depth)
+{
+    uint64_t t = solid_faces(s);
+    for (int i = 0; i < depth; i++)
+        t *= (uint64_t)sl_subdivision_fanout(sub);
+    return t;
+}
+
+/* The angles mesh's vertices from depth 3 on, as sl_mesh_variant builds
+ * them (its T-junction sides keep a foot from each side: see
+ * sl_subdiv_vertices), by solid and depth 3 to 7; the closed count
+ * F * 6^d / 2 + 2 below that. */
+static const uint64_t angles_vertices[SL_SOLID_COUNT][5] = {
+    {0, 0, 0, 0, 0},
+    {0, 0, 0, 0, 0},
+    {0, 0, 0, 0, 0},
+};
+
+uint64_t sl_subdiv_vertices(sl_solid s, sl_subdivision sub, int depth)
+{
+    if (sl_subdivision_uniform(sub) == SL_SUBDIV_ANGLES && depth >= 3 && depth <= 7 && s >= 0 &&
+        s < SL_SOLID_COUNT)
+        return angles_vertices[s][depth - 3];
+    return sl_subdiv_triangles(s, sub, depth) / 2 + 2;
+}
+
+int sl_subdivision_max_depth(sl_subdivision sub, int push_depth)
+{
+    if (sl_subdivision_fanout(sub) <= 4)
+        return push_depth;
+    /* 6^d <= 4^push_depth, counted in whole numbers. */
+    uint64_t cap = 1ull << (2 * push_depth), t = 1;
+    int d = 0;
+    while (t * 6 <= cap) {
+        t *= 6;
+        d++;
+    }
+    return d;
+}
+
+bool sl_subdivision_depth_ok(sl_subdivision sub, int depth, int push_depth, char *err,
+                             size_t errlen)
+{
+    const int cap = sl_subdivision_max_depth(sub, push_depth);
+    if (depth <= cap)
+        return true;
+    snprintf(err, errlen,
+             "depth %d is too deep for subdivision %s: expected 0 to %d (%d triangles from "
+             "each at every depth: %llu at %d, as many as push's %d allows)",
+             depth, sl_subdivision_name(sub), cap, sl_subdivision_fanout(sub),
+             (unsigned long long)sl_subdiv_triangles(SL_SOLID_ICOSAHEDRON, sub, cap), cap,
+             push_depth);
+    return false;
+}
+
 /* Edge -> midpoint index, open addressing over the packed pair (lo, hi). */
 typedef struct edge_map {
     uint64_t *keys; /* 0 is empty: a real key has hi > lo >= 0, so hi >= 1 */
@@ -174,6 +241,139 @@ static void midpoint(const float *a, const float *b, sl_subdivision sub, float *
         out[i] = (float)((a[i] + b[i]) / 2.0);
 }
 
+/* One level's build: the mesh so far (pos holds v vertices, tri f
+ * triangles) and the next level's triangles. */
+typedef struct level {
+    float *pos;
+    uint32_t *tri, *next;
+    size_t v, f;
+    edge_map map;
+    sl_subdivision sub;
+} level;
+
+static uint32_t new_vertex(level *L)
+{
+    return (uint32_t)L->v++;
+}
+
+/* Slides 61-63: each side bisected once (shared), four children in
+ * slide 63's order, each CCW as its parent. */
+static void split_sides(level *L, size_t t)
+{
+    const uint32_t *c = &L->tri[3 * t];
+    uint32_t m[3]; /* v12, v23, v31 */
+    for (int e = 0; e < 3; e++) {
+        uint32_t a = c[e], b = c[(e + 1) % 3];
+        bool found;
+        size_t slot = map_slot(&L->map, a, b, &found);
+        if (!found) {
+            uint32_t k = new_vertex(L);
+            midpoint(&L->pos[3 * a], &L->pos[3 * b], L->sub, &L->pos[3 * k]);
+            L->map.vals[slot] = k;
+        }
+        m[e] = L->map.vals[slot];
+    }
+    const uint32_t kids[4][3] = {{c[0], m[0], m[2]}, {c[1], m[1], m[0]},
+                                 {c[2], m[2], m[1]}, {m[0], m[1], m[2]}};
+    memcpy(&L->next[12 * t], kids, sizeof kids);
+}
+
+/* Slide 61's "computing center": the centroid (v1+v2+v3)/3.0 in float,
+ * pushed onto the sphere as slide 62 pushes a midpoint, the exported
+ * program's arithmetic (codegen/export/lab_program.c); three children
+ * (v1,v2,c) (v2,v3,c) (v3,v1,c), each CCW as its parent since c is
+ * inside.  The sides are not split: nothing to share but the corners. */
+static void split_centre(level *L, size_t t)
+{
+    const uint32_t *c = &L->tri[3 * t];
+    const float *a = &L->pos[3 * c[0]], *b = &L->pos[3 * c[1]], *d = &L->pos[3 * c[2]];
+    uint32_t k = new_vertex(L);
+    float *o = &L->pos[3 * k];
+    for (int i = 0; i < 3; i++)
+        o[i] = (float)((a[i] + b[i] + d[i]) / 3.0);
+    sl_vec3_normalize(o);
+    const uint32_t kids[3][3] = {{c[0], c[1], k}, {c[1], c[2], k}, {c[2], c[0], k}};
+    memcpy(&L->next[9 * t], kids, sizeof kids);
+}
+
+/* |u - v| as the exported program's dist() computes it, in float. */
+static float side_length(const float u[3], const float v[3])
+{
+    float x = u[0] - v[0], y = u[1] - v[1], z = u[2] - v[2];
+    return (float)sqrt(x * x + y * y + z * z);
+}
+
+/* The point dividing u v as s : t from u's end, (s u + t v) / (s + t) in
+ * float, pushed onto the sphere: the exported program's divide(). */
+static void divide(const float u[3], float s, const float v[3], float t, float out[3])
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = (s * u[i] + t * v[i]) / (s + t);
+    sl_vec3_normalize(out);
+}
+
+/* The foot of a bisector on side (a, b), p its position, shared with the
+ * side's other triangle when that one's foot is the same point
+ * (SL_ANGLES_WELD); otherwise each keeps its own, the side a T-junction. */
+static uint32_t foot(level *L, uint32_t a, uint32_t b, const float p[3])
+{
+    bool found;
+    size_t slot = map_slot(&L->map, a, b, &found);
+    if (found) {
+        const float *q = &L->pos[3 * L->map.vals[slot]];
+        if (fabsf(p[0] - q[0]) <= SL_ANGLES_WELD && fabsf(p[1] - q[1]) <= SL_ANGLES_WELD &&
+            fabsf(p[2] - q[2]) <= SL_ANGLES_WELD)
+            return L->map.vals[slot];
+    }
+    uint32_t k = new_vertex(L);
+    memcpy(&L->pos[3 * k], p, 3 * sizeof *p);
+    if (!found)
+        L->map.vals[slot] = k;
+    return k;
+}
+
+/* Slide 61's "bisecting angles": the bisector from each corner meets the
+ * opposite side where the angle bisector theorem puts it, dividing it as
+ * the two adjacent sides (on v2 v3: (b v2 + c v3) / (b + c), with b =
+ * |v3 v1|, c = |v1 v2|); the three meet at the incentre (a v1 + b v2 +
+ * c v3) / (a + b + c).  Both pushed onto the sphere.  Six children, two
+ * per corner, (v1,f12,i) (f12,v2,i) (v2,f23,i) (f23,v3,i) (v3,f31,i)
+ * (f31,v1,i): each CCW as its parent, the incentre inside. */
+static void split_angles(level *L, size_t t)
+{
+    const uint32_t *c = &L->tri[3 * t];
+    const uint32_t c0 = c[0], c1 = c[1], c2 = c[2];
+    const float *v1 = &L->pos[3 * c0], *v2 = &L->pos[3 * c1], *v3 = &L->pos[3 * c2];
+    const float a = side_length(v2, v3), b = side_length(v3, v1), cc = side_length(v1, v2);
+    float p12[3], p23[3], p31[3], in[3];
+    divide(v1, a, v2, b, p12);
+    divide(v2, b, v3, cc, p23);
+    divide(v3, cc, v1, a, p31);
+    for (int i = 0; i < 3; i++)
+        in[i] = (a * v1[i] + b * v2[i] + cc * v3[i]) / (a + b + cc);
+    sl_vec3_normalize(in);
+    const uint32_t f12 = foot(L, c0, c1, p12), f23 = foot(L, c1, c2, p23),
+                   f31 = foot(L, c2, c0, p31);
+    const uint32_t k = new_vertex(L);
+    memcpy(&L->pos[3 * k], in, sizeof in);
+    const uint32_t kids[6][3] = {{c0, f12, k}, {f12, c1, k}, {c1, f23, k},
+                                 {f23, c2, k}, {c2, f31, k}, {f31, c0, k}};
+    memcpy(&L->next[18 * t], kids, sizeof kids);
+}
+
+/* Vertices the build may make: exact where the mesh is closed, and for
+ * angles at most a foot per triangle side and the incentre, 4 per
+ * triangle per level. */
+static size_t vertex_room(sl_solid solid, sl_subdivision sub, int depth, uint32_t nv0)
+{
+    if (sub != SL_SUBDIV_ANGLES)
+        return (size_t)sl_subdiv_vertices(solid, sub, depth);
+    size_t v = nv0;
+    for (int d = 0; d < depth; d++)
+        v += 4 * (size_t)sl_subdiv_triangles(solid, sub, d);
+    return v;
+}
+
 bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out, char *err,
                      size_t errlen)
 {
@@ -190,65 +390,57 @@ bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out
                  SL_MESH_MAX_DEPTH);
         return false;
     }
+    if (!sl_subdivision_depth_ok(sub, depth, SL_MESH_MAX_DEPTH, err, errlen))
+        return false;
     if (solid == SL_SOLID_ICOSAHEDRON && sub == SL_SUBDIV_PUSH)
         return sl_mesh_icosphere(depth, out, err, errlen);
 
-    const size_t nt = (size_t)sl_solid_triangles(solid, depth);
-    const size_t nv = (size_t)sl_solid_vertices(solid, depth);
-    float *pos = malloc(nv * 3 * sizeof *pos);
-    uint32_t *tri = malloc(nt * 3 * sizeof *tri);
-    uint32_t *next = malloc(nt * 3 * sizeof *next);
-    edge_map map = {0};
-    /* The last level has 3 * (nt / 4) / 2 edges: the biggest map. */
-    if (!pos || !tri || !next || !map_init(&map, nt / 4 * 3 / 2 + 16)) {
-        free(pos);
-        free(tri);
-        free(next);
-        map_free(&map);
+    const int n = sl_subdivision_fanout(sub);
+    const size_t nt = (size_t)sl_subdiv_triangles(solid, sub, depth);
+    const size_t nv = vertex_room(solid, sub, depth, nv0);
+    level L = {malloc(nv * 3 * sizeof(float)), malloc(nt * 3 * sizeof(uint32_t)),
+               malloc(nt * 3 * sizeof(uint32_t)), nv0, nf0, {0}, sub};
+    /* The last level splits nt / n triangles: at most 3 sides each. */
+    if (!L.pos || !L.tri || !L.next || !map_init(&L.map, nt / (size_t)n * 3 + 16)) {
+        free(L.pos);
+        free(L.tri);
+        free(L.next);
+        map_free(&L.map);
         snprintf(err, errlen, "out of memory for the %s at depth %d", sl_solid_name(solid), depth);
         return false;
     }
-    memcpy(pos, v0, (size_t)nv0 * 3 * sizeof *pos);
-    memcpy(tri, f0, (size_t)nf0 * 3 * sizeof *tri);
-    size_t v = nv0, f = nf0;
-    for (int level = 0; level < depth; level++) {
-        memset(map.keys, 0, (map.mask + 1) * sizeof *map.keys);
-        for (size_t t = 0; t < f; t++) {
-            const uint32_t *c = &tri[3 * t];
-            uint32_t m[3]; /* v12, v23, v31 */
-            for (int e = 0; e < 3; e++) {
-                uint32_t a = c[e], b = c[(e + 1) % 3];
-                bool found;
-                size_t slot = map_slot(&map, a, b, &found);
-                if (!found) {
-                    midpoint(&pos[3 * a], &pos[3 * b], sub, &pos[3 * v]);
-                    map.vals[slot] = (uint32_t)v++;
-                }
-                m[e] = map.vals[slot];
-            }
-            /* Slide 63's children in its order, each CCW as its parent. */
-            const uint32_t kids[4][3] = {{c[0], m[0], m[2]}, {c[1], m[1], m[0]},
-                                         {c[2], m[2], m[1]}, {m[0], m[1], m[2]}};
-            memcpy(&next[12 * t], kids, sizeof kids);
-        }
-        f *= 4;
-        uint32_t *swap = tri;
-        tri = next;
-        next = swap;
+    memcpy(L.pos, v0, (size_t)nv0 * 3 * sizeof *L.pos);
+    memcpy(L.tri, f0, (size_t)nf0 * 3 * sizeof *L.tri);
+    void (*split)(level *, size_t) = sub == SL_SUBDIV_CENTRE   ? split_centre
+                                     : sub == SL_SUBDIV_ANGLES ? split_angles
+                                                               : split_sides;
+    for (int d = 0; d < depth; d++) {
+        memset(L.map.keys, 0, (L.map.mask + 1) * sizeof *L.map.keys);
+        for (size_t t = 0; t < L.f; t++)
+            split(&L, t);
+        L.f *= (size_t)n;
+        uint32_t *swap = L.tri;
+        L.tri = L.next;
+        L.next = swap;
     }
-    free(next);
-    map_free(&map);
+    free(L.next);
+    map_free(&L.map);
+    if (L.v < nv) {
+        /* Angles from depth 3: fewer feet than the room allowed for. */
+        float *fit = realloc(L.pos, L.v * 3 * sizeof *fit);
+        L.pos = fit ? fit : L.pos;
+    }
 
-    out->positions = pos;
-    out->indices = tri;
-    out->vertex_count = (uint32_t)v;
-    out->triangle_count = (uint32_t)f;
+    out->positions = L.pos;
+    out->indices = L.tri;
+    out->vertex_count = (uint32_t)L.v;
+    out->triangle_count = (uint32_t)L.f;
     out->depth = depth;
-    if (sub == SL_SUBDIV_PUSH || depth == 0) {
-        out->normals = pos; /* every vertex is on the unit sphere */
+    if (sub != SL_SUBDIV_BISECT || depth == 0) {
+        out->normals = L.pos; /* every vertex is on the unit sphere */
         return true;
     }
-    float *nrm = malloc(nv * 3 * sizeof *nrm);
+    float *nrm = malloc(L.v * 3 * sizeof *nrm);
     if (!nrm) {
         sl_mesh_free(out);
         snprintf(err, errlen, "out of memory for the %s's normals at depth %d",
@@ -257,8 +449,8 @@ bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out
     }
     /* The sphere's normal at a point off it: its direction from the
      * centre, what the lecture's glNormal3fv(v) means once v is unit. */
-    memcpy(nrm, pos, nv * 3 * sizeof *nrm);
-    for (size_t i = 0; i < nv; i++)
+    memcpy(nrm, L.pos, L.v * 3 * sizeof *nrm);
+    for (size_t i = 0; i < L.v; i++)
         sl_vec3_normalize(&nrm[3 * i]);
     out->normals = nrm;
     return true;

@@ -8,13 +8,17 @@
  *   - bisection without pushing the midpoints onto the sphere (slides
  *     60-61): the triangles get smaller but stay in the base solid's
  *     planes, so the silhouette never gets rounder;
+ *   - slide 61's other two methods, each pushed onto the sphere as slides
+ *     62-63 push the midpoints: computing the centre (3 triangles from
+ *     each, by the centroid) and bisecting the angles (6, by the three
+ *     bisectors through the incentre);
  *   - vertex normals averaged from the adjacent faces (slides 46-47), the
  *     way a mesh without an exact surface gets its smooth normals.
  *
  * The icosahedron pushed onto the sphere stays mesh.h's sl_mesh_icosphere:
  * these builders make everything else, with mesh.h's conventions (CCW
  * from outside, unit normals, shared vertices, child k of triangle t is
- * triangle 4t + k, as in the slides' recursion).
+ * triangle nt + k for a split into n, as in the slides' recursion).
  */
 #ifndef SHADING_MESH_VARIANTS_H
 #define SHADING_MESH_VARIANTS_H
@@ -41,6 +45,8 @@ typedef enum sl_solid {
 typedef enum sl_subdivision {
     SL_SUBDIV_PUSH = 0, /* onto the unit sphere (slides 62-63) */
     SL_SUBDIV_BISECT,   /* left where they are, on the base solid's faces */
+    SL_SUBDIV_CENTRE,   /* slide 61's "computing center": 3 by the centroid, pushed */
+    SL_SUBDIV_ANGLES,   /* slide 61's "bisecting angles": 6 by the bisectors, pushed */
     SL_SUBDIV_COUNT,
     SL_SUBDIV_ADAPTIVE = SL_SUBDIV_COUNT, /* pushed, refined where the error is */
     SL_SUBDIV_ALL
@@ -56,8 +62,11 @@ typedef enum sl_normals {
     SL_NORMALS_COUNT
 } sl_normals;
 
-/* Names for flags, [view] and --stats ("octahedron", "bisect", "adaptive",
- * "average"); NULL / false outside the enum. */
+/* Names for flags, [view] and --stats ("octahedron", "bisect", "centre",
+ * "angles", "adaptive", "average"); NULL / false outside the enum.  The
+ * new methods are named by slide 61's own words ("computing center",
+ * "bisecting angles"), one word each like push and bisect; "centre" is
+ * spelled as the rest of the lab spells it. */
 const char *sl_solid_name(sl_solid s);
 bool sl_solid_parse(const char *name, sl_solid *out);
 const char *sl_subdivision_name(sl_subdivision s);
@@ -70,14 +79,54 @@ bool sl_normals_parse(const char *name, sl_normals *out);
 bool sl_solid_table(sl_solid s, const float (**vertices)[3], const uint32_t (**faces)[3],
                     uint32_t *vertex_count, uint32_t *face_count);
 
-/* Counts at depth d: faces F * 4^d, shared vertices F * 4^d / 2 + 2
- * (Euler, with E = 3F / 2), whichever the midpoints' fate. */
+/* Counts at depth d for bisected sides: faces F * 4^d, shared vertices
+ * F * 4^d / 2 + 2 (Euler, with E = 3F / 2), whichever the midpoints'
+ * fate. */
 uint64_t sl_solid_triangles(sl_solid s, int depth);
 uint64_t sl_solid_vertices(sl_solid s, int depth);
 
-/* The solid bisected depth times (0 <= depth <= SL_MESH_MAX_DEPTH), the
- * midpoints pushed or not.  Each midpoint is made once and shared by the
- * two triangles of its edge.  Normals are the sphere's, the normalized
+/* The uniform mesh a subdivision draws: adaptive outside the frames it
+ * applies to (frame.h) and anything out of the enum draw the pushed one. */
+sl_subdivision sl_subdivision_uniform(sl_subdivision sub);
+/* Triangles one triangle splits into: 4 (sides), 3 (centre), 6 (angles). */
+int sl_subdivision_fanout(sl_subdivision sub);
+/* Counts at depth d of the uniform mesh of sub (sl_subdivision_uniform):
+ * triangles F * n^d (n its fan-out).  Vertices: F * n^d / 2 + 2 where the
+ * mesh is closed (sides and centre at every depth: the centroids are new,
+ * the sides stay whole; centre's is 12 + 20 (3^d - 1) / 2 from the
+ * icosahedron), and for angles from depth 3 more: the bisectors of two
+ * neighbours no longer meet their common side at one point (they are
+ * mirror images of each other only to depth 2), so each keeps its own
+ * foot and the side is a T-junction (docs/models.md).  Those are the
+ * builder's counts, measured and tabled here, checked by
+ * tests/core/geom/test_mesh_slide61.c. */
+uint64_t sl_subdiv_triangles(sl_solid s, sl_subdivision sub, int depth);
+uint64_t sl_subdiv_vertices(sl_solid s, sl_subdivision sub, int depth);
+
+/* The deepest depth of sub with no more triangles than bisected sides at
+ * push_depth (the lab's cap for push: SL_MESH_MAX_DEPTH for a picture,
+ * the window's max_depth for +): push_depth for the four of fan-out 4 or
+ * less, for angles the largest d with 6^d <= 4^push_depth (7 for 10, 6 for
+ * 8): 20 * 6^8 would be 33.6 million triangles. */
+int sl_subdivision_max_depth(sl_subdivision sub, int push_depth);
+/* Whether depth is within sub's cap for push_depth; false with a one-line
+ * reason naming the depth, the method and the range otherwise (the
+ * flag's, the file's and the key's message). */
+bool sl_subdivision_depth_ok(sl_subdivision sub, int depth, int push_depth, char *err,
+                             size_t errlen);
+
+/* Two feet of the angle bisectors on one side, from its two triangles,
+ * are one vertex when no coordinate differs by more than this: to depth 2
+ * the two triangles are mirror images and their feet differ only by float
+ * rounding (under 2e-7); the closest distinct feet measured are 2.8e-3
+ * apart at depth 3, 4.8e-4 at 4, 9.9e-6 at 5 (docs/models.md). */
+#define SL_ANGLES_WELD 1e-6f
+
+/* The solid subdivided depth times (0 <= depth <= sub's cap for
+ * SL_MESH_MAX_DEPTH): bisected, the midpoints pushed or not, or split by
+ * the centroid or the angle bisectors, pushed.  Each midpoint (and each
+ * foot a side's two triangles share) is made once and shared by the two
+ * triangles of its edge.  Normals are the sphere's, the normalized
  * positions (the positions themselves where every vertex is on the
  * sphere).  The icosahedron pushed is sl_mesh_icosphere's mesh.  False
  * with a reason for a bad argument or no memory. */
