@@ -145,22 +145,15 @@ uint64_t sl_subdiv_triangles(sl_solid s, sl_subdivision sub, int depth)
     return t;
 }
 
-/* The angles mesh's vertices from depth 3 on, as sl_mesh_variant builds
- * them (its T-junction sides keep a foot from each side: see
- * sl_subdiv_vertices), by solid and depth 3 to 7; the closed count
- * F * 6^d / 2 + 2 below that. */
-static const uint64_t angles_vertices[SL_SOLID_COUNT][5] = {
-    {0, 0, 0, 0, 0},
-    {0, 0, 0, 0, 0},
-    {0, 0, 0, 0, 0},
-};
-
 uint64_t sl_subdiv_vertices(sl_solid s, sl_subdivision sub, int depth)
 {
-    if (sl_subdivision_uniform(sub) == SL_SUBDIV_ANGLES && depth >= 3 && depth <= 7 && s >= 0 &&
-        s < SL_SOLID_COUNT)
-        return angles_vertices[s][depth - 3];
-    return sl_subdiv_triangles(s, sub, depth) / 2 + 2;
+    const int shared = SL_ANGLES_SHARED_DEPTH;
+    if (sl_subdivision_uniform(sub) != SL_SUBDIV_ANGLES || depth <= shared)
+        return sl_subdiv_triangles(s, sub, depth) / 2 + 2;
+    /* Below the shared depths, three feet and an incentre per triangle
+     * split: 4 F (6^shared + ... + 6^(d-1)) = 4 F (6^d - 6^shared) / 5. */
+    return sl_subdiv_vertices(s, sub, shared) +
+           4 * (sl_subdiv_triangles(s, sub, depth) - sl_subdiv_triangles(s, sub, shared)) / 5;
 }
 
 int sl_subdivision_max_depth(sl_subdivision sub, int push_depth)
@@ -185,10 +178,10 @@ bool sl_subdivision_depth_ok(sl_subdivision sub, int depth, int push_depth, char
         return true;
     snprintf(err, errlen,
              "depth %d is too deep for subdivision %s: expected 0 to %d (%d triangles from "
-             "each at every depth: %llu at %d, as many as push's %d allows)",
+             "each: %llu at depth %d, push's %llu at %d)",
              depth, sl_subdivision_name(sub), cap, sl_subdivision_fanout(sub),
              (unsigned long long)sl_subdiv_triangles(SL_SOLID_ICOSAHEDRON, sub, cap), cap,
-             push_depth);
+             (unsigned long long)sl_solid_triangles(SL_SOLID_ICOSAHEDRON, push_depth), push_depth);
     return false;
 }
 
@@ -249,16 +242,23 @@ typedef struct level {
     size_t v, f;
     edge_map map;
     sl_subdivision sub;
+    bool shared; /* angles: whether this level shares a side's feet */
+    size_t room; /* vertices pos holds: the count mesh_variants.h states */
+    bool over;   /* a vertex past room was asked for (never: the count is exact) */
 } level;
 
 static uint32_t new_vertex(level *L)
 {
+    if (L->v >= L->room) {
+        L->over = true;
+        return (uint32_t)(L->room - 1);
+    }
     return (uint32_t)L->v++;
 }
 
 /* Slides 61-63: each side bisected once (shared), four children in
  * slide 63's order, each CCW as its parent. */
-static void split_sides(level *L, size_t t)
+static bool split_sides(level *L, size_t t)
 {
     const uint32_t *c = &L->tri[3 * t];
     uint32_t m[3]; /* v12, v23, v31 */
@@ -276,14 +276,16 @@ static void split_sides(level *L, size_t t)
     const uint32_t kids[4][3] = {{c[0], m[0], m[2]}, {c[1], m[1], m[0]},
                                  {c[2], m[2], m[1]}, {m[0], m[1], m[2]}};
     memcpy(&L->next[12 * t], kids, sizeof kids);
+    return true;
 }
 
-/* Slide 61's "computing center": the centroid (v1+v2+v3)/3.0 in float,
- * pushed onto the sphere as slide 62 pushes a midpoint, the exported
- * program's arithmetic (codegen/export/lab_program.c); three children
- * (v1,v2,c) (v2,v3,c) (v3,v1,c), each CCW as its parent since c is
- * inside.  The sides are not split: nothing to share but the corners. */
-static void split_centre(level *L, size_t t)
+/* Slide 61's "computing center": the centroid (v1+v2+v3)/3.0, the
+ * slides' (v1+v2)/2.0 with a third vertex, pushed onto the sphere as
+ * slide 62 pushes a midpoint; three children (v1,v2,c) (v2,v3,c)
+ * (v3,v1,c), each CCW as its parent since c is inside.  The sides are not
+ * split: nothing to share but the corners, and the base solid's edges stay
+ * chords at every depth. */
+static bool split_centre(level *L, size_t t)
 {
     const uint32_t *c = &L->tri[3 * t];
     const float *a = &L->pos[3 * c[0]], *b = &L->pos[3 * c[1]], *d = &L->pos[3 * c[2]];
@@ -291,87 +293,81 @@ static void split_centre(level *L, size_t t)
     float *o = &L->pos[3 * k];
     for (int i = 0; i < 3; i++)
         o[i] = (float)((a[i] + b[i] + d[i]) / 3.0);
-    sl_vec3_normalize(o);
     const uint32_t kids[3][3] = {{c[0], c[1], k}, {c[1], c[2], k}, {c[2], c[0], k}};
     memcpy(&L->next[9 * t], kids, sizeof kids);
+    return sl_vec3_normalize(o);
 }
 
-/* |u - v| as the exported program's dist() computes it, in float. */
+/* |u - v| in float, as the slides compute. */
 static float side_length(const float u[3], const float v[3])
 {
     float x = u[0] - v[0], y = u[1] - v[1], z = u[2] - v[2];
-    return (float)sqrt(x * x + y * y + z * z);
+    return sqrtf(x * x + y * y + z * z);
 }
 
-/* The point dividing u v as s : t from u's end, (s u + t v) / (s + t) in
- * float, pushed onto the sphere: the exported program's divide(). */
-static void divide(const float u[3], float s, const float v[3], float t, float out[3])
+/* The point dividing u v as s : t from u's end, (s u + t v) / (s + t),
+ * pushed onto the sphere. */
+static bool divide(const float u[3], float s, const float v[3], float t, float out[3])
 {
     for (int i = 0; i < 3; i++)
         out[i] = (s * u[i] + t * v[i]) / (s + t);
-    sl_vec3_normalize(out);
+    return sl_vec3_normalize(out);
 }
 
-/* The foot of a bisector on side (a, b), p its position, shared with the
- * side's other triangle when that one's foot is the same point
- * (SL_ANGLES_WELD); otherwise each keeps its own, the side a T-junction. */
+bool sl_angles_points(const float v1[3], const float v2[3], const float v3[3], float feet[3][3],
+                      float incentre[3])
+{
+    const float a = side_length(v2, v3), b = side_length(v3, v1), c = side_length(v1, v2);
+    bool ok = a > 0.0f && b > 0.0f && c > 0.0f && divide(v1, a, v2, b, feet[0]) &&
+              divide(v2, b, v3, c, feet[1]) && divide(v3, c, v1, a, feet[2]);
+    if (ok) {
+        for (int i = 0; i < 3; i++)
+            incentre[i] = (a * v1[i] + b * v2[i] + c * v3[i]) / (a + b + c);
+        ok = sl_vec3_normalize(incentre);
+    }
+    if (!ok)
+        memset(feet, 0, 9 * sizeof **feet), memset(incentre, 0, 3 * sizeof *incentre);
+    return ok;
+}
+
+/* The foot on side (a, b) at position p: to SL_ANGLES_SHARED_DEPTH the
+ * one the side's other triangle made, if it made one (the two are mirror
+ * images); deeper a vertex of its own, the side a T-junction. */
 static uint32_t foot(level *L, uint32_t a, uint32_t b, const float p[3])
 {
-    bool found;
-    size_t slot = map_slot(&L->map, a, b, &found);
-    if (found) {
-        const float *q = &L->pos[3 * L->map.vals[slot]];
-        if (fabsf(p[0] - q[0]) <= SL_ANGLES_WELD && fabsf(p[1] - q[1]) <= SL_ANGLES_WELD &&
-            fabsf(p[2] - q[2]) <= SL_ANGLES_WELD)
-            return L->map.vals[slot];
-    }
+    bool found = false;
+    size_t slot = 0;
+    if (L->shared)
+        slot = map_slot(&L->map, a, b, &found);
+    if (found)
+        return L->map.vals[slot];
     uint32_t k = new_vertex(L);
     memcpy(&L->pos[3 * k], p, 3 * sizeof *p);
-    if (!found)
+    if (L->shared)
         L->map.vals[slot] = k;
     return k;
 }
 
-/* Slide 61's "bisecting angles": the bisector from each corner meets the
- * opposite side where the angle bisector theorem puts it, dividing it as
- * the two adjacent sides (on v2 v3: (b v2 + c v3) / (b + c), with b =
- * |v3 v1|, c = |v1 v2|); the three meet at the incentre (a v1 + b v2 +
- * c v3) / (a + b + c).  Both pushed onto the sphere.  Six children, two
+/* Slide 61's "bisecting angles" (sl_angles_points).  Six children, two
  * per corner, (v1,f12,i) (f12,v2,i) (v2,f23,i) (f23,v3,i) (v3,f31,i)
- * (f31,v1,i): each CCW as its parent, the incentre inside. */
-static void split_angles(level *L, size_t t)
+ * (f31,v1,i): each CCW as its parent, the incentre inside.  A triangle
+ * with no bisector fails the build (the mesh has none: the smallest area
+ * at depth 7 is in tests/core/geom/test_mesh_slide61.c). */
+static bool split_angles(level *L, size_t t)
 {
     const uint32_t *c = &L->tri[3 * t];
     const uint32_t c0 = c[0], c1 = c[1], c2 = c[2];
-    const float *v1 = &L->pos[3 * c0], *v2 = &L->pos[3 * c1], *v3 = &L->pos[3 * c2];
-    const float a = side_length(v2, v3), b = side_length(v3, v1), cc = side_length(v1, v2);
-    float p12[3], p23[3], p31[3], in[3];
-    divide(v1, a, v2, b, p12);
-    divide(v2, b, v3, cc, p23);
-    divide(v3, cc, v1, a, p31);
-    for (int i = 0; i < 3; i++)
-        in[i] = (a * v1[i] + b * v2[i] + cc * v3[i]) / (a + b + cc);
-    sl_vec3_normalize(in);
-    const uint32_t f12 = foot(L, c0, c1, p12), f23 = foot(L, c1, c2, p23),
-                   f31 = foot(L, c2, c0, p31);
+    float feet[3][3], in[3];
+    if (!sl_angles_points(&L->pos[3 * c0], &L->pos[3 * c1], &L->pos[3 * c2], feet, in))
+        return false;
+    const uint32_t f12 = foot(L, c0, c1, feet[0]), f23 = foot(L, c1, c2, feet[1]),
+                   f31 = foot(L, c2, c0, feet[2]);
     const uint32_t k = new_vertex(L);
     memcpy(&L->pos[3 * k], in, sizeof in);
     const uint32_t kids[6][3] = {{c0, f12, k}, {f12, c1, k}, {c1, f23, k},
                                  {f23, c2, k}, {c2, f31, k}, {f31, c0, k}};
     memcpy(&L->next[18 * t], kids, sizeof kids);
-}
-
-/* Vertices the build may make: exact where the mesh is closed, and for
- * angles at most a foot per triangle side and the incentre, 4 per
- * triangle per level. */
-static size_t vertex_room(sl_solid solid, sl_subdivision sub, int depth, uint32_t nv0)
-{
-    if (sub != SL_SUBDIV_ANGLES)
-        return (size_t)sl_subdiv_vertices(solid, sub, depth);
-    size_t v = nv0;
-    for (int d = 0; d < depth; d++)
-        v += 4 * (size_t)sl_subdiv_triangles(solid, sub, d);
-    return v;
+    return true;
 }
 
 bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out, char *err,
@@ -397,9 +393,9 @@ bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out
 
     const int n = sl_subdivision_fanout(sub);
     const size_t nt = (size_t)sl_subdiv_triangles(solid, sub, depth);
-    const size_t nv = vertex_room(solid, sub, depth, nv0);
+    const size_t nv = (size_t)sl_subdiv_vertices(solid, sub, depth);
     level L = {malloc(nv * 3 * sizeof(float)), malloc(nt * 3 * sizeof(uint32_t)),
-               malloc(nt * 3 * sizeof(uint32_t)), nv0, nf0, {0}, sub};
+               malloc(nt * 3 * sizeof(uint32_t)), nv0, nf0, {0}, sub, true, nv, false};
     /* The last level splits nt / n triangles: at most 3 sides each. */
     if (!L.pos || !L.tri || !L.next || !map_init(&L.map, nt / (size_t)n * 3 + 16)) {
         free(L.pos);
@@ -411,13 +407,15 @@ bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out
     }
     memcpy(L.pos, v0, (size_t)nv0 * 3 * sizeof *L.pos);
     memcpy(L.tri, f0, (size_t)nf0 * 3 * sizeof *L.tri);
-    void (*split)(level *, size_t) = sub == SL_SUBDIV_CENTRE   ? split_centre
+    bool (*split)(level *, size_t) = sub == SL_SUBDIV_CENTRE   ? split_centre
                                      : sub == SL_SUBDIV_ANGLES ? split_angles
                                                                : split_sides;
-    for (int d = 0; d < depth; d++) {
+    bool ok = true;
+    for (int d = 0; d < depth && ok; d++) {
         memset(L.map.keys, 0, (L.map.mask + 1) * sizeof *L.map.keys);
-        for (size_t t = 0; t < L.f; t++)
-            split(&L, t);
+        L.shared = sub != SL_SUBDIV_ANGLES || d < SL_ANGLES_SHARED_DEPTH;
+        for (size_t t = 0; t < L.f && ok; t++)
+            ok = split(&L, t);
         L.f *= (size_t)n;
         uint32_t *swap = L.tri;
         L.tri = L.next;
@@ -425,10 +423,15 @@ bool sl_mesh_variant(sl_solid solid, sl_subdivision sub, int depth, sl_mesh *out
     }
     free(L.next);
     map_free(&L.map);
-    if (L.v < nv) {
-        /* Angles from depth 3: fewer feet than the room allowed for. */
-        float *fit = realloc(L.pos, L.v * 3 * sizeof *fit);
-        L.pos = fit ? fit : L.pos;
+    if (!ok || L.over || L.v != nv) {
+        /* Never for the base solids (a failed split is a zero-area
+         * triangle; L.v is the count mesh_variants.h states). */
+        free(L.pos);
+        free(L.tri);
+        snprintf(err, errlen, "%s %s depth %d: a degenerate triangle, or %zu vertices where %zu "
+                              "were expected", sl_solid_name(solid), sl_subdivision_name(sub),
+                 depth, L.v, nv);
+        return false;
     }
 
     out->positions = L.pos;

@@ -91,15 +91,12 @@ sl_subdivision sl_subdivision_uniform(sl_subdivision sub);
 /* Triangles one triangle splits into: 4 (sides), 3 (centre), 6 (angles). */
 int sl_subdivision_fanout(sl_subdivision sub);
 /* Counts at depth d of the uniform mesh of sub (sl_subdivision_uniform):
- * triangles F * n^d (n its fan-out).  Vertices: F * n^d / 2 + 2 where the
- * mesh is closed (sides and centre at every depth: the centroids are new,
- * the sides stay whole; centre's is 12 + 20 (3^d - 1) / 2 from the
- * icosahedron), and for angles from depth 3 more: the bisectors of two
- * neighbours no longer meet their common side at one point (they are
- * mirror images of each other only to depth 2), so each keeps its own
- * foot and the side is a T-junction (docs/models.md).  Those are the
- * builder's counts, measured and tabled here, checked by
- * tests/core/geom/test_mesh_slide61.c. */
+ * triangles F * n^d (n its fan-out).  Vertices F * n^d / 2 + 2 where the
+ * mesh is closed: sides and centre at every depth (centre's new vertices
+ * are the centroids, the sides stay whole: 12 + 10 (3^d - 1) from the
+ * icosahedron), angles to SL_ANGLES_SHARED_DEPTH.  Deeper, each angles
+ * level makes three feet and the incentre for every triangle, shared with
+ * no neighbour: V(d) = V(2) + 4 F (6^d - 36) / 5. */
 uint64_t sl_subdiv_triangles(sl_solid s, sl_subdivision sub, int depth);
 uint64_t sl_subdiv_vertices(sl_solid s, sl_subdivision sub, int depth);
 
@@ -115,17 +112,34 @@ int sl_subdivision_max_depth(sl_subdivision sub, int push_depth);
 bool sl_subdivision_depth_ok(sl_subdivision sub, int depth, int push_depth, char *err,
                              size_t errlen);
 
-/* Two feet of the angle bisectors on one side, from its two triangles,
- * are one vertex when no coordinate differs by more than this: to depth 2
- * the two triangles are mirror images and their feet differ only by float
- * rounding (under 2e-7); the closest distinct feet measured are 2.8e-3
- * apart at depth 3, 4.8e-4 at 4, 9.9e-6 at 5 (docs/models.md). */
-#define SL_ANGLES_WELD 1e-6f
+/* The depths to which the angles mesh shares a side's foot between the
+ * side's two triangles.  To depth 2 every side's two triangles are mirror
+ * images (the base solid's symmetry, then each child's mirror in its
+ * parent's bisector), so their feet are one point: measured within
+ * 1.2e-7 (float rounding).  From depth 3 the two triangles are not mirror
+ * images and the bisectors meet the side at different points (on the
+ * icosahedron at least 2.0e-3 apart, largest coordinate difference,
+ * building depth 3, 3.5e-4 building 4, 7.9e-6 building 5; building 6,
+ * 3100 sides' feet are within 1.5e-7 where 2880 sides are mirrored, so no
+ * distance tells a shared foot from two).  From depth 3 each triangle
+ * keeps its own feet and the side is a T-junction (docs/models.md). */
+#define SL_ANGLES_SHARED_DEPTH 2
+
+/* Slide 61's "bisecting angles" on the triangle v1 v2 v3: the feet of the
+ * bisectors, each dividing its side as the two sides beside it (on v1 v2
+ * from v3: (a v1 + b v2) / (a + b), with a = |v2 v3|, b = |v3 v1|), feet[0]
+ * on v1 v2, feet[1] on v2 v3, feet[2] on v3 v1, and the incentre (a v1 +
+ * b v2 + c v3) / (a + b + c) where they meet; each pushed onto the unit
+ * sphere as slide 62 pushes a midpoint.  In float, the mesh's arithmetic.
+ * False, the outputs zero, for a side of zero length (no bisector) or a
+ * point that does not normalize: never a NaN. */
+bool sl_angles_points(const float v1[3], const float v2[3], const float v3[3], float feet[3][3],
+                      float incentre[3]);
 
 /* The solid subdivided depth times (0 <= depth <= sub's cap for
  * SL_MESH_MAX_DEPTH): bisected, the midpoints pushed or not, or split by
  * the centroid or the angle bisectors, pushed.  Each midpoint (and each
- * foot a side's two triangles share) is made once and shared by the two
+ * foot to SL_ANGLES_SHARED_DEPTH) is made once and shared by the two
  * triangles of its edge.  Normals are the sphere's, the normalized
  * positions (the positions themselves where every vertex is on the
  * sphere).  The icosahedron pushed is sl_mesh_icosphere's mesh.  False
