@@ -287,7 +287,8 @@ static int run(int argc, char **argv, sl_cli *c)
         }
         /* The exported program is the slides' recursion on the icosahedron,
          * with the mode's normals: it has no other solid, no bisection
-         * alone and no averaged normals (mesh_variants.h). */
+         * alone, no centres or angle bisectors (slide 61) and no averaged
+         * normals (mesh_variants.h). */
         if (ef.adaptive ||
             sl_frame_mesh_kind(&ef) != (ef.faceted ? SL_MESH_FACETED : SL_MESH_SMOOTH)) {
             fprintf(stderr, "shading-render: --export-c with --normals %s --solid %s "

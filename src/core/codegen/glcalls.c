@@ -414,7 +414,12 @@ static void draw_text(sl_text_buf *b, const sl_call_draw *d, bool live, bool sub
     const char *solid = d->solid == SL_SOLID_OCTAHEDRON    ? " of the octahedron"
                         : d->solid == SL_SOLID_TETRAHEDRON ? " of the tetrahedron"
                                                            : "";
-    const char *bisected = d->bisected ? ", midpoints not pushed" : "";
+    /* How the triangles were split, where the depth made any (slide 61). */
+    const sl_subdivision sub = d->depth > 0 ? d->subdivision : SL_SUBDIV_PUSH;
+    const char *bisected = sub == SL_SUBDIV_BISECT   ? ", midpoints not pushed"
+                           : sub == SL_SUBDIV_CENTRE ? ", split at the centres"
+                           : sub == SL_SUBDIV_ANGLES ? ", split by bisecting the angles"
+                                                     : "";
     if (d->what == SL_GEOM_FAN)
         sl_text_buf_printf(b, "glBegin(GL_TRIANGLE_FAN); /* 10 vertices, glColor3f each (slide 33) */\n");
     else if (d->what == SL_GEOM_ADAPTIVE)

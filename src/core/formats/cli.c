@@ -307,14 +307,21 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
         sl_lab_turn_light(&out->lab, light_angle);
         out->lab.start.scene = out->lab.s.scene;
     }
+    /* Bisecting angles makes 6 triangles from each: its depths stop where
+     * push's triangle count does (mesh_variants.h). */
+    const sl_subdivision sub = out->lab.s.subdivision;
     if (out->depth_auto) {
         sl_depth_choice dc;
-        sl_depth_auto(out->width, out->height, &scene, SL_MESH_MAX_DEPTH, &dc);
+        sl_depth_auto(out->width, out->height, &scene,
+                      sl_subdivision_max_depth(sub, SL_MESH_MAX_DEPTH), &dc);
         out->lab.s.depth = dc.depth;
         if (dc.depth > out->lab.max_depth)
             out->lab.max_depth = dc.depth;
         snprintf(out->depth_reason, sizeof out->depth_reason, "%s", dc.reason);
     } else {
+        char why[256];
+        if (!sl_subdivision_depth_ok(sub, out->lab.s.depth, SL_MESH_MAX_DEPTH, why, sizeof why))
+            FAIL("--depth and --subdivision: %s", why);
         snprintf(out->depth_reason, sizeof out->depth_reason, "depth %d: %s", out->lab.s.depth,
                  depth_given ? "--depth" : "the default");
     }

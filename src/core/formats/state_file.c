@@ -268,6 +268,11 @@ bool sl_scene_load_text_view(const char *file, const char *text, size_t len, sl_
     sl_scene scene;
     if (!sl_scene_file_parse(file, text, len, &section, &scene, err, errlen))
         return false;
+    /* Bisecting angles' 6 triangles from each cap its depth (mesh_variants.h). */
+    char why[256];
+    if (!sl_subdivision_depth_ok(view.s.subdivision, view.s.depth, SL_MESH_MAX_DEPTH, why,
+                                 sizeof why))
+        return sl_fail(err, errlen, "%s: [view] depth and subdivision: %s", file, why);
     /* A saved state names its scene as the lab did ("point, brass"). */
     if (sl_view_gives(&view, "name"))
         snprintf(scene.name, sizeof scene.name, "%s", view.scene_name);

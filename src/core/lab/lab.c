@@ -79,6 +79,12 @@ static sl_action key_depth(sl_lab *lab, int key)
     } else {
         if (*d >= lab->max_depth)
             return redraw("depth is at its cap");
+        char why[160];
+        if (!sl_subdivision_depth_ok(lab->s.subdivision, *d + 1, lab->max_depth, why,
+                                     sizeof why)) {
+            snprintf(lab->said, sizeof lab->said, "%s", why);
+            return redraw(lab->said);
+        }
         ++*d;
     }
     /* The depth is the state's even where this mode draws the 20 faces:

@@ -108,6 +108,12 @@ static range_kind range_of(sl_panel_sel f)
     return kinds[f.kind].range;
 }
 
+/* + and -'s cap, for bisecting angles the lower one of mesh_variants.h. */
+static int depth_cap(const sl_lab *lab)
+{
+    return sl_subdivision_max_depth(lab->s.subdivision, lab->max_depth);
+}
+
 static void bounds(const sl_lab *lab, sl_panel_sel f, double *lo, double *hi)
 {
     switch (range_of(f)) {
@@ -119,7 +125,7 @@ static void bounds(const sl_lab *lab, sl_panel_sel f, double *lo, double *hi)
     case R_EXPONENT: *lo = 0.0, *hi = 128.0; break;
     case R_ATTENUATION: *lo = 0.0, *hi = 10.0; break;
     case R_ANGLE: *lo = 0.0, *hi = 360.0; break;
-    case R_DEPTH: *lo = 0.0, *hi = lab->max_depth; break;
+    case R_DEPTH: *lo = 0.0, *hi = depth_cap(lab); break;
     }
 }
 
@@ -137,7 +143,7 @@ static const char *range_text(const sl_lab *lab, sl_panel_sel f, char *buf, size
     case R_ATTENUATION: return "0 or more, not all three 0";
     case R_ANGLE: return "any angle, kept in 0 to 360";
     case R_DEPTH:
-        snprintf(buf, size, "0 to %d", lab->max_depth);
+        snprintf(buf, size, "0 to %d", depth_cap(lab));
         return buf;
     }
     return "";

@@ -389,7 +389,7 @@ static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
         return true;
     }
     d->solid = f->solid;
-    d->bisected = f->subdivision == SL_SUBDIV_BISECT && f->depth > 0;
+    d->subdivision = sl_subdivision_uniform(f->subdivision);
     d->normals = sl_frame_normals(f);
     if (f->adaptive) {
         d->what = SL_GEOM_ADAPTIVE;
@@ -405,7 +405,8 @@ static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
     d->triangles = sl_frame_count(f).triangles;
     d->path = sl_calls_path(f);
     /* The slides' recursion draws the lecture's mesh; the other solids,
-     * bisection alone and averaged normals (mesh_variants.h) go through
+     * bisection alone, slide 61's other two methods and averaged normals
+     * (mesh_variants.h) go through
      * their cached mesh, glBegin and all on the immediate path. */
     if (d->path == SL_DRAW_IMMEDIATE && sl_frame_is_lecture_mesh(f)) {
         d->what = SL_GEOM_RECURSION;

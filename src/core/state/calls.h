@@ -159,7 +159,7 @@ typedef struct sl_call_draw {
     /* For the text: what the glBegin line says. */
     uint64_t triangles;
     sl_solid solid;
-    bool bisected;
+    sl_subdivision subdivision; /* the uniform mesh's (sl_subdivision_uniform) */
     sl_normals normals;
 } sl_call_draw;
 

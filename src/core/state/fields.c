@@ -98,8 +98,10 @@ static const sl_field fields[] = {
     {.key = "subdivision", .flag = "--subdivision", .arg = "S", .type = SL_FIELD_NAMED,
      STATE(subdivision), .name = subdivision_name,
      .help = "{names}: push (the default) moves the midpoints onto the sphere (slides 62-63), "
-             "bisect leaves them on the solid's faces (slides 60-61), adaptive pushes but splits "
-             "only where the picture's error is, for the view (subdivide mode)"},
+             "bisect leaves them on the solid's faces (slides 60-61), centre and angles are "
+             "slide 61's computing center and bisecting angles (3 triangles from each at its "
+             "centroid, 6 by its angle bisectors, pushed; angles to depth 7), adaptive pushes "
+             "but splits only where the picture's error is, for the view (subdivide mode)"},
     {.key = "draw", .flag = "--draw", .arg = "P", .type = SL_FIELD_NAMED, STATE(path),
      .name = draw_name,
      .help = "{names} (default auto: the renderer picks per depth, by measurement)"},

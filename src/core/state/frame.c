@@ -85,8 +85,11 @@ sl_frame_counts sl_frame_count(const sl_frame *f)
         c.gl_vertices = 10;
         return c;
     }
-    c.triangles = sl_solid_triangles(f->solid, f->depth);
-    c.vertices = sl_solid_vertices(f->solid, f->depth);
+    /* Slide 61's methods split into 4, 3 or 6 (mesh_variants.h); the
+     * adaptive mesh's uniform stand-in is the pushed one. */
+    const sl_subdivision sub = sl_subdivision_uniform(f->subdivision);
+    c.triangles = sl_subdiv_triangles(f->solid, sub, f->depth);
+    c.vertices = sl_subdiv_vertices(f->solid, sub, f->depth);
     c.gl_vertices = sl_frame_normals(f) == SL_NORMALS_FACE || f->path == SL_DRAW_IMMEDIATE
                         ? 3 * c.triangles
                         : c.vertices;
@@ -103,8 +106,7 @@ sl_normals sl_frame_normals(const sl_frame *f)
 sl_mesh_kind sl_frame_mesh_kind(const sl_frame *f)
 {
     sl_solid solid = f->solid >= 0 && f->solid < SL_SOLID_COUNT ? f->solid : SL_SOLID_ICOSAHEDRON;
-    sl_subdivision sub = f->subdivision == SL_SUBDIV_BISECT ? SL_SUBDIV_BISECT : SL_SUBDIV_PUSH;
-    return sl_mesh_kind_of(solid, sub, sl_frame_normals(f));
+    return sl_mesh_kind_of(solid, sl_subdivision_uniform(f->subdivision), sl_frame_normals(f));
 }
 
 bool sl_frame_is_lecture_mesh(const sl_frame *f)

@@ -204,11 +204,14 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
      * names its cause. */
     if (lab->s.normals != SL_NORMALS_MODE || lab->s.solid != SL_SOLID_ICOSAHEDRON ||
         lab->s.subdivision != SL_SUBDIV_PUSH)
-        add(h, &n, max, 6, SL_INK_TEXT, "normals %s  %s  midpoints %s",
+        add(h, &n, max, 6, SL_INK_TEXT, "normals %s  %s  %s",
             sl_normals_name(sl_frame_normals(&f)), sl_solid_name(lab->s.solid),
-            lab->s.subdivision == SL_SUBDIV_BISECT     ? "bisected"
-            : lab->s.subdivision == SL_SUBDIV_ADAPTIVE ? "adaptive"
-                                                       : "pushed");
+            /* Slide 61's names for its other two methods. */
+            lab->s.subdivision == SL_SUBDIV_BISECT     ? "midpoints bisected"
+            : lab->s.subdivision == SL_SUBDIV_ADAPTIVE ? "midpoints adaptive"
+            : lab->s.subdivision == SL_SUBDIV_CENTRE   ? "computing center"
+            : lab->s.subdivision == SL_SUBDIV_ANGLES   ? "bisecting angles"
+                                                       : "midpoints pushed");
     if (fig && fig->picture_ms >= 0.0)
         /* Measured in this frame, before this HUD was drawn (glFinish), so
          * the figure is the picture shown, not the one before it. */
