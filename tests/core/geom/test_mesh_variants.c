@@ -124,8 +124,10 @@ static void check_closed(const sl_mesh *m, const char *what)
 static void variants_closed_outward_with_their_counts(void **state)
 {
     (void)state;
+    /* Slide 61's other two methods have counts and tests of their own
+     * (test_mesh_slide61.c). */
     for (int s = 0; s < SL_SOLID_COUNT; s++)
-        for (int sub = 0; sub < SL_SUBDIV_COUNT; sub++)
+        for (int sub = 0; sub <= SL_SUBDIV_BISECT; sub++)
             for (int d = 0; d <= 3; d++) {
                 sl_mesh m = build((sl_solid)s, (sl_subdivision)sub, d);
                 char what[64];
@@ -366,11 +368,12 @@ static void cache_kinds_build_the_variants(void **state)
                 const sl_mesh *m = sl_mesh_cache_get(c, k, 2, NULL, err, sizeof err);
                 if (!m)
                     fail_msg("%s", err);
-                uint64_t tris = sl_solid_triangles((sl_solid)s, 2);
+                uint64_t tris = sl_subdiv_triangles((sl_solid)s, (sl_subdivision)sub, 2);
                 assert_int_equal(m->triangle_count, tris);
-                assert_int_equal(m->vertex_count, n == SL_NORMALS_FACE
-                                                      ? 3 * tris
-                                                      : sl_solid_vertices((sl_solid)s, 2));
+                assert_int_equal(m->vertex_count,
+                                 n == SL_NORMALS_FACE
+                                     ? 3 * tris
+                                     : sl_subdiv_vertices((sl_solid)s, (sl_subdivision)sub, 2));
                 if (n == SL_NORMALS_AVERAGE) {
                     sl_mesh ref = build((sl_solid)s, (sl_subdivision)sub, 2);
                     sl_mesh avg = averaged(&ref);
@@ -483,6 +486,11 @@ static void keys_cycle_and_say_why(void **state)
     assert_int_equal(lab.s.subdivision, SL_SUBDIV_ADAPTIVE);
     assert_non_null(strstr(a.message, "only where the picture's error is"));
     lab.s.mode = SL_MODE_FACETED;
+    /* Then slide 61's other two (test_mesh_slide61.c), and round. */
+    a = sl_lab_key(&lab, 'M');
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_CENTRE);
+    a = sl_lab_key(&lab, 'M');
+    assert_int_equal(lab.s.subdivision, SL_SUBDIV_ANGLES);
     a = sl_lab_key(&lab, 'M');
     assert_int_equal(lab.s.subdivision, SL_SUBDIV_PUSH);
     a = sl_lab_key(&lab, 'S');
