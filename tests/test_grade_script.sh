@@ -53,7 +53,9 @@ grep -Eq "^h-size\.ini,w-directional,no,,,\".*key 'size' = '100000 100000'" "$cs
 grep -Eq '^h-other\.ini,highlight,no,[0-9.]+,[0-9]+,"locked in this exercise: ' "$csv" || fail "another id's row"
 # results.json: a test per exercise, alice's passed.
 json=$T/results.json
-[ "$(grep -c '"max_score": 1' "$json")" -eq 11 ] || fail "results.json: expected 11 tests: $(cat "$json")"
+# As many as the file has: counted from it, not a number written in.
+count=$(grep -c '^\[exercise\]' "$file")
+[ "$(grep -c '"max_score": 1' "$json")" -eq "$count" ] || fail "results.json: expected $count tests: $(cat "$json")"
 grep -q '{"name": "exercise 1: w-directional", "score": 1, "max_score": 1, "output": "alice.ini passes (rmse 0.0000, max 0)"}' "$json" ||
   fail "results.json: exercise 1 passed by alice: $(cat "$json")"
 grep -q '"name": "exercise 2: highlight", "score": 0, .*"output": "h-other.ini: locked in this exercise: ' "$json" ||

@@ -23,6 +23,7 @@
 #include "core/lab/exercise_fields.h"
 #include "core/lab/keys.h"
 #include "core/lab/lab.h"
+#include "core/state/frame.h"
 #include "gl/exercise_view.h"
 #include "gl/pixel_views.h"
 #include "gl/render.h"
@@ -530,6 +531,28 @@ static double keys_light(const sl_exercise *e, sl_renderer *r)
     return e->start.light_sel;
 }
 
+/* subdivision-method: the triangles the picture has after keys, as the
+ * HUD and M's message count them, and the methods' fan-outs. */
+static double triangles_after(const sl_exercise *e, const char *keys)
+{
+    const sl_state *s = after(claim_set, e, keys);
+    sl_frame f = sl_frame_for(&claim_lab, s->mode);
+    return (double)sl_frame_count(&f).triangles;
+}
+static double method_fanout(const sl_exercise *e, sl_renderer *r) { (void)r; return sl_subdivision_fanout(e->target.subdivision); }
+static double method_triangles(const sl_exercise *e, sl_renderer *r) { (void)r; return triangles_after(e, e->answer); }
+static double method_depth(const sl_exercise *e, sl_renderer *r) { (void)r; return e->target.depth; }
+static double centre_fanout(const sl_exercise *e, sl_renderer *r)
+{
+    (void)r;
+    return after(claim_set, e, "MMM")->subdivision == SL_SUBDIV_CENTRE ? sl_subdivision_fanout(SL_SUBDIV_CENTRE) : -1.0;
+}
+static double centre_triangles(const sl_exercise *e, sl_renderer *r)
+{
+    (void)r;
+    return after(claim_set, e, "MMM")->subdivision == SL_SUBDIV_CENTRE ? triangles_after(e, "MMM") : -1.0;
+}
+
 static const hint_claim claims[] = {
     {"w-directional", 2, "1", w_start, 0.0},
     {"w-directional", 2, "0", w_target, 0.0},
@@ -563,6 +586,11 @@ static const hint_claim claims[] = {
     {"light-stays-in-the-world", 2, "5", orbit_step, 0.0},
     {"light-stays-in-the-world", 3, "90", quarter, 0.0},
     {"light-stays-in-the-world", 3, "18", presses, 0.0},
+    {"subdivision-method", 3, "6", method_fanout, 0.0},
+    {"subdivision-method", 3, "720", method_triangles, 0.0},
+    {"subdivision-method", 3, "2", method_depth, 0.0},
+    {"subdivision-method", 3, "3", centre_fanout, 0.0},
+    {"subdivision-method", 3, "180", centre_triangles, 0.0},
 };
 #define CLAIMS ((int)(sizeof claims / sizeof claims[0]))
 
