@@ -325,8 +325,10 @@ bool sl_angles_points(const float v1[3], const float v2[3], const float v3[3], f
             incentre[i] = (a * v1[i] + b * v2[i] + c * v3[i]) / (a + b + c);
         ok = sl_vec3_normalize(incentre);
     }
-    if (!ok)
-        memset(feet, 0, 9 * sizeof **feet), memset(incentre, 0, 3 * sizeof *incentre);
+    if (!ok) {
+        memset(feet, 0, 9 * sizeof **feet);
+        memset(incentre, 0, 3 * sizeof *incentre);
+    }
     return ok;
 }
 

@@ -120,8 +120,9 @@ bool sl_subdivision_depth_ok(sl_subdivision sub, int depth, int push_depth, char
  * images and the bisectors meet the side at different points (on the
  * icosahedron at least 2.0e-3 apart, largest coordinate difference,
  * building depth 3, 3.5e-4 building 4, 7.9e-6 building 5; building 6,
- * 3100 sides' feet are within 1.5e-7 where 2880 sides are mirrored, so no
- * distance tells a shared foot from two).  From depth 3 each triangle
+ * 3100 sides' feet are within 1.5e-7 where the mirrored sides, doubling
+ * from 360 at depth 3, are 2880, so no distance tells a shared foot from
+ * two).  From depth 3 each triangle
  * keeps its own feet and the side is a T-junction (docs/models.md). */
 #define SL_ANGLES_SHARED_DEPTH 2
 
