@@ -4,22 +4,12 @@
  * and the page a failed comparison leaves for a person to look at.
  */
 #include "core/image/golden.h"
+#include "core/math/parse.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* ------------------------------------------------------------------ */
 /* Comparison                                                          */
@@ -167,22 +157,22 @@ bool sl_image_diff(const sl_image *a, const sl_image *b, int gain, int tol, sl_i
     size_t npix, i;
 
     if (!out) {
-        set_err(err, errlen, "diff: no image to write into");
+        sl_fail(err, errlen, "diff: no image to write into");
         return false;
     }
     out->width = out->height = 0;
     out->pixels = NULL;
     if (!a || !b || !a->pixels || !b->pixels) {
-        set_err(err, errlen, "diff: missing input image");
+        sl_fail(err, errlen, "diff: missing input image");
         return false;
     }
     if (a->width != b->width || a->height != b->height) {
-        set_err(err, errlen, "diff: images differ in size (%dx%d vs %dx%d)", a->width, a->height,
+        sl_fail(err, errlen, "diff: images differ in size (%dx%d vs %dx%d)", a->width, a->height,
                 b->width, b->height);
         return false;
     }
     if (gain < 0) {
-        set_err(err, errlen, "diff: negative gain %d", gain);
+        sl_fail(err, errlen, "diff: negative gain %d", gain);
         return false;
     }
     if (!sl_image_alloc(out, a->width, a->height, err, errlen))
@@ -320,7 +310,7 @@ bool sl_golden_page_write(const char *path, const sl_golden_page *page, sl_write
                           char *err, size_t errlen)
 {
     if (!page) {
-        set_err(err, errlen, "cannot write '%.240s': no page to write", path ? path : "");
+        sl_fail(err, errlen, "cannot write '%.240s': no page to write", path ? path : "");
         if (fail)
             *fail = SL_WRITE_RUNTIME;
         return false;

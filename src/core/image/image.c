@@ -3,21 +3,11 @@
  * (PNG files are png.c's, the golden comparison golden.c's.)
  */
 #include "core/image/image.h"
+#include "core/math/parse.h"
 
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* One place decides the limits, so that sl_image_alloc, the contexts and
  * the PNG reader (which must refuse before libpng allocates its row
@@ -25,12 +15,12 @@ static void set_err(char *err, size_t errlen, const char *fmt, ...)
 bool sl_image_size_ok(int width, int height, char *err, size_t errlen)
 {
     if (width <= 0 || height <= 0) {
-        set_err(err, errlen, "invalid image size %dx%d (must be at least 1x1)", width, height);
+        sl_fail(err, errlen, "invalid image size %dx%d (must be at least 1x1)", width, height);
         return false;
     }
     if (width > SL_IMAGE_MAX_DIM || height > SL_IMAGE_MAX_DIM ||
         (uint64_t)width * (uint64_t)height * 3u > SL_IMAGE_MAX_BYTES) {
-        set_err(err, errlen, "image %dx%d exceeds the limit (%dx%d, %u MiB of RGB)", width,
+        sl_fail(err, errlen, "image %dx%d exceeds the limit (%dx%d, %u MiB of RGB)", width,
                 height, SL_IMAGE_MAX_DIM, SL_IMAGE_MAX_DIM, SL_IMAGE_MAX_BYTES / (1024u * 1024u));
         return false;
     }
@@ -40,7 +30,7 @@ bool sl_image_size_ok(int width, int height, char *err, size_t errlen)
 bool sl_image_alloc(sl_image *img, int width, int height, char *err, size_t errlen)
 {
     if (!img) {
-        set_err(err, errlen, "image: no image to allocate into");
+        sl_fail(err, errlen, "image: no image to allocate into");
         return false;
     }
     img->width = 0;
@@ -50,7 +40,7 @@ bool sl_image_alloc(sl_image *img, int width, int height, char *err, size_t errl
         return false;
     img->pixels = calloc((size_t)width * (size_t)height, 3);
     if (!img->pixels) {
-        set_err(err, errlen, "image: out of memory allocating %dx%d", width, height);
+        sl_fail(err, errlen, "image: out of memory allocating %dx%d", width, height);
         return false;
     }
     img->width = width;

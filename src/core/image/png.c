@@ -8,10 +8,10 @@
  * nothing the error path reads is an indeterminate automatic variable.
  */
 #include "core/image/png.h"
+#include "core/math/parse.h"
 
 #include <errno.h>
 #include <setjmp.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,16 +20,6 @@
 
 #include "core/image/file_write.h"
 
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 /* The image limits (image.c) with the file's name in front. */
 static bool dims_ok(png_uint_32 width, png_uint_32 height, const char *name, char *err,
                     size_t errlen)
@@ -37,13 +27,13 @@ static bool dims_ok(png_uint_32 width, png_uint_32 height, const char *name, cha
     char why[200];
     /* PNG caps both at 2^31 - 1, so they fit an int. */
     if (width > PNG_UINT_31_MAX || height > PNG_UINT_31_MAX) {
-        set_err(err, errlen, "%s: image %lux%lu exceeds the limit", name, (unsigned long)width,
+        sl_fail(err, errlen, "%s: image %lux%lu exceeds the limit", name, (unsigned long)width,
                 (unsigned long)height);
         return false;
     }
     if (sl_image_size_ok((int)width, (int)height, why, sizeof why))
         return true;
-    set_err(err, errlen, "%s: %s", name, why);
+    sl_fail(err, errlen, "%s: %s", name, why);
     return false;
 }
 
@@ -186,13 +176,13 @@ static bool decode(struct png_ctx *c, sl_image *out, char *err, size_t errlen)
 
     png = png_create_read_struct(PNG_LIBPNG_VER_STRING, c, on_png_error, on_png_warning);
     if (!png) {
-        set_err(err, errlen, "%s: out of memory (libpng read struct)", c->name);
+        sl_fail(err, errlen, "%s: out of memory (libpng read struct)", c->name);
         return false;
     }
     info = png_create_info_struct(png);
     if (!info) {
         png_destroy_read_struct(&png, NULL, NULL);
-        set_err(err, errlen, "%s: out of memory (libpng info struct)", c->name);
+        sl_fail(err, errlen, "%s: out of memory (libpng info struct)", c->name);
         return false;
     }
     png_set_read_fn(png, c, read_source);
@@ -208,24 +198,24 @@ static bool decode(struct png_ctx *c, sl_image *out, char *err, size_t errlen)
     sl_image_free(out);
     switch (c->failure) {
     case FAIL_EOF:
-        set_err(err, errlen, "%s: truncated PNG (data ends after %zu bytes)", c->name, c->pos);
+        sl_fail(err, errlen, "%s: truncated PNG (data ends after %zu bytes)", c->name, c->pos);
         break;
     case FAIL_IO:
-        set_err(err, errlen, "%s: read error (%s)", c->name, strerror(c->io_errno));
+        sl_fail(err, errlen, "%s: read error (%s)", c->name, strerror(c->io_errno));
         break;
     case FAIL_LIMITS:
         dims_ok(c->width, c->height, c->name, err, errlen);
         break;
     case FAIL_FORMAT:
-        set_err(err, errlen, "%s: %s", c->name, c->msg);
+        sl_fail(err, errlen, "%s: %s", c->name, c->msg);
         break;
     case FAIL_NOMEM:
-        set_err(err, errlen, "%s: out of memory for the pixels", c->name);
+        sl_fail(err, errlen, "%s: out of memory for the pixels", c->name);
         break;
     case FAIL_LIBPNG:
     case FAIL_NONE:
     default:
-        set_err(err, errlen, "%s: truncated or corrupt PNG (libpng: %s)", c->name, c->msg);
+        sl_fail(err, errlen, "%s: truncated or corrupt PNG (libpng: %s)", c->name, c->msg);
         break;
     }
     return false;
@@ -237,11 +227,11 @@ static bool signature_ok(const uint8_t *sig, size_t n, const char *name, char *e
                          size_t errlen)
 {
     if (n == 0) {
-        set_err(err, errlen, "%s: not a PNG file (empty)", name);
+        sl_fail(err, errlen, "%s: not a PNG file (empty)", name);
         return false;
     }
     if (n < 8 || png_sig_cmp(sig, 0, 8) != 0) {
-        set_err(err, errlen, "%s: not a PNG file (bad signature)", name);
+        sl_fail(err, errlen, "%s: not a PNG file (bad signature)", name);
         return false;
     }
     return true;
@@ -255,25 +245,25 @@ bool sl_png_read(const char *path, sl_image *out, char *err, size_t errlen)
     bool ok;
 
     if (!out) {
-        set_err(err, errlen, "%s: no image to read into", path ? path : "(null)");
+        sl_fail(err, errlen, "%s: no image to read into", path ? path : "(null)");
         return false;
     }
     out->width = out->height = 0;
     out->pixels = NULL;
     if (!path) {
-        set_err(err, errlen, "(null): no file name");
+        sl_fail(err, errlen, "(null): no file name");
         return false;
     }
     memset(&c, 0, sizeof c);
     c.name = path;
     c.fp = fopen(path, "rb");
     if (!c.fp) {
-        set_err(err, errlen, "%s: cannot open (%s)", path, strerror(errno));
+        sl_fail(err, errlen, "%s: cannot open (%s)", path, strerror(errno));
         return false;
     }
     n = fread(sig, 1, sizeof sig, c.fp);
     if (n < sizeof sig && ferror(c.fp)) {
-        set_err(err, errlen, "%s: read error (%s)", path, strerror(errno));
+        sl_fail(err, errlen, "%s: read error (%s)", path, strerror(errno));
         fclose(c.fp);
         return false;
     }
@@ -292,7 +282,7 @@ bool sl_png_read_mem(const uint8_t *data, size_t size, sl_image *out, char *err,
     struct png_ctx c;
 
     if (!out) {
-        set_err(err, errlen, "<memory>: no image to read into");
+        sl_fail(err, errlen, "<memory>: no image to read into");
         return false;
     }
     out->width = out->height = 0;
@@ -398,9 +388,9 @@ static bool emit_png(FILE *f, void *ctx, char *err, size_t errlen)
     if (encode(&c, ctx))
         return true;
     if (c.io_errno)
-        set_err(err, errlen, "%s", strerror(c.io_errno));
+        sl_fail(err, errlen, "%s", strerror(c.io_errno));
     else
-        set_err(err, errlen, "cannot encode PNG (libpng: %s)", c.msg);
+        sl_fail(err, errlen, "cannot encode PNG (libpng: %s)", c.msg);
     return false;
 }
 
@@ -409,15 +399,15 @@ bool sl_png_write(const char *path, const sl_image *img, char *err, size_t errle
     char why[200];
 
     if (!path || !*path) {
-        set_err(err, errlen, "cannot write '': the file name is empty: expected a path");
+        sl_fail(err, errlen, "cannot write '': the file name is empty: expected a path");
         return false;
     }
     if (!img || !img->pixels) {
-        set_err(err, errlen, "cannot write '%.240s': no image to write", path);
+        sl_fail(err, errlen, "cannot write '%.240s': no image to write", path);
         return false;
     }
     if (!sl_image_size_ok(img->width, img->height, why, sizeof why)) {
-        set_err(err, errlen, "cannot write '%.240s': %s", path, why);
+        sl_fail(err, errlen, "cannot write '%.240s': %s", path, why);
         return false;
     }
     return sl_write_file(path, emit_png, (void *)img, NULL, err, errlen);
