@@ -587,28 +587,6 @@ static bool kept_by_clip(const sl_scene *s, const double u[3])
  * computed.  The test holds the two images to the same bytes
  * (reference.fast_image_is_the_plain_image). */
 
-/* sl_dvec3_normalize's arithmetic, inline: the same bits.  Its fmax of
- * finite non-negative values is the larger, as here. */
-static inline bool unit3(double v[3])
-{
-    if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) {
-        v[0] = v[1] = v[2] = 0.0;
-        return false;
-    }
-    double a = fabs(v[0]), b = fabs(v[1]), c = fabs(v[2]);
-    double bc = b > c ? b : c, m = a > bc ? a : bc;
-    if (m == 0.0) {
-        v[0] = v[1] = v[2] = 0.0;
-        return false;
-    }
-    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
-    double d = sqrt(x * x + y * y + z * z);
-    v[0] = x / d;
-    v[1] = y / d;
-    v[2] = z / d;
-    return true;
-}
-
 /* fmax(x, 0.0) for the bytes: NaN gives 0; a zero's sign may differ from
  * fmax's, and never reaches a byte (it is added to, or multiplies, a
  * colour). */
@@ -745,7 +723,7 @@ static void fast_color(const fast_frame *f, const double P[3], const double n_in
                 if (fl->attenuated)
                     att = NAN;
             } else {
-                unit3(l);
+                sl_dvec3_normalize_inline(l);
                 att = 1.0 / (fl->k0 + fl->k1 * d + fl->k2 * d * d);
             }
             att *= fast_spot(fl, l);
@@ -757,12 +735,12 @@ static void fast_color(const fast_frame *f, const double P[3], const double n_in
         if (f->local_viewer) {
             for (int k = 0; k < 3; k++)
                 h[k] = l[k] - e[k];
-            unit3(h);
+            sl_dvec3_normalize_inline(h);
         } else if (fl->positional) {
             h[0] = l[0];
             h[1] = l[1];
             h[2] = l[2] + 1.0;
-            unit3(h);
+            sl_dvec3_normalize_inline(h);
         } else {
             memcpy(h, fl->h, sizeof h);
         }

@@ -48,21 +48,7 @@ bool sl_vec3_normalize(float v[3])
 
 bool sl_dvec3_normalize(double v[3])
 {
-    if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) {
-        v[0] = v[1] = v[2] = 0.0;
-        return false;
-    }
-    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
-    if (m == 0.0) {
-        v[0] = v[1] = v[2] = 0.0;
-        return false;
-    }
-    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
-    double d = sqrt(x * x + y * y + z * z);
-    v[0] = x / d;
-    v[1] = y / d;
-    v[2] = z / d;
-    return true;
+    return sl_dvec3_normalize_inline(v);
 }
 
 bool sl_face_normal(const float a[3], const float b[3], const float c[3], float dest[3])

@@ -18,6 +18,7 @@
 #ifndef SHADING_VEC_H
 #define SHADING_VEC_H
 
+#include <math.h>
 #include <stdbool.h>
 
 /* Normalizes v in place.  Returns false, leaving v = (0,0,0), when v has
@@ -31,6 +32,29 @@ bool sl_vec3_normalize_to(const float v[3], float dest[3]);
 
 /* The same guard in double precision, for references and measurements. */
 bool sl_dvec3_normalize(double v[3]);
+/* sl_dvec3_normalize itself, inline for a loop that runs per pixel
+ * (reference.c's fast image): one body, so both give the same bits.  The
+ * largest magnitude is taken with comparisons, not fmax: of finite
+ * non-negative values they pick the same one without a call. */
+static inline bool sl_dvec3_normalize_inline(double v[3])
+{
+    if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) {
+        v[0] = v[1] = v[2] = 0.0;
+        return false;
+    }
+    double a = fabs(v[0]), b = fabs(v[1]), c = fabs(v[2]);
+    double bc = b > c ? b : c, m = a > bc ? a : bc;
+    if (m == 0.0) {
+        v[0] = v[1] = v[2] = 0.0;
+        return false;
+    }
+    double x = v[0] / m, y = v[1] / m, z = v[2] / m;
+    double d = sqrt(x * x + y * y + z * z);
+    v[0] = x / d;
+    v[1] = y / d;
+    v[2] = z / d;
+    return true;
+}
 
 /* Unit normal of the triangle (a, b, c), counter-clockwise front, computed
  * as on slide 55: (a - b) x (b - c), normalized.  Returns false with
