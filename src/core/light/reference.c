@@ -572,6 +572,26 @@ static bool kept_by_clip(const sl_scene *s, const double u[3])
     return !s->clip || -(s->scale[2] * u[2]) >= 0.0;
 }
 
+/* Where the ray org + t d meets the unit sphere (qa t^2 + qb t + qc = 0,
+ * sq the square root of its positive discriminant) into u: the nearer
+ * root faces the viewer; where the clip plane removes it, the farther one
+ * is the inside, seen (*inside).  False when the clip removes both.  Both
+ * images call it, so they find the same points. */
+static inline bool sphere_hit(const sl_scene *s, const double org[3], const double d[3],
+                              double qa, double qb, double sq, double u[3], bool *inside)
+{
+    for (int r = 0; r < 2; r++) {
+        double tr = (-qb + (r ? sq : -sq)) / (2.0 * qa);
+        for (int k = 0; k < 3; k++)
+            u[k] = org[k] + tr * d[k];
+        if (kept_by_clip(s, u)) {
+            *inside = r == 1;
+            return true;
+        }
+    }
+    return false;
+}
+
 
 /* --- the image, fast ----------------------------------------------------
  * The same arithmetic as the plain image below, operation for operation
@@ -863,18 +883,9 @@ static void fast_rows(void *ctx, int row0, int row1)
             double disc = fast_ray(f, col, y, org, d, &qa, &qb);
             if (!(disc > 0.0))
                 continue;
-            double u[3], sq = sqrt(disc);
-            bool hit = false, inside = false;
-            for (int r = 0; r < 2 && !hit; r++) {
-                double tr = (-qb + (r ? sq : -sq)) / (2.0 * qa);
-                for (int k = 0; k < 3; k++)
-                    u[k] = org[k] + tr * d[k];
-                if (kept_by_clip(s, u)) {
-                    hit = true;
-                    inside = r == 1;
-                }
-            }
-            if (!hit)
+            double u[3];
+            bool inside = false;
+            if (!sphere_hit(s, org, d, qa, qb, sqrt(disc), u, &inside))
                 continue;
             if (cov)
                 cov[col] = 1;
@@ -1077,20 +1088,8 @@ bool sl_reference_image_plain(const sl_scene *s, const sl_camera *cam, double ro
             double disc = qb * qb - 4.0 * qa * qc;
             double u[3];
             bool hit = false, inside = false;
-            if (disc > 0.0) {
-                /* The nearer root faces the viewer; where the clip plane
-                 * removes it, the farther one is the inside, seen. */
-                double sq = sqrt(disc);
-                for (int r = 0; r < 2 && !hit; r++) {
-                    double tr = (-qb + (r ? sq : -sq)) / (2.0 * qa);
-                    for (int k = 0; k < 3; k++)
-                        u[k] = org[k] + tr * d[k];
-                    if (kept_by_clip(s, u)) {
-                        hit = true;
-                        inside = r == 1;
-                    }
-                }
-            }
+            if (disc > 0.0)
+                hit = sphere_hit(s, org, d, qa, qb, sqrt(disc), u, &inside);
             if (coverage)
                 coverage[at] = hit;
             if (!hit)
