@@ -49,6 +49,16 @@ static const float *material_of(const sl_scene *s, sl_color_material prop)
     }
 }
 
+/* The most a light's attenuation lets through: a positional light is at
+ * most 1/constant as bright as its colours say (attenuation >= the
+ * constant term); a directional one is not attenuated. */
+static double att_bound(const sl_light *l)
+{
+    if (l->position[3] != 0.0f && l->attenuation[0] > 0.0f)
+        return 1.0 / l->attenuation[0];
+    return 1.0;
+}
+
 /* The largest channel of sum over lights of (diffuse weight * kd Ld +
  * specular weight * ks Ls), times 255. */
 static double per_channel(const sl_scene *s, double wd, double ws)
@@ -64,11 +74,7 @@ static double per_channel(const sl_scene *s, double wd, double ws)
             const sl_light *l = &s->lights[i];
             if (!l->enabled)
                 continue;
-            /* A positional light is at most 1/constant as bright as its
-             * colours say (attenuation >= the constant term). */
-            double att = 1.0;
-            if (l->position[3] != 0.0f && l->attenuation[0] > 0.0f)
-                att = 1.0 / l->attenuation[0];
+            double att = att_bound(l);
             /* Colours are clamped at the end, so a product counts by its
              * magnitude whatever its sign. */
             k += att * (wd * fabs((double)kd[c] * l->diffuse[c]) +
@@ -206,9 +212,7 @@ bool sl_auto_adaptive_params(const sl_frame *f, int w, int h, double tolerance,
         const sl_light *l = &s->lights[i];
         if (!l->enabled)
             continue;
-        double att = 1.0;
-        if (l->position[3] != 0.0f && l->attenuation[0] > 0.0f)
-            att = 1.0 / l->attenuation[0];
+        double att = att_bound(l);
         for (int c = 0; c < 3; c++)
             out->base[c] += 255.0 * att * (double)l->ambient[c] * ka[c];
         float pos[4], spot[3];
