@@ -249,6 +249,16 @@ static double snap(double v, double fine)
     return r == 0.0 ? 0.0 : r; /* no "-0.0" in the panel */
 }
 
+/* Whether the n floats of v would all be 0 with v[channel] set to value:
+ * the vectors GL or the lab refuse to have all zero. */
+static bool zero_with(const float *v, int n, int channel, float value)
+{
+    for (int k = 0; k < n; k++)
+        if ((k == channel ? value : v[k]) != 0.0f)
+            return false;
+    return true;
+}
+
 static const char *step_once(sl_lab *lab, sl_panel_sel f, int dir, bool fine)
 {
     const kind_info *k = &kinds[f.kind];
@@ -295,31 +305,18 @@ static const char *step_once(sl_lab *lab, sl_panel_sel f, int dir, bool fine)
         msg = stops(lab, f, lo, false);
     }
     /* The combinations GL or the lab refuse. */
-    sl_light *l = &lab->s.scene.lights[f.light];
-    if (f.kind == SL_PK_ATTENUATION && nv == 0.0) {
-        float a[3];
-        memcpy(a, l->attenuation, sizeof a);
-        a[f.channel] = 0.0f;
-        if (a[0] == 0.0f && a[1] == 0.0f && a[2] == 0.0f)
-            return say("the attenuation of light %d cannot be all 0: 1/(0 + 0 d + 0 d^2) is "
-                       "infinite (GL's factors must not all be 0)", f.light);
-    }
-    if (f.kind == SL_PK_LIGHT_POSITION) {
-        float p[4];
-        memcpy(p, l->position, sizeof p);
-        p[f.channel] = (float)nv;
-        if (p[3] == 0.0f && p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f)
-            return say("light %d is directional (w = 0): x, y and z cannot all be 0, it needs a "
-                       "direction", f.light);
-    }
-    if (f.kind == SL_PK_SPOT_DIRECTION) {
-        float d[3];
-        memcpy(d, l->spot_direction, sizeof d);
-        d[f.channel] = (float)nv;
-        if (d[0] == 0.0f && d[1] == 0.0f && d[2] == 0.0f)
-            return say("GL_SPOT_DIRECTION of light %d cannot be 0 0 0: a spotlight needs a "
-                       "direction", f.light);
-    }
+    const sl_light *l = &lab->s.scene.lights[f.light];
+    if (f.kind == SL_PK_ATTENUATION && nv == 0.0 &&
+        zero_with(l->attenuation, 3, f.channel, 0.0f))
+        return say("the attenuation of light %d cannot be all 0: 1/(0 + 0 d + 0 d^2) is "
+                   "infinite (GL's factors must not all be 0)", f.light);
+    /* w = 0 as well: a directional light with no direction. */
+    if (f.kind == SL_PK_LIGHT_POSITION && zero_with(l->position, 4, f.channel, (float)nv))
+        return say("light %d is directional (w = 0): x, y and z cannot all be 0, it needs a "
+                   "direction", f.light);
+    if (f.kind == SL_PK_SPOT_DIRECTION && zero_with(l->spot_direction, 3, f.channel, (float)nv))
+        return say("GL_SPOT_DIRECTION of light %d cannot be 0 0 0: a spotlight needs a "
+                   "direction", f.light);
     set(lab, f, nv);
     return msg;
 }
