@@ -496,7 +496,7 @@ static int handler(void *user, const char *section, const char *name, const char
         char list[240];
         size_t n = 0;
         for (int i = 0; i < K_COUNT; i++)
-            n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", ex_keys[i]);
+            sl_list_add(list, sizeof list, &n, ex_keys[i]);
         FAIL(p, "[exercise] has no key '%.40s': expected one of %s", name, list);
         return 0;
     }

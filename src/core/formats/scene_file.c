@@ -164,8 +164,8 @@ static int sf_choice(sf_parse *p, const char *key, const char *value, const char
     char list[160];
     size_t n = 0;
     list[0] = '\0';
-    for (int i = 0; i < count && n < sizeof list; i++)
-        n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", names[i]);
+    for (int i = 0; i < count; i++)
+        sl_list_add(list, sizeof list, &n, names[i]);
     char sec[16];
     sf_fail(p, "%s key '%s' = '%.40s': expected one of %s", section_name(p->section, sec, sizeof sec),
             key, value, list);
@@ -334,9 +334,8 @@ static int sf_extra(sf_parse *p, const char *name, const char *value)
         char list[400];
         size_t len = 0;
         list[0] = '\0';
-        for (int i = 0; i < n && len < sizeof list; i++)
-            len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "",
-                                    x->key_name(i));
+        for (int i = 0; i < n; i++)
+            sl_list_add(list, sizeof list, &len, x->key_name(i));
         sf_fail(p, "[%s] has no key '%.40s': expected one of %s", x->name, name, list);
         return 0;
     }
@@ -379,8 +378,8 @@ static int sf_handler(void *user, const char *section, const char *name, const c
         char list[200];
         size_t n = 0;
         list[0] = '\0';
-        for (int i = 0; i < nkeys && n < sizeof list; i++)
-            n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", keys[i]);
+        for (int i = 0; i < nkeys; i++)
+            sl_list_add(list, sizeof list, &n, keys[i]);
         sf_fail(p, "%s has no key '%.40s': expected one of %s", sname, name, list);
         return 0;
     }

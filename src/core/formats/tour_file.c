@@ -414,12 +414,11 @@ static int handler(void *user, const char *section, const char *name, const char
         char list[400];
         size_t n = 0;
         for (int i = 0; i < K_KEYS; i++)
-            n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", step_keys[i]);
-        for (int i = 0; i < sl_field_count() && n < sizeof list; i++)
+            sl_list_add(list, sizeof list, &n, step_keys[i]);
+        for (int i = 0; i < sl_field_count(); i++)
             if (sl_field_at(i)->tour)
-                n += (size_t)snprintf(list + n, sizeof list - n, ", %s", sl_field_at(i)->tour);
-        if (n < sizeof list)
-            snprintf(list + n, sizeof list - n, ", %s", step_keys[K_KEYS]);
+                sl_list_add(list, sizeof list, &n, sl_field_at(i)->tour);
+        sl_list_add(list, sizeof list, &n, step_keys[K_KEYS]);
         FAIL(p, "[step] has no key '%.40s': expected one of %s", name, list);
         return 0;
     }

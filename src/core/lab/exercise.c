@@ -11,6 +11,7 @@
 
 #include "core/lab/exercise_fields.h"
 #include "core/lab/keys/lab_lessons.h"
+#include "core/math/parse.h"
 
 typedef struct exercise_entry {
     sl_exercise e;
@@ -117,10 +118,8 @@ const char *sl_exercises_ids(const sl_exercises *x, char *buf, size_t size)
 {
     size_t n = 0;
     buf[0] = '\0';
-    for (int i = 0; i < sl_exercises_count(x) && n < size; i++) {
-        int k = snprintf(buf + n, size - n, "%s%s", i ? ", " : "", x->list[i].e.id);
-        n += k > 0 ? (size_t)k : 0;
-    }
+    for (int i = 0; i < sl_exercises_count(x); i++)
+        sl_list_add(buf, size, &n, x->list[i].e.id);
     return buf;
 }
 

@@ -28,6 +28,25 @@ void sl_fail_at(char *err, size_t errlen, const char *file, int line, const char
     vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
 }
 
+void sl_list_add(char *buf, size_t size, size_t *len, const char *name)
+{
+    if (*len >= size)
+        return;
+    int n = snprintf(buf + *len, size - *len, "%s%s", *len ? ", " : "", name);
+    if (n > 0)
+        *len += (size_t)n;
+}
+
+const char *sl_list_names(char *buf, size_t size, int count, const char *(*name)(int i))
+{
+    size_t len = 0;
+    if (size)
+        buf[0] = '\0';
+    for (int i = 0; i < count; i++)
+        sl_list_add(buf, size, &len, name(i));
+    return buf;
+}
+
 bool sl_whole_long(const char *s, long lo, long hi, long *out)
 {
     char *end;

@@ -21,6 +21,14 @@ bool sl_fail(char *err, size_t errlen, const char *fmt, ...) SL_PRINTF(3, 4);
 /* "FILE:LINE: " and the message, for the INI formats' readers. */
 void sl_fail_at(char *err, size_t errlen, const char *file, int line, const char *fmt,
                 va_list ap);
+/* Appends name to the list of names in buf (size bytes, a string of *len
+ * of them so far), ", " before all but the first: the lists a message
+ * offers ("expected one of ...").  Past size the list is cut short, and
+ * stays a string. */
+void sl_list_add(char *buf, size_t size, size_t *len, const char *name);
+/* The list (sl_list_add's) of a table's count names, name(i) for each i,
+ * into buf; buf, a string even when count is 0. */
+const char *sl_list_names(char *buf, size_t size, int count, const char *(*name)(int i));
 
 /* The whole string is an integer within [lo, hi]. */
 bool sl_whole_long(const char *s, long lo, long hi, long *out);

@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/math/parse.h"
+
 #define RGB1(r, g, b) {(r), (g), (b), 1.0f}
 #define BLACK RGB1(0.0f, 0.0f, 0.0f)
 /* ambient, diffuse, specular (RGB, alpha 1), shininess as a fraction of
@@ -96,12 +98,12 @@ int sl_material_find(const char *name)
     return -1;
 }
 
+static const char *preset_name(int i)
+{
+    return presets[i].name;
+}
+
 const char *sl_material_list(char *buf, size_t size)
 {
-    size_t n = 0;
-    if (size)
-        buf[0] = '\0';
-    for (int i = 0; i < COUNT && n < size; i++)
-        n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "", presets[i].name);
-    return buf;
+    return sl_list_names(buf, size, COUNT, preset_name);
 }

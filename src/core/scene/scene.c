@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/math/parse.h"
+
 static void set4(float *d, float a, float b, float c, float e)
 {
     d[0] = a;
@@ -312,13 +314,14 @@ const char *sl_scene_preset_summary(int i)
     return i >= 0 && i < PRESET_COUNT ? presets[i].summary : NULL;
 }
 
+static const char *preset_name(int i)
+{
+    return presets[i].name;
+}
+
 const char *sl_scene_preset_list(char *buf, size_t size)
 {
-    size_t n = 0;
-    buf[0] = '\0';
-    for (int i = 0; i < PRESET_COUNT && n < size; i++)
-        n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "", presets[i].name);
-    return buf;
+    return sl_list_names(buf, size, PRESET_COUNT, preset_name);
 }
 
 bool sl_scene_preset(const char *name, sl_scene *out)

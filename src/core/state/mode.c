@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/math/parse.h"
+
 static const sl_mode_info modes[SL_MODE_COUNT] = {
     [SL_MODE_FLAT] = {"flat", '1', "flat: face normals", SL_VIEW_GEOMETRY, true, false},
     [SL_MODE_INTERPOLATE] = {"interpolate", '2', "interpolate: Gouraud", SL_VIEW_GEOMETRY, false,
@@ -49,14 +51,14 @@ bool sl_mode_parse(const char *name, sl_mode *out)
     return false;
 }
 
+static const char *mode_name(int i)
+{
+    return modes[i].name;
+}
+
 const char *sl_mode_list(char *buf, size_t size)
 {
-    size_t len = 0;
-    if (size)
-        buf[0] = '\0';
-    for (int i = 0; i < SL_MODE_COUNT && len < size; i++)
-        len += (size_t)snprintf(buf + len, size - len, "%s%s", i ? ", " : "", modes[i].name);
-    return buf;
+    return sl_list_names(buf, size, SL_MODE_COUNT, mode_name);
 }
 
 const char *sl_mode_geometry_list(char *buf, size_t size)
