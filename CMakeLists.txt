@@ -188,9 +188,10 @@ add_library(shading_gl STATIC ${SL_GL_SOURCES})
 target_include_directories(shading_gl PUBLIC ${SL_INCLUDE_gl} ${OPENGL_INCLUDE_DIR})
 target_link_libraries(shading_gl PUBLIC shading_core)
 
-# --- platform: the headless context, OSMesa or EGL behind headless.h ---
+# --- platform: the headless context, OSMesa or EGL behind headless.h,
+# with the steps the backends share (headless_common.c) ---
 function(sl_add_headless target backend)
-  add_library(${target} STATIC src/platform/headless_${backend}.c)
+  add_library(${target} STATIC src/platform/headless_${backend}.c src/platform/headless_common.c)
   target_include_directories(${target} PUBLIC ${SL_INCLUDE_platform})
   if(backend STREQUAL "osmesa")
     target_link_libraries(${target} PUBLIC shading_gl PkgConfig::OSMESA)

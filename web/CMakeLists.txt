@@ -95,7 +95,8 @@ set(SL_WEB_LINK
   -sEXPORTED_RUNTIME_METHODS=callMain,FS -sENVIRONMENT=web
   )
 
-add_executable(shading-render ${SL_TOP}/src/app/main_render.c ${SL_TOP}/src/platform/web_headless.c)
+add_executable(shading-render ${SL_TOP}/src/app/main_render.c ${SL_TOP}/src/platform/web_headless.c
+  ${SL_TOP}/src/platform/headless_common.c)
 target_link_libraries(shading-render PRIVATE sl_web)
 target_link_options(shading-render PRIVATE ${SL_WEB_LINK} -sEXPORT_NAME=SlProgram)
 

@@ -32,13 +32,14 @@
 #include <string.h>
 
 #include "gl/readback.h"
+#include "platform/headless_common.h"
 
 struct sl_headless {
+    sl_headless_size size;        /* first (headless_common.h) */
     EGLDisplay dpy;
     EGLContext ctx;
     EGLSurface pbuffer;           /* or EGL_NO_SURFACE when drawing to the FBO */
     GLuint fbo, color, depth;
-    int width, height;
 };
 
 const char *sl_headless_backend(void)
@@ -75,26 +76,17 @@ static bool has_extension(const char *list, const char *name)
 
 static sl_headless *fail(sl_headless *h, char *err, size_t errlen, const char *what)
 {
-    snprintf(err, errlen, "EGL headless context of %dx%d: %s (%s)", h->width, h->height, what,
-             egl_error_name(eglGetError()));
+    snprintf(err, errlen, "EGL headless context of %dx%d: %s (%s)", h->size.width,
+             h->size.height, what, egl_error_name(eglGetError()));
     sl_headless_destroy(h);
     return NULL;
 }
 
 sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 {
-    /* The image limit first, so that an absurd size is refused before any
-     * buffer is allocated (the same rule as the OSMesa backend). */
-    if (!sl_image_size_ok(width, height, err, errlen))
+    sl_headless *h = sl_headless_alloc(sizeof *h, width, height, err, errlen);
+    if (!h)
         return NULL;
-
-    sl_headless *h = calloc(1, sizeof *h);
-    if (!h) {
-        snprintf(err, errlen, "out of memory creating a %dx%d context", width, height);
-        return NULL;
-    }
-    h->width = width;
-    h->height = height;
     h->dpy = EGL_NO_DISPLAY;
     h->ctx = EGL_NO_CONTEXT;
     h->pbuffer = EGL_NO_SURFACE;
@@ -202,7 +194,7 @@ bool sl_headless_read(sl_headless *h, sl_image *out, char *err, size_t errlen)
 {
     if (h->fbo)
         glBindFramebuffer(GL_READ_FRAMEBUFFER, h->fbo);
-    return sl_read_rgb(0, 0, h->width, h->height, out, err, errlen);
+    return sl_read_rgb(0, 0, h->size.width, h->size.height, out, err, errlen);
 }
 
 void sl_headless_destroy(sl_headless *h)

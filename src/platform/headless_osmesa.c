@@ -6,11 +6,12 @@
 #include <stdlib.h>
 
 #include "gl/readback.h"
+#include "platform/headless_common.h"
 
 struct sl_headless {
+    sl_headless_size size; /* first (headless_common.h) */
     OSMesaContext ctx;
     unsigned char *buffer;
-    int width, height;
 };
 
 const char *sl_headless_backend(void)
@@ -20,18 +21,9 @@ const char *sl_headless_backend(void)
 
 sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 {
-    /* The image limit is checked first so that an absurd size is refused
-     * before any buffer is allocated. */
-    if (!sl_image_size_ok(width, height, err, errlen))
+    sl_headless *h = sl_headless_alloc(sizeof *h, width, height, err, errlen);
+    if (!h)
         return NULL;
-
-    sl_headless *h = calloc(1, sizeof *h);
-    if (!h) {
-        snprintf(err, errlen, "out of memory creating a %dx%d context", width, height);
-        return NULL;
-    }
-    h->width = width;
-    h->height = height;
     h->buffer = malloc((size_t)width * (size_t)height * 4);
     /* RGBA with a 24-bit depth buffer, no stencil or accumulation. */
     h->ctx = h->buffer ? OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL) : NULL;
@@ -47,7 +39,7 @@ sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 
 bool sl_headless_read(sl_headless *h, sl_image *out, char *err, size_t errlen)
 {
-    return sl_read_rgb(0, 0, h->width, h->height, out, err, errlen);
+    return sl_read_rgb(0, 0, h->size.width, h->size.height, out, err, errlen);
 }
 
 void sl_headless_destroy(sl_headless *h)

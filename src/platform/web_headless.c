@@ -5,14 +5,14 @@
  */
 #include "platform/headless.h"
 
-#include <stdio.h>
 #include <stdlib.h>
 
 #include "gl/readback.h"
+#include "platform/headless_common.h"
 #include "platform/web_gl.h"
 
 struct sl_headless {
-    int width, height;
+    sl_headless_size size; /* the only member: the context is the page's */
 };
 
 const char *sl_headless_backend(void)
@@ -22,15 +22,9 @@ const char *sl_headless_backend(void)
 
 sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 {
-    if (!sl_image_size_ok(width, height, err, errlen))
+    sl_headless *h = sl_headless_alloc(sizeof *h, width, height, err, errlen);
+    if (!h)
         return NULL;
-    sl_headless *h = calloc(1, sizeof *h);
-    if (!h) {
-        snprintf(err, errlen, "out of memory creating a %dx%d context", width, height);
-        return NULL;
-    }
-    h->width = width;
-    h->height = height;
     if (!sl_web_gl_open(width, height, err, errlen)) {
         free(h);
         return NULL;
@@ -40,7 +34,7 @@ sl_headless *sl_headless_create(int width, int height, char *err, size_t errlen)
 
 bool sl_headless_read(sl_headless *h, sl_image *out, char *err, size_t errlen)
 {
-    return sl_read_rgb(0, 0, h->width, h->height, out, err, errlen);
+    return sl_read_rgb(0, 0, h->size.width, h->size.height, out, err, errlen);
 }
 
 /* The context stays: gl4es keeps its state for it (web_gl.h). */
