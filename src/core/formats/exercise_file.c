@@ -190,20 +190,6 @@ static void exercise_begin(ex_parse *p)
     memset(p->key_line, 0, sizeof p->key_line);
 }
 
-/* The key table's name and text for a code, for a refusal. */
-static void key_words(int key, char *buf, size_t size)
-{
-    size_t n;
-    const sl_key_info *k = sl_lab_keys(&n);
-    for (size_t i = 0; i < n; i++) {
-        if (k[i].key == key) {
-            snprintf(buf, size, "%s (%s)", k[i].name, k[i].what);
-            return;
-        }
-    }
-    snprintf(buf, size, "code %d", key);
-}
-
 /* The start state through the tour's reader: a one-step tour whose lines
  * are this file's line numbers.  False with the tour's message, its
  * section named as this file's, in p->err. */
@@ -314,7 +300,7 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
         sl_action a = walks ? (sl_action){0, NULL} : sl_lab_key(lab, key);
         if (walks || (a.flags & (SL_ACT_SAVE | SL_ACT_QUIT)) ||
             memcmp(&before, &lab->ov, sizeof before) != 0) {
-            key_words(key, what, sizeof what);
+            sl_lab_key_words(key, what, sizeof what);
             fail_at(p, line, "[exercise] key 'answer': key %s does not change the picture: "
                     "expected keys that do (the overlays, the tour and the exercises are the "
                     "viewer's)", what);

@@ -106,20 +106,6 @@ static void draft_begin(tour_parse *p)
     memset(p->key_line, 0, sizeof p->key_line);
 }
 
-/* The key table's name and text for a code, for a refusal. */
-static void key_words(int key, char *buf, size_t size)
-{
-    size_t n;
-    const sl_key_info *k = sl_lab_keys(&n);
-    for (size_t i = 0; i < n; i++) {
-        if (k[i].key == key) {
-            snprintf(buf, size, "%s (%s)", k[i].name, k[i].what);
-            return;
-        }
-    }
-    snprintf(buf, size, "code %d", key);
-}
-
 static void draft_end(tour_parse *p)
 {
     if (p->failed || p->section != SEC_STEP)
@@ -174,7 +160,7 @@ static void draft_end(tour_parse *p)
         sl_action a = sl_lab_key(&lab, key);
         if ((a.flags & (SL_ACT_SAVE | SL_ACT_QUIT)) ||
             memcmp(&before, &lab.ov, sizeof before) != 0) {
-            key_words(key, what, sizeof what);
+            sl_lab_key_words(key, what, sizeof what);
             /* The overlays are the viewer's: a step that toggled one would
              * flip it back and forth as PgDn and PgUp pass. */
             fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': key %s does not change the "

@@ -318,6 +318,18 @@ const sl_key_info *sl_lab_keys(size_t *count)
     return key_table;
 }
 
+const char *sl_lab_key_words(int key, char *buf, size_t size)
+{
+    for (size_t i = 0; i < sizeof key_table / sizeof key_table[0]; i++) {
+        if (key_table[i].key == key) {
+            snprintf(buf, size, "%s (%s)", key_table[i].name, key_table[i].what);
+            return buf;
+        }
+    }
+    snprintf(buf, size, "code %d", key);
+    return buf;
+}
+
 size_t sl_lab_help(sl_help_row *rows, size_t max)
 {
     size_t n = 0;

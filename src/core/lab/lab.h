@@ -34,6 +34,9 @@ typedef struct sl_key_info {
 
 /* The key table and its length. */
 const sl_key_info *sl_lab_keys(size_t *count);
+/* A key as a file's refusal names it: the table's name and text,
+ * "x (light specular up)", or "code N" for a key the table has not. */
+const char *sl_lab_key_words(int key, char *buf, size_t size);
 
 /* One line of the help: the keys (folded: "+ =") and what they do. */
 typedef struct sl_help_row {
