@@ -21,7 +21,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,7 +32,6 @@
 #include "core/formats/exercise_file.h"
 #include "core/formats/tour_file.h"
 #include "core/lab/keys.h"
-#include "os/printf.h"
 
 /* An exercise file is a few pages of text; a megabyte is a mistake. */
 #define EXERCISE_MAX_BYTES (1u << 20)
@@ -53,51 +51,22 @@ static const char *const ex_keys[K_COUNT] = {
 #define K_FIRST_STATE K_SCENE
 
 typedef struct ex_parse {
-    const char *file;
-    const char *text;
-    size_t len, pos;
-    int line;
-    int section;
+    sl_ini_where at;           /* file, line, section, failure */
     int title_line;            /* of [exercises], 0 while none */
     bool title_seen;
     unsigned seen;             /* keys of the current exercise given, one bit each */
     int key_line[K_COUNT];
     /* The state keys and slides as written, for the tour's reader. */
     char value[K_COUNT][200];
-    bool cut;                  /* the current line had a comment cut off */
-    bool failed;
-    char *err;
-    size_t errlen;
     sl_exercises *x;
     sl_exercise e;
 } ex_parse;
 
-/* Takes the parse as void *: it is the shared loop's fail too. */
-SL_PRINTF(3, 4)
-static void fail_at(void *ctx, int line, const char *fmt, ...)
-{
-    ex_parse *p = ctx;
-    if (p->failed)
-        return;
-    p->failed = true;
-    va_list ap;
-    va_start(ap, fmt);
-    sl_fail_at(p->err, p->errlen, p->file, line, fmt, ap);
-    va_end(ap);
-}
-#define FAIL(p, ...) fail_at((p), (p)->line, __VA_ARGS__)
+/* A message at a line (ini_lines.h), or at the line being read. */
+#define FAIL_AT(p, line, ...) sl_ini_fail_at(&(p)->at, (line), __VA_ARGS__)
+#define FAIL(p, ...) FAIL_AT((p), (p)->at.line, __VA_ARGS__)
 
 /* ---- values read here ---- */
-
-/* Text the built-in font (text.h) draws (ini_lines.h). */
-static bool plain_text(ex_parse *p, const char *key, const char *v, size_t max, char *out)
-{
-    char why[300];
-    if (sl_ini_plain_text("[exercise]", key, v, p->cut, max, out, why, sizeof why))
-        return true;
-    FAIL(p, "%s", why);
-    return false;
-}
 
 static void value_id(ex_parse *p, const char *v)
 {
@@ -181,10 +150,12 @@ static void value_size(ex_parse *p, const char *v)
 
 /* ---- an exercise: checked, its start read by the tour, its answer replayed ---- */
 
-static void exercise_begin(ex_parse *p)
+/* The loop's begin (sl_ini_titled), so it takes the parse as void *. */
+static void exercise_begin(void *ctx)
 {
+    ex_parse *p = ctx;
     memset(&p->e, 0, sizeof p->e);
-    p->e.line = p->line;
+    p->e.line = p->at.line;
     p->e.width = p->e.height = SL_EXERCISE_DEFAULT_SIZE;
     p->seen = 0;
     memset(p->key_line, 0, sizeof p->key_line);
@@ -192,7 +163,7 @@ static void exercise_begin(ex_parse *p)
 
 /* The start state through the tour's reader: a one-step tour whose lines
  * are this file's line numbers.  False with the tour's message, its
- * section named as this file's, in p->err. */
+ * section named as this file's, in p->at.err. */
 static bool read_start(ex_parse *p, sl_lab *lab)
 {
     sl_exercise *e = &p->e;
@@ -205,7 +176,7 @@ static bool read_start(ex_parse *p, sl_lab *lab)
     size_t cap = (size_t)last * 2 + 64 + (K_COUNT - K_FIRST_STATE + 1) * 220;
     char *text = malloc(cap);
     if (!text) {
-        fail_at(p, e->line, "out of memory reading exercise %d", sl_exercises_count(p->x) + 1);
+        FAIL_AT(p, e->line, "out of memory reading exercise %d", sl_exercises_count(p->x) + 1);
         return false;
     }
     size_t n = 0;
@@ -224,19 +195,19 @@ static bool read_start(ex_parse *p, sl_lab *lab)
     }
     n += (size_t)snprintf(text + n, cap - n, "caption=exercise\n");
     char err[512] = "";
-    sl_tour *t = sl_tour_load_text(p->file, text, n, err, sizeof err);
+    sl_tour *t = sl_tour_load_text(p->at.file, text, n, err, sizeof err);
     free(text);
     if (!t) {
         /* The message is the tour's: it names the line; the section is this file's. */
-        char *at = strstr(err, "[step]");
-        if (!p->failed) {
-            p->failed = true;
-            if (p->err && p->errlen) {
-                if (at)
-                    snprintf(p->err, p->errlen, "%.*s[exercise]%s", (int)(at - err), err,
-                             at + strlen("[step]"));
+        char *step = strstr(err, "[step]");
+        if (!p->at.failed) {
+            p->at.failed = true;
+            if (p->at.err && p->at.errlen) {
+                if (step)
+                    snprintf(p->at.err, p->at.errlen, "%.*s[exercise]%s", (int)(step - err), err,
+                             step + strlen("[step]"));
                 else
-                    snprintf(p->err, p->errlen, "%s", err);
+                    snprintf(p->at.err, p->at.errlen, "%s", err);
             }
         }
         return false;
@@ -265,12 +236,12 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
     char why[512] = "";
     int count = sl_keys_parse(e->answer, keys, EXERCISE_MAX_KEYS, why, sizeof why);
     if (count < 0) {
-        fail_at(p, line, "[exercise] key 'answer' = '%.40s': %s", e->answer,
+        FAIL_AT(p, line, "[exercise] key 'answer' = '%.40s': %s", e->answer,
                 strncmp(why, "--keys: ", 8) == 0 ? why + 8 : why);
         return false;
     }
     if (count == 0) {
-        fail_at(p, line, "[exercise] key 'answer' is empty: expected the keys that solve the "
+        FAIL_AT(p, line, "[exercise] key 'answer' is empty: expected the keys that solve the "
                 "exercise from its start (--keys syntax)");
         return false;
     }
@@ -290,7 +261,7 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
         if (sl_mode_for_key(key, &asked) && !sl_mode_is_geometry(asked) &&
             !sl_reference_supports(&lab->s.scene)) {
             char geo[SL_MODE_LIST_MAX];
-            fail_at(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's "
+            FAIL_AT(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's "
                     "scene '%.60s' has no per-pixel reference, and the window refuses key %c "
                     "there: expected %s",
                     sl_mode_name(asked), lab->s.scene.name, key,
@@ -301,7 +272,7 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
         if (walks || (a.flags & (SL_ACT_SAVE | SL_ACT_QUIT)) ||
             memcmp(&before, &lab->ov, sizeof before) != 0) {
             sl_lab_key_words(key, what, sizeof what);
-            fail_at(p, line, "[exercise] key 'answer': key %s does not change the picture: "
+            FAIL_AT(p, line, "[exercise] key 'answer': key %s does not change the picture: "
                     "expected keys that do (the overlays, the tour and the exercises are the "
                     "viewer's)", what);
             return false;
@@ -309,7 +280,7 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
     }
     if (!sl_mode_is_geometry(lab->s.mode) && !sl_reference_supports(&lab->s.scene)) {
         char geo[SL_MODE_LIST_MAX];
-        fail_at(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's scene "
+        FAIL_AT(p, line, "[exercise] key 'answer': mode %s needs the sphere: the target's scene "
                 "'%.60s' has no per-pixel reference: expected %s",
                 sl_mode_name(lab->s.mode), lab->s.scene.name,
                 sl_mode_geometry_list(geo, sizeof geo));
@@ -317,7 +288,7 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
     }
     /* Keys that come back to where they started (p p) ask nothing. */
     if (memcmp(&before_all, &lab->s, sizeof before_all) == 0) {
-        fail_at(p, line, "[exercise] key 'answer' = '%.40s' leaves the start's picture as it "
+        FAIL_AT(p, line, "[exercise] key 'answer' = '%.40s' leaves the start's picture as it "
                 "was: expected keys that change it (the target is the start with the answer "
                 "pressed)", e->answer);
         return false;
@@ -329,7 +300,7 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
         char where[48] = "an allow line";
         if (p->key_line[K_ALLOW])
             snprintf(where, sizeof where, "allow (line %d)", p->key_line[K_ALLOW]);
-        fail_at(p, line, "[exercise] key 'answer' = '%.40s' changes a field its allow does not "
+        FAIL_AT(p, line, "[exercise] key 'answer' = '%.40s' changes a field its allow does not "
                 "list (%s): expected %s to name it", e->answer, locked, where);
         return false;
     }
@@ -337,16 +308,18 @@ static bool read_answer(ex_parse *p, sl_lab *lab)
     return true;
 }
 
-static void exercise_end(ex_parse *p)
+/* Also the loop's end, so it takes the parse as void *. */
+static void exercise_end(void *ctx)
 {
-    if (p->failed || p->section != SEC_EXERCISE)
+    ex_parse *p = ctx;
+    if (p->at.failed || p->at.section != SEC_EXERCISE)
         return;
     sl_exercise *e = &p->e;
     static const int required[] = {K_ID, K_SLIDES, K_PROMPT, K_ANSWER, K_RMSE, K_MAX};
     for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
         int k = required[i];
         if (!(p->seen & (1u << k))) {
-            fail_at(p, e->line, "[exercise] lacks key '%s': expected every exercise to give "
+            FAIL_AT(p, e->line, "[exercise] lacks key '%s': expected every exercise to give "
                     "its id, slides, prompt, answer, rmse and max", ex_keys[k]);
             return;
         }
@@ -354,7 +327,7 @@ static void exercise_end(ex_parse *p)
     /* The lab is large: on the heap, not the stack (the fuzzer's threads). */
     sl_lab *lab = malloc(sizeof *lab);
     if (!lab) {
-        fail_at(p, e->line, "out of memory reading exercise %d", sl_exercises_count(p->x) + 1);
+        FAIL_AT(p, e->line, "out of memory reading exercise %d", sl_exercises_count(p->x) + 1);
         return;
     }
     bool ok = read_start(p, lab) && read_answer(p, lab);
@@ -363,43 +336,21 @@ static void exercise_end(ex_parse *p)
         return;
     int count = sl_exercises_count(p->x);
     if (count == SL_EXERCISE_MAX)
-        fail_at(p, e->line, "more than %d exercises: expected at most %d (split the file)",
+        FAIL_AT(p, e->line, "more than %d exercises: expected at most %d (split the file)",
                 SL_EXERCISE_MAX, SL_EXERCISE_MAX);
     else if (!sl_exercises_add(p->x, e))
-        fail_at(p, e->line, "out of memory for exercise %d", count + 1);
+        FAIL_AT(p, e->line, "out of memory for exercise %d", count + 1);
 }
 
 /* ---- lines ---- */
 
+static const sl_ini_titled sections = {"exercises", "exercise", SEC_TITLE, SEC_EXERCISE,
+                                       exercise_end, exercise_begin};
+
 static void header(void *ctx, const char *text)
 {
     ex_parse *p = ctx;
-    char name[256], why[200];
-    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
-        FAIL(p, "%s", why);
-        return;
-    }
-    int sec = strcmp(name, "exercise") == 0    ? SEC_EXERCISE
-              : strcmp(name, "exercises") == 0 ? SEC_TITLE
-                                               : SEC_NONE;
-    if (sec == SEC_NONE) {
-        FAIL(p, "unknown section '[%.40s]': expected [exercises] or [exercise]", name);
-        return;
-    }
-    exercise_end(p);
-    if (p->failed)
-        return;
-    if (sec == SEC_TITLE) {
-        if (p->title_line) {
-            FAIL(p, "section [exercises] appears twice (first on line %d): expected it once",
-                 p->title_line);
-            return;
-        }
-        p->title_line = p->line;
-    } else {
-        exercise_begin(p);
-    }
-    p->section = sec;
+    sl_ini_titled_header(&sections, &p->at, &p->title_line, p, text);
 }
 
 static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
@@ -409,8 +360,13 @@ static void value_exercise(ex_parse *p, int k, const char *key, const char *v)
     long n;
     switch (k) {
     case K_ID: value_id(p, v); break;
-    case K_PROMPT: plain_text(p, key, v, SL_EXERCISE_TEXT_MAX, e->prompt); break;
-    case K_HINT: plain_text(p, key, v, SL_EXERCISE_TEXT_MAX, e->hints[e->hint_count++]); break;
+    case K_PROMPT:
+        sl_ini_prose(&p->at, "[exercise]", key, v, SL_EXERCISE_TEXT_MAX, e->prompt);
+        break;
+    case K_HINT:
+        sl_ini_prose(&p->at, "[exercise]", key, v, SL_EXERCISE_TEXT_MAX,
+                     e->hints[e->hint_count++]);
+        break;
     case K_ANSWER:
         if (strlen(v) > SL_EXERCISE_ANSWER_MAX)
             FAIL(p, "[exercise] key 'answer' is %zu characters long: expected at most %d",
@@ -446,9 +402,9 @@ static int handler(void *user, const char *section, const char *name, const char
 {
     (void)section; /* the reader tracked it, with its line */
     ex_parse *p = user;
-    if (p->failed)
+    if (p->at.failed)
         return 0;
-    if (p->section == SEC_TITLE) {
+    if (p->at.section == SEC_TITLE) {
         if (strcmp(name, "title") != 0) {
             FAIL(p, "[exercises] has no key '%.40s': expected title", name);
             return 0;
@@ -459,7 +415,7 @@ static int handler(void *user, const char *section, const char *name, const char
         }
         p->title_seen = true;
         char title[SL_EXERCISE_TITLE_MAX + 1];
-        if (p->cut || !*value || strlen(value) > SL_EXERCISE_TITLE_MAX) {
+        if (p->at.cut || !*value || strlen(value) > SL_EXERCISE_TITLE_MAX) {
             FAIL(p, "[exercises] key 'title' = '%.40s': expected text of 1 to %d characters, no "
                  "';' or '#'", value, SL_EXERCISE_TITLE_MAX);
             return 0;
@@ -494,21 +450,27 @@ static int handler(void *user, const char *section, const char *name, const char
             return 0;
         }
         if (!(p->seen & (1u << k)))
-            p->key_line[k] = p->line;
+            p->key_line[k] = p->at.line;
     } else {
         if (p->seen & (1u << k)) {
             FAIL(p, "[exercise] key '%s' is given twice (first on line %d): expected each key "
                  "once (hint may repeat)", name, p->key_line[k]);
             return 0;
         }
-        p->key_line[k] = p->line;
+        p->key_line[k] = p->at.line;
     }
     p->seen |= 1u << k;
     value_exercise(p, k, name, value);
-    return p->failed ? 0 : 1;
+    return p->at.failed ? 0 : 1;
 }
 
 /* ---- loading ---- */
+
+static bool no_exercise(void *ctx)
+{
+    const ex_parse *p = ctx;
+    return sl_exercises_count(p->x) == 0;
+}
 
 sl_exercises *sl_exercises_load_text(const char *file, const char *text, size_t len, char *err,
                                      size_t errlen)
@@ -522,30 +484,20 @@ sl_exercises *sl_exercises_load_text(const char *file, const char *text, size_t 
             snprintf(err, errlen, "%s: out of memory", file);
         return NULL;
     }
-    p->file = file;
-    p->text = text;
-    p->len = len;
-    p->err = err;
-    p->errlen = errlen;
+    p->at = (sl_ini_where){.file = file, .section = SEC_NONE, .err = err, .errlen = errlen};
     p->x = x;
     /* Text only, as scene files: a control byte means the wrong file. */
     const sl_ini_loop loop = {
-        .text = text, .len = len, .line = &p->line, .cut = &p->cut, .ctx = p,
-        .what = "an exercise file of [exercises] and [exercise] sections", .sections = "[exercises] or [exercise]",
-        .failed = &p->failed, .section = &p->section, .no_section = SEC_NONE,
-        .header = header, .fail = fail_at, .handler = handler,
+        .text = text, .len = len, .at = &p->at, .no_section = SEC_NONE, .ctx = p,
+        .what = "an exercise file of [exercises] and [exercise] sections",
+        .sections = "[exercises] or [exercise]",
+        .header = header, .handler = handler, .end = exercise_end, .empty = no_exercise,
+        .none = "no [exercise] section: expected at least one exercise (the file is empty or "
+                "holds only comments)",
     };
-    (void)sl_ini_run(&loop);
-    exercise_end(p);
-    if (!p->failed && sl_exercises_count(x) == 0) {
-        p->failed = true;
-        if (err && errlen)
-            snprintf(err, errlen, "%s: no [exercise] section: expected at least one exercise "
-                     "(the file is empty or holds only comments)", file);
-    }
-    bool failed = p->failed;
+    bool ok = sl_ini_run(&loop);
     free(p);
-    if (failed) {
+    if (!ok) {
         sl_exercises_free(x);
         return NULL;
     }

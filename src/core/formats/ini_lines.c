@@ -2,6 +2,7 @@
 #include "core/formats/ini_lines.h"
 
 #include <errno.h>
+#include <stdarg.h>
 #include <ini.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -146,6 +147,17 @@ bool sl_ini_read_file(const char *path, const char *what, size_t max, char **tex
     return true;
 }
 
+void sl_ini_fail_at(sl_ini_where *w, int line, const char *fmt, ...)
+{
+    if (w->failed)
+        return;
+    w->failed = true;
+    va_list ap;
+    va_start(ap, fmt);
+    sl_fail_at(w->err, w->errlen, w->file, line, fmt, ap);
+    va_end(ap);
+}
+
 /* The state inih's reader carries: the loop and where it is in the text. */
 typedef struct loop_pos {
     const sl_ini_loop *l;
@@ -159,29 +171,30 @@ static char *loop_reader(char *str, int num, void *stream)
 {
     loop_pos *lp = stream;
     const sl_ini_loop *l = lp->l;
-    if (*l->failed)
+    sl_ini_where *w = l->at;
+    if (w->failed)
         return NULL;
     char why[200];
-    sl_ini_step step = sl_ini_next(&lp->t, str, num, l->cut, why, sizeof why);
-    *l->line = lp->t.line;
+    sl_ini_step step = sl_ini_next(&lp->t, str, num, &w->cut, why, sizeof why);
+    w->line = lp->t.line;
     if (step == SL_INI_END)
         return NULL;
     if (step == SL_INI_ERROR) {
-        l->fail(l->ctx, *l->line, "%s", why);
+        sl_ini_fail_at(w, w->line, "%s", why);
         return NULL;
     }
     if (str[0] == '[') {
         l->header(l->ctx, str);
     } else if (!sl_ini_check_pair(str, why, sizeof why)) {
-        l->fail(l->ctx, *l->line, "%s", why);
-    } else if (str[0] && *l->section == l->no_section) {
-        l->fail(l->ctx, *l->line, "'%.40s' comes before any section: expected %s first", str,
-                l->sections);
+        sl_ini_fail_at(w, w->line, "%s", why);
+    } else if (str[0] && w->section == l->no_section) {
+        sl_ini_fail_at(w, w->line, "'%.40s' comes before any section: expected %s first", str,
+                       l->sections);
     }
-    if (*l->failed)
+    if (w->failed)
         return NULL;
     if (!sl_ini_check_colon(str, why, sizeof why)) {
-        l->fail(l->ctx, *l->line, "%s", why);
+        sl_ini_fail_at(w, w->line, "%s", why);
         return NULL;
     }
     sl_ini_end_line(str);
@@ -190,29 +203,36 @@ static char *loop_reader(char *str, int num, void *stream)
 
 bool sl_ini_run(const sl_ini_loop *l)
 {
+    sl_ini_where *w = l->at;
     int line = 1;
     for (size_t i = 0; i < l->len; i++) {
         unsigned char c = (unsigned char)l->text[i];
         if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
-            l->fail(l->ctx, line, "byte 0x%02x: this is not a text file: expected %s", c,
-                    l->what);
+            sl_ini_fail_at(w, line, "byte 0x%02x: this is not a text file: expected %s", c,
+                           l->what);
             return false;
         }
         line += c == '\n';
     }
     loop_pos lp = {l, {l->text, l->len, 0, 0}};
-    *l->line = 0;
+    w->line = 0;
     int rc = ini_parse_stream(loop_reader, &lp, l->handler, l->ctx);
-    if (*l->failed)
+    if (w->failed)
         return false;
     if (rc != 0) {
         /* The reader turns away every line inih would reject, so this is
          * a line it let through by mistake. */
-        l->fail(l->ctx, rc, "inih cannot parse this line: expected key = value, a [section] or "
-                            "a comment");
+        sl_ini_fail_at(w, rc, "inih cannot parse this line: expected key = value, a [section] "
+                              "or a comment");
         return false;
     }
-    return true;
+    if (l->end)
+        l->end(l->ctx);
+    if (!w->failed && l->empty && l->empty(l->ctx)) {
+        w->failed = true;
+        sl_fail(w->err, w->errlen, "%s: %s", w->file, l->none);
+    }
+    return !w->failed;
 }
 
 bool sl_ini_plain_text(const char *sec, const char *key, const char *value, bool cut, size_t max,
@@ -237,4 +257,44 @@ bool sl_ini_plain_text(const char *sec, const char *key, const char *value, bool
                        sec, key, n, max);
     memcpy(out, value, n + 1);
     return true;
+}
+
+bool sl_ini_prose(sl_ini_where *at, const char *sec, const char *key, const char *value,
+                  size_t max, char *out)
+{
+    char why[300];
+    if (sl_ini_plain_text(sec, key, value, at->cut, max, out, why, sizeof why))
+        return true;
+    sl_ini_fail_at(at, at->line, "%s", why);
+    return false;
+}
+
+void sl_ini_titled_header(const sl_ini_titled *f, sl_ini_where *at, int *title_line, void *ctx,
+                          const char *text)
+{
+    char name[256], why[200];
+    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
+        sl_ini_fail_at(at, at->line, "%s", why);
+        return;
+    }
+    bool title = strcmp(name, f->title) == 0;
+    if (!title && strcmp(name, f->item) != 0) {
+        sl_ini_fail_at(at, at->line, "unknown section '[%.40s]': expected [%s] or [%s]", name,
+                       f->title, f->item);
+        return;
+    }
+    f->end(ctx);
+    if (at->failed)
+        return;
+    if (title) {
+        if (*title_line) {
+            sl_ini_fail_at(at, at->line, "section [%s] appears twice (first on line %d): "
+                           "expected it once", f->title, *title_line);
+            return;
+        }
+        *title_line = at->line;
+    } else {
+        f->begin(ctx);
+    }
+    at->section = title ? f->title_sec : f->item_sec;
 }

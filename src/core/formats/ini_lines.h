@@ -17,6 +17,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "os/printf.h"
+
 /* Where a reader is in its text. */
 typedef struct sl_ini_text {
     const char *text;
@@ -55,29 +57,72 @@ void sl_ini_end_line(char *str);
 bool sl_ini_plain_text(const char *sec, const char *key, const char *value, bool cut, size_t max,
                        char *out, char *why, size_t whylen);
 
+/* Where a format's reader is and how it fails: the part of its state that
+ * every format keeps alike.  The format fills in file, err and errlen;
+ * sl_ini_run keeps line and cut current, the format's header keeps
+ * section, and sl_ini_fail_at sets failed. */
+typedef struct sl_ini_where {
+    const char *file; /* as named in messages */
+    int line;         /* the line being read, 1-based */
+    int section;      /* the format's own numbering */
+    bool cut;         /* the current line had a comment cut off */
+    bool failed;      /* true once a message was written */
+    char *err;
+    size_t errlen;
+} sl_ini_where;
+
+/* The format's one message, "FILE:LINE: " and fmt's, into err: the first
+ * failure is the one reported, later ones are dropped. */
+void sl_ini_fail_at(sl_ini_where *w, int line, const char *fmt, ...) SL_PRINTF(3, 4);
+
 /* One format's reading, for the loop every format shares (sl_ini_run).
- * The format keeps its own state in ctx and says what a header means and
- * how it words a failure (its FILE:LINE: message function); the loop reads, cleans and checks the lines, keeps *line (and
- * *cut) current for the format's messages, and runs libinih over them. */
+ * The format keeps its own state in ctx and says what a header means; the
+ * loop reads, cleans and checks the lines, keeps at current for the
+ * format's messages, and runs libinih over them. */
 typedef struct sl_ini_loop {
     const char *text;
     size_t len;
-    int *line;            /* the format's line counter, kept current */
-    bool *cut;            /* the current line had a comment cut off (may be NULL) */
-    const bool *failed;   /* the format's: true once it has failed */
-    const int *section;   /* the format's section, no_section before the first */
+    sl_ini_where *at;     /* the format's; at->section is no_section before the first */
     int no_section;
     const char *what;     /* "an exercise file of [exercises] and [exercise] sections" */
     const char *sections; /* "[tour] or [step]": what a key = value may not come before */
     void *ctx;
     void (*header)(void *ctx, const char *text); /* a "[...]" line */
-    void (*fail)(void *ctx, int line, const char *fmt, ...);
     int (*handler)(void *ctx, const char *section, const char *name, const char *value);
+    /* Both may be NULL.  end ends the last section once the text is read
+     * (a header ends the others); empty then tells whether the file gave
+     * none of what the format is for, which none words ("no [step]
+     * section: expected ..."): a mistake, not an empty result. */
+    void (*end)(void *ctx);
+    bool (*empty)(void *ctx);
+    const char *none;
 } sl_ini_loop;
 
+/* Prose (sl_ini_plain_text) read at the current line: false, having
+ * failed at it, when the value is not such text. */
+bool sl_ini_prose(sl_ini_where *at, const char *sec, const char *key, const char *value,
+                  size_t max, char *out);
+
+/* A format of one title section, given at most once, and item sections
+ * that each start one thing to read (a tour's [tour] and its [step]s, an
+ * exercise file's [exercises] and its [exercise]s). */
+typedef struct sl_ini_titled {
+    const char *title, *item; /* the two section names, "tour" and "step" */
+    int title_sec, item_sec;  /* their numbers in at->section */
+    void (*end)(void *ctx);   /* ends the item being read, if one is */
+    void (*begin)(void *ctx); /* starts an item at at->line */
+} sl_ini_titled;
+
+/* Such a format's header (the loop's header calls it): ends the item
+ * being read, then starts the title (its line into *title_line, 0 while
+ * none) or a new item, and makes it at->section.  Fails on a header that
+ * is not closed, names neither section, or gives the title again. */
+void sl_ini_titled_header(const sl_ini_titled *f, sl_ini_where *at, int *title_line, void *ctx,
+                          const char *text);
+
 /* Text only (a control byte is the wrong file), then every line through
- * the checks above and libinih.  False once the format has failed (its
- * fail callback gave the message). */
+ * the checks above and libinih, then end and empty.  False once the
+ * format has failed (at->err says why). */
 bool sl_ini_run(const sl_ini_loop *l);
 
 /* Reads the whole file at path into *text (malloc'd, *len bytes, no

@@ -14,7 +14,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,36 +29,16 @@ enum { SEC_NONE = -1, SEC_MODEL = SL_MAX_LIGHTS, SEC_MATERIAL, SEC_VIEW, SEC_BAC
 #define SF_MAX_KEYS 64
 
 typedef struct sf_parse {
-    const char *file;     /* as named in messages */
-    const char *text;
-    size_t len, pos;
-    int line;
-    int section;          /* SEC_*, or a light index */
+    sl_ini_where at;      /* file, line, failure; section: SEC_*, or a light index */
     int section_line[SEC_COUNT];
     unsigned long long seen[SEC_COUNT]; /* keys already given, one bit per key */
     int key_line[SEC_COUNT][SF_MAX_KEYS];
-    bool failed;
-    char *err;
-    size_t errlen;
     sl_scene *s;
     const sl_scene_section *extra; /* [view], read by its owner (state_file.c) */
 } sf_parse;
 
-/* Takes the parse as void *: it is the shared loop's fail too. */
-SL_PRINTF(3, 4)
-static void sf_fail_at(void *ctx, int line, const char *fmt, ...)
-{
-    sf_parse *p = ctx;
-    if (p->failed)
-        return;
-    p->failed = true;
-    p->line = line;
-    va_list ap;
-    va_start(ap, fmt);
-    sl_fail_at(p->err, p->errlen, p->file, line, fmt, ap);
-    va_end(ap);
-}
-#define sf_fail(p, ...) sf_fail_at((p), (p)->line, __VA_ARGS__)
+/* A message at the line being read (ini_lines.h). */
+#define sf_fail(p, ...) sl_ini_fail_at(&(p)->at, (p)->at.line, __VA_ARGS__)
 
 static const char *section_name(int sec, char *buf, size_t size)
 {
@@ -124,8 +103,8 @@ static void sf_header(void *ctx, const char *text)
                 section_name(sec, buf, sizeof buf), p->section_line[sec]);
         return;
     }
-    p->section_line[sec] = p->line;
-    p->section = sec;
+    p->section_line[sec] = p->at.line;
+    p->at.section = sec;
     /* A light section that is present turns that light on, even empty. */
     if (sec < SL_MAX_LIGHTS)
         p->s->lights[sec].enabled = true;
@@ -140,8 +119,8 @@ static bool sf_numbers(sf_parse *p, const char *key, const char *value, float *o
     char sec[16], why[200];
     if (sl_parse_numbers(value, out, n, what, why, sizeof why))
         return true;
-    sf_fail(p, "%s key '%s' = '%.40s': %s", section_name(p->section, sec, sizeof sec), key, value,
-            why);
+    sf_fail(p, "%s key '%s' = '%.40s': %s", section_name(p->at.section, sec, sizeof sec), key,
+            value, why);
     return false;
 }
 
@@ -150,7 +129,7 @@ static bool sf_bool(sf_parse *p, const char *key, const char *value, bool *out)
     if (sl_parse_bool(value, out))
         return true;
     char sec[16];
-    sf_fail(p, "%s key '%s' = '%.40s': expected true or false", section_name(p->section, sec, sizeof sec),
+    sf_fail(p, "%s key '%s' = '%.40s': expected true or false", section_name(p->at.section, sec, sizeof sec),
             key, value);
     return false;
 }
@@ -167,7 +146,7 @@ static int sf_choice(sf_parse *p, const char *key, const char *value, const char
     for (int i = 0; i < count; i++)
         sl_list_add(list, sizeof list, &n, names[i]);
     char sec[16];
-    sf_fail(p, "%s key '%s' = '%.40s': expected one of %s", section_name(p->section, sec, sizeof sec),
+    sf_fail(p, "%s key '%s' = '%.40s': expected one of %s", section_name(p->at.section, sec, sizeof sec),
             key, value, list);
     return -1;
 }
@@ -179,7 +158,7 @@ static bool sf_range(sf_parse *p, const char *key, const char *value, float *out
         return false;
     if (*out < lo || *out > hi) {
         char sec[16];
-        sf_fail(p, "%s key '%s' = %.40s: expected %g to %g", section_name(p->section, sec, sizeof sec),
+        sf_fail(p, "%s key '%s' = %.40s: expected %g to %g", section_name(p->at.section, sec, sizeof sec),
                 key, value, (double)lo, (double)hi);
         return false;
     }
@@ -242,12 +221,12 @@ static void sf_model(sf_parse *p, int k, const char *key, const char *v)
 /* [material], or [back_material] with the same keys. */
 static void sf_material(sf_parse *p, int k, const char *key, const char *v)
 {
-    const bool back = p->section == SEC_BACK;
+    const bool back = p->at.section == SEC_BACK;
     const char *sec = back ? "[back_material]" : "[material]";
     sl_material *m = back ? &p->s->back : &p->s->material;
     switch (k) {
     case 0: {
-        if (p->seen[p->section] & ~1u) {
+        if (p->seen[p->at.section] & ~1u) {
             sf_fail(p, "%s key 'preset' comes after other keys: expected it first, so "
                     "that the keys after it change the preset", sec);
             return;
@@ -272,9 +251,9 @@ static void sf_material(sf_parse *p, int k, const char *key, const char *v)
 
 static void sf_light(sf_parse *p, int k, const char *key, const char *v)
 {
-    sl_light *l = &p->s->lights[p->section];
+    sl_light *l = &p->s->lights[p->at.section];
     char sec[16];
-    const char *sname = section_name(p->section, sec, sizeof sec);
+    const char *sname = section_name(p->at.section, sec, sizeof sec);
     if (strcmp(key, "enabled") == 0) {
         /* A saved state keeps a light that is off but holds values of its
          * own (a preset's): its section is there, the light stays off. */
@@ -345,27 +324,27 @@ static int sf_extra(sf_parse *p, const char *name, const char *value)
         return 0;
     }
     p->seen[SEC_VIEW] |= 1ull << k;
-    p->key_line[SEC_VIEW][k] = p->line;
+    p->key_line[SEC_VIEW][k] = p->at.line;
     char why[300];
     if (!x->read(k, value, x->ctx, why, sizeof why))
         sf_fail(p, "[%s] key '%s' = '%.40s': %s", x->name, name, value, why);
-    return p->failed ? 0 : 1;
+    return p->at.failed ? 0 : 1;
 }
 
 static int sf_handler(void *user, const char *section, const char *name, const char *value)
 {
     (void)section; /* the reader tracked it, with its line */
     sf_parse *p = user;
-    if (p->failed)
+    if (p->at.failed)
         return 0;
-    if (p->section == SEC_VIEW)
+    if (p->at.section == SEC_VIEW)
         return sf_extra(p, name, value);
     const char *const *keys = light_keys;
     int nkeys = NKEYS(light_keys);
-    if (p->section == SEC_MODEL) {
+    if (p->at.section == SEC_MODEL) {
         keys = model_keys;
         nkeys = NKEYS(model_keys);
-    } else if (p->section == SEC_MATERIAL || p->section == SEC_BACK) {
+    } else if (p->at.section == SEC_MATERIAL || p->at.section == SEC_BACK) {
         keys = material_keys;
         nkeys = NKEYS(material_keys);
     }
@@ -373,7 +352,7 @@ static int sf_handler(void *user, const char *section, const char *name, const c
     while (k < nkeys && strcmp(name, keys[k]) != 0)
         k++;
     char sec[16];
-    const char *sname = section_name(p->section, sec, sizeof sec);
+    const char *sname = section_name(p->at.section, sec, sizeof sec);
     if (k == nkeys) {
         char list[200];
         size_t n = 0;
@@ -383,20 +362,20 @@ static int sf_handler(void *user, const char *section, const char *name, const c
         sf_fail(p, "%s has no key '%.40s': expected one of %s", sname, name, list);
         return 0;
     }
-    if (p->seen[p->section] & (1ull << k)) {
+    if (p->seen[p->at.section] & (1ull << k)) {
         sf_fail(p, "%s key '%s' is given twice (first on line %d): expected each key once", sname,
-                name, p->key_line[p->section][k]);
+                name, p->key_line[p->at.section][k]);
         return 0;
     }
-    p->seen[p->section] |= 1ull << k;
-    p->key_line[p->section][k] = p->line;
-    if (p->section == SEC_MODEL)
+    p->seen[p->at.section] |= 1ull << k;
+    p->key_line[p->at.section][k] = p->at.line;
+    if (p->at.section == SEC_MODEL)
         sf_model(p, k, name, value);
-    else if (p->section == SEC_MATERIAL || p->section == SEC_BACK)
+    else if (p->at.section == SEC_MATERIAL || p->at.section == SEC_BACK)
         sf_material(p, k, name, value);
     else
         sf_light(p, k, name, value);
-    return p->failed ? 0 : 1;
+    return p->at.failed ? 0 : 1;
 }
 
 bool sl_scene_file_parse(const char *file, const char *text, size_t len,
@@ -404,12 +383,7 @@ bool sl_scene_file_parse(const char *file, const char *text, size_t len,
 {
     sf_parse p;
     memset(&p, 0, sizeof p);
-    p.file = file;
-    p.text = text;
-    p.len = len;
-    p.section = SEC_NONE;
-    p.err = err;
-    p.errlen = errlen;
+    p.at = (sl_ini_where){.file = file, .section = SEC_NONE, .err = err, .errlen = errlen};
     sl_scene scene;
     sl_scene_gl_defaults(&scene);
     p.s = &scene;
@@ -424,11 +398,10 @@ bool sl_scene_file_parse(const char *file, const char *text, size_t len,
     /* Text only: a NUL or a control byte means a binary file (or the
      * wrong file), which inih would read as garbage keys. */
     const sl_ini_loop loop = {
-        .text = text, .len = len, .line = &p.line, .ctx = &p,
+        .text = text, .len = len, .at = &p.at, .no_section = SEC_NONE, .ctx = &p,
         .what = "an INI scene file of [sections] and key = value lines",
         .sections = "[model], [material], [lightN] or [view]",
-        .failed = &p.failed, .section = &p.section, .no_section = SEC_NONE,
-        .header = sf_header, .fail = sf_fail_at, .handler = sf_handler,
+        .header = sf_header, .handler = sf_handler,
     };
     if (!sl_ini_run(&loop))
         return false;

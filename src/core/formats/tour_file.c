@@ -16,7 +16,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,47 +54,30 @@ typedef struct step_draft {
 } step_draft;
 
 typedef struct tour_parse {
-    const char *file;
+    sl_ini_where at;           /* file, line, section, failure */
     char dir[4096];            /* where a relative scene path is looked for */
-    const char *text;
-    size_t len, pos;
-    int line;
-    int section;
     int tour_line;             /* of [tour], 0 while none */
     bool title_seen;
     int title_line;
     unsigned long long seen;   /* keys of the current step given, one bit each */
     int key_line[K_MAX];
-    bool cut;                  /* the current line had a comment cut off */
-    bool failed;
-    char *err;
-    size_t errlen;
     sl_tour *t;
     step_draft d;
 } tour_parse;
 
-/* Takes the parse as void *: it is the shared loop's fail too. */
-SL_PRINTF(3, 4)
-static void fail_at(void *ctx, int line, const char *fmt, ...)
-{
-    tour_parse *p = ctx;
-    if (p->failed)
-        return;
-    p->failed = true;
-    va_list ap;
-    va_start(ap, fmt);
-    sl_fail_at(p->err, p->errlen, p->file, line, fmt, ap);
-    va_end(ap);
-}
-#define FAIL(p, ...) fail_at((p), (p)->line, __VA_ARGS__)
+/* A message at a line (ini_lines.h), or at the line being read. */
+#define FAIL_AT(p, line, ...) sl_ini_fail_at(&(p)->at, (line), __VA_ARGS__)
+#define FAIL(p, ...) FAIL_AT((p), (p)->at.line, __VA_ARGS__)
 
 /* ---- a step: defaults, then checked and replayed when its section ends ---- */
 
-static void draft_begin(tour_parse *p)
+/* The loop's begin (sl_ini_titled), so it takes the parse as void *. */
+static void draft_begin(void *ctx)
 {
+    tour_parse *p = ctx;
     step_draft *d = &p->d;
     memset(&d->st, 0, sizeof d->st);
-    d->st.line = p->line;
+    d->st.line = p->at.line;
     sl_scene_preset("lecture", &d->scene);
     sl_lab lab;
     sl_lab_init(&lab);
@@ -106,14 +88,16 @@ static void draft_begin(tour_parse *p)
     memset(p->key_line, 0, sizeof p->key_line);
 }
 
-static void draft_end(tour_parse *p)
+/* Also the loop's end, so it takes the parse as void *. */
+static void draft_end(void *ctx)
 {
-    if (p->failed || p->section != SEC_STEP)
+    tour_parse *p = ctx;
+    if (p->at.failed || p->at.section != SEC_STEP)
         return;
     step_draft *d = &p->d;
     for (int k = 0; k < 2; k++) {
         if (!(p->seen & (1ull << k))) {
-            fail_at(p, d->st.line, "[step] lacks key '%s': expected every step to give its "
+            FAIL_AT(p, d->st.line, "[step] lacks key '%s': expected every step to give its "
                     "slides and a caption", step_keys[k]);
             return;
         }
@@ -136,7 +120,7 @@ static void draft_end(tour_parse *p)
         int key = d->keys[i];
         char what[96];
         if (key == SL_KEY_PAGE_DOWN || key == SL_KEY_PAGE_UP) {
-            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': '<%s>' moves the tour: expected "
+            FAIL_AT(p, p->key_line[K_KEYS], "[step] key 'keys': '<%s>' moves the tour: expected "
                     "keys that change this step's picture",
                     key == SL_KEY_PAGE_DOWN ? "pgdn" : "pgup");
             return;
@@ -147,7 +131,7 @@ static void draft_end(tour_parse *p)
         if (sl_mode_for_key(key, &asked) && !sl_mode_is_geometry(asked) &&
             !sl_reference_supports(&lab.s.scene)) {
             char geo[SL_MODE_LIST_MAX];
-            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': mode %s needs the sphere: scene "
+            FAIL_AT(p, p->key_line[K_KEYS], "[step] key 'keys': mode %s needs the sphere: scene "
                     "'%.60s' has no per-pixel reference, and the window refuses key %c there: "
                     "expected %s, or a scene that shows the sphere",
                     sl_mode_name(asked), lab.s.scene.name, key,
@@ -163,7 +147,7 @@ static void draft_end(tour_parse *p)
             sl_lab_key_words(key, what, sizeof what);
             /* The overlays are the viewer's: a step that toggled one would
              * flip it back and forth as PgDn and PgUp pass. */
-            fail_at(p, p->key_line[K_KEYS], "[step] key 'keys': key %s does not change the "
+            FAIL_AT(p, p->key_line[K_KEYS], "[step] key 'keys': key %s does not change the "
                     "picture: expected keys that do (compare = true for the compare view; the "
                     "viewer's own overlays stay)", what);
             return;
@@ -173,7 +157,7 @@ static void draft_end(tour_parse *p)
         int mode_key = K_FIELD + sl_field_index(sl_field_by_key("mode"));
         int line = p->key_line[mode_key] ? p->key_line[mode_key] : d->st.line;
         char geo[SL_MODE_LIST_MAX];
-        fail_at(p, line, "[step] mode %s needs the sphere: scene '%.60s' has no per-pixel "
+        FAIL_AT(p, line, "[step] mode %s needs the sphere: scene '%.60s' has no per-pixel "
                 "reference: expected %s, or a scene that shows the sphere",
                 sl_mode_name(lab.s.mode), lab.s.scene.name,
                 sl_mode_geometry_list(geo, sizeof geo));
@@ -183,57 +167,24 @@ static void draft_end(tour_parse *p)
     d->st.state.tour_step = 0;
     int count = sl_tour_count(p->t);
     if (count == SL_TOUR_MAX_STEPS)
-        fail_at(p, d->st.line, "more than %d steps: expected at most %d (split the tour)",
+        FAIL_AT(p, d->st.line, "more than %d steps: expected at most %d (split the tour)",
                 SL_TOUR_MAX_STEPS, SL_TOUR_MAX_STEPS);
     else if (!sl_tour_add_step(p->t, &d->st))
-        fail_at(p, d->st.line, "out of memory for step %d", count + 1);
+        FAIL_AT(p, d->st.line, "out of memory for step %d", count + 1);
 }
 
 /* ---- lines ---- */
 
+static const sl_ini_titled sections = {"tour", "step", SEC_TOUR, SEC_STEP, draft_end,
+                                       draft_begin};
+
 static void header(void *ctx, const char *text)
 {
     tour_parse *p = ctx;
-    char name[256], why[200];
-    if (!sl_ini_header(text, name, sizeof name, why, sizeof why)) {
-        FAIL(p, "%s", why);
-        return;
-    }
-    int sec = strcmp(name, "step") == 0   ? SEC_STEP
-              : strcmp(name, "tour") == 0 ? SEC_TOUR
-                                          : SEC_NONE;
-    if (sec == SEC_NONE) {
-        FAIL(p, "unknown section '[%.40s]': expected [tour] or [step]", name);
-        return;
-    }
-    draft_end(p);
-    if (p->failed)
-        return;
-    if (sec == SEC_TOUR) {
-        if (p->tour_line) {
-            FAIL(p, "section [tour] appears twice (first on line %d): expected it once",
-                 p->tour_line);
-            return;
-        }
-        p->tour_line = p->line;
-    } else {
-        draft_begin(p);
-    }
-    p->section = sec;
+    sl_ini_titled_header(&sections, &p->at, &p->tour_line, p, text);
 }
 
 /* ---- values ---- */
-
-/* Text the built-in font (text.h) can draw (ini_lines.h). */
-static bool plain_text(tour_parse *p, const char *sec, const char *key, const char *v, size_t max,
-                       char *out)
-{
-    char why[300];
-    if (sl_ini_plain_text(sec, key, v, p->cut, max, out, why, sizeof why))
-        return true;
-    FAIL(p, "%s", why);
-    return false;
-}
 
 /* "22-23", "3, 20", "10, 13, 23": slide numbers and ranges, written back
  * with ", " between them. */
@@ -320,7 +271,9 @@ static void value_step(tour_parse *p, int k, const char *key, const char *v)
     long n;
     switch (k) {
     case K_SLIDES: value_slides(p, v); break;
-    case K_CAPTION: plain_text(p, "[step]", key, v, SL_TOUR_CAPTION_MAX, d->st.caption); break;
+    case K_CAPTION:
+        sl_ini_prose(&p->at, "[step]", key, v, SL_TOUR_CAPTION_MAX, d->st.caption);
+        break;
     case K_LESSON:
         if (!sl_whole_long(v, 1, TOUR_MAX_LESSON, &n))
             FAIL(p, "[step] key 'lesson' = '%.40s': expected an integer from 1 to %d (the lesson's "
@@ -370,9 +323,9 @@ static int handler(void *user, const char *section, const char *name, const char
 {
     (void)section; /* the reader tracked it, with its line */
     tour_parse *p = user;
-    if (p->failed)
+    if (p->at.failed)
         return 0;
-    if (p->section == SEC_TOUR) {
+    if (p->at.section == SEC_TOUR) {
         if (strcmp(name, "title") != 0) {
             FAIL(p, "[tour] has no key '%.40s': expected title", name);
             return 0;
@@ -383,11 +336,11 @@ static int handler(void *user, const char *section, const char *name, const char
             return 0;
         }
         p->title_seen = true;
-        p->title_line = p->line;
+        p->title_line = p->at.line;
         char title[SL_TOUR_TITLE_MAX + 1];
-        if (plain_text(p, "[tour]", name, value, SL_TOUR_TITLE_MAX, title))
+        if (sl_ini_prose(&p->at, "[tour]", name, value, SL_TOUR_TITLE_MAX, title))
             sl_tour_set_title(p->t, title);
-        return p->failed ? 0 : 1;
+        return p->at.failed ? 0 : 1;
     }
     int k = 0;
     while (k < K_FIELD && strcmp(name, step_keys[k]) != 0)
@@ -414,15 +367,21 @@ static int handler(void *user, const char *section, const char *name, const char
         return 0;
     }
     p->seen |= 1ull << k;
-    p->key_line[k] = p->line;
+    p->key_line[k] = p->at.line;
     if (f)
         value_field(p, f, name, value);
     else
         value_step(p, k, name, value);
-    return p->failed ? 0 : 1;
+    return p->at.failed ? 0 : 1;
 }
 
 /* ---- loading ---- */
+
+static bool no_step(void *ctx)
+{
+    const tour_parse *p = ctx;
+    return sl_tour_count(p->t) == 0;
+}
 
 sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char *err,
                            size_t errlen)
@@ -436,32 +395,21 @@ sl_tour *sl_tour_load_text(const char *file, const char *text, size_t len, char 
             snprintf(err, errlen, "%s: out of memory", file);
         return NULL;
     }
-    p->file = file;
-    p->text = text;
-    p->len = len;
-    p->err = err;
-    p->errlen = errlen;
+    p->at = (sl_ini_where){.file = file, .section = SEC_NONE, .err = err, .errlen = errlen};
     p->t = t;
     sl_path_split(file, p->dir, sizeof p->dir);
 
     /* Text only, as scene files: a control byte means the wrong file. */
     const sl_ini_loop loop = {
-        .text = text, .len = len, .line = &p->line, .cut = &p->cut, .ctx = p,
+        .text = text, .len = len, .at = &p->at, .no_section = SEC_NONE, .ctx = p,
         .what = "a tour file of [tour] and [step] sections", .sections = "[tour] or [step]",
-        .failed = &p->failed, .section = &p->section, .no_section = SEC_NONE,
-        .header = header, .fail = fail_at, .handler = handler,
+        .header = header, .handler = handler, .end = draft_end, .empty = no_step,
+        .none = "no [step] section: expected at least one step (the file is empty or holds "
+                "only comments)",
     };
-    (void)sl_ini_run(&loop);
-    draft_end(p);
-    if (!p->failed && sl_tour_count(t) == 0) {
-        p->failed = true;
-        if (err && errlen)
-            snprintf(err, errlen, "%s: no [step] section: expected at least one step (the file is "
-                     "empty or holds only comments)", file);
-    }
-    bool failed = p->failed;
+    bool ok = sl_ini_run(&loop);
     free(p);
-    if (failed) {
+    if (!ok) {
         sl_tour_free(t);
         return NULL;
     }
