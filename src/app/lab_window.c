@@ -108,9 +108,10 @@ static int plate_pages(const sl_window *a)
 {
     sl_box c = a->layout.picture;
     int w = c.w > 0 ? c.w : a->width, h = c.h > 0 ? c.h : a->height;
+    int char_w, line_h, descent;
+    sl_plate_font(sl_text_scale(&a->lab.ov, a->width, a->height), &char_w, &line_h, &descent);
     sl_plate_layout l;
-    sl_plate_layout_make(w, h, plate_bottom(a), SL_HUD_CHAR_W, SL_TEXT_LINE_H,
-                         SL_TEXT_DESCENT, 0, &l);
+    sl_plate_layout_make(w, h, plate_bottom(a), char_w, line_h, descent, 0, &l);
     return l.pages;
 }
 
@@ -169,7 +170,8 @@ bool sl_window_picture(sl_window *a, int w, int h)
     unsigned before = mesh_builds(a);
     double t0 = sl_now_ms();
     bool ok = a->lab.ov.plate
-                  ? sl_plate_draw(a->renderer, &a->lab, w, h, plate_bottom(a), a->plate_page,
+                  ? sl_plate_draw(a->renderer, &a->lab, w, h, plate_bottom(a),
+                                  sl_text_scale(&a->lab.ov, a->width, a->height), a->plate_page,
                                   &a->plate, err, sizeof err)
                   : sl_render_lab(a->renderer, &a->lab, w, h, err, sizeof err);
     if (!ok) {

@@ -130,7 +130,7 @@ static int render_tour_figures(sl_cli *cli)
             goto done;
         }
         /* A step may show the material plate (tour.h's plate = true). */
-        if (!(cli->lab.ov.plate ? sl_plate_draw(r, &cli->lab, w, h, 0, 0, NULL, err, sizeof err)
+        if (!(cli->lab.ov.plate ? sl_plate_draw(r, &cli->lab, w, h, 0, 1.0f, 0, NULL, err, sizeof err)
                                 : sl_render_lab(r, &cli->lab, w, h, err, sizeof err)) ||
             !sl_headless_read(ctx, &img, err, sizeof err))
             goto done;
@@ -354,7 +354,7 @@ static int run(int argc, char **argv, sl_cli *c)
         double t0 = sl_now_ms();
         /* The lab's picture: one frame, or the compare view (--compare, c),
          * or the material plate (--materials, P). */
-        if (!(c->lab.ov.plate ? sl_plate_draw(r, &c->lab, c->width, c->height, 0, 0, &plate, err,
+        if (!(c->lab.ov.plate ? sl_plate_draw(r, &c->lab, c->width, c->height, 0, 1.0f, 0, &plate, err,
                                                sizeof err)
                                : sl_render_lab(r, &c->lab, c->width, c->height, err, sizeof err))) {
             fprintf(stderr, "shading-render: %s\n", err);

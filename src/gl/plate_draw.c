@@ -21,14 +21,17 @@ static int current(const sl_lab *lab)
     return -1;
 }
 
-bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, int bottom, int page,
-                   sl_plate_layout *layout, char *err, size_t errlen)
+bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, int bottom, float scale,
+                   int page, sl_plate_layout *layout, char *err, size_t errlen)
 {
     static const float label[3] = {1.0f, 1.0f, 1.0f};
     static const float frame[4] = {1.0f, 0.85f, 0.2f, 1.0f};
     sl_plate_layout l;
-    sl_plate_layout_make(w, h, bottom, SL_HUD_CHAR_W, SL_TEXT_LINE_H, SL_TEXT_DESCENT, page,
-                         &l);
+    if (!(scale > 0.0f))
+        scale = 1.0f;
+    int char_w, line_h, descent;
+    sl_plate_font(scale, &char_w, &line_h, &descent);
+    sl_plate_layout_make(w, h, bottom, char_w, line_h, descent, page, &l);
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, w > 0 ? w : 1, h > 0 ? h : 1);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -54,13 +57,15 @@ bool sl_plate_draw(sl_renderer *r, const sl_lab *lab, int w, int h, int bottom, 
         sl_text_panel(c->x, c->y, 1, c->h, frame);
         sl_text_panel(c->x + c->w - 1, c->y, 1, c->h, frame);
     }
-    /* plate.h places each name in a box of 8-pixel cells, centred under
-     * its sphere; the prose face is narrower, so it is centred in that box
-     * by its own width. */
+    /* plate.h places each name in a box of char_w-pixel cells, centred
+     * under its sphere; the prose face is narrower, so it is centred in
+     * that box by its own width. */
+    sl_font face = sl_font_at(SL_FACE_SANS, SL_FONT_EM_PX * scale);
     for (int i = 0; i < l.count; i++) {
         const char *name = l.cells[i].label;
-        int slack = (int)strlen(name) * SL_HUD_CHAR_W - sl_text_width(name);
-        sl_text_draw(l.cells[i].lx + (slack > 0 ? slack / 2 : 0), l.cells[i].ly, name, label);
+        int slack = (int)strlen(name) * char_w - sl_font_width(&face, name);
+        sl_text_draw_scaled(l.cells[i].lx + (slack > 0 ? slack / 2 : 0), l.cells[i].ly, name,
+                            label, scale);
     }
     if (layout)
         *layout = l;

@@ -2,11 +2,13 @@
  * plate.h). */
 #include "core/lab/plate.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "core/lab/keys/lab_lights.h"
 #include "core/scene/materials.h"
+#include "core/ui/textbox.h"
 
 /* Pixels between a sphere and its label, and around a label. */
 #define PLATE_GAP 2
@@ -19,6 +21,15 @@ static int longest_name(void)
         n = len > n ? len : n;
     }
     return n;
+}
+
+void sl_plate_font(float scale, int *char_w, int *line_h, int *descent)
+{
+    if (!(scale > 0.0f))
+        scale = 1.0f;
+    *char_w = (int)ceilf(SL_HUD_CHAR_W * scale);
+    *line_h = (int)ceilf(SL_HUD_GLYPH_H * scale);
+    *descent = (int)ceilf(SL_HUD_DESCENT * scale);
 }
 
 /* A grid of n cells: its columns, rows and sphere size, and whether

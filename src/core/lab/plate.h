@@ -54,6 +54,11 @@ typedef struct sl_plate_layout {
  * cells. */
 void sl_plate_layout_make(int w, int h, int bottom, int char_w, int line_h, int descent,
                           int page, sl_plate_layout *out);
+/* The label font's cell at a text scale (sl_text_scale): the built-in
+ * one (textbox.h: 8 x 13 pixels, 3 rows below the baseline) times the
+ * scale, rounded up, so that at 1280x960 the names are the HUD's size
+ * and not 13 pixels on a projector; at scale 1 the cell itself. */
+void sl_plate_font(float scale, int *char_w, int *line_h, int *descent);
 /* The HUD lines the window keeps below the plate's grid (the mode line,
  * the frame time and a key's message): at 400x300 they had only the gaps
  * between the spheres, and wrapped there a word a line. */

@@ -4,6 +4,7 @@
  * t key pressed until that material. */
 #include "sl_test.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "core/lab/lab.h"
@@ -104,6 +105,27 @@ static void every_preset_has_a_cell_with_its_label_inside(void **state)
 
 /* Wide enough, every label is whole: the grid gives up sphere size
  * before it cuts a name. */
+/* The names grow with the text scale, as the HUD does: the built-in
+ * 8 x 13 cell (3 below the baseline) times the scale, rounded up; a scale
+ * that is no number or not positive is 1. */
+static void label_font_follows_the_text_scale(void **state)
+{
+    (void)state;
+    int cw, lh, d;
+    sl_plate_font(1.0f, &cw, &lh, &d);
+    assert_true(cw == 8 && lh == 13 && d == 3);
+    sl_plate_font(2.0f, &cw, &lh, &d);
+    assert_true(cw == 16 && lh == 26 && d == 6);
+    sl_plate_font(1.5f, &cw, &lh, &d);
+    assert_true(cw == 12 && lh == 20 && d == 5);
+    sl_plate_font(0.0f, &cw, &lh, &d);
+    assert_true(cw == 8 && lh == 13 && d == 3);
+    sl_plate_font(-3.0f, &cw, &lh, &d);
+    assert_true(cw == 8 && lh == 13 && d == 3);
+    sl_plate_font(NAN, &cw, &lh, &d);
+    assert_true(cw == 8 && lh == 13 && d == 3);
+}
+
 static void labels_are_whole_when_they_can_be(void **state)
 {
     (void)state;
@@ -189,6 +211,7 @@ static void p_shows_and_hides_the_plate(void **state)
 static const struct CMUnitTest plate_tests[] = {
     cmocka_unit_test(every_preset_has_a_cell_with_its_label_inside),
     cmocka_unit_test(a_small_plate_takes_pages_of_whole_names),
+    cmocka_unit_test(label_font_follows_the_text_scale),
     cmocka_unit_test(labels_are_whole_when_they_can_be),
     cmocka_unit_test(a_click_picks_the_preset_under_it),
     cmocka_unit_test(a_pick_is_the_t_key),
