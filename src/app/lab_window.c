@@ -50,7 +50,7 @@ void sl_window_layout(sl_window *a, const sl_hud_figures *fig, const char *code)
     sl_exercise_layout ex;
     sl_exercise_layout_make(&a->lab, NULL, P.x, P.y, P.w, P.h,
                             sl_text_scale(&a->lab.ov, a->width, a->height), &ex);
-    sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL, NULL},
+    sl_layout_in in = {&a->lab, a->width, a->height, {-1.0, NULL, NULL, NULL, NULL, NULL, NULL, NULL},
                        code, sl_compare_cell_count(&a->lab), cell_of, sl_compare_cell_label,
                        keep, nkeep, false, a->help_page};
     if (fig)

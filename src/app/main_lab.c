@@ -93,7 +93,15 @@ static void on_draw(void *p)
     sl_hud_figures fig = {picture_ms, sl_note_text(&a->note, a->keys, now),
                           sl_note_text(&a->build, a->keys, now), ef_ok ? &ef : NULL,
                           a->follow.start_on ? a->follow.reason : NULL, sl_tour_caption(&a->lab),
-                          &ai};
+                          &ai, NULL};
+    /* The plate's pages, as the last frame laid them out, while no
+     * message says the same. */
+    char pages[64];
+    if (a->lab.ov.plate && a->plate.pages > 1 && !fig.message) {
+        snprintf(pages, sizeof pages, "plate page %d/%d: P %s", a->plate.page + 1,
+                 a->plate.pages, a->plate.page + 1 < a->plate.pages ? "next" : "closes");
+        fig.pages = pages;
+    }
     sl_panel_free(&code);
     if (a->lab.ov.glcalls && !sl_panel_build(&a->lab, cell.w, cell.h, &code))
         code.text = NULL;

@@ -213,7 +213,7 @@ static void the_hud_says_what_was_drawn(void **state)
     sl_image_free(&img);
     sl_adaptive_info ai = sl_render_adaptive_info(g.r);
     gl_close(&g);
-    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL, &ai};
+    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL, &ai, NULL};
     sl_hud_item items[SL_HUD_ITEMS_MAX];
     int n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
     char counts[64], tol[64];

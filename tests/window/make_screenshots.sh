@@ -9,7 +9,8 @@
 # grid's empty cell and the error bar's numbers; window-panel.png: the code
 # panel beside the picture (g); window-projector.png: a tour step with its
 # caption at 1280x960; window-small.png: the help at 400x300, in pages;
-# window-gizmo.png: a point light outside the view, named in the HUD.
+# window-gizmo.png: a point light outside the view, named in the HUD;
+# window-plate-small.png: the material plate's first page at 400x300.
 set -euo pipefail
 build=$1 out=$2
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -58,4 +59,5 @@ shot window-compare 1280x960 c -- --depth 3 --rotate 20,30
 shot window-panel 1280x960 g -- --mode subdivide --depth 3 --rotate 20,30 --scene spot
 shot window-projector 1280x960 Next -- --tour "$here/../../tours/lecture10.ini"
 shot window-small 400x300 h -- --mode subdivide --depth 3
+shot window-plate-small 400x300 P --
 shot window-gizmo 600x600 z $(for i in $(seq 12); do printf "shift+Right "; done) -- --mode subdivide --depth 3 --scene point

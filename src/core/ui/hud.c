@@ -238,6 +238,10 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
         add(h, &n, max, 2, SL_INK_MESSAGE, "%s", fig->build);
     if (fig && fig->message && *fig->message)
         add(h, &n, max, 1, SL_INK_MESSAGE, "%s", fig->message);
+    /* A view in pages says how to reach the rest for as long as it shows
+     * (the key's message says it only for a while). */
+    if (fig && fig->pages && *fig->pages)
+        add(h, &n, max, 2, SL_INK_DIM, "%s", fig->pages);
     add(h, &n, max, 9, SL_INK_DIM, "h: keys");
     return n;
 }

@@ -28,6 +28,8 @@ typedef struct sl_hud_figures {
     const char *depth_reason;      /* --depth auto: the depth and why, or NULL */
     const char *caption;           /* the tour step's caption (tour.h), or NULL */
     const sl_adaptive_info *adaptive; /* the adaptive mesh drawn (render.h), or NULL */
+    const char *pages;             /* how to reach the rest of a view in pages (the
+                                      plate's "plate page 1/3: P next"), or NULL */
 } sl_hud_figures;
 
 /* The text scale for a w x h window when the state leaves it to the

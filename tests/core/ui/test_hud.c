@@ -257,7 +257,7 @@ static void overlays_never_cover_the_sphere_or_each_other(void **state)
     (void)state;
     sl_error_figures e = {1.25, 12, 40.1, 0.9, 7, 1000, 420, 31000};
     sl_hud_figures busy = {3.5, "depth is at its cap", "depth 7 mesh built once in 966 ms", &e,
-                           "depth 4: silhouette 0.31 px, interior rmse 0.82 (auto)", NULL, NULL};
+                           "depth 4: silhouette 0.31 px, interior rmse 0.82 (auto)", NULL, NULL, NULL};
     for (int s = 0; s < NSIZES; s++) {
         int w = sizes[s][0], h = sizes[s][1];
         for (int c = 0; c < 16; c++) {
@@ -302,7 +302,7 @@ static void the_hud_shows_at_every_size(void **state)
 static void compare_hud_stays_in_the_empty_cell(void **state)
 {
     (void)state;
-    sl_hud_figures fig = {3.0, NULL, "depth 7 mesh built once in 966 ms", NULL, NULL, NULL, NULL};
+    sl_hud_figures fig = {3.0, NULL, "depth 7 mesh built once in 966 ms", NULL, NULL, NULL, NULL, NULL};
     sl_lab lab;
     lab_with(&lab, false, false, true);
     const sl_layout *L = make(&lab, 600, 600, &fig);
@@ -815,7 +815,7 @@ static void frame_figure_is_labelled(void **state)
     sl_lab lab;
     sl_lab_init(&lab);
     sl_hud_item items[SL_HUD_ITEMS_MAX];
-    sl_hud_figures fig = {763.8, NULL, NULL, NULL, NULL, NULL, NULL};
+    sl_hud_figures fig = {763.8, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     int n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
     bool found = false;
     for (int i = 0; i < n; i++)
@@ -844,7 +844,7 @@ static void error_view_names_a_driver_departure(void **state)
     sl_lab_set_scene(&lab, &s);
     assert_non_null(sl_reference_departure(&lab.s.scene));
     sl_hud_item items[SL_HUD_ITEMS_MAX];
-    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL, NULL};
+    sl_hud_figures fig = {-1.0, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     lab.s.mode = SL_MODE_ERROR;
     int n = sl_hud_items(&lab, &fig, items, SL_HUD_ITEMS_MAX);
     bool found = false;
@@ -927,7 +927,7 @@ static void tour_captions_show_in_full(void **state)
             assert_true(sl_tour_apply(t, n, &lab));
             const char *cap = sl_tour_caption(&lab);
             assert_non_null(cap);
-            sl_hud_figures fig = {2.5, cap, NULL, NULL, NULL, cap, NULL};
+            sl_hud_figures fig = {2.5, cap, NULL, NULL, NULL, cap, NULL, NULL};
             const sl_layout *L = make(&lab, sz[k][0], sz[k][1], &fig);
             char where[64];
             snprintf(where, sizeof where, "tour step %d", n);
@@ -1008,7 +1008,32 @@ static void heat_bar_is_numbered(void **state)
     }
 }
 
+/* A view in pages (the plate at 400x300) says how to reach the rest in
+ * the HUD for as long as it shows, at every size; without pages no line
+ * says so. */
+static void a_paged_view_says_how_to_reach_the_rest(void **state)
+{
+    (void)state;
+    const int sz[][2] = {{400, 300}, {600, 600}, {1280, 960}};
+    for (size_t k = 0; k < sizeof sz / sizeof sz[0]; k++) {
+        sl_lab lab;
+        sl_lab_init(&lab);
+        for (int paged = 0; paged < 2; paged++) {
+            sl_hud_figures fig = {2.5, NULL, NULL, NULL, NULL, NULL, NULL,
+                                  paged ? "plate page 1/3: P next" : NULL};
+            const sl_layout *L = make(&lab, sz[k][0], sz[k][1], &fig);
+            bool said = false;
+            for (int i = 0; i < L->nlines; i++)
+                said = said || strstr(L->lines[i].text, "plate page 1/3: P next") != NULL;
+            if (said != (paged == 1))
+                fail_msg("%dx%d: pages %s, the HUD %s it", sz[k][0], sz[k][1],
+                         paged ? "given" : "not given", said ? "says" : "does not say");
+        }
+    }
+}
+
 static const struct CMUnitTest hud_tests[] = {
+    cmocka_unit_test(a_paged_view_says_how_to_reach_the_rest),
     cmocka_unit_test(overlays_never_cover_the_sphere_or_each_other),
     cmocka_unit_test(the_hud_shows_at_every_size),
     cmocka_unit_test(compare_hud_stays_in_the_empty_cell),
