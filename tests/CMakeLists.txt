@@ -157,6 +157,8 @@ sl_add_cmocka_test(cull gl/test_cull.c LIBS shading_headless)
 sl_add_cmocka_test(adaptive_frame gl/test_adaptive_frame.c LIBS shading_headless)
 # The per-pixel views' cache: cached equals fresh, every key field counts.
 sl_add_cmocka_test(pixel_views gl/test_pixel_views.c LIBS shading_headless)
+# The browser's coverage from a colour mask against the depth buffer's.
+sl_add_cmocka_test(readback_mask gl/test_readback_mask.c LIBS shading_headless)
 sl_add_cmocka_test(mesh_variants_gl gl/test_mesh_variants_gl.c LIBS shading_headless)
 # Mesa's own vertex colours against the reference.
 sl_add_cmocka_test(mesa_vertex gl/test_mesa_vertex.c LIBS shading_headless SOURCES mesa_probe.c)

@@ -67,6 +67,33 @@ bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *er
     return read_coverage(x, y, w, h, false, cov, err, errlen);
 }
 
+bool sl_read_mask_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
+                          size_t errlen)
+{
+    uint8_t *rgba = malloc((size_t)w * (size_t)h * 4);
+    if (!rgba) {
+        snprintf(err, errlen, "out of memory reading a %dx%d mask", w, h);
+        return false;
+    }
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    GLenum e = glGetError();
+    if (e == GL_NO_ERROR) {
+        /* The colour channels only: a drawable without alpha reads 255. */
+        for (size_t i = 0; i < (size_t)w * (size_t)h; i++) {
+            const uint8_t *p = rgba + 4 * i;
+            cov[i] = (p[0] | p[1] | p[2]) != 0;
+        }
+    }
+    free(rgba);
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errlen, "GL error 0x%04x while reading the mask", (unsigned)e);
+        return false;
+    }
+    return true;
+}
+
 const char *sl_gl_renderer(void)
 {
     const GLubyte *s = glGetString(GL_RENDERER);

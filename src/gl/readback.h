@@ -32,6 +32,13 @@ bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_
 bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen);
 bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
                               size_t errlen);
+/* Coverage from a mask in the colour buffer instead (render.h's
+ * sl_render_mask: black where nothing was drawn), GL's row order:
+ * cov[i] = 1 where the pixel is not black.  WebGL reads no depth buffer
+ * (glReadPixels(GL_DEPTH_COMPONENT) is GL_INVALID_ENUM there); GL_RGBA
+ * with GL_UNSIGNED_BYTE is the one read every GL and WebGL take. */
+bool sl_read_mask_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
+                          size_t errlen);
 
 /* GL's renderer and version strings of the current context, "unknown"
  * without one: for --stats and the goldens' provenance. */

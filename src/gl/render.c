@@ -5,6 +5,7 @@
  */
 #include "gl/render.h"
 
+#include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -129,5 +130,66 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
         return false;
     sl_calls_gl gl = {r->gl, r->compiled, &r->adaptive_gl};
     sl_calls_run(&c, &gl);
+    return true;
+}
+
+/* The capabilities a flat white mask must have off, as GL names them
+ * (the list's own enables of these are turned into disables). */
+static const GLenum mask_off[] = {GL_LIGHTING, GL_COLOR_MATERIAL, GL_TEXTURE_2D, GL_BLEND,
+                                  GL_FOG, GL_DITHER, GL_ALPHA_TEST};
+#define MASK_OFF_N (sizeof mask_off / sizeof mask_off[0])
+
+bool sl_render_mask(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
+                    size_t errlen)
+{
+    if (f->view != SL_VIEW_GEOMETRY) {
+        snprintf(err, errlen, "sl_render_mask draws geometry frames");
+        return false;
+    }
+    sl_calls c;
+    sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
+                        &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL};
+    if (!sl_calls_build(&c, f, x, y, w, h, true, &env, err, errlen))
+        return false;
+    if (c.draw.what == SL_GEOM_FAN) {
+        /* It colours its own vertices, black among them: no mask (and no
+         * reference, so no per-pixel view measures it). */
+        snprintf(err, errlen, "the fan has no coverage mask");
+        return false;
+    }
+    /* The frame's own list, so the geometry, transforms, depth test,
+     * culling and clip planes are the picture's; only what would colour a
+     * fragment changes: no lighting or colour material (an unlit fragment
+     * takes the current colour, white), a black clear. */
+    for (int i = 0; i < c.n; i++) {
+        sl_call *k = &c.v[i];
+        if (k->op == SL_CALL_ENABLE &&
+            (k->e[0] == SL_GL_LIGHTING || k->e[0] == SL_GL_COLOR_MATERIAL ||
+             k->e[0] == SL_GL_BLEND || k->e[0] == SL_GL_TEXTURE_2D))
+            k->op = SL_CALL_DISABLE;
+        else if (k->op == SL_CALL_COLOR4FV)
+            k->f[0] = k->f[1] = k->f[2] = k->f[3] = 1.0f;
+        else if (k->op == SL_CALL_CLEAR_COLOR)
+            k->f[0] = k->f[1] = k->f[2] = k->f[3] = 0.0f;
+    }
+    GLboolean was[MASK_OFF_N];
+    GLfloat colour[4];
+    glGetFloatv(GL_CURRENT_COLOR, colour);
+    for (size_t i = 0; i < MASK_OFF_N; i++) {
+        was[i] = glIsEnabled(mask_off[i]);
+        glDisable(mask_off[i]);
+    }
+    glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+    sl_calls_gl gl = {r->gl, r->compiled, &r->adaptive_gl};
+    sl_calls_run(&c, &gl);
+    /* As the picture's frame found them: it sets what it uses, but the
+     * lab's other drawing (text, the HUD) relies on GL's defaults. */
+    for (size_t i = 0; i < MASK_OFF_N; i++) {
+        if (was[i])
+            glEnable(mask_off[i]);
+        else
+            glDisable(mask_off[i]);
+    }
+    glColor4fv(colour);
     return true;
 }

@@ -49,6 +49,17 @@ sl_view_cache *sl_renderer_views(sl_renderer *r);
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen);
 
+/* The same frame as sl_render, its geometry drawn white on black with
+ * lighting, texturing, blending, fog and dithering off: the same clear,
+ * viewport, depth test, culling and clip planes, so exactly the pixels
+ * sl_render covers are non-zero.  For coverage where the depth buffer
+ * cannot be read (WebGL, readback.h's sl_read_mask_gl_rows).  The
+ * capabilities and current colour it changes are as before on return;
+ * the clear and the depth buffer are the mask's, so sl_render follows to
+ * draw the picture. */
+bool sl_render_mask(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
+                    size_t errlen);
+
 /* The adaptive mesh (frame.h's f->adaptive, mesh_adaptive.h) is built for
  * the frame's view, lights and viewport size by the renderer, and rebuilt
  * when they change.  Its tolerance, the largest shading error a triangle
