@@ -26,6 +26,9 @@ get_filename_component(SL_TOP ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 # -Wextra and the lab's tables take as C11 defines it.
 add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wno-missing-field-initializers)
 add_compile_definitions(_POSIX_C_SOURCE=200809L SHADING_VERSION="${PROJECT_VERSION}")
+# WebGL reads no depth buffer back: the per-pixel views take a frame's
+# coverage from a colour mask instead (pixel_views.c).
+add_compile_definitions(SL_COVERAGE_FROM_MASK)
 
 # cglm alone, not the host's /usr/include (its libc headers would shadow
 # Emscripten's).

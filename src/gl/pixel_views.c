@@ -84,12 +84,29 @@ static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, i
     return sl_view_cache_put(c, &k, &ref, cov, NULL);
 }
 
+/* Where the frame's coverage comes from.  GL reads the depth buffer
+ * back; WebGL cannot (glReadPixels takes no GL_DEPTH_COMPONENT there), so
+ * the browser build (web/CMakeLists.txt defines SL_COVERAGE_FROM_MASK)
+ * draws the frame once more as a white-on-black mask and reads colour. */
+#ifdef SL_COVERAGE_FROM_MASK
+static const bool coverage_from_mask = true;
+#else
+static const bool coverage_from_mask = false;
+#endif
+
 /* The geometry frame of f drawn at (x, y, w, h) and read back in GL's
  * row order, as the cached reference keeps its rows. */
 static bool draw_and_read(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
                           sl_image *img, uint8_t *cov, char *err, size_t errlen)
 {
     sl_frame g = geometry_of(f);
+    if (coverage_from_mask) {
+        /* The mask first: the picture's own frame then clears it away. */
+        return sl_render_mask(r, &g, x, y, w, h, err, errlen) &&
+               sl_read_mask_gl_rows(x, y, w, h, cov, err, errlen) &&
+               sl_render(r, &g, x, y, w, h, err, errlen) &&
+               sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen);
+    }
     if (!sl_render(r, &g, x, y, w, h, err, errlen) ||
         !sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen))
         return false;
