@@ -4,8 +4,9 @@
  *
  * One check per patch, each failing without it: a spot light's cutoff, its
  * unnormalised direction, glDrawPixels drawing black, GL_UNPACK_SKIP_ROWS,
- * INVALID_OPERATION from texture 0 after glDrawPixels, and glWindowPos
- * with a viewport that does not start at the window's corner.
+ * INVALID_OPERATION from texture 0 after glDrawPixels, glWindowPos
+ * with a viewport that does not start at the window's corner, and the
+ * pixel store state (GL_UNPACK_ROW_LENGTH) left as it was by glDrawPixels.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
@@ -207,6 +208,63 @@ int main(void)
     snprintf(why, sizeof why, "pixel (41, 9) got (%d, %d, %d), expected (0, 255, 0)", c[0], c[1],
              c[2]);
     report("window_pos_in_window_coordinates", c[0] == 0 && c[1] == 255 && c[2] == 0, why);
+
+    /* glDrawPixels leaves the pixel store state as it was: two parts of
+     * one image, GL_UNPACK_ROW_LENGTH set once and SKIP_PIXELS/SKIP_ROWS
+     * per part (as a picture drawn back without its black): a 32x24
+     * block, then a column 4 wide and the image's full height at its
+     * right edge.  Row r of the column is red 4 r + 2, so every row must
+     * come from its own row of the image. */
+    {
+        enum { IW = 64, IH = 64 };
+        static unsigned char pic[IW * IH * 3];
+        for (int r = 0; r < IH; r++)
+            for (int k = 0; k < IW; k++) {
+                unsigned char *q = pic + 3 * (r * IW + k);
+                q[0] = k >= 60 ? (unsigned char)(4 * r + 2) : 0;
+                q[1] = k >= 60 ? 100 : 0;
+                q[2] = k >= 8 && k < 40 && r >= 16 && r < 40 ? 200 : 0;
+            }
+        glViewport(0, 0, SIZE, SIZE);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, IW);
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, 8);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, 16);
+        glWindowPos2i(8, 16);
+        glDrawPixels(32, 24, GL_RGB, GL_UNSIGNED_BYTE, pic);
+        GLint row_length = -1;
+        glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row_length);
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, 60);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+        glWindowPos2i(60, 0);
+        glDrawPixels(4, IH, GL_RGB, GL_UNSIGNED_BYTE, pic);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+        int bad = -1, bad_x = 0;
+        unsigned char b[3] = {0, 0, 0};
+        for (int r = 0; r < IH && bad < 0; r++)
+            for (int k = 60; k < 64 && bad < 0; k++) {
+                pixel(k, r, b);
+                if (b[0] != 4 * r + 2 || b[1] != 100 || b[2] != 0) {
+                    bad = r;
+                    bad_x = k;
+                }
+            }
+        pixel(20, 20, c);
+        if (bad >= 0)
+            snprintf(why, sizeof why,
+                     "GL_UNPACK_ROW_LENGTH %d after glDrawPixels (set %d); pixel (%d, %d) "
+                     "got (%d, %d, %d), expected (%d, 100, 0)",
+                     (int)row_length, IW, bad_x, bad, b[0], b[1], b[2], 4 * bad + 2);
+        else
+            snprintf(why, sizeof why,
+                     "GL_UNPACK_ROW_LENGTH %d after glDrawPixels (set %d); block pixel (20, 20) "
+                     "got (%d, %d, %d), expected (0, 0, 200)",
+                     (int)row_length, IW, c[0], c[1], c[2]);
+        report("drawpixels_keeps_pixel_store",
+               bad < 0 && row_length == IW && c[0] == 0 && c[1] == 0 && c[2] == 200, why);
+    }
 
     /* glDrawPixels draws through gl4es's blit, whose texture update
      * touched texture 0 (generateMipmap, texParameter): no error either. */
