@@ -113,6 +113,17 @@ void sl_render_end(void)
     sl_calls_run(&c, NULL);
 }
 
+/* The frame's call list with the renderer's meshes and lists: every
+ * decision is made while the list is built; running it asks core
+ * nothing. */
+static bool build_list(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                       sl_calls *c, char *err, size_t errlen)
+{
+    sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
+                        &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL};
+    return sl_calls_build(c, f, x, y, w, h, true, &env, err, errlen);
+}
+
 bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, char *err,
                size_t errlen)
 {
@@ -121,12 +132,8 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
                               "sl_render_view");
         return false;
     }
-    /* Every decision is made while the list is built; running it asks
-     * core nothing. */
     sl_calls c;
-    sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
-                        &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL};
-    if (!sl_calls_build(&c, f, x, y, w, h, true, &env, err, errlen))
+    if (!build_list(r, f, x, y, w, h, &c, err, errlen))
         return false;
     sl_calls_gl gl = {r->gl, r->compiled, &r->adaptive_gl};
     sl_calls_run(&c, &gl);
@@ -147,9 +154,7 @@ bool sl_render_mask(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
         return false;
     }
     sl_calls c;
-    sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
-                        &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL};
-    if (!sl_calls_build(&c, f, x, y, w, h, true, &env, err, errlen))
+    if (!build_list(r, f, x, y, w, h, &c, err, errlen))
         return false;
     if (c.draw.what == SL_GEOM_FAN) {
         /* It colours its own vertices, black among them: no mask (and no
