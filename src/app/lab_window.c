@@ -96,10 +96,8 @@ bool sl_window_help_key(sl_window *a, int key)
  * without one. */
 static int plate_bottom(const sl_window *a)
 {
-    if (!a->lab.ov.hud)
-        return 0;
-    sl_text_metrics m = sl_text_metrics_for(sl_text_scale(&a->lab.ov, a->width, a->height));
-    return SL_PLATE_HUD_LINES * m.lh + 2 * m.pad;
+    return a->lab.ov.hud ? sl_plate_hud_rows(sl_text_scale(&a->lab.ov, a->width, a->height))
+                         : 0;
 }
 
 /* The plate's pages at the picture's size now (the last layout's cell,
@@ -125,9 +123,7 @@ const char *sl_window_plate_key(sl_window *a, int key, char *msg, size_t len)
         return NULL; /* the last page: the lab's P closes the plate */
     }
     a->plate_page++;
-    /* Short: the HUD has the gaps between the spheres only. */
-    snprintf(msg, len, "plate page %d/%d, P %s", a->plate_page + 1, pages,
-             a->plate_page + 1 < pages ? "next" : "closes");
+    sl_plate_page_text(a->plate_page, pages, msg, len);
     return msg;
 }
 
@@ -137,8 +133,16 @@ const char *sl_window_plate_opened(sl_window *a, char *msg, size_t len)
     int pages = plate_pages(a);
     if (!a->lab.ov.plate || pages < 2)
         return NULL;
-    snprintf(msg, len, "plate page 1/%d, P next", pages);
+    sl_plate_page_text(0, pages, msg, len);
     return msg;
+}
+
+const char *sl_window_plate_hint(const sl_window *a, char *buf, size_t len)
+{
+    if (!a->lab.ov.plate || a->plate.pages < 2)
+        return NULL;
+    sl_plate_page_text(a->plate.page, a->plate.pages, buf, len);
+    return buf;
 }
 
 void sl_window_title(sl_window *a)

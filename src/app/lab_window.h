@@ -66,6 +66,9 @@ const char *sl_window_plate_key(sl_window *a, int key, char *msg, size_t len);
 /* After the lab's P: page 1, and the message of a plate of several pages
  * at the window's size in msg (NULL when it takes one). */
 const char *sl_window_plate_opened(sl_window *a, char *msg, size_t len);
+/* While a plate in pages shows: its page as the last frame drew it
+ * ("plate page 2/3: P next") in buf, for the HUD; NULL otherwise. */
+const char *sl_window_plate_hint(const sl_window *a, char *buf, size_t len);
 /* Updates the title after a key or a resize. */
 void sl_window_title(sl_window *a);
 /* s: the picture at the window's size and the state, as lab-NNNN.png and

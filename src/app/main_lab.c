@@ -97,11 +97,8 @@ static void on_draw(void *p)
     /* The plate's pages, as the last frame laid them out, while no
      * message says the same. */
     char pages[64];
-    if (a->lab.ov.plate && a->plate.pages > 1 && !fig.message) {
-        snprintf(pages, sizeof pages, "plate page %d/%d: P %s", a->plate.page + 1,
-                 a->plate.pages, a->plate.page + 1 < a->plate.pages ? "next" : "closes");
-        fig.pages = pages;
-    }
+    if (!fig.message)
+        fig.pages = sl_window_plate_hint(a, pages, sizeof pages);
     sl_panel_free(&code);
     if (a->lab.ov.glcalls && !sl_panel_build(&a->lab, cell.w, cell.h, &code))
         code.text = NULL;

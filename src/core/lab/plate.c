@@ -32,6 +32,18 @@ void sl_plate_font(float scale, int *char_w, int *line_h, int *descent)
     *descent = (int)ceilf(SL_HUD_DESCENT * scale);
 }
 
+int sl_plate_hud_rows(float scale)
+{
+    sl_text_metrics m = sl_text_metrics_for(scale);
+    return SL_PLATE_HUD_LINES * m.lh + 2 * m.pad;
+}
+
+void sl_plate_page_text(int page, int pages, char *buf, size_t len)
+{
+    snprintf(buf, len, "plate page %d/%d: P %s", page + 1, pages,
+             page + 1 < pages ? "next" : "closes");
+}
+
 /* A grid of n cells: its columns, rows and sphere size, and whether
  * every label is whole in it. */
 typedef struct plate_grid {

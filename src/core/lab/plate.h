@@ -19,6 +19,7 @@
 #define SHADING_PLATE_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "core/state/frame.h"
 #include "core/state/state.h"
@@ -63,6 +64,12 @@ void sl_plate_font(float scale, int *char_w, int *line_h, int *descent);
  * the frame time and a key's message): at 400x300 they had only the gaps
  * between the spheres, and wrapped there a word a line. */
 #define SL_PLATE_HUD_LINES 3
+/* Those lines' rows at a text scale, the `bottom` the window passes to
+ * sl_plate_layout_make when its HUD shows (textbox.h's metrics). */
+int sl_plate_hud_rows(float scale);
+/* "plate page 2/3: P next" ("P closes" on the last page) for page `page`
+ * (from 0) of `pages`, what the window says of a plate in pages. */
+void sl_plate_page_text(int page, int pages, char *buf, size_t len);
 /* The preset whose cell holds window pixel (x, y) (origin bottom-left;
  * from GLUT's mouse y: h - 1 - y).  False between or outside cells. */
 bool sl_plate_pick(const sl_plate_layout *l, int x, int y, int *material);

@@ -126,6 +126,21 @@ static void label_font_follows_the_text_scale(void **state)
     assert_true(cw == 8 && lh == 13 && d == 3);
 }
 
+/* What the window says of a plate in pages, the key's message and the
+ * HUD's line alike: the next page, and on the last one that P closes. */
+static void page_text_names_the_page_and_the_key(void **state)
+{
+    (void)state;
+    char buf[64];
+    sl_plate_page_text(0, 3, buf, sizeof buf);
+    assert_string_equal(buf, "plate page 1/3: P next");
+    sl_plate_page_text(2, 3, buf, sizeof buf);
+    assert_string_equal(buf, "plate page 3/3: P closes");
+    /* The HUD keeps its lines below the grid: more rows at scale 2. */
+    assert_true(sl_plate_hud_rows(2.0f) > sl_plate_hud_rows(1.0f));
+    assert_true(sl_plate_hud_rows(1.0f) >= SL_PLATE_HUD_LINES * 13);
+}
+
 static void labels_are_whole_when_they_can_be(void **state)
 {
     (void)state;
@@ -212,6 +227,7 @@ static const struct CMUnitTest plate_tests[] = {
     cmocka_unit_test(every_preset_has_a_cell_with_its_label_inside),
     cmocka_unit_test(a_small_plate_takes_pages_of_whole_names),
     cmocka_unit_test(label_font_follows_the_text_scale),
+    cmocka_unit_test(page_text_names_the_page_and_the_key),
     cmocka_unit_test(labels_are_whole_when_they_can_be),
     cmocka_unit_test(a_click_picks_the_preset_under_it),
     cmocka_unit_test(a_pick_is_the_t_key),

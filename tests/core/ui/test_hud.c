@@ -62,12 +62,11 @@ static int plate_nkeep;
 static void keep_the_plate(const sl_lab *lab, int win_w, int win_h, int w, int h)
 {
     float scale = sl_text_scale(&lab->ov, win_w, win_h);
-    sl_text_metrics m = sl_text_metrics_for(scale);
     int char_w, line_h, descent;
     sl_plate_font(scale, &char_w, &line_h, &descent);
     sl_plate_layout p;
-    sl_plate_layout_make(w, h, lab->ov.hud ? SL_PLATE_HUD_LINES * m.lh + 2 * m.pad : 0, char_w,
-                         line_h, descent, 0, &p);
+    sl_plate_layout_make(w, h, lab->ov.hud ? sl_plate_hud_rows(scale) : 0, char_w, line_h,
+                         descent, 0, &p);
     plate_nkeep = 0;
     for (int i = 0; i < p.count && i < SL_PLATE_MAX; i++) {
         const sl_plate_cell *c = &p.cells[i];
