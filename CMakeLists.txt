@@ -178,6 +178,13 @@ foreach(font sans:DejaVuSans.ttf mono:DejaVuSansMono.ttf)
 endforeach()
 sl_layer_sources(SL_CORE_SOURCES core)
 add_library(shading_core STATIC ${SL_CORE_SOURCES} ${SL_EXPORT_TEMPLATE_C} ${SL_FONT_C})
+# The reference's rows are loops over columns that GCC makes SIMD
+# (reference.c): sqrt vectorizes only when it need not set errno, and a
+# select of two computed values only when no trap is assumed; the lab
+# reads neither errno nor the floating-point flags, and the values are
+# IEEE's either way (the same bits: reference_fast's test).
+set_source_files_properties(src/core/light/reference.c PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;-ftree-vectorize")
 target_include_directories(shading_core PUBLIC ${SL_INCLUDE_core})
 target_include_directories(shading_core SYSTEM PRIVATE ${STB_TRUETYPE_DIR})
 target_link_libraries(shading_core PUBLIC shading_os PkgConfig::CGLM PkgConfig::INIH PNG::PNG ${MATH_LIBRARY})

@@ -20,6 +20,23 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+/* The image's rows built twice by GCC, for AVX2 and for the baseline
+ * x86-64 (SSE2), one picked when the program loads (target_clones, over
+ * glibc's ifunc): the same operations either way, in lanes of 4 or 2.
+ * Elsewhere (mingw, clang, the browser) the one build. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SL_SIMD_CLONES
+#endif
+/* The rows' stages, inlined into each build of the rows: called, they
+ * would run in the baseline build only. */
+#if defined(__GNUC__)
+#define SL_ROW_STAGE static inline __attribute__((always_inline))
+#else
+#define SL_ROW_STAGE static inline
+#endif
+
 static double dot3(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -650,6 +667,7 @@ typedef struct fast_frame {
     bool shin_zero;
     fast_light lights[SL_MAX_LIGHTS];
     int n_lights;
+    bool vector_lights; /* every light directional, the viewer distant */
     sl_image *out;
     uint8_t *cov;
 } fast_frame;
@@ -867,10 +885,150 @@ static void fast_span(const fast_frame *f, double y, int *c0, int *c1)
         (*c1)++;
 }
 
-static void fast_rows(void *ctx, int row0, int row1)
+/* The rows in batches of columns, each stage a loop over the batch with
+ * no branch the compiler cannot turn into a select, so it runs as SIMD
+ * (4 doubles to an AVX2 register): every lane does the scalar form's
+ * operations in the same order, and IEEE arithmetic in a vector lane
+ * rounds as it does alone, so the bytes are the same (the test holds
+ * them to the plain image).  Lanes off the sphere compute values that are
+ * never stored.  pow stays a libm call per lane: no vector pow gives its
+ * bits. */
+enum { FAST_BATCH = 32 };
+
+typedef struct fast_batch {
+    double u[3][FAST_BATCH], p[3][FAST_BATCH], n[3][FAST_BATCH], c[3][FAST_BATCH];
+    double x[FAST_BATCH], spec[FAST_BATCH];
+    int32_t bytes[3][FAST_BATCH];
+    /* 64-bit flags: one lane of doubles each, so a loop has one width. */
+    int64_t hit[FAST_BATCH], back[FAST_BATCH], need_pow[FAST_BATCH];
+} fast_batch;
+
+/* Where each column's ray meets the sphere (sphere_hit per lane), its
+ * eye point and eye normal (eye_normal_d with the frame's inverse). */
+SL_ROW_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict b, int col0,
+                                       int nb, double y)
+{
+    /* The frame's values in locals: the compiler cannot tell that the
+     * batch's stores leave *f alone, and would not hoist the branches. */
+    double inv[9], m[16], o0[3], dir[3];
+    memcpy(inv, f->inv, sizeof inv);
+    memcpy(m, f->m, sizeof m);
+    memcpy(o0, f->o0, sizeof o0);
+    memcpy(dir, f->dir, sizeof dir);
+    const double *restrict xs = f->xs + col0;
+    const double o4 = f->o[4], scale_z = f->s->scale[2];
+    const int64_t clip = f->s->clip, mirrored = f->mirrored;
+    /* The ray: origin and direction (fast_ray). */
+    if (f->persp) {
+        for (int j = 0; j < nb; j++)
+            for (int k = 0; k < 3; k++) {
+                b->u[k][j] = o0[k];
+                b->n[k][j] = inv[k] * xs[j] + inv[3 + k] * y - inv[6 + k] * o4;
+            }
+    } else {
+        for (int j = 0; j < nb; j++)
+            for (int k = 0; k < 3; k++) {
+                b->u[k][j] = o0[k] + inv[k] * xs[j] + inv[3 + k] * y;
+                b->n[k][j] = dir[k];
+            }
+    }
+    /* Where it meets the sphere (sphere_hit). */
+    for (int j = 0; j < nb; j++) {
+        double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
+               d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
+        double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
+        double disc = qb * qb - 4.0 * qa * qc;
+        double sq = sqrt(disc > 0.0 ? disc : 0.0);
+        double t0 = (-qb + -sq) / (2.0 * qa), t1 = (-qb + sq) / (2.0 * qa);
+        double u0[3], u1[3];
+        for (int k = 0; k < 3; k++) {
+            u0[k] = org[k] + t0 * d[k];
+            u1[k] = org[k] + t1 * d[k];
+        }
+        /* Bitwise, not && and ||: no branch in the loop. */
+        int64_t kept0 = !clip | (-(scale_z * u0[2]) >= 0.0);
+        int64_t kept1 = !clip | (-(scale_z * u1[2]) >= 0.0);
+        b->hit[j] = (disc > 0.0) & (kept0 | kept1);
+        b->back[j] = mirrored ^ !kept0;
+        for (int k = 0; k < 3; k++)
+            b->u[k][j] = kept0 ? u0[k] : u1[k];
+    }
+    /* The eye point, and the normal by the inverse (eye_normal_d). */
+    for (int j = 0; j < nb; j++) {
+        double u[3] = {b->u[0][j], b->u[1][j], b->u[2][j]};
+        for (int k = 0; k < 3; k++) {
+            b->p[k][j] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2] + m[12 + k];
+            b->n[k][j] = u[0] * inv[k * 3 + 0] + u[1] * inv[k * 3 + 1] + u[2] * inv[k * 3 + 2];
+        }
+    }
+    if (f->rescale) {
+        const double g = f->rescale_f;
+        for (int j = 0; j < nb; j++)
+            for (int k = 0; k < 3; k++)
+                b->n[k][j] *= g;
+    } else if (f->s->normalize == SL_NORMALIZE_ON) {
+        /* normalize_like_mesa as selects: adding the 0 of a skipped
+         * square leaves the non-negative sum as it was. */
+        for (int j = 0; j < nb; j++) {
+            double q = 0.0;
+            for (int k = 0; k < 3; k++) {
+                double s2 = b->n[k][j] * b->n[k][j];
+                q += s2 >= FLT_MIN ? s2 : 0.0;
+            }
+            double g = 1.0 / sqrt(q);
+            g = q == 0.0 ? INFINITY : g;
+            g = q > FLT_MAX ? 0.0 : g;
+            for (int k = 0; k < 3; k++)
+                b->n[k][j] *= g;
+        }
+    }
+}
+
+/* fast_color's lighting for directional lights and a distant viewer, a
+ * loop per light over the lanes: l, h and the spot factor are the
+ * frame's. */
+SL_ROW_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, int nb)
+{
+    const int64_t two_side = f->two_side;
+    const double base[3] = {f->base[0], f->base[1], f->base[2]};
+    for (int j = 0; j < nb; j++) {
+        int64_t flip = b->back[j] & two_side;
+        for (int k = 0; k < 3; k++) {
+            b->n[k][j] = flip ? -b->n[k][j] : b->n[k][j];
+            b->c[k][j] = base[k];
+        }
+    }
+    for (int i = 0; i < f->n_lights; i++) {
+        const fast_light *fl = &f->lights[i];
+        for (int j = 0; j < nb; j++) {
+            double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
+            double ndl = dot3(n, fl->l), x = pos0(dot3(n, fl->h));
+            b->x[j] = x;
+            b->need_pow[j] = ndl > 0.0 && !f->shin_zero && !(fl->spec_zero && x <= 1.0);
+            b->spec[j] = ndl > 0.0 && f->shin_zero ? 1.0 : 0.0;
+        }
+        if (f->shin == 1.0 && !f->shin_zero) {
+            for (int j = 0; j < nb; j++)
+                b->spec[j] = b->need_pow[j] ? b->x[j] : b->spec[j];
+        } else if (!f->shin_zero) {
+            for (int j = 0; j < nb; j++)
+                if (b->need_pow[j])
+                    b->spec[j] = pow(b->x[j], f->shin);
+        }
+        for (int j = 0; j < nb; j++) {
+            double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
+            double diff = pos0(dot3(n, fl->l)), spec = b->spec[j];
+            for (int k = 0; k < 3; k++)
+                b->c[k][j] +=
+                    fl->att * (fl->amb[k] + diff * fl->ld[k] * f->md[k] + spec * fl->ls[k] * f->ms[k]);
+        }
+    }
+}
+
+static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
 {
     const fast_frame *f = ctx;
-    const sl_scene *s = f->s;
+    fast_batch b;
     for (int row = row0; row < row1; row++) {
         double y = f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
         int out_row = f->bottom_up ? f->h - 1 - row : row;
@@ -878,36 +1036,32 @@ static void fast_rows(void *ctx, int row0, int row1)
         uint8_t *cov = f->cov ? f->cov + (size_t)out_row * (size_t)f->w : NULL;
         int c0, c1;
         fast_span(f, y, &c0, &c1);
-        for (int col = c0; col < c1; col++) {
-            double org[3], d[3], qa, qb;
-            double disc = fast_ray(f, col, y, org, d, &qa, &qb);
-            if (!(disc > 0.0))
-                continue;
-            double u[3];
-            bool inside = false;
-            if (!sphere_hit(s, org, d, qa, qb, sqrt(disc), u, &inside))
-                continue;
-            if (cov)
-                cov[col] = 1;
-            uint8_t *px = pix + 3 * (size_t)col;
-            if (!f->lighting) {
-                memcpy(px, f->unlit, 3);
-                continue;
+        for (int col0 = c0; col0 < c1; col0 += FAST_BATCH) {
+            int nb = c1 - col0 < FAST_BATCH ? c1 - col0 : FAST_BATCH;
+            fast_batch_geometry(f, &b, col0, nb, y);
+            if (f->lighting && f->vector_lights) {
+                fast_batch_directional(f, &b, nb);
+                for (int j = 0; j < nb; j++)
+                    for (int k = 0; k < 3; k++)
+                        b.bytes[k][j] = fast_u8(b.c[k][j]);
             }
-            double p[3], n[3];
-            for (int k = 0; k < 3; k++)
-                p[k] = f->m[k] * u[0] + f->m[4 + k] * u[1] + f->m[8 + k] * u[2] + f->m[12 + k];
-            /* eye_normal_d with the frame's inverse. */
-            for (int j = 0; j < 3; j++)
-                n[j] = u[0] * f->inv[j * 3 + 0] + u[1] * f->inv[j * 3 + 1] +
-                       u[2] * f->inv[j * 3 + 2];
-            if (f->rescale) {
-                for (int k = 0; k < 3; k++)
-                    n[k] *= f->rescale_f;
-            } else if (s->normalize == SL_NORMALIZE_ON) {
-                normalize_like_mesa(n);
+            for (int j = 0; j < nb; j++) {
+                if (!b.hit[j])
+                    continue;
+                if (cov)
+                    cov[col0 + j] = 1;
+                uint8_t *px = pix + 3 * (size_t)(col0 + j);
+                if (!f->lighting) {
+                    memcpy(px, f->unlit, 3);
+                } else if (f->vector_lights) {
+                    for (int k = 0; k < 3; k++)
+                        px[k] = (uint8_t)b.bytes[k][j];
+                } else {
+                    const double p[3] = {b.p[0][j], b.p[1][j], b.p[2][j]},
+                                 n[3] = {b.n[0][j], b.n[1][j], b.n[2][j]};
+                    fast_color(f, p, n, b.back[j], px);
+                }
             }
-            fast_color(f, p, n, f->mirrored != inside, px);
         }
     }
 }
@@ -1006,6 +1160,9 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
     for (int i = 0; i < SL_MAX_LIGHTS; i++)
         if (es.lights[i].enabled)
             fast_light_init(f, &es.lights[i], &mat, &f->lights[f->n_lights++]);
+    f->vector_lights = !f->local_viewer;
+    for (int i = 0; i < f->n_lights; i++)
+        f->vector_lights = f->vector_lights && !f->lights[i].positional;
     sl_row_pool_run(pool, h, fast_rows, f);
     free(xs);
     free(f);
