@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/math/simd.h"
+
 const uint8_t sl_heat_coverage_rgb[3] = {0, 255, 255};
 
 /* t in [0,1] to 8 bits as GL's unorm conversion rounds it, clamped (the
@@ -33,38 +35,37 @@ void sl_heat_color(int levels, uint8_t rgb[3])
 
 /* inner[at] = 1 where every pixel within SL_ERROR_INTERIOR_MARGIN
  * (Chebyshev) is covered in both masks, outside the image counting as
- * uncovered: the rows' runs, then the columns' runs of those. */
-static void interior_mask(const uint8_t *ca, const uint8_t *cb, int w, int h, uint8_t *inner,
-                          uint8_t *row_ok, int *col_run)
+ * uncovered: the both-covered mask eroded along the rows, then along the
+ * columns, as ANDs of shifted bytes (loops the compiler makes SIMD; runs
+ * along a row carry a dependence from pixel to pixel). */
+static SL_SIMD_CLONES void interior_mask(const uint8_t *ca, const uint8_t *cb, int w, int h, uint8_t *inner,
+                          uint8_t *row_ok)
 {
-    const int r = SL_ERROR_INTERIOR_MARGIN, span = 2 * r + 1;
+    const int r = SL_ERROR_INTERIOR_MARGIN;
+    const size_t n = (size_t)w * (size_t)h;
+    /* both[at] in inner for now, 1 or 0. */
+    for (size_t at = 0; at < n; at++)
+        inner[at] = (uint8_t)((ca[at] != 0) & (cb[at] != 0));
+    memset(row_ok, 0, n);
     for (int y = 0; y < h; y++) {
-        const size_t o = (size_t)y * (size_t)w;
-        int run = 0; /* both covered, ending at x */
-        for (int x = 0; x < w; x++) {
-            run = ca[o + x] && cb[o + x] ? run + 1 : 0;
-            /* x - r is the centre of the window [x - 2r, x]. */
-            if (x >= 2 * r)
-                row_ok[o + x - r] = run >= span;
+        const uint8_t *m = inner + (size_t)y * (size_t)w;
+        uint8_t *ok = row_ok + (size_t)y * (size_t)w;
+        for (int x = r; x < w - r; x++) {
+            uint8_t v = 1;
+            for (int k = -r; k <= r; k++)
+                v &= m[x + k];
+            ok[x] = v;
         }
-        for (int x = 0; x < w && x < r; x++)
-            row_ok[o + x] = 0;
-        for (int x = w - r > 0 ? w - r : 0; x < w; x++)
-            row_ok[o + x] = 0;
     }
-    /* The columns' runs, kept per column while the rows go by in memory
-     * order (a column at a time strides the whole mask: measured slower
-     * than the rest of the pass). */
-    memset(inner, 0, (size_t)w * (size_t)h);
-    for (int x = 0; x < w; x++)
-        col_run[x] = 0;
-    for (int y = 0; y < h; y++) {
-        const uint8_t *ok = row_ok + (size_t)y * (size_t)w;
-        uint8_t *in = y >= 2 * r ? inner + (size_t)(y - r) * (size_t)w : NULL;
+    memset(inner, 0, n);
+    for (int y = r; y < h - r; y++) {
+        uint8_t *in = inner + (size_t)y * (size_t)w;
+        const uint8_t *ok = row_ok + (size_t)(y - r) * (size_t)w;
         for (int x = 0; x < w; x++) {
-            col_run[x] = ok[x] ? col_run[x] + 1 : 0;
-            if (in && col_run[x] >= span)
-                in[x] = 1;
+            uint8_t v = 1;
+            for (int k = 0; k <= 2 * r; k++)
+                v &= ok[(size_t)k * (size_t)w + (size_t)x];
+            in[x] = v;
         }
     }
 }
@@ -92,6 +93,37 @@ static void heat_bar(sl_image *out, bool bottom_up)
     }
 }
 
+/* One row's part of the figures. */
+typedef struct row_figures {
+    int64_t sum, isum, sil, cov, inn;
+    int max, imax;
+} row_figures;
+
+static SL_SIMD_CLONES row_figures row_figures_of(const uint8_t *pa, const uint8_t *pb,
+                                                 const uint8_t *ia, const uint8_t *rb,
+                                                 const uint8_t *in, int w)
+{
+    int64_t rs = 0, ris = 0, sil = 0, cov = 0, inn = 0;
+    int mx = 0, imx = 0;
+    for (int x = 0; x < w; x++) {
+        int d0 = abs((int)pa[3 * x] - (int)pb[3 * x]);
+        int d1 = abs((int)pa[3 * x + 1] - (int)pb[3 * x + 1]);
+        int d2 = abs((int)pa[3 * x + 2] - (int)pb[3 * x + 2]);
+        int dmax = d0 > d1 ? d0 : d1;
+        dmax = dmax > d2 ? dmax : d2;
+        int sq = d0 * d0 + d1 * d1 + d2 * d2, inside = in[x] != 0;
+        rs += sq;
+        ris += inside ? sq : 0;
+        mx = dmax > mx ? dmax : mx;
+        int id = inside ? dmax : 0;
+        imx = id > imx ? id : imx;
+        sil += (ia[x] != 0) != (rb[x] != 0);
+        cov += rb[x] != 0;
+        inn += inside;
+    }
+    return (row_figures){rs, ris, sil, cov, inn, mx, imx};
+}
+
 bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
                    const uint8_t *ref_cov, bool bottom_up, sl_error_figures *fig, sl_image *heat,
                    char *err, size_t errlen)
@@ -108,70 +140,76 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
     const int w = img->width, h = img->height;
     const size_t n = (size_t)w * (size_t)h;
     uint8_t *inner = fig ? malloc(2 * (n ? n : 1)) : NULL;
-    int *col_run = fig ? malloc((size_t)(w > 0 ? w : 1) * sizeof *col_run) : NULL;
-    if (fig && (!inner || !col_run)) {
-        free(inner);
-        free(col_run);
+    if (fig && !inner) {
         snprintf(err, errlen, "out of memory for the error of a %dx%d image", w, h);
         return false;
     }
     if (heat && !sl_image_alloc(heat, w, h, err, errlen)) {
         free(inner);
-        free(col_run);
         return false;
     }
     if (inner)
-        interior_mask(img_cov, ref_cov, w, h, inner, inner + n, col_run);
-    /* The heat colour of every 8-bit difference, once per pass. */
-    uint8_t hot[256][3];
-    for (int d = 0; heat && d < 256; d++)
-        sl_heat_color(d, hot[d]);
-    /* Squares of 8-bit differences are integers: their double sum is
-     * exact in any order (under 2^53 for any image the lab makes). */
-    double sum = 0.0, isum = 0.0;
+        interior_mask(img_cov, ref_cov, w, h, inner, inner + n);
     sl_error_figures f = {0};
-    for (size_t at = 0; at < n; at++) {
-        const uint8_t *a = img->pixels + 3 * at, *b = ref->pixels + 3 * at;
-        bool covered_differs = !img_cov[at] != !ref_cov[at];
-        int d0 = abs((int)a[0] - (int)b[0]), d1 = abs((int)a[1] - (int)b[1]),
-            d2 = abs((int)a[2] - (int)b[2]);
-        int dmax = d0 > d1 ? d0 : d1;
-        dmax = dmax > d2 ? dmax : d2;
-        if (heat) {
-            uint8_t *px = heat->pixels + 3 * at;
-            if (covered_differs)
-                memcpy(px, sl_heat_coverage_rgb, 3);
-            else if (ref_cov[at])
-                memcpy(px, hot[dmax], 3);
+    if (fig) {
+        /* The figures a row at a time, in 64-bit integers and with no
+         * branch (a loop the compiler makes SIMD): squares of 8-bit
+         * differences sum exactly in any order, so the rmse is the one
+         * summed pixel by pixel in double (exact below 2^53) gave. */
+        uint64_t sum = 0, isum = 0;
+        for (int y = 0; y < h; y++) {
+            const size_t o = (size_t)y * (size_t)w;
+            row_figures r = row_figures_of(img->pixels + 3 * o, ref->pixels + 3 * o,
+                                           img_cov + o, ref_cov + o, inner + o, w);
+            sum += (uint64_t)r.sum;
+            isum += (uint64_t)r.isum;
+            f.silhouette_px += (long)r.sil;
+            f.covered_px += (long)r.cov;
+            f.interior_px += (long)r.inn;
+            f.max = r.max > f.max ? r.max : f.max;
+            f.interior_max = r.imax > f.interior_max ? r.imax : f.interior_max;
         }
-        if (!fig)
-            continue;
-        if (covered_differs)
-            f.silhouette_px++;
-        if (ref_cov[at])
-            f.covered_px++;
-        double sq = (double)(d0 * d0 + d1 * d1 + d2 * d2);
-        sum += sq;
-        if (dmax > f.max)
-            f.max = dmax;
-        if (inner[at]) {
-            f.interior_px++;
-            isum += sq;
-            if (dmax > f.interior_max)
-                f.interior_max = dmax;
+        double cells = 3.0 * (double)w * (double)h;
+        f.rmse = cells > 0 ? sqrt((double)sum / cells) : 0.0;
+        f.interior_rmse =
+            f.interior_px ? sqrt((double)isum / (3.0 * (double)f.interior_px)) : 0.0;
+        f.psnr = f.rmse > 0.0 ? 20.0 * log10(255.0 / f.rmse) : INFINITY;
+    }
+    if (heat) {
+        /* The heat colour of every 8-bit difference, once per pass; only
+         * a pixel covered in either image has one (the rest stays
+         * black), so each row from its first to its last such pixel. */
+        uint8_t hot[256][3];
+        for (int d = 0; d < 256; d++)
+            sl_heat_color(d, hot[d]);
+        for (int y = 0; y < h; y++) {
+            const size_t o = (size_t)y * (size_t)w;
+            const uint8_t *ia = img_cov + o, *rb = ref_cov + o;
+            int x0 = 0, x1 = w;
+            while (x0 < w && !ia[x0] && !rb[x0])
+                x0++;
+            while (x1 > x0 && !ia[x1 - 1] && !rb[x1 - 1])
+                x1--;
+            for (int x = x0; x < x1; x++) {
+                const uint8_t *a = img->pixels + 3 * (o + (size_t)x),
+                              *b = ref->pixels + 3 * (o + (size_t)x);
+                uint8_t *px = heat->pixels + 3 * (o + (size_t)x);
+                if (!ia[x] != !rb[x]) {
+                    memcpy(px, sl_heat_coverage_rgb, 3);
+                } else if (rb[x]) {
+                    int d0 = abs((int)a[0] - (int)b[0]), d1 = abs((int)a[1] - (int)b[1]),
+                        d2 = abs((int)a[2] - (int)b[2]);
+                    int dmax = d0 > d1 ? d0 : d1;
+                    memcpy(px, hot[dmax > d2 ? dmax : d2], 3);
+                }
+            }
         }
     }
     if (heat)
         heat_bar(heat, bottom_up);
-    if (fig) {
-        double cells = 3.0 * (double)w * (double)h;
-        f.rmse = cells > 0 ? sqrt(sum / cells) : 0.0;
-        f.interior_rmse = f.interior_px ? sqrt(isum / (3.0 * (double)f.interior_px)) : 0.0;
-        f.psnr = f.rmse > 0.0 ? 20.0 * log10(255.0 / f.rmse) : INFINITY;
+    if (fig)
         *fig = f;
-    }
     free(inner);
-    free(col_run);
     return true;
 }
 

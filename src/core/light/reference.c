@@ -14,28 +14,13 @@
 #include <string.h>
 
 #include "core/light/row_pool.h"
+#include "core/math/simd.h"
 #include "core/math/vec.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 
-/* The image's rows built twice by GCC, for AVX2 and for the baseline
- * x86-64 (SSE2), one picked when the program loads (target_clones, over
- * glibc's ifunc): the same operations either way, in lanes of 4 or 2.
- * Elsewhere (mingw, clang, the browser) the one build. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define SL_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SL_SIMD_CLONES
-#endif
-/* The rows' stages, inlined into each build of the rows: called, they
- * would run in the baseline build only. */
-#if defined(__GNUC__)
-#define SL_ROW_STAGE static inline __attribute__((always_inline))
-#else
-#define SL_ROW_STAGE static inline
-#endif
 
 static double dot3(const double a[3], const double b[3])
 {
@@ -905,7 +890,7 @@ typedef struct fast_batch {
 
 /* Where each column's ray meets the sphere (sphere_hit per lane), its
  * eye point and eye normal (eye_normal_d with the frame's inverse). */
-SL_ROW_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict b, int col0,
+SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict b, int col0,
                                        int nb, double y)
 {
     /* The frame's values in locals: the compiler cannot tell that the
@@ -987,7 +972,7 @@ SL_ROW_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict 
 /* fast_color's lighting for directional lights and a distant viewer, a
  * loop per light over the lanes: l, h and the spot factor are the
  * frame's. */
-SL_ROW_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, int nb)
+SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, int nb)
 {
     const int64_t two_side = f->two_side;
     const double base[3] = {f->base[0], f->base[1], f->base[2]};
