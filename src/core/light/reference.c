@@ -875,10 +875,11 @@ static void fast_span(const fast_frame *f, double y, int *c0, int *c1)
  * (4 doubles to an AVX2 register): every lane does the scalar form's
  * operations in the same order, and IEEE arithmetic in a vector lane
  * rounds as it does alone, so the bytes are the same (the test holds
- * them to the plain image).  Lanes off the sphere compute values that are
- * never stored.  pow stays a libm call per lane: no vector pow gives its
+ * them to the plain image).  Lanes off the sphere, and past the row's
+ * span in its last batch, compute values that are never stored: the
+ * stages always run FAST_BATCH lanes, a count the compiler knows.  pow stays a libm call per lane: no vector pow gives its
  * bits. */
-enum { FAST_BATCH = 32 };
+enum { FAST_BATCH = 64 };
 
 typedef struct fast_batch {
     double u[3][FAST_BATCH], p[3][FAST_BATCH], n[3][FAST_BATCH], c[3][FAST_BATCH];
@@ -891,7 +892,7 @@ typedef struct fast_batch {
 /* Where each column's ray meets the sphere (sphere_hit per lane), its
  * eye point and eye normal (eye_normal_d with the frame's inverse). */
 SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict b, int col0,
-                                       int nb, double y)
+                                       double y)
 {
     /* The frame's values in locals: the compiler cannot tell that the
      * batch's stores leave *f alone, and would not hoist the branches. */
@@ -905,20 +906,20 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
     const int64_t clip = f->s->clip, mirrored = f->mirrored;
     /* The ray: origin and direction (fast_ray). */
     if (f->persp) {
-        for (int j = 0; j < nb; j++)
+        for (int j = 0; j < FAST_BATCH; j++)
             for (int k = 0; k < 3; k++) {
                 b->u[k][j] = o0[k];
                 b->n[k][j] = inv[k] * xs[j] + inv[3 + k] * y - inv[6 + k] * o4;
             }
     } else {
-        for (int j = 0; j < nb; j++)
+        for (int j = 0; j < FAST_BATCH; j++)
             for (int k = 0; k < 3; k++) {
                 b->u[k][j] = o0[k] + inv[k] * xs[j] + inv[3 + k] * y;
                 b->n[k][j] = dir[k];
             }
     }
     /* Where it meets the sphere (sphere_hit). */
-    for (int j = 0; j < nb; j++) {
+    for (int j = 0; j < FAST_BATCH; j++) {
         double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
                d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
         double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
@@ -939,7 +940,7 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
             b->u[k][j] = kept0 ? u0[k] : u1[k];
     }
     /* The eye point, and the normal by the inverse (eye_normal_d). */
-    for (int j = 0; j < nb; j++) {
+    for (int j = 0; j < FAST_BATCH; j++) {
         double u[3] = {b->u[0][j], b->u[1][j], b->u[2][j]};
         for (int k = 0; k < 3; k++) {
             b->p[k][j] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2] + m[12 + k];
@@ -948,13 +949,13 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
     }
     if (f->rescale) {
         const double g = f->rescale_f;
-        for (int j = 0; j < nb; j++)
+        for (int j = 0; j < FAST_BATCH; j++)
             for (int k = 0; k < 3; k++)
                 b->n[k][j] *= g;
     } else if (f->s->normalize == SL_NORMALIZE_ON) {
         /* normalize_like_mesa as selects: adding the 0 of a skipped
          * square leaves the non-negative sum as it was. */
-        for (int j = 0; j < nb; j++) {
+        for (int j = 0; j < FAST_BATCH; j++) {
             double q = 0.0;
             for (int k = 0; k < 3; k++) {
                 double s2 = b->n[k][j] * b->n[k][j];
@@ -976,7 +977,7 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
 {
     const int64_t two_side = f->two_side;
     const double base[3] = {f->base[0], f->base[1], f->base[2]};
-    for (int j = 0; j < nb; j++) {
+    for (int j = 0; j < FAST_BATCH; j++) {
         int64_t flip = b->back[j] & two_side;
         for (int k = 0; k < 3; k++) {
             b->n[k][j] = flip ? -b->n[k][j] : b->n[k][j];
@@ -985,7 +986,7 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
     }
     for (int i = 0; i < f->n_lights; i++) {
         const fast_light *fl = &f->lights[i];
-        for (int j = 0; j < nb; j++) {
+        for (int j = 0; j < FAST_BATCH; j++) {
             double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
             double ndl = dot3(n, fl->l), x = pos0(dot3(n, fl->h));
             b->x[j] = x;
@@ -993,14 +994,14 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
             b->spec[j] = ndl > 0.0 && f->shin_zero ? 1.0 : 0.0;
         }
         if (f->shin == 1.0 && !f->shin_zero) {
-            for (int j = 0; j < nb; j++)
+            for (int j = 0; j < FAST_BATCH; j++)
                 b->spec[j] = b->need_pow[j] ? b->x[j] : b->spec[j];
         } else if (!f->shin_zero) {
             for (int j = 0; j < nb; j++)
                 if (b->need_pow[j])
                     b->spec[j] = pow(b->x[j], f->shin);
         }
-        for (int j = 0; j < nb; j++) {
+        for (int j = 0; j < FAST_BATCH; j++) {
             double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
             double diff = pos0(dot3(n, fl->l)), spec = b->spec[j];
             for (int k = 0; k < 3; k++)
@@ -1023,10 +1024,10 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
         fast_span(f, y, &c0, &c1);
         for (int col0 = c0; col0 < c1; col0 += FAST_BATCH) {
             int nb = c1 - col0 < FAST_BATCH ? c1 - col0 : FAST_BATCH;
-            fast_batch_geometry(f, &b, col0, nb, y);
+            fast_batch_geometry(f, &b, col0, y);
             if (f->lighting && f->vector_lights) {
                 fast_batch_directional(f, &b, nb);
-                for (int j = 0; j < nb; j++)
+                for (int j = 0; j < FAST_BATCH; j++)
                     for (int k = 0; k < 3; k++)
                         b.bytes[k][j] = fast_u8(b.c[k][j]);
             }
@@ -1094,7 +1095,9 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
         return false;
     }
     double *xs = NULL;
-    if (!sl_image_alloc(out, w, h, err, errlen) || !(xs = malloc((size_t)w * sizeof *xs))) {
+    /* Past the last column, FAST_BATCH more for the last batch's lanes. */
+    if (!sl_image_alloc(out, w, h, err, errlen) ||
+        !(xs = malloc(((size_t)w + FAST_BATCH) * sizeof *xs))) {
         if (out->pixels)
             snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
         sl_image_free(out);
@@ -1117,7 +1120,7 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
         f->o0[k] = -(f->inv[k] * t[0] + f->inv[3 + k] * t[1] + f->inv[6 + k] * t[2]);
     }
     f->mirrored = det < 0.0;
-    for (int col = 0; col < w; col++)
+    for (int col = 0; col < w + FAST_BATCH; col++)
         xs[col] = f->o[0] + (col + 0.5) * (f->o[1] - f->o[0]) / w;
     f->xs = xs;
     f->rescale = s->normalize == SL_NORMALIZE_RESCALE;
