@@ -133,8 +133,12 @@ static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x
     bool ok = draw_and_read(r, f, x, y, w, h, &got, cov, err, errlen);
     const sl_view_entry *re = ok ? reference_entry(r, f, w, h, err, errlen) : NULL;
     ok = re && sl_error_pass(&got, cov, &re->img, re->cov, true, &fig, &heat, err, errlen);
+    /* The parts hold the geometry's pixels too, so the heat map can be
+     * drawn over the geometry frame still in the viewport. */
     if (ok)
-        e = sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL, &fig);
+        e = sl_view_cache_drawable(sl_renderer_views(r),
+                                   sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL, &fig),
+                                   cov);
     sl_image_free(&got);
     sl_image_free(&heat);
     free(cov);
@@ -152,15 +156,24 @@ bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, 
     }
     sl_view_key k = sl_pixel_view_key(f, x, y, w, h);
     const sl_view_entry *e = sl_view_cache_find(sl_renderer_views(r), &k);
+    /* An error entry made here has just drawn its geometry frame into
+     * this viewport, black outside the entry's parts: the heat map goes
+     * over it with no clear (a clear is a quarter of the frame at
+     * 1280x960 on llvmpipe, measured). */
+    bool over_geometry = !e && f->view == SL_VIEW_ERROR;
     if (!e)
         e = f->view == SL_VIEW_ERROR ? error_entry(r, f, x, y, w, h, &k, err, errlen)
                                      : reference_entry(r, f, w, h, err, errlen);
     if (!e)
         return false;
+    e = sl_view_cache_drawable(sl_renderer_views(r), e, NULL);
     /* The frame's own clear and state, then the pixels over its viewport:
      * no lighting, texture or depth test touches them.  Only the parts
      * that are not black: the clear has drawn the rest. */
-    sl_render_begin(f, x, y, w, h);
+    if (over_geometry)
+        sl_render_begin_over(f, x, y, w, h);
+    else
+        sl_render_begin(f, x, y, w, h);
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -171,7 +184,10 @@ bool sl_pixel_view_draw(sl_renderer *r, const sl_frame *f, int x, int y, int w, 
         glPixelStorei(GL_UNPACK_SKIP_PIXELS, p->x);
         glPixelStorei(GL_UNPACK_SKIP_ROWS, p->y);
         sl_gl_window_pos(x + p->x, y + p->y);
-        glDrawPixels(p->w, p->h, GL_RGB, GL_UNSIGNED_BYTE, e->img.pixels);
+        if (e->rgba)
+            glDrawPixels(p->w, p->h, GL_RGBA, GL_UNSIGNED_BYTE, e->rgba);
+        else
+            glDrawPixels(p->w, p->h, GL_RGB, GL_UNSIGNED_BYTE, e->img.pixels);
     }
     /* Unpack state is shared with glBitmap and glTexImage: as GL starts. */
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);

@@ -5,6 +5,23 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "core/math/simd.h"
+
+static SL_SIMD_CLONES void rgba_to_rgb(const uint8_t *p, uint8_t *q, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        q[3 * i] = p[4 * i];
+        q[3 * i + 1] = p[4 * i + 1];
+        q[3 * i + 2] = p[4 * i + 2];
+    }
+}
+
+static SL_SIMD_CLONES void covered_row(const GLuint *d, uint8_t *cov, int w)
+{
+    for (int i = 0; i < w; i++)
+        cov[i] = d[i] != 0xFFFFFFFFu;
+}
+
 bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
 {
     if (!sl_read_rgb_gl_rows(x, y, w, h, out, err, errlen))
@@ -17,36 +34,50 @@ bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, s
 {
     if (!sl_image_alloc(out, w, h, err, errlen))
         return false;
+    /* RGBA, then RGB here: Mesa reads RGBA by copying rows, and RGB by
+     * converting each pixel, 5x the time at 600x600 (measured on
+     * llvmpipe; the conversion below is a SIMD loop). */
+    uint8_t *rgba = malloc(4 * (size_t)w * (size_t)h);
+    if (!rgba) {
+        snprintf(err, errlen, "out of memory reading a %dx%d image", w, h);
+        sl_image_free(out);
+        return false;
+    }
     /* glReadPixels waits for the frame anyway; glFinish first says so,
      * as the OSMesa demos do, whatever the driver queues. */
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->pixels);
+    glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         snprintf(err, errlen, "GL error 0x%04x while reading the image", (unsigned)e);
+        free(rgba);
         sl_image_free(out);
         return false;
     }
+    rgba_to_rgb(rgba, out->pixels, (size_t)w * (size_t)h);
+    free(rgba);
     return true;
 }
 
 static bool read_coverage(int x, int y, int w, int h, bool top_first, uint8_t *cov, char *err,
                           size_t errlen)
 {
-    float *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
+    GLuint *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
     if (!depth) {
         snprintf(err, errlen, "out of memory reading a %dx%d depth buffer", w, h);
         return false;
     }
+    /* As unsigned integers: the depth buffer's own fixed-point values
+     * scaled to 32 bits, the cleared 1.0 all ones (the spec's conversion
+     * of the largest value), so "written" is "not all ones", exactly;
+     * and Mesa converts to float in twice the time (measured). */
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    glReadPixels(x, y, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
     /* GL's rows are bottom-up; the image and the reference are top-first. */
-    for (int row = 0; row < h; row++) {
-        const float *src = depth + (size_t)(top_first ? h - 1 - row : row) * w;
-        for (int col = 0; col < w; col++)
-            cov[(size_t)row * w + col] = src[col] < 1.0f;
-    }
+    for (int row = 0; row < h; row++)
+        covered_row(depth + (size_t)(top_first ? h - 1 - row : row) * (size_t)w,
+                    cov + (size_t)row * (size_t)w, w);
     free(depth);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {

@@ -106,6 +106,20 @@ void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
         sl_calls_run(&c, NULL);
 }
 
+void sl_render_begin_over(const sl_frame *f, int x, int y, int w, int h)
+{
+    sl_calls c;
+    char err[8];
+    if (!sl_calls_build(&c, f, x, y, w, h, false, NULL, err, sizeof err))
+        return;
+    int n = 0;
+    for (int i = 0; i < c.n; i++)
+        if (c.v[i].op != SL_CALL_CLEAR)
+            c.v[n++] = c.v[i];
+    c.n = n;
+    sl_calls_run(&c, NULL);
+}
+
 void sl_render_end(void)
 {
     sl_calls c;

@@ -95,6 +95,9 @@ sl_draw_path sl_render_path_for(sl_draw_path path, uint64_t triangles);
  * drawn between the two (mesh_draw.h) or pixels drawn over the cleared
  * viewport (pixel_views.h) get exactly the frame's state. */
 void sl_render_begin(const sl_frame *f, int x, int y, int w, int h);
+/* sl_render_begin without its clear: the frame's state over the picture
+ * a frame has just drawn at the same viewport. */
+void sl_render_begin_over(const sl_frame *f, int x, int y, int w, int h);
 /* Back to filled polygons and no face culling, for what is drawn next. */
 void sl_render_end(void);
 

@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/math/simd.h"
+
 void sl_view_key_init(sl_view_key *k)
 {
     memset(k, 0, sizeof *k);
@@ -17,6 +19,7 @@ void sl_view_cache_init(sl_view_cache *c)
 static void drop(sl_view_entry *e)
 {
     sl_image_free(&e->img);
+    free(e->rgba);
     free(e->cov);
     memset(e, 0, sizeof *e);
 }
@@ -48,22 +51,56 @@ const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key
     return NULL;
 }
 
-/* Columns holding a pixel that is not black, in runs that merge across
- * gaps of up to GAP columns, each with the rows its columns span; more
- * runs than SL_VIEW_PARTS fold into the last part. */
+/* One row y of the image: each column's lowest and highest row so far
+ * holding a pixel that is not black or is marked in over, with no branch
+ * (a loop the compiler makes SIMD). */
+static SL_SIMD_CLONES void scan_row(const uint8_t *p, const uint8_t *over, int w, int y, int *lo,
+                                    int *hi)
+{
+    for (int x = 0; x < w; x++) {
+        int on = (p[3 * x] | p[3 * x + 1] | p[3 * x + 2] | over[x]) != 0;
+        lo[x] = on & (lo[x] < 0) ? y : lo[x];
+        hi[x] = on ? y : hi[x];
+    }
+}
+
+static SL_SIMD_CLONES void scan_row_rgb(const uint8_t *p, int w, int y, int *lo, int *hi)
+{
+    for (int x = 0; x < w; x++) {
+        int on = (p[3 * x] | p[3 * x + 1] | p[3 * x + 2]) != 0;
+        lo[x] = on & (lo[x] < 0) ? y : lo[x];
+        hi[x] = on ? y : hi[x];
+    }
+}
+
+static SL_SIMD_CLONES void rgb_to_rgba(const uint8_t *p, uint8_t *q, int n)
+{
+    for (int x = 0; x < n; x++) {
+        q[4 * x] = p[3 * x];
+        q[4 * x + 1] = p[3 * x + 1];
+        q[4 * x + 2] = p[3 * x + 2];
+        q[4 * x + 3] = 255;
+    }
+}
+
+/* Columns holding a pixel that is not black (or marked in over), in runs
+ * that merge across gaps of up to GAP columns, each with the rows its
+ * columns span; more runs than SL_VIEW_PARTS fold into the last part.
+ * Then the parts' pixels into the RGBA copy (the rest of it is never
+ * read: only the parts are drawn). */
 #define GAP 16
 
-static void find_parts(sl_view_entry *e)
+static void find_parts(sl_view_entry *e, const uint8_t *over)
 {
     const sl_image *img = &e->img;
     const int w = img->width, h = img->height;
     e->n_parts = 0;
-    /* Each column's lowest and highest row that is not black, found in
-     * one pass over the rows in memory order (column by column the scan
-     * strides the whole image: 8% of a reference frame, measured). */
+    /* Each column's lowest and highest row, found in one pass over the
+     * rows in memory order (column by column the scan strides the whole
+     * image: 8% of a reference frame, measured). */
     int *lo = malloc(2 * (size_t)(w > 0 ? w : 1) * sizeof *lo);
     if (!lo) {
-        /* Without the spans, one part: the whole image. */
+        /* Without the spans, one part: the whole image, as RGB. */
         e->parts[0] = (sl_view_part){0, 0, w, h};
         e->n_parts = w > 0 && h > 0;
         return;
@@ -72,13 +109,11 @@ static void find_parts(sl_view_entry *e)
     for (int x = 0; x < w; x++)
         lo[x] = hi[x] = -1;
     for (int y = 0; y < h; y++) {
-        const uint8_t *p = img->pixels + 3 * (size_t)y * (size_t)w;
-        for (int x = 0; x < w; x++, p += 3)
-            if (p[0] | p[1] | p[2]) {
-                if (lo[x] < 0)
-                    lo[x] = y;
-                hi[x] = y;
-            }
+        const size_t o = (size_t)y * (size_t)w;
+        if (over)
+            scan_row(img->pixels + 3 * o, over + o, w, y, lo, hi);
+        else
+            scan_row_rgb(img->pixels + 3 * o, w, y, lo, hi);
     }
     int last = -1; /* last column of the current part */
     for (int x = 0; x < w; x++) {
@@ -101,6 +136,14 @@ static void find_parts(sl_view_entry *e)
         last = x;
     }
     free(lo);
+    e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
+    for (int i = 0; e->rgba && i < e->n_parts; i++) {
+        const sl_view_part *q = &e->parts[i];
+        for (int y = q->y; y < q->y + q->h; y++) {
+            const size_t o = (size_t)y * (size_t)w + (size_t)q->x;
+            rgb_to_rgba(img->pixels + 3 * o, e->rgba + 4 * o, q->w);
+        }
+    }
 }
 
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
@@ -124,8 +167,20 @@ const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key,
     if (fig)
         e->fig = *fig;
     e->used = ++c->clock;
-    find_parts(e);
     if (key->view >= 0 && key->view < 3)
         c->computed[key->view]++;
+    return e;
+}
+
+const sl_view_entry *sl_view_cache_drawable(sl_view_cache *c, const sl_view_entry *e,
+                                            const uint8_t *over)
+{
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        sl_view_entry *x = &c->e[i];
+        if (x == e && !x->drawable) {
+            find_parts(x, over);
+            x->drawable = true;
+        }
+    }
     return e;
 }

@@ -52,18 +52,25 @@ typedef struct sl_view_part {
 typedef struct sl_view_entry {
     sl_view_key key;
     sl_image img;   /* rows bottom-up, as glDrawPixels takes them */
+    /* img as RGBA (alpha 255), what glDrawPixels is handed: llvmpipe
+     * draws RGBA in some 25% less time than RGB (600x600 and 1280x960,
+     * measured); NULL when out of memory, and img is drawn. */
+    uint8_t *rgba;
     uint8_t *cov;   /* NULL, or w * h coverage bytes in the same row order */
     /* An error entry: the figures of the same pass that made its heat
      * map, so the HUD's e numbers cost no second frame (zero elsewhere). */
     sl_error_figures fig;
     uint64_t used;  /* the cache's clock at the last find or put */
-    /* Rectangles holding every pixel of img that is not black (0,0,0):
-     * over a viewport cleared to black, drawing only these draws the
-     * same image.  The sphere's bounding square (and the heat map's
+    /* Made by sl_view_cache_drawable, for drawing only (an entry the
+     * error view compares against is never drawn): rectangles holding
+     * every pixel of img that is not black (0,0,0), and every pixel its
+     * mask marks; over a viewport cleared to black, or holding a picture
+     * black outside that mask, drawing only these draws the same image.  The sphere's bounding square (and the heat map's
      * colour bar) is under half of a square viewport, and on llvmpipe
      * glDrawPixels costs by the pixel. */
     sl_view_part parts[SL_VIEW_PARTS];
     int n_parts;
+    bool drawable; /* parts and rgba made */
 } sl_view_entry;
 
 /* Four entries: the compare view shows a reference and an error cell,
@@ -92,5 +99,10 @@ const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key
  * in place of the entry used longest ago; returns the new entry. */
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
                                        uint8_t *cov, const sl_error_figures *fig);
+/* e (an entry of c) with its parts and RGBA copy, made at the first call:
+ * the parts also hold every pixel that over (NULL: none; w * h bytes in
+ * img's row order) marks.  Later calls return e as it is. */
+const sl_view_entry *sl_view_cache_drawable(sl_view_cache *c, const sl_view_entry *e,
+                                            const uint8_t *over);
 
 #endif

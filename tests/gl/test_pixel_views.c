@@ -287,6 +287,9 @@ static void parts_hold_every_lit_pixel(void **state)
     sl_view_key k;
     sl_view_key_init(&k);
     const sl_view_entry *e = sl_view_cache_put(&c, &k, &img, NULL, NULL);
+    assert_false(e->drawable);
+    e = sl_view_cache_drawable(&c, e, NULL);
+    assert_true(e->drawable);
     assert_int_equal(e->n_parts, 2);
     long area = 0;
     for (int i = 0; i < e->n_parts; i++)
@@ -304,8 +307,51 @@ static void parts_hold_every_lit_pixel(void **state)
             }
             if (!in)
                 fail_msg("pixel (%d,%d) is in no part", x, y);
+            /* What is drawn: the pixel, opaque. */
+            const uint8_t *q = e->rgba + 4 * ((size_t)y * w + x);
+            if (memcmp(q, p, 3) != 0 || q[3] != 255)
+                fail_msg("pixel (%d,%d) is %d,%d,%d,%d in the RGBA copy, expected %d,%d,%d,255", x,
+                         y, q[0], q[1], q[2], q[3], p[0], p[1], p[2]);
         }
     sl_image_free(&keep);
+    sl_view_cache_free(&c);
+}
+
+/* The heat map goes over the geometry frame it measures, so its parts
+ * hold every pixel the geometry covered, black in the map or not (a
+ * pixel with no error is black there): a mask's blob away from the lit
+ * pixels makes a part of its own. */
+static void parts_hold_the_mask(void **state)
+{
+    (void)state;
+    char err[256];
+    const int w = 200, h = 100;
+    sl_image img = {0};
+    assert_true(sl_image_alloc(&img, w, h, err, sizeof err));
+    img.pixels[3 * (10 * w + 10)] = 7; /* one lit pixel at (10, 10) */
+    uint8_t *over = calloc((size_t)w * h, 1);
+    assert_non_null(over);
+    for (int y = 40; y < 60; y++)
+        for (int x = 120; x < 150; x++)
+            over[(size_t)y * w + x] = 1;
+    sl_view_cache c;
+    sl_view_cache_init(&c);
+    sl_view_key k;
+    sl_view_key_init(&k);
+    const sl_view_entry *e = sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, NULL, NULL),
+                                                    over);
+    assert_int_equal(e->n_parts, 2);
+    assert_int_equal(e->parts[0].x, 10);
+    assert_int_equal(e->parts[0].y, 10);
+    assert_int_equal(e->parts[0].w * e->parts[0].h, 1);
+    assert_int_equal(e->parts[1].x, 120);
+    assert_int_equal(e->parts[1].y, 40);
+    assert_int_equal(e->parts[1].w, 30);
+    assert_int_equal(e->parts[1].h, 20);
+    /* A second call keeps what the first made. */
+    assert_ptr_equal(sl_view_cache_drawable(&c, e, NULL), e);
+    assert_int_equal(e->n_parts, 2);
+    free(over);
     sl_view_cache_free(&c);
 }
 
@@ -316,6 +362,7 @@ static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(compare_cells_stay_cached, setup),
     cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
     cmocka_unit_test(parts_hold_every_lit_pixel),
+    cmocka_unit_test(parts_hold_the_mask),
 };
 
 SL_TEST_MAIN(pixel_views_tests)

@@ -124,6 +124,67 @@ static SL_SIMD_CLONES row_figures row_figures_of(const uint8_t *pa, const uint8_
     return (row_figures){rs, ris, sil, cov, inn, mx, imx};
 }
 
+/* [*x0, *x1): a row from its first to its last pixel covered in either
+ * mask (empty when none is), eight mask bytes at a time through the
+ * black on either side. */
+static void covered_span(const uint8_t *ia, const uint8_t *rb, int w, int *x0, int *x1)
+{
+    int a = 0, b = w;
+    for (uint64_t u, v; a + 8 <= w; a += 8) {
+        memcpy(&u, ia + a, 8);
+        memcpy(&v, rb + a, 8);
+        if (u | v)
+            break;
+    }
+    while (a < w && !ia[a] && !rb[a])
+        a++;
+    for (uint64_t u, v; b - 8 >= a; b -= 8) {
+        memcpy(&u, ia + b - 8, 8);
+        memcpy(&v, rb + b - 8, 8);
+        if (u | v)
+            break;
+    }
+    while (b > a && !ia[b - 1] && !rb[b - 1])
+        b--;
+    *x0 = a;
+    *x1 = b;
+}
+
+/* The sum of the squared differences of n bytes, and into *max the
+ * largest difference. */
+static SL_SIMD_CLONES uint64_t bytes_sq(const uint8_t *a, const uint8_t *b, size_t n, int *max)
+{
+    uint64_t s = 0;
+    int m = 0;
+    for (size_t i = 0; i < n; i++) {
+        int d = abs((int)a[i] - (int)b[i]);
+        s += (uint64_t)(d * d);
+        m = d > m ? d : m;
+    }
+    *max = m;
+    return s;
+}
+
+/* A heat map pixel's colour as an index: the largest channel difference
+ * where the reference covers it, HEAT_COVERAGE where the coverage
+ * differs, HEAT_NONE (black) elsewhere. */
+enum { HEAT_COVERAGE = 256, HEAT_NONE = 257, HEAT_CODES = 258 };
+
+static SL_SIMD_CLONES void heat_codes(const uint8_t *pa, const uint8_t *pb, const uint8_t *ia,
+                                      const uint8_t *rb, uint16_t *codes, int n)
+{
+    for (int x = 0; x < n; x++) {
+        int d0 = abs((int)pa[3 * x] - (int)pb[3 * x]);
+        int d1 = abs((int)pa[3 * x + 1] - (int)pb[3 * x + 1]);
+        int d2 = abs((int)pa[3 * x + 2] - (int)pb[3 * x + 2]);
+        int dmax = d0 > d1 ? d0 : d1;
+        dmax = dmax > d2 ? dmax : d2;
+        int differs = (ia[x] != 0) != (rb[x] != 0);
+        int code = rb[x] ? dmax : HEAT_NONE;
+        codes[x] = (uint16_t)(differs ? HEAT_COVERAGE : code);
+    }
+}
+
 bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
                    const uint8_t *ref_cov, bool bottom_up, sl_error_figures *fig, sl_image *heat,
                    char *err, size_t errlen)
@@ -150,6 +211,18 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
     }
     if (inner)
         interior_mask(img_cov, ref_cov, w, h, inner, inner + n);
+    /* Each row's covered span, for the figures and the heat map. */
+    int *span = malloc(2 * (size_t)(h > 0 ? h : 1) * sizeof *span);
+    if (!span) {
+        snprintf(err, errlen, "out of memory for the error of a %dx%d image", w, h);
+        if (heat)
+            sl_image_free(heat);
+        free(inner);
+        return false;
+    }
+    for (int y = 0; y < h; y++)
+        covered_span(img_cov + (size_t)y * (size_t)w, ref_cov + (size_t)y * (size_t)w, w,
+                     &span[2 * y], &span[2 * y + 1]);
     sl_error_figures f = {0};
     if (fig) {
         /* The figures a row at a time, in 64-bit integers and with no
@@ -159,8 +232,19 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
         uint64_t sum = 0, isum = 0;
         for (int y = 0; y < h; y++) {
             const size_t o = (size_t)y * (size_t)w;
-            row_figures r = row_figures_of(img->pixels + 3 * o, ref->pixels + 3 * o,
-                                           img_cov + o, ref_cov + o, inner + o, w);
+            const int x0 = span[2 * y], x1 = span[2 * y + 1];
+            /* Outside the span no pixel is covered in either image, so
+             * none is interior or counted: only the differences' squares
+             * and largest, as a stream of bytes. */
+            row_figures r = row_figures_of(img->pixels + 3 * (o + (size_t)x0),
+                                           ref->pixels + 3 * (o + (size_t)x0), img_cov + o + x0,
+                                           ref_cov + o + x0, inner + o + x0, x1 - x0);
+            int m0 = 0, m1 = 0;
+            sum += bytes_sq(img->pixels + 3 * o, ref->pixels + 3 * o, 3 * (size_t)x0, &m0);
+            sum += bytes_sq(img->pixels + 3 * (o + (size_t)x1), ref->pixels + 3 * (o + (size_t)x1),
+                            3 * (size_t)(w - x1), &m1);
+            r.max = m0 > r.max ? m0 : r.max;
+            r.max = m1 > r.max ? m1 : r.max;
             sum += (uint64_t)r.sum;
             isum += (uint64_t)r.isum;
             f.silhouette_px += (long)r.sil;
@@ -175,36 +259,38 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
             f.interior_px ? sqrt((double)isum / (3.0 * (double)f.interior_px)) : 0.0;
         f.psnr = f.rmse > 0.0 ? 20.0 * log10(255.0 / f.rmse) : INFINITY;
     }
+    uint16_t *codes = heat ? malloc((size_t)(w > 0 ? w : 1) * sizeof *codes) : NULL;
+    if (heat && !codes) {
+        snprintf(err, errlen, "out of memory for the heat map of a %dx%d image", w, h);
+        sl_image_free(heat);
+        free(inner);
+        free(span);
+        return false;
+    }
     if (heat) {
-        /* The heat colour of every 8-bit difference, once per pass; only
-         * a pixel covered in either image has one (the rest stays
-         * black), so each row from its first to its last such pixel. */
-        uint8_t hot[256][3];
+        /* The heat colour of every 8-bit difference, the coverage colour
+         * and black, once per pass; only a pixel covered in either image
+         * has one that is not black (the map is black already), so each
+         * row from its first to its last such pixel, in two loops: the
+         * codes with no branch (SIMD), then the colours looked up. */
+        uint8_t hot[HEAT_CODES][3];
         for (int d = 0; d < 256; d++)
             sl_heat_color(d, hot[d]);
+        memcpy(hot[HEAT_COVERAGE], sl_heat_coverage_rgb, 3);
+        memset(hot[HEAT_NONE], 0, 3);
         for (int y = 0; y < h; y++) {
             const size_t o = (size_t)y * (size_t)w;
             const uint8_t *ia = img_cov + o, *rb = ref_cov + o;
-            int x0 = 0, x1 = w;
-            while (x0 < w && !ia[x0] && !rb[x0])
-                x0++;
-            while (x1 > x0 && !ia[x1 - 1] && !rb[x1 - 1])
-                x1--;
-            for (int x = x0; x < x1; x++) {
-                const uint8_t *a = img->pixels + 3 * (o + (size_t)x),
-                              *b = ref->pixels + 3 * (o + (size_t)x);
-                uint8_t *px = heat->pixels + 3 * (o + (size_t)x);
-                if (!ia[x] != !rb[x]) {
-                    memcpy(px, sl_heat_coverage_rgb, 3);
-                } else if (rb[x]) {
-                    int d0 = abs((int)a[0] - (int)b[0]), d1 = abs((int)a[1] - (int)b[1]),
-                        d2 = abs((int)a[2] - (int)b[2]);
-                    int dmax = d0 > d1 ? d0 : d1;
-                    memcpy(px, hot[dmax > d2 ? dmax : d2], 3);
-                }
-            }
+            const int x0 = span[2 * y], x1 = span[2 * y + 1];
+            heat_codes(img->pixels + 3 * (o + (size_t)x0), ref->pixels + 3 * (o + (size_t)x0),
+                       ia + x0, rb + x0, codes, x1 - x0);
+            uint8_t *px = heat->pixels + 3 * (o + (size_t)x0);
+            for (int x = 0; x < x1 - x0; x++)
+                memcpy(px + 3 * x, hot[codes[x]], 3);
         }
     }
+    free(codes);
+    free(span);
     if (heat)
         heat_bar(heat, bottom_up);
     if (fig)

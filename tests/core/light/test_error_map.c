@@ -5,12 +5,15 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "sl_test.h"
 #include "core/light/error_map.h"
 
 /* Two discs of random colours, a few levels apart, their outlines one
- * pixel apart somewhere (w, h up to 200 x 150). */
+ * pixel apart somewhere (w, h up to 200 x 150); a few pixels outside
+ * both discs are not black in the first image (a figure counts every
+ * pixel, covered or not). */
 static void make_pair(sl_image *a, sl_image *b, uint8_t *ca, uint8_t *cb, int w, int h,
                       unsigned seed)
 {
@@ -25,7 +28,7 @@ static void make_pair(sl_image *a, sl_image *b, uint8_t *ca, uint8_t *cb, int w,
             ca[at] = dx * dx + dy * dy < 0.16 * w * w;
             cb[at] = dx * dx + 1.1 * dy * dy < 0.15 * w * w;
             for (int k = 0; k < 3; k++) {
-                int v = ca[at] ? rand() % 256 : 0;
+                int v = ca[at] ? rand() % 256 : rand() % 16 == 0 ? rand() % 256 : 0;
                 int e = cb[at] ? v + rand() % 9 - 4 : 0;
                 a->pixels[3 * at + k] = (uint8_t)v;
                 b->pixels[3 * at + k] = (uint8_t)(e < 0 ? 0 : e > 255 ? 255 : e);
@@ -99,6 +102,27 @@ static void one_pass_is_the_definitions(void **state)
         assert_true(f.interior_rmse == (inner ? sqrt(isum / (3.0 * inner)) : 0.0));
         if (w == 200)
             assert_true(inner > 1000 && sil > 50 && imax > 0);
+        /* The heat map by its definition (error_map.h). */
+        for (size_t at = 0; at < (size_t)w * h; at++) {
+            uint8_t want[3] = {0, 0, 0};
+            if (!ca[at] != !cb[at]) {
+                memcpy(want, sl_heat_coverage_rgb, 3);
+            } else if (cb[at]) {
+                int d = 0;
+                for (int k = 0; k < 3; k++) {
+                    int dk = abs(a.pixels[3 * at + k] - b.pixels[3 * at + k]);
+                    d = dk > d ? dk : d;
+                }
+                sl_heat_color(d, want);
+            }
+            int x = (int)(at % (size_t)w);
+            if (x >= w - SL_HEAT_BAR_PX && w >= 4 * SL_HEAT_BAR_PX)
+                continue; /* the colour bar */
+            if (memcmp(heat.pixels + 3 * at, want, 3) != 0)
+                fail_msg("%dx%d: heat map pixel %zu is %d,%d,%d, expected %d,%d,%d", w, h, at,
+                         heat.pixels[3 * at], heat.pixels[3 * at + 1], heat.pixels[3 * at + 2],
+                         want[0], want[1], want[2]);
+        }
         /* The heat map alone is the same image. */
         assert_true(sl_heat_map(&a, ca, &b, cb, &alone, err, sizeof err));
         assert_memory_equal(alone.pixels, heat.pixels, (size_t)w * h * 3);
