@@ -94,27 +94,95 @@ static const bool coverage_from_mask = true;
 static const bool coverage_from_mask = false;
 #endif
 
-/* The geometry frame of f drawn at (x, y, w, h) and read back in GL's
- * row order, as the cached reference keeps its rows. */
-static bool draw_and_read(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
-                          sl_image *img, uint8_t *cov, char *err, size_t errlen)
+/* The geometry frame of f drawn at (x, y, w, h), handed to GL to
+ * rasterize (glFlush); with coverage_from_mask, its mask is drawn and
+ * read into cov first. */
+static bool draw_geometry(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+                          uint8_t *cov, char *err, size_t errlen)
 {
     sl_frame g = geometry_of(f);
-    if (coverage_from_mask) {
-        /* The mask first: the picture's own frame then clears it away. */
-        return sl_render_mask(r, &g, x, y, w, h, err, errlen) &&
-               sl_read_mask_gl_rows(x, y, w, h, cov, err, errlen) &&
-               sl_render(r, &g, x, y, w, h, err, errlen) &&
-               sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen);
-    }
-    if (!sl_render(r, &g, x, y, w, h, err, errlen) ||
-        !sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen))
+    /* The mask first: the picture's own frame then clears it away. */
+    if (coverage_from_mask && !(sl_render_mask(r, &g, x, y, w, h, err, errlen) &&
+                                sl_read_mask_gl_rows(x, y, w, h, cov, err, errlen)))
         return false;
-    if (!sl_read_coverage_gl_rows(x, y, w, h, cov, err, errlen)) {
-        sl_image_free(img);
+    if (!sl_render(r, &g, x, y, w, h, err, errlen))
         return false;
-    }
+    glFlush();
     return true;
+}
+
+/* pixel_views.h.  The mesh's vertices lie on the sphere or inside it, so each
+ * facet is inside the sphere (a convex body holds the hull of its
+ * points), and what the clip plane leaves of it inside the half ball it
+ * leaves of the sphere; a pixel whose centre a projected facet covers has
+ * a ray that passes through the half ball and so meets the sphere where
+ * the reference keeps it.  A line lights pixels whose centres are up to
+ * one pixel from it: the margin. */
+sl_view_part sl_pixel_view_coverable(const uint8_t *ref_cov, int w, int h)
+{
+    const int margin = 2;
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    for (int y = 0; y < h; y++) {
+        const uint8_t *row = ref_cov + (size_t)y * (size_t)w;
+        /* The reference writes 1 where it covers. */
+        const uint8_t *first = memchr(row, 1, (size_t)w);
+        if (!first)
+            continue;
+        int a = (int)(first - row), b = w - 1;
+        while (!row[b])
+            b--;
+        x0 = a < x0 ? a : x0;
+        x1 = b > x1 ? b : x1;
+        y0 = y < y0 ? y : y0;
+        y1 = y;
+    }
+    if (x1 < 0)
+        return (sl_view_part){0, 0, 0, 0};
+    x0 = x0 - margin < 0 ? 0 : x0 - margin;
+    y0 = y0 - margin < 0 ? 0 : y0 - margin;
+    x1 = x1 + margin >= w ? w - 1 : x1 + margin;
+    y1 = y1 + margin >= h ? h - 1 : y1 + margin;
+    return (sl_view_part){x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+/* The geometry frame just drawn, read back in GL's row order (as the
+ * cached reference keeps its rows), with its coverage unless the mask
+ * gave it: the rectangle q of the viewport only (sl_pixel_view_coverable), the rest
+ * black and uncovered, as the frame left it. */
+static bool read_geometry(int x, int y, int w, int h, sl_view_part q, sl_image *img,
+                          uint8_t *cov, char *err, size_t errlen)
+{
+    if (q.x == 0 && q.y == 0 && q.w == w && q.h == h) {
+        if (!sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen))
+            return false;
+        if (!coverage_from_mask && !sl_read_coverage_gl_rows(x, y, w, h, cov, err, errlen)) {
+            sl_image_free(img);
+            return false;
+        }
+        return true;
+    }
+    sl_image sub = {0};
+    uint8_t *sub_cov = malloc(pixels_of(q.w, q.h));
+    bool ok = sub_cov && sl_image_alloc(img, w, h, err, errlen);
+    if (!sub_cov)
+        snprintf(err, errlen, "out of memory reading a %dx%d frame", w, h);
+    ok = ok && (q.w < 1 || q.h < 1 ||
+                (sl_read_rgb_gl_rows(x + q.x, y + q.y, q.w, q.h, &sub, err, errlen) &&
+                 (coverage_from_mask ||
+                  sl_read_coverage_gl_rows(x + q.x, y + q.y, q.w, q.h, sub_cov, err, errlen))));
+    if (ok && !coverage_from_mask)
+        memset(cov, 0, pixels_of(w, h));
+    for (int row = 0; ok && row < q.h && q.w > 0; row++) {
+        const size_t at = (size_t)(q.y + row) * (size_t)w + (size_t)q.x;
+        memcpy(img->pixels + 3 * at, sub.pixels + 3 * (size_t)row * (size_t)q.w, 3 * (size_t)q.w);
+        if (!coverage_from_mask)
+            memcpy(cov + at, sub_cov + (size_t)row * (size_t)q.w, (size_t)q.w);
+    }
+    sl_image_free(&sub);
+    free(sub_cov);
+    if (!ok)
+        sl_image_free(img);
+    return ok;
 }
 
 /* The heat map of f's geometry against the reference and its figures,
@@ -130,9 +198,12 @@ static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x
     sl_image got = {0}, heat = {0};
     sl_error_figures fig;
     const sl_view_entry *e = NULL;
-    bool ok = draw_and_read(r, f, x, y, w, h, &got, cov, err, errlen);
+    /* The reference is computed while GL rasterizes the geometry, then
+     * the geometry is read back. */
+    bool ok = draw_geometry(r, f, x, y, w, h, cov, err, errlen);
     const sl_view_entry *re = ok ? reference_entry(r, f, w, h, err, errlen) : NULL;
-    ok = re && sl_error_pass(&got, cov, &re->img, re->cov, true, &fig, &heat, err, errlen);
+    ok = re && read_geometry(x, y, w, h, sl_pixel_view_coverable(re->cov, re->img.width, re->img.height), &got, cov, err, errlen);
+    ok = ok && sl_error_pass(&got, cov, &re->img, re->cov, true, &fig, &heat, err, errlen);
     /* The parts hold the geometry's pixels too, so the heat map can be
      * drawn over the geometry frame still in the viewport. */
     if (ok)
@@ -280,7 +351,8 @@ static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, i
         return false;
     }
     sl_image got = {0};
-    bool ok = draw_and_read(r, f, x, y, w, h, &got, cov, err, errlen) &&
+    bool ok = draw_geometry(r, f, x, y, w, h, cov, err, errlen) &&
+              read_geometry(x, y, w, h, sl_pixel_view_coverable(re->cov, re->img.width, re->img.height), &got, cov, err, errlen) &&
               sl_error_pass(&got, cov, &re->img, re->cov, true, out, NULL, err, errlen);
     sl_image_free(&got);
     free(cov);

@@ -31,6 +31,12 @@
  * is left out, so changing it keeps the entry. */
 sl_view_key sl_pixel_view_key(const sl_frame *f, int x, int y, int w, int h);
 
+/* Where a geometry frame of the reference's scene and view can cover
+ * pixels: the rectangle of the reference's coverage (w * h bytes, 1
+ * where covered), 2 pixels wider on each side, clipped to the image
+ * (zero size when nothing is covered).  The error view reads back only
+ * this much of the geometry frame: the mesh lies inside the sphere. */
+sl_view_part sl_pixel_view_coverable(const uint8_t *ref_cov, int w, int h);
 /* Draws f's per-pixel view (reference or error) into the viewport (x, y,
  * w, h), from the cache when it holds the key, else computed and kept.
  * A scene with no reference (the fan, a flattened sphere) shows its

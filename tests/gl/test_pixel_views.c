@@ -4,7 +4,8 @@
  * every field of the key invalidates it and nothing else does; the
  * compare view's two cells stay cached side by side; the gizmo never
  * enters the measured geometry; the image is drawn in parts that hold
- * every pixel that is not black.  Recomputations are counted by the
+ * every pixel that is not black; the geometry never covers a pixel
+ * outside the rectangle the error view reads back.  Recomputations are counted by the
  * cache's own counter (view_cache.h: computed[view]).
  */
 #include "sl_test.h"
@@ -355,6 +356,66 @@ static void parts_hold_the_mask(void **state)
     sl_view_cache_free(&c);
 }
 
+/* The error view reads back only sl_pixel_view_coverable's rectangle of
+ * the geometry frame: every solid, subdivision and polygon mode, faceted,
+ * cut open, scaled, mirrored and in perspective covers no pixel outside
+ * it. */
+static void geometry_stays_in_the_coverable_rectangle(void **state)
+{
+    (void)state;
+    char err[256];
+    const int w = 150, h = 110;
+    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
+    assert_non_null(ctx);
+    sl_renderer *r = sl_renderer_create();
+    uint8_t *cov = malloc((size_t)w * h), *ref_cov = malloc((size_t)w * h);
+    assert_non_null(cov);
+    assert_non_null(ref_cov);
+    const sl_scene keep = scene;
+    long checked = 0;
+    for (int v = 0; v < 8; v++) {
+        scene = keep;
+        sl_frame f = view_frame(SL_VIEW_GEOMETRY);
+        f.depth = v % 3;
+        f.solid = (sl_solid)(v % SL_SOLID_COUNT);
+        f.subdivision = v % 2 ? SL_SUBDIV_BISECT : SL_SUBDIV_PUSH;
+        f.line = v % 2 == 0;
+        f.faceted = v % 4 == 1;
+        f.no_cull = v % 4 == 2;
+        if (v == 3 || v == 6)
+            scene.clip = true;
+        if (v == 4 || v == 7) {
+            scene.scale[0] = 1.4f;
+            scene.scale[1] = v == 7 ? -0.7f : 0.7f;
+        }
+        if (v >= 5)
+            f.camera = (sl_camera){SL_PROJ_PERSPECTIVE, 25.0f, -15.0f};
+        assert_true(sl_render(r, &f, 0, 0, w, h, err, sizeof err));
+        assert_true(sl_read_coverage_gl_rows(0, 0, w, h, cov, err, sizeof err));
+        sl_image ref = {0};
+        assert_true(sl_reference_image_rows(&scene, &f.camera, f.rot_x, f.rot_y, w, h, NULL, true,
+                                            &ref, ref_cov, err, sizeof err));
+        sl_view_part q = sl_pixel_view_coverable(ref_cov, w, h);
+        assert_true(q.w > 0 && q.h > 0);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                if (!cov[(size_t)y * w + x])
+                    continue;
+                checked++;
+                if (x < q.x || x >= q.x + q.w || y < q.y || y >= q.y + q.h)
+                    fail_msg("variant %d: pixel (%d,%d) covered outside %d,%d %dx%d", v, x, y,
+                             q.x, q.y, q.w, q.h);
+            }
+        sl_image_free(&ref);
+    }
+    assert_true(checked > 8 * 500);
+    scene = keep;
+    free(cov);
+    free(ref_cov);
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
 static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(cached_frame_equals_a_fresh_one, setup),
     cmocka_unit_test_setup(a_rotation_computes_the_reference_once, setup),
@@ -363,6 +424,7 @@ static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
     cmocka_unit_test(parts_hold_every_lit_pixel),
     cmocka_unit_test(parts_hold_the_mask),
+    cmocka_unit_test_setup(geometry_stays_in_the_coverable_rectangle, setup),
 };
 
 SL_TEST_MAIN(pixel_views_tests)

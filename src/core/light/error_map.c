@@ -165,6 +165,15 @@ static SL_SIMD_CLONES uint64_t bytes_sq(const uint8_t *a, const uint8_t *b, size
     return s;
 }
 
+/* bytes_sq where the bytes differ; equal bytes (both black, as the
+ * images around the disc are) add nothing, and memcmp says so at the
+ * speed of memory. */
+static uint64_t outside_sq(const uint8_t *a, const uint8_t *b, size_t n, int *max)
+{
+    *max = 0;
+    return memcmp(a, b, n) == 0 ? 0 : bytes_sq(a, b, n, max);
+}
+
 /* A heat map pixel's colour as an index: the largest channel difference
  * where the reference covers it, HEAT_COVERAGE where the coverage
  * differs, HEAT_NONE (black) elsewhere. */
@@ -240,9 +249,9 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
                                            ref->pixels + 3 * (o + (size_t)x0), img_cov + o + x0,
                                            ref_cov + o + x0, inner + o + x0, x1 - x0);
             int m0 = 0, m1 = 0;
-            sum += bytes_sq(img->pixels + 3 * o, ref->pixels + 3 * o, 3 * (size_t)x0, &m0);
-            sum += bytes_sq(img->pixels + 3 * (o + (size_t)x1), ref->pixels + 3 * (o + (size_t)x1),
-                            3 * (size_t)(w - x1), &m1);
+            sum += outside_sq(img->pixels + 3 * o, ref->pixels + 3 * o, 3 * (size_t)x0, &m0);
+            sum += outside_sq(img->pixels + 3 * (o + (size_t)x1),
+                              ref->pixels + 3 * (o + (size_t)x1), 3 * (size_t)(w - x1), &m1);
             r.max = m0 > r.max ? m0 : r.max;
             r.max = m1 > r.max ? m1 : r.max;
             sum += (uint64_t)r.sum;
