@@ -59,7 +59,7 @@ static SL_SIMD_CLONES void scan_row(const uint8_t *p, const uint8_t *over, int w
 {
     for (int x = 0; x < w; x++) {
         int on = (p[3 * x] | p[3 * x + 1] | p[3 * x + 2] | over[x]) != 0;
-        lo[x] = on & (lo[x] < 0) ? y : lo[x];
+        lo[x] = (on & (lo[x] < 0)) ? y : lo[x];
         hi[x] = on ? y : hi[x];
     }
 }
@@ -68,7 +68,7 @@ static SL_SIMD_CLONES void scan_row_rgb(const uint8_t *p, int w, int y, int *lo,
 {
     for (int x = 0; x < w; x++) {
         int on = (p[3 * x] | p[3 * x + 1] | p[3 * x + 2]) != 0;
-        lo[x] = on & (lo[x] < 0) ? y : lo[x];
+        lo[x] = (on & (lo[x] < 0)) ? y : lo[x];
         hi[x] = on ? y : hi[x];
     }
 }

@@ -918,26 +918,43 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
                 b->n[k][j] = dir[k];
             }
     }
-    /* Where it meets the sphere (sphere_hit). */
-    for (int j = 0; j < FAST_BATCH; j++) {
-        double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
-               d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
-        double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
-        double disc = qb * qb - 4.0 * qa * qc;
-        double sq = sqrt(disc > 0.0 ? disc : 0.0);
-        double t0 = (-qb + -sq) / (2.0 * qa), t1 = (-qb + sq) / (2.0 * qa);
-        double u0[3], u1[3];
-        for (int k = 0; k < 3; k++) {
-            u0[k] = org[k] + t0 * d[k];
-            u1[k] = org[k] + t1 * d[k];
+    /* Where it meets the sphere (sphere_hit): the nearer root, and the
+     * farther one only where a clip plane can remove the nearer (a
+     * division saved per pixel otherwise). */
+    if (!clip) {
+        for (int j = 0; j < FAST_BATCH; j++) {
+            double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
+                   d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
+            double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
+            double disc = qb * qb - 4.0 * qa * qc;
+            double sq = sqrt(disc > 0.0 ? disc : 0.0);
+            double t0 = (-qb + -sq) / (2.0 * qa);
+            b->hit[j] = disc > 0.0;
+            b->back[j] = mirrored;
+            for (int k = 0; k < 3; k++)
+                b->u[k][j] = org[k] + t0 * d[k];
         }
-        /* Bitwise, not && and ||: no branch in the loop. */
-        int64_t kept0 = !clip | (-(scale_z * u0[2]) >= 0.0);
-        int64_t kept1 = !clip | (-(scale_z * u1[2]) >= 0.0);
-        b->hit[j] = (disc > 0.0) & (kept0 | kept1);
-        b->back[j] = mirrored ^ !kept0;
-        for (int k = 0; k < 3; k++)
-            b->u[k][j] = kept0 ? u0[k] : u1[k];
+    } else {
+        for (int j = 0; j < FAST_BATCH; j++) {
+            double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
+                   d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
+            double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
+            double disc = qb * qb - 4.0 * qa * qc;
+            double sq = sqrt(disc > 0.0 ? disc : 0.0);
+            double t0 = (-qb + -sq) / (2.0 * qa), t1 = (-qb + sq) / (2.0 * qa);
+            double u0[3], u1[3];
+            for (int k = 0; k < 3; k++) {
+                u0[k] = org[k] + t0 * d[k];
+                u1[k] = org[k] + t1 * d[k];
+            }
+            /* Bitwise, not && and ||: no branch in the loop. */
+            int64_t kept0 = -(scale_z * u0[2]) >= 0.0;
+            int64_t kept1 = -(scale_z * u1[2]) >= 0.0;
+            b->hit[j] = (disc > 0.0) & (kept0 | kept1);
+            b->back[j] = mirrored ^ !kept0;
+            for (int k = 0; k < 3; k++)
+                b->u[k][j] = kept0 ? u0[k] : u1[k];
+        }
     }
     /* The eye point, and the normal by the inverse (eye_normal_d). */
     for (int j = 0; j < FAST_BATCH; j++) {
