@@ -5,8 +5,9 @@
  * One check per patch, each failing without it: a spot light's cutoff, its
  * unnormalised direction, glDrawPixels drawing black, GL_UNPACK_SKIP_ROWS,
  * INVALID_OPERATION from texture 0 after glDrawPixels, glWindowPos
- * with a viewport that does not start at the window's corner, and the
- * pixel store state (GL_UNPACK_ROW_LENGTH) left as it was by glDrawPixels.
+ * with a viewport that does not start at the window's corner, the
+ * pixel store state (GL_UNPACK_ROW_LENGTH) left as it was by glDrawPixels,
+ * and GL_RESCALE_NORMAL rescaling the normal instead of normalizing it.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
@@ -264,6 +265,53 @@ int main(void)
                      (int)row_length, IW, c[0], c[1], c[2]);
         report("drawpixels_keeps_pixel_store",
                bad < 0 && row_length == IW && c[0] == 0 && c[1] == 0 && c[2] == 200, why);
+    }
+
+    /* GL_RESCALE_NORMAL rescales and does not normalize (OpenGL 2.1,
+     * 2.11.3): the square's normal (0, 0, 0.5) under a modelview that
+     * scales by 0.5 and moves along z.  The normal matrix doubles it to
+     * (0, 0, 1); the rescale factor, 1 / |third row of the inverse| =
+     * 0.5, halves it again: n.l = 0.5 under the light (0, 0, 1, 0), level
+     * 127.5.  Normalizing gives 255, and a factor from elements 13-15 of
+     * the inverse (the translation's y, z and w: 1 / |(0, -1, 1)|) 180. */
+    {
+        const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1}, dir[4] = {0, 0, 1, 0};
+        glViewport(0, 0, SIZE, SIZE);
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        const double h = 1.0 / SIZE;
+        glOrtho(-1 - h, 1 - h, -1 - h, 1 - h, -2, 2);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glLightfv(GL_LIGHT0, GL_POSITION, dir);
+        glTranslatef(0.0f, 0.0f, 0.5f);
+        glScalef(0.5f, 0.5f, 0.5f);
+        glShadeModel(GL_SMOOTH);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_RESCALE_NORMAL);
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+        glLightfv(GL_LIGHT0, GL_AMBIENT, black);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+        glLightfv(GL_LIGHT0, GL_SPECULAR, black);
+        glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0f);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, black);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, black);
+        glBegin(GL_TRIANGLE_STRIP);
+        glNormal3f(0.0f, 0.0f, 0.5f);
+        glVertex3f(-1.0f, -1.0f, 0.0f);
+        glVertex3f(1.0f, -1.0f, 0.0f);
+        glVertex3f(-1.0f, 1.0f, 0.0f);
+        glVertex3f(1.0f, 1.0f, 0.0f);
+        glEnd();
+        glDisable(GL_RESCALE_NORMAL);
+        glDisable(GL_LIGHTING);
+        glLoadIdentity();
+        check_level("rescale_normal_rescales", 0.0, 0.0, 127.5);
     }
 
     /* glDrawPixels draws through gl4es's blit, whose texture update
