@@ -29,6 +29,9 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L SHADING_VERSION="${PROJECT_VERSI
 # WebGL reads no depth buffer back: the per-pixel views take a frame's
 # coverage from a colour mask instead (pixel_views.c).
 add_compile_definitions(SL_COVERAGE_FROM_MASK)
+# WebGL has no flat interpolation: a flat fan is drawn as triangles that
+# carry their provoking vertex's colour (calls_run.c).
+add_compile_definitions(SL_FLAT_BY_PROVOKING_VERTEX)
 
 # cglm alone, not the host's /usr/include (its libc headers would shadow
 # Emscripten's).

@@ -45,12 +45,19 @@ _Static_assert(SL_GL_MODELVIEW == GL_MODELVIEW && SL_GL_PROJECTION == GL_PROJECT
  * recursion recomputing each midpoint (the baseline the other paths are
  * measured against).  Vertex order and arithmetic match the cached mesh
  * exactly, so the image is the same. */
-static void draw_triangle(const float *a, const float *b, const float *c, bool faceted)
+static void draw_triangle(const float *a, const float *b, const float *c, bool faceted,
+                          bool provoking)
 {
     if (faceted) {
         float n[3];
         sl_triangle_normal(a, b, c, n);
         glNormal3fv(n);
+        glVertex3fv(a);
+        glVertex3fv(b);
+        glVertex3fv(c);
+    } else if (provoking) {
+        /* The browser's GL_FLAT (calls_run.h): the last vertex's normal. */
+        glNormal3fv(c);
         glVertex3fv(a);
         glVertex3fv(b);
         glVertex3fv(c);
@@ -64,28 +71,29 @@ static void draw_triangle(const float *a, const float *b, const float *c, bool f
     }
 }
 
-static void subdivide(const float *v1, const float *v2, const float *v3, int depth, bool faceted)
+static void subdivide(const float *v1, const float *v2, const float *v3, int depth, bool faceted,
+                      bool provoking)
 {
     if (depth == 0) {
-        draw_triangle(v1, v2, v3, faceted);
+        draw_triangle(v1, v2, v3, faceted, provoking);
         return;
     }
     float v12[3], v23[3], v31[3];
     sl_sphere_midpoint(v1, v2, v12);
     sl_sphere_midpoint(v2, v3, v23);
     sl_sphere_midpoint(v3, v1, v31);
-    subdivide(v1, v12, v31, depth - 1, faceted);
-    subdivide(v2, v23, v12, depth - 1, faceted);
-    subdivide(v3, v31, v23, depth - 1, faceted);
-    subdivide(v12, v23, v31, depth - 1, faceted);
+    subdivide(v1, v12, v31, depth - 1, faceted, provoking);
+    subdivide(v2, v23, v12, depth - 1, faceted, provoking);
+    subdivide(v3, v31, v23, depth - 1, faceted, provoking);
+    subdivide(v12, v23, v31, depth - 1, faceted, provoking);
 }
 
-static void draw_recursive(int depth, bool faceted)
+static void draw_recursive(int depth, bool faceted, bool provoking)
 {
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < 20; i++)
         subdivide(sl_ico_vertices[sl_ico_faces[i][0]], sl_ico_vertices[sl_ico_faces[i][1]],
-                  sl_ico_vertices[sl_ico_faces[i][2]], depth, faceted);
+                  sl_ico_vertices[sl_ico_faces[i][2]], depth, faceted, provoking);
     glEnd();
 }
 
@@ -95,31 +103,72 @@ static void draw_recursive(int depth, bool faceted)
  * sees.  With GL_FLAT each triangle takes the colour of its last vertex
  * (vertex i+2 of the fan), with GL_SMOOTH the colours blend.  The
  * arithmetic is export_c.c's, so the exported program draws the same. */
-static void draw_fan(void)
+static void fan_vertex(int i)
 {
     const double pi = 3.14159265358979323846;
+    glVertex2f((float)cos(i * pi / 4), (float)sin(i * pi / 4));
+}
+
+static void fan_color(int i)
+{
+    glColor3f((i & 0x04) ? 1.0f : 0.0f, (i & 0x02) ? 1.0f : 0.0f, (i & 0x01) ? 1.0f : 0.0f);
+}
+
+static void draw_fan(bool flat)
+{
+    if (flat && SL_CALLS_FLAT_BY_PROVOKING_VERTEX) {
+        /* Triangle i of the fan is the centre, outer vertex i and outer
+         * vertex i + 1, whose colour it takes. */
+        glBegin(GL_TRIANGLES);
+        for (int i = 0; i < 8; ++i) {
+            fan_color(i + 1);
+            glVertex2f(0.0f, 0.0f);
+            fan_vertex(i);
+            fan_vertex(i + 1);
+        }
+        glEnd();
+        return;
+    }
     glBegin(GL_TRIANGLE_FAN);
     glColor3f(1.0f, 1.0f, 1.0f);
     glVertex2f(0.0f, 0.0f);
     for (int i = 0; i <= 8; ++i) {
-        glColor3f((i & 0x04) ? 1.0f : 0.0f, (i & 0x02) ? 1.0f : 0.0f, (i & 0x01) ? 1.0f : 0.0f);
-        glVertex2f((float)cos(i * pi / 4), (float)sin(i * pi / 4));
+        fan_color(i);
+        fan_vertex(i);
     }
     glEnd();
 }
 
-static void draw(const sl_call_draw *d, const sl_calls_gl *gl)
+/* The browser's GL_FLAT (calls_run.h): the mesh's triangles, each with
+ * its provoking (last) vertex's normal at all three vertices. */
+static void draw_provoking(const sl_mesh *m)
+{
+    glBegin(GL_TRIANGLES);
+    for (uint32_t t = 0; t < m->triangle_count; t++) {
+        const uint32_t *v = m->indices + 3 * (size_t)t;
+        glNormal3fv(m->normals + 3 * (size_t)v[2]);
+        for (int k = 0; k < 3; k++)
+            glVertex3fv(m->positions + 3 * (size_t)v[k]);
+    }
+    glEnd();
+}
+
+static void draw(const sl_call_draw *d, const sl_calls_gl *gl, bool flat)
 {
     switch (d->what) {
     case SL_GEOM_NONE:
         break;
     case SL_GEOM_FAN:
-        draw_fan();
+        draw_fan(flat);
         break;
     case SL_GEOM_RECURSION:
-        draw_recursive(d->depth, d->face_normals);
+        draw_recursive(d->depth, d->face_normals, flat && SL_CALLS_FLAT_BY_PROVOKING_VERTEX);
         break;
     case SL_GEOM_MESH: {
+        if (flat && SL_CALLS_FLAT_BY_PROVOKING_VERTEX && d->mesh) {
+            draw_provoking(d->mesh);
+            break;
+        }
         sl_gl_mesh *g = &gl->meshes[d->kind][d->depth];
         /* No CPU mesh: calls.c found the GL copy for the path made. */
         if (!d->mesh) {
@@ -134,6 +183,10 @@ static void draw(const sl_call_draw *d, const sl_calls_gl *gl)
     case SL_GEOM_ADAPTIVE:
         if (d->rebuilt)
             sl_gl_mesh_release(gl->adaptive);
+        if (flat && SL_CALLS_FLAT_BY_PROVOKING_VERTEX) {
+            draw_provoking(d->mesh);
+            break;
+        }
         sl_gl_mesh_draw(gl->adaptive, d->mesh, d->path);
         break;
     }
@@ -141,6 +194,7 @@ static void draw(const sl_call_draw *d, const sl_calls_gl *gl)
 
 void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl)
 {
+    bool flat = false; /* the list's own glShadeModel, before its draw */
     for (int i = 0; i < c->n; i++) {
         const sl_call *k = &c->v[i];
         switch ((sl_call_op)k->op) {
@@ -185,6 +239,7 @@ void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl)
             break;
         case SL_CALL_SHADE_MODEL:
             glShadeModel(k->e[0]);
+            flat = k->e[0] == GL_FLAT;
             break;
         case SL_CALL_POLYGON_MODE:
             glPolygonMode(k->e[0], k->e[1]);
@@ -226,7 +281,7 @@ void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl)
             glClipPlane(k->e[0], k->d);
             break;
         case SL_CALL_DRAW:
-            draw(&c->draw, gl);
+            draw(&c->draw, gl, flat);
             break;
         case SL_CALL_OP_COUNT:
             break;

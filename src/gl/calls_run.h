@@ -24,4 +24,16 @@ typedef struct sl_calls_gl {
  * list that draws nothing. */
 void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl);
 
+/* WebGL has no flat interpolation (GLES 2 has no glShadeModel): the
+ * browser build (web/CMakeLists.txt defines SL_FLAT_BY_PROVOKING_VERTEX)
+ * draws a GL_FLAT frame's triangles each with its provoking vertex's
+ * colour (the fan) or normal (a mesh: the same lit colour at its three
+ * vertices for directional lights and a distant viewer), so the picture
+ * is GL's; the code panel shows the same calls. */
+#ifdef SL_FLAT_BY_PROVOKING_VERTEX
+#define SL_CALLS_FLAT_BY_PROVOKING_VERTEX true
+#else
+#define SL_CALLS_FLAT_BY_PROVOKING_VERTEX false
+#endif
+
 #endif

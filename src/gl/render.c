@@ -134,7 +134,8 @@ static bool build_list(sl_renderer *r, const sl_frame *f, int x, int y, int w, i
                        sl_calls *c, char *err, size_t errlen)
 {
     sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
-                        &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL};
+                        &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL,
+                        SL_CALLS_FLAT_BY_PROVOKING_VERTEX};
     return sl_calls_build(c, f, x, y, w, h, true, &env, err, errlen);
 }
 

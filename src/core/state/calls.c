@@ -417,7 +417,7 @@ static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
     d->kind = sl_frame_mesh_kind(f);
     bool compiled = (d->path == SL_DRAW_DLIST || d->path == SL_DRAW_VBO) && env && env->compiled &&
                     (env->compiled[d->kind][d->depth] & (1u << d->path));
-    if (!env || compiled)
+    if (!env || (compiled && !env->cpu_mesh))
         return true;
     d->mesh = sl_mesh_cache_get(env->meshes, d->kind, d->depth, NULL, err, errlen);
     return d->mesh != NULL;

@@ -197,6 +197,8 @@ typedef struct sl_calls_env {
     const uint8_t (*compiled)[SL_MESH_MAX_DEPTH + 1];
     sl_adaptive_slot *adaptive;
     double default_tolerance; /* an adaptive view not picked yet (render.h) */
+    bool cpu_mesh; /* the CPU mesh even where its GL copy is compiled (the
+                      browser draws a flat mesh from it: calls_run.h) */
 } sl_calls_env;
 
 /* The calls of frame f in the viewport (x, y, w, h): projection, state,
