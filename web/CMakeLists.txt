@@ -32,6 +32,8 @@ add_compile_definitions(SL_COVERAGE_FROM_MASK)
 # WebGL has no flat interpolation: a flat fan is drawn as triangles that
 # carry their provoking vertex's colour (calls_run.c).
 add_compile_definitions(SL_FLAT_BY_PROVOKING_VERTEX)
+# The help's line on what the page does differently (lab.c).
+add_compile_definitions(SL_HELP_BROWSER_NOTE)
 
 # cglm alone, not the host's /usr/include (its libc headers would shadow
 # Emscripten's).

@@ -5,7 +5,9 @@
 #  - a --keys replay's final state (--save-state) is the same file;
 #  - an exercise's verdict (--check) is the same lines and exit status,
 #    for a state that fails it and one that passes;
-#  - a tour step's state is the same file.
+#  - a tour step's state is the same file;
+#  - the help (--help) is the same text but for the page's line on what it
+#    draws differently.
 # Exit 0 when all agree; each disagreement is printed with both sides.
 set -u
 native=$1 out=$2
@@ -41,4 +43,16 @@ for state in ex1-start ex1-answer; do
   done
   same "exercise_check_$state" "$out/verdict-$state.native.txt" "$out/verdict-$state.web.txt"
 done
+
+# The help is the window's in both, and the page's has one line more: what
+# it draws differently (lab.c, SL_HELP_BROWSER_NOTE).
+"$native" --help >"$out/help.native.txt"
+"$web" --run -- --help >"$out/help.web.txt" || bad=1
+note='the page draws through WebGL'
+if ! grep -q "$note" "$out/help.web.txt"; then echo "FAIL help_browser_note: the page's --help has no '$note' line"; bad=1
+elif grep -q "$note" "$out/help.native.txt"; then echo "FAIL help_browser_note: the native --help has the page's line"; bad=1
+else
+  grep -v "$note" "$out/help.web.txt" >"$out/help.web-less.txt"
+  same help_browser_note "$out/help.native.txt" "$out/help.web-less.txt"
+fi
 exit $bad

@@ -351,6 +351,15 @@ size_t sl_lab_help(sl_help_row *rows, size_t max)
         snprintf(rows[n].keys, sizeof rows[n].keys, "%s", k[i].name);
         rows[n++].what = k[i].what;
     }
+#ifdef SL_HELP_BROWSER_NOTE
+    /* The page's one line on what it does differently (README, "In a
+     * browser"); web/CMakeLists.txt defines the macro. */
+    if (n < max) {
+        snprintf(rows[n].keys, sizeof rows[n].keys, "web");
+        rows[n++].what = "the page draws through WebGL: flat faces under a point light, "
+                         "lines and text edges differ a little from GL (README)";
+    }
+#endif
     return n;
 }
 
