@@ -22,7 +22,8 @@
  * as a PNG wants; false with a reason on a GL error. */
 bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen);
 /* Which pixels of (x, y, w, h) a frame covered: cov[i] = 1 where the depth
- * buffer was written (depth < 1.0, the clear value), top row first like
+ * buffer was written (below the cleared 1.0, read as integers: all ones
+ * is 1.0 exactly), top row first like
  * sl_read_rgb's image; cov holds w * h bytes.  Robust where the lit colour
  * is black. */
 bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen);
