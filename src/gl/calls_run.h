@@ -27,9 +27,9 @@ void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl);
 /* WebGL has no flat interpolation (GLES 2 has no glShadeModel): the
  * browser build (web/CMakeLists.txt defines SL_FLAT_BY_PROVOKING_VERTEX)
  * draws a GL_FLAT frame's triangles each with its provoking vertex's
- * colour (the fan) or normal (a mesh: the same lit colour at its three
- * vertices for directional lights and a distant viewer), so the picture
- * is GL's; the code panel shows the same calls. */
+ * colour: the fan's own, or for a lit mesh the colour the lighting
+ * equation in core gives that vertex (reference.h), drawn unlit; so the
+ * picture is GL's, and the code panel shows the same calls. */
 #ifdef SL_FLAT_BY_PROVOKING_VERTEX
 #define SL_CALLS_FLAT_BY_PROVOKING_VERTEX true
 #else

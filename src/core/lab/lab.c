@@ -356,8 +356,8 @@ size_t sl_lab_help(sl_help_row *rows, size_t max)
      * browser"); web/CMakeLists.txt defines the macro. */
     if (n < max) {
         snprintf(rows[n].keys, sizeof rows[n].keys, "web");
-        rows[n++].what = "the page draws through WebGL: flat faces under a point light, "
-                         "lines and text edges differ a little from GL (README)";
+        rows[n++].what = "the page draws through WebGL: lines, text edges and the error "
+                         "view's outline differ a little from GL (README)";
     }
 #endif
     return n;

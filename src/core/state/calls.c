@@ -383,6 +383,7 @@ static bool adaptive(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
 static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_env *env,
                      char *err, size_t errlen)
 {
+    d->frame = f;
     if (f->scene->object == SL_OBJECT_FAN) {
         d->what = SL_GEOM_FAN;
         d->triangles = 8;

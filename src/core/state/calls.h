@@ -161,6 +161,10 @@ typedef struct sl_call_draw {
     sl_solid solid;
     sl_subdivision subdivision; /* the uniform mesh's (sl_subdivision_uniform) */
     sl_normals normals;
+    /* The frame the list was built for: the browser lights a flat frame's
+     * triangles from it (calls_run.h); valid while the list runs, which
+     * is right after it is built (render.c). */
+    const sl_frame *frame;
 } sl_call_draw;
 
 /* A frame has under 120 calls (8 lights of 11 calls each, and the rest). */
