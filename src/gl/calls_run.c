@@ -99,23 +99,17 @@ static void provoking_color(const provoking_light *p, const float *a, const floa
 static void draw_triangle(const float *a, const float *b, const float *c, bool faceted,
                           bool provoking, const provoking_light *pl)
 {
-    if (faceted) {
-        float n[3];
-        sl_triangle_normal(a, b, c, n);
+    if (faceted || provoking) {
+        /* One normal: the face's, or in the browser's GL_FLAT (calls_run.h)
+         * the last vertex's; lit there, the colour it gives. */
+        float fn[3];
+        if (faceted)
+            sl_triangle_normal(a, b, c, fn);
+        const float *n = faceted ? fn : c;
         if (pl)
             provoking_color(pl, a, b, c, n);
         else
             glNormal3fv(n);
-        glVertex3fv(a);
-        glVertex3fv(b);
-        glVertex3fv(c);
-    } else if (provoking) {
-        /* The browser's GL_FLAT (calls_run.h): the last vertex's colour,
-         * or its normal unlit. */
-        if (pl)
-            provoking_color(pl, a, b, c, c);
-        else
-            glNormal3fv(c);
         glVertex3fv(a);
         glVertex3fv(b);
         glVertex3fv(c);

@@ -56,22 +56,28 @@ static void lit_square(void)
     }
 }
 
-/* A white spot light at (0, 0, 1) pointing along dir, on a white diffuse
- * square; no ambient, no specular. */
-static void spot_frame(const float dir[3], float cutoff, float exponent)
+/* A cleared frame looking at [-1, 1]^2 down -z, shifted half a pixel so
+ * that the vertices at multiples of 2 / GRID fall on pixel centres; the
+ * modelview the identity. */
+static void ortho_frame(void)
 {
-    const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1}, pos[4] = {0, 0, 1, 1};
     glViewport(0, 0, SIZE, SIZE);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    /* Shifted half a pixel, so that the vertices at multiples of 2 / GRID
-     * fall on pixel centres. */
     const double h = 1.0 / SIZE;
     glOrtho(-1 - h, 1 - h, -1 - h, 1 - h, -2, 2);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+}
+
+/* A white spot light at (0, 0, 1) pointing along dir, on a white diffuse
+ * square; no ambient, no specular. */
+static void spot_frame(const float dir[3], float cutoff, float exponent)
+{
+    const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1}, pos[4] = {0, 0, 1, 1};
+    ortho_frame();
     glShadeModel(GL_SMOOTH);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -276,15 +282,7 @@ int main(void)
      * the inverse (the translation's y, z and w: 1 / |(0, -1, 1)|) 180. */
     {
         const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1}, dir[4] = {0, 0, 1, 0};
-        glViewport(0, 0, SIZE, SIZE);
-        glClearColor(0, 0, 0, 1);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        const double h = 1.0 / SIZE;
-        glOrtho(-1 - h, 1 - h, -1 - h, 1 - h, -2, 2);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
+        ortho_frame();
         glLightfv(GL_LIGHT0, GL_POSITION, dir);
         glTranslatef(0.0f, 0.0f, 0.5f);
         glScalef(0.5f, 0.5f, 0.5f);

@@ -93,6 +93,17 @@ static void heat_bar(sl_image *out, bool bottom_up)
     }
 }
 
+/* Two RGB pixels' largest channel difference, and into *sq the sum of
+ * the three differences' squares. */
+SL_SIMD_STAGE int pixel_difference(const uint8_t *a, const uint8_t *b, int *sq)
+{
+    int d0 = abs((int)a[0] - (int)b[0]), d1 = abs((int)a[1] - (int)b[1]),
+        d2 = abs((int)a[2] - (int)b[2]);
+    *sq = d0 * d0 + d1 * d1 + d2 * d2;
+    int dmax = d0 > d1 ? d0 : d1;
+    return dmax > d2 ? dmax : d2;
+}
+
 /* One row's part of the figures. */
 typedef struct row_figures {
     int64_t sum, isum, sil, cov, inn;
@@ -106,12 +117,7 @@ static SL_SIMD_CLONES row_figures row_figures_of(const uint8_t *pa, const uint8_
     int64_t rs = 0, ris = 0, sil = 0, cov = 0, inn = 0;
     int mx = 0, imx = 0;
     for (int x = 0; x < w; x++) {
-        int d0 = abs((int)pa[3 * x] - (int)pb[3 * x]);
-        int d1 = abs((int)pa[3 * x + 1] - (int)pb[3 * x + 1]);
-        int d2 = abs((int)pa[3 * x + 2] - (int)pb[3 * x + 2]);
-        int dmax = d0 > d1 ? d0 : d1;
-        dmax = dmax > d2 ? dmax : d2;
-        int sq = d0 * d0 + d1 * d1 + d2 * d2, inside = in[x] != 0;
+        int sq, dmax = pixel_difference(pa + 3 * x, pb + 3 * x, &sq), inside = in[x] != 0;
         rs += sq;
         ris += inside ? sq : 0;
         mx = dmax > mx ? dmax : mx;
@@ -183,11 +189,8 @@ static SL_SIMD_CLONES void heat_codes(const uint8_t *pa, const uint8_t *pb, cons
                                       const uint8_t *rb, uint16_t *codes, int n)
 {
     for (int x = 0; x < n; x++) {
-        int d0 = abs((int)pa[3 * x] - (int)pb[3 * x]);
-        int d1 = abs((int)pa[3 * x + 1] - (int)pb[3 * x + 1]);
-        int d2 = abs((int)pa[3 * x + 2] - (int)pb[3 * x + 2]);
-        int dmax = d0 > d1 ? d0 : d1;
-        dmax = dmax > d2 ? dmax : d2;
+        int sq, dmax = pixel_difference(pa + 3 * x, pb + 3 * x, &sq);
+        (void)sq;
         int differs = (ia[x] != 0) != (rb[x] != 0);
         int code = rb[x] ? dmax : HEAT_NONE;
         codes[x] = (uint16_t)(differs ? HEAT_COVERAGE : code);

@@ -891,6 +891,25 @@ typedef struct fast_batch {
 
 /* Where each column's ray meets the sphere (sphere_hit per lane), its
  * eye point and eye normal (eye_normal_d with the frame's inverse). */
+/* Lane j's ray (origin in u, direction in n, as the first stage leaves
+ * them), its quadratic against the unit sphere and the square root of
+ * the discriminant where it is positive (0 elsewhere); returns the
+ * discriminant (fast_ray's). */
+SL_SIMD_STAGE double batch_ray(const fast_batch *b, int j, double org[3], double d[3], double *qa,
+                               double *qb, double *sq)
+{
+    for (int k = 0; k < 3; k++) {
+        org[k] = b->u[k][j];
+        d[k] = b->n[k][j];
+    }
+    *qa = dot3(d, d);
+    *qb = 2.0 * dot3(org, d);
+    double qc = dot3(org, org) - 1.0;
+    double disc = *qb * *qb - 4.0 * *qa * qc;
+    *sq = sqrt(disc > 0.0 ? disc : 0.0);
+    return disc;
+}
+
 SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict b, int col0,
                                        double y)
 {
@@ -923,11 +942,8 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
      * division saved per pixel otherwise). */
     if (!clip) {
         for (int j = 0; j < FAST_BATCH; j++) {
-            double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
-                   d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
-            double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
-            double disc = qb * qb - 4.0 * qa * qc;
-            double sq = sqrt(disc > 0.0 ? disc : 0.0);
+            double org[3], d[3], qa, qb, sq;
+            double disc = batch_ray(b, j, org, d, &qa, &qb, &sq);
             double t0 = (-qb + -sq) / (2.0 * qa);
             b->hit[j] = disc > 0.0;
             b->back[j] = mirrored;
@@ -936,11 +952,8 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
         }
     } else {
         for (int j = 0; j < FAST_BATCH; j++) {
-            double org[3] = {b->u[0][j], b->u[1][j], b->u[2][j]},
-                   d[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
-            double qa = dot3(d, d), qb = 2.0 * dot3(org, d), qc = dot3(org, org) - 1.0;
-            double disc = qb * qb - 4.0 * qa * qc;
-            double sq = sqrt(disc > 0.0 ? disc : 0.0);
+            double org[3], d[3], qa, qb, sq;
+            double disc = batch_ray(b, j, org, d, &qa, &qb, &sq);
             double t0 = (-qb + -sq) / (2.0 * qa), t1 = (-qb + sq) / (2.0 * qa);
             double u0[3], u1[3];
             for (int k = 0; k < 3; k++) {
