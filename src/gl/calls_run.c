@@ -8,7 +8,6 @@
 #include <math.h>
 
 #include "core/geom/mesh.h"
-#include "core/light/reference.h"
 #include "gl/gl_entry.h" /* GL_RESCALE_NORMAL, which mingw's gl.h lacks */
 
 /* calls.h spells GL's enumerants with GL's values. */
@@ -42,74 +41,16 @@ _Static_assert(SL_GL_MODELVIEW == GL_MODELVIEW && SL_GL_PROJECTION == GL_PROJECT
                    SL_GL_DEPTH_BUFFER_BIT == GL_DEPTH_BUFFER_BIT,
                "matrices, modes and buffers");
 
-/* The browser's GL_FLAT (calls_run.h) for a lit frame: a triangle takes
- * the colour GL gives its provoking (last) vertex, from the lighting
- * equation in core (reference.h, with Mesa's departures, whose picture
- * the page is held to), drawn unlit.  Replicating that vertex's normal
- * instead is exact only where the colour does not depend on the position
- * (directional lights, a distant viewer). */
-typedef struct provoking_light {
-    const sl_scene *s;
-    sl_scene es; /* the lights in eye space, as GL holds them */
-    double m[16];
-    bool persp;
-} provoking_light;
-
-static void provoking_light_init(provoking_light *p, const sl_frame *f)
-{
-    p->s = f->scene;
-    sl_reference_eye_scene(f->scene, &f->camera, f->rot_x, f->rot_y, &p->es);
-    sl_reference_modelview_camera(&f->camera, f->rot_x, f->rot_y, f->scene->scale, p->m);
-    p->persp = f->camera.projection == SL_PROJ_PERSPECTIVE;
-}
-
-static void eye_point(const double m[16], const float *v, double out[3])
-{
-    for (int k = 0; k < 3; k++)
-        out[k] = m[k] * v[0] + m[4 + k] * v[1] + m[8 + k] * v[2] + m[12 + k];
-}
-
-/* glColor for the triangle (a, b, c), lit at c with normal n: front or
- * back as GL's counter-clockwise winding seen from the eye decides. */
-static void provoking_color(const provoking_light *p, const float *a, const float *b,
-                            const float *c, const float *n)
-{
-    double pa[3], pb[3], pc[3], e1[3], e2[3], nn[3], rgba[4];
-    eye_point(p->m, a, pa);
-    eye_point(p->m, b, pb);
-    eye_point(p->m, c, pc);
-    for (int k = 0; k < 3; k++) {
-        e1[k] = pb[k] - pa[k];
-        e2[k] = pc[k] - pa[k];
-    }
-    double cross[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                       e1[0] * e2[1] - e1[1] * e2[0]};
-    /* Towards the eye: +z in an orthographic view, the origin in a
-     * perspective one. */
-    double toward = p->persp ? -(cross[0] * pa[0] + cross[1] * pa[1] + cross[2] * pa[2]) : cross[2];
-    sl_reference_eye_normal(p->s, p->m, n, nn);
-    sl_reference_vertex_color_driver(&p->es, pc, nn, !(toward > 0.0), SL_DEPARTURE_ALL, rgba);
-    glColor4f((float)rgba[0], (float)rgba[1], (float)rgba[2], (float)rgba[3]);
-}
-
 /* Slides 54 and 58-65, drawn the slides' way: glBegin every frame and the
  * recursion recomputing each midpoint (the baseline the other paths are
  * measured against).  Vertex order and arithmetic match the cached mesh
  * exactly, so the image is the same. */
-static void draw_triangle(const float *a, const float *b, const float *c, bool faceted,
-                          bool provoking, const provoking_light *pl)
+static void draw_triangle(const float *a, const float *b, const float *c, bool faceted)
 {
-    if (faceted || provoking) {
-        /* One normal: the face's, or in the browser's GL_FLAT (calls_run.h)
-         * the last vertex's; lit there, the colour it gives. */
-        float fn[3];
-        if (faceted)
-            sl_triangle_normal(a, b, c, fn);
-        const float *n = faceted ? fn : c;
-        if (pl)
-            provoking_color(pl, a, b, c, n);
-        else
-            glNormal3fv(n);
+    if (faceted) {
+        float n[3];
+        sl_triangle_normal(a, b, c, n);
+        glNormal3fv(n);
         glVertex3fv(a);
         glVertex3fv(b);
         glVertex3fv(c);
@@ -123,29 +64,28 @@ static void draw_triangle(const float *a, const float *b, const float *c, bool f
     }
 }
 
-static void subdivide(const float *v1, const float *v2, const float *v3, int depth, bool faceted,
-                      bool provoking, const provoking_light *pl)
+static void subdivide(const float *v1, const float *v2, const float *v3, int depth, bool faceted)
 {
     if (depth == 0) {
-        draw_triangle(v1, v2, v3, faceted, provoking, pl);
+        draw_triangle(v1, v2, v3, faceted);
         return;
     }
     float v12[3], v23[3], v31[3];
     sl_sphere_midpoint(v1, v2, v12);
     sl_sphere_midpoint(v2, v3, v23);
     sl_sphere_midpoint(v3, v1, v31);
-    subdivide(v1, v12, v31, depth - 1, faceted, provoking, pl);
-    subdivide(v2, v23, v12, depth - 1, faceted, provoking, pl);
-    subdivide(v3, v31, v23, depth - 1, faceted, provoking, pl);
-    subdivide(v12, v23, v31, depth - 1, faceted, provoking, pl);
+    subdivide(v1, v12, v31, depth - 1, faceted);
+    subdivide(v2, v23, v12, depth - 1, faceted);
+    subdivide(v3, v31, v23, depth - 1, faceted);
+    subdivide(v12, v23, v31, depth - 1, faceted);
 }
 
-static void draw_recursive(int depth, bool faceted, bool provoking, const provoking_light *pl)
+static void draw_recursive(int depth, bool faceted)
 {
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < 20; i++)
         subdivide(sl_ico_vertices[sl_ico_faces[i][0]], sl_ico_vertices[sl_ico_faces[i][1]],
-                  sl_ico_vertices[sl_ico_faces[i][2]], depth, faceted, provoking, pl);
+                  sl_ico_vertices[sl_ico_faces[i][2]], depth, faceted);
     glEnd();
 }
 
@@ -191,37 +131,28 @@ static void draw_fan(bool flat)
     glEnd();
 }
 
-/* The browser's GL_FLAT (calls_run.h): the mesh's triangles, each with
- * its provoking (last) vertex's colour (pl), or its normal unlit. */
-static void draw_provoking(const sl_mesh *m, const provoking_light *pl)
+/* The browser's GL_FLAT (calls_run.h): the mesh's triangles unlit, each
+ * in the colour core computed for its provoking vertex (rgba, 4 floats a
+ * triangle). */
+static void draw_provoking(const sl_mesh *m, const float *rgba)
 {
+    glDisable(GL_LIGHTING);
     glBegin(GL_TRIANGLES);
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         const uint32_t *v = m->indices + 3 * (size_t)t;
-        const float *n = m->normals + 3 * (size_t)v[2];
-        if (pl)
-            provoking_color(pl, m->positions + 3 * (size_t)v[0], m->positions + 3 * (size_t)v[1],
-                            m->positions + 3 * (size_t)v[2], n);
-        else
-            glNormal3fv(n);
+        glColor4fv(rgba + 4 * (size_t)t);
         for (int k = 0; k < 3; k++)
             glVertex3fv(m->positions + 3 * (size_t)v[k]);
     }
     glEnd();
+    glEnable(GL_LIGHTING);
 }
 
 static void draw(const sl_call_draw *d, const sl_calls_gl *gl, bool flat)
 {
-    /* The browser's GL_FLAT, lit: the colours from core, drawn unlit (GL's
-     * own state: the mask pass runs the list with lighting off). */
-    bool provoking = flat && SL_CALLS_FLAT_BY_PROVOKING_VERTEX;
-    provoking_light light;
-    const provoking_light *pl = NULL;
-    if (provoking && d->frame && d->what != SL_GEOM_FAN && glIsEnabled(GL_LIGHTING)) {
-        provoking_light_init(&light, d->frame);
-        pl = &light;
-        glDisable(GL_LIGHTING);
-    }
+    /* The browser's GL_FLAT, lit: the colours core computed, when GL
+     * lights (the mask pass runs the list with lighting off). */
+    bool provoking = d->face_rgba && d->mesh && glIsEnabled(GL_LIGHTING);
     switch (d->what) {
     case SL_GEOM_NONE:
         break;
@@ -229,17 +160,11 @@ static void draw(const sl_call_draw *d, const sl_calls_gl *gl, bool flat)
         draw_fan(flat);
         break;
     case SL_GEOM_RECURSION:
-        draw_recursive(d->depth, d->face_normals, provoking, pl);
+        draw_recursive(d->depth, d->face_normals);
         break;
     case SL_GEOM_MESH: {
-        if (pl && !d->mesh) {
-            /* No CPU mesh to light (not in the browser build, whose list
-             * always fetches it): GL lights the mesh. */
-            glEnable(GL_LIGHTING);
-            pl = NULL;
-        }
-        if (provoking && d->mesh) {
-            draw_provoking(d->mesh, pl);
+        if (provoking) {
+            draw_provoking(d->mesh, d->face_rgba);
             break;
         }
         sl_gl_mesh *g = &gl->meshes[d->kind][d->depth];
@@ -257,14 +182,12 @@ static void draw(const sl_call_draw *d, const sl_calls_gl *gl, bool flat)
         if (d->rebuilt)
             sl_gl_mesh_release(gl->adaptive);
         if (provoking) {
-            draw_provoking(d->mesh, pl);
+            draw_provoking(d->mesh, d->face_rgba);
             break;
         }
         sl_gl_mesh_draw(gl->adaptive, d->mesh, d->path);
         break;
     }
-    if (pl)
-        glEnable(GL_LIGHTING);
 }
 
 void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl)

@@ -26,9 +26,10 @@ void sl_calls_run(const sl_calls *c, const sl_calls_gl *gl);
 
 /* WebGL has no flat interpolation (GLES 2 has no glShadeModel): the
  * browser build (web/CMakeLists.txt defines SL_FLAT_BY_PROVOKING_VERTEX)
- * draws a GL_FLAT frame's triangles each with its provoking vertex's
- * colour: the fan's own, or for a lit mesh the colour the lighting
- * equation in core gives that vertex (reference.h), drawn unlit; so the
+ * draws a GL_FLAT frame's triangles each in its provoking vertex's
+ * colour: the fan's own, or for a lit mesh the colour the list carries
+ * (sl_call_draw.face_rgba: the lighting equation in core at that vertex,
+ * provoking.h, computed while the list is built), drawn unlit; so the
  * picture is GL's, and the code panel shows the same calls. */
 #ifdef SL_FLAT_BY_PROVOKING_VERTEX
 #define SL_CALLS_FLAT_BY_PROVOKING_VERTEX true

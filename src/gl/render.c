@@ -24,6 +24,8 @@ struct sl_renderer {
     /* The adaptive mesh last drawn (one view's) and its GL copy. */
     sl_adaptive_slot adaptive;
     sl_gl_mesh adaptive_gl;
+    /* The browser's flat triangles' colours (calls_run.h). */
+    sl_face_colors flat_colors;
 };
 
 const double sl_render_adaptive_tols[SL_RENDER_ADAPTIVE_N_TOLS] = {
@@ -50,6 +52,7 @@ void sl_renderer_destroy(sl_renderer *r, bool gl_alive)
         sl_gl_mesh_release(&r->adaptive_gl);
     }
     sl_adaptive_slot_free(&r->adaptive);
+    free(r->flat_colors.rgba);
     sl_mesh_cache_free(&r->meshes);
     sl_view_cache_free(&r->views);
     free(r);
@@ -135,7 +138,7 @@ static bool build_list(sl_renderer *r, const sl_frame *f, int x, int y, int w, i
 {
     sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
                         &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL,
-                        SL_CALLS_FLAT_BY_PROVOKING_VERTEX};
+                        SL_CALLS_FLAT_BY_PROVOKING_VERTEX ? &r->flat_colors : NULL};
     return sl_calls_build(c, f, x, y, w, h, true, &env, err, errlen);
 }
 
@@ -192,6 +195,7 @@ bool sl_render_mask(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
         else if (k->op == SL_CALL_CLEAR_COLOR)
             k->f[0] = k->f[1] = k->f[2] = k->f[3] = 0.0f;
     }
+    c.draw.face_rgba = NULL; /* white, not the flat triangles' colours */
     GLboolean was[MASK_OFF_N];
     GLfloat colour[4];
     glGetFloatv(GL_CURRENT_COLOR, colour);

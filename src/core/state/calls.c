@@ -1,7 +1,10 @@
 /* calls.c - a frame's GL calls as data (see calls.h). */
 #include "core/state/calls.h"
 
+#include "core/light/provoking.h"
+
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "core/scene/camera.h"
@@ -379,11 +382,40 @@ static bool adaptive(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
     return true;
 }
 
+/* Whether the browser's executor draws f's mesh in its triangles'
+ * provoking colours (calls_run.h): a lit GL_FLAT frame of the sphere,
+ * when env asks for them. */
+static bool provoking_colors(const sl_frame *f, const sl_calls_env *env)
+{
+    return env && env->flat_colors && f->scene->lighting &&
+           SL_SHADE_IS_FLAT(f->scene, f->faceted);
+}
+
+/* d->face_rgba for the mesh d draws, computed into env's buffer (false
+ * when it cannot grow). */
+static bool face_colors(sl_call_draw *d, const sl_frame *f, sl_calls_env *env, char *err,
+                        size_t errlen)
+{
+    sl_face_colors *fc = env->flat_colors;
+    size_t n = d->mesh->triangle_count;
+    if (n > fc->cap) {
+        float *p = realloc(fc->rgba, (n ? n : 1) * 4 * sizeof *p);
+        if (!p) {
+            snprintf(err, errlen, "out of memory for %zu flat triangles' colours", n);
+            return false;
+        }
+        fc->rgba = p;
+        fc->cap = n;
+    }
+    sl_provoking_colors(f, d->mesh, fc->rgba);
+    d->face_rgba = fc->rgba;
+    return true;
+}
+
 /* What the frame draws, and (with env) the mesh it needs. */
 static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_env *env,
                      char *err, size_t errlen)
 {
-    d->frame = f;
     if (f->scene->object == SL_OBJECT_FAN) {
         d->what = SL_GEOM_FAN;
         d->triangles = 8;
@@ -394,7 +426,9 @@ static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
     d->normals = sl_frame_normals(f);
     if (f->adaptive) {
         d->what = SL_GEOM_ADAPTIVE;
-        return !env || adaptive(d, f, w, h, env, err, errlen);
+        if (!env || !adaptive(d, f, w, h, env, err, errlen))
+            return !env;
+        return !provoking_colors(f, env) || face_colors(d, f, env, err, errlen);
     }
     /* The text's list (no env) fetches no mesh, and names any depth. */
     if (env && (f->depth < 0 || f->depth > SL_MESH_MAX_DEPTH)) {
@@ -409,7 +443,10 @@ static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
      * bisection alone, slide 61's other two methods and averaged normals
      * (mesh_variants.h) go through
      * their cached mesh, glBegin and all on the immediate path. */
-    if (d->path == SL_DRAW_IMMEDIATE && sl_frame_is_lecture_mesh(f)) {
+    /* (In the browser a lit flat frame draws the same mesh from the
+     * cache, in its provoking colours.) */
+    if (d->path == SL_DRAW_IMMEDIATE && sl_frame_is_lecture_mesh(f) &&
+        !provoking_colors(f, env)) {
         d->what = SL_GEOM_RECURSION;
         d->face_normals = d->normals == SL_NORMALS_FACE;
         return true;
@@ -418,10 +455,11 @@ static bool geometry(sl_call_draw *d, const sl_frame *f, int w, int h, sl_calls_
     d->kind = sl_frame_mesh_kind(f);
     bool compiled = (d->path == SL_DRAW_DLIST || d->path == SL_DRAW_VBO) && env && env->compiled &&
                     (env->compiled[d->kind][d->depth] & (1u << d->path));
-    if (!env || (compiled && !env->cpu_mesh))
+    bool colors = provoking_colors(f, env);
+    if (!env || (compiled && !colors))
         return true;
     d->mesh = sl_mesh_cache_get(env->meshes, d->kind, d->depth, NULL, err, errlen);
-    return d->mesh != NULL;
+    return d->mesh != NULL && (!colors || face_colors(d, f, env, err, errlen));
 }
 
 static void end(sl_calls *c)

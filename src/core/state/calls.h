@@ -161,10 +161,9 @@ typedef struct sl_call_draw {
     sl_solid solid;
     sl_subdivision subdivision; /* the uniform mesh's (sl_subdivision_uniform) */
     sl_normals normals;
-    /* The frame the list was built for: the browser lights a flat frame's
-     * triangles from it (calls_run.h); valid while the list runs, which
-     * is right after it is built (render.c). */
-    const sl_frame *frame;
+    /* The browser's GL_FLAT, lit (calls_run.h): each triangle's colour, 4
+     * floats, from sl_calls_env.flat_colors; NULL elsewhere. */
+    const float *face_rgba;
 } sl_call_draw;
 
 /* A frame has under 120 calls (8 lights of 11 calls each, and the rest). */
@@ -196,13 +195,21 @@ void sl_adaptive_slot_free(sl_adaptive_slot *a);
  * copies exist (bit 1 << path of compiled[kind][depth], kept by the
  * executor's owner) and the adaptive mesh.  A NULL env builds the text's
  * list: the same calls, no mesh fetched. */
+/* A buffer of triangle colours, 4 floats each, owned by the renderer. */
+typedef struct sl_face_colors {
+    float *rgba;
+    size_t cap; /* triangles */
+} sl_face_colors;
+
 typedef struct sl_calls_env {
     sl_mesh_cache *meshes;
     const uint8_t (*compiled)[SL_MESH_MAX_DEPTH + 1];
     sl_adaptive_slot *adaptive;
     double default_tolerance; /* an adaptive view not picked yet (render.h) */
-    bool cpu_mesh; /* the CPU mesh even where its GL copy is compiled (the
-                      browser draws a flat mesh from it: calls_run.h) */
+    /* Non-NULL (the browser: calls_run.h): a lit GL_FLAT frame's mesh is
+     * drawn from its CPU copy, each triangle in its provoking vertex's
+     * colour, computed here (the buffer grows as needed). */
+    sl_face_colors *flat_colors;
 } sl_calls_env;
 
 /* The calls of frame f in the viewport (x, y, w, h): projection, state,
