@@ -150,9 +150,9 @@ static void draw_provoking(const sl_mesh *m, const float *rgba)
 
 static void draw(const sl_call_draw *d, const sl_calls_gl *gl, bool flat)
 {
-    /* The browser's GL_FLAT, lit: the colours core computed, when GL
-     * lights (the mask pass runs the list with lighting off). */
-    bool provoking = d->face_rgba && d->mesh && glIsEnabled(GL_LIGHTING);
+    /* The browser's GL_FLAT, lit: the colours core computed (a mask's
+     * list has none). */
+    bool provoking = d->face_rgba && d->mesh;
     switch (d->what) {
     case SL_GEOM_NONE:
         break;

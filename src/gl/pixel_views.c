@@ -152,15 +152,6 @@ sl_view_part sl_pixel_view_coverable(const uint8_t *ref_cov, int w, int h)
 static bool read_geometry(int x, int y, int w, int h, sl_view_part q, sl_image *img,
                           uint8_t *cov, char *err, size_t errlen)
 {
-    if (q.x == 0 && q.y == 0 && q.w == w && q.h == h) {
-        if (!sl_read_rgb_gl_rows(x, y, w, h, img, err, errlen))
-            return false;
-        if (!coverage_from_mask && !sl_read_coverage_gl_rows(x, y, w, h, cov, err, errlen)) {
-            sl_image_free(img);
-            return false;
-        }
-        return true;
-    }
     sl_image sub = {0};
     uint8_t *sub_cov = malloc(pixels_of(q.w, q.h));
     bool ok = sub_cov && sl_image_alloc(img, w, h, err, errlen);

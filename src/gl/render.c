@@ -100,27 +100,31 @@ sl_adaptive_info sl_render_adaptive_info(const sl_renderer *r)
     return r->adaptive.info;
 }
 
-void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
+/* The frame's state-only list, run: with its clear, or without it
+ * (over a frame just drawn at the viewport). */
+static void begin(const sl_frame *f, int x, int y, int w, int h, bool clear)
 {
     sl_calls c;
     char err[8];
     /* Without geometry nothing can fail: no mesh is fetched. */
-    if (sl_calls_build(&c, f, x, y, w, h, false, NULL, err, sizeof err))
-        sl_calls_run(&c, NULL);
-}
-
-void sl_render_begin_over(const sl_frame *f, int x, int y, int w, int h)
-{
-    sl_calls c;
-    char err[8];
     if (!sl_calls_build(&c, f, x, y, w, h, false, NULL, err, sizeof err))
         return;
     int n = 0;
     for (int i = 0; i < c.n; i++)
-        if (c.v[i].op != SL_CALL_CLEAR)
+        if (clear || c.v[i].op != SL_CALL_CLEAR)
             c.v[n++] = c.v[i];
     c.n = n;
     sl_calls_run(&c, NULL);
+}
+
+void sl_render_begin(const sl_frame *f, int x, int y, int w, int h)
+{
+    begin(f, x, y, w, h, true);
+}
+
+void sl_render_begin_over(const sl_frame *f, int x, int y, int w, int h)
+{
+    begin(f, x, y, w, h, false);
 }
 
 void sl_render_end(void)
@@ -133,12 +137,14 @@ void sl_render_end(void)
 /* The frame's call list with the renderer's meshes and lists: every
  * decision is made while the list is built; running it asks core
  * nothing. */
-static bool build_list(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h,
+/* colors: the browser's flat triangles' colours (calls_run.h), which a
+ * white mask does not use. */
+static bool build_list(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, bool colors,
                        sl_calls *c, char *err, size_t errlen)
 {
     sl_calls_env env = {&r->meshes, (const uint8_t(*)[SL_MESH_MAX_DEPTH + 1])r->compiled,
                         &r->adaptive, SL_RENDER_ADAPTIVE_DEFAULT_TOL,
-                        SL_CALLS_FLAT_BY_PROVOKING_VERTEX ? &r->flat_colors : NULL};
+                        SL_CALLS_FLAT_BY_PROVOKING_VERTEX && colors ? &r->flat_colors : NULL};
     return sl_calls_build(c, f, x, y, w, h, true, &env, err, errlen);
 }
 
@@ -151,7 +157,7 @@ bool sl_render(sl_renderer *r, const sl_frame *f, int x, int y, int w, int h, ch
         return false;
     }
     sl_calls c;
-    if (!build_list(r, f, x, y, w, h, &c, err, errlen))
+    if (!build_list(r, f, x, y, w, h, true, &c, err, errlen))
         return false;
     sl_calls_gl gl = {r->gl, r->compiled, &r->adaptive_gl};
     sl_calls_run(&c, &gl);
@@ -172,7 +178,7 @@ bool sl_render_mask(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
         return false;
     }
     sl_calls c;
-    if (!build_list(r, f, x, y, w, h, &c, err, errlen))
+    if (!build_list(r, f, x, y, w, h, false, &c, err, errlen))
         return false;
     if (c.draw.what == SL_GEOM_FAN) {
         /* It colours its own vertices, black among them: no mask (and no
@@ -195,7 +201,6 @@ bool sl_render_mask(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
         else if (k->op == SL_CALL_CLEAR_COLOR)
             k->f[0] = k->f[1] = k->f[2] = k->f[3] = 0.0f;
     }
-    c.draw.face_rgba = NULL; /* white, not the flat triangles' colours */
     GLboolean was[MASK_OFF_N];
     GLfloat colour[4];
     glGetFloatv(GL_CURRENT_COLOR, colour);

@@ -64,15 +64,6 @@ static SL_SIMD_CLONES void scan_row(const uint8_t *p, const uint8_t *over, int w
     }
 }
 
-static SL_SIMD_CLONES void scan_row_rgb(const uint8_t *p, int w, int y, int *lo, int *hi)
-{
-    for (int x = 0; x < w; x++) {
-        int on = (p[3 * x] | p[3 * x + 1] | p[3 * x + 2]) != 0;
-        lo[x] = (on & (lo[x] < 0)) ? y : lo[x];
-        hi[x] = on ? y : hi[x];
-    }
-}
-
 static SL_SIMD_CLONES void rgb_to_rgba(const uint8_t *p, uint8_t *q, int n)
 {
     for (int x = 0; x < n; x++) {
@@ -99,7 +90,11 @@ static void find_parts(sl_view_entry *e, const uint8_t *over)
      * rows in memory order (column by column the scan strides the whole
      * image: 8% of a reference frame, measured). */
     int *lo = malloc(2 * (size_t)(w > 0 ? w : 1) * sizeof *lo);
-    if (!lo) {
+    /* Without a mask, a row of zeros marks nothing. */
+    uint8_t *none = over ? NULL : calloc((size_t)(w > 0 ? w : 1), 1);
+    if (!lo || (!over && !none)) {
+        free(lo);
+        free(none);
         /* Without the spans, one part: the whole image, as RGB. */
         e->parts[0] = (sl_view_part){0, 0, w, h};
         e->n_parts = w > 0 && h > 0;
@@ -110,10 +105,7 @@ static void find_parts(sl_view_entry *e, const uint8_t *over)
         lo[x] = hi[x] = -1;
     for (int y = 0; y < h; y++) {
         const size_t o = (size_t)y * (size_t)w;
-        if (over)
-            scan_row(img->pixels + 3 * o, over + o, w, y, lo, hi);
-        else
-            scan_row_rgb(img->pixels + 3 * o, w, y, lo, hi);
+        scan_row(img->pixels + 3 * o, over ? over + o : none, w, y, lo, hi);
     }
     int last = -1; /* last column of the current part */
     for (int x = 0; x < w; x++) {
@@ -136,6 +128,7 @@ static void find_parts(sl_view_entry *e, const uint8_t *over)
         last = x;
     }
     free(lo);
+    free(none);
     e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
     for (int i = 0; e->rgba && i < e->n_parts; i++) {
         const sl_view_part *q = &e->parts[i];
