@@ -135,7 +135,15 @@ static void run_quads(const atlas *a, int cell_w, const sl_text_run *r)
     glColor4f(r->rgb[0], r->rgb[1], r->rgb[2], 1.0f);
     for (int i = 0; r->n < 0 ? r->s[i] != '\0' : i < r->n && r->s[i]; i++) {
         const sl_glyph *g = &a->glyph[index_of(r->s[i])];
-        float at = cell_w > 0 ? (float)(r->x + i * cell_w) : pen;
+        /* Each glyph at the half pixel nearest its pen.  The atlas has two
+         * columns a pixel, and stb_truetype's packer puts the quad a
+         * quarter pixel left of the pen (its oversample shift), so from a
+         * half-pixel pen every pixel centre lands on a texel centre: the
+         * linear filter returns that texel whatever its weight precision.
+         * At any other pen the filter weighs two texels, and GL
+         * implementations round those weights differently (WebGL against
+         * Mesa: 3 to 8 levels at glyph edges, measured). */
+        float at = cell_w > 0 ? (float)(r->x + i * cell_w) : roundf(pen * 2.0f) * 0.5f;
         /* yoff is down from the baseline; GL's y is up. */
         float x0 = at + g->xoff, x1 = at + g->xoff2;
         float y0 = (float)r->y - g->yoff, y1 = (float)r->y - g->yoff2;

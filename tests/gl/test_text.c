@@ -3,6 +3,7 @@
 #include "sl_test.h"
 
 #include <GL/gl.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -135,10 +136,93 @@ static void frame_after_text_is_the_frame_alone(void **state)
     sl_image_free(&img[1]);
 }
 
+/* Every pixel of a string is a texel of its atlas: the glyphs are placed at
+ * half-pixel pens (text.c), where each pixel centre is a texel centre, so
+ * the picture does not hang on how a GL implementation weighs a linear
+ * filter.  The expected picture is composed here on the CPU: for each
+ * glyph, in the order drawn, the texel under each pixel centre blended
+ * over what is there (white on black, so ink = 1 - (1 - ink)(1 - a)).
+ * Within a level: the blend's own rounding.  At the pens' own places
+ * (the sum of the advances, unrounded) the filter weighs two texels and
+ * pixels land tens of levels off. */
+static void each_pixel_is_a_texel_of_the_atlas(void **state)
+{
+    (void)state;
+    const char *s = "Wavy glyphs: 0.125 ms, polished-silver";
+    const float em = 17.25f; /* a quarter pixel: the atlas's own em (text.c) */
+    const int w = 420, h = 40, bx = 7, by = 15;
+    sl_font f = sl_font_at(SL_FACE_SANS, em);
+    int side = sl_font_atlas_side(&f);
+    unsigned char *atlas = NULL;
+    sl_glyph g[SL_FONT_GLYPHS];
+    for (; side <= 4096; side *= 2) {
+        free(atlas);
+        atlas = malloc((size_t)side * (size_t)side);
+        assert_non_null(atlas);
+        if (sl_font_bake(&f, atlas, side, g))
+            break;
+    }
+    assert_true(side <= 4096);
+    float *want = calloc((size_t)w * h, sizeof *want);
+    assert_non_null(want);
+    float pen = (float)bx;
+    for (const char *c = s; *c; c++) {
+        const sl_glyph *q = &g[(unsigned char)*c - SL_FONT_FIRST];
+        float at = roundf(pen * 2.0f) * 0.5f;
+        pen += q->advance;
+        float x0 = at + q->xoff, x1 = at + q->xoff2;
+        for (int px = 0; px < w; px++) {
+            float cx = (float)px + 0.5f;
+            if (q->x1 <= q->x0 || cx < x0 || cx >= x1)
+                continue;
+            int tx = q->x0 + (int)floorf((cx - x0) * (float)SL_FONT_OVERSAMPLE);
+            /* GL's rows go up from the baseline, the atlas's go down. */
+            for (int gy = 0; gy < h; gy++) {
+                float cy = (float)gy + 0.5f, y_top = (float)by - q->yoff;
+                float y_bottom = (float)by - q->yoff2;
+                if (cy < y_bottom || cy >= y_top)
+                    continue;
+                int ty = q->y0 + (int)floorf(y_top - cy);
+                float a = atlas[(size_t)ty * (size_t)side + (size_t)tx] / 255.0f;
+                float *v = &want[(size_t)gy * (size_t)w + (size_t)px];
+                *v = 1.0f - (1.0f - *v) * (1.0f - a);
+            }
+        }
+    }
+    char err[512];
+    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
+    assert_non_null(ctx);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    sl_text_begin(w, h);
+    sl_text_draw_face(SL_FACE_SANS, em, bx, by, s, white);
+    sl_image img = {0};
+    assert_true(sl_headless_read(ctx, &img, err, sizeof err));
+    int worst = 0;
+    long inked = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            int got = img.pixels[3 * ((size_t)(h - 1 - y) * (size_t)w + (size_t)x)];
+            int expect = (int)lroundf(want[(size_t)y * (size_t)w + (size_t)x] * 255.0f);
+            int d = abs(got - expect);
+            worst = d > worst ? d : worst;
+            inked += expect > 0;
+        }
+    printf("%ld inked pixels, largest difference from the atlas's texels %d levels\n", inked,
+           worst);
+    assert_true(inked > 500);
+    assert_true(worst <= 1);
+    sl_image_free(&img);
+    sl_headless_destroy(ctx);
+    free(want);
+    free(atlas);
+}
+
 static const struct CMUnitTest text_tests[] = {
     cmocka_unit_test(text_is_anti_aliased_and_as_wide_as_measured),
     cmocka_unit_test(text_restores_the_state_it_touches),
     cmocka_unit_test(frame_after_text_is_the_frame_alone),
+    cmocka_unit_test(each_pixel_is_a_texel_of_the_atlas),
 };
 
 SL_TEST_MAIN(text_tests)
