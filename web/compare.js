@@ -1,9 +1,12 @@
 // compare.js - two PNGs of the same size, pixel by pixel, in 8-bit levels:
-//   node web/compare.js A.png B.png
+//   node web/compare.js A.png B.png [DIFF.png]
 // prints "rmse=R off2=P max=M px=N": the RMSE over all channels, the share
 // of pixels (in %) with a channel off by more than 2 levels, the largest
 // difference.  Exit 0, or 2 when a file is no 8-bit RGB/RGBA PNG or the
-// sizes differ.  (Node's zlib inflates; the filters are PNG's five.)
+// sizes differ.  With DIFF.png it also writes where they differ: A dimmed
+// to a quarter, each pixel off by more than 2 levels in red (brighter the
+// larger the difference).  (Node's zlib inflates and deflates; the filters
+// are PNG's five.)
 'use strict';
 const fs = require('fs');
 const zlib = require('zlib');
@@ -59,12 +62,31 @@ function readPng(file) {
   return { w, h, rgb };
 }
 
-const [fa, fb] = process.argv.slice(2);
-if (!fa || !fb) die('usage: node web/compare.js A.png B.png');
+function writePng(file, w, h, rgb) {
+  const chunk = (type, data) => {
+    const len = Buffer.alloc(4), crc = Buffer.alloc(4), body = Buffer.concat([Buffer.from(type, 'latin1'), data]);
+    len.writeUInt32BE(data.length);
+    crc.writeUInt32BE(zlib.crc32(body) >>> 0);
+    return Buffer.concat([len, body, crc]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(w, 0); ihdr.writeUInt32BE(h, 4);
+  ihdr[8] = 8; ihdr[9] = 2; /* 8-bit RGB, deflate, no filter choice, no interlace */
+  const raw = Buffer.alloc(h * (3 * w + 1));
+  for (let y = 0; y < h; y++) rgb.copy(raw, y * (3 * w + 1) + 1, 3 * w * y, 3 * w * (y + 1));
+  const png = Buffer.concat([Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', ihdr),
+                             chunk('IDAT', zlib.deflateSync(raw)), chunk('IEND', Buffer.alloc(0))]);
+  const tmp = `${file}.tmp${process.pid}`;
+  fs.writeFileSync(tmp, png);
+  fs.renameSync(tmp, file);
+}
+
+const [fa, fb, fdiff] = process.argv.slice(2);
+if (!fa || !fb) die('usage: node web/compare.js A.png B.png [DIFF.png]');
 const A = readPng(fa), B = readPng(fb);
 if (A.w !== B.w || A.h !== B.h) die(`sizes differ: ${A.w}x${A.h} and ${B.w}x${B.h}`);
 let sq = 0, off2 = 0, max = 0;
-const n = A.w * A.h;
+const n = A.w * A.h, diff = fdiff ? Buffer.alloc(3 * n) : null;
 for (let i = 0; i < n; i++) {
   let worst = 0;
   for (let k = 0; k < 3; k++) {
@@ -74,5 +96,9 @@ for (let i = 0; i < n; i++) {
   }
   if (worst > 2) off2++;
   if (worst > max) max = worst;
+  if (diff)
+    for (let k = 0; k < 3; k++)
+      diff[3 * i + k] = worst > 2 ? (k === 0 ? 128 + Math.min(127, worst) : 0) : A.rgb[3 * i + k] >> 2;
 }
+if (diff) writePng(fdiff, A.w, A.h, diff);
 console.log(`rmse=${Math.sqrt(sq / (3 * n)).toFixed(3)} off2=${(100 * off2 / n).toFixed(3)} max=${max} px=${off2}`);
