@@ -74,6 +74,53 @@ static SL_SIMD_CLONES void rgb_to_rgba(const uint8_t *p, uint8_t *q, int n)
     }
 }
 
+/* The two passes over the pixels, on the cache's row pool.  The scan
+ * goes by bands of BAND rows, each with its columns' lowest and highest
+ * lit rows of its own (band b's at lo + 2 b w, its hi w further), merged
+ * after; then, once the parts are known, the rows' pixels inside them go
+ * into the RGBA copy.  Serial, the two were 14% of a reference frame at
+ * 1280x960 (perf). */
+#define BAND 16
+
+typedef struct parts_job {
+    const sl_image *img;
+    const uint8_t *over; /* the mask, or a row of zeros for every row */
+    size_t over_stride;  /* w for the mask, 0 for the row of zeros */
+    int *lo;
+    const sl_view_entry *e; /* the parts, for the copy */
+    uint8_t *rgba;
+} parts_job;
+
+static void band_scans(void *ctx, int b0, int b1)
+{
+    const parts_job *j = ctx;
+    const int w = j->img->width, h = j->img->height;
+    for (int b = b0; b < b1; b++) {
+        int *lo = j->lo + 2 * (size_t)b * (size_t)w, *hi = lo + w;
+        for (int x = 0; x < w; x++)
+            lo[x] = hi[x] = -1;
+        for (int y = b * BAND; y < (b + 1) * BAND && y < h; y++) {
+            const size_t o = (size_t)y * (size_t)w;
+            scan_row(j->img->pixels + 3 * o, j->over + (size_t)y * j->over_stride, w, y, lo, hi);
+        }
+    }
+}
+
+static void row_copies(void *ctx, int row0, int row1)
+{
+    const parts_job *j = ctx;
+    const int w = j->img->width;
+    for (int i = 0; i < j->e->n_parts; i++) {
+        const sl_view_part *q = &j->e->parts[i];
+        const int y0 = q->y > row0 ? q->y : row0;
+        const int y1 = q->y + q->h < row1 ? q->y + q->h : row1;
+        for (int y = y0; y < y1; y++) {
+            const size_t o = (size_t)y * (size_t)w + (size_t)q->x;
+            rgb_to_rgba(j->img->pixels + 3 * o, j->rgba + 4 * o, q->w);
+        }
+    }
+}
+
 /* Columns holding a pixel that is not black (or marked in over), in runs
  * that merge across gaps of up to GAP columns, each with the rows its
  * columns span; more runs than SL_VIEW_PARTS fold into the last part.
@@ -81,15 +128,16 @@ static SL_SIMD_CLONES void rgb_to_rgba(const uint8_t *p, uint8_t *q, int n)
  * read: only the parts are drawn). */
 #define GAP 16
 
-static void find_parts(sl_view_entry *e, const uint8_t *over)
+static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
 {
     const sl_image *img = &e->img;
     const int w = img->width, h = img->height;
+    const int bands = (h + BAND - 1) / BAND;
     e->n_parts = 0;
-    /* Each column's lowest and highest row, found in one pass over the
-     * rows in memory order (column by column the scan strides the whole
-     * image: 8% of a reference frame, measured). */
-    int *lo = malloc(2 * (size_t)(w > 0 ? w : 1) * sizeof *lo);
+    /* Each band's columns' lowest and highest row, found in one pass over
+     * the rows in memory order (column by column the scan strides the
+     * whole image: 8% of a reference frame, measured). */
+    int *lo = malloc(2 * (size_t)(w > 0 ? w : 1) * (size_t)(bands + 1) * sizeof *lo);
     /* Without a mask, a row of zeros marks nothing. */
     uint8_t *none = over ? NULL : calloc((size_t)(w > 0 ? w : 1), 1);
     if (!lo || (!over && !none)) {
@@ -100,12 +148,18 @@ static void find_parts(sl_view_entry *e, const uint8_t *over)
         e->n_parts = w > 0 && h > 0;
         return;
     }
+    parts_job j = {img, over ? over : none, over ? (size_t)w : 0, lo + 2 * (size_t)w, e, NULL};
+    sl_row_pool_run(pool, bands, band_scans, &j);
     int *hi = lo + w;
     for (int x = 0; x < w; x++)
         lo[x] = hi[x] = -1;
-    for (int y = 0; y < h; y++) {
-        const size_t o = (size_t)y * (size_t)w;
-        scan_row(img->pixels + 3 * o, over ? over + o : none, w, y, lo, hi);
+    /* Bands in order, so the first band to reach a column has its lowest. */
+    for (int b = 0; b < bands; b++) {
+        const int *blo = j.lo + 2 * (size_t)b * (size_t)w, *bhi = blo + w;
+        for (int x = 0; x < w; x++) {
+            lo[x] = lo[x] < 0 ? blo[x] : lo[x];
+            hi[x] = bhi[x] >= 0 ? bhi[x] : hi[x];
+        }
     }
     int last = -1; /* last column of the current part */
     for (int x = 0; x < w; x++) {
@@ -130,13 +184,9 @@ static void find_parts(sl_view_entry *e, const uint8_t *over)
     free(lo);
     free(none);
     e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
-    for (int i = 0; e->rgba && i < e->n_parts; i++) {
-        const sl_view_part *q = &e->parts[i];
-        for (int y = q->y; y < q->y + q->h; y++) {
-            const size_t o = (size_t)y * (size_t)w + (size_t)q->x;
-            rgb_to_rgba(img->pixels + 3 * o, e->rgba + 4 * o, q->w);
-        }
-    }
+    j.rgba = e->rgba;
+    if (e->rgba)
+        sl_row_pool_run(pool, h, row_copies, &j);
 }
 
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
@@ -171,7 +221,7 @@ const sl_view_entry *sl_view_cache_drawable(sl_view_cache *c, const sl_view_entr
     for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
         sl_view_entry *x = &c->e[i];
         if (x == e && !x->drawable) {
-            find_parts(x, over);
+            find_parts(x, over, sl_view_cache_pool(c));
             x->drawable = true;
         }
     }
