@@ -194,7 +194,8 @@ static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x
     bool ok = draw_geometry(r, f, x, y, w, h, cov, err, errlen);
     const sl_view_entry *re = ok ? reference_entry(r, f, w, h, err, errlen) : NULL;
     ok = re && read_geometry(x, y, w, h, sl_pixel_view_coverable(re->cov, re->img.width, re->img.height), &got, cov, err, errlen);
-    ok = ok && sl_error_pass(&got, cov, &re->img, re->cov, true, &fig, &heat, err, errlen);
+    ok = ok && sl_error_pass(&got, cov, &re->img, re->cov, true,
+                             sl_view_cache_pool(sl_renderer_views(r)), &fig, &heat, err, errlen);
     /* The parts hold the geometry's pixels too, so the heat map can be
      * drawn over the geometry frame still in the viewport. */
     if (ok)
@@ -335,7 +336,8 @@ static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, i
     if (!re)
         return false;
     if (f->view == SL_VIEW_REFERENCE)
-        return sl_error_pass(&re->img, re->cov, &re->img, re->cov, true, out, NULL, err, errlen);
+        return sl_error_pass(&re->img, re->cov, &re->img, re->cov, true,
+                             sl_view_cache_pool(sl_renderer_views(r)), out, NULL, err, errlen);
     uint8_t *cov = malloc(pixels_of(w, h));
     if (!cov) {
         snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
@@ -344,7 +346,8 @@ static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, i
     sl_image got = {0};
     bool ok = draw_geometry(r, f, x, y, w, h, cov, err, errlen) &&
               read_geometry(x, y, w, h, sl_pixel_view_coverable(re->cov, re->img.width, re->img.height), &got, cov, err, errlen) &&
-              sl_error_pass(&got, cov, &re->img, re->cov, true, out, NULL, err, errlen);
+              sl_error_pass(&got, cov, &re->img, re->cov, true,
+                            sl_view_cache_pool(sl_renderer_views(r)), out, NULL, err, errlen);
     sl_image_free(&got);
     free(cov);
     return ok;

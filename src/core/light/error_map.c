@@ -33,40 +33,38 @@ void sl_heat_color(int levels, uint8_t rgb[3])
         rgb[k] = unorm8(c[k]);
 }
 
-/* inner[at] = 1 where every pixel within SL_ERROR_INTERIOR_MARGIN
- * (Chebyshev) is covered in both masks, outside the image counting as
- * uncovered: the both-covered mask eroded along the rows, then along the
- * columns, as ANDs of shifted bytes (loops the compiler makes SIMD; runs
- * along a row carry a dependence from pixel to pixel). */
-static SL_SIMD_CLONES void interior_mask(const uint8_t *ca, const uint8_t *cb, int w, int h, uint8_t *inner,
-                          uint8_t *row_ok)
+/* The interior (error_map.h): inner = 1 where every pixel within
+ * SL_ERROR_INTERIOR_MARGIN (Chebyshev) is covered in both masks, outside
+ * the image counting as uncovered.  The both-covered mask eroded along a
+ * row into row_ok, then along the columns from 2r + 1 rows of row_ok, as
+ * ANDs of shifted bytes (loops the compiler makes SIMD; runs along a row
+ * carry a dependence from pixel to pixel). */
+static SL_SIMD_CLONES void row_eroded(const uint8_t *ca, const uint8_t *cb, int w, uint8_t *ok)
 {
     const int r = SL_ERROR_INTERIOR_MARGIN;
-    const size_t n = (size_t)w * (size_t)h;
-    /* both[at] in inner for now, 1 or 0. */
-    for (size_t at = 0; at < n; at++)
-        inner[at] = (uint8_t)((ca[at] != 0) & (cb[at] != 0));
-    memset(row_ok, 0, n);
-    for (int y = 0; y < h; y++) {
-        const uint8_t *m = inner + (size_t)y * (size_t)w;
-        uint8_t *ok = row_ok + (size_t)y * (size_t)w;
-        for (int x = r; x < w - r; x++) {
-            uint8_t v = 1;
-            for (int k = -r; k <= r; k++)
-                v &= m[x + k];
-            ok[x] = v;
-        }
+    memset(ok, 0, (size_t)w);
+    for (int x = r; x < w - r; x++) {
+        uint8_t v = 1;
+        for (int k = -r; k <= r; k++)
+            v &= (uint8_t)((ca[x + k] != 0) & (cb[x + k] != 0));
+        ok[x] = v;
     }
-    memset(inner, 0, n);
-    for (int y = r; y < h - r; y++) {
-        uint8_t *in = inner + (size_t)y * (size_t)w;
-        const uint8_t *ok = row_ok + (size_t)(y - r) * (size_t)w;
-        for (int x = 0; x < w; x++) {
-            uint8_t v = 1;
-            for (int k = 0; k <= 2 * r; k++)
-                v &= ok[(size_t)k * (size_t)w + (size_t)x];
-            in[x] = v;
-        }
+}
+
+/* Row y of inner from the rows of row_ok (w * h bytes) around it. */
+static SL_SIMD_CLONES void column_eroded(const uint8_t *row_ok, int w, int h, int y, uint8_t *in)
+{
+    const int r = SL_ERROR_INTERIOR_MARGIN;
+    if (y < r || y >= h - r) {
+        memset(in, 0, (size_t)w);
+        return;
+    }
+    const uint8_t *ok = row_ok + (size_t)(y - r) * (size_t)w;
+    for (int x = 0; x < w; x++) {
+        uint8_t v = 1;
+        for (int k = 0; k <= 2 * r; k++)
+            v &= ok[(size_t)k * (size_t)w + (size_t)x];
+        in[x] = v;
     }
 }
 
@@ -197,9 +195,85 @@ static SL_SIMD_CLONES void heat_codes(const uint8_t *pa, const uint8_t *pb, cons
     }
 }
 
+/* The pass, a row at a time over a row pool: first each row's covered
+ * span and its row of the eroded mask; then its interior row, its part
+ * of the figures and its row of the heat map.  Every row's figures are
+ * kept apart and summed after, in row order, in 64-bit integers: squares
+ * of 8-bit differences sum exactly in any order, so the figures do not
+ * depend on the threads, and the rmse is the one summed pixel by pixel in
+ * double (exact below 2^53) gave. */
+typedef struct pass_job {
+    const sl_image *img, *ref;
+    const uint8_t *img_cov, *ref_cov;
+    int *span;            /* [x0, x1) of row y at 2y, 2y + 1 */
+    uint8_t *row_ok;      /* w * h: rows eroded along x; NULL without figures */
+    uint8_t *inner;       /* w * h: the interior */
+    row_figures *rows;    /* row y's figures, NULL without figures */
+    sl_image *heat;       /* NULL without a heat map */
+    uint8_t (*hot)[3];
+    bool failed;          /* out of memory for a row's codes */
+} pass_job;
+
+static void pass_spans(void *ctx, int row0, int row1)
+{
+    pass_job *j = ctx;
+    const int w = j->img->width;
+    for (int y = row0; y < row1; y++) {
+        const size_t o = (size_t)y * (size_t)w;
+        covered_span(j->img_cov + o, j->ref_cov + o, w, &j->span[2 * y], &j->span[2 * y + 1]);
+        if (j->row_ok)
+            row_eroded(j->img_cov + o, j->ref_cov + o, w, j->row_ok + o);
+    }
+}
+
+static void pass_rows(void *ctx, int row0, int row1)
+{
+    pass_job *j = ctx;
+    const int w = j->img->width, h = j->img->height;
+    const uint8_t *pa = j->img->pixels, *pb = j->ref->pixels;
+    uint16_t *codes = j->heat ? malloc((size_t)(w > 0 ? w : 1) * sizeof *codes) : NULL;
+    if (j->heat && !codes) {
+        j->failed = true;
+        return;
+    }
+    for (int y = row0; y < row1; y++) {
+        const size_t o = (size_t)y * (size_t)w;
+        const int x0 = j->span[2 * y], x1 = j->span[2 * y + 1];
+        const uint8_t *ia = j->img_cov + o, *rb = j->ref_cov + o;
+        if (j->rows) {
+            uint8_t *in = j->inner + o;
+            column_eroded(j->row_ok, w, h, y, in);
+            /* Outside the span no pixel is covered in either image, so
+             * none is interior or counted: only the differences' squares
+             * and largest, as a stream of bytes. */
+            row_figures r = row_figures_of(pa + 3 * (o + (size_t)x0), pb + 3 * (o + (size_t)x0),
+                                           ia + x0, rb + x0, in + x0, x1 - x0);
+            int m0 = 0, m1 = 0;
+            r.sum += (int64_t)outside_sq(pa + 3 * o, pb + 3 * o, 3 * (size_t)x0, &m0);
+            r.sum += (int64_t)outside_sq(pa + 3 * (o + (size_t)x1), pb + 3 * (o + (size_t)x1),
+                                         3 * (size_t)(w - x1), &m1);
+            r.max = m0 > r.max ? m0 : r.max;
+            r.max = m1 > r.max ? m1 : r.max;
+            j->rows[y] = r;
+        }
+        if (codes) {
+            /* Only a pixel covered in either image has a colour that is
+             * not black (the map is black already), so the row from its
+             * first to its last such pixel, in two loops: the codes with
+             * no branch (SIMD), then the colours looked up. */
+            heat_codes(pa + 3 * (o + (size_t)x0), pb + 3 * (o + (size_t)x0), ia + x0, rb + x0,
+                       codes, x1 - x0);
+            uint8_t *px = j->heat->pixels + 3 * (o + (size_t)x0);
+            for (int x = 0; x < x1 - x0; x++)
+                memcpy(px + 3 * x, j->hot[codes[x]], 3);
+        }
+    }
+    free(codes);
+}
+
 bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
-                   const uint8_t *ref_cov, bool bottom_up, sl_error_figures *fig, sl_image *heat,
-                   char *err, size_t errlen)
+                   const uint8_t *ref_cov, bool bottom_up, sl_row_pool *pool,
+                   sl_error_figures *fig, sl_image *heat, char *err, size_t errlen)
 {
     if (fig)
         memset(fig, 0, sizeof *fig);
@@ -212,113 +286,70 @@ bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *
     }
     const int w = img->width, h = img->height;
     const size_t n = (size_t)w * (size_t)h;
-    uint8_t *inner = fig ? malloc(2 * (n ? n : 1)) : NULL;
-    if (fig && !inner) {
-        snprintf(err, errlen, "out of memory for the error of a %dx%d image", w, h);
-        return false;
-    }
-    if (heat && !sl_image_alloc(heat, w, h, err, errlen)) {
-        free(inner);
-        return false;
-    }
-    if (inner)
-        interior_mask(img_cov, ref_cov, w, h, inner, inner + n);
-    /* Each row's covered span, for the figures and the heat map. */
-    int *span = malloc(2 * (size_t)(h > 0 ? h : 1) * sizeof *span);
-    if (!span) {
-        snprintf(err, errlen, "out of memory for the error of a %dx%d image", w, h);
-        if (heat)
-            sl_image_free(heat);
-        free(inner);
-        return false;
-    }
-    for (int y = 0; y < h; y++)
-        covered_span(img_cov + (size_t)y * (size_t)w, ref_cov + (size_t)y * (size_t)w, w,
-                     &span[2 * y], &span[2 * y + 1]);
-    sl_error_figures f = {0};
+    /* The heat colour of every 8-bit difference, the coverage colour and
+     * black, once per pass. */
+    uint8_t hot[HEAT_CODES][3];
+    for (int d = 0; d < 256; d++)
+        sl_heat_color(d, hot[d]);
+    memcpy(hot[HEAT_COVERAGE], sl_heat_coverage_rgb, 3);
+    memset(hot[HEAT_NONE], 0, 3);
+    pass_job j = {img, ref, img_cov, ref_cov, NULL, NULL, NULL, NULL, heat, hot, false};
+    j.span = malloc(2 * (size_t)(h > 0 ? h : 1) * sizeof *j.span);
     if (fig) {
-        /* The figures a row at a time, in 64-bit integers and with no
-         * branch (a loop the compiler makes SIMD): squares of 8-bit
-         * differences sum exactly in any order, so the rmse is the one
-         * summed pixel by pixel in double (exact below 2^53) gave. */
+        j.row_ok = malloc(2 * (n ? n : 1));
+        j.inner = j.row_ok ? j.row_ok + n : NULL;
+        j.rows = malloc((size_t)(h > 0 ? h : 1) * sizeof *j.rows);
+    }
+    bool ok = j.span && (!fig || (j.row_ok && j.rows));
+    if (!ok)
+        snprintf(err, errlen, "out of memory for the error of a %dx%d image", w, h);
+    ok = ok && (!heat || sl_image_alloc(heat, w, h, err, errlen));
+    if (ok) {
+        sl_row_pool_run(pool, h, pass_spans, &j);
+        sl_row_pool_run(pool, h, pass_rows, &j);
+    }
+    if (ok && j.failed) {
+        snprintf(err, errlen, "out of memory for the heat map of a %dx%d image", w, h);
+        ok = false;
+    }
+    if (ok && fig) {
+        sl_error_figures f = {0};
         uint64_t sum = 0, isum = 0;
         for (int y = 0; y < h; y++) {
-            const size_t o = (size_t)y * (size_t)w;
-            const int x0 = span[2 * y], x1 = span[2 * y + 1];
-            /* Outside the span no pixel is covered in either image, so
-             * none is interior or counted: only the differences' squares
-             * and largest, as a stream of bytes. */
-            row_figures r = row_figures_of(img->pixels + 3 * (o + (size_t)x0),
-                                           ref->pixels + 3 * (o + (size_t)x0), img_cov + o + x0,
-                                           ref_cov + o + x0, inner + o + x0, x1 - x0);
-            int m0 = 0, m1 = 0;
-            sum += outside_sq(img->pixels + 3 * o, ref->pixels + 3 * o, 3 * (size_t)x0, &m0);
-            sum += outside_sq(img->pixels + 3 * (o + (size_t)x1),
-                              ref->pixels + 3 * (o + (size_t)x1), 3 * (size_t)(w - x1), &m1);
-            r.max = m0 > r.max ? m0 : r.max;
-            r.max = m1 > r.max ? m1 : r.max;
-            sum += (uint64_t)r.sum;
-            isum += (uint64_t)r.isum;
-            f.silhouette_px += (long)r.sil;
-            f.covered_px += (long)r.cov;
-            f.interior_px += (long)r.inn;
-            f.max = r.max > f.max ? r.max : f.max;
-            f.interior_max = r.imax > f.interior_max ? r.imax : f.interior_max;
+            const row_figures *r = &j.rows[y];
+            sum += (uint64_t)r->sum;
+            isum += (uint64_t)r->isum;
+            f.silhouette_px += (long)r->sil;
+            f.covered_px += (long)r->cov;
+            f.interior_px += (long)r->inn;
+            f.max = r->max > f.max ? r->max : f.max;
+            f.interior_max = r->imax > f.interior_max ? r->imax : f.interior_max;
         }
         double cells = 3.0 * (double)w * (double)h;
         f.rmse = cells > 0 ? sqrt((double)sum / cells) : 0.0;
         f.interior_rmse =
             f.interior_px ? sqrt((double)isum / (3.0 * (double)f.interior_px)) : 0.0;
         f.psnr = f.rmse > 0.0 ? 20.0 * log10(255.0 / f.rmse) : INFINITY;
-    }
-    uint16_t *codes = heat ? malloc((size_t)(w > 0 ? w : 1) * sizeof *codes) : NULL;
-    if (heat && !codes) {
-        snprintf(err, errlen, "out of memory for the heat map of a %dx%d image", w, h);
-        sl_image_free(heat);
-        free(inner);
-        free(span);
-        return false;
-    }
-    if (heat) {
-        /* The heat colour of every 8-bit difference, the coverage colour
-         * and black, once per pass; only a pixel covered in either image
-         * has one that is not black (the map is black already), so each
-         * row from its first to its last such pixel, in two loops: the
-         * codes with no branch (SIMD), then the colours looked up. */
-        uint8_t hot[HEAT_CODES][3];
-        for (int d = 0; d < 256; d++)
-            sl_heat_color(d, hot[d]);
-        memcpy(hot[HEAT_COVERAGE], sl_heat_coverage_rgb, 3);
-        memset(hot[HEAT_NONE], 0, 3);
-        for (int y = 0; y < h; y++) {
-            const size_t o = (size_t)y * (size_t)w;
-            const uint8_t *ia = img_cov + o, *rb = ref_cov + o;
-            const int x0 = span[2 * y], x1 = span[2 * y + 1];
-            heat_codes(img->pixels + 3 * (o + (size_t)x0), ref->pixels + 3 * (o + (size_t)x0),
-                       ia + x0, rb + x0, codes, x1 - x0);
-            uint8_t *px = heat->pixels + 3 * (o + (size_t)x0);
-            for (int x = 0; x < x1 - x0; x++)
-                memcpy(px + 3 * x, hot[codes[x]], 3);
-        }
-    }
-    free(codes);
-    free(span);
-    if (heat)
-        heat_bar(heat, bottom_up);
-    if (fig)
         *fig = f;
-    free(inner);
-    return true;
+    }
+    if (ok && heat)
+        heat_bar(heat, bottom_up);
+    if (!ok && heat)
+        sl_image_free(heat);
+    free(j.span);
+    free(j.row_ok);
+    free(j.rows);
+    return ok;
 }
 
 bool sl_error_measure(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
                       const uint8_t *ref_cov, sl_error_figures *out, char *err, size_t errlen)
 {
-    return sl_error_pass(img, img_cov, ref, ref_cov, false, out, NULL, err, errlen);
+    return sl_error_pass(img, img_cov, ref, ref_cov, false, NULL, out, NULL, err, errlen);
 }
 
 bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
                  const uint8_t *ref_cov, sl_image *out, char *err, size_t errlen)
 {
-    return sl_error_pass(img, img_cov, ref, ref_cov, false, NULL, out, err, errlen);
+    return sl_error_pass(img, img_cov, ref, ref_cov, false, NULL, NULL, out, err, errlen);
 }

@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "core/image/image.h"
+#include "core/light/row_pool.h"
 
 /* How far an image is from the reference, in 8-bit levels:
  *   rmse, max, psnr   over every pixel and channel of the image;
@@ -61,9 +62,11 @@ bool sl_heat_map(const sl_image *img, const uint8_t *img_cov, const sl_image *re
  * pass over the two images; either may be NULL.  bottom_up: the rows are
  * glReadPixels' (bottom row first), which moves only the colour bar (its
  * 0 stays at the bottom of the picture); the figures do not depend on the
- * row order.  Masks as for sl_error_measure. */
+ * row order.  The rows are shared out over pool (NULL: this thread
+ * alone); the figures and the map do not depend on its threads.  Masks
+ * as for sl_error_measure. */
 bool sl_error_pass(const sl_image *img, const uint8_t *img_cov, const sl_image *ref,
-                   const uint8_t *ref_cov, bool bottom_up, sl_error_figures *fig, sl_image *heat,
-                   char *err, size_t errlen);
+                   const uint8_t *ref_cov, bool bottom_up, sl_row_pool *pool,
+                   sl_error_figures *fig, sl_image *heat, char *err, size_t errlen);
 
 #endif

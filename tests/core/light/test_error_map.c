@@ -92,7 +92,7 @@ static void one_pass_is_the_definitions(void **state)
                 }
             }
         sl_error_figures f, fb;
-        assert_true(sl_error_pass(&a, ca, &b, cb, false, &f, &heat, err, sizeof err));
+        assert_true(sl_error_pass(&a, ca, &b, cb, false, NULL, &f, &heat, err, sizeof err));
         assert_int_equal(f.interior_px, inner);
         assert_int_equal(f.silhouette_px, sil);
         assert_int_equal(f.covered_px, covered);
@@ -126,12 +126,22 @@ static void one_pass_is_the_definitions(void **state)
         /* The heat map alone is the same image. */
         assert_true(sl_heat_map(&a, ca, &b, cb, &alone, err, sizeof err));
         assert_memory_equal(alone.pixels, heat.pixels, (size_t)w * h * 3);
+        sl_image_free(&alone);
+        /* Rows shared out over three threads: the same figures and map. */
+        sl_row_pool *pool = sl_row_pool_create(3);
+        assert_non_null(pool);
+        sl_error_figures fp;
+        assert_true(sl_error_pass(&a, ca, &b, cb, false, pool, &fp, &alone, err, sizeof err));
+        assert_int_equal(sl_row_pool_threads(pool), 3);
+        assert_memory_equal(&f, &fp, sizeof f);
+        assert_memory_equal(alone.pixels, heat.pixels, (size_t)w * h * 3);
+        sl_row_pool_destroy(pool);
         /* GL's row order: the same figures, the heat map upside down. */
         sl_image_flip_rows(&a);
         sl_image_flip_rows(&b);
         flip_mask(ca, w, h);
         flip_mask(cb, w, h);
-        assert_true(sl_error_pass(&a, ca, &b, cb, true, &fb, &heat_bu, err, sizeof err));
+        assert_true(sl_error_pass(&a, ca, &b, cb, true, NULL, &fb, &heat_bu, err, sizeof err));
         assert_memory_equal(&f, &fb, sizeof f);
         sl_image_flip_rows(&heat_bu);
         assert_memory_equal(heat.pixels, heat_bu.pixels, (size_t)w * h * 3);
@@ -152,7 +162,7 @@ static void sizes_must_match(void **state)
     sl_error_figures f;
     assert_true(sl_image_alloc(&a, 8, 8, err, sizeof err));
     assert_true(sl_image_alloc(&b, 8, 7, err, sizeof err));
-    assert_false(sl_error_pass(&a, c, &b, c, false, &f, &heat, err, sizeof err));
+    assert_false(sl_error_pass(&a, c, &b, c, false, NULL, &f, &heat, err, sizeof err));
     assert_non_null(strstr(err, "8x8"));
     assert_null(heat.pixels);
     sl_image_free(&a);
