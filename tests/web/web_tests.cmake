@@ -34,4 +34,11 @@ if(SHADING_WEB_TESTS)
             $<TARGET_FILE:shading-render> ${CMAKE_BINARY_DIR}/web-pictures)
   set_tests_properties(web.pictures PROPERTIES LABELS web TIMEOUT 900
     FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
+  # The error view by its definition, in the page and natively: the heat
+  # map of the compared mode's picture against the reference, pixel for
+  # pixel (so the page's error view is its own GL's error).
+  add_test(NAME web.error_view
+    COMMAND ${SL_TESTS}/web/heat_check.sh $<TARGET_FILE:shading-render> ${CMAKE_BINARY_DIR}/web-error-view)
+  set_tests_properties(web.error_view PROPERTIES LABELS web TIMEOUT 300
+    FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
 endif()
