@@ -78,8 +78,8 @@ static SL_SIMD_CLONES void rgb_to_rgba(const uint8_t *p, uint8_t *q, int n)
  * goes by bands of BAND rows, each with its columns' lowest and highest
  * lit rows of its own (band b's at lo + 2 b w, its hi w further), merged
  * after; then, once the parts are known, the rows' pixels inside them go
- * into the RGBA copy.  Serial, the two were 14% of a reference frame at
- * 1280x960 (perf). */
+ * into the RGBA copy.  On the main thread alone, the two were 9% of a
+ * 1280x960 reference frame's CPU time (perf). */
 #define BAND 16
 
 typedef struct parts_job {
