@@ -17,12 +17,8 @@
 'use strict';
 const fs = require('fs');
 const http = require('http');
-const os = require('os');
 const path = require('path');
-const { spawn } = require('child_process');
-
-const root = process.env.WEB_BUILD_DIR || path.join(__dirname, '..', 'build-web');
-const chromium = process.env.CHROMIUM || '/usr/lib/chromium/chromium-headless-shell';
+const { root, chromium, serveFile, startBrowser, stopBrowser, lastLines } = require('./browser.js');
 const timeoutMs = 1000 * Number(process.env.WEB_TIMEOUT || 120);
 const OUTPUT_FLAGS = new Set(['-o', '--output', '--save-state', '--export-c']);
 const MAX_SIDE_FILES = 400, MAX_SIDE_BYTES = 8 << 20;
@@ -92,8 +88,6 @@ const job = {
   outputs: pageArgs.filter((a) => a.includes('/sl-out/')).map((a) => a.slice(a.indexOf('/sl-out/'))),
 };
 
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
-                '.json': 'application/json', '.css': 'text/css', '.png': 'image/png' };
 let browser = null, finished = false;
 const server = http.createServer((req, res) => {
   const url = new URL(req.url, 'http://localhost');
@@ -115,12 +109,7 @@ const server = http.createServer((req, res) => {
   }
   const f = url.pathname.match(/^\/sl-file\/(\d+)$/);
   if (f && Number(f[1]) < job.files.length) return res.end(fs.readFileSync(job.files[Number(f[1])]));
-  const p = path.join(root, path.normalize(decodeURIComponent(url.pathname)).replace(/^(\.\.[/\\])+/, ''));
-  fs.readFile(p, (err, data) => {
-    if (err) { res.writeHead(404); return res.end(); }
-    res.writeHead(200, { 'Content-Type': types[path.extname(p)] || 'application/octet-stream' });
-    res.end(data);
-  });
+  serveFile(url, res);
 });
 
 function done(r) {
@@ -131,31 +120,9 @@ function done(r) {
   finish(typeof r.status === 'number' ? r.status : 1);
 }
 
-let profile = null, log = null;
-// The browser's profile is removed once it has exited (it writes there
-// until then); WEB_KEEP=1 keeps it and its log, for a look.
 function finish(status) {
   server.close();
-  // The browser's helpers (GPU, renderer, network) share its process
-  // group and write to the profile until they end: the group is killed,
-  // and a profile that cannot be removed is reported, never the result.
-  const end = () => {
-    if (profile && !process.env.WEB_KEEP) {
-      try {
-        fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
-      } catch (e) {
-        process.stderr.write(`web: could not remove ${profile}: ${e.code || e.message}\n`);
-      }
-    } else if (profile) process.stderr.write(`web: browser log kept in ${log}\n`);
-    process.exit(status);
-  };
-  if (browser && browser.exitCode === null && browser.signalCode === null) {
-    browser.removeAllListeners('exit');
-    browser.on('exit', () => setTimeout(end, 200));
-    try { process.kill(-browser.pid, 'SIGKILL'); } catch (e) { browser.kill('SIGKILL'); }
-  } else {
-    end();
-  }
+  stopBrowser(browser, () => process.exit(status));
 }
 
 if (servePort !== null) {
@@ -164,31 +131,20 @@ if (servePort !== null) {
   });
 } else server.listen(0, '127.0.0.1', () => {
   const url = `http://127.0.0.1:${server.address().port}/${page}?prog=${prog}`;
-  profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sl-chromium-'));
-  log = path.join(profile, 'chromium.log');
-  // WebGL 1 from SwiftShader (no GPU); no sandbox as root; none of the
-  // background connections a closed network refuses.
-  const flags = ['--headless', '--use-gl=angle', '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--disable-quic',
-    '--disable-features=Translate,MediaRouter', '--enable-logging=stderr', '--v=0',
-    `--user-data-dir=${profile}`, url];
-  if (process.getuid && process.getuid() === 0) flags.unshift('--no-sandbox');
-  const out = fs.openSync(log, 'w');
-  browser = spawn(chromium, flags, { stdio: ['ignore', out, out], detached: true });
-  browser.on('error', (e) => { if (!finished) { finished = true; process.stderr.write(`web: cannot start ${chromium}: ${e.message}\n`); finish(1); } });
-  browser.on('exit', (code) => {
+  browser = startBrowser(url);
+  browser.child.on('error', (e) => { if (!finished) { finished = true; process.stderr.write(`web: cannot start ${chromium}: ${e.message}\n`); finish(1); } });
+  browser.child.on('exit', (code) => {
     if (finished) return;
     finished = true;
     process.stderr.write(`web: ${chromium} ended (status ${code}) before the page reported\n`);
-    process.stderr.write(fs.readFileSync(log, 'utf8').split('\n').slice(-15).join('\n') + '\n');
+    process.stderr.write(lastLines(browser) + '\n');
     finish(1);
   });
   setTimeout(() => {
     if (finished) return;
     finished = true;
     process.stderr.write(`web: the page did not report within ${timeoutMs / 1000} s; the browser's last lines:\n`);
-    process.stderr.write(fs.readFileSync(log, 'utf8').split('\n').slice(-15).join('\n') + '\n');
+    process.stderr.write(lastLines(browser) + '\n');
     finish(1);
   }, timeoutMs);
 });
