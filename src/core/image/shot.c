@@ -30,8 +30,11 @@ bool sl_shot_reserve(sl_shot *s, char *err, size_t errlen)
     if (n + 1 + strlen(s->name) + 1 > sizeof s->path)
         n = sizeof s->path - strlen(s->name) - 2;
     memcpy(s->path, cwd, n);
-    s->path[n] = SL_PATH_SEP;
-    memcpy(s->path + n + 1, s->name, strlen(s->name) + 1);
+    /* A root ("/", the page's working directory, or "C:\") ends in its
+     * separator already. */
+    if (n == 0 || (s->path[n - 1] != '/' && s->path[n - 1] != SL_PATH_SEP))
+        s->path[n++] = SL_PATH_SEP;
+    memcpy(s->path + n, s->name, strlen(s->name) + 1);
     return true;
 }
 
