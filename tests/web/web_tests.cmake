@@ -37,6 +37,14 @@ if(SHADING_WEB_TESTS)
   # The error view by its definition, in the page and natively: the heat
   # map of the compared mode's picture against the reference, pixel for
   # pixel (so the page's error view is its own GL's error).
+  # The page a student opens (index.html), driven through the DevTools
+  # protocol: the URL's state, keys, drag, wheel, resizing, s's downloads,
+  # a file chosen or dropped, and the refusals (web/page_test.js).
+  add_test(NAME web.page
+    COMMAND node --experimental-websocket ${SL_SRC}/web/page_test.js
+            $<TARGET_FILE:shading-render> ${CMAKE_BINARY_DIR}/web-page)
+  set_tests_properties(web.page PROPERTIES LABELS web TIMEOUT 300
+    FIXTURES_REQUIRED web_build ENVIRONMENT "WEB_BUILD_DIR=${SL_WEB_OUT}")
   add_test(NAME web.error_view
     COMMAND ${SL_TESTS}/web/heat_check.sh $<TARGET_FILE:shading-render> ${CMAKE_BINARY_DIR}/web-error-view)
   set_tests_properties(web.error_view PROPERTIES LABELS web TIMEOUT 300

@@ -356,8 +356,9 @@ size_t sl_lab_help(sl_help_row *rows, size_t max)
      * browser"); web/CMakeLists.txt defines the macro. */
     if (n < max) {
         snprintf(rows[n].keys, sizeof rows[n].keys, "web");
-        rows[n++].what = "the page draws through WebGL: lines, text edges and the error "
-                         "view's outline differ a little from GL (README)";
+        rows[n++].what = "the page draws through WebGL (lines and the error view's heat map "
+                         "differ a little from GL: README); C-o, or a file dropped on the page, "
+                         "opens a scene, saved state, tour or exercises";
     }
 #endif
     return n;
