@@ -10,7 +10,8 @@
 //  - s downloads the picture and the state, and SHADING_RENDER draws that
 //    state file to the page's picture (within the web bound);
 //  - a file chosen in the page's file input, and a file dropped on the
-//    page, is opened: a saved state with --scene, a tour with --tour;
+//    page, is opened: a saved state with --scene, a tour with --tour,
+//    exercises with --exercise;
 //  - a file the lab refuses is named, with the lab's reason, on the page;
 //    one too large is refused before the lab sees it.
 // Screenshots of the help at 400x300 and 1280x960 go to OUT_DIR for a look.
@@ -234,6 +235,21 @@ async function main() {
     title = await evaluate('location.hash + " " + document.title + " | " + document.getElementById("status").textContent').catch(() => title);
     check(title && title.startsWith('#--tour=tours/lecture10.ini ') && title.includes(mode),
       `a tour dropped on the page opens at its first step (${mode})`, title);
+
+    // Exercises chosen: opened with --exercise, the first one shown.
+    const exercises = path.resolve(__dirname, '..', 'exercises', 'lecture10.ini');
+    const { root: docE } = await page('DOM.getDocument');
+    const { nodeId: nE } = await page('DOM.querySelector', { nodeId: docE.nodeId, selector: '#open' });
+    await page('DOM.setFileInputFiles', { nodeId: nE, files: [exercises] });
+    const t5 = Date.now();
+    while (Date.now() - t5 < WAIT_MS) {
+      title = await evaluate('location.hash + " | " + document.getElementById("status").textContent').catch(() => null);
+      if (title && title.startsWith('#--exercise=')) break;
+      await sleep(100);
+    }
+    await sleep(500);
+    title = await evaluate('location.hash + " | " + document.getElementById("status").textContent').catch(() => title);
+    check(title === '#--exercise=exercises/lecture10.ini | ', 'exercises chosen open (--exercise), the lab running', title);
 
     // A file the lab refuses: its reason on the page.
     const bad = path.join(out, 'bad.ini');
