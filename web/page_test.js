@@ -197,71 +197,61 @@ async function main() {
       check(rmse <= 1.5 && off <= 0.2, 'the downloaded state, drawn natively, is the downloaded picture', cmp);
     }
 
-    // Opening files: a saved state through the file input, a tour dropped.
+    // Opening files.  choose(file): the file as if picked in the page's
+    // file input; seen(until): the URL's fragment, the title and the
+    // status line once until() accepts them (or the last read after
+    // WAIT_MS), half a second after, so that a page reloading has settled.
+    const choose = async (file) => {
+      const { root: doc } = await page('DOM.getDocument');
+      const { nodeId } = await page('DOM.querySelector', { nodeId: doc.nodeId, selector: '#open' });
+      await page('DOM.setFileInputFiles', { nodeId, files: [file] });
+    };
+    const PAGE_SEEN = 'location.hash + " " + document.title + " | " + document.getElementById("status").textContent';
+    const seen = async (until) => {
+      let v = '';
+      for (const t = Date.now(); Date.now() - t < WAIT_MS; await sleep(100)) {
+        v = (await evaluate(PAGE_SEEN).catch(() => '')) || '';
+        if (until(v)) break;
+      }
+      await sleep(500);
+      return (await evaluate(PAGE_SEEN).catch(() => v)) || v;
+    };
+
+    // A saved state through the file input: --scene.
     const stateFile = path.join(out, 'my state.ini');
     execFileSync(native, ['--scene', 'highlight', '--mode', 'interpolate', '--depth', '5', '--save-state', stateFile]);
     await size(640, 480);
     await navigate('--trace');
     await waitLine((l) => l.startsWith('frame '));
-    const { root: doc } = await page('DOM.getDocument');
-    const { nodeId } = await page('DOM.querySelector', { nodeId: doc.nodeId, selector: '#open' });
-    lines = [];
-    await page('DOM.setFileInputFiles', { nodeId, files: [stateFile] });
-    let title = null;
-    const t2 = Date.now();
-    while (Date.now() - t2 < WAIT_MS) {
-      title = await evaluate('location.hash + " " + document.title').catch(() => null);
-      if (title && title.includes('depth 5')) break;
-      await sleep(100);
-    }
-    check(title && title.startsWith('#--scene=opened/my_state.ini ') && title.includes('interpolate, depth 5'),
-      'a state chosen in the file input opens (--scene)', title);
+    await choose(stateFile);
+    let v = await seen((t) => t.includes('depth 5'));
+    check(v.startsWith('#--scene=opened/my_state.ini ') && v.includes('interpolate, depth 5'),
+      'a state chosen in the file input opens (--scene)', v);
 
+    // A tour dropped on the page: --tour, at the first step's mode.
     const tour = path.resolve(__dirname, '..', 'tours', 'lecture10.ini');
-    await page('Input.dispatchDragEvent', { type: 'dragEnter', x: 300, y: 200, data: { items: [], files: [tour], dragOperationsMask: 1 } });
-    await page('Input.dispatchDragEvent', { type: 'dragOver', x: 300, y: 200, data: { items: [], files: [tour], dragOperationsMask: 1 } });
-    await page('Input.dispatchDragEvent', { type: 'drop', x: 300, y: 200, data: { items: [], files: [tour], dragOperationsMask: 1 } });
+    for (const type of ['dragEnter', 'dragOver', 'drop'])
+      await page('Input.dispatchDragEvent', { type, x: 300, y: 200, data: { items: [], files: [tour], dragOperationsMask: 1 } });
     const stepState = path.join(out, 'tour-step1.ini');
     execFileSync(native, ['--tour', tour, '--step', '1', '--save-state', stepState]);
-    const step = fs.readFileSync(stepState, 'utf8');
-    const mode = step.match(/^mode = (\S+)$/m)[1];
-    const t3 = Date.now();
-    while (Date.now() - t3 < WAIT_MS) {
-      title = await evaluate('location.hash + " " + document.title').catch(() => null);
-      if (title && title.startsWith('#--tour=')) break;
-      await sleep(100);
-    }
-    await sleep(500);
-    title = await evaluate('location.hash + " " + document.title + " | " + document.getElementById("status").textContent').catch(() => title);
-    check(title && title.startsWith('#--tour=tours/lecture10.ini ') && title.includes(mode),
-      `a tour dropped on the page opens at its first step (${mode})`, title);
+    const mode = fs.readFileSync(stepState, 'utf8').match(/^mode = (\S+)$/m)[1];
+    v = await seen((t) => t.startsWith('#--tour='));
+    check(v.startsWith('#--tour=tours/lecture10.ini ') && v.includes(mode) && v.endsWith(' | '),
+      `a tour dropped on the page opens at its first step (${mode})`, v);
 
-    // Exercises chosen: opened with --exercise, the first one shown.
-    const exercises = path.resolve(__dirname, '..', 'exercises', 'lecture10.ini');
-    const { root: docE } = await page('DOM.getDocument');
-    const { nodeId: nE } = await page('DOM.querySelector', { nodeId: docE.nodeId, selector: '#open' });
-    await page('DOM.setFileInputFiles', { nodeId: nE, files: [exercises] });
-    const t5 = Date.now();
-    while (Date.now() - t5 < WAIT_MS) {
-      title = await evaluate('location.hash + " | " + document.getElementById("status").textContent').catch(() => null);
-      if (title && title.startsWith('#--exercise=')) break;
-      await sleep(100);
-    }
-    await sleep(500);
-    title = await evaluate('location.hash + " | " + document.getElementById("status").textContent').catch(() => title);
-    check(title === '#--exercise=exercises/lecture10.ini | ', 'exercises chosen open (--exercise), the lab running', title);
+    // Exercises chosen: --exercise, the lab running.
+    await choose(path.resolve(__dirname, '..', 'exercises', 'lecture10.ini'));
+    v = await seen((t) => t.startsWith('#--exercise='));
+    check(v.startsWith('#--exercise=exercises/lecture10.ini ') && v.endsWith(' | '),
+      'exercises chosen open (--exercise), the lab running', v);
 
     // A file the lab refuses: its reason on the page.
     const bad = path.join(out, 'bad.ini');
     fs.writeFileSync(bad, '[view]\nmode = sideways\n');
-    const { root: doc2 } = await page('DOM.getDocument');
-    const { nodeId: n2 } = await page('DOM.querySelector', { nodeId: doc2.nodeId, selector: '#open' });
-    await page('DOM.setFileInputFiles', { nodeId: n2, files: [bad] });
-    let st = '';
-    const t4 = Date.now();
-    while (Date.now() - t4 < WAIT_MS && !st.includes('sideways'))
-      st = (await evaluate('document.getElementById("status").textContent').catch(() => '')) || '', await sleep(100);
-    check(st.includes('sideways') && st.includes('status 2'), 'a file the lab refuses: its reason on the page', st.trim().replace(/\n/g, ' | '));
+    await choose(bad);
+    v = await seen((t) => t.includes('sideways'));
+    check(v.includes('sideways') && v.includes('status 2'), 'a file the lab refuses: its reason on the page',
+      v.trim().replace(/\n/g, ' | '));
 
     // One too large: refused by the page, the lab left running.
     const big = path.join(out, 'big.ini');
@@ -269,16 +259,13 @@ async function main() {
     await navigate('--trace');
     const running = await waitLine((l) => l.startsWith('frame '));
     check(running !== null, 'the page starts again after the lab stopped');
-    const { root: doc3 } = await page('DOM.getDocument');
-    const { nodeId: n3 } = await page('DOM.querySelector', { nodeId: doc3.nodeId, selector: '#open' });
-    await page('DOM.setFileInputFiles', { nodeId: n3, files: [big] });
-    await sleep(500);
-    st = (await evaluate('location.hash + " | " + document.getElementById("status").textContent')) || '';
-    check(st.startsWith('#--trace | ') && st.includes("'big.ini' is 2.0 MB"), 'a file over 1 MB is refused, the lab kept', st);
+    await choose(big);
+    v = await seen((t) => t.includes('MB'));
+    check(v.startsWith('#--trace ') && v.includes("'big.ini' is 2.0 MB"), 'a file over 1 MB is refused, the lab kept', v);
     const n0 = lines.length;
     await key('2', 'Digit2', '2');
     const after = await waitLine(frameWith({ mode: 'interpolate' }), n0);
-    st = (await evaluate('document.getElementById("status").textContent')) || '';
+    const st = (await evaluate('document.getElementById("status").textContent')) || '';
     check(after !== null && st === '', 'the lab runs on under the refusal, which the next key clears', st);
 
     // The help at a small window and a projector's, for a look.
