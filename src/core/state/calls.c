@@ -216,8 +216,12 @@ static void state(sl_calls *c, const sl_frame *f)
 }
 
 /* The clear, kept inside this viewport by the scissor, so the compare
- * view can draw several frames side by side. */
-static void clear(sl_calls *c, int x, int y, int w, int h)
+ * view can draw several frames side by side.  A per-pixel view is pixels
+ * put by glDrawPixels with the depth test off: nothing in it reads or
+ * writes depth, and every frame drawn after it in the viewport clears its
+ * own.  So it clears colour alone: on llvmpipe the depth clear was 15% of
+ * a 1280x960 reference frame (measured, 4.35-4.61 against 3.67-3.99 ms). */
+static void clear(sl_calls *c, const sl_frame *f, int x, int y, int w, int h)
 {
     const sl_call_part P = SL_PART_CLEAR;
     add_e(c, SL_CALL_ENABLE, P, SL_SHOW_NEVER, SL_GL_SCISSOR_TEST);
@@ -228,7 +232,8 @@ static void clear(sl_calls *c, int x, int y, int w, int h)
     k->i[3] = h;
     static const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     add_fv(c, SL_CALL_CLEAR_COLOR, P, SL_SHOW_NEVER, 0, 0, black, 4);
-    add_e(c, SL_CALL_CLEAR, P, SL_SHOW, SL_GL_COLOR_BUFFER_BIT | SL_GL_DEPTH_BUFFER_BIT);
+    add_e(c, SL_CALL_CLEAR, P, SL_SHOW,
+          SL_GL_COLOR_BUFFER_BIT | (f->view == SL_VIEW_GEOMETRY ? SL_GL_DEPTH_BUFFER_BIT : 0u));
     add_e(c, SL_CALL_DISABLE, P, SL_SHOW_NEVER, SL_GL_SCISSOR_TEST);
 }
 
@@ -481,7 +486,7 @@ bool sl_calls_build(sl_calls *c, const sl_frame *f, int x, int y, int w, int h,
         return false;
     projection(c, &f->camera, x, y, w, h);
     state(c, f);
-    clear(c, x, y, w, h);
+    clear(c, f, x, y, w, h);
     modelview(c, f);
     if (with_geometry) {
         add(c, SL_CALL_DRAW, SL_PART_DRAW, SL_SHOW);

@@ -409,6 +409,33 @@ static void panel_follows_the_state(void **state)
     free(t);
 }
 
+/* The clear is the list's: a geometry frame clears colour and depth, a
+ * per-pixel view (pixels put with the depth test off) colour alone. */
+static void clear_names_the_buffers_the_frame_uses(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("lecture", &s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = &s;
+    static const struct {
+        sl_frame_view view;
+        const char *clear;
+    } want[] = {
+        {SL_VIEW_GEOMETRY, "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n"},
+        {SL_VIEW_REFERENCE, "glClear(GL_COLOR_BUFFER_BIT);\n"},
+        {SL_VIEW_ERROR, "glClear(GL_COLOR_BUFFER_BIT);\n"},
+    };
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        f.view = want[i].view;
+        char *t = sl_glcalls_panel(&f, 512, 512);
+        assert_non_null(t);
+        has(t, want[i].clear);
+        free(t);
+    }
+}
+
 static void export_has_the_lecture_structure(void **state)
 {
     (void)state;
@@ -539,6 +566,7 @@ static const struct CMUnitTest glcalls_tests[] = {
     cmocka_unit_test(scene_shade_overrides_the_mode),
     cmocka_unit_test(normalization_lesson_calls),
     cmocka_unit_test(panel_follows_the_state),
+    cmocka_unit_test(clear_names_the_buffers_the_frame_uses),
     cmocka_unit_test(export_has_the_lecture_structure),
     cmocka_unit_test(export_has_the_camera),
     cmocka_unit_test(back_material_writes_front_and_back),
