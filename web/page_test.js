@@ -250,7 +250,8 @@ async function main() {
     fs.writeFileSync(bad, '[view]\nmode = sideways\n');
     await choose(bad);
     v = await seen((t) => t.includes('sideways'));
-    check(v.includes('sideways') && v.includes('status 2'), 'a file the lab refuses: its reason on the page',
+    check(v.includes('sideways') && v.includes('status 2') && v.includes('to start afresh'),
+      'a file the lab refuses: its reason on the page, and the way out',
       v.trim().replace(/\n/g, ' | '));
 
     // One too large: refused by the page, the lab left running.
