@@ -176,8 +176,13 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
         c.triangles = ad->triangles;
         c.vertices = ad->vertices;
     }
-    add(h, &n, max, 5, SL_INK_TEXT, "%llu triangles  %llu vertices",
-        (unsigned long long)c.triangles, (unsigned long long)c.vertices);
+    /* The reference view draws no mesh (slide 48's equation at every
+     * pixel): the depth's counts would read as if it did. */
+    if (!all_modes && shown_of(lab).reference)
+        add(h, &n, max, 5, SL_INK_TEXT, "no triangles: every pixel lit by the equation");
+    else
+        add(h, &n, max, 5, SL_INK_TEXT, "%llu triangles  %llu vertices",
+            (unsigned long long)c.triangles, (unsigned long long)c.vertices);
     if (ad && ad->interior_rmse >= 0.0)
         add(h, &n, max, 6, SL_INK_TEXT, "adaptive: tolerance %g, interior rmse %.2f, levels 0-%d",
             ad->tolerance, ad->interior_rmse, ad->deepest);

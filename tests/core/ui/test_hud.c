@@ -787,6 +787,23 @@ static void per_pixel_views_say_they_are_filled(void **state)
     assert_string_equal(title, "shading-lab: reference (depth 2 unused)");
 }
 
+/* The reference view draws no mesh: its HUD gives no triangle counts
+ * (it showed the depth's 320 triangles, as if they were drawn); the
+ * error view draws the compared mode's, and counts them. */
+static void reference_view_counts_no_triangles(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    sl_lab_key(&lab, '3');
+    assert_string_equal(item_line(&lab, "320 triangles"), "320 triangles  162 vertices");
+    sl_lab_key(&lab, '4');
+    assert_string_equal(item_line(&lab, "no triangles"),
+                        "no triangles: every pixel lit by the equation");
+    sl_lab_key(&lab, '5');
+    assert_string_equal(item_line(&lab, "320 triangles"), "320 triangles  162 vertices");
+}
+
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
  * after r at flat depth 0). */
 static void messages_expire(void **state)
@@ -1033,6 +1050,7 @@ static void a_paged_view_says_how_to_reach_the_rest(void **state)
 
 static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(a_paged_view_says_how_to_reach_the_rest),
+    cmocka_unit_test(reference_view_counts_no_triangles),
     cmocka_unit_test(overlays_never_cover_the_sphere_or_each_other),
     cmocka_unit_test(the_hud_shows_at_every_size),
     cmocka_unit_test(compare_hud_stays_in_the_empty_cell),
