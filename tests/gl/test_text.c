@@ -15,6 +15,19 @@
 
 static const float white[3] = {1.0f, 1.0f, 1.0f};
 
+/* A w x h context cleared to black, in text's pixel projection. */
+static sl_headless *black_text_context(int w, int h)
+{
+    char err[512];
+    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
+    if (!ctx)
+        fail_msg("no %dx%d context: %s", w, h, err);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    sl_text_begin(w, h);
+    return ctx;
+}
+
 /* The columns with ink in a w x h image (rows top first), and how many
  * pixels are partly inked (anti-aliased edges) and fully inked. */
 static void ink_of(const sl_image *img, int *x0, int *x1, long *partial, long *full)
@@ -44,11 +57,7 @@ static void text_is_anti_aliased_and_as_wide_as_measured(void **state)
     for (size_t k = 0; k < 4; k++) {
         const int w = 1400, h = 80;
         char err[512];
-        sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
-        assert_non_null(ctx);
-        glClearColor(0, 0, 0, 1);
-        glClear(GL_COLOR_BUFFER_BIT);
-        sl_text_begin(w, h);
+        sl_headless *ctx = black_text_context(w, h);
         sl_text_draw_scaled(10, 30, s, white, scales[k]);
         sl_image img = {0};
         assert_true(sl_headless_read(ctx, &img, err, sizeof err));
@@ -190,11 +199,7 @@ static void each_pixel_is_a_texel_of_the_atlas(void **state)
         }
     }
     char err[512];
-    sl_headless *ctx = sl_headless_create(w, h, err, sizeof err);
-    assert_non_null(ctx);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    sl_text_begin(w, h);
+    sl_headless *ctx = black_text_context(w, h);
     sl_text_draw_face(SL_FACE_SANS, em, bx, by, s, white);
     sl_image img = {0};
     assert_true(sl_headless_read(ctx, &img, err, sizeof err));

@@ -389,14 +389,21 @@ static void normalization_lesson_calls(void **state)
 
 /* The panel is made from the state each time, so a value changed (as a
  * key changes it) is the value shown. */
+/* A frame of the preset, all else zero, drawing the scene s holds. */
+static sl_frame frame_of(const char *preset, sl_scene *s)
+{
+    assert_true(sl_scene_preset(preset, s));
+    sl_frame f;
+    memset(&f, 0, sizeof f);
+    f.scene = s;
+    return f;
+}
+
 static void panel_follows_the_state(void **state)
 {
     (void)state;
     sl_scene s;
-    assert_true(sl_scene_preset("lecture", &s));
-    sl_frame f;
-    memset(&f, 0, sizeof f);
-    f.scene = &s;
+    sl_frame f = frame_of("lecture", &s);
     s.lights[0].diffuse[0] = 0.7f;
     s.material.shininess = 64.0f;
     s.local_viewer = true;
@@ -415,10 +422,7 @@ static void clear_names_the_buffers_the_frame_uses(void **state)
 {
     (void)state;
     sl_scene s;
-    assert_true(sl_scene_preset("lecture", &s));
-    sl_frame f;
-    memset(&f, 0, sizeof f);
-    f.scene = &s;
+    sl_frame f = frame_of("lecture", &s);
     static const struct {
         sl_frame_view view;
         const char *clear;
