@@ -146,31 +146,24 @@ sl_view_part sl_pixel_view_coverable(const uint8_t *ref_cov, int w, int h)
 }
 
 /* The geometry frame just drawn, read back in GL's row order (as the
- * cached reference keeps its rows), with its coverage unless the mask
- * gave it: the rectangle q of the viewport only (sl_pixel_view_coverable), the rest
- * black and uncovered, as the frame left it. */
-static bool read_geometry(int x, int y, int w, int h, sl_view_part q, sl_image *img,
+ * cached reference re keeps its rows), with its coverage unless the mask
+ * gave it: only the rectangle the geometry can cover
+ * (sl_pixel_view_coverable), straight into its place in the w x h
+ * image; the rest black and uncovered, as the frame left it. */
+static bool read_geometry(int x, int y, int w, int h, const sl_view_entry *re, sl_image *img,
                           uint8_t *cov, char *err, size_t errlen)
 {
-    sl_image sub = {0};
-    uint8_t *sub_cov = malloc(pixels_of(q.w, q.h));
-    bool ok = sub_cov && sl_image_alloc(img, w, h, err, errlen);
-    if (!sub_cov)
-        snprintf(err, errlen, "out of memory reading a %dx%d frame", w, h);
-    ok = ok && (q.w < 1 || q.h < 1 ||
-                (sl_read_rgb_gl_rows(x + q.x, y + q.y, q.w, q.h, &sub, err, errlen) &&
-                 (coverage_from_mask ||
-                  sl_read_coverage_gl_rows(x + q.x, y + q.y, q.w, q.h, sub_cov, err, errlen))));
-    if (ok && !coverage_from_mask)
+    if (!sl_image_alloc(img, w, h, err, errlen))
+        return false;
+    if (!coverage_from_mask)
         memset(cov, 0, pixels_of(w, h));
-    for (int row = 0; ok && row < q.h && q.w > 0; row++) {
-        const size_t at = (size_t)(q.y + row) * (size_t)w + (size_t)q.x;
-        memcpy(img->pixels + 3 * at, sub.pixels + 3 * (size_t)row * (size_t)q.w, 3 * (size_t)q.w);
-        if (!coverage_from_mask)
-            memcpy(cov + at, sub_cov + (size_t)row * (size_t)q.w, (size_t)q.w);
-    }
-    sl_image_free(&sub);
-    free(sub_cov);
+    const sl_view_part q = sl_pixel_view_coverable(re->cov, w, h);
+    const size_t at = (size_t)q.y * (size_t)w + (size_t)q.x;
+    bool ok = q.w < 1 || q.h < 1 ||
+              (sl_read_rgb_gl_rows(x + q.x, y + q.y, q.w, q.h, img->pixels + 3 * at, (size_t)w,
+                                   err, errlen) &&
+               (coverage_from_mask || sl_read_coverage_gl_rows(x + q.x, y + q.y, q.w, q.h,
+                                                               cov + at, (size_t)w, err, errlen)));
     if (!ok)
         sl_image_free(img);
     return ok;
@@ -193,7 +186,7 @@ static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x
      * the geometry is read back. */
     bool ok = draw_geometry(r, f, x, y, w, h, cov, err, errlen);
     const sl_view_entry *re = ok ? reference_entry(r, f, w, h, err, errlen) : NULL;
-    ok = re && read_geometry(x, y, w, h, sl_pixel_view_coverable(re->cov, re->img.width, re->img.height), &got, cov, err, errlen);
+    ok = re && read_geometry(x, y, w, h, re, &got, cov, err, errlen);
     ok = ok && sl_error_pass(&got, cov, &re->img, re->cov, true,
                              sl_view_cache_pool(sl_renderer_views(r)), &fig, &heat, err, errlen);
     /* The parts hold the geometry's pixels too, so the heat map can be
@@ -345,7 +338,7 @@ static bool figures_at(sl_renderer *r, const sl_frame *f, int x, int y, int w, i
     }
     sl_image got = {0};
     bool ok = draw_geometry(r, f, x, y, w, h, cov, err, errlen) &&
-              read_geometry(x, y, w, h, sl_pixel_view_coverable(re->cov, re->img.width, re->img.height), &got, cov, err, errlen) &&
+              read_geometry(x, y, w, h, re, &got, cov, err, errlen) &&
               sl_error_pass(&got, cov, &re->img, re->cov, true,
                             sl_view_cache_pool(sl_renderer_views(r)), out, NULL, err, errlen);
     sl_image_free(&got);

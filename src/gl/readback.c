@@ -24,23 +24,25 @@ static SL_SIMD_CLONES void covered_row(const GLuint *d, uint8_t *cov, int w)
 
 bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
 {
-    if (!sl_read_rgb_gl_rows(x, y, w, h, out, err, errlen))
+    if (!sl_image_alloc(out, w, h, err, errlen))
         return false;
+    if (!sl_read_rgb_gl_rows(x, y, w, h, out->pixels, (size_t)w, err, errlen)) {
+        sl_image_free(out);
+        return false;
+    }
     sl_image_flip_rows(out);
     return true;
 }
 
-bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen)
+bool sl_read_rgb_gl_rows(int x, int y, int w, int h, uint8_t *rgb, size_t stride, char *err,
+                         size_t errlen)
 {
-    if (!sl_image_alloc(out, w, h, err, errlen))
-        return false;
     /* RGBA, then RGB here: Mesa reads RGBA by copying rows, and RGB by
      * converting each pixel, 5x the time at 600x600 (measured on
      * llvmpipe; the conversion below is a SIMD loop). */
     uint8_t *rgba = malloc(4 * (size_t)w * (size_t)h);
     if (!rgba) {
         snprintf(err, errlen, "out of memory reading a %dx%d image", w, h);
-        sl_image_free(out);
         return false;
     }
     /* glReadPixels waits for the frame anyway; glFinish first says so,
@@ -52,16 +54,17 @@ bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, s
     if (e != GL_NO_ERROR) {
         snprintf(err, errlen, "GL error 0x%04x while reading the image", (unsigned)e);
         free(rgba);
-        sl_image_free(out);
         return false;
     }
-    rgba_to_rgb(rgba, out->pixels, (size_t)w * (size_t)h);
+    for (int row = 0; row < h; row++)
+        rgba_to_rgb(rgba + 4 * (size_t)row * (size_t)w, rgb + 3 * (size_t)row * stride,
+                    (size_t)w);
     free(rgba);
     return true;
 }
 
-static bool read_coverage(int x, int y, int w, int h, bool top_first, uint8_t *cov, char *err,
-                          size_t errlen)
+static bool read_coverage(int x, int y, int w, int h, bool top_first, uint8_t *cov,
+                          size_t stride, char *err, size_t errlen)
 {
     GLuint *depth = malloc((size_t)w * (size_t)h * sizeof *depth);
     if (!depth) {
@@ -77,7 +80,7 @@ static bool read_coverage(int x, int y, int w, int h, bool top_first, uint8_t *c
     /* GL's rows are bottom-up; the image and the reference are top-first. */
     for (int row = 0; row < h; row++)
         covered_row(depth + (size_t)(top_first ? h - 1 - row : row) * (size_t)w,
-                    cov + (size_t)row * (size_t)w, w);
+                    cov + (size_t)row * stride, w);
     free(depth);
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
@@ -89,13 +92,13 @@ static bool read_coverage(int x, int y, int w, int h, bool top_first, uint8_t *c
 
 bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen)
 {
-    return read_coverage(x, y, w, h, true, cov, err, errlen);
+    return read_coverage(x, y, w, h, true, cov, (size_t)w, err, errlen);
 }
 
-bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
-                              size_t errlen)
+bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, size_t stride,
+                              char *err, size_t errlen)
 {
-    return read_coverage(x, y, w, h, false, cov, err, errlen);
+    return read_coverage(x, y, w, h, false, cov, stride, err, errlen);
 }
 
 bool sl_read_mask_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,

@@ -28,11 +28,14 @@ bool sl_read_rgb(int x, int y, int w, int h, sl_image *out, char *err, size_t er
  * is black. */
 bool sl_read_coverage(int x, int y, int w, int h, uint8_t *cov, char *err, size_t errlen);
 /* The same two in GL's own row order, bottom row first, as glDrawPixels
- * takes them back: the per-pixel views keep their images so and flip
- * nothing. */
-bool sl_read_rgb_gl_rows(int x, int y, int w, int h, sl_image *out, char *err, size_t errlen);
-bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, char *err,
-                              size_t errlen);
+ * takes them back (the per-pixel views keep their images so and flip
+ * nothing), into the caller's memory: row r of (x, y, w, h) at rgb +
+ * 3 * r * stride and cov + r * stride, so a rectangle can go straight
+ * into its place in a larger image of stride columns. */
+bool sl_read_rgb_gl_rows(int x, int y, int w, int h, uint8_t *rgb, size_t stride, char *err,
+                         size_t errlen);
+bool sl_read_coverage_gl_rows(int x, int y, int w, int h, uint8_t *cov, size_t stride,
+                              char *err, size_t errlen);
 /* Coverage from a mask in the colour buffer instead (render.h's
  * sl_render_mask: black where nothing was drawn), GL's row order:
  * cov[i] = 1 where the pixel is not black.  WebGL reads no depth buffer

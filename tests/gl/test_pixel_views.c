@@ -391,7 +391,7 @@ static void geometry_stays_in_the_coverable_rectangle(void **state)
         if (v >= 5)
             f.camera = (sl_camera){SL_PROJ_PERSPECTIVE, 25.0f, -15.0f};
         assert_true(sl_render(r, &f, 0, 0, w, h, err, sizeof err));
-        assert_true(sl_read_coverage_gl_rows(0, 0, w, h, cov, err, sizeof err));
+        assert_true(sl_read_coverage_gl_rows(0, 0, w, h, cov, (size_t)w, err, sizeof err));
         sl_image ref = {0};
         assert_true(sl_reference_image_rows(&scene, &f.camera, f.rot_x, f.rot_y, w, h, NULL, true,
                                             &ref, ref_cov, err, sizeof err));

@@ -47,7 +47,7 @@ static long disagree(sl_renderer *r, const sl_frame *f, int x, int y, int w, int
     assert_non_null(depth);
     assert_non_null(mask);
     if (!sl_render(r, f, x, y, w, h, err, sizeof err) ||
-        !sl_read_coverage_gl_rows(x, y, w, h, depth, err, sizeof err) ||
+        !sl_read_coverage_gl_rows(x, y, w, h, depth, (size_t)w, err, sizeof err) ||
         !sl_render_mask(r, f, x, y, w, h, err, sizeof err) ||
         !sl_read_mask_gl_rows(x, y, w, h, mask, err, sizeof err))
         fail_msg("%s", err);
