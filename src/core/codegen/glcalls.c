@@ -323,14 +323,11 @@ static void call_text(writer *wr, const sl_call *k)
     case SL_CALL_COLOR4FV:
         sl_text_buf_printf(b, "%sglColor4fv(%s);\n", in, name);
         break;
-    case SL_CALL_CLEAR: {
-        /* The buffers the list clears (a per-pixel view has no depth). */
-        const bool colour = k->e[0] & SL_GL_COLOR_BUFFER_BIT, depth = k->e[0] & SL_GL_DEPTH_BUFFER_BIT;
-        sl_text_buf_printf(b, "%sglClear(%s%s%s);\n", in, colour ? "GL_COLOR_BUFFER_BIT" : "",
-                           colour && depth ? " | " : "",
-                           depth ? "GL_DEPTH_BUFFER_BIT" : colour ? "" : "0");
+    case SL_CALL_CLEAR:
+        /* Every list clears colour; a per-pixel view, no depth (calls.c). */
+        sl_text_buf_printf(b, "%sglClear(GL_COLOR_BUFFER_BIT%s);\n", in,
+                           k->e[0] & SL_GL_DEPTH_BUFFER_BIT ? " | GL_DEPTH_BUFFER_BIT" : "");
         break;
-    }
     case SL_CALL_TRANSLATEF:
     case SL_CALL_SCALEF:
         sl_text_buf_printf(b, "%s%s(%s, %s, %s);\n", in,
