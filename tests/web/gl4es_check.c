@@ -7,7 +7,9 @@
  * INVALID_OPERATION from texture 0 after glDrawPixels, glWindowPos
  * with a viewport that does not start at the window's corner, the
  * pixel store state (GL_UNPACK_ROW_LENGTH) left as it was by glDrawPixels,
- * and GL_RESCALE_NORMAL rescaling the normal instead of normalizing it.
+ * GL_RESCALE_NORMAL rescaling the normal instead of normalizing it, and
+ * client arrays: an indexed draw reading past its index count, and an
+ * array of over 2 MB.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
@@ -310,6 +312,66 @@ int main(void)
         glDisable(GL_LIGHTING);
         glLoadIdentity();
         check_level("rescale_normal_rescales", 0.0, 0.0, 127.5);
+    }
+
+    /* Client arrays (WebGL has none; Emscripten copies them per draw).
+     * An indexed draw reads the vertices its indices name: here the last
+     * three of 1000, where Emscripten copied the first `count` (3). */
+    {
+        enum { N = 1000 };
+        static float pos[N][3], rgb[N][3];
+        for (int i = 0; i < N; i++) {
+            pos[i][0] = pos[i][1] = 0.9f; /* a corner, off the centre */
+            pos[i][2] = 0.0f;
+            rgb[i][0] = 1.0f;
+            rgb[i][1] = rgb[i][2] = 0.0f;
+        }
+        const float tri[3][2] = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.0f, 0.5f}};
+        for (int k = 0; k < 3; k++) {
+            pos[N - 3 + k][0] = tri[k][0];
+            pos[N - 3 + k][1] = tri[k][1];
+            rgb[N - 3 + k][0] = 0.0f;
+            rgb[N - 3 + k][1] = 1.0f;
+        }
+        const GLuint idx[3] = {N - 3, N - 2, N - 1};
+        ortho_frame();
+        glDisable(GL_LIGHTING);
+        glDisable(GL_DEPTH_TEST);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, pos);
+        glColorPointer(3, GL_FLOAT, 0, rgb);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, idx);
+        unsigned char c[3];
+        pixel(SIZE / 2, SIZE / 2, c);
+        snprintf(why, sizeof why, "centre (%d, %d, %d), expected (0, 255, 0)", c[0], c[1], c[2]);
+        report("indexed_client_arrays_read_their_indices", c[0] == 0 && c[1] == 255 && c[2] == 0, why);
+
+        /* More than 2 MB of one array (Emscripten's temporary buffers stop
+         * there, and the copy threw): 200 000 vertices, all but the last
+         * triangle degenerate at a corner. */
+        enum { BIG = 200001 };
+        float(*big)[3] = calloc(BIG, sizeof *big);
+        if (!big) {
+            report("client_arrays_over_2mb", 0, "out of memory");
+        } else {
+            for (int i = 0; i < BIG - 3; i++)
+                big[i][0] = big[i][1] = 0.9f;
+            for (int k = 0; k < 3; k++) {
+                big[BIG - 3 + k][0] = tri[k][0];
+                big[BIG - 3 + k][1] = tri[k][1];
+            }
+            ortho_frame();
+            glDisableClientState(GL_COLOR_ARRAY);
+            glColor3f(0.0f, 0.0f, 1.0f);
+            glVertexPointer(3, GL_FLOAT, 0, big);
+            glDrawArrays(GL_TRIANGLES, 0, BIG);
+            pixel(SIZE / 2, SIZE / 2, c);
+            snprintf(why, sizeof why, "centre (%d, %d, %d), expected (0, 0, 255)", c[0], c[1], c[2]);
+            report("client_arrays_over_2mb", c[0] == 0 && c[1] == 0 && c[2] == 255, why);
+            free(big);
+        }
+        glDisableClientState(GL_VERTEX_ARRAY);
     }
 
     /* glDrawPixels draws through gl4es's blit, whose texture update
