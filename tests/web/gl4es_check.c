@@ -8,8 +8,8 @@
  * with a viewport that does not start at the window's corner, the
  * pixel store state (GL_UNPACK_ROW_LENGTH) left as it was by glDrawPixels,
  * GL_RESCALE_NORMAL rescaling the normal instead of normalizing it, and
- * client arrays: an indexed draw reading past its index count, and an
- * array of over 2 MB.
+ * client arrays (an indexed draw reading past its index count, and an
+ * array of over 2 MB), and glPolygonMode(GL_LINE) from buffer objects.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
@@ -372,6 +372,43 @@ int main(void)
             free(big);
         }
         glDisableClientState(GL_VERTEX_ARRAY);
+    }
+
+    /* glPolygonMode(GL_LINE) of a glDrawElements from buffer objects:
+     * gl4es draws it as a list of lines from its own copy, whose pointers
+     * were taken for offsets into the bound buffer, and drew nothing. */
+    {
+        const float tri[3][3] = {{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.0f}, {0.0f, 0.5f, 0.0f}};
+        const GLuint idx[3] = {0, 1, 2};
+        GLuint buf[2];
+        glGenBuffers(2, buf);
+        glBindBuffer(GL_ARRAY_BUFFER, buf[0]);
+        glBufferData(GL_ARRAY_BUFFER, sizeof tri, tri, GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buf[1]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof idx, idx, GL_STATIC_DRAW);
+        ortho_frame();
+        glColor3f(1.0f, 1.0f, 1.0f);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, NULL);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, NULL);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+        glDeleteBuffers(2, buf);
+        /* The bottom edge y = -0.5 runs along the centres of row 16; the
+         * triangle's inside stays black. */
+        int lit = 0;
+        unsigned char c[3], in[3];
+        for (int y = 15; y <= 17; y++) {
+            pixel(SIZE / 2, y, c);
+            lit |= c[0] == 255 && c[1] == 255 && c[2] == 255;
+        }
+        pixel(SIZE / 2, SIZE / 2 - 4, in);
+        snprintf(why, sizeof why, "bottom edge %s, inside (%d, %d, %d): expected a white edge, a black inside",
+                 lit ? "white" : "not drawn", in[0], in[1], in[2]);
+        report("line_mode_from_buffer_objects", lit && in[0] == 0 && in[1] == 0 && in[2] == 0, why);
     }
 
     /* glDrawPixels draws through gl4es's blit, whose texture update
