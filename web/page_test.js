@@ -197,6 +197,35 @@ async function main() {
       check(rmse <= 1.5 && off <= 0.2, 'the downloaded state, drawn natively, is the downloaded picture', cmp);
     }
 
+    // p: the wireframe, at depth 4 drawn from buffer objects.  WebGL
+    // rasterises lines otherwise than Mesa, so the bound above does not
+    // hold; the page's lines must light about as many pixels as Mesa's
+    // (they once lit none).
+    f = f && await waitLine((l) => l.startsWith('frame '), before ? before.at : 0);
+    await key('p', 'KeyP', 'p');
+    f = f && await waitLine(frameWith({ polygon: 'line' }), f.at);
+    check(f !== null, 'key p: the wireframe');
+    await key('s', 'KeyS', 's');
+    const saved2 = f && await waitLine((l) => l === 'saved /lab-0002.png', f.at);
+    const png2 = path.join(downloads, 'lab-0002.png'), ini2 = png2.replace(/\.png$/, '.ini');
+    const t2 = Date.now();
+    while (saved2 && !(fs.existsSync(png2) && fs.existsSync(ini2)) && Date.now() - t2 < WAIT_MS) await sleep(100);
+    if (check(saved2 !== null && fs.existsSync(png2) && fs.existsSync(ini2), 's downloads the wireframe',
+      fs.readdirSync(downloads).join(' '))) {
+      const pic = readPng(png2);
+      const nat = path.join(out, 'wire.native.png');
+      execFileSync(native, ['--scene', ini2, '--size', `${pic.w}x${pic.h}`, '-o', nat]);
+      const lit = (img) => {
+        let n = 0;
+        for (let i = 0; i < img.w * img.h; i++)
+          if (Math.max(img.rgb[3 * i], img.rgb[3 * i + 1], img.rgb[3 * i + 2]) > 32) n++;
+        return n;
+      };
+      const a = lit(readPng(nat)), b = lit(pic);
+      check(a > 0 && Math.abs(b - a) <= 0.25 * a, 'the wireframe lights as many pixels as natively (within 25%)',
+        `page ${b}, native ${a}`);
+    }
+
     // Opening files.  choose(file): the file as if picked in the page's
     // file input; seen(until): the URL's fragment, the title and the
     // status line once until() accepts them (or the last read after
