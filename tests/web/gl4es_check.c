@@ -9,7 +9,8 @@
  * pixel store state (GL_UNPACK_ROW_LENGTH) left as it was by glDrawPixels,
  * GL_RESCALE_NORMAL rescaling the normal instead of normalizing it, and
  * client arrays (an indexed draw reading past its index count, and an
- * array of over 2 MB), and glPolygonMode(GL_LINE) from buffer objects.
+ * array of over 2 MB), and glPolygonMode(GL_LINE) from buffer objects and
+ * of more than 65536 vertices.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
@@ -409,6 +410,33 @@ int main(void)
         snprintf(why, sizeof why, "bottom edge %s, inside (%d, %d, %d): expected a white edge, a black inside",
                  lit ? "white" : "not drawn", in[0], in[1], in[2]);
         report("line_mode_from_buffer_objects", lit && in[0] == 0 && in[1] == 0 && in[2] == 0, why);
+    }
+
+    /* glPolygonMode(GL_LINE) of a glBegin/glEnd of more than 65536
+     * vertices: its line indices were GLushort, and wrapped.  All but the
+     * last triangle degenerate at a corner; the last one's edges drawn. */
+    {
+        enum { N = 70002 };
+        const float tri[3][2] = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.0f, 0.5f}};
+        ortho_frame();
+        glDisable(GL_LIGHTING);
+        glColor3f(1.0f, 1.0f, 1.0f);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glBegin(GL_TRIANGLES);
+        for (int i = 0; i < N - 3; i++)
+            glVertex2f(0.9f, 0.9f);
+        for (int k = 0; k < 3; k++)
+            glVertex2f(tri[k][0], tri[k][1]);
+        glEnd();
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        int lit = 0;
+        unsigned char c[3];
+        for (int y = 15; y <= 17; y++) {
+            pixel(SIZE / 2, y, c);
+            lit |= c[0] == 255 && c[1] == 255 && c[2] == 255;
+        }
+        report("line_mode_past_65536_vertices", lit,
+               "the last triangle's bottom edge is not drawn: expected white near (32, 16)");
     }
 
     /* glDrawPixels draws through gl4es's blit, whose texture update
