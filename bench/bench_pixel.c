@@ -100,9 +100,9 @@ static bool pixel_row(const char *scene_name, int w, int h, double ms[PIXEL_VIEW
     return ok;
 }
 
-/* One view alone for perf (--measure reference@WxH, error@WxH): frames
- * at new rotations for about five seconds, the mean printed. */
-static bool pixel_alone(int view, int w, int h, char *err, size_t errlen)
+/* One view alone for perf (--measure VIEW@WxH[:SCENE]): frames at new
+ * rotations for about five seconds, the mean printed. */
+static bool pixel_alone(int view, int w, int h, const char *scene_name, char *err, size_t errlen)
 {
     static sl_lab lab;
     static const sl_mode modes[PIXEL_VIEWS] = {SL_MODE_SUBDIVIDE, SL_MODE_REFERENCE,
@@ -116,7 +116,7 @@ static bool pixel_alone(int view, int w, int h, char *err, size_t errlen)
         return false;
     }
     sl_scene scene;
-    sl_scene_preset("lecture", &scene);
+    sl_scene_preset(scene_name, &scene);
     sl_lab_init(&lab);
     sl_lab_set_scene(&lab, &scene);
     lab.s.mode = modes[view];
@@ -138,8 +138,8 @@ static bool pixel_alone(int view, int w, int h, char *err, size_t errlen)
     /* The process's CPU time (every thread, Mesa's too) says what the
      * frame costs when the machine is shared; the wall time what it took. */
     if (ok)
-        printf("%s %dx%d: %.2f ms per frame, %.2f ms of CPU (%ld frames, %s)\n",
-               pixel_view_names[view], w, h, (t1 - t0) / (double)frames, cpu / (double)frames,
+        printf("%s %s %dx%d: %.2f ms per frame, %.2f ms of CPU (%ld frames, %s)\n",
+               scene_name, pixel_view_names[view], w, h, (t1 - t0) / (double)frames, cpu / (double)frames,
                frames, sl_gl_renderer());
     sl_renderer_destroy(r, true);
     sl_headless_destroy(ctx);
@@ -150,16 +150,25 @@ bool bench_measure_pixel_alone(const char *what, char *err, size_t errlen)
 {
     int w = 0, h = 0, view = strncmp(what, "reference@", 10) == 0 ? 1
                              : strncmp(what, "error@", 6) == 0    ? 2
-                                                                  : 0;
+                             : strncmp(what, "d4@", 3) == 0       ? 0
+                                                                  : -1;
     const char *at = strchr(what, '@');
-    char end = 0;
-    if (!view || !at || sscanf(at + 1, "%dx%d%c", &w, &h, &end) != 2 || w < 1 || h < 1 ||
+    const char *colon = at ? strchr(at, ':') : NULL;
+    char end = 0, scene_name[64] = "lecture";
+    sl_scene probe;
+    bool scene_ok = !colon || (strlen(colon + 1) < sizeof scene_name &&
+                               sl_scene_preset(colon + 1, &probe));
+    if (colon && scene_ok)
+        snprintf(scene_name, sizeof scene_name, "%s", colon + 1);
+    if (view < 0 || !at || !scene_ok ||
+        sscanf(at + 1, colon ? "%dx%d:" : "%dx%d%c", &w, &h, &end) != 2 || w < 1 || h < 1 ||
         w > 4096 || h > 4096) {
-        snprintf(err, errlen, "--measure '%.40s': expected reference@WxH or error@WxH, sizes "
-                              "1 to 4096", what);
+        snprintf(err, errlen, "--measure '%.40s': expected d4@WxH, reference@WxH or error@WxH, "
+                              "sizes 1 to 4096, then :SCENE for a preset other than lecture",
+                 what);
         return false;
     }
-    return pixel_alone(view, w, h, err, errlen);
+    return pixel_alone(view, w, h, scene_name, err, errlen);
 }
 
 bool bench_measure_pixel(char *err, size_t errlen)
