@@ -128,12 +128,48 @@ static void row_copies(void *ctx, int row0, int row1)
  * read: only the parts are drawn). */
 #define GAP 16
 
+/* The bounding rectangle of an entry's coverage, which holds every pixel
+ * of its image that is not black (sl_view_cache_put): one part, found a
+ * byte per pixel with memchr instead of the scan's three and its
+ * per-column bounds (the scan and its merge were 6% of a 1280x960
+ * reference frame's CPU time, perf).  For the sphere's disc the scan
+ * finds the same rectangle: a convex blob is one run of columns. */
+static void covered_part(sl_view_entry *e)
+{
+    const int w = e->img.width, h = e->img.height;
+    int x0 = w, x1 = -1, y0 = -1, y1 = -1;
+    for (int y = 0; y < h; y++) {
+        const uint8_t *row = e->cov + (size_t)y * (size_t)w;
+        const uint8_t *first = memchr(row, 1, (size_t)w);
+        if (!first)
+            continue;
+        int a = (int)(first - row), b = w - 1;
+        while (!row[b])
+            b--;
+        x0 = a < x0 ? a : x0;
+        x1 = b > x1 ? b : x1;
+        y0 = y0 < 0 ? y : y0;
+        y1 = y;
+    }
+    e->n_parts = x1 >= 0;
+    if (x1 >= 0)
+        e->parts[0] = (sl_view_part){x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
 static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
 {
     const sl_image *img = &e->img;
     const int w = img->width, h = img->height;
     const int bands = (h + BAND - 1) / BAND;
     e->n_parts = 0;
+    if (!over && e->cov) {
+        covered_part(e);
+        e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
+        parts_job j = {img, NULL, 0, NULL, e, e->rgba};
+        if (e->rgba)
+            sl_row_pool_run(pool, h, row_copies, &j);
+        return;
+    }
     /* Each band's columns' lowest and highest row, found in one pass over
      * the rows in memory order (column by column the scan strides the
      * whole image: 8% of a reference frame, measured). */

@@ -96,7 +96,10 @@ sl_row_pool *sl_view_cache_pool(sl_view_cache *c);
 const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key);
 /* Stores img (and cov, may be NULL) under key, taking both over (img is
  * zeroed, cov belongs to the cache), with the figures fig (NULL: none),
- * in place of the entry used longest ago; returns the new entry. */
+ * in place of the entry used longest ago; returns the new entry.  cov
+ * marks (with 1) every pixel of img that is not black, as the reference
+ * writes only the pixels it covers: the entry's part is then its
+ * bounding rectangle. */
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
                                        uint8_t *cov, const sl_error_figures *fig);
 /* e (an entry of c) with its parts and RGBA copy, made at the first call:

@@ -4,7 +4,8 @@
  * every field of the key invalidates it and nothing else does; the
  * compare view's two cells stay cached side by side; the gizmo never
  * enters the measured geometry; the image is drawn in parts that hold
- * every pixel that is not black; the geometry never covers a pixel
+ * every pixel that is not black (a reference's in its coverage's
+ * rectangle); the geometry never covers a pixel
  * outside the rectangle the error view reads back.  Recomputations are counted by the
  * cache's own counter (view_cache.h: computed[view]).
  */
@@ -356,6 +357,74 @@ static void parts_hold_the_mask(void **state)
     sl_view_cache_free(&c);
 }
 
+/* A reference entry is drawn in one part, its coverage's bounding
+ * rectangle, which holds every pixel the reference lit (it writes only
+ * the pixels it covers: the contract sl_view_cache_put relies on); for
+ * the whole sphere, the cut-open one and a squashed one in perspective. */
+static void a_reference_is_drawn_in_its_coverage_rectangle(void **state)
+{
+    (void)state;
+    char err[256];
+    const int w = 240, h = 180;
+    for (int v = 0; v < 3; v++) {
+        sl_scene s = scene;
+        sl_camera cam = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+        if (v == 1)
+            s.clip = true;
+        if (v == 2) {
+            s.scale[1] = 0.5f;
+            cam.projection = SL_PROJ_PERSPECTIVE;
+        }
+        uint8_t *cov = malloc((size_t)w * h);
+        assert_non_null(cov);
+        sl_image img = {0};
+        if (!sl_reference_image_rows(&s, &cam, 20.0, 30.0, w, h, NULL, true, &img, cov, err,
+                                     sizeof err))
+            fail_msg("%s", err);
+        int x0 = w, x1 = -1, y0 = h, y1 = -1;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                size_t at = (size_t)y * w + x;
+                const uint8_t *p = img.pixels + 3 * at;
+                if ((p[0] | p[1] | p[2]) && !cov[at])
+                    fail_msg("variant %d: pixel (%d,%d) is lit and not covered", v, x, y);
+                if (cov[at]) {
+                    x0 = x < x0 ? x : x0;
+                    x1 = x > x1 ? x : x1;
+                    y0 = y < y0 ? y : y0;
+                    y1 = y > y1 ? y : y1;
+                }
+            }
+        assert_true(x1 > x0 && y1 > y0);
+        sl_image keep = {0};
+        assert_true(sl_image_alloc(&keep, w, h, err, sizeof err));
+        memcpy(keep.pixels, img.pixels, (size_t)w * h * 3);
+        sl_view_cache c;
+        sl_view_cache_init(&c);
+        sl_view_key k;
+        sl_view_key_init(&k);
+        const sl_view_entry *e =
+            sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, cov, NULL), NULL);
+        assert_int_equal(e->n_parts, 1);
+        assert_int_equal(e->parts[0].x, x0);
+        assert_int_equal(e->parts[0].y, y0);
+        assert_int_equal(e->parts[0].w, x1 - x0 + 1);
+        assert_int_equal(e->parts[0].h, y1 - y0 + 1);
+        assert_non_null(e->rgba);
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++) {
+                const uint8_t *p = keep.pixels + 3 * ((size_t)y * w + x);
+                const uint8_t *q = e->rgba + 4 * ((size_t)y * w + x);
+                if (memcmp(q, p, 3) != 0 || q[3] != 255)
+                    fail_msg("variant %d: pixel (%d,%d) is %d,%d,%d,%d in the RGBA copy, "
+                             "expected %d,%d,%d,255", v, x, y, q[0], q[1], q[2], q[3], p[0], p[1],
+                             p[2]);
+            }
+        sl_image_free(&keep);
+        sl_view_cache_free(&c);
+    }
+}
+
 /* The error view reads back only sl_pixel_view_coverable's rectangle of
  * the geometry frame: every solid, subdivision and polygon mode, faceted,
  * cut open, scaled, mirrored and in perspective covers no pixel outside
@@ -424,6 +493,7 @@ static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
     cmocka_unit_test(parts_hold_every_lit_pixel),
     cmocka_unit_test(parts_hold_the_mask),
+    cmocka_unit_test_setup(a_reference_is_drawn_in_its_coverage_rectangle, setup),
     cmocka_unit_test_setup(geometry_stays_in_the_coverable_rectangle, setup),
 };
 
