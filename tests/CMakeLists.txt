@@ -115,6 +115,7 @@ set_tests_properties(file_write.a_writer_ignoring_fsync_fails_the_test PROPERTIE
 add_test(NAME file_write.os_step_failures_exit_1
   COMMAND ${SL_TESTS}/core/image/write_fail_cli.sh $<TARGET_FILE:shading-render>)
 sl_add_cmocka_test(vec core/math/test_vec.c LIBS shading_core)
+sl_add_cmocka_test(pow_lanes core/math/test_pow_lanes.c LIBS shading_core)
 sl_add_cmocka_test(ini_lines core/formats/test_ini_lines.c LIBS shading_core)
 sl_add_cmocka_test(mesh core/geom/test_mesh.c LIBS shading_core)
 sl_add_cmocka_test(mesh_variants core/geom/test_mesh_variants.c LIBS shading_core)
@@ -148,6 +149,26 @@ sl_add_cmocka_test(reference core/light/test_reference.c LIBS shading_core
 # The fast reference image against the plain one, threads and row order;
 # the error figures and heat map from one pass.
 sl_add_cmocka_test(reference_fast core/light/test_reference_fast.c LIBS shading_core)
+# The specular power's certificate (reference.c): the fast image built
+# with every approximated lane lit again by pow, and with the power made
+# worse by 1e-3 and its bound grown to match, is still the plain image;
+# with that worse power and no recheck it is not (WILL_FAIL).
+foreach(mutant IN ITEMS every_lane_rechecked skewed_power_rechecked skewed_power_unchecked)
+  set(target test_reference_${mutant})
+  add_executable(${target} core/light/test_reference_fast.c ${SL_SRC}/src/core/light/reference.c)
+  target_include_directories(${target} PRIVATE ${SL_TESTS})
+  target_link_libraries(${target} PRIVATE PkgConfig::CMOCKA shading_core)
+  set_source_files_properties(${SL_SRC}/src/core/light/reference.c TARGET_DIRECTORY ${target}
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ftree-vectorize")
+  add_test(NAME reference_fast.${mutant} COMMAND ${target} fast_image_is_the_plain_image)
+endforeach()
+target_compile_definitions(test_reference_every_lane_rechecked PRIVATE
+  SL_REFERENCE_RECHECK_EVERY_LANE)
+target_compile_definitions(test_reference_skewed_power_rechecked PRIVATE
+  SL_REFERENCE_POW_SKEW=1e-3)
+target_compile_definitions(test_reference_skewed_power_unchecked PRIVATE
+  SL_REFERENCE_POW_SKEW=1e-3 SL_REFERENCE_NO_RECHECK)
+set_tests_properties(reference_fast.skewed_power_unchecked PROPERTIES WILL_FAIL TRUE)
 sl_add_cmocka_test(error_map core/light/test_error_map.c LIBS shading_core)
 
 # In-process renders through the headless context.

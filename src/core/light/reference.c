@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "core/light/row_pool.h"
+#include "core/math/pow_lanes.h"
 #include "core/math/simd.h"
 #include "core/math/vec.h"
 
@@ -606,8 +607,10 @@ static inline bool sphere_hit(const sl_scene *s, const double org[3], const doub
  * shortcuts that give the same bytes: x^1 is x and x^0 is 1, so pow is
  * not called for them; where every specular product is 0 and n.h <= 1,
  * (n.h)^s is finite and the term is 0 whatever its value, so it is not
- * computed.  The test holds the two images to the same bytes
- * (reference.fast_image_is_the_plain_image). */
+ * computed.  A third that gives the same bytes: the specular power in
+ * SIMD lanes, with an error bound, and pow only for the lanes whose byte
+ * the bound cannot settle (fast_batch_recheck).  The test holds the two
+ * images to the same bytes (reference.fast_image_is_the_plain_image). */
 
 /* fmax(x, 0.0) for the bytes: NaN gives 0; a zero's sign may differ from
  * fmax's, and never reaches a byte (it is added to, or multiplies, a
@@ -635,6 +638,9 @@ typedef struct fast_light {
     double sd[3];        /* unit spot direction */
     double cos_cut, spot_exp;
     double amb[3], ld[3], ls[3];
+    /* For the specular certificate: |att|, and the sums over the
+     * channels of |amb|, |ld md| and |ls ms| (the material's products). */
+    double att_abs, amb_mag, ldmd_mag, lsms_mag;
 } fast_light;
 
 typedef struct fast_frame {
@@ -653,6 +659,10 @@ typedef struct fast_frame {
     fast_light lights[SL_MAX_LIGHTS];
     int n_lights;
     bool vector_lights; /* every light directional, the viewer distant */
+    /* Some lane's specular can come from sl_pow_lanes and reach a byte:
+     * vector lights, a shininess other than 0 and 1, a light with a
+     * specular product (with none, 0 (n.h)^s is 0 whatever the power). */
+    bool may_approx;
     sl_image *out;
     uint8_t *cov;
 } fast_frame;
@@ -877,8 +887,10 @@ static void fast_span(const fast_frame *f, double y, int *c0, int *c1)
  * rounds as it does alone, so the bytes are the same (the test holds
  * them to the plain image).  Lanes off the sphere, and past the row's
  * span in its last batch, compute values that are never stored: the
- * stages always run FAST_BATCH lanes, a count the compiler knows.  pow stays a libm call per lane: no vector pow gives its
- * bits. */
+ * stages always run FAST_BATCH lanes, a count the compiler knows.  No
+ * vector pow gives libm's bits: the specular power is sl_pow_lanes',
+ * whose error is bounded, and a lane whose byte that bound cannot settle
+ * is lit again by fast_color, with pow (fast_batch_recheck). */
 enum { FAST_BATCH = 64 };
 
 typedef struct fast_batch {
@@ -887,6 +899,11 @@ typedef struct fast_batch {
     int32_t bytes[3][FAST_BATCH];
     /* 64-bit flags: one lane of doubles each, so a loop has one width. */
     int64_t hit[FAST_BATCH], back[FAST_BATCH], need_pow[FAST_BATCH];
+    /* Lanes whose specular came from sl_pow_lanes, and the bound on how
+     * far that and the rounding after it can move their colour
+     * (fast_batch_directional); lanes the bound cannot clear. */
+    int64_t approx[FAST_BATCH], pow_now[FAST_BATCH], recheck[FAST_BATCH];
+    double slack[FAST_BATCH];
 } fast_batch;
 
 /* Where each column's ray meets the sphere (sphere_hit per lane), its
@@ -1000,36 +1017,80 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
     }
 }
 
+/* The power and its relative error bound.  The tests also build this
+ * file with the power made worse on purpose (SL_REFERENCE_POW_SKEW) and
+ * the bound grown to match, to show that the recheck settles every byte
+ * the error moves, and (SL_REFERENCE_NO_RECHECK) that without it the
+ * bytes differ. */
+#ifdef SL_REFERENCE_POW_SKEW
+#define FAST_POW(x, s) (sl_pow_lanes((x), (s)) * (1.0 + SL_REFERENCE_POW_SKEW))
+#define FAST_POW_REL (SL_POW_LANES_REL + 2.0 * SL_REFERENCE_POW_SKEW)
+#else
+#define FAST_POW(x, s) sl_pow_lanes((x), (s))
+#define FAST_POW_REL SL_POW_LANES_REL
+#endif
+
+/* The colour's rounding error, relative to the sum of its terms'
+ * magnitudes: a few dozen roundings of 2^-53 at most (eight lights of
+ * six operations), with ten times the room. */
+#define FAST_ROUNDING_REL 1e-13
+
 /* fast_color's lighting for directional lights and a distant viewer, a
  * loop per light over the lanes: l, h and the spot factor are the
- * frame's. */
+ * frame's.  (n.h)^s is sl_pow_lanes' where x is in [2^-1022, 2], with
+ * the lane's slack growing by the bound on what that moves the colour;
+ * 0^s is 0 (s > 0), and pow is called for the rest. */
 SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, int nb)
 {
     const int64_t two_side = f->two_side;
     const double base[3] = {f->base[0], f->base[1], f->base[2]};
+    const double base_mag = fabs(base[0]) + fabs(base[1]) + fabs(base[2]);
     for (int j = 0; j < FAST_BATCH; j++) {
         int64_t flip = b->back[j] & two_side;
         for (int k = 0; k < 3; k++) {
             b->n[k][j] = flip ? -b->n[k][j] : b->n[k][j];
             b->c[k][j] = base[k];
         }
+        b->approx[j] = 0;
+        b->slack[j] = base_mag * FAST_ROUNDING_REL;
     }
     for (int i = 0; i < f->n_lights; i++) {
         const fast_light *fl = &f->lights[i];
+        const int64_t shin_zero = f->shin_zero, spec_zero = fl->spec_zero;
+        int64_t any_need = 0;
         for (int j = 0; j < FAST_BATCH; j++) {
             double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
             double ndl = dot3(n, fl->l), x = pos0(dot3(n, fl->h));
             b->x[j] = x;
-            b->need_pow[j] = ndl > 0.0 && !f->shin_zero && !(fl->spec_zero && x <= 1.0);
-            b->spec[j] = ndl > 0.0 && f->shin_zero ? 1.0 : 0.0;
+            /* Bitwise, not && and ||: no branch in the loop. */
+            const int64_t lit = ndl > 0.0;
+            b->need_pow[j] = lit & !shin_zero & !(spec_zero & (x <= 1.0));
+            any_need |= b->need_pow[j];
+            b->pow_now[j] = 0;
+            b->spec[j] = (lit & shin_zero) ? 1.0 : 0.0;
         }
         if (f->shin == 1.0 && !f->shin_zero) {
             for (int j = 0; j < FAST_BATCH; j++)
                 b->spec[j] = b->need_pow[j] ? b->x[j] : b->spec[j];
-        } else if (!f->shin_zero) {
-            for (int j = 0; j < nb; j++)
+        } else if (!f->shin_zero && any_need) {
+            const double sh = f->shin;
+            int64_t any_exact = 0;
+            for (int j = 0; j < FAST_BATCH; j++) {
+                const double x = b->x[j];
+                const int64_t need = b->need_pow[j];
+                const int64_t lanes = need & (x >= 0x1p-1022) & (x <= 2.0);
+                const double v = FAST_POW(lanes ? x : 1.0, sh);
+                b->spec[j] = lanes ? v : (need & (x == 0.0)) ? 0.0 : b->spec[j];
+                /* With no specular product the term is 0 whatever the
+                 * power: no byte to settle. */
+                b->pow_now[j] = lanes & !fl->spec_zero;
+                b->approx[j] |= b->pow_now[j];
+                b->need_pow[j] = need & !lanes & (x != 0.0);
+                any_exact |= b->need_pow[j];
+            }
+            for (int j = 0; any_exact && j < nb; j++)
                 if (b->need_pow[j])
-                    b->spec[j] = pow(b->x[j], f->shin);
+                    b->spec[j] = pow(b->x[j], sh);
         }
         for (int j = 0; j < FAST_BATCH; j++) {
             double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
@@ -1038,6 +1099,51 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
                 b->c[k][j] +=
                     fl->att * (fl->amb[k] + diff * fl->ld[k] * f->md[k] + spec * fl->ls[k] * f->ms[k]);
         }
+        if (!f->may_approx)
+            continue;
+        /* The slack: the terms' magnitudes (diff and spec are not
+         * negative) for the rounding, and for an approximated power its
+         * relative bound and the 2^-1022 it may have rounded to 0,
+         * through att ls ms. */
+        for (int j = 0; j < FAST_BATCH; j++) {
+            double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
+            const double diff = pos0(dot3(n, fl->l)), spec = b->spec[j];
+            const double mag = fl->amb_mag + diff * fl->ldmd_mag + spec * fl->lsms_mag;
+            const double moved = b->pow_now[j] ? fl->lsms_mag * (spec * FAST_POW_REL + 0x1p-1022)
+                                               : 0.0;
+            b->slack[j] += fl->att_abs * (mag * FAST_ROUNDING_REL + moved);
+        }
+    }
+}
+
+/* Lanes an approximated power may have given another byte: where some
+ * channel's c 255 + 0.5, which fast_u8 truncates, lies within 255 times
+ * the lane's slack of an integer, plus 1e-12 for the two roundings of
+ * that product and sum (an ulp of 256 is 5.7e-14), or c or the slack is
+ * not a number.  The same clamp as fast_u8; past it the byte is 0 or 255
+ * either way. */
+SL_SIMD_STAGE void fast_batch_recheck(fast_batch *b)
+{
+    const double shift = 6755399441055744.0; /* 1.5 * 2^52: rounds to an integer */
+    for (int j = 0; j < FAST_BATCH; j++) {
+        int64_t unsure = 0;
+        const double room = 255.0 * b->slack[j] + 1e-12;
+        for (int k = 0; k < 3; k++) {
+            const double c = b->c[k][j];
+            const double x = isnan(c) ? 1.0 : c < 0.0 ? 0.0 : c < 1.0 ? c : 1.0;
+            const double t = x * 255.0 + 0.5;
+            const double near = (t + shift) - shift;
+            unsure |= (int64_t)!(fabs(t - near) > room) | (int64_t)(isnan(c) != 0);
+        }
+#ifdef SL_REFERENCE_RECHECK_EVERY_LANE
+        /* The test build that lights every approximated lane again, so
+         * the recheck's own path is held to the plain image. */
+        unsure = 1;
+#endif
+#ifdef SL_REFERENCE_NO_RECHECK
+        unsure = 0;
+#endif
+        b->recheck[j] = b->approx[j] & unsure;
     }
 }
 
@@ -1060,6 +1166,34 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
                 for (int j = 0; j < FAST_BATCH; j++)
                     for (int k = 0; k < 3; k++)
                         b.bytes[k][j] = fast_u8(b.c[k][j]);
+                /* The lanes an approximated power leaves unsure, lit
+                 * again with pow: their n is the flipped one, so as a
+                 * front face. */
+                if (f->may_approx)
+                    fast_batch_recheck(&b);
+                for (int j = 0; f->may_approx && j < nb; j++)
+                    if (b.recheck[j] && b.hit[j]) {
+                        const double p[3] = {b.p[0][j], b.p[1][j], b.p[2][j]},
+                                     n[3] = {b.n[0][j], b.n[1][j], b.n[2][j]};
+                        uint8_t px[3];
+                        fast_color(f, p, n, false, px);
+                        for (int k = 0; k < 3; k++)
+                            b.bytes[k][j] = px[k];
+                    }
+            }
+            if (f->lighting && f->vector_lights) {
+                /* Every lane of the span with no branch, so as SIMD: a
+                 * pixel off the disc is written black, as the image
+                 * starts, and no other row writes it. */
+                uint8_t *px = pix + 3 * (size_t)col0;
+                for (int j = 0; j < nb; j++) {
+                    const int64_t on = b.hit[j];
+                    for (int k = 0; k < 3; k++)
+                        px[3 * j + k] = (uint8_t)(on ? b.bytes[k][j] : 0);
+                }
+                for (int j = 0; cov && j < nb; j++)
+                    cov[col0 + j] = (uint8_t)(b.hit[j] != 0);
+                continue;
             }
             for (int j = 0; j < nb; j++) {
                 if (!b.hit[j])
@@ -1181,6 +1315,20 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
     f->vector_lights = !f->local_viewer;
     for (int i = 0; i < f->n_lights; i++)
         f->vector_lights = f->vector_lights && !f->lights[i].positional;
+    f->may_approx = false;
+    for (int i = 0; i < f->n_lights; i++) {
+        fast_light *fl = &f->lights[i];
+        fl->att_abs = fabs(fl->att);
+        fl->amb_mag = fl->ldmd_mag = fl->lsms_mag = 0.0;
+        for (int k = 0; k < 3; k++) {
+            fl->amb_mag += fabs(fl->amb[k]);
+            fl->ldmd_mag += fabs(fl->ld[k] * f->md[k]);
+            fl->lsms_mag += fabs(fl->ls[k] * f->ms[k]);
+        }
+        f->may_approx = f->may_approx || !fl->spec_zero;
+    }
+    f->may_approx = f->may_approx && f->lighting && f->vector_lights && !f->shin_zero &&
+                    f->shin != 1.0;
     sl_row_pool_run(pool, h, fast_rows, f);
     free(xs);
     free(f);
