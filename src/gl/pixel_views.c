@@ -121,27 +121,13 @@ static bool draw_geometry(sl_renderer *r, const sl_frame *f, int x, int y, int w
 sl_view_part sl_pixel_view_coverable(const uint8_t *ref_cov, int w, int h)
 {
     const int margin = 2;
-    int x0 = w, x1 = -1, y0 = h, y1 = -1;
-    for (int y = 0; y < h; y++) {
-        const uint8_t *row = ref_cov + (size_t)y * (size_t)w;
-        /* The reference writes 1 where it covers. */
-        const uint8_t *first = memchr(row, 1, (size_t)w);
-        if (!first)
-            continue;
-        int a = (int)(first - row), b = w - 1;
-        while (!row[b])
-            b--;
-        x0 = a < x0 ? a : x0;
-        x1 = b > x1 ? b : x1;
-        y0 = y < y0 ? y : y0;
-        y1 = y;
-    }
-    if (x1 < 0)
-        return (sl_view_part){0, 0, 0, 0};
-    x0 = x0 - margin < 0 ? 0 : x0 - margin;
-    y0 = y0 - margin < 0 ? 0 : y0 - margin;
-    x1 = x1 + margin >= w ? w - 1 : x1 + margin;
-    y1 = y1 + margin >= h ? h - 1 : y1 + margin;
+    const sl_view_part b = sl_view_cover_box(ref_cov, w, h);
+    if (b.w < 1)
+        return b;
+    const int x0 = b.x - margin < 0 ? 0 : b.x - margin;
+    const int y0 = b.y - margin < 0 ? 0 : b.y - margin;
+    const int x1 = b.x + b.w - 1 + margin >= w ? w - 1 : b.x + b.w - 1 + margin;
+    const int y1 = b.y + b.h - 1 + margin >= h ? h - 1 : b.y + b.h - 1 + margin;
     return (sl_view_part){x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
 

@@ -128,18 +128,12 @@ static void row_copies(void *ctx, int row0, int row1)
  * read: only the parts are drawn). */
 #define GAP 16
 
-/* The bounding rectangle of an entry's coverage, which holds every pixel
- * of its image that is not black (sl_view_cache_put): one part, found a
- * byte per pixel with memchr instead of the scan's three and its
- * per-column bounds (the scan and its merge were 6% of a 1280x960
- * reference frame's CPU time, perf).  For the sphere's disc the scan
- * finds the same rectangle: a convex blob is one run of columns. */
-static void covered_part(sl_view_entry *e)
+sl_view_part sl_view_cover_box(const uint8_t *cov, int w, int h)
 {
-    const int w = e->img.width, h = e->img.height;
     int x0 = w, x1 = -1, y0 = -1, y1 = -1;
     for (int y = 0; y < h; y++) {
-        const uint8_t *row = e->cov + (size_t)y * (size_t)w;
+        const uint8_t *row = cov + (size_t)y * (size_t)w;
+        /* The reference writes 1 where it covers. */
         const uint8_t *first = memchr(row, 1, (size_t)w);
         if (!first)
             continue;
@@ -151,9 +145,22 @@ static void covered_part(sl_view_entry *e)
         y0 = y0 < 0 ? y : y0;
         y1 = y;
     }
-    e->n_parts = x1 >= 0;
-    if (x1 >= 0)
-        e->parts[0] = (sl_view_part){x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+    if (x1 < 0)
+        return (sl_view_part){0, 0, 0, 0};
+    return (sl_view_part){x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+/* An entry with coverage, which holds every pixel of its image that is
+ * not black (sl_view_cache_put), is drawn in one part, the coverage's
+ * bounding rectangle: a byte per pixel read with memchr instead of the
+ * scan's three and its per-column bounds (the scan and its merge were 6%
+ * of a 1280x960 reference frame's CPU time, perf).  For the sphere's
+ * disc the scan finds the same rectangle: a convex blob is one run of
+ * columns. */
+static void covered_part(sl_view_entry *e)
+{
+    e->parts[0] = sl_view_cover_box(e->cov, e->img.width, e->img.height);
+    e->n_parts = e->parts[0].w > 0;
 }
 
 static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)

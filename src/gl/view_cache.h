@@ -102,6 +102,9 @@ const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key
  * bounding rectangle. */
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
                                        uint8_t *cov, const sl_error_figures *fig);
+/* The smallest rectangle holding every pixel that cov (w * h bytes, 1
+ * where covered) marks; {0, 0, 0, 0} when it marks none. */
+sl_view_part sl_view_cover_box(const uint8_t *cov, int w, int h);
 /* e (an entry of c) with its parts and RGBA copy, made at the first call:
  * the parts also hold every pixel that over (NULL: none; w * h bytes in
  * img's row order) marks.  Later calls return e as it is. */

@@ -263,6 +263,17 @@ static void the_gizmo_is_not_measured(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* A copy of img, kept while the cache takes img over. */
+static sl_image copy_of(const sl_image *img)
+{
+    char err[256];
+    sl_image c = {0};
+    if (!sl_image_alloc(&c, img->width, img->height, err, sizeof err))
+        fail_msg("%s", err);
+    memcpy(c.pixels, img->pixels, 3 * (size_t)img->width * (size_t)img->height);
+    return c;
+}
+
 /* The parts an entry is drawn in hold every pixel that is not black, and
  * for a disc and a bar at the right edge (the heat map's layout) they are
  * two rectangles covering well under the whole image. */
@@ -281,9 +292,7 @@ static void parts_hold_every_lit_pixel(void **state)
             if (disc || bar)
                 img.pixels[3 * ((size_t)y * w + x) + (x + y) % 3] = 1;
         }
-    sl_image keep = {0};
-    assert_true(sl_image_alloc(&keep, w, h, err, sizeof err));
-    memcpy(keep.pixels, img.pixels, (size_t)w * h * 3);
+    sl_image keep = copy_of(&img);
     sl_view_cache c;
     sl_view_cache_init(&c);
     sl_view_key k;
@@ -396,9 +405,7 @@ static void a_reference_is_drawn_in_its_coverage_rectangle(void **state)
                 }
             }
         assert_true(x1 > x0 && y1 > y0);
-        sl_image keep = {0};
-        assert_true(sl_image_alloc(&keep, w, h, err, sizeof err));
-        memcpy(keep.pixels, img.pixels, (size_t)w * h * 3);
+        sl_image keep = copy_of(&img);
         sl_view_cache c;
         sl_view_cache_init(&c);
         sl_view_key k;
