@@ -849,11 +849,14 @@ static void fast_span(const fast_frame *f, double y, int *c0, int *c1)
     if (!(A < 0.0) || !isfinite(B) || !isfinite(C))
         return; /* not a bounded span: every column */
     double D = B * B - 4.0 * A * C, xl, xr;
-    if (D < 0.0) {
-        if (D < -1e-9 * (B * B + fabs(4.0 * A * C))) {
-            *c1 = 0; /* the row passes the sphere by */
-            return;
-        }
+    /* The row's discriminant at its peak is below 0, or rounding from it:
+     * only the columns by the peak can meet the sphere, and their own
+     * discriminants (the batch's, and the plain image's) decide.  No
+     * tolerance on D does: B and C come out of cancellations, and on a
+     * row through the sphere's top D was -4.5e-13 while a pixel's own was
+     * +2.8e-14 (reference_fast.the_row_that_grazes_the_sphere_keeps_its_pixel). */
+    const bool grazing = D < 0.0;
+    if (grazing) {
         xl = xr = -B / (2.0 * A);
     } else {
         double sq = sqrt(D);
@@ -872,6 +875,15 @@ static void fast_span(const fast_frame *f, double y, int *c0, int *c1)
     *c0 = cl < 0.0 ? 0 : cl > f->w ? f->w : (int)cl;
     *c1 = cr < 0.0 ? 0 : cr > f->w ? f->w : (int)cr;
     double org[3], d[3], qa, qb;
+    if (grazing) {
+        bool meets = false;
+        for (int c = *c0; c < *c1 && !meets; c++)
+            meets = fast_ray(f, c, y, org, d, &qa, &qb) > 0.0;
+        if (!meets) {
+            *c0 = *c1 = 0; /* the row passes the sphere by */
+            return;
+        }
+    }
     while (*c0 > 0 && fast_ray(f, *c0 - 1, y, org, d, &qa, &qb) > 0.0)
         (*c0)--;
     if (*c1 < *c0)
@@ -1074,18 +1086,23 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
                 b->spec[j] = b->need_pow[j] ? b->x[j] : b->spec[j];
         } else if (!f->shin_zero && any_need) {
             const double sh = f->shin;
+            /* sl_pow_lanes' domain: GL's shininess range (the scene's
+             * validation keeps it there; a caller that did not gets pow). */
+            const int64_t in_domain = sh > 0.0 && sh <= 128.0;
             int64_t any_exact = 0;
             for (int j = 0; j < FAST_BATCH; j++) {
                 const double x = b->x[j];
                 const int64_t need = b->need_pow[j];
-                const int64_t lanes = need & (x >= 0x1p-1022) & (x <= 2.0);
+                const int64_t lanes = need & in_domain & (x >= 0x1p-1022) & (x <= 2.0);
                 const double v = FAST_POW(lanes ? x : 1.0, sh);
-                b->spec[j] = lanes ? v : (need & (x == 0.0)) ? 0.0 : b->spec[j];
+                /* 0^s is 0 for s > 0. */
+                const int64_t zero = need & in_domain & (x == 0.0);
+                b->spec[j] = lanes ? v : zero ? 0.0 : b->spec[j];
                 /* With no specular product the term is 0 whatever the
                  * power: no byte to settle. */
                 b->pow_now[j] = lanes & !fl->spec_zero;
                 b->approx[j] |= b->pow_now[j];
-                b->need_pow[j] = need & !lanes & (x != 0.0);
+                b->need_pow[j] = need & !lanes & !zero;
                 any_exact |= b->need_pow[j];
             }
             for (int j = 0; any_exact && j < nb; j++)
@@ -1328,7 +1345,7 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
         f->may_approx = f->may_approx || !fl->spec_zero;
     }
     f->may_approx = f->may_approx && f->lighting && f->vector_lights && !f->shin_zero &&
-                    f->shin != 1.0;
+                    f->shin != 1.0 && f->shin > 0.0;
     sl_row_pool_run(pool, h, fast_rows, f);
     free(xs);
     free(f);

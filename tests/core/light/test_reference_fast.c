@@ -16,9 +16,9 @@
 /* The variants a scene is tried in: every path of the fast image (clip,
  * two-sided back faces, a mirroring and a non-uniform scale under each
  * normalization, local viewer, colour material, lighting off, shininess
- * 0 and 1, spot exponents 0 and 1, a positional attenuated light in the
- * model frame). */
-#define VARIANTS 12
+ * 0, 1 and 128 and one below GL's range, spot exponents 0 and 1, a
+ * positional attenuated light in the model frame). */
+#define VARIANTS 14
 
 static void variant(sl_scene *s, int var)
 {
@@ -55,6 +55,12 @@ static void variant(sl_scene *s, int var)
         s->lights[0].spot_exponent = 0.0f;
         s->local_viewer = true;
         s->clip = true;
+        break;
+    case 12: s->material.shininess = 128.0f; break; /* GL's largest */
+    case 13:
+        /* Outside GL's range, where no scene file can go (they are
+         * refused): the fast image still follows pow. */
+        s->material.shininess = -2.5f;
         break;
     case 11:
         s->lights[1] = s->lights[0];
@@ -164,6 +170,30 @@ static void fast_image_is_the_plain_image(void **state)
     assert_true(lit > cases * 500);
 }
 
+/* A row whose pixel centres pass exactly through the sphere's top (y = 1
+ * in the sphere's frame, here after the cut-open sphere's camera turn):
+ * the row's own discriminant is rounding below 0 there (-4.5e-13) while
+ * one pixel's is above it (2.8e-14), and the plain image covers that
+ * pixel.  The fast image once dropped the row (found by a fuzzer of fast
+ * against plain). */
+static void the_row_that_grazes_the_sphere_keeps_its_pixel(void **state)
+{
+    (void)state;
+    sl_scene s;
+    assert_true(sl_scene_preset("highlight", &s));
+    s.clip = true;
+    s.two_side = true;
+    const sl_camera c = {SL_PROJ_ORTHO, 0x1.0d08aap+8f, 0x1.e36388p+7f};
+    const double rx = 117.31228806363498, ry = 69.968113587666693;
+    picture a = fast_picture(&s, &c, rx, ry, 105, 57, NULL, false);
+    picture b = plain_picture(&s, &c, rx, ry, 105, 57);
+    /* The plain image covers the grazing pixel: the case is still here. */
+    assert_int_equal(b.cov[9 * 105 + 52], 1);
+    assert_int_equal(differing(&a, &b), 0);
+    picture_free(&a);
+    picture_free(&b);
+}
+
 /* The comparison above sees a change of a few levels: a scene
  * whose light is 3/255 redder differs over much of the disc. */
 static void fast_comparison_can_fail(void **state)
@@ -250,6 +280,7 @@ static void pool_runs_every_row_once(void **state)
 
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(fast_image_is_the_plain_image),
+    cmocka_unit_test(the_row_that_grazes_the_sphere_keeps_its_pixel),
     cmocka_unit_test(fast_comparison_can_fail),
     cmocka_unit_test(threads_give_the_same_image),
     cmocka_unit_test(pool_runs_every_row_once),
