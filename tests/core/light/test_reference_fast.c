@@ -5,6 +5,7 @@
  * alike; the same bytes on any number of threads and in either row
  * order; the row pool runs every row exactly once.
  */
+#include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 
@@ -194,6 +195,126 @@ static void the_row_that_grazes_the_sphere_keeps_its_pixel(void **state)
     picture_free(&b);
 }
 
+/* Random scenes, far outside the presets: one to four lights in any
+ * frame, some spots, colours in [0, 1.2], signed, huge, denormal, 0 or
+ * not finite, every normalization, scales that mirror or squash, clip
+ * and two-sided, either projection, any camera and rotation, sizes 40 to
+ * 129; shininess anywhere in (0, 128].  xorshift64 from a fixed seed, so
+ * a failure names a scene that comes back.  The grazing row above was
+ * found this way. */
+static uint64_t rng_next(uint64_t *st)
+{
+    *st ^= *st << 13;
+    *st ^= *st >> 7;
+    *st ^= *st << 17;
+    return *st;
+}
+
+static double rng_unit(uint64_t *st)
+{
+    return (double)(rng_next(st) >> 11) * 0x1p-53;
+}
+
+static float rng_colour(uint64_t *st)
+{
+    const int kind = (int)(rng_next(st) % 20);
+    if (kind < 10)
+        return (float)(rng_unit(st) * 1.2);
+    if (kind < 14)
+        return (float)(rng_unit(st) * 4.0 - 2.0);
+    if (kind == 14)
+        return (float)ldexp(rng_unit(st), (int)(rng_next(st) % 120)) * (rng_next(st) & 1 ? 1.0f : -1.0f);
+    if (kind == 15)
+        return 0.0f;
+    if (kind == 16)
+        return ldexpf(1.0f, -(int)(rng_next(st) % 149)); /* down to the least denormal */
+    if (kind == 17)
+        return rng_next(st) % 8 == 0 ? NAN : rng_next(st) & 1 ? INFINITY : -INFINITY;
+    return (float)(rng_next(st) % 256) / 255.0f;
+}
+
+static void random_scene(uint64_t *st, sl_scene *s, sl_camera *c, double *rx, double *ry, int *w,
+                         int *h)
+{
+    sl_scene_gl_defaults(s);
+    s->lighting = true;
+    const int n = 1 + (int)(rng_next(st) % 4);
+    for (int i = 0; i < n; i++) {
+        sl_light *l = &s->lights[rng_next(st) % SL_MAX_LIGHTS];
+        l->enabled = true;
+        for (int k = 0; k < 4; k++) {
+            l->ambient[k] = rng_colour(st);
+            l->diffuse[k] = rng_colour(st);
+            l->specular[k] = rng_colour(st);
+        }
+        l->position[0] = (float)(rng_unit(st) * 4.0 - 2.0);
+        l->position[1] = (float)(rng_unit(st) * 4.0 - 2.0);
+        l->position[2] = (float)(rng_unit(st) * 4.0 - 1.0);
+        l->position[3] = 0.0f;
+        l->frame = (sl_light_frame)(rng_next(st) % 3);
+        if (rng_next(st) % 4 == 0) {
+            l->spot_cutoff = (float)(rng_unit(st) * 90.0);
+            l->spot_exponent = (float)(rng_unit(st) * 128.0);
+            for (int k = 0; k < 3; k++)
+                l->spot_direction[k] = (float)(rng_unit(st) * 2.0 - 1.0);
+        }
+    }
+    for (int k = 0; k < 4; k++) {
+        s->material.ambient[k] = rng_colour(st);
+        s->material.diffuse[k] = rng_colour(st);
+        s->material.specular[k] = rng_colour(st);
+        s->material.emission[k] = rng_next(st) & 1 ? 0.0f : rng_colour(st);
+        s->model_ambient[k] = rng_colour(st);
+        s->color[k] = rng_colour(st);
+    }
+    const double shininess = rng_unit(st) * 128.0;
+    s->material.shininess = shininess > 0.0 ? (float)shininess : 128.0f;
+    s->color_material = rng_next(st) % 3 == 0 ? (sl_color_material)(rng_next(st) % 6) : SL_CM_OFF;
+    s->two_side = rng_next(st) & 1;
+    s->clip = rng_next(st) % 3 == 0;
+    s->normalize = (sl_normalize_mode)(rng_next(st) % 3);
+    const int scaling = (int)(rng_next(st) % 4);
+    for (int k = 0; k < 3; k++) {
+        float v = scaling == 0 ? 1.0f : (float)(0.4 + rng_unit(st) * 1.2);
+        s->scale[k] = rng_next(st) % 6 == 0 ? -v : v;
+    }
+    c->projection = rng_next(st) & 1 ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
+    c->yaw = (float)(rng_unit(st) * 360.0);
+    c->pitch = (float)(rng_unit(st) * 360.0);
+    *rx = rng_unit(st) * 360.0;
+    *ry = rng_unit(st) * 360.0;
+    *w = 40 + (int)(rng_next(st) % 90);
+    *h = 40 + (int)(rng_next(st) % 90);
+}
+
+static void random_scenes_are_the_plain_image(void **state)
+{
+    (void)state;
+    uint64_t st = 0x9e3779b97f4a7c15ull;
+    long tried = 0;
+    for (int i = 0; i < 1500; i++) {
+        const uint64_t at = st;
+        sl_scene s;
+        sl_camera c;
+        double rx, ry;
+        int w, h;
+        random_scene(&st, &s, &c, &rx, &ry, &w, &h);
+        if (!sl_reference_supports(&s))
+            continue;
+        picture a = fast_picture(&s, &c, rx, ry, w, h, NULL, false);
+        picture b = plain_picture(&s, &c, rx, ry, w, h);
+        long d = differing(&a, &b);
+        if (d)
+            fail_msg("random scene %d (state 0x%016llx): %ld pixels differ", i,
+                     (unsigned long long)at, d);
+        picture_free(&a);
+        picture_free(&b);
+        tried++;
+    }
+    /* Most random scenes have a reference. */
+    assert_true(tried > 1000);
+}
+
 /* The comparison above sees a change of a few levels: a scene
  * whose light is 3/255 redder differs over much of the disc. */
 static void fast_comparison_can_fail(void **state)
@@ -281,6 +402,7 @@ static void pool_runs_every_row_once(void **state)
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(fast_image_is_the_plain_image),
     cmocka_unit_test(the_row_that_grazes_the_sphere_keeps_its_pixel),
+    cmocka_unit_test(random_scenes_are_the_plain_image),
     cmocka_unit_test(fast_comparison_can_fail),
     cmocka_unit_test(threads_give_the_same_image),
     cmocka_unit_test(pool_runs_every_row_once),
