@@ -19,13 +19,19 @@ enum { PIXEL_VIEWS = 3, PIXEL_REPS = 7 };
 
 static const char *const pixel_view_names[PIXEL_VIEWS] = {"subdivide d4", "reference", "error"};
 
-/* One frame of view i, at a rotation no frame of the run has had: the
- * step is a quarter degree and the count never repeats. */
+/* A rotation no frame of the run has had: the step is a quarter degree
+ * and the count never repeats. */
+static void next_rotation(sl_frame *f, long *turn)
+{
+    f->rot_y += 0.25f * (float)(++*turn % 1400);
+    f->rot_x += 0.25f * (float)(*turn / 1400);
+}
+
+/* One frame of view f at the next rotation. */
 static bool pixel_frame(sl_renderer *r, sl_frame f, long *turn, int w, int h, char *err,
                         size_t errlen)
 {
-    f.rot_y += 0.25f * (float)(++*turn % 1400);
-    f.rot_x += 0.25f * (float)(*turn / 1400);
+    next_rotation(&f, turn);
     bool ok = sl_render_view(r, &f, 0, 0, w, h, err, errlen);
     glFinish();
     return ok;
@@ -77,8 +83,7 @@ static void gl_floor_free(gl_floor *fl)
 static bool gl_floor_frame(sl_renderer *r, sl_frame f, long *turn, int w, int h,
                            const gl_floor *fl, char *err, size_t errlen)
 {
-    f.rot_y += 0.25f * (float)(++*turn % 1400);
-    f.rot_x += 0.25f * (float)(*turn / 1400);
+    next_rotation(&f, turn);
     sl_frame g = f;
     g.view = SL_VIEW_GEOMETRY;
     g.gizmo = false;

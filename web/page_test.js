@@ -87,6 +87,22 @@ const field = (line, name) => {
 const frameWith = (pairs) => (l) => l.startsWith('frame ') &&
   Object.entries(pairs).every(([k, v]) => field(l, k) === String(v));
 
+// A download named name: its PNG and the state beside it, once both are
+// there (or after WAIT_MS); ok says whether they are.
+async function download(name) {
+  const png = path.join(downloads, name), ini = png.replace(/\.png$/, '.ini');
+  const both = () => fs.existsSync(png) && fs.existsSync(ini);
+  const t0 = Date.now();
+  while (!both() && Date.now() - t0 < WAIT_MS) await sleep(100);
+  return { png, ini, ok: both() };
+}
+// The state ini drawn natively at the picture pic's size, into OUT/name.
+function drawnNatively(ini, pic, name) {
+  const nat = path.join(out, name);
+  execFileSync(native, ['--scene', ini, '--size', `${pic.w}x${pic.h}`, '-o', nat]);
+  return nat;
+}
+
 async function main() {
   const server = http.createServer((req, res) => serveFile(new URL(req.url, 'http://localhost'), res));
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
@@ -180,18 +196,14 @@ async function main() {
     const saved = await waitLine((l) => /^saved .*\.png$/.test(l), before ? before.at : 0);
     check(saved !== null && saved.line === 'saved /lab-0001.png', 's saves, and says where (saved /lab-0001.png)',
       saved ? saved.line : '');
-    const want = saved ? path.basename(saved.line.slice(6)) : 'lab-0001.png';
-    const pngPath = path.join(downloads, want), iniPath = pngPath.replace(/\.png$/, '.ini');
-    const t1 = Date.now();
-    while (!(fs.existsSync(pngPath) && fs.existsSync(iniPath)) && Date.now() - t1 < WAIT_MS) await sleep(100);
-    if (check(fs.existsSync(pngPath) && fs.existsSync(iniPath), 's downloads the picture and the state',
-      fs.readdirSync(downloads).join(' '))) {
+    const got = await download(saved ? path.basename(saved.line.slice(6)) : 'lab-0001.png');
+    const pngPath = got.png, iniPath = got.ini;
+    if (check(got.ok, 's downloads the picture and the state', fs.readdirSync(downloads).join(' '))) {
       const ini = fs.readFileSync(iniPath, 'utf8');
       check(/^mode = subdivide$/m.test(ini) && /^depth = 4$/m.test(ini), 'the downloaded state is the lab\'s (subdivide, depth 4)');
       // The state drawn natively at the picture's size: the page's picture.
       const pic = readPng(pngPath);
-      const nat = path.join(out, 'saved.native.png');
-      execFileSync(native, ['--scene', iniPath, '--size', `${pic.w}x${pic.h}`, '-o', nat]);
+      const nat = drawnNatively(iniPath, pic, 'saved.native.png');
       const cmp = execFileSync('node', [path.join(__dirname, 'compare.js'), nat, pngPath, path.join(out, 'saved.diff.png')]).toString().trim();
       const rmse = Number(cmp.match(/rmse=(\S+)/)[1]), off = Number(cmp.match(/off2=(\S+)/)[1]);
       check(rmse <= 1.5 && off <= 0.2, 'the downloaded state, drawn natively, is the downloaded picture', cmp);
@@ -207,14 +219,10 @@ async function main() {
     check(f !== null, 'key p: the wireframe');
     await key('s', 'KeyS', 's');
     const saved2 = f && await waitLine((l) => l === 'saved /lab-0002.png', f.at);
-    const png2 = path.join(downloads, 'lab-0002.png'), ini2 = png2.replace(/\.png$/, '.ini');
-    const t2 = Date.now();
-    while (saved2 && !(fs.existsSync(png2) && fs.existsSync(ini2)) && Date.now() - t2 < WAIT_MS) await sleep(100);
-    if (check(saved2 !== null && fs.existsSync(png2) && fs.existsSync(ini2), 's downloads the wireframe',
-      fs.readdirSync(downloads).join(' '))) {
-      const pic = readPng(png2);
-      const nat = path.join(out, 'wire.native.png');
-      execFileSync(native, ['--scene', ini2, '--size', `${pic.w}x${pic.h}`, '-o', nat]);
+    const wire = saved2 ? await download('lab-0002.png') : { ok: false };
+    if (check(wire.ok, 's downloads the wireframe', fs.readdirSync(downloads).join(' '))) {
+      const pic = readPng(wire.png);
+      const nat = drawnNatively(wire.ini, pic, 'wire.native.png');
       const lit = (img) => {
         let n = 0;
         for (let i = 0; i < img.w * img.h; i++)

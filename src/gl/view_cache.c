@@ -121,13 +121,6 @@ static void row_copies(void *ctx, int row0, int row1)
     }
 }
 
-/* Columns holding a pixel that is not black (or marked in over), in runs
- * that merge across gaps of up to GAP columns, each with the rows its
- * columns span; more runs than SL_VIEW_PARTS fold into the last part.
- * Then the parts' pixels into the RGBA copy (the rest of it is never
- * read: only the parts are drawn). */
-#define GAP 16
-
 sl_view_part sl_view_cover_box(const uint8_t *cov, int w, int h)
 {
     int x0 = w, x1 = -1, y0 = -1, y1 = -1;
@@ -150,33 +143,18 @@ sl_view_part sl_view_cover_box(const uint8_t *cov, int w, int h)
     return (sl_view_part){x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
 
-/* An entry with coverage, which holds every pixel of its image that is
- * not black (sl_view_cache_put), is drawn in one part, the coverage's
- * bounding rectangle: a byte per pixel read with memchr instead of the
- * scan's three and its per-column bounds (the scan and its merge were 6%
- * of a 1280x960 reference frame's CPU time, perf).  For the sphere's
- * disc the scan finds the same rectangle: a convex blob is one run of
- * columns. */
-static void covered_part(sl_view_entry *e)
-{
-    e->parts[0] = sl_view_cover_box(e->cov, e->img.width, e->img.height);
-    e->n_parts = e->parts[0].w > 0;
-}
+/* Columns holding a pixel that is not black (or marked in over), in runs
+ * that merge across gaps of up to GAP columns, each with the rows its
+ * columns span; more runs than SL_VIEW_PARTS fold into the last part.
+ * False when out of memory, with one part, the whole image, to be drawn
+ * as RGB. */
+#define GAP 16
 
-static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
+static bool scanned_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
 {
     const sl_image *img = &e->img;
     const int w = img->width, h = img->height;
     const int bands = (h + BAND - 1) / BAND;
-    e->n_parts = 0;
-    if (!over && e->cov) {
-        covered_part(e);
-        e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
-        parts_job j = {img, NULL, 0, NULL, e, e->rgba};
-        if (e->rgba)
-            sl_row_pool_run(pool, h, row_copies, &j);
-        return;
-    }
     /* Each band's columns' lowest and highest row, found in one pass over
      * the rows in memory order (column by column the scan strides the
      * whole image: 8% of a reference frame, measured). */
@@ -186,10 +164,9 @@ static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
     if (!lo || (!over && !none)) {
         free(lo);
         free(none);
-        /* Without the spans, one part: the whole image, as RGB. */
         e->parts[0] = (sl_view_part){0, 0, w, h};
         e->n_parts = w > 0 && h > 0;
-        return;
+        return false;
     }
     parts_job j = {img, over ? over : none, over ? (size_t)w : 0, lo + 2 * (size_t)w, e, NULL};
     sl_row_pool_run(pool, bands, band_scans, &j);
@@ -226,8 +203,29 @@ static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
     }
     free(lo);
     free(none);
+    return true;
+}
+
+/* An entry with coverage, which holds every pixel of its image that is
+ * not black (sl_view_cache_put), is drawn in one part, the coverage's
+ * bounding rectangle: a byte per pixel read with memchr instead of the
+ * scan's three and its per-column bounds (the scan and its merge were 6%
+ * of a 1280x960 reference frame's CPU time, perf).  For the sphere's
+ * disc the scan finds the same rectangle: a convex blob is one run of
+ * columns.  Then the parts' pixels into the RGBA copy (the rest of it is
+ * never read: only the parts are drawn). */
+static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
+{
+    const int w = e->img.width, h = e->img.height;
+    e->n_parts = 0;
+    if (!over && e->cov) {
+        e->parts[0] = sl_view_cover_box(e->cov, w, h);
+        e->n_parts = e->parts[0].w > 0;
+    } else if (!scanned_parts(e, over, pool)) {
+        return;
+    }
     e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
-    j.rgba = e->rgba;
+    parts_job j = {&e->img, NULL, 0, NULL, e, e->rgba};
     if (e->rgba)
         sl_row_pool_run(pool, h, row_copies, &j);
 }

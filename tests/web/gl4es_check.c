@@ -43,6 +43,19 @@ static void pixel(int x, int y, unsigned char rgb[3])
     rgb[2] = px[2];
 }
 
+/* Whether the line checks' triangle has its bottom edge drawn: y = -0.5
+ * runs along the centres of row 16, so one of rows 15-17 is white. */
+static int bottom_edge_lit(void)
+{
+    int lit = 0;
+    unsigned char c[3];
+    for (int y = 15; y <= 17; y++) {
+        pixel(SIZE / 2, y, c);
+        lit |= c[0] == 255 && c[1] == 255 && c[2] == 255;
+    }
+    return lit;
+}
+
 /* The square [-1, 1]^2 at z = 0, facing +z, as a GRID x GRID mesh so that
  * vertices sit at multiples of 2 / GRID (Gouraud: exact at a vertex). */
 static void lit_square(void)
@@ -398,14 +411,9 @@ int main(void)
         glBindBuffer(GL_ARRAY_BUFFER, 0);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
         glDeleteBuffers(2, buf);
-        /* The bottom edge y = -0.5 runs along the centres of row 16; the
-         * triangle's inside stays black. */
-        int lit = 0;
-        unsigned char c[3], in[3];
-        for (int y = 15; y <= 17; y++) {
-            pixel(SIZE / 2, y, c);
-            lit |= c[0] == 255 && c[1] == 255 && c[2] == 255;
-        }
+        /* The triangle's inside stays black. */
+        const int lit = bottom_edge_lit();
+        unsigned char in[3];
         pixel(SIZE / 2, SIZE / 2 - 4, in);
         snprintf(why, sizeof why, "bottom edge %s, inside (%d, %d, %d): expected a white edge, a black inside",
                  lit ? "white" : "not drawn", in[0], in[1], in[2]);
@@ -429,13 +437,7 @@ int main(void)
             glVertex2f(tri[k][0], tri[k][1]);
         glEnd();
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        int lit = 0;
-        unsigned char c[3];
-        for (int y = 15; y <= 17; y++) {
-            pixel(SIZE / 2, y, c);
-            lit |= c[0] == 255 && c[1] == 255 && c[2] == 255;
-        }
-        report("line_mode_past_65536_vertices", lit,
+        report("line_mode_past_65536_vertices", bottom_edge_lit(),
                "the last triangle's bottom edge is not drawn: expected white near (32, 16)");
     }
 

@@ -638,8 +638,8 @@ typedef struct fast_light {
     double sd[3];        /* unit spot direction */
     double cos_cut, spot_exp;
     double amb[3], ld[3], ls[3];
-    /* For the specular certificate: |att|, and the sums over the
-     * channels of |amb|, |ld md| and |ls ms| (the material's products). */
+    /* For the specular certificate: |att| (directional), and the sums
+     * over the channels of |amb|, |ld md| and |ls ms| (the material's). */
     double att_abs, amb_mag, ldmd_mag, lsms_mag;
 } fast_light;
 
@@ -692,6 +692,9 @@ static void fast_light_init(const fast_frame *f, const sl_light *L, const mat_d 
         fl->ls[k] = L->specular[k];
         if (L->specular[k] * m->specular[k] != 0.0)
             fl->spec_zero = false;
+        fl->amb_mag += fabs(fl->amb[k]);
+        fl->ldmd_mag += fabs(fl->ld[k] * m->diffuse[k]);
+        fl->lsms_mag += fabs(fl->ls[k] * m->specular[k]);
     }
     if (fl->positional) {
         double w = L->position[3];
@@ -704,6 +707,7 @@ static void fast_light_init(const fast_frame *f, const sl_light *L, const mat_d 
     if (!sl_dvec3_normalize(fl->l))
         fl->l[0] = fl->l[1] = fl->l[2] = 0.0;
     fl->att = 1.0 * spot_factor(L, fl->l, 0u);
+    fl->att_abs = fabs(fl->att);
     if (!f->local_viewer) {
         fl->h[0] = fl->l[0];
         fl->h[1] = fl->l[1];
@@ -1121,7 +1125,9 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
         /* The slack: the terms' magnitudes (diff and spec are not
          * negative) for the rounding, and for an approximated power its
          * relative bound and the 2^-1022 it may have rounded to 0,
-         * through att ls ms. */
+         * through att ls ms.  A loop of its own, diff computed again: in
+         * the loop above, behind the frame's test, it made the rows 25%
+         * slower (one thread, 1280x960, timed in turns). */
         for (int j = 0; j < FAST_BATCH; j++) {
             double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
             const double diff = pos0(dot3(n, fl->l)), spec = b->spec[j];
@@ -1333,17 +1339,8 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
     for (int i = 0; i < f->n_lights; i++)
         f->vector_lights = f->vector_lights && !f->lights[i].positional;
     f->may_approx = false;
-    for (int i = 0; i < f->n_lights; i++) {
-        fast_light *fl = &f->lights[i];
-        fl->att_abs = fabs(fl->att);
-        fl->amb_mag = fl->ldmd_mag = fl->lsms_mag = 0.0;
-        for (int k = 0; k < 3; k++) {
-            fl->amb_mag += fabs(fl->amb[k]);
-            fl->ldmd_mag += fabs(fl->ld[k] * f->md[k]);
-            fl->lsms_mag += fabs(fl->ls[k] * f->ms[k]);
-        }
-        f->may_approx = f->may_approx || !fl->spec_zero;
-    }
+    for (int i = 0; i < f->n_lights; i++)
+        f->may_approx = f->may_approx || !f->lights[i].spec_zero;
     f->may_approx = f->may_approx && f->lighting && f->vector_lights && !f->shin_zero &&
                     f->shin != 1.0 && f->shin > 0.0;
     sl_row_pool_run(pool, h, fast_rows, f);

@@ -14,9 +14,9 @@
  * 3.1e-13 of it).  y = s ln x is then off by at most 128 * 5.2e-13 plus
  * its roundings, so the result's relative error is below 7e-11 wherever
  * it is a normal double; test_pow_lanes sweeps it against libm.  Below
- * 2^-1022 the result is 0, or a subnormal within 2^-1022 of pow's.  Short series on purpose: the bound, not
- * the last bit, is what the reference needs, and each term is a step in
- * every lane.
+ * 2^-1022 the result is 0, or a subnormal within 2^-1022 of pow's.
+ * Short series on purpose: the bound, not the last bit, is what the
+ * reference needs, and each term is a step in every lane.
  */
 #ifndef SHADING_POW_LANES_H
 #define SHADING_POW_LANES_H
