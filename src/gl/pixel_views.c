@@ -70,18 +70,33 @@ static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, i
     const sl_view_entry *e = sl_view_cache_find(c, &k);
     if (e)
         return e;
-    uint8_t *cov = malloc(pixels_of(w, h));
-    if (!cov) {
-        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
-        return NULL;
-    }
+    /* Into the buffers of the entry this one replaces, when it has the
+     * size: the rows rewrite every byte (sl_reference_bufs), and the frame
+     * touches no fresh page.  The RGBA copy the view draws comes from the
+     * rows too; without memory for it, the cache makes it. */
     sl_image ref = {0};
-    if (!sl_reference_image_rows(f->scene, &f->camera, f->rot_x, f->rot_y, w, h,
-                                 sl_view_cache_pool(c), true, &ref, cov, err, errlen)) {
+    uint8_t *cov = NULL, *rgba = NULL;
+    sl_view_cache_recycle(c, &k, w, h, &ref, &cov, &rgba);
+    if ((!ref.pixels && !sl_image_alloc(&ref, w, h, err, errlen)) ||
+        (!cov && !(cov = malloc(pixels_of(w, h))))) {
+        if (ref.pixels)
+            snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        sl_image_free(&ref);
         free(cov);
+        free(rgba);
         return NULL;
     }
-    return sl_view_cache_put(c, &k, &ref, cov, NULL);
+    if (!rgba)
+        rgba = malloc(4 * pixels_of(w, h));
+    const sl_reference_bufs b = {ref.pixels, cov, rgba};
+    if (!sl_reference_image_into(f->scene, &f->camera, f->rot_x, f->rot_y, w, h,
+                                 sl_view_cache_pool(c), true, &b, err, errlen)) {
+        sl_image_free(&ref);
+        free(cov);
+        free(rgba);
+        return NULL;
+    }
+    return sl_view_cache_put(c, &k, &ref, cov, rgba, NULL);
 }
 
 /* Where the frame's coverage comes from.  GL reads the depth buffer
@@ -178,9 +193,9 @@ static const sl_view_entry *error_entry(sl_renderer *r, const sl_frame *f, int x
     /* The parts hold the geometry's pixels too, so the heat map can be
      * drawn over the geometry frame still in the viewport. */
     if (ok)
-        e = sl_view_cache_drawable(sl_renderer_views(r),
-                                   sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL, &fig),
-                                   cov);
+        e = sl_view_cache_drawable(
+            sl_renderer_views(r),
+            sl_view_cache_put(sl_renderer_views(r), k, &heat, NULL, NULL, &fig), cov);
     sl_image_free(&got);
     sl_image_free(&heat);
     free(cov);

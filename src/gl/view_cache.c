@@ -224,30 +224,53 @@ static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
     } else if (!scanned_parts(e, over, pool)) {
         return;
     }
+    if (e->rgba)
+        return; /* given with the image (sl_view_cache_put) */
     e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
     parts_job j = {&e->img, NULL, 0, NULL, e, e->rgba};
     if (e->rgba)
         sl_row_pool_run(pool, h, row_copies, &j);
 }
 
-const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
-                                       uint8_t *cov, const sl_error_figures *fig)
+/* The slot a put of key fills: a free one, key's own, or the one used
+ * longest ago. */
+static sl_view_entry *victim(sl_view_cache *c, const sl_view_key *key)
 {
     sl_view_entry *e = &c->e[0];
     for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
         sl_view_entry *x = &c->e[i];
-        if (!x->img.pixels || memcmp(&x->key, key, sizeof *key) == 0) {
-            e = x;
-            break;
-        }
+        if (!x->img.pixels || memcmp(&x->key, key, sizeof *key) == 0)
+            return x;
         if (x->used < e->used)
             e = x;
     }
+    return e;
+}
+
+void sl_view_cache_recycle(sl_view_cache *c, const sl_view_key *key, int w, int h, sl_image *img,
+                           uint8_t **cov, uint8_t **rgba)
+{
+    sl_view_entry *e = victim(c, key);
+    memset(img, 0, sizeof *img);
+    *cov = *rgba = NULL;
+    if (!e->img.pixels || e->img.width != w || e->img.height != h)
+        return;
+    *img = e->img;
+    *cov = e->cov;
+    *rgba = e->rgba;
+    memset(e, 0, sizeof *e);
+}
+
+const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
+                                       uint8_t *cov, uint8_t *rgba, const sl_error_figures *fig)
+{
+    sl_view_entry *e = victim(c, key);
     drop(e);
     memcpy(&e->key, key, sizeof *key);
     e->img = *img;
     memset(img, 0, sizeof *img);
     e->cov = cov;
+    e->rgba = rgba;
     if (fig)
         e->fig = *fig;
     e->used = ++c->clock;

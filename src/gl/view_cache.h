@@ -94,14 +94,23 @@ void sl_view_cache_free(sl_view_cache *c);
 sl_row_pool *sl_view_cache_pool(sl_view_cache *c);
 /* The entry stored under key, or NULL. */
 const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key);
-/* Stores img (and cov, may be NULL) under key, taking both over (img is
- * zeroed, cov belongs to the cache), with the figures fig (NULL: none),
- * in place of the entry used longest ago; returns the new entry.  cov
- * marks (with 1) every pixel of img that is not black, as the reference
- * writes only the pixels it covers: the entry's part is then its
- * bounding rectangle. */
+/* Stores img (and cov and rgba, each may be NULL) under key, taking
+ * them over (img is zeroed, cov and rgba belong to the cache), with the
+ * figures fig (NULL: none), in place of the entry used longest ago;
+ * returns the new entry.  cov marks (with 1) every pixel of img that is
+ * not black, as the reference writes only the pixels it covers: the
+ * entry's part is then its bounding rectangle.  rgba, when given, is img
+ * as RGBA (alpha 255) wherever the entry's parts reach; when NULL,
+ * sl_view_cache_drawable makes it. */
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
-                                       uint8_t *cov, const sl_error_figures *fig);
+                                       uint8_t *cov, uint8_t *rgba, const sl_error_figures *fig);
+/* The buffers of the entry that putting key would replace, when its
+ * image is w x h: that entry is dropped and its image, coverage and RGBA
+ * copy handed to the caller (any of them NULL when it had none), for a
+ * picture that writes every byte of them (sl_reference_bufs).  Otherwise
+ * nothing changes and all three come back NULL. */
+void sl_view_cache_recycle(sl_view_cache *c, const sl_view_key *key, int w, int h, sl_image *img,
+                           uint8_t **cov, uint8_t **rgba);
 /* The smallest rectangle holding every pixel that cov (w * h bytes, 1
  * where covered) marks; {0, 0, 0, 0} when it marks none. */
 sl_view_part sl_view_cover_box(const uint8_t *cov, int w, int h);

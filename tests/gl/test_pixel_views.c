@@ -277,6 +277,107 @@ static sl_image copy_of(const sl_image *img)
 /* The parts an entry is drawn in hold every pixel that is not black, and
  * for a disc and a bar at the right edge (the heat map's layout) they are
  * two rectangles covering well under the whole image. */
+/* The buffers of the entry a put replaces go to the caller (who then
+ * puts them back under the new key), when they have the picture's size;
+ * otherwise the cache is left alone. */
+static void recycle_takes_the_replaced_entrys_buffers(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_view_cache c;
+    sl_view_cache_init(&c);
+    uint8_t *pixels[SL_VIEW_CACHE_SLOTS], *covs[SL_VIEW_CACHE_SLOTS], *rgbas[SL_VIEW_CACHE_SLOTS];
+    sl_view_key k;
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        sl_image img = {0};
+        assert_true(sl_image_alloc(&img, 8, 6, err, sizeof err));
+        pixels[i] = img.pixels;
+        covs[i] = calloc(8 * 6, 1);
+        rgbas[i] = calloc(4 * 8 * 6, 1);
+        sl_view_key_init(&k);
+        k.rot_x = (float)i;
+        sl_view_cache_put(&c, &k, &img, covs[i], rgbas[i], NULL);
+    }
+    /* Used since: every entry but the second (rot_x 1). */
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        sl_view_key_init(&k);
+        k.rot_x = (float)i;
+        if (i != 1)
+            assert_non_null(sl_view_cache_find(&c, &k));
+    }
+    sl_view_key fresh;
+    sl_view_key_init(&fresh);
+    fresh.rot_x = 99.0f;
+    sl_image img;
+    uint8_t *cov, *rgba;
+    /* Another size: nothing taken, nothing dropped. */
+    sl_view_cache_recycle(&c, &fresh, 9, 6, &img, &cov, &rgba);
+    assert_null(img.pixels);
+    assert_null(cov);
+    assert_null(rgba);
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        sl_view_key_init(&k);
+        k.rot_x = (float)i;
+        assert_non_null(sl_view_cache_find(&c, &k));
+    }
+    /* The same size: the entry used longest ago, the second, hands over
+     * its three buffers and is gone; the others stay. */
+    sl_view_key_init(&k);
+    k.rot_x = 0.0f;
+    assert_non_null(sl_view_cache_find(&c, &k)); /* now the second is oldest again */
+    sl_view_cache_recycle(&c, &fresh, 8, 6, &img, &cov, &rgba);
+    assert_ptr_equal(img.pixels, pixels[1]);
+    assert_ptr_equal(cov, covs[1]);
+    assert_ptr_equal(rgba, rgbas[1]);
+    assert_int_equal(img.width, 8);
+    assert_int_equal(img.height, 6);
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        sl_view_key_init(&k);
+        k.rot_x = (float)i;
+        if (i == 1)
+            assert_null(sl_view_cache_find(&c, &k));
+        else
+            assert_non_null(sl_view_cache_find(&c, &k));
+    }
+    /* Put back under the new key, they are its entry's. */
+    const sl_view_entry *e = sl_view_cache_put(&c, &fresh, &img, cov, rgba, NULL);
+    assert_ptr_equal(e->img.pixels, pixels[1]);
+    assert_ptr_equal(sl_view_cache_find(&c, &fresh), e);
+    sl_view_cache_free(&c);
+}
+
+/* A renderer whose reference and error entries are computed again and
+ * again into recycled buffers draws what a fresh renderer draws, while
+ * the disc changes its outline (a squashing scale, perspective): a
+ * pixel a picture no longer covers is not left from the one before. */
+static void frames_on_recycled_buffers_are_fresh_frames(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    sl_renderer *r = sl_renderer_create();
+    for (int k = 0; k < 12; k++) {
+        sl_frame f = view_frame(k % 3 == 2 ? SL_VIEW_ERROR : SL_VIEW_REFERENCE);
+        f.rot_y += 9.0f * (float)k;
+        scene.scale[0] = k % 2 ? 0.55f : 1.0f;
+        f.camera.projection = k % 4 == 3 ? SL_PROJ_PERSPECTIVE : SL_PROJ_ORTHO;
+        f.camera.yaw = k % 4 == 3 ? 35.0f : 0.0f;
+        sl_image got = draw(r, &f, 0, 0, SIZE, SIZE);
+        sl_renderer *fresh = sl_renderer_create();
+        sl_image want = draw(fresh, &f, 0, 0, SIZE, SIZE);
+        if (sl_image_compare(&got, &want).verdict != SL_CMP_EXACT)
+            fail_msg("frame %d (%s, scale x %.2f) differs from a fresh renderer's", k,
+                     f.view == SL_VIEW_ERROR ? "error" : "reference", (double)scene.scale[0]);
+        sl_renderer_destroy(fresh, true);
+        sl_image_free(&got);
+        sl_image_free(&want);
+    }
+    scene.scale[0] = 1.0f;
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
 static void parts_hold_every_lit_pixel(void **state)
 {
     (void)state;
@@ -297,7 +398,7 @@ static void parts_hold_every_lit_pixel(void **state)
     sl_view_cache_init(&c);
     sl_view_key k;
     sl_view_key_init(&k);
-    const sl_view_entry *e = sl_view_cache_put(&c, &k, &img, NULL, NULL);
+    const sl_view_entry *e = sl_view_cache_put(&c, &k, &img, NULL, NULL, NULL);
     assert_false(e->drawable);
     e = sl_view_cache_drawable(&c, e, NULL);
     assert_true(e->drawable);
@@ -349,8 +450,8 @@ static void parts_hold_the_mask(void **state)
     sl_view_cache_init(&c);
     sl_view_key k;
     sl_view_key_init(&k);
-    const sl_view_entry *e = sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, NULL, NULL),
-                                                    over);
+    const sl_view_entry *e =
+        sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, NULL, NULL, NULL), over);
     assert_int_equal(e->n_parts, 2);
     assert_int_equal(e->parts[0].x, 10);
     assert_int_equal(e->parts[0].y, 10);
@@ -411,7 +512,7 @@ static void a_reference_is_drawn_in_its_coverage_rectangle(void **state)
         sl_view_key k;
         sl_view_key_init(&k);
         const sl_view_entry *e =
-            sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, cov, NULL), NULL);
+            sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, cov, NULL, NULL), NULL);
         assert_int_equal(e->n_parts, 1);
         assert_int_equal(e->parts[0].x, x0);
         assert_int_equal(e->parts[0].y, y0);
@@ -498,6 +599,8 @@ static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(each_key_field_invalidates, setup),
     cmocka_unit_test_setup(compare_cells_stay_cached, setup),
     cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
+    cmocka_unit_test(recycle_takes_the_replaced_entrys_buffers),
+    cmocka_unit_test_setup(frames_on_recycled_buffers_are_fresh_frames, setup),
     cmocka_unit_test(parts_hold_every_lit_pixel),
     cmocka_unit_test(parts_hold_the_mask),
     cmocka_unit_test_setup(a_reference_is_drawn_in_its_coverage_rectangle, setup),

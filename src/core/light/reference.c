@@ -663,8 +663,7 @@ typedef struct fast_frame {
      * vector lights, a shininess other than 0 and 1, a light with a
      * specular product (with none, 0 (n.h)^s is 0 whatever the power). */
     bool may_approx;
-    sl_image *out;
-    uint8_t *cov;
+    uint8_t *rgb, *cov, *rgba; /* sl_reference_bufs' */
 } fast_frame;
 
 static void fast_light_init(const fast_frame *f, const sl_light *L, const mat_d *m,
@@ -1170,6 +1169,34 @@ SL_SIMD_STAGE void fast_batch_recheck(fast_batch *b)
     }
 }
 
+/* Columns [c0, c1) of a row black and uncovered (alpha 255 in rgba). */
+static void fast_blank(uint8_t *rgb, uint8_t *cov, uint8_t *rgba, int c0, int c1)
+{
+    if (c1 <= c0)
+        return;
+    memset(rgb + 3 * (size_t)c0, 0, 3 * (size_t)(c1 - c0));
+    if (cov)
+        memset(cov + c0, 0, (size_t)(c1 - c0));
+    for (int c = c0; rgba && c < c1; c++) {
+        uint8_t *q = rgba + 4 * (size_t)c;
+        q[0] = q[1] = q[2] = 0;
+        q[3] = 255;
+    }
+}
+
+/* n pixels of RGB as RGBA with alpha 255 (rgba NULL: none wanted), in
+ * the rows' threads: on the main thread after them this copy was 5% of a
+ * 1280x960 reference frame's CPU time (perf). */
+static inline void fast_rgba(const uint8_t *rgb, uint8_t *rgba, int n)
+{
+    for (int j = 0; rgba && j < n; j++) {
+        rgba[4 * j] = rgb[3 * j];
+        rgba[4 * j + 1] = rgb[3 * j + 1];
+        rgba[4 * j + 2] = rgb[3 * j + 2];
+        rgba[4 * j + 3] = 255;
+    }
+}
+
 static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
 {
     const fast_frame *f = ctx;
@@ -1177,10 +1204,15 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
     for (int row = row0; row < row1; row++) {
         double y = f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
         int out_row = f->bottom_up ? f->h - 1 - row : row;
-        uint8_t *pix = f->out->pixels + 3 * (size_t)out_row * (size_t)f->w;
+        uint8_t *pix = f->rgb + 3 * (size_t)out_row * (size_t)f->w;
         uint8_t *cov = f->cov ? f->cov + (size_t)out_row * (size_t)f->w : NULL;
+        uint8_t *rgba = f->rgba ? f->rgba + 4 * (size_t)out_row * (size_t)f->w : NULL;
         int c0, c1;
         fast_span(f, y, &c0, &c1);
+        /* Every byte of the row is written, so buffers of an earlier frame
+         * serve as they are: black and uncovered outside the span. */
+        fast_blank(pix, cov, rgba, 0, c0);
+        fast_blank(pix, cov, rgba, c1, f->w);
         for (int col0 = c0; col0 < c1; col0 += FAST_BATCH) {
             int nb = c1 - col0 < FAST_BATCH ? c1 - col0 : FAST_BATCH;
             fast_batch_geometry(f, &b, col0, y);
@@ -1216,14 +1248,17 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
                 }
                 for (int j = 0; cov && j < nb; j++)
                     cov[col0 + j] = (uint8_t)(b.hit[j] != 0);
+                fast_rgba(px, rgba ? rgba + 4 * (size_t)col0 : NULL, nb);
                 continue;
             }
             for (int j = 0; j < nb; j++) {
-                if (!b.hit[j])
-                    continue;
-                if (cov)
-                    cov[col0 + j] = 1;
                 uint8_t *px = pix + 3 * (size_t)(col0 + j);
+                if (cov)
+                    cov[col0 + j] = (uint8_t)(b.hit[j] != 0);
+                if (!b.hit[j]) {
+                    memset(px, 0, 3);
+                    continue;
+                }
                 if (!f->lighting) {
                     memcpy(px, f->unlit, 3);
                 } else if (f->vector_lights) {
@@ -1235,8 +1270,38 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
                     fast_color(f, p, n, b.back[j], px);
                 }
             }
+            fast_rgba(pix + 3 * (size_t)col0, rgba ? rgba + 4 * (size_t)col0 : NULL, nb);
         }
     }
+}
+
+/* The plain image (the one material of two sides, which the fast form
+ * does not hold) into b, rows flipped for bottom_up. */
+static bool plain_into(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y, int w,
+                       int h, bool bottom_up, const sl_reference_bufs *b, char *err,
+                       size_t errlen)
+{
+    sl_image img = {0};
+    uint8_t *cov = malloc((size_t)w * (size_t)h);
+    if (!cov) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        return false;
+    }
+    if (!sl_reference_image_plain(s, cam, rot_x, rot_y, w, h, &img, cov, err, errlen)) {
+        free(cov);
+        return false;
+    }
+    for (int r = 0; r < h; r++) {
+        const size_t from = (size_t)(bottom_up ? h - 1 - r : r) * (size_t)w;
+        const size_t to = (size_t)r * (size_t)w;
+        memcpy(b->rgb + 3 * to, img.pixels + 3 * from, 3 * (size_t)w);
+        if (b->cov)
+            memcpy(b->cov + to, cov + from, (size_t)w);
+        fast_rgba(img.pixels + 3 * from, b->rgba ? b->rgba + 4 * to : NULL, w);
+    }
+    sl_image_free(&img);
+    free(cov);
+    return true;
 }
 
 bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y,
@@ -1249,25 +1314,31 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
                  s->name);
         return false;
     }
+    if (!sl_image_alloc(out, w, h, err, errlen))
+        return false;
+    const sl_reference_bufs b = {out->pixels, coverage, NULL};
+    if (!sl_reference_image_into(s, cam, rot_x, rot_y, w, h, pool, bottom_up, &b, err, errlen)) {
+        sl_image_free(out);
+        return false;
+    }
+    return true;
+}
+
+bool sl_reference_image_into(const sl_scene *s, const sl_camera *cam, double rot_x, double rot_y,
+                             int w, int h, sl_row_pool *pool, bool bottom_up,
+                             const sl_reference_bufs *bufs, char *err, size_t errlen)
+{
+    if (!sl_image_size_ok(w, h, err, errlen))
+        return false;
+    if (s->object != SL_OBJECT_SPHERE) {
+        snprintf(err, errlen, "scene '%s' shows no sphere: the reference needs the sphere",
+                 s->name);
+        return false;
+    }
     /* The fast form holds one material: a back of its own, lit two-sided,
      * takes the plain image (rows flipped for bottom_up). */
-    if (s->back_own && s->two_side && s->lighting) {
-        if (!sl_reference_image_plain(s, cam, rot_x, rot_y, w, h, out, coverage, err, errlen))
-            return false;
-        for (int r = 0; bottom_up && r < h / 2; r++)
-            for (size_t k = 0; k < (size_t)w; k++) {
-                uint8_t *a = out->pixels + ((size_t)r * (size_t)w + k) * 3,
-                        *b = out->pixels + ((size_t)(h - 1 - r) * (size_t)w + k) * 3, t;
-                for (int c = 0; c < 3; c++)
-                    t = a[c], a[c] = b[c], b[c] = t;
-                if (coverage) {
-                    uint8_t *ca = coverage + (size_t)r * (size_t)w + k,
-                            *cb = coverage + (size_t)(h - 1 - r) * (size_t)w + k;
-                    t = *ca, *ca = *cb, *cb = t;
-                }
-            }
-        return true;
-    }
+    if (s->back_own && s->two_side && s->lighting)
+        return plain_into(s, cam, rot_x, rot_y, w, h, bottom_up, bufs, err, errlen);
     fast_frame *f = calloc(1, sizeof *f);
     if (!f) {
         snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
@@ -1281,24 +1352,20 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *cam, double rot
         free(f);
         return false;
     }
-    double *xs = NULL;
     /* Past the last column, FAST_BATCH more for the last batch's lanes. */
-    if (!sl_image_alloc(out, w, h, err, errlen) ||
-        !(xs = malloc(((size_t)w + FAST_BATCH) * sizeof *xs))) {
-        if (out->pixels)
-            snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
-        sl_image_free(out);
+    double *xs = malloc(((size_t)w + FAST_BATCH) * sizeof *xs);
+    if (!xs) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
         free(f);
         return false;
     }
-    if (coverage)
-        memset(coverage, 0, (size_t)w * (size_t)h);
     f->s = s;
     f->w = w;
     f->h = h;
     f->bottom_up = bottom_up;
-    f->out = out;
-    f->cov = coverage;
+    f->rgb = bufs->rgb;
+    f->cov = bufs->cov;
+    f->rgba = bufs->rgba;
     sl_camera_projection(cam, w, h, f->o);
     f->persp = cam->projection == SL_PROJ_PERSPECTIVE;
     const double t[3] = {f->m[12], f->m[13], f->m[14]};

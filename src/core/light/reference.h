@@ -189,6 +189,22 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *c, double rot_x
                              int w, int h, sl_row_pool *pool, bool bottom_up, sl_image *out,
                              uint8_t *coverage, char *err, size_t errlen);
 
+/* Where sl_reference_image_into writes a w x h picture, in the rows'
+ * threads: rgb (3 w h bytes), cov (w h, or NULL) and rgba (4 w h, or
+ * NULL: the same pixels with alpha 255, the form glDrawPixels takes
+ * fastest on llvmpipe).  Every byte of each is written, so the buffers
+ * of an earlier picture of the same size serve as they are: a frame
+ * then touches no fresh page (a new 1280x960 reference's 10 MB of them
+ * cost it page faults and TLB flushes, perf). */
+typedef struct sl_reference_bufs {
+    uint8_t *rgb, *cov, *rgba;
+} sl_reference_bufs;
+
+/* sl_reference_image_rows into the caller's buffers b. */
+bool sl_reference_image_into(const sl_scene *s, const sl_camera *c, double rot_x, double rot_y,
+                             int w, int h, sl_row_pool *pool, bool bottom_up,
+                             const sl_reference_bufs *b, char *err, size_t errlen);
+
 /* The same image computed the plain way, every pixel on its own through
  * sl_reference_vertex_color: the definition the fast image is held to,
  * byte for byte, in the tests.  About ten times slower. */

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "sl_test.h"
 #include "core/light/reference.h"
@@ -361,6 +362,67 @@ static void threads_give_the_same_image(void **state)
     }
 }
 
+/* Buffers of an earlier picture handed back to sl_reference_image_into
+ * (the view cache recycles them): filled with a pattern first, every
+ * byte comes out rewritten, the image and coverage the plain ones and
+ * the RGBA copy the image with alpha 255, on the fast paths (vector
+ * lights, positional lights, lighting off) and the plain one (a back
+ * material of its own, lit two-sided), threaded, in either row order. */
+static void reused_buffers_are_rewritten(void **state)
+{
+    (void)state;
+    enum { W = 113, H = 87 };
+    static uint8_t rgb[3 * W * H], cov[W * H], rgba[4 * W * H];
+    static const char *const scenes[] = {"lecture", "highlight", "spot", "two-lights"};
+    sl_row_pool *pool = sl_row_pool_create(3);
+    assert_non_null(pool);
+    long checked = 0;
+    for (size_t si = 0; si < sizeof scenes / sizeof scenes[0]; si++)
+        for (int var = 0; var < 4; var++) {
+            sl_scene s;
+            if (!sl_scene_preset(scenes[si], &s))
+                fail_msg("no preset %s", scenes[si]);
+            if (var == 1)
+                s.lighting = false;
+            if (var == 2)
+                s.local_viewer = true;
+            if (var == 3) {
+                s.two_side = true;
+                s.back_own = true;
+                s.clip = true;
+                s.back = s.material;
+                s.back.diffuse[0] = 0.9f;
+            }
+            const sl_camera c = {SL_PROJ_ORTHO, 0.0f, 0.0f};
+            picture want = plain_picture(&s, &c, 17.0, 41.0, W, H);
+            for (int bu = 0; bu < 2; bu++) {
+                memset(rgb, 0xA5, sizeof rgb);
+                memset(cov, 0xA5, sizeof cov);
+                memset(rgba, 0xA5, sizeof rgba);
+                const sl_reference_bufs b = {rgb, cov, rgba};
+                char err[256];
+                if (!sl_reference_image_into(&s, &c, 17.0, 41.0, W, H, pool, bu, &b, err,
+                                             sizeof err))
+                    fail_msg("%s", err);
+                for (int y = 0; y < H; y++)
+                    for (int x = 0; x < W; x++) {
+                        const size_t at = (size_t)y * W + (size_t)x,
+                                     from = (size_t)(bu ? H - 1 - y : y) * W + (size_t)x;
+                        if (memcmp(rgb + 3 * at, want.img.pixels + 3 * from, 3) != 0 ||
+                            cov[at] != want.cov[from] ||
+                            memcmp(rgba + 4 * at, rgb + 3 * at, 3) != 0 || rgba[4 * at + 3] != 255)
+                            fail_msg("%s variant %d rows %s: pixel %d,%d not rewritten", scenes[si],
+                                     var, bu ? "bottom-up" : "top-first", x, y);
+                        checked += want.cov[from];
+                    }
+            }
+            picture_free(&want);
+        }
+    sl_row_pool_destroy(pool);
+    /* The discs (some 2600 pixels each) were there to compare. */
+    assert_true(checked > 16 * 2 * 2000);
+}
+
 typedef struct row_count {
     atomic_int *hits;
 } row_count;
@@ -405,6 +467,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(random_scenes_are_the_plain_image),
     cmocka_unit_test(fast_comparison_can_fail),
     cmocka_unit_test(threads_give_the_same_image),
+    cmocka_unit_test(reused_buffers_are_rewritten),
     cmocka_unit_test(pool_runs_every_row_once),
 };
 
