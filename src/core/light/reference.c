@@ -630,7 +630,10 @@ static inline uint8_t fast_u8(double c)
 }
 
 typedef struct fast_light {
-    bool positional, attenuated, spot, spec_zero;
+    bool positional, attenuated, spot;
+    /* No specular product: 0 or 1, in the lanes' width (a bool's byte in
+     * a loop of int64 lanes kept GCC from making it SIMD). */
+    int64_t spec_zero;
     double lp[3];        /* position / w */
     double k0, k1, k2;   /* attenuation */
     double l[3], att;    /* directional: unit direction, spot factor */
@@ -684,13 +687,13 @@ static void fast_light_init(const fast_frame *f, const sl_light *L, const mat_d 
         fl->cos_cut = cos_cutoff_exact(L->spot_cutoff);
         fl->spot_exp = L->spot_exponent;
     }
-    fl->spec_zero = true;
+    fl->spec_zero = 1;
     for (int k = 0; k < 3; k++) {
         fl->amb[k] = L->ambient[k] * m->ambient[k];
         fl->ld[k] = L->diffuse[k];
         fl->ls[k] = L->specular[k];
         if (L->specular[k] * m->specular[k] != 0.0)
-            fl->spec_zero = false;
+            fl->spec_zero = 0;
         fl->amb_mag += fabs(fl->amb[k]);
         fl->ldmd_mag += fabs(fl->ld[k] * m->diffuse[k]);
         fl->lsms_mag += fabs(fl->ls[k] * m->specular[k]);
@@ -1072,18 +1075,21 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
     for (int i = 0; i < f->n_lights; i++) {
         const fast_light *fl = &f->lights[i];
         const int64_t shin_zero = f->shin_zero, spec_zero = fl->spec_zero;
-        int64_t any_need = 0;
+        const double l[3] = {fl->l[0], fl->l[1], fl->l[2]}, hv[3] = {fl->h[0], fl->h[1], fl->h[2]};
         for (int j = 0; j < FAST_BATCH; j++) {
             double n[3] = {b->n[0][j], b->n[1][j], b->n[2][j]};
-            double ndl = dot3(n, fl->l), x = pos0(dot3(n, fl->h));
+            double ndl = dot3(n, l), x = pos0(dot3(n, hv));
             b->x[j] = x;
             /* Bitwise, not && and ||: no branch in the loop. */
-            const int64_t lit = ndl > 0.0;
-            b->need_pow[j] = lit & !shin_zero & !(spec_zero & (x <= 1.0));
-            any_need |= b->need_pow[j];
+            const int64_t lit = ndl > 0.0, low = x <= 1.0;
+            b->need_pow[j] = lit & (shin_zero ^ 1) & ((spec_zero & low) ^ 1);
             b->pow_now[j] = 0;
             b->spec[j] = (lit & shin_zero) ? 1.0 : 0.0;
         }
+        /* Apart: an OR reduction in the loop above kept it from SIMD. */
+        int64_t any_need = 0;
+        for (int j = 0; j < FAST_BATCH && !any_need; j++)
+            any_need = b->need_pow[j];
         if (f->shin == 1.0 && !f->shin_zero) {
             for (int j = 0; j < FAST_BATCH; j++)
                 b->spec[j] = b->need_pow[j] ? b->x[j] : b->spec[j];
@@ -1138,15 +1144,17 @@ SL_SIMD_STAGE void fast_batch_directional(const fast_frame *f, fast_batch *b, in
     }
 }
 
-/* Lanes an approximated power may have given another byte: where some
+/* Lanes of the nb on the sphere that an approximated power may have
+ * given another byte, and whether there is one: where some
  * channel's c 255 + 0.5, which fast_u8 truncates, lies within 255 times
  * the lane's slack of an integer, plus 1e-12 for the two roundings of
  * that product and sum (an ulp of 256 is 5.7e-14), or c or the slack is
  * not a number.  The same clamp as fast_u8; past it the byte is 0 or 255
  * either way. */
-SL_SIMD_STAGE void fast_batch_recheck(fast_batch *b)
+SL_SIMD_STAGE int64_t fast_batch_recheck(fast_batch *b, int nb)
 {
     const double shift = 6755399441055744.0; /* 1.5 * 2^52: rounds to an integer */
+    int64_t any = 0;
     for (int j = 0; j < FAST_BATCH; j++) {
         int64_t unsure = 0;
         const double room = 255.0 * b->slack[j] + 1e-12;
@@ -1165,8 +1173,10 @@ SL_SIMD_STAGE void fast_batch_recheck(fast_batch *b)
 #ifdef SL_REFERENCE_NO_RECHECK
         unsure = 0;
 #endif
-        b->recheck[j] = b->approx[j] & unsure;
+        b->recheck[j] = b->approx[j] & unsure & b->hit[j] & (int64_t)(j < nb);
+        any |= b->recheck[j];
     }
+    return any;
 }
 
 /* Columns [c0, c1) of a row black and uncovered (alpha 255 in rgba). */
@@ -1177,11 +1187,13 @@ static void fast_blank(uint8_t *rgb, uint8_t *cov, uint8_t *rgba, int c0, int c1
     memset(rgb + 3 * (size_t)c0, 0, 3 * (size_t)(c1 - c0));
     if (cov)
         memset(cov + c0, 0, (size_t)(c1 - c0));
-    for (int c = c0; rgba && c < c1; c++) {
-        uint8_t *q = rgba + 4 * (size_t)c;
-        q[0] = q[1] = q[2] = 0;
-        q[3] = 255;
-    }
+    /* A word at a time: byte by byte, this loop was 4% of a 1280x960
+     * highlight reference's CPU time (perf). */
+    static const uint8_t black[4] = {0, 0, 0, 255};
+    uint32_t word;
+    memcpy(&word, black, sizeof word);
+    for (int c = c0; rgba && c < c1; c++)
+        memcpy(rgba + 4 * (size_t)c, &word, sizeof word);
 }
 
 /* n pixels of RGB as RGBA with alpha 255 (rgba NULL: none wanted), in
@@ -1224,10 +1236,9 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
                 /* The lanes an approximated power leaves unsure, lit
                  * again with pow: their n is the flipped one, so as a
                  * front face. */
-                if (f->may_approx)
-                    fast_batch_recheck(&b);
-                for (int j = 0; f->may_approx && j < nb; j++)
-                    if (b.recheck[j] && b.hit[j]) {
+                const bool recheck = f->may_approx && fast_batch_recheck(&b, nb);
+                for (int j = 0; recheck && j < nb; j++)
+                    if (b.recheck[j]) {
                         const double p[3] = {b.p[0][j], b.p[1][j], b.p[2][j]},
                                      n[3] = {b.n[0][j], b.n[1][j], b.n[2][j]};
                         uint8_t px[3];
