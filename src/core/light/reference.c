@@ -667,6 +667,10 @@ typedef struct fast_frame {
      * specular product (with none, 0 (n.h)^s is 0 whatever the power). */
     bool may_approx;
     uint8_t *rgb, *cov, *rgba; /* sl_reference_bufs' */
+    /* Each row's span (fast_span: c0, c1), and the rectangle they reach:
+     * columns [cols[0], cols[1]) of rows [rows[0], rows[1]). */
+    const int *spans;
+    int cols[2], rows[2];
 } fast_frame;
 
 static void fast_light_init(const fast_frame *f, const sl_light *L, const mat_d *m,
@@ -1179,20 +1183,25 @@ SL_SIMD_STAGE int64_t fast_batch_recheck(fast_batch *b, int nb)
     return any;
 }
 
-/* Columns [c0, c1) of a row black and uncovered (alpha 255 in rgba). */
-static void fast_blank(uint8_t *rgb, uint8_t *cov, uint8_t *rgba, int c0, int c1)
+/* Columns [c0, c1) of a row black and uncovered. */
+static void fast_blank(uint8_t *rgb, uint8_t *cov, int c0, int c1)
 {
     if (c1 <= c0)
         return;
     memset(rgb + 3 * (size_t)c0, 0, 3 * (size_t)(c1 - c0));
     if (cov)
         memset(cov + c0, 0, (size_t)(c1 - c0));
-    /* A word at a time: byte by byte, this loop was 4% of a 1280x960
-     * highlight reference's CPU time (perf). */
+}
+
+/* Columns [c0, c1) of an RGBA row black, alpha 255, a word at a time
+ * (byte by byte, the loop was 4% of a 1280x960 highlight reference's CPU
+ * time, perf). */
+static void fast_black_rgba(uint8_t *rgba, int c0, int c1)
+{
     static const uint8_t black[4] = {0, 0, 0, 255};
     uint32_t word;
     memcpy(&word, black, sizeof word);
-    for (int c = c0; rgba && c < c1; c++)
+    for (int c = c0; c < c1; c++)
         memcpy(rgba + 4 * (size_t)c, &word, sizeof word);
 }
 
@@ -1219,12 +1228,18 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
         uint8_t *pix = f->rgb + 3 * (size_t)out_row * (size_t)f->w;
         uint8_t *cov = f->cov ? f->cov + (size_t)out_row * (size_t)f->w : NULL;
         uint8_t *rgba = f->rgba ? f->rgba + 4 * (size_t)out_row * (size_t)f->w : NULL;
-        int c0, c1;
-        fast_span(f, y, &c0, &c1);
+        const int c0 = f->spans[2 * row], c1 = f->spans[2 * row + 1];
         /* Every byte of the row is written, so buffers of an earlier frame
-         * serve as they are: black and uncovered outside the span. */
-        fast_blank(pix, cov, rgba, 0, c0);
-        fast_blank(pix, cov, rgba, c1, f->w);
+         * serve as they are: black and uncovered outside the span.  The
+         * RGBA copy is drawn only inside the coverage's rectangle, which
+         * the spans' holds: outside that, its row stays as it was (the
+         * blank across whole rows was 5% of a 1280x960 frame, perf). */
+        fast_blank(pix, cov, 0, c0);
+        fast_blank(pix, cov, c1, f->w);
+        if (rgba && row >= f->rows[0] && row < f->rows[1]) {
+            fast_black_rgba(rgba, f->cols[0], c0 < f->cols[1] ? c0 : f->cols[1]);
+            fast_black_rgba(rgba, c1 > f->cols[0] ? c1 : f->cols[0], f->cols[1]);
+        }
         for (int col0 = c0; col0 < c1; col0 += FAST_BATCH) {
             int nb = c1 - col0 < FAST_BATCH ? c1 - col0 : FAST_BATCH;
             fast_batch_geometry(f, &b, col0, y);
@@ -1421,7 +1436,33 @@ bool sl_reference_image_into(const sl_scene *s, const sl_camera *cam, double rot
         f->may_approx = f->may_approx || !f->lights[i].spec_zero;
     f->may_approx = f->may_approx && f->lighting && f->vector_lights && !f->shin_zero &&
                     f->shin != 1.0 && f->shin > 0.0;
+    /* The spans first, on this thread (a quadratic and a few rays a row),
+     * for the rectangle they reach. */
+    int *spans = malloc(2 * (size_t)h * sizeof *spans);
+    if (!spans) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference", w, h);
+        free(xs);
+        free(f);
+        return false;
+    }
+    f->cols[0] = w;
+    f->cols[1] = 0;
+    f->rows[0] = h;
+    f->rows[1] = 0;
+    for (int row = 0; row < h; row++) {
+        const double y = f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
+        int *c = spans + 2 * (size_t)row;
+        fast_span(f, y, &c[0], &c[1]);
+        if (c[1] > c[0]) {
+            f->cols[0] = c[0] < f->cols[0] ? c[0] : f->cols[0];
+            f->cols[1] = c[1] > f->cols[1] ? c[1] : f->cols[1];
+            f->rows[0] = row < f->rows[0] ? row : f->rows[0];
+            f->rows[1] = row + 1;
+        }
+    }
+    f->spans = spans;
     sl_row_pool_run(pool, h, fast_rows, f);
+    free(spans);
     free(xs);
     free(f);
     return true;

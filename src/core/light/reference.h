@@ -192,10 +192,12 @@ bool sl_reference_image_rows(const sl_scene *s, const sl_camera *c, double rot_x
 /* Where sl_reference_image_into writes a w x h picture, in the rows'
  * threads: rgb (3 w h bytes), cov (w h, or NULL) and rgba (4 w h, or
  * NULL: the same pixels with alpha 255, the form glDrawPixels takes
- * fastest on llvmpipe).  Every byte of each is written, so the buffers
- * of an earlier picture of the same size serve as they are: a frame
- * then touches no fresh page (a new 1280x960 reference's 10 MB of them
- * cost it page faults and TLB flushes, perf). */
+ * fastest on llvmpipe).  Every byte of rgb and cov is written, and of
+ * rgba every byte inside the coverage's bounding rectangle (the part the
+ * view draws, sl_view_cover_box) and perhaps more, so the buffers of an
+ * earlier picture of the same size serve as they are: a frame then
+ * touches no fresh page (a new 1280x960 reference's 10 MB of them cost
+ * it page faults and TLB flushes, perf). */
 typedef struct sl_reference_bufs {
     uint8_t *rgb, *cov, *rgba;
 } sl_reference_bufs;

@@ -363,9 +363,10 @@ static void threads_give_the_same_image(void **state)
 }
 
 /* Buffers of an earlier picture handed back to sl_reference_image_into
- * (the view cache recycles them): filled with a pattern first, every
- * byte comes out rewritten, the image and coverage the plain ones and
- * the RGBA copy the image with alpha 255, on the fast paths (vector
+ * (the view cache recycles them): filled with a pattern first, the
+ * image and coverage come out the plain ones in every byte, and the RGBA
+ * copy the image with alpha 255 across the coverage's bounding
+ * rectangle (the part drawn), on the fast paths (vector
  * lights, positional lights, lighting off) and the plain one (a back
  * material of its own, lit two-sided), threaded, in either row order. */
 static void reused_buffers_are_rewritten(void **state)
@@ -404,16 +405,31 @@ static void reused_buffers_are_rewritten(void **state)
                 if (!sl_reference_image_into(&s, &c, 17.0, 41.0, W, H, pool, bu, &b, err,
                                              sizeof err))
                     fail_msg("%s", err);
+                /* The image and coverage everywhere; the RGBA copy in the
+                 * coverage's bounding rectangle, the part the view draws. */
+                int x0 = W, x1 = -1, y0 = H, y1 = -1;
                 for (int y = 0; y < H; y++)
                     for (int x = 0; x < W; x++) {
                         const size_t at = (size_t)y * W + (size_t)x,
                                      from = (size_t)(bu ? H - 1 - y : y) * W + (size_t)x;
                         if (memcmp(rgb + 3 * at, want.img.pixels + 3 * from, 3) != 0 ||
-                            cov[at] != want.cov[from] ||
-                            memcmp(rgba + 4 * at, rgb + 3 * at, 3) != 0 || rgba[4 * at + 3] != 255)
+                            cov[at] != want.cov[from])
                             fail_msg("%s variant %d rows %s: pixel %d,%d not rewritten", scenes[si],
                                      var, bu ? "bottom-up" : "top-first", x, y);
+                        if (cov[at]) {
+                            x0 = x < x0 ? x : x0;
+                            x1 = x > x1 ? x : x1;
+                            y0 = y < y0 ? y : y0;
+                            y1 = y > y1 ? y : y1;
+                        }
                         checked += want.cov[from];
+                    }
+                for (int y = y0; y <= y1; y++)
+                    for (int x = x0; x <= x1; x++) {
+                        const size_t at = (size_t)y * W + (size_t)x;
+                        if (memcmp(rgba + 4 * at, rgb + 3 * at, 3) != 0 || rgba[4 * at + 3] != 255)
+                            fail_msg("%s variant %d rows %s: RGBA pixel %d,%d not rewritten",
+                                     scenes[si], var, bu ? "bottom-up" : "top-first", x, y);
                     }
             }
             picture_free(&want);
