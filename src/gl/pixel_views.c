@@ -76,7 +76,10 @@ static const sl_view_entry *reference_entry(sl_renderer *r, const sl_frame *f, i
      * rows too; without memory for it, the cache makes it. */
     sl_image ref = {0};
     uint8_t *cov = NULL, *rgba = NULL;
-    sl_view_cache_recycle(c, &k, w, h, &ref, &cov, &rgba);
+    /* Not for a scene the reference refuses (the fan, a flattened
+     * sphere): the entry given up would not come back. */
+    if (sl_reference_supports(f->scene))
+        sl_view_cache_recycle(c, &k, w, h, &ref, &cov, &rgba);
     if ((!ref.pixels && !sl_image_alloc(&ref, w, h, err, errlen)) ||
         (!cov && !(cov = malloc(pixels_of(w, h))))) {
         if (ref.pixels)

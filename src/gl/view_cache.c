@@ -213,7 +213,8 @@ static bool scanned_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *po
  * of a 1280x960 reference frame's CPU time, perf).  For the sphere's
  * disc the scan finds the same rectangle: a convex blob is one run of
  * columns.  Then the parts' pixels into the RGBA copy (the rest of it is
- * never read: only the parts are drawn). */
+ * never read: only the parts are drawn), unless it came with the image
+ * and holds that rectangle (sl_view_cache_put). */
 static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
 {
     const int w = e->img.width, h = e->img.height;
@@ -221,12 +222,18 @@ static void find_parts(sl_view_entry *e, const uint8_t *over, sl_row_pool *pool)
     if (!over && e->cov) {
         e->parts[0] = sl_view_cover_box(e->cov, w, h);
         e->n_parts = e->parts[0].w > 0;
+        if (e->rgba)
+            return;
     } else if (!scanned_parts(e, over, pool)) {
+        /* Out of memory: the whole image, drawn as RGB. */
+        free(e->rgba);
+        e->rgba = NULL;
         return;
     }
-    if (e->rgba)
-        return; /* given with the image (sl_view_cache_put) */
-    e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
+    /* Scanned parts may reach past the coverage's rectangle, which is all
+     * a given copy holds: the copy is made again over them. */
+    if (!e->rgba)
+        e->rgba = malloc(4 * (size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1));
     parts_job j = {&e->img, NULL, 0, NULL, e, e->rgba};
     if (e->rgba)
         sl_row_pool_run(pool, h, row_copies, &j);

@@ -52,9 +52,10 @@ typedef struct sl_view_part {
 typedef struct sl_view_entry {
     sl_view_key key;
     sl_image img;   /* rows bottom-up, as glDrawPixels takes them */
-    /* img as RGBA (alpha 255), what glDrawPixels is handed: llvmpipe
-     * draws RGBA in some 25% less time than RGB (600x600 and 1280x960,
-     * measured); NULL when out of memory, and img is drawn. */
+    /* img as RGBA (alpha 255) across the parts (only they are drawn),
+     * what glDrawPixels is handed: llvmpipe draws RGBA in some 25% less
+     * time than RGB (600x600 and 1280x960, measured); NULL when out of
+     * memory, and img is drawn. */
     uint8_t *rgba;
     uint8_t *cov;   /* NULL, or w * h coverage bytes in the same row order */
     /* An error entry: the figures of the same pass that made its heat
@@ -98,17 +99,20 @@ const sl_view_entry *sl_view_cache_find(sl_view_cache *c, const sl_view_key *key
  * them over (img is zeroed, cov and rgba belong to the cache), with the
  * figures fig (NULL: none), in place of the entry used longest ago;
  * returns the new entry.  cov marks (with 1) every pixel of img that is
- * not black, as the reference writes only the pixels it covers: the
- * entry's part is then its bounding rectangle.  rgba, when given, is img
- * as RGBA (alpha 255) wherever the entry's parts reach; when NULL,
- * sl_view_cache_drawable makes it. */
+ * not black, as the reference leaves every pixel it does not cover
+ * black: the entry's part is then its bounding rectangle.  rgba, when
+ * given with cov, is img as RGBA (alpha 255) across that rectangle at
+ * least (sl_reference_bufs); otherwise sl_view_cache_drawable makes it
+ * over the parts. */
 const sl_view_entry *sl_view_cache_put(sl_view_cache *c, const sl_view_key *key, sl_image *img,
                                        uint8_t *cov, uint8_t *rgba, const sl_error_figures *fig);
 /* The buffers of the entry that putting key would replace, when its
  * image is w x h: that entry is dropped and its image, coverage and RGBA
  * copy handed to the caller (any of them NULL when it had none), for a
- * picture that writes every byte of them (sl_reference_bufs).  Otherwise
- * nothing changes and all three come back NULL. */
+ * picture that writes every byte of them (sl_reference_bufs).  The entry
+ * is gone whether or not the caller then puts: take them only for a
+ * picture that can be made (pixel_views.c checks the scene first).
+ * Otherwise nothing changes and all three come back NULL. */
 void sl_view_cache_recycle(sl_view_cache *c, const sl_view_key *key, int w, int h, sl_image *img,
                            uint8_t **cov, uint8_t **rgba);
 /* The smallest rectangle holding every pixel that cov (w * h bytes, 1

@@ -467,6 +467,81 @@ static void parts_hold_the_mask(void **state)
     sl_view_cache_free(&c);
 }
 
+/* An RGBA copy given with an image holds the coverage's rectangle only
+ * (sl_reference_bufs): parts found by the scan are copied into it
+ * again, so no byte it held before is drawn. */
+static void a_given_copy_is_made_again_over_scanned_parts(void **state)
+{
+    (void)state;
+    char err[256];
+    const int w = 64, h = 48;
+    sl_image img = {0};
+    assert_true(sl_image_alloc(&img, w, h, err, sizeof err));
+    for (int y = 10; y < 30; y++)
+        for (int x = 5; x < 40; x++)
+            img.pixels[3 * ((size_t)y * w + x) + (size_t)(x % 3)] = (uint8_t)(x + y);
+    sl_image keep = copy_of(&img);
+    uint8_t *over = calloc((size_t)w * h, 1), *rgba = malloc(4 * (size_t)w * h);
+    assert_non_null(over);
+    assert_non_null(rgba);
+    memset(rgba, 0xA5, 4 * (size_t)w * h); /* an earlier picture's bytes */
+    over[40 * w + 62] = 1; /* more than the scan's gap of columns away */
+    sl_view_cache c;
+    sl_view_cache_init(&c);
+    sl_view_key k;
+    sl_view_key_init(&k);
+    const sl_view_entry *e =
+        sl_view_cache_drawable(&c, sl_view_cache_put(&c, &k, &img, NULL, rgba, NULL), over);
+    assert_int_equal(e->n_parts, 2);
+    for (int i = 0; i < e->n_parts; i++) {
+        const sl_view_part *q = &e->parts[i];
+        for (int y = q->y; y < q->y + q->h; y++)
+            for (int x = q->x; x < q->x + q->w; x++) {
+                const uint8_t *p = keep.pixels + 3 * ((size_t)y * w + x),
+                              *r = e->rgba + 4 * ((size_t)y * w + x);
+                if (memcmp(r, p, 3) != 0 || r[3] != 255)
+                    fail_msg("pixel (%d,%d) of part %d is %d,%d,%d,%d in the copy", x, y, i, r[0],
+                             r[1], r[2], r[3]);
+            }
+    }
+    sl_image_free(&keep);
+    free(over);
+    sl_view_cache_free(&c);
+}
+
+/* Error figures asked for a scene the reference refuses (a flattened
+ * sphere) fail with their reason and give up no cached entry. */
+static void a_refused_scene_keeps_the_cache(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(SIZE, SIZE, err, sizeof err);
+    assert_non_null(ctx);
+    sl_renderer *r = sl_renderer_create();
+    sl_frame f = view_frame(SL_VIEW_REFERENCE);
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        f.rot_y = 30.0f + 10.0f * (float)i;
+        sl_image img = draw(r, &f, 0, 0, SIZE, SIZE);
+        sl_image_free(&img);
+    }
+    const long n = computed(r, SL_VIEW_REFERENCE);
+    assert_int_equal(n, SL_VIEW_CACHE_SLOTS);
+    sl_frame g = view_frame(SL_VIEW_GEOMETRY);
+    scene.scale[2] = 0.0f;
+    sl_error_figures fig;
+    const bool ok = sl_render_error_figures(r, &g, SIZE, SIZE, &fig, err, sizeof err);
+    scene.scale[2] = 1.0f;
+    assert_false(ok);
+    for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
+        f.rot_y = 30.0f + 10.0f * (float)i;
+        sl_image img = draw(r, &f, 0, 0, SIZE, SIZE);
+        sl_image_free(&img);
+    }
+    assert_int_equal(computed(r, SL_VIEW_REFERENCE), n); /* all four still cached */
+    sl_renderer_destroy(r, true);
+    sl_headless_destroy(ctx);
+}
+
 /* A reference entry is drawn in one part, its coverage's bounding
  * rectangle, which holds every pixel the reference lit (it writes only
  * the pixels it covers: the contract sl_view_cache_put relies on); for
@@ -603,6 +678,8 @@ static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(frames_on_recycled_buffers_are_fresh_frames, setup),
     cmocka_unit_test(parts_hold_every_lit_pixel),
     cmocka_unit_test(parts_hold_the_mask),
+    cmocka_unit_test(a_given_copy_is_made_again_over_scanned_parts),
+    cmocka_unit_test_setup(a_refused_scene_keeps_the_cache, setup),
     cmocka_unit_test_setup(a_reference_is_drawn_in_its_coverage_rectangle, setup),
     cmocka_unit_test_setup(geometry_stays_in_the_coverable_rectangle, setup),
 };

@@ -1264,8 +1264,8 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
             }
             if (f->lighting && f->vector_lights) {
                 /* Every lane of the span with no branch, so as SIMD: a
-                 * pixel off the disc is written black, as the image
-                 * starts, and no other row writes it. */
+                 * pixel off the disc is written black, as the row is
+                 * outside its span, and no other row writes it. */
                 uint8_t *px = pix + 3 * (size_t)col0;
                 for (int j = 0; j < nb; j++) {
                     const int64_t on = b.hit[j];
