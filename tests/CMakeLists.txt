@@ -258,6 +258,9 @@ set_tests_properties(exercise.cli_targets_pass_defaults_fail PROPERTIES TIMEOUT 
 add_test(NAME exercise.tries_fail_with_their_reason
   COMMAND ${SL_TESTS}/test_exercise_tries.sh $<TARGET_FILE:shading-render>
           ${SL_SRC}/exercises/lecture10.ini)
+# scripts/bench-against.sh, two builds' frame times in turns: with fake benches.
+add_test(NAME bench.against_pairs_in_turns
+  COMMAND ${SL_TESTS}/test_bench_against.sh ${SL_SRC})
 # scripts/grade.sh, the README's CI example: a class's table and exit status.
 add_test(NAME exercise.grade_script_grades_a_class
   COMMAND ${SL_TESTS}/test_grade_script.sh $<TARGET_FILE:shading-render> ${SL_SRC})
