@@ -1008,14 +1008,22 @@ SL_SIMD_STAGE void fast_batch_geometry(const fast_frame *f, fast_batch *restrict
                 b->u[k][j] = kept0 ? u0[k] : u1[k];
         }
     }
-    /* The eye point, and the normal by the inverse (eye_normal_d). */
+    /* The normal by the inverse (eye_normal_d), and the eye point where
+     * the lighting reads it: positional lights and the local viewer
+     * (fast_color); directional lights and a distant viewer never do, and
+     * its 18 operations a lane were some 5% of the rows (one thread,
+     * 1280x960, timed in turns). */
     for (int j = 0; j < FAST_BATCH; j++) {
         double u[3] = {b->u[0][j], b->u[1][j], b->u[2][j]};
-        for (int k = 0; k < 3; k++) {
-            b->p[k][j] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2] + m[12 + k];
+        for (int k = 0; k < 3; k++)
             b->n[k][j] = u[0] * inv[k * 3 + 0] + u[1] * inv[k * 3 + 1] + u[2] * inv[k * 3 + 2];
-        }
     }
+    if (f->lighting && !f->vector_lights)
+        for (int j = 0; j < FAST_BATCH; j++) {
+            double u[3] = {b->u[0][j], b->u[1][j], b->u[2][j]};
+            for (int k = 0; k < 3; k++)
+                b->p[k][j] = m[k] * u[0] + m[4 + k] * u[1] + m[8 + k] * u[2] + m[12 + k];
+        }
     if (f->rescale) {
         const double g = f->rescale_f;
         for (int j = 0; j < FAST_BATCH; j++)
@@ -1254,8 +1262,9 @@ static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
                 const bool recheck = f->may_approx && fast_batch_recheck(&b, nb);
                 for (int j = 0; recheck && j < nb; j++)
                     if (b.recheck[j]) {
-                        const double p[3] = {b.p[0][j], b.p[1][j], b.p[2][j]},
-                                     n[3] = {b.n[0][j], b.n[1][j], b.n[2][j]};
+                        /* Vector lights: fast_color reads no eye point. */
+                        static const double p[3] = {0.0, 0.0, 0.0};
+                        const double n[3] = {b.n[0][j], b.n[1][j], b.n[2][j]};
                         uint8_t px[3];
                         fast_color(f, p, n, false, px);
                         for (int k = 0; k < 3; k++)
