@@ -277,6 +277,15 @@ static sl_image copy_of(const sl_image *img)
 /* The parts an entry is drawn in hold every pixel that is not black, and
  * for a disc and a bar at the right edge (the heat map's layout) they are
  * two rectangles covering well under the whole image. */
+/* A key of its own for each rotation. */
+static sl_view_key key_at(float rot_x)
+{
+    sl_view_key k;
+    sl_view_key_init(&k);
+    k.rot_x = rot_x;
+    return k;
+}
+
 /* The buffers of the entry a put replaces go to the caller (who then
  * puts them back under the new key), when they have the picture's size;
  * otherwise the cache is left alone. */
@@ -294,20 +303,16 @@ static void recycle_takes_the_replaced_entrys_buffers(void **state)
         pixels[i] = img.pixels;
         covs[i] = calloc(8 * 6, 1);
         rgbas[i] = calloc(4 * 8 * 6, 1);
-        sl_view_key_init(&k);
-        k.rot_x = (float)i;
+        k = key_at((float)i);
         sl_view_cache_put(&c, &k, &img, covs[i], rgbas[i], NULL);
     }
     /* Used since: every entry but the second (rot_x 1). */
     for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
-        sl_view_key_init(&k);
-        k.rot_x = (float)i;
+        k = key_at((float)i);
         if (i != 1)
             assert_non_null(sl_view_cache_find(&c, &k));
     }
-    sl_view_key fresh;
-    sl_view_key_init(&fresh);
-    fresh.rot_x = 99.0f;
+    const sl_view_key fresh = key_at(99.0f);
     sl_image img;
     uint8_t *cov, *rgba;
     /* Another size: nothing taken, nothing dropped. */
@@ -316,14 +321,12 @@ static void recycle_takes_the_replaced_entrys_buffers(void **state)
     assert_null(cov);
     assert_null(rgba);
     for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
-        sl_view_key_init(&k);
-        k.rot_x = (float)i;
+        k = key_at((float)i);
         assert_non_null(sl_view_cache_find(&c, &k));
     }
     /* The same size: the entry used longest ago, the second, hands over
      * its three buffers and is gone; the others stay. */
-    sl_view_key_init(&k);
-    k.rot_x = 0.0f;
+    k = key_at(0.0f);
     assert_non_null(sl_view_cache_find(&c, &k)); /* now the second is oldest again */
     sl_view_cache_recycle(&c, &fresh, 8, 6, &img, &cov, &rgba);
     assert_ptr_equal(img.pixels, pixels[1]);
@@ -332,8 +335,7 @@ static void recycle_takes_the_replaced_entrys_buffers(void **state)
     assert_int_equal(img.width, 8);
     assert_int_equal(img.height, 6);
     for (int i = 0; i < SL_VIEW_CACHE_SLOTS; i++) {
-        sl_view_key_init(&k);
-        k.rot_x = (float)i;
+        k = key_at((float)i);
         if (i == 1)
             assert_null(sl_view_cache_find(&c, &k));
         else
