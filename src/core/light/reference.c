@@ -1226,12 +1226,19 @@ static inline void fast_rgba(const uint8_t *rgb, uint8_t *rgba, int n)
     }
 }
 
+/* Row row's pixel-centre y on the near plane: the spans found first and
+ * the rows computed after must be of the same y, bit for bit. */
+static inline double fast_row_y(const fast_frame *f, int row)
+{
+    return f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
+}
+
 static SL_SIMD_CLONES void fast_rows(void *ctx, int row0, int row1)
 {
     const fast_frame *f = ctx;
     fast_batch b;
     for (int row = row0; row < row1; row++) {
-        double y = f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
+        const double y = fast_row_y(f, row);
         int out_row = f->bottom_up ? f->h - 1 - row : row;
         uint8_t *pix = f->rgb + 3 * (size_t)out_row * (size_t)f->w;
         uint8_t *cov = f->cov ? f->cov + (size_t)out_row * (size_t)f->w : NULL;
@@ -1459,7 +1466,7 @@ bool sl_reference_image_into(const sl_scene *s, const sl_camera *cam, double rot
     f->rows[0] = h;
     f->rows[1] = 0;
     for (int row = 0; row < h; row++) {
-        const double y = f->o[3] - (row + 0.5) * (f->o[3] - f->o[2]) / f->h;
+        const double y = fast_row_y(f, row);
         int *c = spans + 2 * (size_t)row;
         fast_span(f, y, &c[0], &c[1]);
         if (c[1] > c[0]) {
