@@ -13,6 +13,10 @@
  * of more than 65536 vertices.
  * Expected colours are the GL 1.x lighting equation (GL 2.1 spec, 2.14.1)
  * in double; tolerance 3 levels (8-bit rounding plus WebGL's float).
+ * Then gl4es's lighting shader itself, vertex by vertex (directional,
+ * positional with attenuation and the local viewer, spot), held to the
+ * equation within 8-bit rounding: where the page's smooth pictures differ
+ * from Mesa's, the lighting is not the cause.
  * Prints "ok NAME" or "FAIL NAME: why" per check; exit 0 when all pass.
  */
 #define GL_GLEXT_PROTOTYPES 1 /* glWindowPos2i */
@@ -141,6 +145,152 @@ static void check_level(const char *name, double vx, double vy, double want)
     snprintf(why, sizeof why, "at vertex (%.2f, %.2f) got (%d, %d, %d), expected %.1f +- 3",
              vx, vy, c[0], c[1], c[2], want);
     report(name, ok, why);
+}
+
+/* gl4es's lighting shader against the GL equation, one vertex at a time:
+ * GL_POINTS of size 1 at pixel centres carry their vertex's colour with no
+ * interpolation, so each byte is the equation's value (GL 2.1 spec,
+ * 2.14.1, evaluated here in double from the same float inputs) rounded to
+ * 8 bits.  Tolerance: 0.5 level of rounding plus 0.02 for the shader's
+ * float arithmetic (a relative 8e-5; Mesa's llvmpipe stays within it too).
+ * A light set per case: directional with a specular highlight, positional
+ * with attenuation and the local viewer, and a spotlight. */
+enum { LIT_POINTS = SIZE * SIZE };
+
+struct lit_case {
+    const char *name;
+    float pos[4], spot_dir[3], spot_cutoff, spot_exponent, att[3];
+    int local_viewer;
+};
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void unit3(double v[3])
+{
+    double n = sqrt(dot3(v, v));
+    for (int k = 0; k < 3; k++)
+        v[k] /= n;
+}
+
+/* The equation for one light in the eye frame (the modelview is the
+ * identity): scene ambient times the material's ambient, then the light's
+ * ambient, diffuse and specular terms scaled by attenuation and spot. */
+static void lit_expected(const struct lit_case *lc, const float n[3], double x, double y, const float mat[3][3],
+                         double out[3])
+{
+    const double ka = 0.2f, kd = 1.0, ks = 1.0, shininess = 20.0f;
+    double vp[3], att = 1.0, spot = 1.0, nn[3] = {n[0], n[1], n[2]};
+    if (lc->pos[3] == 0.0f) {
+        for (int k = 0; k < 3; k++)
+            vp[k] = lc->pos[k];
+    } else {
+        vp[0] = lc->pos[0] - x, vp[1] = lc->pos[1] - y, vp[2] = lc->pos[2];
+        double d = sqrt(dot3(vp, vp));
+        att = 1.0 / (lc->att[0] + lc->att[1] * d + lc->att[2] * d * d);
+    }
+    unit3(vp);
+    if (lc->spot_cutoff != 180.0f) {
+        double s[3] = {lc->spot_dir[0], lc->spot_dir[1], lc->spot_dir[2]};
+        unit3(s);
+        double c = -dot3(vp, s);
+        spot = c >= cos(lc->spot_cutoff * 3.14159265358979323846 / 180.0) ? pow(c > 0 ? c : 0, lc->spot_exponent) : 0.0;
+    }
+    double nl = dot3(nn, vp), h[3];
+    double eye[3] = {0, 0, 1};
+    if (lc->local_viewer) {
+        eye[0] = -x, eye[1] = -y, eye[2] = 0.0;
+        unit3(eye);
+    }
+    for (int k = 0; k < 3; k++)
+        h[k] = vp[k] + eye[k];
+    unit3(h);
+    double nh = dot3(nn, h);
+    double spec = nl > 0 && nh > 0 ? pow(nh, shininess) : 0.0;
+    for (int k = 0; k < 3; k++) {
+        double c = 0.2f * mat[0][k] + att * spot * (ka * mat[0][k] + (nl > 0 ? nl : 0) * kd * mat[1][k] + spec * ks * mat[2][k]);
+        out[k] = 255.0 * (c < 0 ? 0 : c > 1 ? 1 : c);
+    }
+}
+
+static void check_vertex_lighting(const struct lit_case *lc)
+{
+    const float mat[3][3] = {{0.8f, 0.6f, 0.4f}, {0.7f, 0.5f, 0.3f}, {0.5f, 0.5f, 0.5f}};
+    const float black[4] = {0, 0, 0, 1}, la[4] = {0.2f, 0.2f, 0.2f, 1}, white[4] = {1, 1, 1, 1};
+    float m4[3][4];
+    for (int r = 0; r < 3; r++) {
+        for (int k = 0; k < 3; k++)
+            m4[r][k] = mat[r][k];
+        m4[r][3] = 1;
+    }
+    glViewport(0, 0, SIZE, SIZE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, SIZE, 0, SIZE, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, la);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, lc->local_viewer);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, la);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glLightfv(GL_LIGHT0, GL_POSITION, lc->pos);
+    glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, lc->spot_dir);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, lc->spot_cutoff);
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, lc->spot_exponent);
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, lc->att[0]);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, lc->att[1]);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, lc->att[2]);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m4[0]);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m4[1]);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, m4[2]);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, black);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+    glPointSize(1.0f);
+    static float normals[LIT_POINTS][3];
+    /* Unit normals over the front hemisphere from a fixed LCG (the same
+     * in every C library), rounded to float as glNormal3fv takes them. */
+    unsigned long long st = 7;
+    glBegin(GL_POINTS);
+    for (int i = 0; i < LIT_POINTS; i++) {
+        double r[3];
+        for (int k = 0; k < 3; k++) {
+            st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+            r[k] = (double)(st >> 11) / 9007199254740992.0;
+        }
+        double v[3] = {2 * r[0] - 1, 2 * r[1] - 1, r[2] + 1e-3};
+        unit3(v);
+        for (int k = 0; k < 3; k++)
+            normals[i][k] = (float)v[k];
+        glNormal3fv(normals[i]);
+        glVertex2f((float)(i % SIZE) + 0.5f, (float)(i / SIZE) + 0.5f);
+    }
+    glEnd();
+    glDisable(GL_LIGHTING);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 0);
+    static unsigned char px[LIT_POINTS * 4];
+    glReadPixels(0, 0, SIZE, SIZE, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    double worst = 0.0;
+    int worst_at = 0, worst_k = 0;
+    double worst_want = 0.0;
+    for (int i = 0; i < LIT_POINTS; i++) {
+        double want[3];
+        lit_expected(lc, normals[i], (i % SIZE) + 0.5, (i / SIZE) + 0.5, mat, want);
+        for (int k = 0; k < 3; k++) {
+            double d = fabs(px[4 * i + k] - want[k]);
+            if (d > worst)
+                worst = d, worst_at = i, worst_k = k, worst_want = want[k];
+        }
+    }
+    char why[200];
+    snprintf(why, sizeof why, "the point at (%d, %d) has %d in channel %d, the equation %.3f: off by %.3f, expected at most 0.52",
+             worst_at % SIZE, worst_at / SIZE, px[4 * worst_at + worst_k], worst_k, worst_want, worst);
+    report(lc->name, worst <= 0.52, why);
 }
 
 int main(void)
@@ -447,6 +597,14 @@ int main(void)
     e = glGetError();
     snprintf(why, sizeof why, "glGetError() = 0x%04x after the glDrawPixels frames", (unsigned)e);
     report("no_error_from_texture_0", e == GL_NO_ERROR, why);
+    /* The lighting shader itself, vertex by vertex. */
+    static const struct lit_case lit_cases[] = {
+        {"vertex_lighting_directional", {1, 1, 1, 0}, {0, 0, -1}, 180.0f, 0.0f, {1, 0, 0}, 0},
+        {"vertex_lighting_positional_local_viewer", {40, 20, 30, 1}, {0, 0, -1}, 180.0f, 0.0f, {0.5f, 0.01f, 0.0002f}, 1},
+        {"vertex_lighting_spot", {32, 32, 40, 1}, {0.1f, 0.2f, -1}, 40.0f, 3.0f, {1, 0, 0}, 0},
+    };
+    for (size_t i = 0; i < sizeof lit_cases / sizeof lit_cases[0]; i++)
+        check_vertex_lighting(&lit_cases[i]);
     printf("%d of the checks failed\n", failures);
     return failures ? 1 : 0;
 }
