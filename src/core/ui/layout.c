@@ -1,6 +1,7 @@
 /* layout.c - the window's overlays laid out (see layout.h). */
 #include "core/ui/layout.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,6 +52,9 @@ static void code_measure(const char *s, int *lines, int *widest)
 #define HUD_BOXES 4
 #define HUD_MIN_CHARS 16 /* narrower than this, text is not worth reading */
 #define COL_GAP 3        /* characters between two columns of HUD lines */
+#define WRAP_INDENT 2    /* spaces before a wrapped line's continuation */
+#define WRAP_LINES 16    /* the lines one HUD item may wrap into; one that needs
+                            more is not placed (left out whole, never cut) */
 
 typedef struct grid {
     int q, cols, rows;
@@ -102,7 +106,50 @@ typedef struct hud_items {
     int min_chars; /* the narrowest box worth filling */
     bool wrap_first; /* the first and last lines may wrap too (the short forms of the
                         mode line and the hint: a small window's last resort) */
+    bool cont;       /* item[0] is the rest of a message another box began: each
+                        of its lines is a continuation, indented */
 } hud_items;
+
+/* The cells a wrapped item needs so that sl_wrap breaks it at spaces
+ * only: its first word, and every later run after a continuation line's
+ * indent (seen: "attenuatio" / "n changed" at 400x300). */
+static int wrap_need(const sl_text_metrics *m, const char *text)
+{
+    char first[SL_HUD_TEXT_MAX];
+    size_t n = strcspn(text, " ");
+    if (n >= sizeof first)
+        n = sizeof first - 1;
+    memcpy(first, text, n);
+    first[n] = '\0';
+    int need = sl_longest_run(m, first);
+    const char *rest = text + strcspn(text, " ");
+    if (*rest) {
+        int later = sl_longest_run(m, rest) + sl_text_cells(m, "  ");
+        need = later > need ? later : need;
+    }
+    return need;
+}
+
+/* Item i of it wrapped to width cells, as fill_rect places it: a
+ * continued message has every line indented.  Returns the lines it
+ * needs, writing at most max into out (NULL to count). */
+static int wrap_item(const sl_text_metrics *m, const hud_items *it, int i, int width,
+                     char (*out)[SL_HUD_TEXT_MAX], int max)
+{
+    if (!(it->cont && i == 0))
+        return sl_wrap(m, it->item[i].text, width * m->cw, WRAP_INDENT, out, max);
+    int indent = sl_text_cells(m, "  ");
+    int n = sl_wrap(m, it->item[i].text, (width - indent) * m->cw, 0, out, max);
+    for (int k = 0; out && k < n && k < max; k++) {
+        size_t len = strlen(out[k]);
+        if (len > SL_HUD_TEXT_MAX - 3)
+            len = SL_HUD_TEXT_MAX - 3;
+        memmove(out[k] + 2, out[k], len);
+        out[k][0] = out[k][1] = ' ';
+        out[k][len + 2] = '\0';
+    }
+    return n;
+}
 
 /* How much of the HUD a free rectangle of w x h pixels holds: its lines
  * times the characters of a line, counting no more width than three
@@ -121,7 +168,7 @@ static long rect_score(int w, int h, const sl_text_metrics *m, int widest, int m
  * squares above each square, row by row from the top); ties go to the
  * one nearer the top-left corner, where a reader looks first. */
 static bool grid_best(const grid *g, const sl_text_metrics *m, int widest, int min_chars,
-                      sl_box *out)
+                      int top_max, sl_box *out)
 {
     int up[GRID_MAX];
     int stack[GRID_MAX + 1];
@@ -144,7 +191,9 @@ static bool grid_best(const grid *g, const sl_text_metrics *m, int widest, int m
                 sl_box b = sl_box_make(g->cell.x + left * g->q, g->cell.y + r * g->q,
                                        (c - left) * g->q,
                                hh * g->q);
-                long s = rect_score(b.w, b.h, m, widest, min_chars);
+                /* Only rectangles whose top is at most top_max (below a
+                 * message's first part, which they continue). */
+                long s = b.y + b.h > top_max ? 0 : rect_score(b.w, b.h, m, widest, min_chars);
                 bool better = s > best ||
                               (s == best && s > 0 &&
                                (b.y + b.h > found.y + found.h ||
@@ -163,11 +212,16 @@ static bool grid_best(const grid *g, const sl_text_metrics *m, int widest, int m
 
 /* Places items[first..] into the free rectangle r, in columns when it is
  * wide; returns the index of the first item left over.  The box and its
- * lines are added to L and the box is kept out of g. */
+ * lines are added to L and the box is kept out of g.  A message that
+ * does not fit whole in the rectangle's last rows, a reader's next lines,
+ * is begun there when it is the last thing the rectangle takes: *rest
+ * then holds its words not yet placed (else it is left empty), and the
+ * index returned is the message's own. */
 static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_items *it,
-                     int first,
-                     sl_box r)
+                     int first, sl_box r, char rest[2 * SL_HUD_TEXT_MAX])
 {
+    rest[0] = '\0';
+    int split_item = -1, split_lines = 0;
     int chars = (r.w - 2 * m->pad) / m->cw, rows = (r.h - 2 * m->pad) / m->lh;
     int width = chars < it->widest ? chars : it->widest;
     int next = first, col_x = 0, used_w = 0, used_h = 0;
@@ -180,17 +234,53 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
         /* A column after the first has what is left of the width. */
         int cwidth = width < chars - col_x ? width : chars - col_x;
         while (next < it->n) {
-            int nw = sl_wrap(m, it->item[next].text, cwidth * m->cw, 2, NULL, 0);
+            int nw = wrap_item(m, it, next, cwidth, NULL, 0);
             /* Only a message wraps: any other line shows whole or not
              * here (seen: "subdivide,/ depth 4/ 5120 triangles" in a
-             * column beside the caption). */
-            bool may_wrap = it->item[next].ink == SL_INK_MESSAGE ||
-                            (it->wrap_first && (next == 0 || next == it->n - 1));
-            if (slot + nw > rows || (nw > 1 && !may_wrap))
+             * column beside the caption).  A wrapped line breaks at
+             * spaces only, into at most WRAP_LINES lines. */
+            bool message = it->item[next].ink == SL_INK_MESSAGE;
+            bool may_wrap = message || (it->wrap_first && (next == 0 || next == it->n - 1));
+            if ((nw > 1 || (it->cont && next == 0)) && !may_wrap)
                 break;
-            char w[6][SL_HUD_TEXT_MAX];
-            sl_wrap(m, it->item[next].text, cwidth * m->cw, 2, w, 6);
-            for (int k = 0; k < nw && k < 6; k++) {
+            /* A continued message indents its first line too. */
+            int need = it->cont && next == 0
+                           ? sl_longest_run(m, it->item[next].text) + sl_text_cells(m, "  ")
+                           : wrap_need(m, it->item[next].text);
+            if (nw > 1 && need > cwidth)
+                break;
+            if (slot + nw > rows || nw > WRAP_LINES) {
+                /* Begun here and continued in the next box, when at
+                 * least two of its lines fit. */
+                if (message && rows - slot >= 2 && nw <= 2 * WRAP_LINES) {
+                    split_item = next;
+                    split_lines = rows - slot < WRAP_LINES ? rows - slot : WRAP_LINES;
+                    char w[2 * WRAP_LINES][SL_HUD_TEXT_MAX];
+                    wrap_item(m, it, next, cwidth, w, 2 * WRAP_LINES);
+                    for (int k = 0; k < split_lines; k++) {
+                        int len = sl_text_cells(m, w[k]);
+                        col_w = len > col_w ? len : col_w;
+                    }
+                    spots[ns++] = (spot){next, col_x, slot, cwidth};
+                    slot += split_lines;
+                    /* The words left, as one line of text again. */
+                    size_t at = 0;
+                    for (int k = split_lines; k < nw && k < 2 * WRAP_LINES; k++) {
+                        const char *t = w[k];
+                        while (*t == ' ')
+                            t++;
+                        int wrote = snprintf(rest + at, 2 * SL_HUD_TEXT_MAX - at, "%s%s",
+                                             at ? " " : "", t);
+                        if (wrote < 0 || (size_t)wrote >= 2 * SL_HUD_TEXT_MAX - at)
+                            break;
+                        at += (size_t)wrote;
+                    }
+                }
+                break;
+            }
+            char w[WRAP_LINES][SL_HUD_TEXT_MAX];
+            wrap_item(m, it, next, cwidth, w, WRAP_LINES);
+            for (int k = 0; k < nw; k++) {
                 int len = sl_text_cells(m, w[k]);
                 col_w = len > col_w ? len : col_w;
             }
@@ -198,10 +288,12 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
             slot += nw;
             next++;
         }
-        if (next == start)
+        if (next == start && split_item < 0)
             break;
         used_w = col_x + col_w;
         used_h = slot > used_h ? slot : used_h;
+        if (split_item >= 0)
+            break;
         col_x += col_w + COL_GAP;
         /* Another column only where the next item fits whole. */
         if (next < it->n && col_x + sl_text_cells(m, it->item[next].text) > chars)
@@ -215,9 +307,11 @@ static int fill_rect(sl_layout *L, grid *g, const sl_text_metrics *m, const hud_
     sl_layout_add_box(L, b, SL_BOX_HUD);
     int top = b.y + b.h - m->pad;
     for (int s = 0; s < ns; s++) {
-        char w[6][SL_HUD_TEXT_MAX];
-        int nw = sl_wrap(m, it->item[spots[s].item].text, spots[s].width * m->cw, 2, w, 6);
-        for (int k = 0; k < nw && k < 6; k++)
+        char w[2 * WRAP_LINES][SL_HUD_TEXT_MAX];
+        int nw = wrap_item(m, it, spots[s].item, spots[s].width, w, 2 * WRAP_LINES);
+        if (spots[s].item == split_item)
+            nw = split_lines;
+        for (int k = 0; k < nw && k < 2 * WRAP_LINES; k++)
             sl_layout_add_line(L, m, b.x + m->pad + spots[s].col_x * m->cw,
                      top - (spots[s].slot + k) * m->lh, w[k], it->item[spots[s].item].ink,
                      SL_BOX_HUD);
@@ -234,17 +328,34 @@ static bool hud_try(sl_layout *L, const grid *g0, const sl_text_metrics *m, cons
     /* A copy to try on (100 KB: on the stack, where the layout's two
      * grids come to 0.2 MB of the 8 MiB a thread has; no static state). */
     grid g = *g0;
+    hud_items left = *it; /* what the next box takes: a begun message's rest first */
     int nlines = L->nlines, nboxes = L->nboxes, next = 0;
-    for (int b = 0; b < HUD_BOXES && next < it->n; b++) {
+    int top_max = INT_MAX; /* a begun message goes on below its first part */
+    for (int b = 0; b < HUD_BOXES && next < left.n; b++) {
         sl_box r;
-        if (!grid_best(&g, m, it->widest, it->min_chars, &r))
+        if (!grid_best(&g, m, left.widest, left.min_chars, top_max, &r))
             break;
-        int after = fill_rect(L, &g, m, it, next, r);
-        if (after == next)
+        char rest[2 * SL_HUD_TEXT_MAX];
+        int at_lines = L->nlines;
+        int after = fill_rect(L, &g, m, &left, next, r, rest);
+        if (after == next && L->nlines == at_lines)
             break;
-        next = after;
+        if (rest[0]) {
+            /* The items from the begun message on, its rest in its place. */
+            int k = 0;
+            for (int i = after; i < left.n; i++)
+                left.item[k++] = left.item[i];
+            left.n = k;
+            snprintf(left.item[0].text, sizeof left.item[0].text, "%s", rest);
+            left.cont = true;
+            next = 0;
+            top_max = L->boxes[L->nboxes - 1].y - m->pad;
+        } else {
+            next = after;
+            top_max = INT_MAX;
+        }
     }
-    if (next == it->n)
+    if (next == left.n)
         return true;
     L->nlines = nlines;
     L->nboxes = nboxes;
@@ -294,6 +405,52 @@ static void keep_cell(grid *g, sl_box cell, const sl_layout_in *in, int index)
         if (sl_layout_marker(&lab->s.camera, &drawn, l, cell, &mk))
             grid_keep_box(g, mk);
     }
+}
+
+/* Tries the HUD's lines that are on, each set as it is and then with the
+ * short first line and the short hint; with dropped > 0 a last line says
+ * something is left out.  True when they were placed (L->hud_hidden is
+ * then dropped); else L is as it was. */
+static bool hud_try_lines(sl_layout *L, const grid *g, const sl_text_metrics *m,
+                          const sl_hud_item *h, int n, const bool *on, int dropped,
+                          const char *brief, const char *const hints[2])
+{
+    for (int terse = 0; terse < 2; terse++) {
+        hud_items it;
+        it.n = it.widest = 0;
+        /* A small window's HUD may take a narrow box, words whole;
+         * there the short first line may wrap, as a last resort. */
+        it.min_chars = terse ? 8 : HUD_MIN_CHARS;
+        it.wrap_first = terse;
+        it.cont = false;
+        for (int i = 0; i < n; i++)
+            if (on[i]) {
+                it.item[it.n] = h[i].line;
+                if (terse && i == 0)
+                    snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", brief);
+                it.n++;
+            }
+        if (dropped > 0) {
+            it.item[it.n] = h[0].line;
+            snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", hints[terse]);
+            it.item[it.n++].ink = SL_INK_DIM;
+        }
+        /* A box holds every line but the messages whole, and a
+         * message's words. */
+        for (int i = 0; i < it.n; i++) {
+            bool wraps = it.item[i].ink == SL_INK_MESSAGE ||
+                         (terse && (i == 0 || i == it.n - 1));
+            int len = sl_text_cells(m, it.item[i].text),
+                word = wraps ? wrap_need(m, it.item[i].text) : len;
+            it.widest = len > it.widest ? len : it.widest;
+            it.min_chars = word > it.min_chars ? word : it.min_chars;
+        }
+        if (it.n > 0 && hud_try(L, g, m, &it)) {
+            L->hud_hidden = dropped;
+            return true;
+        }
+    }
+    return false;
 }
 
 static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metrics *m)
@@ -350,50 +507,30 @@ static void hud_place(sl_layout *L, const sl_layout_in *in, const sl_text_metric
         brief = title + 13;
     const char *hints[2] = {more_hint(m->scale), "more: resize"};
     for (int drop = 0; drop <= n; drop++) {
-        /* Each set of lines as it is, then with the short first line and
-         * the short hint. */
-        for (int terse = 0; terse < 2; terse++) {
-            hud_items it;
-            it.n = it.widest = 0;
-            /* A small window's HUD may take a narrow box, words whole;
-             * there the short first line may wrap, as a last resort. */
-            it.min_chars = terse ? 8 : HUD_MIN_CHARS;
-            it.wrap_first = terse;
-            for (int i = 0; i < n; i++)
-                if (on[i]) {
-                    it.item[it.n] = h[i].line;
-                    if (terse && i == 0)
-                        snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", brief);
-                    it.n++;
-                }
-            if (drop > 0) {
-                it.item[it.n] = h[0].line;
-                snprintf(it.item[it.n].text, sizeof it.item[it.n].text, "%s", hints[terse]);
-                it.item[it.n++].ink = SL_INK_DIM;
-            }
-            /* A box holds every line but the messages whole, and a
-             * message's words. */
-            for (int i = 0; i < it.n; i++) {
-                bool wraps = it.item[i].ink == SL_INK_MESSAGE ||
-                             (terse && (i == 0 || i == it.n - 1));
-                int len = sl_text_cells(m, it.item[i].text),
-                    word = wraps ? sl_longest_run(m, it.item[i].text) : len;
-                it.widest = len > it.widest ? len : it.widest;
-                it.min_chars = word > it.min_chars ? word : it.min_chars;
-            }
-            if (it.n > 0 && hud_try(L, &g, m, &it)) {
-                L->hud_hidden = drop;
-                return;
-            }
-        }
+        if (hud_try_lines(L, &g, m, h, n, on, drop, brief, hints))
+            return;
         /* Leave out the least important line and say that something is
          * missing. */
-        int worst = -1;
+        int worst = -1, left = 0;
         for (int i = 0; i < n; i++)
-            if (on[i] && (worst < 0 || h[i].priority >= h[worst].priority))
-                worst = i;
+            if (on[i]) {
+                left++;
+                if (worst < 0 || h[i].priority >= h[worst].priority)
+                    worst = i;
+            }
         if (worst < 0)
             break;
+        /* A window too small for both keeps the key's message over the
+         * mode line when the message fits alone: the student has just
+         * pressed that key, and the mode line is back in the frame after
+         * the message goes (seen at 400x300: W's message left out). */
+        if (left == 2 && on[0] && worst != 0 && h[worst].priority == 1 &&
+            h[worst].line.ink == SL_INK_MESSAGE) {
+            on[0] = false;
+            if (hud_try_lines(L, &g, m, h, n, on, drop + 1, brief, hints))
+                return;
+            on[0] = true;
+        }
         on[worst] = false;
     }
     /* Not even the hint fits: nothing is drawn over the picture. */

@@ -16,9 +16,12 @@
  *     the window of their own (the picture keeps the rest as its cell, the
  *     viewport docs/design.md names), the HUD goes into the largest rectangles
  *     of the picture's cell that nothing else covers;
- *   - text is wrapped at spaces to the room it has; the help reflows into
- *     columns and never cuts a word; what does not fit is left out whole
- *     and a last line says how to see it ("more: resize, or --text-scale 1").
+ *   - text is wrapped at spaces to the room it has, never inside a word;
+ *     the help reflows into columns; a key's message too long for one box
+ *     goes on, indented, in a box below its first part, and in a window
+ *     too small for it and the mode line it takes the mode line's place;
+ *     what does not fit is left out whole and a last line says how to see
+ *     it ("more: resize, or --text-scale 1").
  * Coordinates are window pixels with the origin at the bottom-left, as
  * glViewport's; a text line's (x, y) is its baseline's left end.
  */

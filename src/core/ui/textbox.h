@@ -63,7 +63,10 @@ typedef struct sl_text_line {
     int x, y; /* baseline-left */
     sl_ink ink;
     sl_box_kind kind; /* the overlay it belongs to */
-    char text[SL_HUD_TEXT_MAX];
+    /* A placed line is at most SL_HUD_TEXT_MAX - 1 bytes (sl_wrap); an
+     * unplaced HUD item holds a key's whole message (hud.h's sl_note),
+     * which the layout wraps or leaves out whole, never cuts. */
+    char text[2 * SL_HUD_TEXT_MAX];
 } sl_text_line;
 
 #define SL_LAYOUT_MAX_LINES 320

@@ -804,6 +804,60 @@ static void reference_view_counts_no_triangles(void **state)
     assert_string_equal(item_line(&lab, "320 triangles"), "320 triangles  162 vertices");
 }
 
+/* A key's message in the HUD reads as the lab wrote it: wrapped at spaces
+ * only (a continuation line's two spaces of indent are not the word's),
+ * and shown whole or left out whole with "more" saying so; never cut
+ * after its sixth line.  Seen at 400x300: "(directional" / "):",
+ * "attenuatio" / "n changed, but the" and the rest gone. */
+static void messages_wrap_at_spaces_and_show_whole(void **state)
+{
+    (void)state;
+    static const char *const msgs[] = {
+        "light 1 (directional): attenuation changed, but GL applies attenuation only to a "
+        "positional light (w = 1): press w to make it one",
+        "W: light 0 moved to (-1,1,1,0), in front of the cut so that its light falls on the "
+        "inside: the back faces are lit by GL_LIGHT_MODEL_TWO_SIDE and their own normals",
+    };
+    static const int at[][2] = {{400, 300}, {300, 300}, {600, 600}, {1280, 960}, {240, 200}};
+    for (size_t mi = 0; mi < sizeof msgs / sizeof msgs[0]; mi++)
+        for (size_t si = 0; si < sizeof at / sizeof at[0]; si++)
+            for (int scale = 0; scale <= 4; scale++) {
+                sl_lab lab;
+                lab_with(&lab, false, false, false);
+                lab.s.mode = SL_MODE_FLAT;
+                lab.s.depth = 2;
+                lab.ov.text_scale = scale;
+                sl_hud_figures fig = {2.5, msgs[mi], NULL, NULL, NULL, NULL, NULL, NULL};
+                const sl_layout *L = make(&lab, at[si][0], at[si][1], &fig);
+                char joined[1024] = "";
+                for (int i = 0; i < L->nlines; i++) {
+                    const sl_text_line *t = &L->lines[i];
+                    if (t->kind != SL_BOX_HUD || t->ink != SL_INK_MESSAGE)
+                        continue;
+                    const char *w = t->text;
+                    bool cont = strncmp(w, "  ", 2) == 0;
+                    if (cont)
+                        w += 2;
+                    else if (joined[0])
+                        fail_msg("%dx%d scale %d: the message starts twice", at[si][0],
+                                 at[si][1], scale);
+                    if (joined[0])
+                        strncat(joined, " ", sizeof joined - strlen(joined) - 1);
+                    strncat(joined, w, sizeof joined - strlen(joined) - 1);
+                }
+                if (joined[0] && strcmp(joined, msgs[mi]) != 0)
+                    fail_msg("%dx%d scale %d: the message reads '%s'", at[si][0], at[si][1],
+                             scale, joined);
+                if (!joined[0] && L->hud_hidden == 0)
+                    fail_msg("%dx%d scale %d: the message is left out and nothing says so",
+                             at[si][0], at[si][1], scale);
+                /* At 400x300 (text scale 1) the message fits, words whole,
+                 * in place of the mode line. */
+                if (!joined[0] && si == 0 && scale <= 1)
+                    fail_msg("400x300 scale %d: the key's message is left out", scale);
+            }
+}
+
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
  * after r at flat depth 0). */
 static void messages_expire(void **state)
@@ -1068,6 +1122,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(error_mode_says_what_it_measures),
     cmocka_unit_test(per_pixel_views_say_they_are_filled),
     cmocka_unit_test(messages_expire),
+    cmocka_unit_test(messages_wrap_at_spaces_and_show_whole),
     cmocka_unit_test(frame_figure_is_labelled),
     cmocka_unit_test(error_view_names_a_driver_departure),
     cmocka_unit_test(text_scale_follows_the_window),
