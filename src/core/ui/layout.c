@@ -580,14 +580,15 @@ static int pic_side(int w, int h)
     return w < h ? w : h;
 }
 
-void sl_layout_make(const sl_layout_in *in, sl_layout *L)
+/* The layout with the text at scale. */
+static void layout_at(const sl_layout_in *in, float scale, sl_layout *L)
 {
     memset(L, 0, sizeof *L);
     int W = in->w > 0 ? in->w : 0, H = in->h > 0 ? in->h : 0;
     L->w = W;
     L->h = H;
     const sl_lab *lab = in->lab;
-    sl_text_metrics m = sl_text_metrics_for(sl_text_scale(&lab->ov, W, H));
+    sl_text_metrics m = sl_text_metrics_for(scale);
     L->scale = m.scale;
     L->char_w = m.cw;
     L->line_h = m.lh;
@@ -640,3 +641,37 @@ void sl_layout_make(const sl_layout_in *in, sl_layout *L)
         hud_place(L, &hin, &m);
 }
 
+
+/* Whether the layout shows any HUD line. */
+static bool shows_hud(const sl_layout *L)
+{
+    for (int i = 0; i < L->nlines; i++)
+        if (L->lines[i].kind == SL_BOX_HUD)
+            return true;
+    return false;
+}
+
+void sl_layout_make(const sl_layout_in *in, sl_layout *L)
+{
+    const sl_overlays *ov = &in->lab->ov;
+    float asked = sl_text_scale(ov, in->w, in->h);
+    layout_at(in, asked, L);
+    /* A text scale the student chose (the > key, --text-scale) that
+     * leaves the HUD no room at all in this window is shown at the
+     * largest scale that has room, and the HUD says so: else every word
+     * went at once, the key's own message too (seen: > at 400x300). */
+    if (!ov->hud || ov->text_scale < 2 || shows_hud(L))
+        return;
+    for (int s = ov->text_scale - 1; s >= 1; s--) {
+        char said[SL_HUD_TEXT_MAX];
+        snprintf(said, sizeof said,
+                 "text scale %d does not fit %dx%d: shown at %d (> for the next scale)",
+                 ov->text_scale, in->w, in->h, s);
+        sl_layout_in fit = *in;
+        fit.fig.message = said;
+        layout_at(&fit, (float)s, L);
+        if (shows_hud(L))
+            return;
+    }
+    layout_at(in, asked, L);
+}

@@ -188,8 +188,11 @@ static void check(const sl_lab *lab, const sl_layout *L, const char *what)
                 sl_compare_cell_label(lab, c, text, sizeof text);
                 const sl_mode_info *cmi = sl_mode_at(sl_compare_cell_mode(lab, c));
                 sl_cell_label cl;
+                /* At the state's text scale, as compare.c draws them
+                 * (the HUD's may be smaller: a scale too large for it). */
                 sl_cell_label_make(cell.x, cell.y, cell.w, cell.h, text,
-                                   cmi && cmi->view == SL_VIEW_ERROR, L->scale, &cl);
+                                   cmi && cmi->view == SL_VIEW_ERROR,
+                                   sl_text_scale(&lab->ov, L->w, L->h), &cl);
                 sl_box label = cl.panel;
                 if (meets_disc(b, cell))
                     fail_msg("%s: HUD box %d,%d %dx%d covers cell %d's sphere", where, b.x, b.y,
@@ -845,6 +848,10 @@ static void messages_wrap_at_spaces_and_show_whole(void **state)
                         strncat(joined, " ", sizeof joined - strlen(joined) - 1);
                     strncat(joined, w, sizeof joined - strlen(joined) - 1);
                 }
+                /* A scale the window cannot hold says so instead
+                 * (a_text_scale_too_large_says_so). */
+                if (strstr(joined, "does not fit"))
+                    continue;
                 if (joined[0] && strcmp(joined, msgs[mi]) != 0)
                     fail_msg("%dx%d scale %d: the message reads '%s'", at[si][0], at[si][1],
                              scale, joined);
@@ -856,6 +863,32 @@ static void messages_wrap_at_spaces_and_show_whole(void **state)
                 if (!joined[0] && si == 0 && scale <= 1)
                     fail_msg("400x300 scale %d: the key's message is left out", scale);
             }
+}
+
+/* A text scale chosen with > that leaves the HUD no room in the window is
+ * shown at the largest that has room, and the HUD says so (seen: > at
+ * 400x300 took every word away, its own message too); one that fits is
+ * kept as chosen. */
+static void a_text_scale_too_large_says_so(void **state)
+{
+    (void)state;
+    for (int scale = 2; scale <= 4; scale++) {
+        sl_lab lab;
+        lab_with(&lab, false, false, false);
+        lab.ov.text_scale = scale;
+        char said[64];
+        snprintf(said, sizeof said, "text scale %d (--text-scale %d)", scale, scale);
+        sl_hud_figures fig = {2.5, said, NULL, NULL, NULL, NULL, NULL, NULL};
+        const sl_layout *L = make(&lab, 400, 300, &fig);
+        check(&lab, L, "a text scale too large");
+        if (!has_line(L, "does not fit 400x300"))
+            fail_msg("400x300 at text scale %d: nothing says the scale does not fit", scale);
+        if (L->scale >= (float)scale)
+            fail_msg("400x300 at text scale %d: laid out at %g", scale, (double)L->scale);
+        L = make(&lab, 1280, 960, &fig);
+        if (has_line(L, "does not fit") || L->scale != (float)scale)
+            fail_msg("1280x960 at text scale %d: laid out at %g", scale, (double)L->scale);
+    }
 }
 
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
@@ -1122,6 +1155,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(error_mode_says_what_it_measures),
     cmocka_unit_test(per_pixel_views_say_they_are_filled),
     cmocka_unit_test(messages_expire),
+    cmocka_unit_test(a_text_scale_too_large_says_so),
     cmocka_unit_test(messages_wrap_at_spaces_and_show_whole),
     cmocka_unit_test(frame_figure_is_labelled),
     cmocka_unit_test(error_view_names_a_driver_departure),
