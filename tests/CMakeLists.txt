@@ -541,7 +541,7 @@ add_test(NAME bench.quick-csv-columns
 # shading-render's image of the same key sequence. ---
 add_executable(wincmp window/wincmp.c)
 target_link_libraries(wincmp PRIVATE shading_core)
-foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-adaptive keys-lights keys-reset
+foreach(case keys-default keys-modes keys-depth keys-arrows keys-polygon keys-adaptive keys-lights keys-reset keys-panel-back
              keys-shift-arrows keys-normalize keys-fine light-motion mouse-drag mouse-fine mouse-wheel
              mouse-light mouse-light-directional mouse-orbit error-drag hud-words depth-auto
              flat-roundtrip depth-cap compare save quit-q quit-esc resize hud-help help-pages tour-opens plate-pages valgrind)

@@ -67,8 +67,12 @@ static void on_keyboard(unsigned char key, int x, int y)
     shell *s = shell_of_window();
     if (!s)
         return;
-    /* Shift+Tab arrives as Tab with Shift held. */
-    if (key == SL_KEY_TAB && (glutGetModifiers() & GLUT_ACTIVE_SHIFT))
+    /* Shift+Tab arrives as Tab with Shift held where it arrives at all:
+     * X11 sends it as the keysym ISO_Left_Tab, which freeglut hands to no
+     * callback (XLookupString gives it no text, and freeglut's table of
+     * special keys has no entry for it), so Ctrl+Tab, which arrives as
+     * Tab with Ctrl held, does the same everywhere. */
+    if (key == SL_KEY_TAB && (glutGetModifiers() & (GLUT_ACTIVE_SHIFT | GLUT_ACTIVE_CTRL)))
         s->hooks.key(s->hooks.app, SL_KEY_SHIFT_TAB);
     else
         s->hooks.key(s->hooks.app, key);

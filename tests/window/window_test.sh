@@ -199,6 +199,21 @@ case $case_name in
     # The light and material keys, Shift+arrows through glutGetModifiers.
     start_lab --rotate 20,30; step 3 l; step shift+Right shift+Up; step t a; step L d x n; step shift+Left r ;;
   keys-reset) start_lab; step 3 plus Right Down p; step r ;;
+  keys-panel-back)
+    # The panel's numbers backwards: X11 sends Shift+Tab as ISO_Left_Tab,
+    # which freeglut passes to no callback, so Ctrl+Tab does it too.  Two
+    # Tabs select the scene ambient's green, Ctrl+Tab goes back to red.
+    start_lab
+    type_keys g Tab Tab
+    grep '^key ' "$tmp/lab.out" | tail -n 1 | grep -q 'GL_LIGHT_MODEL_AMBIENT, green' ||
+      fail "two Tabs did not select the ambient's green: $(grep '^key ' "$tmp/lab.out" | tail -n 1)"
+    type_keys ctrl+Tab
+    last=$(grep '^key ' "$tmp/lab.out" | tail -n 1)
+    case $last in
+      *'name=<s-tab>'*'GL_LIGHT_MODEL_AMBIENT, red'*) echo "ctrl+Tab: $last" ;;
+      *) fail "ctrl+Tab did not select the previous number: $last" ;;
+    esac
+    ;;
   flat-roundtrip)
     # flat -> subdivide -> flat: no GL state may leak from one mode to the next.
     start_lab --rotate 20,30

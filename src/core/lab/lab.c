@@ -302,7 +302,7 @@ static const sl_key_info key_table[] = {
     {'O', "O", "light 0 in motion", sl_key_light_orbit},
     {'g', "g", "GL calls of the frame", key_toggle},
     {SL_KEY_TAB, "Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
-    {SL_KEY_SHIFT_TAB, "S-Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
+    {SL_KEY_SHIFT_TAB, "S-Tab C-Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
     {'P', "P", "material plate (click picks)", sl_key_plate},
     {'z', "z", "light gizmo", key_toggle},
     {'>', ">", "text size 1-4, then auto", sl_key_text_scale},
