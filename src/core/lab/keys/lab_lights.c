@@ -54,13 +54,39 @@ static float clampf(float v, float lo, float hi)
  * multiple of the step: float sums drift (ten steps of 0.05 from 0 made
  * 0.50000006, which the GL-call panel then printed), rounding in double
  * to the nearest multiple keeps the value the panel shows. */
-static void nudge(float *rgba, float step)
+/* One step of an intensity within the lab's 0 to 1; whether it moved. */
+static bool nudge(float *rgba, float step)
 {
     double q = fabs((double)step);
+    bool moved = false;
     for (int i = 0; i < 3; i++) {
         double v = round(((double)rgba[i] + (double)step) / q) * q;
+        float was = rgba[i];
         rgba[i] = clampf((float)v, 0.0f, 1.0f);
+        moved = moved || rgba[i] != was;
     }
+    return moved;
+}
+
+/* What an intensity key did, in lab->said: the term's new value, or that
+ * it is at the end of the lab's range (every key does something visible
+ * or says why not), then any note on what hides it. */
+static const char *said_intensity(sl_lab *lab, const char *term, const float *rgba, bool moved,
+                                  bool up, const char *note)
+{
+    char value[64];
+    if (rgba[0] == rgba[1] && rgba[1] == rgba[2])
+        snprintf(value, sizeof value, "%.2g", (double)rgba[0]);
+    else
+        snprintf(value, sizeof value, "(%.2g, %.2g, %.2g)", (double)rgba[0], (double)rgba[1],
+                 (double)rgba[2]);
+    int n = moved ? snprintf(lab->said, sizeof lab->said, "%s %s", term, value)
+                  : snprintf(lab->said, sizeof lab->said,
+                             "%s is %s, the end of the lab's range 0 to 1 (GL takes any value)",
+                             term, up ? "at 1" : "at 0");
+    if (note && n > 0 && (size_t)n < sizeof lab->said)
+        snprintf(lab->said + n, sizeof lab->said - (size_t)n, "; %s", note);
+    return lab->said;
 }
 
 /* The next entry of a cycle; from "none yet" (-1) the entry after the one
@@ -226,11 +252,13 @@ sl_action sl_key_ambient(sl_lab *lab, int key)
     if (is_fan(lab))
         return redraw(FAN_UNLIT);
     if (s->lights[0].enabled) {
-        nudge(s->lights[0].ambient, step);
-        return redraw(NULL);
+        bool moved = nudge(s->lights[0].ambient, step);
+        return redraw(said_intensity(lab, "light 0's GL_AMBIENT", s->lights[0].ambient, moved,
+                                     step > 0, NULL));
     }
-    nudge(s->model_ambient, step);
-    return redraw("light 0 is off: the global ambient changed");
+    bool moved = nudge(s->model_ambient, step);
+    return redraw(said_intensity(lab, "light 0 is off: GL_LIGHT_MODEL_AMBIENT", s->model_ambient,
+                                 moved, step > 0, NULL));
 }
 
 sl_action sl_key_diffuse_specular(sl_lab *lab, int key)
@@ -240,10 +268,11 @@ sl_action sl_key_diffuse_specular(sl_lab *lab, int key)
         return redraw(FAN_UNLIT);
     if (!l0->enabled)
         return redraw("light 0 is off: l picks a light");
-    bool diffuse = key == 'd' || key == 'D';
-    nudge(diffuse ? l0->diffuse : l0->specular,
-          key == 'd' || key == 'x' ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP);
-    return redraw(diffuse ? NULL : specular_hidden(&lab->s.scene));
+    bool diffuse = key == 'd' || key == 'D', up = key == 'd' || key == 'x';
+    float *term = diffuse ? l0->diffuse : l0->specular;
+    bool moved = nudge(term, up ? SL_LAB_INTENSITY_STEP : -SL_LAB_INTENSITY_STEP);
+    return redraw(said_intensity(lab, diffuse ? "light 0's GL_DIFFUSE" : "light 0's GL_SPECULAR",
+                                 term, moved, up, diffuse ? NULL : specular_hidden(&lab->s.scene)));
 }
 
 sl_action sl_key_shininess(sl_lab *lab, int key)

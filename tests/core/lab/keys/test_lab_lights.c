@@ -187,7 +187,23 @@ static void keys_that_show_nothing_say_why(void **state)
     sl_lab_init(&lab);
     press(&lab, 't', 1); /* slide 5's material: white specular */
     a = sl_lab_key(&lab, 'x');
-    assert_null(a.message);
+    /* Shown: the key says the new value and no reason. */
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "GL_SPECULAR"));
+    assert_null(strstr(a.message, "no highlight"));
+    /* Light 0's diffuse is 1 in the lecture's scene: d cannot raise it,
+     * and says so (seen: d changed nothing and said nothing); D lowers
+     * it and says to what. */
+    sl_lab_init(&lab);
+    a = sl_lab_key(&lab, 'd');
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "GL_DIFFUSE is at 1, the end of the lab's range"));
+    a = sl_lab_key(&lab, 'D');
+    assert_non_null(a.message);
+    assert_string_equal(a.message, "light 0's GL_DIFFUSE 0.95");
+    a = sl_lab_key(&lab, 'a');
+    assert_non_null(a.message);
+    assert_non_null(strstr(a.message, "light 0's GL_AMBIENT 0.25"));
     sl_lab_init(&lab);
     a = sl_lab_key(&lab, '+'); /* flat mode draws the 20 faces */
     assert_non_null(a.message);
