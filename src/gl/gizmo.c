@@ -58,6 +58,19 @@ static void draw_directional(vec3 d)
     }
     glEnd();
     gizmo_cross(a, 0.05f);
+    /* A ring about the far end, across the direction: seen end on (the
+     * lecture's light at (0, 0, 1, 0) points at the viewer) the shaft and
+     * head are one point, and the ring is what shows where it is. */
+    const double pi = 3.14159265358979323846;
+    glBegin(GL_LINE_LOOP);
+    for (int j = 0; j < 24; j++) {
+        vec3 q;
+        glm_vec3_copy(a, q);
+        glm_vec3_muladds(u, 0.15f * (float)cos(j * pi / 12), q);
+        glm_vec3_muladds(v, 0.15f * (float)sin(j * pi / 12), q);
+        glVertex3fv(q);
+    }
+    glEnd();
 }
 
 /* A spotlight's cone from its position p along the unit direction sd. */
@@ -92,7 +105,7 @@ static void draw_cone(const vec3 p, vec3 sd, float cutoff_deg)
     glEnd();
 }
 
-void sl_gizmo_draw(const sl_gizmo_lights *g)
+void sl_gizmo_draw(const sl_gizmo_lights *g, float line_px)
 {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
@@ -104,6 +117,10 @@ void sl_gizmo_draw(const sl_gizmo_lights *g)
     glDisable(GL_DEPTH_TEST);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glColor3f(1.0f, 1.0f, 0.0f);
+    /* Lines as thick as the text is large (1 below 768 pixels): a 1-pixel
+     * cross is lost on a projector.  GL clamps the width to its range
+     * (WebGL's may be 1 only). */
+    glLineWidth(line_px < 1.0f ? 1.0f : roundf(line_px));
     for (int i = 0; i < SL_MAX_LIGHTS; i++) {
         const sl_light *l = &g->drawn[i];
         if (!l->enabled)
@@ -123,5 +140,6 @@ void sl_gizmo_draw(const sl_gizmo_lights *g)
         if (l->spot_cutoff != 180.0f && sl_vec3_normalize(sd))
             draw_cone(p, sd, l->spot_cutoff);
     }
+    glLineWidth(1.0f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }

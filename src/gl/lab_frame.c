@@ -31,7 +31,7 @@ bool sl_render_view(sl_renderer *r, const sl_frame *f, int x, int y, int w, int 
     bool ok = geometry ? sl_render(r, f, x, y, w, h, err, errlen)
                        : sl_pixel_view_draw(r, f, x, y, w, h, err, errlen);
     if (ok && gizmo)
-        sl_gizmo_draw(&lights);
+        sl_gizmo_draw(&lights, sl_text_scale_auto(w, h));
     if (ok && f->view == SL_VIEW_ERROR) {
         /* The bar's numbers and word, at the viewport's own text scale. */
         sl_heat_labels hl;

@@ -263,6 +263,44 @@ static void the_gizmo_is_not_measured(void **state)
     sl_headless_destroy(ctx);
 }
 
+/* Yellow pixels of img: the gizmo's, over a sphere that has none. */
+static long yellow_pixels(const sl_image *img)
+{
+    long n = 0;
+    for (size_t i = 0; i < (size_t)img->width * (size_t)img->height; i++) {
+        const uint8_t *p = img->pixels + 3 * i;
+        n += p[0] > 200 && p[1] > 200 && p[2] < 80;
+    }
+    return n;
+}
+
+/* On a projector the gizmo's lines are as thick as the text is large
+ * (2.5, drawn 3 pixels at 1280x960): twice the size doubles a 1-pixel
+ * line's pixels, and a 3-pixel line has about six times as many. */
+static void the_gizmo_grows_on_a_projector(void **state)
+{
+    (void)state;
+    char err[256];
+    sl_headless *ctx = sl_headless_create(1280, 960, err, sizeof err);
+    assert_non_null(ctx);
+    sl_scene keep = scene;
+    assert_true(sl_scene_preset("point", &scene)); /* a cross beside the sphere */
+    sl_frame f = view_frame(SL_VIEW_GEOMETRY);
+    f.gizmo = true;
+    sl_renderer *r = sl_renderer_create();
+    sl_image small = draw(r, &f, 0, 0, 640, 480);
+    sl_image big = draw(r, &f, 0, 0, 1280, 960);
+    long ys = yellow_pixels(&small), yb = yellow_pixels(&big);
+    if (ys < 20 || yb < 4 * ys)
+        fail_msg("gizmo pixels: %ld at 640x480, %ld at 1280x960 (expected over 4 times as many)",
+                 ys, yb);
+    sl_image_free(&small);
+    sl_image_free(&big);
+    sl_renderer_destroy(r, true);
+    scene = keep;
+    sl_headless_destroy(ctx);
+}
+
 /* A copy of img, kept while the cache takes img over. */
 static sl_image copy_of(const sl_image *img)
 {
@@ -676,6 +714,7 @@ static const struct CMUnitTest pixel_views_tests[] = {
     cmocka_unit_test_setup(each_key_field_invalidates, setup),
     cmocka_unit_test_setup(compare_cells_stay_cached, setup),
     cmocka_unit_test_setup(the_gizmo_is_not_measured, setup),
+    cmocka_unit_test_setup(the_gizmo_grows_on_a_projector, setup),
     cmocka_unit_test(recycle_takes_the_replaced_entrys_buffers),
     cmocka_unit_test_setup(frames_on_recycled_buffers_are_fresh_frames, setup),
     cmocka_unit_test(parts_hold_every_lit_pixel),

@@ -161,6 +161,12 @@ static sl_action key_toggle(sl_lab *lab, int key)
         return redraw(o->glcalls ? "GL-call panel on: it lists one picture's calls, shown "
                                    "when c leaves the compare view"
                                  : "GL-call panel off");
+    /* The marks are small and yellow: the key says what to look for. */
+    if (key == 'z')
+        return redraw(o->gizmo ? "light gizmo on, in yellow: a cross at a point light, an arrow "
+                                 "along a directional one (a ring where it points at you), a "
+                                 "spotlight's cone"
+                               : "light gizmo off");
     return redraw(NULL);
 }
 
