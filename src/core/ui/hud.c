@@ -225,10 +225,12 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
     if (fig && fig->depth_reason && *fig->depth_reason)
         add(h, &n, max, 7, SL_INK_TEXT, "%s", fig->depth_reason);
     if (fig && fig->error) {
+        /* Asked for with e: before the lines the HUD shows unasked (seen
+         * at 400x300: e took the figures' room away for the frame time). */
         const sl_error_figures *e = fig->error;
-        add(h, &n, max, 8, SL_INK_TEXT, "vs reference: rmse %.2f  max %d  psnr %.1f dB", e->rmse,
+        add(h, &n, max, 3, SL_INK_TEXT, "vs reference: rmse %.2f  max %d  psnr %.1f dB", e->rmse,
             e->max, e->psnr);
-        add(h, &n, max, 8, SL_INK_TEXT, "interior rmse %.2f  max %d  silhouette %ld px",
+        add(h, &n, max, 3, SL_INK_TEXT, "interior rmse %.2f  max %d  silhouette %ld px",
             e->interior_rmse, e->interior_max, e->silhouette_px);
     }
     /* Where llvmpipe departs from the specification the reference follows

@@ -891,6 +891,23 @@ static void a_text_scale_too_large_says_so(void **state)
     }
 }
 
+/* The error figures are asked for (e): at 400x300 they show before the
+ * lines the HUD shows unasked (seen: e took them away, "h: keys" turned
+ * into "more: resize" and nothing else changed). */
+static void asked_for_error_figures_show_at_400x300(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    lab_with(&lab, false, false, false);
+    lab.ov.error_hud = true;
+    sl_error_figures e = {1.25, 12, 40.1, 0.9, 7, 1000, 420, 31000};
+    sl_hud_figures fig = {2.5, NULL, NULL, &e, NULL, NULL, NULL, NULL};
+    const sl_layout *L = make(&lab, 400, 300, &fig);
+    check(&lab, L, "error figures");
+    if (!has_line(L, "vs reference: rmse 1.25"))
+        fail_msg("400x300: the error figures are left out");
+}
+
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
  * after r at flat depth 0). */
 static void messages_expire(void **state)
@@ -1155,6 +1172,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(error_mode_says_what_it_measures),
     cmocka_unit_test(per_pixel_views_say_they_are_filled),
     cmocka_unit_test(messages_expire),
+    cmocka_unit_test(asked_for_error_figures_show_at_400x300),
     cmocka_unit_test(a_text_scale_too_large_says_so),
     cmocka_unit_test(messages_wrap_at_spaces_and_show_whole),
     cmocka_unit_test(frame_figure_is_labelled),
