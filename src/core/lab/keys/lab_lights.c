@@ -173,7 +173,11 @@ static void rename_scene(sl_lab *lab)
         lab->s.light_setup >= 0 ? light_setups[lab->s.light_setup].preset : lab->start.scene.name;
     char *name = lab->s.scene.name;
     sl_scene preset;
-    if (lab->s.material >= 0)
+    if (lab->s.material >= 0 && strcmp(sl_material_at(lab->s.material)->name, lights) == 0)
+        /* t then T: back to the scene's own material ("lecture, lecture"
+         * read as a stutter). */
+        snprintf(name, SL_SCENE_NAME_MAX, "%s", lights);
+    else if (lab->s.material >= 0)
         snprintf(name, SL_SCENE_NAME_MAX, "%.30s, %.30s", lights,
                  sl_material_at(lab->s.material)->name);
     else if (lab->s.light_setup >= 0 && sl_scene_preset(lights, &preset) &&

@@ -172,6 +172,20 @@ static void first_l_and_t_change_the_picture(void **state)
     }
 }
 
+/* The scene's name says what the keys made of it, once: t then T is the
+ * lecture's own material again (seen: "scene lecture, lecture"). */
+static void a_material_and_back_names_the_scene_once(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab);
+    (void)sl_lab_key(&lab, 't');
+    assert_string_not_equal(lab.s.scene.name, "lecture");
+    assert_non_null(strstr(lab.s.scene.name, ", "));
+    (void)sl_lab_key(&lab, 'T');
+    assert_string_equal(lab.s.scene.name, "lecture");
+}
+
 /* Keys that cannot show anything in this scene say why, and what to press. */
 static void keys_that_show_nothing_say_why(void **state)
 {
@@ -435,6 +449,7 @@ static const struct CMUnitTest lab_lights_tests[] = {
     cmocka_unit_test(first_l_and_t_change_the_picture),
     cmocka_unit_test(l_names_the_material_it_kept),
     cmocka_unit_test(keys_that_show_nothing_say_why),
+    cmocka_unit_test(a_material_and_back_names_the_scene_once),
     cmocka_unit_test(intensity_steps_stay_on_the_step),
     cmocka_unit_test(fan_light_keys_say_unlit),
     cmocka_unit_test(l_cycles_light_types_and_keeps_material),
