@@ -89,6 +89,10 @@ void sl_hud_mode_line(const sl_lab *lab, char *buf, size_t len)
     if (lab->ov.compare) {
         if (lab->ov.compare_set == SL_COMPARE_MODES)
             snprintf(buf, len, "compare view  depth %d", d);
+        else if (lab->ov.compare_set == SL_COMPARE_SHADING)
+            /* Its cells are their own modes, not the lab's (seen: "compare
+             * shading: flat depth 2" over faceted, Gouraud and Phong). */
+            snprintf(buf, len, "compare shading: flat, Gouraud, Phong  depth %d", d);
         else
             snprintf(buf, len, "compare %s: %s  depth %d", sl_compare_set_name(lab->ov.compare_set),
                      sl_mode_name(lab->s.mode), d);
@@ -163,9 +167,11 @@ int sl_hud_items(const sl_lab *lab, const sl_hud_figures *fig, sl_hud_item *h, i
     sl_hud_mode_line(lab, mode, sizeof mode);
     add(h, &n, max, 0, SL_INK_TEXT, "%s", mode);
     /* In the compare view of every mode the counts are the subdivided
-     * sphere's: the other cells are the 20-face icosahedron.  The other
-     * sets draw the lab's mode in every cell. */
-    bool all_modes = lab->ov.compare && lab->ov.compare_set == SL_COMPARE_MODES;
+     * sphere's: the other cells are the 20-face icosahedron; the shading
+     * set's faceted and Gouraud cells are that mesh too.  The other sets
+     * draw the lab's mode in every cell. */
+    bool all_modes = lab->ov.compare && (lab->ov.compare_set == SL_COMPARE_MODES ||
+                                         lab->ov.compare_set == SL_COMPARE_SHADING);
     sl_frame f = sl_frame_for(lab, all_modes ? SL_MODE_SUBDIVIDE : lab->s.mode);
     sl_frame_counts c = sl_frame_count(&f);
     /* The adaptive mesh is the view's own: the renderer's counts. */

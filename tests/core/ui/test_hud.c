@@ -908,6 +908,23 @@ static void asked_for_error_figures_show_at_400x300(void **state)
         fail_msg("400x300: the error figures are left out");
 }
 
+/* The shading set's cells are flat (faceted), Gouraud and Phong whatever
+ * the lab's mode: the HUD names them and counts the subdivided mesh
+ * (seen: "compare shading: flat depth 2", "20 triangles 12 vertices"). */
+static void compare_shading_names_its_cells(void **state)
+{
+    (void)state;
+    sl_lab lab;
+    sl_lab_init(&lab); /* flat, depth 2 */
+    lab.ov.compare = true;
+    lab.ov.compare_set = SL_COMPARE_SHADING;
+    sl_hud_item h[SL_HUD_ITEMS_MAX];
+    int n = sl_hud_items(&lab, NULL, h, SL_HUD_ITEMS_MAX);
+    assert_true(n >= 2);
+    assert_string_equal(h[0].line.text, "compare shading: flat, Gouraud, Phong  depth 2");
+    assert_string_equal(h[1].line.text, "320 triangles  162 vertices");
+}
+
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
  * after r at flat depth 0). */
 static void messages_expire(void **state)
@@ -1172,6 +1189,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(error_mode_says_what_it_measures),
     cmocka_unit_test(per_pixel_views_say_they_are_filled),
     cmocka_unit_test(messages_expire),
+    cmocka_unit_test(compare_shading_names_its_cells),
     cmocka_unit_test(asked_for_error_figures_show_at_400x300),
     cmocka_unit_test(a_text_scale_too_large_says_so),
     cmocka_unit_test(messages_wrap_at_spaces_and_show_whole),
