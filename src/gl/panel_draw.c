@@ -58,7 +58,7 @@ bool sl_panel_draw_lab(const sl_lab *lab, int pic_w, int pic_h, int win_w, int w
     float scale = sl_text_scale(&lab->ov, win_w, win_h);
     if (scale < 1.0f)
         scale = 1.0f;
-    int cell_w = sl_code_cell_w(scale), line_h = (int)(SL_TEXT_LINE_H * scale + 0.5f);
+    int cell_w = sl_code_cell_w(scale), line_h = (int)(SL_CODE_LINE_H * scale + 0.5f);
     int pad = (int)(6 * scale + 0.5f);
     sl_panel_place(&p, lab, x, y, w, h, cell_w, line_h, pad, v);
     sl_panel_draw(v, win_w, win_h);

@@ -25,7 +25,7 @@ static const char *more_hint(float scale)
  * number stays where a click finds it, in the mono face's cells with
  * 6 pixels inside its edges, and one or two lines under the text that say
  * what the selected number is.  The layout only gives it a box. */
-#define CODE_CELL_H SL_HUD_GLYPH_H
+#define CODE_CELL_H SL_CODE_LINE_H
 #define CODE_PAD 6
 #define CODE_INFO_LINES 3
 

@@ -19,6 +19,9 @@
  * baseline, capitals 9 rows tall. */
 #define SL_HUD_GLYPH_H 13
 #define SL_HUD_DESCENT 3
+/* A row of the GL-call panel at text scale 1: the glyph and 2 pixels of
+ * air, so an underscore (light0_ambient) does not touch the row below. */
+#define SL_CODE_LINE_H (SL_HUD_GLYPH_H + 2)
 #define SL_HUD_CAP_H 9
 /* The cell the material plate (plate.h) sizes its grid by at scale 1:
  * wider than DejaVu Sans's average letter, so its names fit. */
