@@ -6,6 +6,24 @@
 #include "core/light/reference.h"
 #include "core/ui/heat_labels.h"
 #include "core/ui/hud.h"
+#include "core/ui/keepout.h"
+
+/* The black panel behind n lines of a label in a cell at (x, y) h tall:
+ * the text 6 pixels in and down at scale 1, the panel 3 pixels wider each
+ * way, every length growing with the scale s. */
+static sl_box panel_of(const sl_text_metrics *m, int x, int y, int h, float s,
+                       char (*lines)[SL_HUD_TEXT_MAX], int n)
+{
+    const int in = (int)(6 * s), edge = (int)(3 * s), lh = (int)((SL_HUD_GLYPH_H + 2) * s);
+    int widest = 0;
+    for (int i = 0; i < n; i++) {
+        int tw = sl_text_px(m, lines[i]);
+        widest = tw > widest ? tw : widest;
+    }
+    int last = y + h - (int)((6 + SL_HUD_GLYPH_H - SL_HUD_DESCENT) * s) - (n - 1) * lh;
+    int bottom = last - (int)((SL_HUD_DESCENT + 2) * s);
+    return sl_box_make(x + in - edge, bottom, widest + 2 * edge, y + h - (int)(3 * s) - bottom);
+}
 
 void sl_cell_label_make(int x, int y, int w, int h, const char *label, bool error, float scale,
                         sl_cell_label *out)
@@ -30,17 +48,27 @@ void sl_cell_label_make(int x, int y, int w, int h, const char *label, bool erro
         /* No room to wrap in: one line, the cell's scissor clips it. */
         n = sl_wrap(&m, label, 1 << 16, 0, lines, 1);
     }
+    /* An error cell's label ("error of subdivide d2") that would reach
+     * down onto the heat map's disc is its first word: the colour bar
+     * beside it and the HUD say the rest (seen at 400x300: three lines
+     * cut a notch out of the disc). */
+    int dcx, dcy, dr;
+    sl_layout_disc(sl_box_make(x, y, w, h), &dcx, &dcy, &dr);
+    if (error && n > 1 && sl_box_meets_disc(panel_of(&m, x, y, h, s, lines, n), dcx, dcy, dr)) {
+        char first[SL_HUD_TEXT_MAX];
+        size_t k = strcspn(label, " ");
+        if (k >= sizeof first)
+            k = sizeof first - 1;
+        memcpy(first, label, k);
+        first[k] = '\0';
+        n = sl_wrap(&m, first, 1 << 16, 0, lines, 1);
+    }
     const int lh = (int)((SL_HUD_GLYPH_H + 2) * s);
-    int widest = 0;
     out->n = n;
     out->x = x + in;
     for (int i = 0; i < n; i++) {
         memcpy(out->line[i], lines[i], sizeof lines[i]);
         out->y[i] = y + h - (int)((6 + SL_HUD_GLYPH_H - SL_HUD_DESCENT) * s) - i * lh;
-        int tw = sl_text_px(&m, lines[i]);
-        widest = tw > widest ? tw : widest;
     }
-    int bottom = out->y[n - 1] - (int)((SL_HUD_DESCENT + 2) * s);
-    out->panel = sl_box_make(out->x - edge, bottom, widest + 2 * edge,
-                             y + h - (int)(3 * s) - bottom);
+    out->panel = panel_of(&m, x, y, h, s, lines, n);
 }

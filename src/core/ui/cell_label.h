@@ -3,7 +3,9 @@
  * top-left, wrapped by words to the room the cell leaves it, which in an
  * error view stops short of the colour bar and its numbers
  * (heat_labels.h), so no label is cut by the bar (seen at 400x300:
- * "error of subdivi").  gl/compare.c draws it; the layout keeps its box.
+ * "error of subdivi"); an error cell's label that would then reach the
+ * heat map's disc is its first word, "error".  gl/compare.c draws it;
+ * the layout keeps its box.
  */
 #ifndef SHADING_CELL_LABEL_H
 #define SHADING_CELL_LABEL_H

@@ -925,6 +925,48 @@ static void compare_shading_names_its_cells(void **state)
     assert_string_equal(h[1].line.text, "320 triangles  162 vertices");
 }
 
+/* A compare cell's label sits above its sphere: every error cell's at the
+ * sizes a student tried (seen at 400x300: "error of / subdivide / d2" cut
+ * a notch out of the heat map's disc; now "error"), and every cell's from
+ * 600x600 up.  Below that a one-line label of a small cell may touch the
+ * top of its sphere by a pixel or two. */
+static void compare_labels_leave_the_sphere_alone(void **state)
+{
+    (void)state;
+    static const int at[][2] = {{400, 300}, {300, 300}, {240, 200}, {600, 600}, {1280, 960},
+                                {900, 300}, {1050, 300}};
+    int bad = 0;
+    for (int set = 0; set < 4; set++)
+        for (size_t si = 0; si < sizeof at / sizeof at[0]; si++) {
+            sl_lab lab;
+            lab_with(&lab, false, false, true);
+            lab.s.depth = 2;
+            for (int k = 0; k < set; k++)
+                (void)sl_lab_key(&lab, 'C');
+            int w = at[si][0], h = at[si][1];
+            int n = sl_compare_cell_count(&lab);
+            for (int c = 0; c < n; c++) {
+                sl_box cell = cell_of(w, h, n, c);
+                char text[96];
+                sl_compare_cell_label(&lab, c, text, sizeof text);
+                const sl_mode_info *mi = sl_mode_at(sl_compare_cell_mode(&lab, c));
+                bool error = mi && mi->view == SL_VIEW_ERROR;
+                if (!error && w < 600)
+                    continue;
+                sl_cell_label cl;
+                sl_cell_label_make(cell.x, cell.y, cell.w, cell.h, text, error,
+                                   sl_text_scale(&lab.ov, w, h), &cl);
+                if (meets_disc(cl.panel, cell)) {
+                    print_message("set %d at %dx%d: cell %d's label '%s' (%d lines) covers its "
+                                  "sphere\n",
+                                  set, w, h, c, text, cl.n);
+                    bad++;
+                }
+            }
+        }
+    assert_int_equal(bad, 0);
+}
+
 /* Item: a message stayed for ever ("depth 8 mesh built once in 966 ms"
  * after r at flat depth 0). */
 static void messages_expire(void **state)
@@ -1189,6 +1231,7 @@ static const struct CMUnitTest hud_tests[] = {
     cmocka_unit_test(error_mode_says_what_it_measures),
     cmocka_unit_test(per_pixel_views_say_they_are_filled),
     cmocka_unit_test(messages_expire),
+    cmocka_unit_test(compare_labels_leave_the_sphere_alone),
     cmocka_unit_test(compare_shading_names_its_cells),
     cmocka_unit_test(asked_for_error_figures_show_at_400x300),
     cmocka_unit_test(a_text_scale_too_large_says_so),
