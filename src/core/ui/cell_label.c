@@ -56,11 +56,7 @@ void sl_cell_label_make(int x, int y, int w, int h, const char *label, bool erro
     sl_layout_disc(sl_box_make(x, y, w, h), &dcx, &dcy, &dr);
     if (error && n > 1 && sl_box_meets_disc(panel_of(&m, x, y, h, s, lines, n), dcx, dcy, dr)) {
         char first[SL_HUD_TEXT_MAX];
-        size_t k = strcspn(label, " ");
-        if (k >= sizeof first)
-            k = sizeof first - 1;
-        memcpy(first, label, k);
-        first[k] = '\0';
+        sl_first_word(label, first);
         n = sl_wrap(&m, first, 1 << 16, 0, lines, 1);
     }
     const int lh = (int)((SL_HUD_GLYPH_H + 2) * s);

@@ -116,11 +116,7 @@ typedef struct hud_items {
 static int wrap_need(const sl_text_metrics *m, const char *text)
 {
     char first[SL_HUD_TEXT_MAX];
-    size_t n = strcspn(text, " ");
-    if (n >= sizeof first)
-        n = sizeof first - 1;
-    memcpy(first, text, n);
-    first[n] = '\0';
+    sl_first_word(text, first);
     int need = sl_longest_run(m, first);
     const char *rest = text + strcspn(text, " ");
     if (*rest) {

@@ -166,6 +166,15 @@ int sl_longest_run(const sl_text_metrics *m, const char *s)
     return widest_run(m, s, true);
 }
 
+void sl_first_word(const char *text, char out[SL_HUD_TEXT_MAX])
+{
+    size_t n = strcspn(text, " ");
+    if (n > SL_HUD_TEXT_MAX - 1)
+        n = SL_HUD_TEXT_MAX - 1;
+    memcpy(out, text, n);
+    out[n] = '\0';
+}
+
 int sl_longest_word(const sl_text_metrics *m, const char *s)
 {
     return widest_run(m, s, false);

@@ -128,6 +128,8 @@ int sl_text_cells(const sl_text_metrics *m, const char *s);
  * room holds (1 << 20). */
 int sl_wrap(const sl_text_metrics *m, const char *text, int width, int indent,
             char (*out)[SL_HUD_TEXT_MAX], int max);
+/* The text up to its first space, cut to fit out. */
+void sl_first_word(const char *text, char out[SL_HUD_TEXT_MAX]);
 /* The longest word (between spaces), in units of m->cw. */
 int sl_longest_word(const sl_text_metrics *m, const char *s);
 /* The longest run sl_wrap cannot break, in units of m->cw: a word, or in
