@@ -236,6 +236,17 @@ static sl_action unbound(sl_lab *lab, int key)
     return act(SL_ACT_NONE, lab->said);
 }
 
+/* Shift+Tab's keys as each platform delivers them: X11 sends Shift+Tab as
+ * ISO_Left_Tab, which freeglut passes to no callback, so the GLUT shell
+ * takes Ctrl+Tab too (glut_shell.c); Windows and the browser deliver
+ * Shift+Tab itself, and Ctrl+Tab not at all (Windows makes no character
+ * of it, seen under Wine; a browser switches its tabs). */
+#if defined(_WIN32) || defined(__EMSCRIPTEN__)
+#define SL_BACK_TAB_KEYS "S-Tab"
+#else
+#define SL_BACK_TAB_KEYS "S-Tab C-Tab"
+#endif
+
 /* Every key but the mode keys (mode.h), in the order the help lists
  * them. */
 static const sl_key_info key_table[] = {
@@ -308,7 +319,7 @@ static const sl_key_info key_table[] = {
     {'O', "O", "light 0 in motion", sl_key_light_orbit},
     {'g', "g", "GL calls of the frame", key_toggle},
     {SL_KEY_TAB, "Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
-    {SL_KEY_SHIFT_TAB, "S-Tab C-Tab", "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
+    {SL_KEY_SHIFT_TAB, SL_BACK_TAB_KEYS, "select a panel number (S-Up S-Down: finely)", sl_panel_key_select},
     {'P', "P", "material plate (click picks)", sl_key_plate},
     {'z', "z", "light gizmo", key_toggle},
     {'>', ">", "text size 1-4, then auto", sl_key_text_scale},
