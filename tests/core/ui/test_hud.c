@@ -419,7 +419,7 @@ static void check_help(int w, int h, int scale, bool must_fit)
                 strcat(seen, t->text);
                 strcat(seen, " ");
             }
-            char copy[SL_HUD_TEXT_MAX];
+            char copy[sizeof t->text];
             snprintf(copy, sizeof copy, "%s", t->text);
             for (char *save, *word = strtok_r(copy, " ", &save); word;
                  word = strtok_r(NULL, " ", &save))
