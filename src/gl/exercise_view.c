@@ -27,6 +27,7 @@ static void match_of(const sl_image *student, const sl_image *target, const sl_e
 bool sl_exercise_grade(sl_renderer *r, const sl_exercise *e, const sl_lab *student, int w, int h,
                        sl_exercise_match *m, char *err, size_t errlen)
 {
+    memset(m, 0, sizeof *m);
     sl_lab target_lab, student_lab; /* 2.3 KB each */
     sl_exercise_target_lab(e, student, &target_lab);
     sl_exercise_student_lab(e, student, &student_lab);
@@ -35,8 +36,10 @@ bool sl_exercise_grade(sl_renderer *r, const sl_exercise *e, const sl_lab *stude
               sl_read_rgb(0, 0, w, h, &target, err, errlen) &&
               sl_render_lab(r, &student_lab, w, h, err, errlen) &&
               sl_read_rgb(0, 0, w, h, &mine, err, errlen);
-    if (ok)
+    if (ok) {
+        m->at_size = w == e->width && h == e->height;
         match_of(&mine, &target, e, &student->s, m);
+    }
     sl_image_free(&target);
     sl_image_free(&mine);
     return ok;
@@ -73,20 +76,30 @@ bool sl_exercise_view_draw(sl_renderer *r, const sl_lab *lab, int x, int y, int 
     sl_exercise_layout L;
     sl_exercise_layout_make(lab, NULL, x, y, w, h, scale, &L);
     const sl_box *P = L.picture;
+    memset(m, 0, sizeof *m);
+    /* The verdict is --check's: both pictures at the exercise's size,
+     * drawn at the window's corner before the view draws over them, when
+     * the window holds that size.  A smaller window measures its halves,
+     * and m->at_size says their figures are no verdict. */
+    const bool at_size = e->width <= win_w && e->height <= win_h;
+    if (at_size && !sl_exercise_grade(r, e, lab, e->width, e->height, m, err, errlen))
+        return false;
     glDisable(GL_SCISSOR_TEST);
-    glViewport(x, y, w, h);
+    glViewport(0, 0, win_w, win_h);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     sl_image target = {0}, mine = {0};
-    memset(m, 0, sizeof *m);
     bool ok = P[0].w < 1 || P[0].h < 1 ||
               (sl_exercise_picture(r, &target_lab, P[0].x, P[0].y, P[0].w, P[0].h, err, errlen) &&
                sl_exercise_picture(r, &student_lab, P[1].x, P[1].y, P[1].w, P[1].h, err,
                                    errlen) &&
-               sl_read_rgb(P[0].x, P[0].y, P[0].w, P[0].h, &target, err, errlen) &&
-               sl_read_rgb(P[1].x, P[1].y, P[1].w, P[1].h, &mine, err, errlen));
-    if (ok && target.pixels)
+               (at_size ||
+                (sl_read_rgb(P[0].x, P[0].y, P[0].w, P[0].h, &target, err, errlen) &&
+                 sl_read_rgb(P[1].x, P[1].y, P[1].w, P[1].h, &mine, err, errlen))));
+    if (ok && !at_size && target.pixels) {
         match_of(&mine, &target, e, &lab->s, m);
+        m->pass = false;
+    }
     sl_image_free(&target);
     sl_image_free(&mine);
     if (!ok)

@@ -11,7 +11,9 @@
 # keyboard).
 set -u
 lab=$1 file=$2
-SIZE=480x300
+# Wide enough to hold the exercise's 512x512, where the window's verdict
+# is --check's; a smaller window gives figures and no verdict.
+SIZE=1100x560
 . "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 sl_harness window.exercise shading-exercise-window Xvfb xdotool
 sl_start_xvfb 161 200 1024x768x24 "$tmp" ||

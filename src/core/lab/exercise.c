@@ -176,12 +176,37 @@ bool sl_exercise_locked(const sl_exercise *e, const sl_state *s, char *msg, size
     return sl_exercise_fields_locked(e->allow, e->allow_count, &e->start, s, msg, size);
 }
 
+/* A light the target has on whose kind the student's differs in: w = 0
+ * is a direction, any other w a point (slide 22), and a point far enough
+ * off draws the directional light's picture within the thresholds (w =
+ * 0.001: RMSE 0.15, max 5 in w-directional), so the picture alone would
+ * pass a state that did not make the light distant.  False when none,
+ * else true with the reason in msg. */
+static bool kind_differs(const sl_exercise *e, const sl_state *s, char *msg, size_t size)
+{
+    for (int i = 0; i < SL_MAX_LIGHTS; i++) {
+        const sl_light *t = &e->target.scene.lights[i], *l = &s->scene.lights[i];
+        if (!t->enabled || (t->position[3] == 0.0f) == (l->position[3] == 0.0f))
+            continue;
+        /* Without the target's value, as all feedback (exercises.md). */
+        snprintf(msg, size,
+                 "light%d.position.w: not as in the target (the picture matches, but a point "
+                 "light far off is not a directional one: slide 22)",
+                 i);
+        return true;
+    }
+    return false;
+}
+
 void sl_exercise_judge(const sl_exercise *e, const sl_state *student, sl_exercise_match *m)
 {
     bool picture = !m->size_mismatch && m->rmse <= e->rmse && m->max <= e->max;
     m->locked = sl_exercise_locked(e, student, m->reason, sizeof m->reason);
-    m->pass = picture && !m->locked;
-    if (m->pass || m->locked)
+    /* Only where the picture passes: otherwise the fields' feedback
+     * below says what differs. */
+    bool kind = picture && !m->locked && kind_differs(e, student, m->reason, sizeof m->reason);
+    m->pass = picture && !m->locked && !kind;
+    if (m->pass || m->locked || kind)
         return;
     if (m->size_mismatch)
         snprintf(m->reason, sizeof m->reason, "the pictures differ in size");
@@ -228,6 +253,17 @@ const char *sl_exercise_status(const sl_lab *lab, const sl_exercise_match *m, ch
     const char *then = lab->ov.exercise < sl_exercises_count(lab->exercises)
                            ? "solved - press . for the next exercise"
                            : "solved - that was the last exercise";
+    if (!m->at_size) {
+        /* The halves of a window smaller than the exercise: their figures
+         * are not --check's, so no verdict (seen: "solved" at 480x300 for
+         * a depth --check failed, the outline's difference lost at half
+         * size). */
+        snprintf(buf, size,
+                 "here: RMSE %.2f, max %d; graded at %dx%d: a window that large shows the "
+                 "verdict, or s, then --check",
+                 m->rmse, m->max, e->width, e->height);
+        return buf;
+    }
     snprintf(buf, size, "match: RMSE %.2f (pass <= %g), max %d (<= %d): %s", m->rmse, e->rmse,
              m->max, e->max, m->pass ? then : "not yet");
     return buf;

@@ -138,11 +138,16 @@ typedef struct sl_exercise_match {
     bool size_mismatch;
     bool pass;
     bool locked;       /* a field outside `allow` differs from the start */
+    bool at_size;      /* measured at the exercise's own size, as --check
+                          measures: only then is pass a verdict (a window
+                          smaller than that measures its two halves, and
+                          says what the verdict needs) */
     char reason[SL_EXERCISE_LINE_MAX]; /* why it did not pass, "" when it did */
 } sl_exercise_match;
 /* The verdict (docs/design.md, "Exercises and grading"): m->pass when
- * every field outside `allow` equals the exercise's start and the figures
- * are within the thresholds.  m->reason names a locked field that differs
+ * every field outside `allow` equals the exercise's start, each light the
+ * target has on is of the target's kind (w = 0 a direction, else a
+ * point: slide 22), and the figures are within the thresholds.  m->reason names a locked field that differs
  * ("locked in this exercise: light0.position.x is -1000, the start has
  * -1"), else, when the picture does not match, the allowed fields that
  * differ from the target's, without the target's values ("depth: more

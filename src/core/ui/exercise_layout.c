@@ -90,7 +90,8 @@ void sl_exercise_layout_make(const sl_lab *lab, const sl_exercise_match *m, int 
     const int labels = rows >= 1;
     rows -= labels;
     char status[SL_EXERCISE_LINE_MAX];
-    const sl_exercise_match solved = {.pass = true}, worst = {.rmse = 255.0, .max = 255};
+    const sl_exercise_match solved = {.pass = true, .at_size = true},
+                            worst = {.rmse = 255.0, .max = 255};
     int sl = lines_of(L, sl_exercise_status(lab, &solved, status, sizeof status), w);
     int sl2 = lines_of(L, sl_exercise_status(lab, &worst, status, sizeof status), w);
     sl = sl2 > sl ? sl2 : sl;

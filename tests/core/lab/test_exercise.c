@@ -313,6 +313,40 @@ static void allow_locks_the_other_panel_numbers(void **state)
     sl_exercises_free(x);
 }
 
+/* A light's kind is the lesson (slide 22): a point far off (w = 0.001,
+ * the same light as (-1000, 1000, 1000, 1)) draws the directional light's
+ * picture within w-directional's thresholds, and does not pass; the
+ * reason names the field without the target's value.  A window smaller
+ * than the exercise gives figures and no verdict. */
+static void a_far_point_light_is_not_a_directional_one(void **state)
+{
+    (void)state;
+    sl_exercises *x = lecture_set();
+    const sl_exercise *e = sl_exercise_at(x, 1);
+    assert_string_equal(e->id, "w-directional");
+    sl_state s = e->start;
+    s.scene.lights[0].position[3] = 0.001f;
+    sl_exercise_match m = {.rmse = 0.148, .max = 5, .at_size = true};
+    sl_exercise_judge(e, &s, &m);
+    assert_false(m.pass);
+    assert_non_null(strstr(m.reason, "light0.position.w: not as in the target"));
+    assert_null(strstr(m.reason, "w = 0"));
+    s.scene.lights[0].position[3] = 0.0f;
+    m = (sl_exercise_match){.rmse = 0.0, .max = 0, .at_size = true};
+    sl_exercise_judge(e, &s, &m);
+    assert_true(m.pass);
+    sl_lab lab;
+    sl_lab_init(&lab);
+    lab.exercises = x;
+    sl_exercise_apply(x, 1, &lab);
+    char buf[SL_EXERCISE_LINE_MAX];
+    m.at_size = false;
+    m.pass = false;
+    assert_non_null(strstr(sl_exercise_status(&lab, &m, buf, sizeof buf), "graded at 512x512"));
+    assert_null(strstr(buf, "solved"));
+    sl_exercises_free(x);
+}
+
 static void figures_lines_and_verdict(void **state)
 {
     (void)state;
@@ -322,8 +356,10 @@ static void figures_lines_and_verdict(void **state)
     lab.exercises = x;
     sl_lab_key(&lab, '.');
     const sl_exercise *e = sl_exercise_shown(&lab);
-    sl_exercise_match m = {.rmse = e->rmse, .max = e->max};
-    sl_exercise_judge(e, &lab.s, &m);
+    /* The target's state at the thresholds' figures (the start's light
+     * is of another kind in w-directional, which no figure passes). */
+    sl_exercise_match m = {.rmse = e->rmse, .max = e->max, .at_size = true};
+    sl_exercise_judge(e, &e->target, &m);
     assert_true(m.pass); /* the thresholds are inclusive */
     char buf[SL_EXERCISE_LINE_MAX];
     assert_true(strstr(sl_exercise_status(&lab, &m, buf, sizeof buf), "solved") != NULL);
@@ -334,17 +370,17 @@ static void figures_lines_and_verdict(void **state)
     snprintf(want, sizeof want, "exercise=%s rmse=%.4f max=%d pass=yes", e->id, e->rmse, e->max);
     assert_string_equal(line, want);
     m.rmse = e->rmse + 0.01;
-    sl_exercise_judge(e, &lab.s, &m);
+    sl_exercise_judge(e, &e->target, &m);
     assert_false(m.pass);
     assert_true(strstr(sl_exercise_status(&lab, &m, buf, sizeof buf), "not yet") != NULL);
     assert_true(strstr(sl_exercise_check_line(e, &m, line, sizeof line), "pass=no") != NULL);
     m.rmse = 0.0;
     m.max = e->max + 1;
-    sl_exercise_judge(e, &lab.s, &m);
+    sl_exercise_judge(e, &e->target, &m);
     assert_false(m.pass);
     m.max = 0;
     m.size_mismatch = true;
-    sl_exercise_judge(e, &lab.s, &m);
+    sl_exercise_judge(e, &e->target, &m);
     assert_false(m.pass);
     sl_exercises_free(x);
 }
@@ -603,9 +639,16 @@ static void grading_passes_the_target_and_fails_the_start(void **state)
         assert_true(target.rmse == 0.0 && target.max == 0);
         if (!sl_exercise_view_draw(r, &lab, 0, 0, 2 * W, H, 2 * W, H, &shown, err, sizeof err))
             fail_msg("%s: %s", e->id, err);
-        if (!shown.pass)
-            fail_msg("%s: side by side, the target against itself: rmse %.3f max %d", e->id,
-                     shown.rmse, shown.max);
+        /* A window smaller than the exercise's size measures its halves,
+         * the target against itself here (figures within the thresholds:
+         * the halves sit at other pixels), and gives no verdict: --check's
+         * is at the exercise's size (exercise_contract's window verdict
+         * test holds the two equal in a window that size). */
+        if (shown.pass || shown.at_size || shown.rmse > e->rmse || shown.max > e->max)
+            fail_msg("%s: side by side, the target against itself in a %dx%d window: rmse %.3f "
+                     "max %d, %s",
+                     e->id, 2 * W, H, shown.rmse, shown.max,
+                     shown.pass ? "solved" : shown.at_size ? "a verdict" : "no verdict");
     }
     /* An overlay the student left on is not a wrong answer. */
     sl_lab_init(&lab);
@@ -1019,6 +1062,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(keys_walk_the_set_and_show_hints),
     cmocka_unit_test(allow_locks_the_other_panel_numbers),
     cmocka_unit_test(figures_lines_and_verdict),
+    cmocka_unit_test(a_far_point_light_is_not_a_directional_one),
     cmocka_unit_test(bad_files_are_refused_with_their_line),
     cmocka_unit_test(cli_exercise_and_check_flags),
     cmocka_unit_test(check_grades_the_exercise_the_state_names),

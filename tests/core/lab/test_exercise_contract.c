@@ -711,10 +711,17 @@ static void window_verdict_equals_check(void **state)
                 sl_action a = sl_lab_key(&lab, codes[i]);
                 locked_refusals += a.message && strncmp(a.message, "locked in this exercise", 23) == 0;
             }
-            sl_exercise_match win, chk;
+            sl_exercise_match win, chk, small;
             if (!sl_exercise_view_draw(r, &lab, 0, 0, WIN_W, WIN_H, WIN_W, WIN_H, &win, err,
                                        sizeof err))
                 fail_msg("%s '%s': %s", e->id, keys, err);
+            /* A window smaller than the exercise never says solved (seen:
+             * gouraud-depth at depth 6 in 480x300, which --check fails). */
+            if (!sl_exercise_view_draw(r, &lab, 0, 0, 480, 300, 480, 300, &small, err,
+                                       sizeof err))
+                fail_msg("%s '%s': %s", e->id, keys, err);
+            if (small.pass || small.at_size)
+                fail_msg("%s after '%s': a 480x300 window gives a verdict", e->id, keys);
             sl_write_fail wf;
             if (!sl_state_save(path, &lab, WIN_W, WIN_H, &wf, err, sizeof err))
                 fail_msg("%s", err);
