@@ -45,8 +45,10 @@ for state in ex1-start ex1-answer; do
 done
 
 # The help is the window's in both, and the page's has one line more: what
-# it draws differently (lab.c, SL_HELP_BROWSER_NOTE).
-"$native" --help >"$out/help.native.txt"
+# it draws differently (lab.c, SL_HELP_BROWSER_NOTE).  Shift+Tab's row
+# names C-Tab natively only (lab.c, SL_BACK_TAB_KEYS: X11 drops Shift+Tab,
+# a browser keeps Ctrl+Tab for its own tabs).
+"$native" --help | sed 's/^  Tab S-Tab C-Tab   /  Tab S-Tab         /' >"$out/help.native.txt"
 "$web" --run -- --help >"$out/help.web.txt" || bad=1
 note='the page draws through WebGL'
 if ! grep -q "$note" "$out/help.web.txt"; then echo "FAIL help_browser_note: the page's --help has no '$note' line"; bad=1
