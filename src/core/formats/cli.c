@@ -2,6 +2,8 @@
  * the field table (fields.h), and the flags of the front ends' own. */
 #include "core/formats/cli.h"
 
+#include <stdio.h>
+
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -61,7 +63,7 @@ static bool field_flag(int argc, char **argv, int *i, const sl_field *f, sl_cli 
  * first) before --keys, as a tour step.  --check STATE.ini: the saved
  * state loaded as --scene loads it, into a lab of its own, graded by
  * shading-render alone. */
-static bool load_exercises(sl_cli *out, const char *step_arg, const char *keys, char *err,
+static bool load_exercises(sl_cli *out, const char *step_arg, char *err,
                            size_t errlen)
 {
     out->exercises = sl_exercises_load_file(out->exercise_arg, err, errlen);
@@ -81,10 +83,22 @@ static bool load_exercises(sl_cli *out, const char *step_arg, const char *keys, 
     }
     if (!out->check_arg)
         return true;
-    if (out->output || out->stats || out->export_c || out->save_state || keys || out->tour_all)
-        FAIL("--check grades a saved state: expected no %s with it",
-             out->output ? "-o" : out->stats ? "--stats" : out->export_c ? "--export-c"
-             : out->save_state ? "--save-state" : keys ? "--keys" : "--all");
+    /* Every flag but these three is a state's or an output's, and the
+     * saved state is graded as it is, at each exercise's size: -o, --stats,
+     * --error, --keys, --mode, --size, a second --check ... would be
+     * ignored, and a grader would not know. */
+    if (out->not_with_check[0])
+        FAIL("--check grades a saved state as it is: expected no %s with it (only --exercise "
+             "and --step go with --check)",
+             out->not_with_check);
+    /* A file: --scene would take a preset's name too, and grade the
+     * built-in scene rather than anything a student saved. */
+    FILE *probe = fopen(out->check_arg, "rb");
+    if (!probe)
+        FAIL("--check '%.200s' cannot be opened (%s): expected a saved state (a scene file "
+             "with [view])",
+             out->check_arg, strerror(errno));
+    fclose(probe);
     sl_scene scene;
     sl_view view;
     if (!sl_scene_resolve_view(out->check_arg, &scene, &view, err, errlen) ||
@@ -139,6 +153,10 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
 
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
+        if (!out->not_with_check[0] && !sl_flag_is(a, "--exercise") && !sl_flag_is(a, "--step") &&
+            !sl_flag_is(a, "--check"))
+            snprintf(out->not_with_check, sizeof out->not_with_check, "%.*s",
+                     (int)strcspn(a, "="), a);
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             out->help = true;
         } else if (strcmp(a, "--version") == 0) {
@@ -255,6 +273,9 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
                 return false;
             if (!*val)
                 FAIL("--check '' is empty: expected a saved state (a scene file with [view])");
+            if (out->check_arg)
+                FAIL("--check '%.200s' after --check '%.200s': expected one saved state a run",
+                     val, out->check_arg);
             out->check_arg = val;
         } else if (front == SL_FRONT_RENDER && strcmp(a, "--all") == 0) {
             out->tour_all = true;
@@ -354,7 +375,7 @@ static bool parse_args(int argc, char **argv, sl_front front, sl_cli *out, char 
             return false;
         out->lab.tour = out->tour;
     }
-    if (out->exercise_arg && !load_exercises(out, out->tour_arg ? NULL : step_arg, keys, err,
+    if (out->exercise_arg && !load_exercises(out, out->tour_arg ? NULL : step_arg, err,
                                              errlen))
         return false;
     if (step_arg && out->tour_arg) {

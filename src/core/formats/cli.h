@@ -59,6 +59,9 @@ typedef struct sl_cli {
                             graded; 0 without --step (the first is shown, --check grades the
                             one the state names, else all) */
     const char *check_arg; /* shading-render --check STATE.ini, or NULL */
+    char not_with_check[48]; /* the first flag given that is not --exercise, --step or
+                                --check: --check grades the saved state as it is, so
+                                any other flag would be ignored (refused instead) */
     int check_named;     /* the exercise --check's state names ([view] exercise = ID), by
                             number; 0 when it names none */
     sl_lab check;        /* --check's saved state, loaded as --scene loads it */

@@ -520,7 +520,7 @@ static void cli_exercise_and_check_flags(void **state)
          "--step with both --tour and --exercise"},
         {{"--exercise", LECTURE_SET, "--check", SL_SOURCE_DIR "/exercises/lecture10.ini", "-o",
           "x.png"},
-         "--check grades a saved state: expected no -o"},
+         "--check grades a saved state as it is: expected no -o with it"},
         {{"--exercise", LECTURE_SET, "--check", "/nonexistent/s.ini"}, "/nonexistent/s.ini"},
         {{"--exercise", "/nonexistent/x.ini"}, "cannot open exercise file '/nonexistent/x.ini'"},
         {{"--exercise="}, "--exercise '' is empty"},
