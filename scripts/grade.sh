@@ -96,6 +96,14 @@ grade_one() {
   local i=${1%%:*} s=${1#*:} out rc best id rmse max reason verdict name
   name=$(basename -- "$s")
   name=${name//[$'\t\r\n\037']/ }
+  # results.json must be UTF-8 (Gradescope reads it as JSON): a name that
+  # is not keeps its valid bytes and says so.
+  local text
+  if command -v iconv >/dev/null; then
+    text=$(printf '%s' "$name" | iconv -f UTF-8 -t UTF-8 -c 2>/dev/null)
+    [ "$text" = "$name" ] || name="$text (the file's name is not UTF-8)"
+  fi
+
   out=$(timeout "$limit" "$render" --exercise "$file" --check "$s" "${step[@]}" 2>&1)
   rc=$?
   best= id= rmse= max= reason=
@@ -153,8 +161,11 @@ for i in "${!states[@]}"; do
 done
 echo "$passed passed, $failed failed of ${#states[@]}"
 
-# The CSV: every field quoted where it holds a comma, a quote or a space.
-awk -F'\037' 'function q(s) { if (s ~ /[",]/ || s ~ / /) { gsub(/"/, "\"\"", s); return "\"" s "\"" } return s }
+# The CSV: every field quoted where it holds a comma, a quote or a space,
+# and a text a spreadsheet would take for a formula (= + - @ first: a file
+# named =HYPERLINK(...).ini) led by a quote mark, which shows it as text.
+awk -F'\037' 'function q(s) { if (s ~ /^[=+@-]/) s = "\047" s
+  if (s ~ /[",]/ || s ~ / /) { gsub(/"/, "\"\"", s); return "\"" s "\"" } return s }
   BEGIN { print "state,exercise,pass,rmse,max,reason" }
   { print q($1) "," q($2) "," ($3 == "pass" ? "yes" : "no") "," $4 "," $5 "," q($6) }' \
   "$T/rows.tsv" >"$T/grades.csv" && mv -f "$T/grades.csv" "$csv" ||

@@ -87,4 +87,18 @@ out=$("$grade" "$file" "$T/one" 1); rc=$?
 [ $rc -eq 2 ] || fail "an unknown id exits $rc, expected 2"
 "$grade" "$file" 2>/dev/null; rc=$?
 [ $rc -eq 2 ] || fail "bad usage exits $rc, expected 2"
+# Names a grader's tools choke on: bytes that are not UTF-8 (results.json
+# must be UTF-8 for Gradescope) and one a spreadsheet takes for a formula.
+mkdir "$T/odd"
+cp "$a" "$T/odd/bad"$'\xff\xfe'"name.ini"
+cp "$a" "$T/odd/=HYPERLINK(\"http:x\").ini"
+"$grade" "$file" "$T/odd" --csv "$T/odd.csv" --json "$T/odd.json" >/dev/null; rc=$?
+[ $rc -eq 0 ] || fail "the odd names' class exits $rc, expected 0"
+iconv -f UTF-8 -t UTF-8 "$T/odd.json" >/dev/null 2>&1 || fail "results.json is not UTF-8: $(od -c "$T/odd.json" | head)"
+iconv -f UTF-8 -t UTF-8 "$T/odd.csv" >/dev/null 2>&1 || fail "grades.csv is not UTF-8"
+grep -q "^badname.ini (the file's name is not UTF-8)" "$T/odd.csv" ||
+  grep -q "^\"badname.ini (the file's name is not UTF-8)\"" "$T/odd.csv" || fail "the bad name's row: $(cat "$T/odd.csv")"
+grep -q "^\"'=HYPERLINK(\"\"http:x\"\").ini\"," "$T/odd.csv" ||
+  grep -q "^'=HYPERLINK" "$T/odd.csv" || fail "the formula's row is not led by a quote mark: $(cat "$T/odd.csv")"
+! grep -q '^"*=' "$T/odd.csv" || fail "a CSV cell starts with '=': $(cat "$T/odd.csv")"
 echo "ok: grade.sh grades a class"
