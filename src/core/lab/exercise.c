@@ -204,7 +204,10 @@ void sl_exercise_judge(const sl_exercise *e, const sl_state *student, sl_exercis
     m->locked = sl_exercise_locked(e, student, m->reason, sizeof m->reason);
     /* Only where the picture passes: otherwise the fields' feedback
      * below says what differs. */
-    bool kind = picture && !m->locked && kind_differs(e, student, m->reason, sizeof m->reason);
+    bool kind = picture && !m->locked &&
+                (kind_differs(e, student, m->reason, sizeof m->reason) ||
+                 sl_exercise_fields_out_of_range(e->allow, e->allow_count, student, m->reason,
+                                                 sizeof m->reason));
     m->pass = picture && !m->locked && !kind;
     if (m->pass || m->locked || kind)
         return;

@@ -332,6 +332,70 @@ bool sl_exercise_fields_locked(const sl_exercise_allow *allow, int count, const 
     return c.found;
 }
 
+/* The lab's range of a number GL takes any value of, where its keys and
+ * panel stop (panel.c's bounds): a colour 0 to 1, a position or spot
+ * direction -10 to 10, an attenuation 0 to 10.  False for a field whose
+ * range is GL's own (the state file refuses it outside) or has none. */
+static bool lab_range(int kind, double *lo, double *hi)
+{
+    switch (kind) {
+    case SL_PK_LIGHT_AMBIENT: case SL_PK_LIGHT_DIFFUSE: case SL_PK_LIGHT_SPECULAR:
+    case SL_PK_MODEL_AMBIENT: case SL_PK_COLOR: case SL_PK_MAT_AMBIENT: case SL_PK_MAT_DIFFUSE:
+    case SL_PK_MAT_SPECULAR: case SL_PK_MAT_EMISSION: case SL_XF_BACK_AMBIENT:
+    case SL_XF_BACK_DIFFUSE: case SL_XF_BACK_SPECULAR: case SL_XF_BACK_EMISSION:
+        *lo = 0.0, *hi = 1.0;
+        return true;
+    case SL_PK_LIGHT_POSITION: case SL_PK_SPOT_DIRECTION:
+        *lo = -10.0, *hi = 10.0;
+        return true;
+    case SL_PK_ATTENUATION:
+        *lo = 0.0, *hi = 10.0;
+        return true;
+    default:
+        return false;
+    }
+}
+
+typedef struct range_ctx {
+    const sl_exercise_allow *allow;
+    int count;
+    const sl_state *s;
+    char *msg;
+    size_t size;
+    bool found;
+} range_ctx;
+
+static bool range_one(void *p, int kind, int light, int channel)
+{
+    range_ctx *c = p;
+    double lo, hi;
+    if (!sl_exercise_fields_allow(c->allow, c->count, kind, light, channel) ||
+        !lab_range(kind, &lo, &hi))
+        return true;
+    int ch = channel < 0 ? 0 : channel;
+    double v = value_of(c->s, kind, light < 0 ? 0 : light, ch);
+    if (v >= lo && v <= hi)
+        return true;
+    char name[64], is[48];
+    snprintf(c->msg, c->size,
+             "%s is %s: outside the lab's range %g to %g, where its keys and panel stop (a "
+             "state edited by hand)",
+             sl_exercise_field_name(kind, light, channel, name, sizeof name),
+             say_value(c->s, kind, light, ch, is, sizeof is), lo, hi);
+    c->found = true;
+    return false;
+}
+
+bool sl_exercise_fields_out_of_range(const sl_exercise_allow *allow, int count, const sl_state *s,
+                                     char *msg, size_t size)
+{
+    range_ctx c = {allow, count, s, msg, size, false};
+    if (size)
+        msg[0] = '\0';
+    each_field(range_one, &c);
+    return c.found;
+}
+
 typedef struct feedback_ctx {
     const sl_exercise_allow *allow;
     int count;

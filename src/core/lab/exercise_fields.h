@@ -66,6 +66,15 @@ typedef struct sl_exercise_allow {
 bool sl_exercise_fields_allow(const sl_exercise_allow *allow, int count, int kind,
                               int light, int channel);
 
+/* The first field `allow` lists that s sets outside the lab's range, where
+ * its keys and panel stop though GL takes any value (a colour 0 to 1, a
+ * position -10 to 10): false when none, else true with "light0.specular.r
+ * is 2: outside the lab's range 0 to 1, ..." in msg.  A hand-edited state
+ * reached the target's picture by another product that way (material
+ * specular 0.5 with light specular 2 in highlight). */
+bool sl_exercise_fields_out_of_range(const sl_exercise_allow *allow, int count, const sl_state *s,
+                                     char *msg, size_t size);
+
 /* The first field `allow` does not list in which s differs from start:
  * false when there is none, else true with "locked in this exercise:
  * light0.position.x is -1000, the start has -1" in msg. */

@@ -347,6 +347,30 @@ static void a_far_point_light_is_not_a_directional_one(void **state)
     sl_exercises_free(x);
 }
 
+/* An allowed colour outside the lab's range, where its keys and panel
+ * stop, is a hand-edited state: highlight's target picture made as
+ * material specular 0.5 times light specular 2 does not pass. */
+static void an_allowed_value_past_the_labs_range_does_not_pass(void **state)
+{
+    (void)state;
+    sl_exercises *x = lecture_set();
+    const sl_exercise *e = sl_exercise_at(x, 2);
+    assert_string_equal(e->id, "highlight");
+    sl_state s = e->target;
+    for (int k = 0; k < 3; k++) {
+        s.scene.material.specular[k] = 0.5f * e->target.scene.material.specular[k];
+        s.scene.lights[0].specular[k] = 2.0f * e->target.scene.lights[0].specular[k];
+    }
+    sl_exercise_match m = {.rmse = 0.0, .max = 0, .at_size = true};
+    sl_exercise_judge(e, &s, &m);
+    assert_false(m.pass);
+    assert_non_null(strstr(m.reason, "light0.specular.r is 2: outside the lab's range 0 to 1"));
+    m = (sl_exercise_match){.rmse = 0.0, .max = 0, .at_size = true};
+    sl_exercise_judge(e, &e->target, &m);
+    assert_true(m.pass);
+    sl_exercises_free(x);
+}
+
 static void figures_lines_and_verdict(void **state)
 {
     (void)state;
@@ -1063,6 +1087,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(allow_locks_the_other_panel_numbers),
     cmocka_unit_test(figures_lines_and_verdict),
     cmocka_unit_test(a_far_point_light_is_not_a_directional_one),
+    cmocka_unit_test(an_allowed_value_past_the_labs_range_does_not_pass),
     cmocka_unit_test(bad_files_are_refused_with_their_line),
     cmocka_unit_test(cli_exercise_and_check_flags),
     cmocka_unit_test(check_grades_the_exercise_the_state_names),
