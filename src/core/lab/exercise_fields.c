@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/lab/lab_ranges.h"
+
 
 typedef enum { T_NUMBER, T_SWITCH, T_CHOICE } field_type;
 
@@ -333,44 +335,26 @@ bool sl_exercise_fields_locked(const sl_exercise_allow *allow, int count, const 
 }
 
 /* The lab's range of a number GL takes any value of, where its keys and
- * panel stop (panel.c's bounds): a colour 0 to 1, a position or spot
- * direction -10 to 10, an attenuation 0 to 10.  False for a field whose
- * range is GL's own (the state file refuses it outside) or has none. */
-static bool lab_range(int kind, double *lo, double *hi)
+ * panel stop (lab_ranges.h); the back material's colours, which
+ * only the K key's presets set, are 0 to 1 as theirs are.  False for a
+ * field whose range is GL's own (the state file refuses it outside) or
+ * has none. */
+static bool lab_range(int kind, int channel, double *lo, double *hi)
 {
-    switch (kind) {
-    case SL_PK_LIGHT_AMBIENT: case SL_PK_LIGHT_DIFFUSE: case SL_PK_LIGHT_SPECULAR:
-    case SL_PK_MODEL_AMBIENT: case SL_PK_COLOR: case SL_PK_MAT_AMBIENT: case SL_PK_MAT_DIFFUSE:
-    case SL_PK_MAT_SPECULAR: case SL_PK_MAT_EMISSION: case SL_XF_BACK_AMBIENT:
-    case SL_XF_BACK_DIFFUSE: case SL_XF_BACK_SPECULAR: case SL_XF_BACK_EMISSION:
+    if (kind >= SL_XF_BACK_AMBIENT && kind <= SL_XF_BACK_EMISSION) {
         *lo = 0.0, *hi = 1.0;
         return true;
-    case SL_PK_LIGHT_POSITION: case SL_PK_SPOT_DIRECTION:
-        *lo = -10.0, *hi = 10.0;
-        return true;
-    case SL_PK_ATTENUATION:
-        *lo = 0.0, *hi = 10.0;
-        return true;
-    default:
-        return false;
     }
+    return sl_lab_number_bounds(kind, channel, lo, hi);
 }
 
-typedef struct range_ctx {
-    const sl_exercise_allow *allow;
-    int count;
-    const sl_state *s;
-    char *msg;
-    size_t size;
-    bool found;
-} range_ctx;
-
+/* For the range check, locked_ctx's fields without a start. */
 static bool range_one(void *p, int kind, int light, int channel)
 {
-    range_ctx *c = p;
+    locked_ctx *c = p;
     double lo, hi;
     if (!sl_exercise_fields_allow(c->allow, c->count, kind, light, channel) ||
-        !lab_range(kind, &lo, &hi))
+        !lab_range(kind, channel, &lo, &hi))
         return true;
     int ch = channel < 0 ? 0 : channel;
     double v = value_of(c->s, kind, light < 0 ? 0 : light, ch);
@@ -389,7 +373,7 @@ static bool range_one(void *p, int kind, int light, int channel)
 bool sl_exercise_fields_out_of_range(const sl_exercise_allow *allow, int count, const sl_state *s,
                                      char *msg, size_t size)
 {
-    range_ctx c = {allow, count, s, msg, size, false};
+    locked_ctx c = {allow, count, NULL, s, msg, size, false};
     if (size)
         msg[0] = '\0';
     each_field(range_one, &c);

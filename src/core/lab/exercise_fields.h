@@ -67,8 +67,8 @@ bool sl_exercise_fields_allow(const sl_exercise_allow *allow, int count, int kin
                               int light, int channel);
 
 /* The first field `allow` lists that s sets outside the lab's range, where
- * its keys and panel stop though GL takes any value (a colour 0 to 1, a
- * position -10 to 10): false when none, else true with "light0.specular.r
+ * its keys and panel stop though GL takes any value (lab_ranges.h:
+ * a colour 0 to 1, a position -10 to 10 and its w 0 to 1, ...): false when none, else true with "light0.specular.r
  * is 2: outside the lab's range 0 to 1, ..." in msg.  A hand-edited state
  * reached the target's picture by another product that way (material
  * specular 0.5 with light specular 2 in highlight). */

@@ -12,6 +12,7 @@
 
 #include "core/math/decimal.h"
 #include "core/lab/exercise.h"
+#include "core/lab/lab_ranges.h"
 #include "core/state/frame.h"
 #include "core/codegen/glcalls.h"
 #include "os/printf.h"
@@ -116,16 +117,16 @@ static int depth_cap(const sl_lab *lab)
 
 static void bounds(const sl_lab *lab, sl_panel_sel f, double *lo, double *hi)
 {
+    /* GL takes any colour, position, direction or attenuation: the lab's
+     * own range (lab_ranges.h, the grader's too). */
+    if (sl_lab_number_bounds(f.kind, f.channel, lo, hi))
+        return;
     switch (range_of(f)) {
-    case R_COLOUR: *lo = 0.0, *hi = 1.0; break;
-    case R_POSITION: *lo = -10.0, *hi = 10.0; break;
-    case R_W: *lo = 0.0, *hi = 1.0; break;
-    case R_DIRECTION: *lo = -10.0, *hi = 10.0; break;
     case R_CUTOFF: *lo = 0.0, *hi = 180.0; break;
     case R_EXPONENT: *lo = 0.0, *hi = 128.0; break;
-    case R_ATTENUATION: *lo = 0.0, *hi = 10.0; break;
     case R_ANGLE: *lo = 0.0, *hi = 360.0; break;
     case R_DEPTH: *lo = 0.0, *hi = depth_cap(lab); break;
+    default: *lo = 0.0, *hi = 0.0; break;
     }
 }
 
